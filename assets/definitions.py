@@ -1,0 +1,67 @@
+"""The one ``Definitions`` object of the farm-scene code location (loaded by workspace.yaml).
+
+Each stage module under ``assets/`` exports ``ASSETS`` (and optionally ``CHECKS``, ``JOBS``,
+``SENSORS``, ``SCHEDULES``); this module assembles them.  ``farm_tile_job`` materialises
+every tile-partitioned asset of one tile.
+"""
+
+from __future__ import annotations
+
+import importlib
+
+from dagster import AssetSelection, Definitions, define_asset_job, multiprocess_executor
+
+from resources import FarmArtifactIOManager, RegionCatalog
+
+from .partitions import tiles_partitions
+from .registry import TILE_JOB_NAME
+
+#: stage modules, in data-flow order
+_MODULES = [
+    "assets.ingest",
+    "assets.registry",
+]
+
+ASSETS, CHECKS, JOBS, SENSORS, SCHEDULES = [], [], [], [], []
+for _name in _MODULES:
+    _m = importlib.import_module(_name)
+    ASSETS += getattr(_m, "ASSETS", [])
+    CHECKS += getattr(_m, "CHECKS", [])
+    JOBS += getattr(_m, "JOBS", [])
+    SENSORS += getattr(_m, "SENSORS", [])
+    SCHEDULES += getattr(_m, "SCHEDULES", [])
+
+
+def _tile_asset_keys():
+    keys = []
+    for a in ASSETS:
+        if getattr(a, "partitions_def", None) == tiles_partitions:
+            keys.extend(a.keys)
+    return keys
+
+
+TILE_ASSET_KEYS = _tile_asset_keys()
+
+farm_tile_job = define_asset_job(
+    TILE_JOB_NAME,
+    selection=AssetSelection.assets(*TILE_ASSET_KEYS),
+    partitions_def=tiles_partitions,
+    description="Materialise every stage of one tile (select the tile as the partition).",
+    tags={"farm/kind": "tile"},
+)
+
+RESOURCES = {
+    "regions": RegionCatalog(),
+    "io_manager": FarmArtifactIOManager(),
+}
+
+defs = Definitions(
+    assets=ASSETS,
+    asset_checks=CHECKS,
+    jobs=[farm_tile_job, *JOBS],
+    sensors=SENSORS,
+    schedules=SCHEDULES,
+    resources=RESOURCES,
+    # two cores: never run more than two steps of a run at once
+    executor=multiprocess_executor.configured({"max_concurrent": 2}),
+)

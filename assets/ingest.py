@@ -1,0 +1,56 @@
+"""Ingestion assets: the tile's imagery and elevation over tile+halo."""
+
+
+import numpy as np
+from dagster import AssetExecutionContext, MetadataValue, asset
+
+from farm_pipeline import preview
+from farm_pipeline.raster_io import open_imagery, read_tile_elevation, read_tile_imagery
+from resources.regions import RegionCatalog
+
+from .common import preview_md, tile_metadata, tile_of, timer
+from .partitions import tiles_partitions
+
+
+@asset(partitions_def=tiles_partitions, group_name="ingest", code_version="1",
+       description="RGB (+ extra bands such as NIR) uint8 over tile+halo, windowed read; nodata masked.")
+def imagery_tile(context: AssetExecutionContext, regions: RegionCatalog):
+    cfg, tile = tile_of(context, regions)
+    with timer() as t:
+        raster = read_tile_imagery(cfg, tile)
+    info = open_imagery(cfg)
+    context.add_output_metadata({
+        **tile_metadata(tile, t()),
+        "shape": MetadataValue.json(list(raster.data.shape)),
+        "bands": MetadataValue.json(list(raster.band_names)),
+        "crs": str(info.crs.to_string() if info.georeferenced or cfg.crs else "local metric"),
+        "pixel_size_m": float(raster.pixel_size),
+        "valid_share": float(raster.valid.mean()),
+        "preview": preview_md(raster.rgb(), "imagery"),
+    })
+    return raster
+
+
+@asset(partitions_def=tiles_partitions, group_name="ingest", code_version="1",
+       description="DEM resampled onto the tile+halo grid (metres, nodata filled, reprojected to the imagery CRS); "
+                   "flat when the region has no DEM.")
+def elevation_tile(context: AssetExecutionContext, regions: RegionCatalog):
+    cfg, tile = tile_of(context, regions)
+    info = open_imagery(cfg)
+    with timer() as t:
+        dem = read_tile_elevation(cfg, tile, info.crs)
+    z = dem.data[0]
+    md = {
+        **tile_metadata(tile, t()),
+        "min_m": float(np.min(z)),
+        "max_m": float(np.max(z)),
+        "terrain": dem.tags.get("flat") or "from DEM",
+        "preview": preview_md(preview.scalar_to_rgb(z), "elevation"),
+    }
+    if dem.tags.get("flat"):
+        context.log.warning(f"{tile.key}: {dem.tags['flat']}")
+    context.add_output_metadata(md)
+    return dem
+
+
+ASSETS = [imagery_tile, elevation_tile]

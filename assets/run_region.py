@@ -1,0 +1,73 @@
+"""Command line: register the tiles of regions and materialise every tile through Dagster.
+
+    python -m assets.run_region                  # every bundled sample region
+    python -m assets.run_region data_samples/naip_kansas/region.yaml --tiles naip_kansas__c000_r000
+
+Runs are recorded in the Dagster instance of ``$DAGSTER_HOME`` (the project-local
+``dagster_home/`` by default), so ``dagster dev`` shows them afterwards.
+"""
+
+import argparse
+import os
+import sys
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("configs", nargs="*", help="region YAML files (default: every data_samples/*/region.yaml)")
+    ap.add_argument("--tiles", nargs="*", help="only these tile keys")
+    args = ap.parse_args(argv)
+    os.environ.setdefault("DAGSTER_HOME", str(REPO / "dagster_home"))
+    if args.configs:
+        os.environ["FARM_REGIONS"] = os.pathsep.join(str(Path(c).resolve()) for c in args.configs)
+
+    from dagster import DagsterInstance
+
+    from assets.definitions import RESOURCES, TILE_ASSET_KEYS, defs
+    from assets.registry import TILE_JOB_NAME, register_tiles
+    from farm_pipeline.errors import FarmSceneError
+
+    catalog = RESOURCES["regions"]
+    instance = DagsterInstance.get()
+    try:
+        keys = register_tiles(instance, catalog)
+    except FarmSceneError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    if args.tiles:
+        unknown = sorted(set(args.tiles) - set(keys))
+        if unknown:
+            print(f"error: unknown tile keys {unknown}", file=sys.stderr)
+            return 2
+        keys = [k for k in keys if k in set(args.tiles)]
+    job = defs.resolve_job_def(TILE_JOB_NAME)
+    print(f"{len(keys)} tiles, {len(TILE_ASSET_KEYS)} assets per tile "
+          f"({', '.join(k.to_user_string() for k in TILE_ASSET_KEYS)})", flush=True)
+    failed = []
+    t_all = time.perf_counter()
+    for i, key in enumerate(keys, 1):
+        t0 = time.perf_counter()
+        print(f"[{i}/{len(keys)}] {key} ...", end=" ", flush=True)
+        res = job.execute_in_process(partition_key=key, instance=instance, raise_on_error=False,
+                                     run_config={"loggers": {"console": {"config": {"log_level": "WARNING"}}}})
+        dt = time.perf_counter() - t0
+        if res.success:
+            print(f"ok ({dt:.1f} s)", flush=True)
+        else:
+            failed.append(key)
+            msgs = [e.message for e in res.all_events if e.is_failure]
+            print(f"FAILED ({dt:.1f} s): {msgs[-1] if msgs else 'see the run log'}", flush=True)
+    root = RESOURCES["io_manager"].root
+    print(f"\ndone: {len(keys) - len(failed)}/{len(keys)} tiles in {time.perf_counter() - t_all:.1f} s")
+    print(f"artifacts: {root}/<asset>/<tile>.<ext>")
+    print(f"dagster instance: {os.environ['DAGSTER_HOME']}")
+    print("open the UI:  bash scripts/ui.sh   (then browse http://127.0.0.1:3000)")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,247 @@
+"""Dense 2D orientation field of crop rows (paper sec. 5.2.1, after Chai et al. 2012).
+
+The paper computes "a 2D orientation map O_n from patches that are extracted using the
+farmland mask M_n" with the method of Chai et al., *Single-View Hair Modeling for Portrait
+Manipulation* (ACM TOG 31(4), 2012), sec. 4.1: the image is convolved with a bank of
+oriented filters, each pixel takes the orientation of maximum response, a confidence is
+derived from how peaked the response is over the orientations, and the field is refined
+iteratively.
+
+This module implements that scheme for the striped texture of farmland:
+
+* The filter bank is a quadrature pair (even + odd) of oriented Gabor filters at
+  ``n_orient`` >= 32 orientations, on a small image pyramid so that stripe periods from
+  ``min_period_m`` to ``max_period_m`` are found (the bank's wavelength in pixels is derived
+  from ``pixel_size``).  The response is the phase-invariant energy.
+* The image is mean-removed and contrast-normalised *inside the mask only* (normalised
+  convolution), so that the field boundary itself (a step edge to a road or a tree line)
+  does not dominate the responses.
+* Per pixel the orientation of maximum response is estimated without bin quantisation from
+  the doubled-angle moment of the squared responses, ``sum_k F_k^2 exp(2 i theta_k)``; its
+  relative length (1 for a single sharp peak, 0 for a flat response) is the peakedness
+  confidence of Chai et al.
+* Refinement (``iterations - 1`` rounds): the confidence-weighted doubled-angle field is
+  diffused inside the mask by normalised Gaussian convolution, the orientation is re-read
+  from it and the confidence becomes the local coherence (a round of Chai et al.'s
+  iterative refinement, which re-filters the previous confidence-weighted estimate).
+
+Angles follow the project convention: radians in image (col, row) space, measured from the
++col axis towards +row, mod pi.  The angle is the *row* (stripe) direction, i.e.
+perpendicular to the Gabor wave vector.
+"""
+
+from __future__ import annotations
+
+import math
+
+import cv2
+import numpy as np
+
+from ..errors import InputError
+
+__all__ = ["orientation_field", "gabor_pair", "to_gray", "field_coherence", "angle_difference"]
+
+
+def to_gray(gray_or_rgb: np.ndarray) -> np.ndarray:
+    """Float32 luminance of an ``(H, W)`` or ``(H, W, 3+)`` image (Rec. 601 weights)."""
+    a = np.asarray(gray_or_rgb)
+    if a.ndim == 2:
+        return a.astype(np.float32, copy=False)
+    if a.ndim == 3 and a.shape[2] >= 3:
+        a = a[..., :3].astype(np.float32)
+        return (0.299 * a[..., 0] + 0.587 * a[..., 1] + 0.114 * a[..., 2]).astype(np.float32)
+    raise InputError("image", f"expected (H, W) or (H, W, 3) array, got shape {a.shape}")
+
+
+def angle_difference(a, b):
+    """Absolute difference of two orientations mod pi, in [0, pi/2]."""
+    d = np.abs(np.mod(np.asarray(a) - np.asarray(b) + np.pi / 2, np.pi) - np.pi / 2)
+    return d
+
+
+def gabor_pair(wavelength_px: float, theta: float, aspect: float = 0.5):
+    """Zero-mean even/odd Gabor kernels (float32) whose *stripes* run along ``theta``.
+
+    Parameters
+    ----------
+    wavelength_px : float
+        Period of the stripes the pair is tuned to, in pixels.
+    theta : float
+        Stripe (row) direction, radians in image space; the wave vector is theta + pi/2.
+    aspect : float
+        sigma_across / sigma_along; < 1 elongates the kernel along the stripes, which
+        sharpens its orientation selectivity.
+    """
+    sigma_x = 0.56 * wavelength_px  # across the stripes (one-octave bandwidth)
+    sigma_y = sigma_x / aspect  # along the stripes
+    half = int(math.ceil(2.5 * max(sigma_x, sigma_y)))
+    ys, xs = np.mgrid[-half : half + 1, -half : half + 1].astype(np.float32)
+    nx, ny = -math.sin(theta), math.cos(theta)  # unit wave vector (normal to the stripes)
+    u = xs * nx + ys * ny  # across
+    v = xs * math.cos(theta) + ys * math.sin(theta)  # along
+    env = np.exp(-0.5 * (u**2 / sigma_x**2 + v**2 / sigma_y**2)).astype(np.float32)
+    even = env * np.cos(2 * np.pi * u / wavelength_px)
+    odd = env * np.sin(2 * np.pi * u / wavelength_px)
+    even -= env * (even.sum() / env.sum())  # remove the DC response
+    odd -= env * (odd.sum() / env.sum())
+    norm = math.sqrt(float((even**2).sum() + (odd**2).sum()) / 2.0)
+    return (even / norm).astype(np.float32), (odd / norm).astype(np.float32)
+
+
+def _masked_blur(img: np.ndarray, m: np.ndarray, sigma: float) -> np.ndarray:
+    """Normalised convolution: Gaussian mean of ``img`` over the pixels where ``m`` is 1."""
+    num = cv2.GaussianBlur(img * m, (0, 0), sigma, borderType=cv2.BORDER_REFLECT)
+    den = cv2.GaussianBlur(m, (0, 0), sigma, borderType=cv2.BORDER_REFLECT)
+    return num / np.maximum(den, 1e-6)
+
+
+def _normalise(gray: np.ndarray, m: np.ndarray, sigma: float, contrast_floor: float) -> np.ndarray:
+    """Mean-removed, contrast-normalised image inside the mask, zero outside."""
+    mean = _masked_blur(gray, m, sigma)
+    hp = (gray - mean) * m
+    var = _masked_blur(hp * hp, m, sigma)
+    return (hp / (np.sqrt(var) + contrast_floor)).astype(np.float32)
+
+
+def orientation_field(
+    gray_or_rgb: np.ndarray,
+    mask: np.ndarray,
+    pixel_size: float,
+    n_orient: int = 32,
+    iterations: int = 3,
+    *,
+    min_period_m: float = 2.0,
+    max_period_m: float = 16.0,
+    smooth_periods: float = 1.0,
+    contrast_floor: float = 2.0,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Row-direction field and its confidence inside ``mask`` (sec. 5.2.1, Chai et al. 2012).
+
+    Parameters
+    ----------
+    gray_or_rgb : ndarray
+        ``(H, W)`` grey or ``(H, W, 3)`` RGB image (any numeric dtype, 0..255 scale).
+    mask : ndarray of bool
+        ``(H, W)``; the field(s) to analyse.  Outside the mask angle and confidence are 0.
+    pixel_size : float
+        Metres per pixel; sets the filter wavelengths.
+    n_orient : int
+        Number of filter orientations over [0, pi); at least 32 (Chai et al.).
+    iterations : int
+        1 = filter bank only; each further iteration is one refinement round.
+    min_period_m, max_period_m : float
+        Range of stripe periods (metres) the pyramid of filter banks covers.
+    smooth_periods : float
+        Diffusion radius of the refinement, in multiples of the finest wavelength.
+    contrast_floor : float
+        Grey levels added to the local standard deviation before contrast normalisation,
+        so that flat areas (sensor noise only) do not get amplified into false stripes.
+
+    Returns
+    -------
+    angle : ndarray float32 (H, W)
+        Row direction, radians mod pi (image space, +col towards +row).
+    confidence : ndarray float32 (H, W)
+        In [0, 1]: peakedness of the filter response x local coherence.
+
+    Raises
+    ------
+    InputError
+        On mismatched shapes, an empty mask, a non-positive pixel size or n_orient < 32.
+    """
+    gray = to_gray(gray_or_rgb)
+    m = np.asarray(mask).astype(bool)
+    if m.shape != gray.shape:
+        raise InputError("mask", f"shape {m.shape} does not match image shape {gray.shape}")
+    if not (pixel_size and pixel_size > 0):
+        raise InputError("pixel_size", f"must be > 0, got {pixel_size!r}")
+    if n_orient < 32:
+        raise InputError("n_orient", f"the paper's filter bank needs >= 32 orientations, got {n_orient}")
+    if iterations < 1:
+        raise InputError("iterations", f"must be >= 1, got {iterations}")
+    if max_period_m < min_period_m:
+        raise InputError("max_period_m", "must be >= min_period_m")
+    H, W = gray.shape
+    angle = np.zeros((H, W), np.float32)
+    conf = np.zeros((H, W), np.float32)
+    if not m.any():
+        return angle, conf
+
+    # Work on the bounding box of the mask plus a margin (saves time on small fields).
+    lam0 = max(4.0, min_period_m / pixel_size)
+    n_levels = 1
+    while lam0 * 2**n_levels * pixel_size <= max_period_m * 1.001 and n_levels < 6:
+        n_levels += 1
+    margin = int(math.ceil(3 * lam0 * 2 ** (n_levels - 1)))
+    rr, cc = np.nonzero(m)
+    r0, r1 = max(0, rr.min() - margin), min(H, rr.max() + 1 + margin)
+    c0, c1 = max(0, cc.min() - margin), min(W, cc.max() + 1 + margin)
+    g = gray[r0:r1, c0:c1]
+    mf = m[r0:r1, c0:c1].astype(np.float32)
+    h, w = g.shape
+
+    thetas = np.arange(n_orient, dtype=np.float64) * np.pi / n_orient
+    cos2, sin2 = np.cos(2 * thetas), np.sin(2 * thetas)
+    vx = np.zeros((h, w), np.float32)
+    vy = np.zeros((h, w), np.float32)
+    tot = np.zeros((h, w), np.float32)
+    img, msk = g, mf
+    for lev in range(n_levels):
+        if lev > 0:
+            img = cv2.pyrDown(img)
+            msk = cv2.pyrDown(msk)
+        lam = lam0
+        norm = _normalise(img, (msk > 0.5).astype(np.float32), 1.5 * lam, contrast_floor)
+        lx = np.zeros(img.shape, np.float32)
+        ly = np.zeros(img.shape, np.float32)
+        lt = np.zeros(img.shape, np.float32)
+        for k, th in enumerate(thetas):
+            ke, ko = gabor_pair(lam, th)
+            re = cv2.filter2D(norm, cv2.CV_32F, ke, borderType=cv2.BORDER_CONSTANT)
+            ro = cv2.filter2D(norm, cv2.CV_32F, ko, borderType=cv2.BORDER_CONSTANT)
+            e2 = re * re + ro * ro  # squared quadrature energy F_k^2
+            lx += e2 * np.float32(cos2[k])
+            ly += e2 * np.float32(sin2[k])
+            lt += e2
+        if lev > 0:
+            lx = cv2.resize(lx, (w, h), interpolation=cv2.INTER_LINEAR)
+            ly = cv2.resize(ly, (w, h), interpolation=cv2.INTER_LINEAR)
+            lt = cv2.resize(lt, (w, h), interpolation=cv2.INTER_LINEAR)
+        vx += lx
+        vy += ly
+        tot += lt
+
+    # Peakedness of the response over orientations (1 = one sharp peak, 0 = flat).
+    peak = np.sqrt(vx * vx + vy * vy) / np.maximum(tot, 1e-12)
+    ang = 0.5 * np.arctan2(vy, vx)
+    c = np.clip(peak, 0.0, 1.0) * mf
+    sig = max(1.0, smooth_periods * lam0)
+    for _ in range(iterations - 1):
+        wx = _masked_blur(c * np.cos(2 * ang), mf, sig)
+        wy = _masked_blur(c * np.sin(2 * ang), mf, sig)
+        cm = _masked_blur(c, mf, sig)
+        ang = 0.5 * np.arctan2(wy, wx)
+        coh = np.sqrt(wx * wx + wy * wy) / np.maximum(cm, 1e-6)  # local coherence in [0, 1]
+        c = np.clip(np.sqrt(wx * wx + wy * wy) * np.sqrt(np.clip(coh, 0, 1)), 0, 1) * mf
+    # gabor_pair(theta) is tuned to stripes running along theta: `ang` is the row direction.
+    row_dir = np.mod(ang, np.pi).astype(np.float32)
+    sub = m[r0:r1, c0:c1]
+    angle[r0:r1, c0:c1] = np.where(sub, row_dir, 0)
+    conf[r0:r1, c0:c1] = np.where(sub, c, 0)
+    return angle, conf
+
+
+def field_coherence(angle: np.ndarray, confidence: np.ndarray, mask: np.ndarray) -> tuple[float, float]:
+    """Confidence-weighted mean direction and its coherence over one mask.
+
+    Returns ``(mean_angle mod pi, coherence in [0, 1])``; coherence near 0 means the field
+    has no dominant row direction (uniform texture).
+    """
+    m = np.asarray(mask, bool)
+    if not m.any():
+        return 0.0, 0.0
+    c = confidence[m].astype(np.float64)
+    a = angle[m].astype(np.float64)
+    sx, sy = (c * np.cos(2 * a)).sum(), (c * np.sin(2 * a)).sum()
+    n = max(float(m.sum()), 1.0)
+    return float(np.mod(0.5 * math.atan2(sy, sx), np.pi)), float(math.hypot(sx, sy) / n)

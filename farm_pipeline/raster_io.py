@@ -1,0 +1,374 @@
+"""Raster and vector I/O: windowed imagery and DEM reads, atomic GeoTIFF/GeoParquet writes.
+
+Every reader validates its input at the boundary and raises
+:class:`~farm_pipeline.errors.InputError` naming the file and the problem.  Every writer
+writes to a temporary file in the destination folder and renames it into place, so a
+crash never leaves a half-written artifact under a final name.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import functools
+import os
+import tempfile
+import warnings
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import rasterio
+from affine import Affine
+from rasterio.crs import CRS
+from rasterio.enums import ColorInterp, Resampling
+from rasterio.errors import NotGeoreferencedWarning, RasterioError
+from rasterio.warp import reproject, transform_bounds
+from rasterio.windows import Window, from_bounds
+
+from .config import RegionConfig
+from .errors import InputError
+from .geo import LOCAL_METRIC_CRS_WKT, GeoRaster
+from .tiles import Tile, TileGrid
+
+__all__ = [
+    "ImageryInfo",
+    "open_imagery",
+    "region_grid",
+    "read_tile_imagery",
+    "read_tile_elevation",
+    "atomic_path",
+    "write_geotiff",
+    "read_geotiff",
+    "write_geoparquet",
+    "read_geoparquet",
+    "local_crs",
+]
+
+DEFAULT_BAND_NAMES = ("red", "green", "blue", "nir")
+
+
+def local_crs() -> CRS:
+    """The local metric CRS given to imagery that carries no georeferencing."""
+    return CRS.from_wkt(LOCAL_METRIC_CRS_WKT)
+
+
+@dataclass(frozen=True)
+class ImageryInfo:
+    """What the imagery raster is, without its pixels."""
+
+    path: str
+    width: int
+    height: int
+    transform: Affine
+    crs: CRS
+    dtype: str
+    band_indexes: tuple[int, ...]      #: 1-based bands kept (alpha dropped)
+    band_names: tuple[str, ...]
+    alpha_index: int | None            #: 1-based alpha band used as validity mask
+    nodata: float | None
+    georeferenced: bool                #: False when transform/CRS came from the config
+
+
+def _open(path: str):
+    if "://" not in path and not Path(path).exists():
+        raise InputError(path, "file does not exist")
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", NotGeoreferencedWarning)
+            return rasterio.open(path)
+    except RasterioError as exc:
+        raise InputError(path, f"cannot be read as a raster (corrupt, truncated or unsupported format): {exc}") from None
+
+
+@functools.lru_cache(maxsize=64)
+def _imagery_info_cached(path: str, mtime: float, pixel_size, origin, crs_text) -> ImageryInfo:
+    with _open(path) as src:
+        interp = list(src.colorinterp)
+        alpha = [i + 1 for i, ci in enumerate(interp) if ci == ColorInterp.alpha]
+        bands = tuple(i for i in range(1, src.count + 1) if i not in alpha)
+        if len(bands) < 3:
+            raise InputError(path, f"imagery needs at least 3 colour bands (R, G, B), found {len(bands)}")
+        if src.width < 1 or src.height < 1:
+            raise InputError(path, "raster has no pixels")
+        descs = [src.descriptions[i - 1] for i in bands]
+        names = tuple(
+            (d.lower() if d else (DEFAULT_BAND_NAMES[k] if k < len(DEFAULT_BAND_NAMES) else f"band{k + 1}"))
+            for k, d in enumerate(descs)
+        )
+        t = src.transform
+        has_geo = src.crs is not None and not t.is_identity
+        if has_geo:
+            crs = src.crs
+            if crs.is_geographic:
+                raise InputError(path, f"imagery CRS {crs.to_string()} is geographic (degrees); reproject it to a projected metric CRS such as UTM")
+            if t.b != 0 or t.d != 0:
+                raise InputError(path, "imagery has a rotated transform; warp it north-up first")
+            if pixel_size is not None and not np.isclose(abs(t.a), pixel_size, rtol=0.01):
+                raise InputError(path, f"pixel_size {pixel_size} in the config disagrees with the file's {abs(t.a):.4g} m")
+        else:
+            if pixel_size is None:
+                raise InputError(path, "raster has no CRS and no georeferencing; give pixel_size (metres) in the region config")
+            ps = float(pixel_size)
+            ox, oy = origin if origin is not None else (0.0, src.height * ps)
+            t = Affine(ps, 0.0, ox, 0.0, -ps, oy)
+            try:
+                crs = CRS.from_user_input(crs_text) if crs_text else local_crs()
+            except Exception as exc:
+                raise InputError(path, f"crs {crs_text!r} of the region config is not a valid CRS: {exc}") from None
+        return ImageryInfo(
+            path=path, width=src.width, height=src.height, transform=t, crs=crs,
+            dtype=src.dtypes[bands[0] - 1], band_indexes=bands, band_names=names,
+            alpha_index=alpha[0] if alpha else None, nodata=src.nodata, georeferenced=has_geo,
+        )
+
+
+def open_imagery(cfg: RegionConfig) -> ImageryInfo:
+    """Read the imagery's header (size, CRS, transform, bands) and validate it.
+
+    Raises
+    ------
+    InputError
+        Missing or unreadable file, fewer than 3 bands, geographic or rotated CRS, no
+        georeferencing and no ``pixel_size``.
+    """
+    path = cfg.imagery_path
+    try:
+        mtime = os.stat(path).st_mtime if "://" not in path else 0.0
+    except OSError:
+        raise InputError(path, "file does not exist") from None
+    return _imagery_info_cached(path, mtime, cfg.pixel_size, cfg.origin, cfg.crs)
+
+
+def region_grid(cfg: RegionConfig) -> tuple[ImageryInfo, TileGrid]:
+    """The imagery header and the tile grid of a region."""
+    info = open_imagery(cfg)
+    return info, TileGrid(cfg.name, info.width, info.height, info.transform, cfg.tile_size_m, cfg.halo_m)
+
+
+@functools.lru_cache(maxsize=16)
+def _scale_of(path: str, dtype: str, mtime: float, bands: tuple[int, ...]) -> tuple[float, float]:
+    """(low, high) of a non-uint8 raster, from a decimated read (never the full raster)."""
+    with _open(path) as src:
+        f = max(1, int(np.ceil(max(src.width, src.height) / 512)))
+        arr = src.read(list(bands), out_shape=(len(bands), max(1, src.height // f), max(1, src.width // f)),
+                       masked=True).astype(np.float64)
+        vals = arr.compressed()
+        vals = vals[np.isfinite(vals)]
+        if vals.size == 0:
+            return 0.0, 1.0
+        lo, hi = np.percentile(vals, [0.2, 99.8])
+        return float(lo), float(max(hi, lo + 1e-6))
+
+
+def read_tile_imagery(cfg: RegionConfig, tile: Tile) -> GeoRaster:
+    """Windowed read of a tile's imagery over tile+halo.
+
+    Returns a ``GeoRaster`` of uint8 bands (R, G, B and any extra bands such as NIR) with
+    ``valid`` False where the raster has nodata (nodata value, dataset mask, alpha, NaN).
+    Non-uint8 rasters are scaled linearly to 0..255 by robust percentiles of the whole
+    raster (computed on a decimated read), so all tiles share one scale.
+
+    Raises
+    ------
+    InputError
+        Unreadable or truncated raster, or a tile with no valid pixels.
+    """
+    info = open_imagery(cfg)
+    w = tile.halo_window
+    try:
+        with _open(info.path) as src:
+            data = src.read(list(info.band_indexes), window=w)
+            if info.alpha_index is not None:
+                valid = src.read(info.alpha_index, window=w) > 0
+            else:
+                valid = src.dataset_mask(window=w) > 0
+    except RasterioError as exc:
+        raise InputError(info.path, f"failed reading tile {tile.key} (corrupt or truncated raster?): {exc}") from None
+    if np.issubdtype(data.dtype, np.floating):
+        valid &= np.isfinite(data).all(axis=0)
+    if data.dtype != np.uint8:
+        lo, hi = _scale_of(info.path, info.dtype, os.stat(info.path).st_mtime if "://" not in info.path else 0.0,
+                           info.band_indexes)
+        d = np.nan_to_num(data.astype(np.float32), nan=lo)
+        data = np.clip((d - lo) * (255.0 / (hi - lo)), 0, 255).round().astype(np.uint8)
+    if not valid.any():
+        raise InputError(info.path, f"tile {tile.key} holds no valid pixels (all nodata)")
+    data = np.where(valid[None], data, 0).astype(np.uint8)
+    return GeoRaster(
+        data=data, transform=tile.halo_transform, crs=info.crs, nodata=None,
+        band_names=info.band_names, valid=valid,
+        tags={"tile_key": tile.key, "source": Path(info.path).name},
+    )
+
+
+def read_tile_elevation(cfg: RegionConfig, tile: Tile, imagery_crs: CRS) -> GeoRaster:
+    """The region's DEM resampled onto the tile+halo grid (metres, nodata filled).
+
+    The DEM may be in any CRS: only the part covering the tile is read and reprojected
+    to the imagery CRS with bilinear resampling.  Holes are filled with the nearest valid
+    height.  Without a DEM (or with a DEM that does not cover the tile) the terrain is
+    flat at 0 m and the raster's ``tags['flat']`` says why.
+
+    Raises
+    ------
+    InputError
+        Missing or unreadable DEM file.
+    """
+    w = tile.halo_window
+    shape = (int(w.height), int(w.width))
+    path = cfg.elevation_path
+
+    def flat(reason: str) -> GeoRaster:
+        return GeoRaster(np.zeros((1,) + shape, np.float32), tile.halo_transform, imagery_crs,
+                         band_names=("elevation",), tags={"flat": reason, "tile_key": tile.key})
+
+    if path is None:
+        return flat("no DEM configured for this region: flat terrain at 0 m")
+    with _open(path) as src:
+        src_crs = src.crs
+        no_geo = src_crs is None or src.transform.is_identity
+        dst_crs = imagery_crs
+        if no_geo or imagery_crs.to_wkt() == local_crs().to_wkt():
+            # Without georeferencing on either side the DEM is taken to share the imagery frame.
+            src_crs = dst_crs = imagery_crs
+            src_transform = src.transform if not no_geo else cfg_transform_like(cfg, src)
+        else:
+            src_transform = src.transform
+        bounds = tile.halo_bounds
+        try:
+            sb = transform_bounds(dst_crs, src_crs, *bounds, densify_pts=21) if src_crs != dst_crs else bounds
+        except Exception as exc:  # pyproj/GDAL errors on impossible CRS pairs
+            raise InputError(path, f"cannot reproject DEM from {src_crs} to the imagery CRS: {exc}") from None
+        win = from_bounds(*sb, transform=src_transform)
+        win = win.round_offsets(op="floor").round_lengths(op="ceil")
+        pad = 2
+        win = Window(win.col_off - pad, win.row_off - pad, win.width + 2 * pad, win.height + 2 * pad)
+        full = Window(0, 0, src.width, src.height)
+        try:
+            win = win.intersection(full)
+        except Exception:
+            return flat(f"DEM {Path(path).name} does not cover this tile: flat terrain at 0 m")
+        try:
+            arr = src.read(1, window=win, masked=True).astype(np.float32)
+        except RasterioError as exc:
+            raise InputError(path, f"failed reading DEM (corrupt or truncated?): {exc}") from None
+        src_nodata = src.nodata
+        win_t = rasterio.windows.transform(win, src_transform)
+    a = np.ma.filled(arr, np.nan)
+    if src_nodata is not None:
+        a[np.isclose(a, src_nodata)] = np.nan
+    a[~np.isfinite(a) | (np.abs(a) > 1e5)] = np.nan
+    if not np.isfinite(a).any():
+        return flat(f"DEM {Path(path).name} has only nodata over this tile: flat terrain at 0 m")
+    dst = np.full(shape, np.nan, np.float32)
+    reproject(a, dst, src_transform=win_t, src_crs=src_crs, dst_transform=tile.halo_transform,
+              dst_crs=dst_crs, resampling=Resampling.bilinear, src_nodata=np.nan, dst_nodata=np.nan)
+    missing = ~np.isfinite(dst)
+    if missing.all():
+        return flat(f"DEM {Path(path).name} does not cover this tile: flat terrain at 0 m")
+    if missing.any():
+        from scipy.ndimage import distance_transform_edt
+
+        idx = distance_transform_edt(missing, return_distances=False, return_indices=True)
+        dst = dst[tuple(idx)]
+    return GeoRaster(dst[None].astype(np.float32), tile.halo_transform, imagery_crs, band_names=("elevation",),
+                     tags={"flat": "", "tile_key": tile.key, "source": Path(path).name,
+                           "filled_share": f"{missing.mean():.4f}"})
+
+
+def cfg_transform_like(cfg: RegionConfig, src) -> Affine:
+    """Transform for a non-georeferenced DEM: the region's pixel size and origin."""
+    if cfg.pixel_size is None:
+        raise InputError(src.name, "DEM has no georeferencing and the region config gives no pixel_size")
+    ps = float(cfg.pixel_size)
+    ox, oy = cfg.origin if cfg.origin is not None else (0.0, src.height * ps)
+    return Affine(ps, 0.0, ox, 0.0, -ps, oy)
+
+
+@contextlib.contextmanager
+def atomic_path(path: str | os.PathLike, suffix: str | None = None):
+    """Yield a temporary path next to ``path``; rename it onto ``path`` on success.
+
+    On any exception the temporary file is removed and nothing appears under ``path``.
+    """
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=suffix or (path.suffix + ".tmp"), dir=path.parent)
+    os.close(fd)
+    try:
+        yield Path(tmp)
+        os.replace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(FileNotFoundError):
+            os.unlink(tmp)
+        raise
+
+
+def write_geotiff(raster: GeoRaster, path: str | os.PathLike) -> Path:
+    """Write a GeoRaster as a tiled, deflate-compressed GeoTIFF (atomic).
+
+    The validity mask (if any) is stored as an internal mask band; band names as band
+    descriptions; ``tags`` as dataset tags.  No timestamp is embedded, so equal rasters
+    give identical bytes.
+    """
+    data = raster.data
+    bands, h, w = data.shape
+    profile = dict(driver="GTiff", width=w, height=h, count=bands, dtype=data.dtype.name,
+                   crs=raster.crs, transform=raster.transform, compress="deflate",
+                   nodata=raster.nodata, interleave="band" if bands > 4 else "pixel")
+    if w >= 256 and h >= 256:
+        profile.update(tiled=True, blockxsize=256, blockysize=256)
+    if np.issubdtype(data.dtype, np.floating) or data.dtype.itemsize > 1:
+        profile["predictor"] = 3 if np.issubdtype(data.dtype, np.floating) else 2
+    path = Path(path)
+    with atomic_path(path) as tmp:
+        with rasterio.Env(GDAL_TIFF_INTERNAL_MASK=True):
+            with rasterio.open(tmp, "w", **profile) as dst:
+                dst.write(data)
+                for i, name in enumerate(raster.band_names[:bands]):
+                    dst.set_band_description(i + 1, name)
+                if raster.tags:
+                    dst.update_tags(**{k: str(v) for k, v in raster.tags.items()})
+                if raster.valid is not None:
+                    dst.write_mask(np.where(raster.valid, 255, 0).astype(np.uint8))
+    return path
+
+
+def read_geotiff(path: str | os.PathLike) -> GeoRaster:
+    """Read a GeoTIFF written by :func:`write_geotiff` (or any GeoTIFF) fully."""
+    path = str(path)
+    with _open(path) as src:
+        data = src.read()
+        names = tuple(d or f"band{i + 1}" for i, d in enumerate(src.descriptions))
+        flags = src.mask_flag_enums[0] if src.count else []
+        valid = None
+        if any(f.name == "per_dataset" for f in flags):
+            valid = src.dataset_mask() > 0
+        return GeoRaster(data, src.transform, src.crs, nodata=src.nodata, band_names=names,
+                         valid=valid, tags=dict(src.tags()))
+
+
+def write_geoparquet(gdf, path: str | os.PathLike, row_group_size: int | None = 65536) -> Path:
+    """Write a GeoDataFrame (or plain DataFrame) as (Geo)Parquet, atomically."""
+    import geopandas as gpd
+
+    path = Path(path)
+    with atomic_path(path) as tmp:
+        kw = {"row_group_size": row_group_size} if row_group_size else {}
+        if isinstance(gdf, gpd.GeoDataFrame):
+            gdf.to_parquet(tmp, index=False, **kw)
+        else:
+            gdf.to_parquet(tmp, index=False, **kw)
+    return path
+
+
+def read_geoparquet(path: str | os.PathLike):
+    """Read a GeoParquet file (plain Parquet gives a pandas DataFrame)."""
+    import geopandas as gpd
+    import pandas as pd
+    import pyarrow.parquet as pq
+
+    md = pq.read_schema(path).metadata or {}
+    if b"geo" in md:
+        return gpd.read_parquet(path)
+    return pd.read_parquet(path)

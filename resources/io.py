@@ -1,0 +1,171 @@
+"""The artifact IO manager: one file per asset partition, format chosen by type.
+
+Layout: ``<root>/<asset key path>/<partition key>.<ext>`` (``<asset>.<ext>`` when the
+asset is not partitioned).  ``root`` is a local folder (default ``./artifacts`` or
+``$FARM_ARTIFACT_ROOT``) or any fsspec / universal-pathlib URI (``memory://``,
+``s3://bucket/prefix`` ...).
+
+=====================  ==========================================================
+value returned          stored as
+=====================  ==========================================================
+GeoRaster               tiled, deflate-compressed GeoTIFF with CRS and transform
+GeoDataFrame            GeoParquet with CRS (row groups of 64k rows)
+pandas DataFrame        Parquet
+dict / list             JSON (sorted keys, so equal values give equal bytes)
+bytes                   raw file; extension from the asset's metadata ``format``
+=====================  ==========================================================
+
+Writes are atomic: a temporary file beside the final one, then a rename (remote
+filesystems: upload to a temporary name, then move).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import shutil
+import tempfile
+from pathlib import Path
+
+import geopandas as gpd
+import pandas as pd
+from dagster import ConfigurableIOManager, InputContext, OutputContext
+from pydantic import Field
+from upath import UPath
+
+from farm_pipeline.errors import InputError
+from farm_pipeline.geo import GeoRaster
+from farm_pipeline.raster_io import atomic_path, read_geoparquet, read_geotiff, write_geoparquet, write_geotiff
+
+__all__ = ["FarmArtifactIOManager", "artifact_root_default", "SAFE_NAME_RE"]
+
+SAFE_NAME_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]{0,200}$")
+_EXTS = ("tif", "parquet", "json", "glb", "bin", "png")
+
+
+def artifact_root_default() -> str:
+    env = os.environ.get("FARM_ARTIFACT_ROOT")
+    if env:
+        return env
+    return str(Path(__file__).resolve().parents[1] / "artifacts")
+
+
+def _safe(name: str, what: str) -> str:
+    if not SAFE_NAME_RE.match(name) or ".." in name:
+        raise InputError(name, f"unsafe {what}: only letters, digits, '.', '_' and '-' are allowed (no paths or URIs)")
+    return name
+
+
+def _is_local(p: UPath) -> bool:
+    return getattr(p, "protocol", "") in ("", "file", "local")
+
+
+class FarmArtifactIOManager(ConfigurableIOManager):
+    """Stores each asset partition as one file under ``root`` (see module docstring)."""
+
+    root: str = Field(default_factory=artifact_root_default, description="local folder or fsspec URI")
+
+    # ---------------------------------------------------------------- paths
+    def _stem(self, context) -> UPath:
+        parts = [_safe(p, "asset key") for p in context.asset_key.path]
+        base = UPath(self.root).joinpath(*parts)
+        if context.has_asset_partitions:
+            key = context.asset_partition_key
+            return base / _safe(key, "partition key")
+        return base / parts[-1]
+
+    def path_for(self, context, ext: str) -> UPath:
+        stem = self._stem(context)
+        return stem.with_name(stem.name + "." + ext)
+
+    # ---------------------------------------------------------------- write
+    def _write(self, target: UPath, writer) -> None:
+        if _is_local(target):
+            local = Path(target.path)
+            writer(local)  # writers are atomic themselves
+            return
+        tmpdir = tempfile.mkdtemp(prefix="farm-io-")
+        try:
+            local = Path(tmpdir) / target.name
+            writer(local)
+            target.parent.mkdir(parents=True, exist_ok=True)
+            tmp_remote = target.with_name("." + target.name + ".tmp")
+            fs = target.fs
+            fs.put_file(str(local), tmp_remote.path)
+            fs.mv(tmp_remote.path, target.path)
+        finally:
+            shutil.rmtree(tmpdir, ignore_errors=True)
+
+    @staticmethod
+    def _write_bytes(data: bytes):
+        def w(p: Path):
+            with atomic_path(p) as tmp:
+                tmp.write_bytes(data)
+        return w
+
+    def handle_output(self, context: OutputContext, obj) -> None:
+        if obj is None:
+            return
+        if isinstance(obj, GeoRaster):
+            ext, writer = "tif", (lambda p: write_geotiff(obj, p))
+        elif isinstance(obj, (gpd.GeoDataFrame, pd.DataFrame)):
+            ext, writer = "parquet", (lambda p: write_geoparquet(obj, p))
+        elif isinstance(obj, (dict, list)):
+            data = json.dumps(obj, sort_keys=True, indent=1, default=_json_default).encode()
+            ext, writer = "json", self._write_bytes(data)
+        elif isinstance(obj, (bytes, bytearray)):
+            md = context.definition_metadata or {}
+            ext = str(md.get("format", "bin"))
+            writer = self._write_bytes(bytes(obj))
+        else:
+            raise TypeError(f"{context.asset_key.to_user_string()}: cannot store a {type(obj).__name__}")
+        target = self.path_for(context, ext)
+        self._write(target, writer)
+        for other in _EXTS:  # a format change must not leave a stale sibling behind
+            if other != ext:
+                stale = self.path_for(context, other)
+                if stale.exists():
+                    stale.unlink()
+        context.add_output_metadata({"path": str(target)})
+
+    # ---------------------------------------------------------------- read
+    def _find(self, context) -> UPath:
+        for ext in _EXTS:
+            p = self.path_for(context, ext)
+            if p.exists():
+                return p
+        raise InputError(str(self._stem(context)), "artifact not found; materialise the upstream asset first")
+
+    def load_input(self, context: InputContext):
+        p = self._find(context)
+        ext = p.suffix.lstrip(".")
+        if _is_local(p):
+            return _read_local(Path(p.path), ext)
+        tmpdir = tempfile.mkdtemp(prefix="farm-io-")
+        try:
+            local = Path(tmpdir) / p.name
+            p.fs.get_file(p.path, str(local))
+            return _read_local(local, ext)
+        finally:
+            shutil.rmtree(tmpdir, ignore_errors=True)
+
+
+def _read_local(path: Path, ext: str):
+    if ext == "tif":
+        return read_geotiff(path)
+    if ext == "parquet":
+        return read_geoparquet(path)
+    if ext == "json":
+        return json.loads(path.read_text())
+    return path.read_bytes()
+
+
+def _json_default(o):
+    import numpy as np
+
+    if isinstance(o, np.generic):
+        return o.item()
+    if isinstance(o, np.ndarray):
+        return o.tolist()
+    raise TypeError(f"not JSON serialisable: {type(o).__name__}")
