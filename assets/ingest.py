@@ -48,7 +48,7 @@ def elevation_tile(context: AssetExecutionContext, regions: RegionCatalog):
         "preview": preview_md(preview.scalar_to_rgb(z), "elevation"),
     }
     if dem.tags.get("flat"):
-        context.log.warning(f"{tile.key}: {dem.tags['flat']}")
+        context.log.info(f"{tile.key}: {dem.tags['flat']}")
     context.add_output_metadata(md)
     return dem
 

@@ -84,7 +84,10 @@ def _open(path: str):
 def _imagery_info_cached(path: str, mtime: float, pixel_size, origin, crs_text) -> ImageryInfo:
     with _open(path) as src:
         interp = list(src.colorinterp)
-        alpha = [i + 1 for i, ci in enumerate(interp) if ci == ColorInterp.alpha]
+        # A band flagged alpha is a validity mask unless its description names it a data band
+        # (GDAL flags the 4th band of an RGB+NIR GeoTIFF as alpha by default).
+        alpha = [i + 1 for i, ci in enumerate(interp)
+                 if ci == ColorInterp.alpha and (src.descriptions[i] or "alpha").lower() == "alpha"]
         bands = tuple(i for i in range(1, src.count + 1) if i not in alpha)
         if len(bands) < 3:
             raise InputError(path, f"imagery needs at least 3 colour bands (R, G, B), found {len(bands)}")

@@ -331,7 +331,7 @@ def _merge_maps(rgb_s: np.ndarray, pixel_size: float):
 
 
 def _edge_strength(rgb_s: np.ndarray, pixel_size: float) -> np.ndarray:
-    """Colour gradient magnitude of the image smoothed at 1.5 m, in Lab units / 20."""
+    """Colour gradient magnitude (Lab units per metre / 20) of the image smoothed at 1.5 m."""
     lab = cv2.cvtColor(rgb_s, cv2.COLOR_RGB2LAB).astype(np.float32)
     lab = cv2.GaussianBlur(lab, (0, 0), max(0.5, 1.5 / pixel_size))
     g2 = np.zeros(lab.shape[:2], np.float32)
@@ -340,7 +340,7 @@ def _edge_strength(rgb_s: np.ndarray, pixel_size: float) -> np.ndarray:
         gy = cv2.Sobel(lab[:, :, c], cv2.CV_32F, 0, 1, ksize=3) / 8.0
         g2 += gx * gx + gy * gy
     # per metre, so the same edge has the same strength at any resolution
-    return np.sqrt(g2) / 20.0 * (max(1.5 / pixel_size, 0.5) / 1.5 * pixel_size) ** 0 
+    return np.sqrt(g2) / (20.0 * pixel_size)
 
 
 def propose_regions(

@@ -1,0 +1,63 @@
+"""Shared fixtures: tiny seeded rasters with a real CRS, made in code (nothing downloaded)."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import numpy as np
+import pytest
+import rasterio
+from affine import Affine
+
+os.environ.setdefault("EGL_PLATFORM", "surfaceless")
+
+REPO = Path(__file__).resolve().parents[1]
+SHARED_DATA = REPO.parent / "shared" / "data"
+
+
+def shared_data(*parts: str) -> Path:
+    """Path under ../shared/data, or skip the test when it is absent (a user's clone)."""
+    p = SHARED_DATA.joinpath(*parts)
+    if not p.exists():
+        pytest.skip(f"shared data not available: {p}")
+    return p
+
+
+def write_tif(path, data, transform=None, crs="EPSG:32615", nodata=None, descriptions=None):
+    """Write an array (bands, H, W) as a GeoTIFF; transform defaults to 1 m pixels at UTM 500000/4600000."""
+    data = np.asarray(data)
+    if data.ndim == 2:
+        data = data[None]
+    if transform is None:
+        transform = Affine(1.0, 0, 500000.0, 0, -1.0, 4600000.0)
+    with rasterio.open(path, "w", driver="GTiff", width=data.shape[2], height=data.shape[1], count=data.shape[0],
+                       dtype=data.dtype.name, crs=crs, transform=transform, nodata=nodata) as dst:
+        dst.write(data)
+        if descriptions:
+            for i, d in enumerate(descriptions):
+                dst.set_band_description(i + 1, d)
+    return Path(path)
+
+
+def random_rgb(h, w, bands=3, seed=0):
+    rs = np.random.default_rng(seed)
+    base = rs.integers(20, 230, size=(bands, 1, 1))
+    noise = rs.integers(-20, 20, size=(bands, h, w))
+    return np.clip(base + noise, 1, 255).astype(np.uint8)
+
+
+def write_region(dirpath: Path, name="test_region", imagery="image.tif", **extra) -> Path:
+    import yaml
+
+    cfg = {"name": name, "imagery": imagery, **extra}
+    p = Path(dirpath) / f"{name}.yaml"
+    p.write_text(yaml.safe_dump(cfg))
+    return p
+
+
+@pytest.fixture
+def small_region(tmp_path):
+    """A 300 x 200 px, 1 m, 4-band (RGB+NIR) GeoTIFF region with 128 m tiles and 16 m halo."""
+    write_tif(tmp_path / "image.tif", random_rgb(200, 300, bands=4), descriptions=["red", "green", "blue", "nir"])
+    return write_region(tmp_path, tile_size_m=128, halo_m=16)
