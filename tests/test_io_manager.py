@@ -78,7 +78,8 @@ def test_unsafe_partition_key_rejected(tmp_path):
     res = materialize([thing], partition_key="..", resources={"io_manager": FarmArtifactIOManager(root=str(root))},
                       raise_on_error=False)
     assert not res.success
-    assert "unsafe partition key" in str(res.all_events) or not res.success
+    msgs = " ".join(str(e.event_specific_data) for e in res.all_events if e.is_failure)
+    assert "unsafe partition key" in msgs
     assert [p for p in tmp_path.rglob("*") if p.is_file()] == []
 
 

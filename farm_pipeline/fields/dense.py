@@ -1,0 +1,449 @@
+"""Iterative rule-based sampling of dense strands (paper sec. 5.2.2, "Iterative sampling").
+
+The deformed sparse strands form the *reference set*; dense strands are added to the
+*sampled set* round by round.  Each round (paper's steps 1-4):
+
+1. **Start.**  The first round starts on a reference line inside the field (the longest
+   reference strand, at its middle); later rounds start at a designated coordinate: the
+   field pixel farthest from every sampled strand (the largest remaining gap).
+2. **Initial direction** from a window around the start: the direction of the nearest
+   point on a reference strand within ``reference_radius_px``; otherwise that of the
+   nearest point of a sampled strand within ``sampled_radius_px``; otherwise the image's
+   orientation field (or, for a field without orientation signal, the fallback angle).
+3. **Initial points** at equal intervals (the strand spacing) along both normal
+   directions, walking along the local normal, until they leave the field or conflict
+   with previously sampled strands (closer than ``conflict_factor x spacing``).
+4. **Tracing** of all initial points of the round, both ways, simultaneously, by the
+   paper's three rules:
+
+   1) the search direction is the (inverse-distance weighted, doubled-angle) average of
+      the directions of the nearest points on the *different* reference strands nearby;
+   2) sampled strands nearby (from earlier rounds) enter that average with their own
+      direction field, so the new strand continues their curvature (where no reference is
+      near, they alone steer);
+   3) a strand stops when it crosses a reference segment whose direction deviates by
+      more than ``deviation_stop``, when it leaves the field, and (to keep the rows from
+      crossing) when it comes closer than ``conflict_factor x spacing`` to another strand.
+
+Rounds repeat until every field pixel lies within about half a spacing of a strand (or
+``max_rounds``).  The spacing is the crop's row spacing in pixels, or a whole multiple of
+it where rows are finer than the imagery (see :func:`strand_spacing`): the crop rows between
+two dense strands are laid by :mod:`farm_pipeline.fields.crops` ("interpolating [the real
+planting spacing] into a high-resolution mask", sec. 5.2.2).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import cv2
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field
+from scipy.spatial import cKDTree
+
+from ..errors import InputError
+
+__all__ = ["DenseParams", "DenseResult", "dense_strands", "strand_spacing", "reference_direction_field"]
+
+
+class DenseParams(BaseModel):
+    """Parameters of the iterative dense sampling (sec. 5.2.2).
+
+    Attributes
+    ----------
+    step_px : float
+        Tracing step length (pixels).
+    reference_radius_px : float
+        "Nearby" for reference strands (rule 1, step 2).
+    sampled_radius_factor : float
+        "Nearby" for sampled strands, in spacings (rule 2, step 2).
+    deviation_stop : float
+        Rule 3: crossing a reference segment deviating by more than this stops a strand.
+    max_turn : float
+        Largest change of heading per step (radians); keeps strands smooth.
+    conflict_factor : float
+        Two strands conflict when closer than this many spacings.
+    gap_factor : float
+        A new round starts while some field pixel is farther than this many spacings from
+        every strand.
+    min_length_factor : float
+        Strands shorter than this many spacings are dropped.
+    max_rounds : int
+    grid_stride : int
+        Stride (pixels) of the precomputed reference direction field.
+    """
+
+    model_config = ConfigDict(extra="forbid")
+
+    step_px: float = Field(2.0, gt=0)
+    reference_radius_px: float = Field(80.0, gt=0)
+    sampled_radius_factor: float = Field(2.0, gt=0)
+    deviation_stop: float = Field(math.pi / 4, gt=0, le=math.pi / 2)
+    max_turn: float = Field(math.pi / 12, gt=0)
+    conflict_factor: float = Field(0.45, gt=0, lt=1)
+    gap_factor: float = Field(0.6, gt=0)
+    min_length_factor: float = Field(1.0, ge=0)
+    max_rounds: int = Field(300, ge=1)
+    grid_stride: int = Field(2, ge=1)
+
+
+@dataclass
+class DenseResult:
+    """Dense strands of one field.
+
+    Attributes
+    ----------
+    strands : list of ndarray
+        ``(N, 2)`` (col, row) polylines.
+    spacing_px : float
+        Spacing they were laid at.
+    rounds : int
+        Sampling rounds run.
+    notes : list of str
+        What fallbacks were used (e.g. no reference strand near some start point).
+    """
+
+    strands: list = field(default_factory=list)
+    spacing_px: float = 0.0
+    rounds: int = 0
+    notes: list = field(default_factory=list)
+
+
+def strand_spacing(row_spacing_m: float, pixel_size: float, min_px: float = 4.0) -> tuple[float, int]:
+    """Dense-strand spacing (pixels) and the number of crop rows each strand stands for.
+
+    The spacing is ``k * row_spacing`` with the smallest whole ``k`` that makes it at least
+    ``min_px`` pixels, so rows finer than the imagery are interpolated between strands.
+    """
+    if row_spacing_m <= 0 or pixel_size <= 0:
+        raise InputError("row_spacing_m", f"row spacing and pixel size must be > 0, got {row_spacing_m}, {pixel_size}")
+    k = max(1, int(math.ceil(min_px * pixel_size / row_spacing_m - 1e-9)))
+    return k * row_spacing_m / pixel_size, k
+
+
+def _tangents(s: np.ndarray) -> np.ndarray:
+    d = np.gradient(s, axis=0)
+    return d / (np.linalg.norm(d, axis=1, keepdims=True) + 1e-12)
+
+
+def reference_direction_field(shape, mask, strands, radius, stride=2, k=12):
+    """Rule 1 on a grid: doubled-angle average of the nearest points of distinct strands.
+
+    Returns ``(vx, vy, has)`` at full resolution: the averaged doubled-angle vector
+    (normalised) and whether any reference strand lies within ``radius``.
+    """
+    H, W = shape
+    vx = np.zeros((H, W), np.float32)
+    vy = np.zeros((H, W), np.float32)
+    has = np.zeros((H, W), bool)
+    if not strands:
+        return vx, vy, has
+    P = np.concatenate(strands)
+    T = np.concatenate([_tangents(s) for s in strands])
+    ids = np.concatenate([np.full(len(s), i) for i, s in enumerate(strands)])
+    tree = cKDTree(P)
+    gr, gc = np.mgrid[0:H:stride, 0:W:stride]
+    gm = mask[gr, gc]
+    q = np.stack([gc[gm], gr[gm]], axis=1).astype(np.float64)
+    if len(q) == 0:
+        return vx, vy, has
+    kk = min(k, len(P))
+    dist, nb = tree.query(q, k=kk, distance_upper_bound=radius)
+    if kk == 1:
+        dist, nb = dist[:, None], nb[:, None]
+    ok = np.isfinite(dist)
+    nbc = np.where(ok, nb, 0)
+    sid = np.where(ok, ids[nbc], -1)
+    # nearest point per distinct strand: drop later columns with an id seen before
+    dup = np.zeros_like(ok)
+    for j in range(1, kk):
+        dup[:, j] = (sid[:, :j] == sid[:, j : j + 1]).any(axis=1)
+    ok &= ~dup
+    w = np.where(ok, 1.0 / (dist + 1.0), 0.0)
+    tx, ty = T[nbc, 0], T[nbc, 1]
+    cx = (w * (tx * tx - ty * ty)).sum(1)
+    cy = (w * (2 * tx * ty)).sum(1)
+    n = np.hypot(cx, cy)
+    good = n > 1e-9
+    gvx = np.zeros(gr.shape, np.float32)
+    gvy = np.zeros(gr.shape, np.float32)
+    ghas = np.zeros(gr.shape, np.uint8)
+    sel = np.zeros(gm.sum(), bool)
+    sel[good] = True
+    tmpx = np.zeros(gm.sum(), np.float32)
+    tmpy = np.zeros(gm.sum(), np.float32)
+    tmpx[good] = cx[good] / n[good]
+    tmpy[good] = cy[good] / n[good]
+    gvx[gm] = tmpx
+    gvy[gm] = tmpy
+    ghas[gm] = sel
+    if stride > 1:
+        vx = cv2.resize(gvx, (W, H), interpolation=cv2.INTER_NEAREST)[:H, :W]
+        vy = cv2.resize(gvy, (W, H), interpolation=cv2.INTER_NEAREST)[:H, :W]
+        has = cv2.resize(ghas, (W, H), interpolation=cv2.INTER_NEAREST)[:H, :W].astype(bool)
+        # nearest-resize puts grid cell (i, j) over pixels [i*stride, (i+1)*stride)
+    else:
+        vx, vy, has = gvx, gvy, ghas.astype(bool)
+    return vx, vy, has & mask
+
+
+def _sampled_field(shape, strands, sigma):
+    """Rule 2: direction field of the sampled strands (normalised convolution of tangents)."""
+    H, W = shape
+    ax = np.zeros((H, W), np.float32)
+    ay = np.zeros((H, W), np.float32)
+    wt = np.zeros((H, W), np.float32)
+    for s in strands:
+        t = _tangents(s)
+        c2 = t[:, 0] ** 2 - t[:, 1] ** 2
+        s2 = 2 * t[:, 0] * t[:, 1]
+        c = np.clip(np.round(s[:, 0]).astype(int), 0, W - 1)
+        r = np.clip(np.round(s[:, 1]).astype(int), 0, H - 1)
+        np.add.at(ax, (r, c), c2)
+        np.add.at(ay, (r, c), s2)
+        np.add.at(wt, (r, c), 1.0)
+    ax = cv2.GaussianBlur(ax, (0, 0), sigma)
+    ay = cv2.GaussianBlur(ay, (0, 0), sigma)
+    wt = cv2.GaussianBlur(wt, (0, 0), sigma)
+    n = np.hypot(ax, ay)
+    has = wt > 0.05 / sigma
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.where(has, ax / np.maximum(n, 1e-9), 0), np.where(has, ay / np.maximum(n, 1e-9), 0), has
+
+
+def _disk(radius: float) -> tuple[np.ndarray, np.ndarray]:
+    R = int(math.floor(radius))
+    yy, xx = np.mgrid[-R : R + 1, -R : R + 1]
+    keep = xx * xx + yy * yy <= radius * radius + 1e-9
+    return yy[keep], xx[keep]
+
+
+def dense_strands(mask: np.ndarray, reference: list[np.ndarray], spacing_px: float,
+                  params: DenseParams | None = None, fallback_angle=None) -> DenseResult:
+    """Fill one field with evenly spaced dense strands (sec. 5.2.2, iterative sampling).
+
+    Parameters
+    ----------
+    mask : ndarray of bool (H, W)
+        The field.
+    reference : list of ndarray
+        Deformed sparse strands (the reference set), (col, row) polylines.
+    spacing_px : float
+        Distance between neighbouring dense strands, in pixels.
+    params : DenseParams, optional
+    fallback_angle : float or ndarray (H, W), optional
+        Row direction used where neither reference nor sampled strands are near: the
+        image's orientation field, or the field's longest-boundary direction when the
+        image shows no rows.  Default: 0 (along +col).
+
+    Returns
+    -------
+    DenseResult
+
+    Raises
+    ------
+    InputError
+        If ``spacing_px`` is not positive or the mask is not 2-D.
+    """
+    p = params or DenseParams()
+    m = np.asarray(mask, bool)
+    if m.ndim != 2:
+        raise InputError("mask", f"expected (H, W), got shape {m.shape}")
+    if not spacing_px or spacing_px <= 0:
+        raise InputError("spacing_px", f"must be > 0, got {spacing_px!r}")
+    H, W = m.shape
+    res = DenseResult(spacing_px=float(spacing_px))
+    if not m.any():
+        return res
+    if fallback_angle is None:
+        fb = np.zeros((H, W), np.float32)
+    elif np.isscalar(fallback_angle) or np.ndim(fallback_angle) == 0:
+        fb = np.full((H, W), float(fallback_angle), np.float32)
+    else:
+        fb = np.asarray(fallback_angle, np.float32)
+        if fb.shape != m.shape:
+            raise InputError("fallback_angle", f"shape {fb.shape} does not match mask {m.shape}")
+    reference = [np.asarray(s, float) for s in reference if len(s) >= 2]
+    sp = float(spacing_px)
+    step = min(p.step_px, 0.5 * sp)
+    rc = p.conflict_factor * sp
+    dr, dc = _disk(max(rc, 0.75))
+    rvx, rvy, rhas = reference_direction_field((H, W), m, reference, p.reference_radius_px, p.grid_stride)
+    # reference raster for rule 3: angle of the reference segment at each pixel, -1 elsewhere
+    ref_ang = np.full((H, W), -1.0, np.float32)
+    for s in reference:
+        q = np.round(s).astype(np.int32)
+        for a, b in zip(q[:-1], q[1:]):
+            ang = math.atan2(b[1] - a[1], b[0] - a[0]) % math.pi
+            cv2.line(ref_ang, (int(a[0]), int(a[1])), (int(b[0]), int(b[1])), float(ang), 2)
+    bdist = cv2.distanceTransform(np.pad(m, 1).astype(np.uint8), cv2.DIST_L2, 5)[1:-1, 1:-1]
+    owner = np.zeros((H, W), np.int32)
+    centre = np.zeros((H, W), np.uint8)  # thin raster of all sampled strands
+    tried = np.zeros((H, W), np.uint8)
+    sampled: list[np.ndarray] = []
+    svx = np.zeros((H, W), np.float32)
+    svy = np.zeros((H, W), np.float32)
+    shas = np.zeros((H, W), bool)
+    next_id = 1
+    max_steps = int(4 * (H + W) / step) + 10
+
+    def direction_at(pts: np.ndarray) -> np.ndarray:
+        """Rules 1 and 2 (and fallbacks) at ``pts (K, 2)``: doubled-angle -> angle mod pi."""
+        c = np.clip(np.round(pts[:, 0]).astype(int), 0, W - 1)
+        r = np.clip(np.round(pts[:, 1]).astype(int), 0, H - 1)
+        hr, hs = rhas[r, c], shas[r, c]
+        cx = np.where(hr, rvx[r, c], 0.0) + np.where(hs, svx[r, c], 0.0) * np.where(hr, 0.5, 1.0)
+        cy = np.where(hr, rvy[r, c], 0.0) + np.where(hs, svy[r, c], 0.0) * np.where(hr, 0.5, 1.0)
+        none = ~(hr | hs)
+        ang = 0.5 * np.arctan2(cy, cx)
+        return np.where(none, fb[r, c], ang), none
+
+    def inside(pts):
+        c = np.round(pts[:, 0]).astype(int)
+        r = np.round(pts[:, 1]).astype(int)
+        ok = (c >= 0) & (c < W) & (r >= 0) & (r < H)
+        ok[ok] = m[r[ok], c[ok]]
+        return ok, np.clip(c, 0, W - 1), np.clip(r, 0, H - 1)
+
+    def conflict_free(c, r):
+        rr = np.clip(r[:, None] + dr[None], 0, H - 1)
+        cc = np.clip(c[:, None] + dc[None], 0, W - 1)
+        return ~(owner[rr, cc] > 0).any(axis=1)
+
+    for rnd in range(p.max_rounds):
+        # ---- step 1: start point -------------------------------------------------------
+        if rnd == 0 and reference:
+            longest = max(reference, key=lambda s: np.hypot(*np.diff(s, axis=0).T).sum())
+            cand = longest[len(longest) // 2]
+            ok, _, _ = inside(cand[None])
+            start = cand if ok[0] else None
+        else:
+            start = None
+        if start is None:
+            if centre.any():
+                ds = cv2.distanceTransform((centre == 0).astype(np.uint8), cv2.DIST_L2, 5)
+            else:
+                ds = np.full((H, W), 1e9, np.float32)
+            score = np.minimum(ds, bdist + 0.5 * sp)
+            score[~m | (tried > 0) | (owner > 0)] = -1
+            flat = int(np.argmax(score))
+            if score.flat[flat] <= p.gap_factor * sp:
+                break
+            start = np.array([flat % W, flat // W], float)
+        res.rounds = rnd + 1
+        # ---- step 2: initial direction -------------------------------------------------
+        a0, none0 = direction_at(start[None])
+        if none0[0]:
+            res.notes.append(f"round {rnd}: no strand near start, used fallback direction")
+        # ---- step 3: initial points along both normals (walking the local normal) ------
+        seeds = [start.copy()]
+        for sgn in (1.0, -1.0):
+            pt = start.copy()
+            ang = float(a0[0])
+            nrm = np.array([-math.sin(ang), math.cos(ang)]) * sgn
+            travelled = 0.0
+            for _ in range(max_steps):
+                a, _ = direction_at(pt[None])
+                n_loc = np.array([-math.sin(a[0]), math.cos(a[0])])
+                if n_loc @ nrm < 0:
+                    n_loc = -n_loc
+                nrm = n_loc
+                sub = min(step, sp)
+                pt = pt + sub * nrm
+                travelled += sub
+                ok, c, r = inside(pt[None])
+                if not ok[0]:
+                    break
+                if travelled + 1e-9 >= sp:
+                    if not conflict_free(c, r)[0]:
+                        break
+                    seeds.append(pt.copy())
+                    travelled = 0.0
+        seeds = np.asarray(seeds)
+        ok, c, r = inside(seeds)
+        ok &= conflict_free(c, r)
+        seeds = seeds[ok]
+        if len(seeds) == 0:
+            rr0, cc0 = int(start[1]), int(start[0])
+            cv2.circle(tried, (cc0, rr0), max(1, int(sp)), 1, -1)
+            continue
+        K = len(seeds)
+        ids = np.arange(next_id, next_id + K)
+        next_id += K
+        # claim the seed pixels
+        c0 = np.round(seeds[:, 0]).astype(int)
+        r0 = np.round(seeds[:, 1]).astype(int)
+        # ---- step 4: trace all strands of the round, both ways, simultaneously ----------
+        a_seed, _ = direction_at(seeds)
+        tip = np.concatenate([seeds, seeds])
+        head = np.concatenate([a_seed, a_seed + math.pi])
+        tid = np.concatenate([ids, ids])
+        rr = np.clip(r0[:, None] + dr[None], 0, H - 1)
+        cc = np.clip(c0[:, None] + dc[None], 0, W - 1)
+        free = owner[rr, cc] == 0
+        owner[rr[free], cc[free]] = np.repeat(ids, free.sum(1))
+        paths = [[t.copy()] for t in tip]
+        active = np.ones(2 * K, bool)
+        for _ in range(max_steps):
+            ia = np.flatnonzero(active)
+            if len(ia) == 0:
+                break
+            a, none = direction_at(tip[ia])
+            # align the mod-pi direction with the current heading, limit the turn
+            d = np.mod(a - head[ia] + math.pi / 2, math.pi) - math.pi / 2
+            d = np.clip(d, -p.max_turn, p.max_turn)
+            h = head[ia] + d
+            nxt = tip[ia] + step * np.stack([np.cos(h), np.sin(h)], axis=1)
+            ok, c, r = inside(nxt)
+            # conflict with other strands (stamped disks)
+            own = owner[r, c]
+            ok &= (own == 0) | (own == tid[ia])
+            # look a little further ahead so strands stop before touching
+            ahead = nxt + (rc * 0.5) * np.stack([np.cos(h), np.sin(h)], axis=1)
+            oka, ca, ra = inside(ahead)
+            own_a = owner[ra, ca]
+            ok &= (own_a == 0) | (own_a == tid[ia]) | ~oka
+            # rule 3: crossing a strongly deviating reference segment
+            ra_ = ref_ang[r, c]
+            dev = np.abs(np.mod(ra_ - np.mod(h, math.pi) + math.pi / 2, math.pi) - math.pi / 2)
+            ok &= ~((ra_ >= 0) & (dev > p.deviation_stop))
+            stop = ia[~ok]
+            active[stop] = False
+            go = ia[ok]
+            if len(go) == 0:
+                break
+            tip[go] = nxt[ok]
+            head[go] = h[ok]
+            # stamp the conflict disks of the advanced tips
+            cg, rg = c[ok], r[ok]
+            rr = np.clip(rg[:, None] + dr[None], 0, H - 1)
+            cc = np.clip(cg[:, None] + dc[None], 0, W - 1)
+            free = owner[rr, cc] == 0
+            owner[rr[free], cc[free]] = np.repeat(tid[go], free.sum(1))
+            for g in go:
+                paths[g].append(tip[g].copy())
+        # assemble strands of the round
+        new = []
+        dropped = []
+        for k in range(K):
+            fw = np.asarray(paths[k])
+            bw = np.asarray(paths[K + k])
+            s = np.concatenate([bw[::-1], fw[1:]]) if len(fw) > 1 else bw[::-1]
+            length = np.hypot(*np.diff(s, axis=0).T).sum() if len(s) > 1 else 0.0
+            if len(s) >= 2 and length >= p.min_length_factor * sp:
+                new.append(s)
+            else:
+                dropped.append(ids[k])
+        if dropped:
+            owner[np.isin(owner, dropped)] = 0
+        if not new:
+            cv2.circle(tried, (int(start[0]), int(start[1])), max(1, int(sp)), 1, -1)
+            continue
+        for s in new:
+            cv2.polylines(centre, [np.round(s).astype(np.int32).reshape(-1, 1, 2)], False, 1, 1)
+        sampled.extend(new)
+        svx, svy, shas = _sampled_field((H, W), sampled, max(1.0, sp))
+        shas &= m
+    res.strands = sampled
+    return res
