@@ -715,6 +715,10 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
         pts = (np.asarray(rd["line"].coords) / px - 0.5) * 8.0
         cv2.polylines(cl, [np.round(pts).astype(np.int32).reshape(-1, 1, 2)], False, 0, 1, cv2.LINE_8, 3)
         d = cv2.distanceTransform(cl, cv2.DIST_L2, cv2.DIST_MASK_PRECISE) * px
+        # exact distance to the centreline near the road (the raster line is +-0.5 px off)
+        near = d < 0.5 * rd["width_m"] + 4.0 * px + 2.0
+        nr, nc = np.nonzero(near)
+        d[nr, nc] = shapely.distance(rd["line"], shapely.points((nc + 0.5) * px, (nr + 0.5) * px))
         d = d - 0.5 * rd["width_m"]  # signed distance to the road edge (m)
         better = d < road_dist
         road_dist[better] = d[better]
