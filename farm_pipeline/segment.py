@@ -77,6 +77,11 @@ class SegmentParams:
     min_area_m2 : float
         Regions still smaller than this at the end are merged into their cheapest
         neighbour regardless of the threshold.
+    line_weight : float
+        Extra boundary strength on straight line segments (cv2.ximgproc
+        FastLineDetector, Lee et al. 2014) at least ``line_min_m`` long: field edges
+        and roads are long and straight, crop striping inside a field is not.
+    line_min_m : float
     """
 
     work_pixel_size: float = 1.0
@@ -89,6 +94,8 @@ class SegmentParams:
     edge_weight: float = 1.0
     small_area_m2: float = 2500.0
     min_area_m2: float = 150.0
+    line_weight: float = 0.0
+    line_min_m: float = 30.0
 
     @classmethod
     def from_any(cls, params: "SegmentParams | Mapping[str, Any] | None") -> "SegmentParams":
@@ -343,6 +350,18 @@ def _edge_strength(rgb_s: np.ndarray, pixel_size: float) -> np.ndarray:
     return np.sqrt(g2) / (20.0 * pixel_size)
 
 
+def _line_map(rgb_s: np.ndarray, pixel_size: float, min_len_m: float) -> np.ndarray:
+    """1 on long straight line segments (FastLineDetector), 0 elsewhere."""
+    grey = cv2.cvtColor(rgb_s, cv2.COLOR_RGB2GRAY)
+    fld = cv2.ximgproc.createFastLineDetector(length_threshold=max(5, int(min_len_m / pixel_size)), distance_threshold=1.5, canny_th1=20, canny_th2=50, canny_aperture_size=3, do_merge=False)
+    lines = fld.detect(grey)
+    out = np.zeros(grey.shape, np.uint8)
+    if lines is not None:
+        for x0, y0, x1, y1 in np.asarray(lines).reshape(-1, 4):
+            cv2.line(out, (int(round(x0)), int(round(y0))), (int(round(x1)), int(round(y1))), 1, 2)
+    return out.astype(np.float32)
+
+
 def propose_regions(
     rgb: np.ndarray,
     valid: np.ndarray | None,
@@ -404,6 +423,8 @@ def propose_regions(
     counts = np.bincount(flat, minlength=n)
     sums = np.stack([np.bincount(flat, weights=m.ravel(), minlength=n) for m in maps], axis=1)
     strength = _edge_strength(work, wps)
+    if p.line_weight > 0:
+        strength = strength + p.line_weight * _line_map(work_s, wps, p.line_min_m)
     a, b, blen, bsum = _pair_stats(sl, strength, n)
     g = _RegionGraph(sums, counts, a, b, blen, bsum, p, wps * wps)
     root = g.run(p.merge_threshold, max(1, int(round(p.min_area_m2 / (wps * wps)))))

@@ -101,9 +101,9 @@ _CROP_STYLE = {
     "sugarcane": dict(spacing=(2.5, 3.5), cover=(0.7, 0.9), healthy=(66, 108, 68),
                       weak=(132, 134, 88), soil=(124, 104, 86), nir=(105, 205), contrast=0.9),
     "wheat": dict(spacing=(1.5, 2.0), cover=(0.7, 0.85), healthy=(128, 140, 72),
-                  weak=(184, 166, 104), soil=(150, 128, 98), nir=(100, 170), contrast=0.45),
+                  weak=(184, 166, 104), soil=(150, 128, 98), nir=(100, 170), contrast=0.65),
     "harvested": dict(spacing=(3.0, 6.0), cover=(0.5, 0.5), healthy=(196, 178, 132),
-                      weak=(170, 150, 110), soil=(150, 128, 100), nir=(115, 135), contrast=0.35),
+                      weak=(170, 150, 110), soil=(150, 128, 100), nir=(115, 135), contrast=0.5),
     "bare_soil": dict(spacing=(2.0, 3.5), cover=(0.5, 0.5), healthy=(132, 108, 86),
                       weak=(112, 92, 74), soil=(132, 108, 86), nir=(70, 90), contrast=0.12),
 }
@@ -354,8 +354,8 @@ def _make_roads(seed: int, S: float):
     x3 = r.uniform(0.22, 0.36) * S
     pa = LineString([(x3, -ext), (x3, S + ext)]).intersection(A)
     p0 = (x0, S + ext)
-    p1 = (x0 + r.uniform(0.12, 0.22) * S, S - r.uniform(0.15, 0.3) * S)
-    p2 = (x3 - r.uniform(0.1, 0.18) * S, pa.y + r.uniform(0.15, 0.25) * S)
+    p1 = (x0 + r.uniform(0.2, 0.3) * S, S - r.uniform(0.15, 0.3) * S)
+    p2 = (x3 - r.uniform(0.14, 0.2) * S, pa.y + r.uniform(0.15, 0.25) * S)
     pts = _bezier(p0, p1, p2, (pa.x, pa.y), n=96)
     D = LineString(pts)
     roads = [
@@ -580,6 +580,22 @@ def _smoothstep(e0, e1, x):
     return t * t * (3.0 - 2.0 * t)
 
 
+def _row_profile(t: np.ndarray, cover: np.ndarray, spacing_px: float, soft: float = 0.1) -> np.ndarray:
+    """Band-limited canopy coverage across rows.
+
+    A rectangular pulse of duty cycle ``cover`` per row period (rows at integer ``t``)
+    as a truncated, Gaussian-tapered Fourier series ``cover + sum_k 2 sin(pi k cover) /
+    (pi k) cos(2 pi k t)``, keeping only harmonics whose period is above 2.2 pixels so
+    the sampled texture does not alias (aliasing would bias the apparent row angle).
+    """
+    K = max(1, min(4, int(spacing_px / 2.2)))
+    out = np.array(cover, dtype=np.float32, copy=True) * np.ones_like(t, dtype=np.float32)
+    for k in range(1, K + 1):
+        a = 2.0 * np.sin(np.pi * k * cover) / (np.pi * k) * math.exp(-((k * soft * np.pi) ** 2) / 2.0)
+        out += (a * np.cos(2.0 * np.pi * k * t)).astype(np.float32)
+    return np.clip(out, 0.0, 1.0)
+
+
 def _render_field(crop: str, phi: np.ndarray, ang: np.ndarray, vit: np.ndarray, spacing: float,
                   r: np.random.Generator, px: float, style_jitter: np.ndarray):
     """Colour (h, w, 3) float and NIR (h, w) of one field from its row phase and vitality."""
@@ -598,29 +614,32 @@ def _render_field(crop: str, phi: np.ndarray, ang: np.ndarray, vit: np.ndarray, 
     if crop in LIVING_CROPS:
         cover0 = r.uniform(*st["cover"])
         cover = np.clip(cover0 + 0.45 * (vit - 0.55), 0.12, 0.97)
-        thr = np.cos(np.pi * cover)
-        soft = 0.35 + 0.25 * (1.0 - st["contrast"])
-        cov = _smoothstep(thr - soft, thr + soft, cos_t + 0.25 * _noise(r, shape, 1.2 / px))
+        spx = spacing / px
+        cov = _row_profile(t, cover, spx, soft=0.08 + 0.1 * (1.0 - st["contrast"]))
+        cov = np.clip(cov + 0.08 * _noise(r, shape, 1.2 / px), 0.0, 1.0)
         cov = st["contrast"] * cov + (1.0 - st["contrast"]) * np.clip(cover + 0.1 * grain, 0, 1)
         healthy = np.asarray(st["healthy"], np.float32) * style_jitter
         weak = np.asarray(st["weak"], np.float32) * style_jitter
         v3 = vit[..., None]
         canopy = weak + (healthy - weak) * v3
         leaf = 1.0 + 0.07 * _noise(r, shape, 1.5 / px)[..., None] + 0.04 * grain[..., None]
-        light = 1.0 - 0.12 * st["contrast"] * (sin_t * facing)
+        # (a product of two row-frequency terms has energy at 2x the row frequency:
+        # only used where that is still below the Nyquist limit)
+        light = 1.0 - (0.12 * st["contrast"] * (sin_t * facing) if spx >= 4.4 else 0.0 * sin_t)
         rgb = soil[None, None, :] * mott[..., None] * (1.0 - cov[..., None]) + canopy * leaf * light[..., None] * cov[..., None]
         n0, n1 = st["nir"]
         nir = (n0 + (n1 - n0) * vit) * cov + 80.0 * mott * (1.0 - cov)
         if crop == "wheat":  # tramlines: paired wheel tracks every 18-24 m
             T = r.uniform(18.0, 24.0)
             ph = np.mod(phi - r.uniform(0, T), T)
-            track = np.exp(-((ph - 0.0) / 0.4) ** 2) + np.exp(-((ph - 1.9) / 0.4) ** 2)
+            tw = max(0.4, 0.7 * px)
+            track = np.exp(-((ph - 0.0) / tw) ** 2) + np.exp(-((ph - 1.9) / tw) ** 2)
             track = np.clip(track * 0.7, 0, 0.8)[..., None]
             rgb = rgb * (1 - track) + soil * 0.95 * track
             nir = nir * (1 - track[..., 0]) + 80.0 * track[..., 0]
     elif crop == "harvested":
         straw = np.asarray(st["healthy"], np.float32) * style_jitter
-        band = 1.0 + 0.07 * cos_t + 0.03 * _noise(r, shape, 6.0 / px)
+        band = 1.0 + 0.08 * cos_t + 0.03 * _noise(r, shape, 6.0 / px)
         patches = np.clip(0.5 + 0.8 * _noise(r, shape, 20.0 / px), 0, 1) * 0.35
         col = straw[None, None, :] * (1 - patches[..., None]) + soil * patches[..., None]
         rgb = col * (band * mott + 0.04 * grain)[..., None]

@@ -246,9 +246,12 @@ def test_junctions_lie_on_roads(scene):
                 shapely.points(l.coords[-1]), p)) for l in lines[d < 1e-6]]
             assert min(ends) > 10.0
     # one road is curved
-    straightness = [g.length / shapely.distance(shapely.points(g.coords[0]), shapely.points(g.coords[-1]))
-                    for g in lines]
-    assert max(straightness) > 1.02 and min(straightness) < 1.0001
+    def bulge(g):  # largest distance of the centreline from its chord, relative to the chord
+        chord = shapely.linestrings([g.coords[0], g.coords[-1]])
+        return max(shapely.distance(shapely.points(c), chord) for c in g.coords) / chord.length
+
+    b = sorted(bulge(g) for g in lines)
+    assert b[-1] > 0.025 and b[0] < 1e-9
 
 
 def test_row_angle_nan_outside_fields(scene):
@@ -261,14 +264,21 @@ def test_row_angle_nan_outside_fields(scene):
             assert np.allclose(scene.row_angle[scene.field_id_map == fid], th, atol=1e-5)
 
 
+def _near_trees(sc, metres=12.0):
+    """Pixels within ``metres`` of a crown (cast shadows fall there)."""
+    k = int(2 * metres / sc.pixel_size) + 1
+    return cv2.dilate(sc.tree_canopy.astype(np.uint8), cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (k, k))) > 0
+
+
 def test_straight_rows_match_texture_orientation(scene):
     gray = _gray(scene.rgb)
+    near_trees = _near_trees(scene)
     checked = 0
     for fid, crop, kind, th in zip(scene.fields.field_id, scene.fields.crop, scene.fields.row_kind,
                                    scene.fields.row_angle):
         if kind != "straight" or crop == "bare_soil":
             continue
-        m = _eroded(scene.field_id_map == fid, 3)
+        m = _eroded(scene.field_id_map == fid, 3) & ~near_trees
         if m.sum() < 2000:
             continue
         est, coh = _structure_orientation(gray, m)
@@ -281,11 +291,12 @@ def test_curved_rows_match_local_texture_orientation():
     # a scene with more curved fields checked pixel-wise with a local structure tensor
     sc = synth.generate_farm(seed=1, size_m=256.0, pixel_size=0.5)
     est = _local_orientation(_gray(sc.rgb), 3.0)
+    near_trees = _near_trees(sc)
     checked = 0
     for fid, crop, kind in zip(sc.fields.field_id, sc.fields.crop, sc.fields.row_kind):
         if kind == "straight" or crop not in synth.LIVING_CROPS:
             continue
-        m = _eroded(sc.field_id_map == fid, 6)
+        m = _eroded(sc.field_id_map == fid, 6) & ~near_trees
         if m.sum() < 1500:
             continue
         err = _angdiff(est[m], sc.row_angle[m])

@@ -1,0 +1,1238 @@
+"""Road network generation: the road parametric layout model (paper section 6.2, Algorithm 1).
+
+Inside the background mask (everything that is neither field nor tree, section 4):
+
+1. **Potential road segments** (Alg. 1 line 1): the orientation field of the image
+   (:func:`farm_pipeline.fields.orientation.orientation_field`) is traced with the project's
+   one arc-sampling tracer (:func:`farm_pipeline.fields.strands.trace_strands`, section
+   5.2.1); each strand is simplified (Douglas-Peucker) into straight line segments.  The
+   centre lines of the road hints (step 3) are added as segments too, which is how the
+   search is "extended from hint positions" (line 8).
+2. **Clustering** (lines 2-6): starting with the longest unclustered segment, segments whose
+   direction deviates by at most 5 degrees and whose endpoints lie within a projection
+   (perpendicular) distance of the seed line join its cluster; each cluster becomes one
+   segment along its PCA principal axis.
+3. **Road hints** (line 7): a :class:`DeepLabV3Plus` network when local weights are
+   configured (no download), else the classical default :func:`classical_road_hints`, an
+   oriented strip detector (a homogeneous strip whose colour differs from both flanking
+   strips, max over orientations and widths); plus user-drawn polylines (the paper's
+   interactive hints).  Clusters that the hints do not support are dropped.
+4. **Merging** (lines 9-12): rays are cast from every open segment end.  A ray that hits the
+   middle of another road makes a *Junction* there; a ray that meets another road's end (or
+   its ray) merges the two: angle difference <= threshold -> one straight PCA line (nodes
+   *Linear*); larger -> a centripetal Catmull-Rom transition (nodes *Curvy*, tangents from
+   the spline derivative).  This repeats until nothing merges.
+5. The result (line 13) is a graph: nodes (coordinates, tangent, type) and edges (width).
+
+All image work happens at a working resolution of at most ``work_pixel_m`` metres (default
+1 m: roads are several metres wide) on tile(+halo) arrays; outputs are in CRS coordinates.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from typing import Sequence
+
+import cv2
+import geopandas as gpd
+import numpy as np
+import pandas as pd
+from affine import Affine
+from shapely.geometry import LineString, Point
+
+from .errors import ConfigError, InputError
+from .geo import pixel_to_world, world_to_pixel
+
+__all__ = [
+    "RoadParams",
+    "RoadNetwork",
+    "DeepLabV3Plus",
+    "load_road_model",
+    "predict_road_probability",
+    "classical_road_hints",
+    "hint_mask_from_strength",
+    "potential_segments",
+    "simplify_polyline",
+    "cluster_segments",
+    "catmull_rom_centripetal",
+    "merge_network",
+    "extract_road_network",
+    "network_to_geodataframes",
+    "to_networkx",
+    "NODE_TYPES",
+]
+
+NODE_TYPES = ("Linear", "Curvy", "Junction")
+LINEAR, CURVY, JUNCTION = NODE_TYPES
+
+
+@dataclass(frozen=True)
+class RoadParams:
+    """Parameters of the road PLM (section 6.2); lengths in metres, angles in degrees.
+
+    Attributes
+    ----------
+    work_pixel_m : float
+        Images finer than this are downsampled to it for road extraction.
+    hint_widths_m, hint_length_m, hint_orientations
+        Strip widths, strip length and number of orientations of the classical hint detector.
+    hint_threshold : float
+        Threshold on the detector's contrast-to-texture ratio.
+    hint_min_length_m : float
+        Hint components whose centre line is shorter than this are dropped.
+    hint_model_path : str or None
+        Local DeepLabV3+ weights (``.pt`` state dict); ``None``: classical hints.
+    hint_model_backbone : str
+        ``resnet34`` / ``resnet50`` / ``resnet101``.
+    hint_model_threshold : float
+        Probability threshold for the network's road mask.
+    use_strands : bool
+        Trace potential segments with the strand tracer (section 5.2.1).
+    strand_radius_m : float
+        Step length of the tracer.
+    simplify_m : float
+        Douglas-Peucker tolerance turning strands into straight segments.
+    min_segment_m : float
+        Shorter segments are ignored.
+    cluster_angle_deg : float
+        Angle deviation for clustering (Alg. 1 line 4: 5 degrees).
+    cluster_distance_m : float
+        Projection distance threshold for clustering.
+    cluster_gap_m : float
+        Largest gap along the axis between a segment and its cluster.
+    hint_support : float
+        Share of a cluster's length that must lie on the (dilated) hint mask.
+    merge_angle_deg : float
+        Angle threshold between PCA merge (Linear) and Catmull-Rom transition (Curvy).
+    ray_length_m : float
+        Length of the rays cast from segment ends.
+    ray_cone_deg : float
+        Largest angle between a ray and the direction to another road's end it may join.
+    junction_end_m : float
+        A ray hit closer than this to the hit road's end counts as meeting that end.
+    curve_step_m : float
+        Spacing of the Catmull-Rom samples.
+    min_road_m : float
+        Isolated roads shorter than this are dropped at the end.
+    default_width_m, min_width_m, max_width_m : float
+        Road width when it cannot be measured from the hint mask, and its bounds.
+    hint_polyline_width_m : float
+        Width drawn into the hint mask for a user polyline.
+    max_iterations : int
+        Guard of the merge loop.
+    """
+
+    work_pixel_m: float = 1.0
+    hint_widths_m: Sequence[float] = (4.0, 8.0)
+    hint_length_m: float = 30.0
+    hint_orientations: int = 12
+    hint_threshold: float = 1.2
+    hint_min_length_m: float = 40.0
+    hint_model_path: str | None = None
+    hint_model_backbone: str = "resnet34"
+    hint_model_threshold: float = 0.5
+    use_strands: bool = True
+    strand_radius_m: float = 4.0
+    simplify_m: float = 1.5
+    min_segment_m: float = 6.0
+    cluster_angle_deg: float = 5.0
+    cluster_distance_m: float = 3.0
+    cluster_gap_m: float = 12.0
+    hint_support: float = 0.6
+    merge_angle_deg: float = 5.0
+    ray_length_m: float = 40.0
+    ray_cone_deg: float = 35.0
+    junction_end_m: float = 5.0
+    curve_step_m: float = 3.0
+    min_road_m: float = 30.0
+    default_width_m: float = 5.0
+    min_width_m: float = 2.5
+    max_width_m: float = 15.0
+    hint_polyline_width_m: float = 5.0
+    max_iterations: int = 5000
+
+    def validate(self) -> "RoadParams":
+        pos = ["work_pixel_m", "hint_length_m", "strand_radius_m", "simplify_m", "cluster_distance_m",
+               "ray_length_m", "curve_step_m", "default_width_m", "hint_polyline_width_m"]
+        for name in pos:
+            v = getattr(self, name)
+            if not (isinstance(v, (int, float)) and v > 0 and math.isfinite(v)):
+                raise ConfigError(f"roads.{name}", f"must be a positive number, got {v!r}")
+        if not self.hint_widths_m or any(w <= 0 for w in self.hint_widths_m):
+            raise ConfigError("roads.hint_widths_m", "need at least one positive width")
+        if not (0 < self.cluster_angle_deg < 90 and 0 <= self.merge_angle_deg < 90):
+            raise ConfigError("roads.cluster_angle_deg", "angles must be in (0, 90) degrees")
+        if not (0 <= self.hint_support <= 1):
+            raise ConfigError("roads.hint_support", f"must be in [0, 1], got {self.hint_support}")
+        if self.hint_orientations < 4:
+            raise ConfigError("roads.hint_orientations", "need at least 4 orientations")
+        if self.hint_model_backbone not in ("resnet34", "resnet50", "resnet101"):
+            raise ConfigError("roads.hint_model_backbone", f"unknown backbone {self.hint_model_backbone!r}")
+        return self
+
+
+@dataclass
+class RoadNetwork:
+    """Result of :func:`extract_road_network`.
+
+    Attributes
+    ----------
+    nodes : GeoDataFrame
+        ``node_id, type (Linear|Curvy|Junction), tangent_x, tangent_y, geometry Point``.
+    edges : GeoDataFrame
+        ``edge_id, u, v, road_id, width_m, geometry LineString``.
+    hint_mask : ndarray bool
+        Road hint mask at the working resolution.
+    work_transform : Affine
+        Transform of ``hint_mask``.
+    info : dict
+        Counts, timings and warnings.
+    """
+
+    nodes: gpd.GeoDataFrame
+    edges: gpd.GeoDataFrame
+    hint_mask: np.ndarray
+    work_transform: Affine
+    info: dict = field(default_factory=dict)
+
+
+# ============================================================================ hints: DeepLabV3+
+
+
+def _torch():
+    import torch  # local import: torch is heavy and only the model path needs it
+
+    return torch
+
+
+def _make_deeplab():
+    torch = _torch()
+    nn = torch.nn
+    import torchvision
+    from torchvision.models.segmentation.deeplabv3 import ASPP
+
+    class DeepLabV3Plus(nn.Module):
+        """DeepLabV3+ (Chen et al. 2018) for binary road masks (section 6.2, line 7).
+
+        Encoder: a torchvision ResNet (built with ``weights=None``; no download) at output
+        stride 16 (the last stage dilated), ASPP with rates 6/12/18; decoder: the stride-4
+        low-level features reduced to 48 channels, concatenated with the upsampled ASPP
+        output, two 3x3 convolutions and a 1x1 classifier, upsampled x4.
+
+        Parameters
+        ----------
+        backbone : str
+            ``resnet34``, ``resnet50`` or ``resnet101``.
+        num_classes : int
+            1 (sigmoid road probability) or 2 (softmax, class 1 = road).
+        """
+
+        def __init__(self, backbone: str = "resnet34", num_classes: int = 1):
+            super().__init__()
+            if backbone == "resnet34":
+                net = torchvision.models.resnet34(weights=None)
+                # dilate the last stage (BasicBlock has no dilation switch in torchvision)
+                net.layer4[0].conv1.stride = (1, 1)
+                net.layer4[0].downsample[0].stride = (1, 1)
+                for blk in net.layer4:
+                    for conv in (blk.conv1, blk.conv2):
+                        if conv.kernel_size == (3, 3):
+                            conv.dilation, conv.padding = (2, 2), (2, 2)
+                low_ch, high_ch = 64, 512
+            elif backbone in ("resnet50", "resnet101"):
+                net = getattr(torchvision.models, backbone)(weights=None,
+                                                             replace_stride_with_dilation=[False, False, True])
+                low_ch, high_ch = 256, 2048
+            else:
+                raise ConfigError("roads.hint_model_backbone", f"unknown backbone {backbone!r}")
+            self.backbone_name = backbone
+            self.stem = nn.Sequential(net.conv1, net.bn1, net.relu, net.maxpool)
+            self.layer1, self.layer2, self.layer3, self.layer4 = net.layer1, net.layer2, net.layer3, net.layer4
+            self.aspp = ASPP(high_ch, [6, 12, 18], out_channels=256)
+            self.low = nn.Sequential(nn.Conv2d(low_ch, 48, 1, bias=False), nn.BatchNorm2d(48), nn.ReLU(inplace=True))
+            self.decoder = nn.Sequential(
+                nn.Conv2d(256 + 48, 256, 3, padding=1, bias=False), nn.BatchNorm2d(256), nn.ReLU(inplace=True),
+                nn.Conv2d(256, 256, 3, padding=1, bias=False), nn.BatchNorm2d(256), nn.ReLU(inplace=True),
+            )
+            self.classifier = nn.Conv2d(256, num_classes, 1)
+            self.num_classes = num_classes
+
+        def forward(self, x):
+            F = torch.nn.functional
+            size = x.shape[-2:]
+            x = self.stem(x)
+            low = self.layer1(x)
+            x = self.layer4(self.layer3(self.layer2(low)))
+            x = self.aspp(x)
+            x = F.interpolate(x, size=low.shape[-2:], mode="bilinear", align_corners=False)
+            x = self.decoder(torch.cat([x, self.low(low)], dim=1))
+            x = self.classifier(x)
+            return F.interpolate(x, size=size, mode="bilinear", align_corners=False)
+
+    return DeepLabV3Plus
+
+
+def DeepLabV3Plus(backbone: str = "resnet34", num_classes: int = 1):  # noqa: N802 (class factory)
+    """Build a :class:`DeepLabV3Plus` torch module (see the class docstring); no download."""
+    return _make_deeplab()(backbone=backbone, num_classes=num_classes)
+
+
+def load_road_model(path: str, backbone: str = "resnet34"):
+    """Load DeepLabV3+ road weights from a local file (a state dict, or ``{"state_dict": ...}``).
+
+    Raises
+    ------
+    InputError
+        If the file is missing or its tensors do not fit the architecture.
+    """
+    from pathlib import Path
+
+    torch = _torch()
+    p = Path(path)
+    if not p.is_file():
+        raise InputError(path, "road hint model weights not found (set roads.hint_model_path to a local .pt file)")
+    try:
+        sd = torch.load(p, map_location="cpu", weights_only=True)
+    except Exception as e:  # noqa: BLE001
+        raise InputError(path, f"cannot read road model weights: {e}") from e
+    if isinstance(sd, dict) and "state_dict" in sd:
+        sd = sd["state_dict"]
+    if not isinstance(sd, dict) or "classifier.weight" not in sd:
+        raise InputError(path, "not a DeepLabV3Plus state dict (no 'classifier.weight')")
+    model = DeepLabV3Plus(backbone=backbone, num_classes=int(sd["classifier.weight"].shape[0]))
+    try:
+        model.load_state_dict(sd, strict=True)
+    except RuntimeError as e:
+        raise InputError(path, f"weights do not match DeepLabV3Plus({backbone}): {str(e)[:300]}") from e
+    model.eval()
+    return model
+
+
+def predict_road_probability(model, rgb: np.ndarray, tile: int = 512) -> np.ndarray:
+    """Road probability ``(H, W)`` float32 of a :class:`DeepLabV3Plus` on an RGB uint8 image.
+
+    ImageNet normalisation; the image is processed in overlapping ``tile`` windows
+    (padded to a multiple of 16) so memory stays bounded on CPU.
+    """
+    torch = _torch()
+    rgb = np.asarray(rgb)[..., :3]
+    H, W = rgb.shape[:2]
+    mean = np.array([0.485, 0.456, 0.406], np.float32)
+    std = np.array([0.229, 0.224, 0.225], np.float32)
+    x = ((rgb.astype(np.float32) / 255.0 - mean) / std).transpose(2, 0, 1)
+    out = np.zeros((H, W), np.float32)
+    wsum = np.zeros((H, W), np.float32)
+    step = max(16, tile - 64)
+    with torch.no_grad():
+        for r0 in range(0, max(1, H - 64), step) if H > tile else [0]:
+            for c0 in range(0, max(1, W - 64), step) if W > tile else [0]:
+                r1, c1 = min(H, r0 + tile), min(W, c0 + tile)
+                patch = x[:, r0:r1, c0:c1]
+                ph, pw = patch.shape[1:]
+                padh, padw = (-ph) % 16, (-pw) % 16
+                patch = np.pad(patch, ((0, 0), (0, padh), (0, padw)), mode="reflect" if min(ph, pw) > 16 else "edge")
+                logit = model(torch.from_numpy(np.ascontiguousarray(patch))[None])[0]
+                if logit.shape[0] == 1:
+                    prob = torch.sigmoid(logit[0])
+                else:
+                    prob = torch.softmax(logit, dim=0)[1]
+                out[r0:r1, c0:c1] += prob.numpy()[:ph, :pw]
+                wsum[r0:r1, c0:c1] += 1
+    return out / np.maximum(wsum, 1)
+
+
+# ============================================================================ hints: classical
+
+
+def _strip_kernel(theta: float, length: float, width: float, offset: float) -> np.ndarray:
+    """Normalised rectangle kernel along ``theta`` (image space) shifted ``offset`` px sideways."""
+    L = int(math.ceil(0.5 * math.hypot(length, 2 * abs(offset) + width))) + 1
+    ys, xs = np.mgrid[-L:L + 1, -L:L + 1].astype(np.float32)
+    d = (math.cos(theta), math.sin(theta))
+    a = xs * d[0] + ys * d[1]
+    b = -xs * d[1] + ys * d[0] - offset
+    k = np.clip(length / 2 + 0.5 - np.abs(a), 0, 1) * np.clip(width / 2 + 0.5 - np.abs(b), 0, 1)
+    return (k / max(k.sum(), 1e-6)).astype(np.float32)
+
+
+def classical_road_hints(rgb: np.ndarray, mask: np.ndarray, pixel_size: float,
+                         params: RoadParams | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Classical road-hint strength: an oriented homogeneous-strip detector (section 6.2 line 7).
+
+    For each orientation ``theta`` and strip width ``w`` the mean colour (CIE Lab, chroma
+    weighted x1.5) of a centre strip of length ``hint_length_m`` is compared with the two
+    flanking strips of the same size; the response is::
+
+        R = sqrt(min(|C - F_left|^2, |C - F_right|^2)) / (sigma_C + 4)  if C is lighter (or
+            darker) than both flanks, else 0
+
+    where ``sigma_C`` is the colour standard deviation inside the centre strip (roads are
+    long, homogeneous and differ from both sides; field texture and buildings are not
+    homogeneous along a strip).  The maximum over orientations and widths is the hint
+    strength; pixels outside ``mask`` get 0.
+
+    Returns
+    -------
+    strength : ndarray float32 (H, W)
+    angle : ndarray float32 (H, W) direction of the best strip, radians mod pi
+    """
+    params = params or RoadParams()
+    rgb = np.asarray(rgb)[..., :3]
+    lab = cv2.cvtColor(np.ascontiguousarray(rgb.astype(np.uint8)), cv2.COLOR_RGB2LAB).astype(np.float32)
+    chans = [lab[..., 0], (lab[..., 1] - 128) * 1.5, (lab[..., 2] - 128) * 1.5]
+    sq = [c * c for c in chans]
+    best = np.zeros(rgb.shape[:2], np.float32)
+    bang = np.zeros_like(best)
+    n = int(params.hint_orientations)
+    for wm in params.hint_widths_m:
+        w = max(1.5, wm / pixel_size)
+        ln = max(3.0, params.hint_length_m / pixel_size)
+        for k in range(n):
+            th = k * math.pi / n
+            kc = _strip_kernel(th, ln, w, 0.0)
+            kl = _strip_kernel(th, ln, w, w)
+            kr = _strip_kernel(th, ln, w, -w)
+            dl = np.zeros_like(best)
+            dr = np.zeros_like(best)
+            var = np.zeros_like(best)
+            same = None
+            for ci, (ch, ch2) in enumerate(zip(chans, sq)):
+                c = cv2.filter2D(ch, -1, kc, borderType=cv2.BORDER_REFLECT)
+                a = cv2.filter2D(ch, -1, kl, borderType=cv2.BORDER_REFLECT)
+                b = cv2.filter2D(ch, -1, kr, borderType=cv2.BORDER_REFLECT)
+                c2 = cv2.filter2D(ch2, -1, kc, borderType=cv2.BORDER_REFLECT)
+                dl += (c - a) ** 2
+                dr += (c - b) ** 2
+                var += np.maximum(c2 - c * c, 0)
+                if ci == 0:
+                    same = ((c - a) * (c - b)) > 0
+            r = np.sqrt(np.minimum(dl, dr)) / (np.sqrt(var) + 4.0) * same
+            upd = r > best
+            best[upd] = r[upd]
+            bang[upd] = th
+    m = np.asarray(mask, bool)
+    best[~m] = 0
+    return best, bang
+
+
+def hint_mask_from_strength(strength: np.ndarray, threshold: float, pixel_size: float,
+                            min_length_m: float, mask: np.ndarray | None = None) -> np.ndarray:
+    """Binary hint mask: ``strength > threshold``, thinned to ridges of the strength, cleaned.
+
+    Pixels are kept where the strength exceeds the threshold and is a ridge (maximum across
+    the strip within +-1 px after light smoothing); components whose skeleton length is
+    below ``min_length_m`` are removed; the rest is dilated by 1 px.
+    """
+    s = cv2.GaussianBlur(np.asarray(strength, np.float32), (0, 0), 1.0)
+    m = s > threshold
+    if mask is not None:
+        m &= np.asarray(mask, bool)
+    if not m.any():
+        return m
+    m = cv2.morphologyEx(m.astype(np.uint8), cv2.MORPH_CLOSE, np.ones((3, 3), np.uint8)).astype(bool)
+    from skimage.morphology import skeletonize
+
+    sk = skeletonize(m)
+    n, lab = cv2.connectedComponents(m.astype(np.uint8), connectivity=8)
+    if n <= 1:
+        return m
+    sk_len = np.bincount(lab[sk], minlength=n) * pixel_size
+    keep = sk_len >= min_length_m
+    keep[0] = False
+    return keep[lab]
+
+
+def _rasterise_polylines(shape, polylines_px: list[np.ndarray], width_px: float) -> np.ndarray:
+    out = np.zeros(shape, np.uint8)
+    for pl in polylines_px:
+        pts = np.round(np.asarray(pl) * 16).astype(np.int32).reshape(-1, 1, 2)
+        cv2.polylines(out, [pts], False, 1, thickness=max(1, int(round(width_px))), lineType=cv2.LINE_8, shift=4)
+    return out.astype(bool)
+
+
+# ============================================================================ segments
+
+
+def simplify_polyline(pts: np.ndarray, tol: float) -> np.ndarray:
+    """Douglas-Peucker simplification of an ``(N, 2)`` polyline (keeps both ends)."""
+    pts = np.asarray(pts, np.float32)
+    if len(pts) <= 2:
+        return pts.astype(float)
+    out = cv2.approxPolyDP(pts.reshape(-1, 1, 2), float(tol), False).reshape(-1, 2)
+    return out.astype(float)
+
+
+def _segments_from_polylines(polylines: list[np.ndarray], tol: float, min_len: float) -> np.ndarray:
+    segs = []
+    for pl in polylines:
+        pl = np.asarray(pl, float)
+        if len(pl) < 2:
+            continue
+        sp = simplify_polyline(pl, tol)
+        for a, b in zip(sp[:-1], sp[1:]):
+            if np.hypot(*(b - a)) >= min_len:
+                segs.append([a[0], a[1], b[0], b[1]])
+    return np.asarray(segs, float).reshape(-1, 4)
+
+
+def potential_segments(gray_or_rgb: np.ndarray, mask: np.ndarray, pixel_size: float,
+                       params: RoadParams | None = None, extra_polylines: list[np.ndarray] | None = None):
+    """Potential road line segments (Alg. 1 line 1) inside ``mask``.
+
+    The orientation field (section 5.2.1, Chai et al. 2012) of the image is computed in the
+    mask and traced with :func:`farm_pipeline.fields.strands.trace_strands`; strands and
+    ``extra_polylines`` (the hint centre lines) are simplified into straight segments.
+
+    Returns
+    -------
+    segments : ndarray (M, 4) ``x0, y0, x1, y1`` (col, row pixel indices)
+    n_strands : int
+    """
+    params = params or RoadParams()
+    polys: list[np.ndarray] = []
+    n_strands = 0
+    m = np.asarray(mask, bool)
+    if params.use_strands and m.sum() >= 16:
+        from .fields.orientation import orientation_field
+        from .fields.strands import StrandParams, trace_strands
+
+        angle, conf = orientation_field(gray_or_rgb, m, pixel_size, n_orient=32, iterations=2,
+                                        min_period_m=max(2.0, 2 * pixel_size * 2),
+                                        max_period_m=max(8.0, 4 * pixel_size * 4))
+        r_px = max(1.5, params.strand_radius_m / pixel_size)
+        sp = StrandParams(radius_px=r_px, seed_spacing_px=max(4.0, 2.0 * r_px), min_points=3,
+                          min_seed_confidence=0.2)
+        strands = trace_strands(angle, conf, m, sp)
+        n_strands = len(strands)
+        polys.extend(strands)
+    if extra_polylines:
+        polys.extend(extra_polylines)
+    segs = _segments_from_polylines(polys, params.simplify_m / pixel_size, params.min_segment_m / pixel_size)
+    return segs, n_strands
+
+
+def _angle_of(seg: np.ndarray) -> np.ndarray:
+    seg = np.atleast_2d(seg)
+    return np.mod(np.arctan2(seg[:, 3] - seg[:, 1], seg[:, 2] - seg[:, 0]), np.pi)
+
+
+def _ang_diff(a, b):
+    d = np.abs(np.mod(np.asarray(a) - np.asarray(b) + np.pi / 2, np.pi) - np.pi / 2)
+    return d
+
+
+def cluster_segments(segments: np.ndarray, angle_deg: float, distance_px: float, gap_px: float):
+    """Cluster line segments and fit their principal axes (Alg. 1 lines 2-6).
+
+    Starting with the longest unclustered segment as seed, every unclustered segment whose
+    direction deviates by at most ``angle_deg`` from the seed's, whose two endpoints lie
+    within ``distance_px`` of the seed line (projection distance) and whose extent along the
+    seed line comes within ``gap_px`` of the cluster's joins the cluster; this repeats until
+    the cluster stops growing, then with the next longest unclustered segment.  Each
+    cluster's points (sampled along its segments, so long segments weigh more) give its
+    principal axis by PCA; the cluster becomes the segment spanning their projections.
+
+    Parameters
+    ----------
+    segments : ndarray (M, 4)
+
+    Returns
+    -------
+    clusters : ndarray (C, 4) principal segments
+    members : list of ndarray of int (segment indices per cluster)
+
+    Raises
+    ------
+    InputError
+        If ``segments`` is not ``(M, 4)`` or holds non-finite values.
+    """
+    S = np.asarray(segments, float)
+    if S.size == 0:
+        return np.zeros((0, 4)), []
+    if S.ndim != 2 or S.shape[1] != 4 or not np.isfinite(S).all():
+        raise InputError("road segments", f"need a finite (M, 4) array, got shape {S.shape}")
+    L = np.hypot(S[:, 2] - S[:, 0], S[:, 3] - S[:, 1])
+    valid = L > 1e-9  # zero-length segments cannot define a direction
+    ang = _angle_of(S)
+    order = [i for i in np.argsort(-L, kind="stable") if valid[i]]
+    free = np.zeros(len(S), bool)
+    free[order] = True
+    tol = math.radians(angle_deg)
+    out, members = [], []
+    for seed in order:
+        if not free[seed]:
+            continue
+        free[seed] = False
+        d = np.array([math.cos(ang[seed]), math.sin(ang[seed])])
+        nrm = np.array([-d[1], d[0]])
+        o = S[seed, :2]
+        proj = lambda P: (P - o) @ d  # noqa: E731
+        tmin, tmax = sorted([0.0, float(proj(S[seed, 2:]))])
+        mem = [seed]
+        while True:
+            cand = np.flatnonzero(free)
+            if cand.size == 0:
+                break
+            A, B = S[cand, :2], S[cand, 2:]
+            ok = _ang_diff(ang[cand], ang[seed]) <= tol
+            ok &= (np.abs((A - o) @ nrm) <= distance_px) & (np.abs((B - o) @ nrm) <= distance_px)
+            ta, tb = (A - o) @ d, (B - o) @ d
+            lo, hi = np.minimum(ta, tb), np.maximum(ta, tb)
+            ok &= (lo <= tmax + gap_px) & (hi >= tmin - gap_px)
+            add = cand[ok]
+            if add.size == 0:
+                break
+            free[add] = False
+            mem.extend(add.tolist())
+            tmin = min(tmin, float(lo[ok].min()))
+            tmax = max(tmax, float(hi[ok].max()))
+        pts = []
+        for i in mem:
+            n = max(2, int(math.ceil(L[i])) + 1)
+            t = np.linspace(0, 1, n)[:, None]
+            pts.append(S[i, :2] * (1 - t) + S[i, 2:] * t)
+        P = np.concatenate(pts)
+        mu = P.mean(axis=0)
+        if len(mem) == 1:
+            e = d
+        else:
+            _, _, vt = np.linalg.svd(P - mu, full_matrices=False)
+            e = vt[0]
+        s = (P - mu) @ e
+        out.append(np.r_[mu + s.min() * e, mu + s.max() * e])
+        members.append(np.asarray(mem))
+    return np.asarray(out, float).reshape(-1, 4), members
+
+
+# ============================================================================ splines
+
+
+def catmull_rom_centripetal(p0, p1, p2, p3, n: int, alpha: float = 0.5):
+    """Centripetal Catmull-Rom curve from ``p1`` to ``p2`` (Catmull & Rom 1974; alpha = 0.5).
+
+    Barry-Goldman pyramidal evaluation with knots ``t_{i+1} = t_i + |P_{i+1} - P_i|^alpha``.
+
+    Parameters
+    ----------
+    p0, p1, p2, p3 : array-like (2,)
+        Control points; the curve runs from ``p1`` to ``p2``.
+    n : int
+        Number of samples (>= 2) including both ends.
+
+    Returns
+    -------
+    points : ndarray (n, 2)
+    tangents : ndarray (n, 2)
+        Unit tangents: the normalised derivative of the spline at each sample.
+    """
+    P = [np.asarray(p, float) for p in (p0, p1, p2, p3)]
+    t = [0.0]
+    for a, b in zip(P[:-1], P[1:]):
+        t.append(t[-1] + max(np.hypot(*(b - a)), 1e-6) ** alpha)
+    t0, t1, t2, t3 = t
+    ts = np.linspace(t1, t2, max(2, int(n)))
+
+    def ev(u):
+        u = np.atleast_1d(u)[:, None]
+        A1 = (t1 - u) / (t1 - t0) * P[0] + (u - t0) / (t1 - t0) * P[1]
+        A2 = (t2 - u) / (t2 - t1) * P[1] + (u - t1) / (t2 - t1) * P[2]
+        A3 = (t3 - u) / (t3 - t2) * P[2] + (u - t2) / (t3 - t2) * P[3]
+        B1 = (t2 - u) / (t2 - t0) * A1 + (u - t0) / (t2 - t0) * A2
+        B2 = (t3 - u) / (t3 - t1) * A2 + (u - t1) / (t3 - t1) * A3
+        return (t2 - u) / (t2 - t1) * B1 + (u - t1) / (t2 - t1) * B2
+
+    pts = ev(ts)
+    h = 1e-4 * (t2 - t1)
+    der = (ev(ts + h) - ev(ts - h)) / (2 * h)  # derivative of the spline function
+    nrm = np.linalg.norm(der, axis=1, keepdims=True)
+    fallback = (P[2] - P[1]) / max(np.hypot(*(P[2] - P[1])), 1e-9)
+    tan = np.where(nrm > 1e-12, der / np.maximum(nrm, 1e-12), fallback)
+    return pts, tan
+
+
+# ============================================================================ merging
+
+
+class _Net:
+    """Mutable road network during merging: nodes with types/tangents, roads = node-id paths."""
+
+    def __init__(self):
+        self.xy: list[np.ndarray] = []
+        self.kind: list[str] = []
+        self.tan: list[np.ndarray | None] = []
+        self.roads: dict[int, list[int]] = {}
+        self.closed: set[tuple[int, int]] = set()  # (road id, end 0/1) no longer open
+        self.user: set[int] = set()
+        self._next_road = 0
+
+    def add_node(self, p, kind=LINEAR, tan=None) -> int:
+        self.xy.append(np.asarray(p, float))
+        self.kind.append(kind)
+        self.tan.append(None if tan is None else np.asarray(tan, float))
+        return len(self.xy) - 1
+
+    def add_road(self, ids: list[int]) -> int:
+        rid = self._next_road
+        self._next_road += 1
+        self.roads[rid] = list(ids)
+        return rid
+
+    def end(self, rid: int, e: int):
+        ids = self.roads[rid]
+        if e == 0:
+            p, q = self.xy[ids[0]], self.xy[ids[1]]
+        else:
+            p, q = self.xy[ids[-1]], self.xy[ids[-2]]
+        d = p - q
+        return p, d / max(np.hypot(*d), 1e-9)
+
+    def length(self, rid: int) -> float:
+        P = np.asarray([self.xy[i] for i in self.roads[rid]])
+        return float(np.hypot(*np.diff(P, axis=0).T).sum())
+
+    def edges_array(self):
+        E, owner, pos = [], [], []
+        for rid, ids in self.roads.items():
+            for k in range(len(ids) - 1):
+                E.append(np.r_[self.xy[ids[k]], self.xy[ids[k + 1]]])
+                owner.append(rid)
+                pos.append(k)
+        return np.asarray(E, float).reshape(-1, 4), np.asarray(owner, int), np.asarray(pos, int)
+
+
+def _ray_hits(p, d, E, R):
+    """Ray p + t d (0 < t <= R) against segments E (K, 4): (t, s) per segment (inf if none)."""
+    a = E[:, :2]
+    v = E[:, 2:] - a
+    den = d[0] * v[:, 1] - d[1] * v[:, 0]
+    w = a - p
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = (w[:, 0] * v[:, 1] - w[:, 1] * v[:, 0]) / den
+        s = (w[:, 0] * d[1] - w[:, 1] * d[0]) / den
+    ok = (np.abs(den) > 1e-9) & (t > 1e-6) & (t <= R) & (s >= 0) & (s <= 1)
+    return np.where(ok, t, np.inf), s
+
+
+def _ray_ray(p, d, q, e):
+    """Intersection parameters (t, u) of p + t d and q + u e (inf if parallel)."""
+    den = d[0] * e[1] - d[1] * e[0]
+    if abs(den) < 1e-9:
+        return math.inf, math.inf
+    w = q - p
+    t = (w[0] * e[1] - w[1] * e[0]) / den
+    u = (w[0] * d[1] - w[1] * d[0]) / den
+    return t, u
+
+
+def _pca_straighten(net: _Net, ids: list[int]):
+    """Project the Linear nodes ``ids`` onto their PCA principal axis (Linear merge)."""
+    P = np.asarray([net.xy[i] for i in ids])
+    mu = P.mean(axis=0)
+    _, _, vt = np.linalg.svd(P - mu, full_matrices=False)
+    e = vt[0]
+    for i in ids:
+        if net.kind[i] == LINEAR:
+            net.xy[i] = mu + ((net.xy[i] - mu) @ e) * e
+            net.tan[i] = e.copy()
+
+
+def merge_network(segments: np.ndarray, params: RoadParams, pixel_size: float,
+                  user_polylines: list[np.ndarray] | None = None) -> tuple[_Net, dict]:
+    """Merge clustered segments into a road network (Alg. 1 lines 8-12).
+
+    Every open end casts a ray of length ``ray_length_m`` along its outward direction and
+    the nearest of these events is applied, until no end can merge any more:
+
+    * the ray crosses another road away from that road's ends (or the end already lies on
+      it): the end is extended to the crossing, which becomes a **Junction** node shared by
+      both roads;
+    * the ray meets another road's end (their rays cross within the ray length, or the ends
+      face each other within ``ray_cone_deg``): if the two end directions differ by at most
+      ``merge_angle_deg`` the two straight runs are merged into one PCA line (**Linear**
+      nodes); otherwise a centripetal Catmull-Rom transition joins them (**Curvy** nodes,
+      tangents from the spline derivative).
+
+    Returns the network and counts of each event.
+    """
+    R = params.ray_length_m / pixel_size
+    end_tol = params.junction_end_m / pixel_size
+    cone = math.radians(params.ray_cone_deg)
+    merge_tol = math.radians(params.merge_angle_deg)
+    step = params.curve_step_m / pixel_size
+    net = _Net()
+    for s in np.asarray(segments, float).reshape(-1, 4):
+        d = s[2:] - s[:2]
+        if np.hypot(*d) < 1e-6:
+            continue
+        t = d / np.hypot(*d)
+        net.add_road([net.add_node(s[:2], LINEAR, t), net.add_node(s[2:], LINEAR, t)])
+    for pl in user_polylines or []:
+        ids = [net.add_node(p, LINEAR) for p in pl]
+        net.user.add(net.add_road(ids))
+    stats = {"junctions": 0, "linear_merges": 0, "curvy_merges": 0, "iterations": 0}
+    for _it in range(params.max_iterations):
+        stats["iterations"] = _it + 1
+        E, owner, pos = net.edges_array()
+        if len(E) == 0:
+            break
+        best = None  # (distance, action tuple)
+        ends = [(rid, e) for rid in sorted(net.roads, key=lambda r: -net.length(r)) for e in (0, 1)
+                if (rid, e) not in net.closed]
+        for rid, e in ends:
+            p, d = net.end(rid, e)
+            # (a) junction: ray hits the interior of another road
+            t, s = _ray_hits(p, d, E, R)
+            t[owner == rid] = np.inf
+            # an end lying (almost) on another road snaps onto it
+            a, v = E[:, :2], E[:, 2:] - E[:, :2]
+            vv = np.maximum((v * v).sum(1), 1e-12)
+            ss = np.clip(((p - a) * v).sum(1) / vv, 0, 1)
+            dist = np.hypot(*(a + ss[:, None] * v - p).T)
+            snap = (dist <= max(1.0, 0.5 * end_tol)) & (owner != rid)
+            for k in np.flatnonzero(np.isfinite(t) | snap):
+                if np.isfinite(t[k]):
+                    hit, dd, sk = p + t[k] * d, float(t[k]), float(s[k])
+                else:
+                    hit, dd, sk = a[k] + ss[k] * v[k], float(dist[k]), float(ss[k])
+                ob = int(owner[k])
+                ids_b = net.roads[ob]
+                p_first, p_last = net.xy[ids_b[0]], net.xy[ids_b[-1]]
+                near_end = None
+                if np.hypot(*(hit - p_first)) <= end_tol and (ob, 0) not in net.closed:
+                    near_end = 0
+                elif np.hypot(*(hit - p_last)) <= end_tol and (ob, 1) not in net.closed:
+                    near_end = 1
+                if near_end is not None:
+                    act = ("end", rid, e, ob, near_end)
+                else:
+                    act = ("junction", rid, e, ob, int(pos[k]), hit, sk)
+                if best is None or dd < best[0]:
+                    best = (dd, act)
+            # (b) meeting another road's end
+            for rid2, e2 in ends:
+                if rid2 == rid:
+                    continue
+                q, dq = net.end(rid2, e2)
+                gap = q - p
+                dist_pq = float(np.hypot(*gap))
+                if dist_pq > R or (best is not None and dist_pq >= best[0]):
+                    continue
+                if dist_pq < 1e-6:
+                    ok = True
+                else:
+                    g = gap / dist_pq
+                    facing = (math.acos(np.clip(g @ d, -1, 1)) <= cone and
+                              math.acos(np.clip(-g @ dq, -1, 1)) <= cone)
+                    tt, uu = _ray_ray(p, d, q, dq)
+                    crossing = 0 < tt <= R and 0 < uu <= R
+                    ok = facing or crossing
+                if ok:
+                    best = (dist_pq, ("end", rid, e, rid2, e2))
+        if best is None:
+            break
+        act = best[1]
+        if act[0] == "junction":
+            _, rid, e, ob, k, hit, sk = act
+            jn = net.add_node(hit, JUNCTION, None)
+            ids_b = net.roads[ob]
+            # insert into the hit road between ids_b[k] and ids_b[k+1]
+            a_, b_ = net.xy[ids_b[k]], net.xy[ids_b[k + 1]]
+            tb = (b_ - a_) / max(np.hypot(*(b_ - a_)), 1e-9)
+            net.tan[jn] = tb
+            ids_b.insert(k + 1, jn)
+            ids = net.roads[rid]
+            if e == 0:
+                ids.insert(0, jn)
+            else:
+                ids.append(jn)
+            net.closed.add((rid, e))
+            stats["junctions"] += 1
+        else:
+            _, rid, e, rid2, e2 = act
+            _join_ends(net, rid, e, rid2, e2, merge_tol, step, stats)
+    return net, stats
+
+
+def _straight_run(net: _Net, ids: list[int], tol_px: float = 1.5) -> list[int]:
+    """Trailing nodes of ``ids`` (ending at ids[-1]) that lie on the last edge's line."""
+    run = [ids[-1], ids[-2]]
+    a, b = net.xy[ids[-1]], net.xy[ids[-2]]
+    d = (b - a) / max(np.hypot(*(b - a)), 1e-9)
+    n = np.array([-d[1], d[0]])
+    for i in reversed(ids[:-2]):
+        if net.kind[i] == CURVY or abs((net.xy[i] - a) @ n) > tol_px:
+            break
+        run.append(i)
+    return run
+
+
+def _join_ends(net: _Net, rid: int, e: int, rid2: int, e2: int, merge_tol: float, step: float, stats: dict):
+    """Merge road ``rid`` (at end e) with road ``rid2`` (at end e2): PCA line or Catmull-Rom."""
+    A = list(net.roads[rid]) if e == 1 else list(reversed(net.roads[rid]))
+    B = list(net.roads[rid2]) if e2 == 0 else list(reversed(net.roads[rid2]))
+    _, da = net.end(rid, e)
+    _, db = net.end(rid2, e2)
+    # direction difference between the two end segments, as lines
+    diff = math.acos(np.clip(abs(float(da @ (-db))), 0, 1)) if True else 0.0
+    same_sense = float(da @ (-db)) > 0
+    p, q = net.xy[A[-1]], net.xy[B[0]]
+    gap = float(np.hypot(*(q - p)))
+    if diff <= merge_tol and same_sense:
+        run = _straight_run(net, A) + _straight_run(net, list(reversed(B)))
+        _pca_straighten(net, list(dict.fromkeys(run)))
+        mid = []
+        stats["linear_merges"] += 1
+    else:
+        p0 = net.xy[A[-2]]
+        p3 = net.xy[B[1]]
+        n = max(3, int(math.ceil(gap / step)) + 1)
+        pts, tans = catmull_rom_centripetal(p0, p, q, p3, n)
+        net.kind[A[-1]] = CURVY if net.kind[A[-1]] == LINEAR else net.kind[A[-1]]
+        net.tan[A[-1]] = tans[0]
+        net.kind[B[0]] = CURVY if net.kind[B[0]] == LINEAR else net.kind[B[0]]
+        net.tan[B[0]] = tans[-1]
+        mid = [net.add_node(pt, CURVY, tg) for pt, tg in zip(pts[1:-1], tans[1:-1])]
+        stats["curvy_merges"] += 1
+    if gap < 1e-6:  # coincident ends: drop the duplicate node
+        B = B[1:]
+    new_ids = A + mid + B
+    user = rid in net.user or rid2 in net.user
+    # other-end closure flags carry over
+    a_other_closed = (rid, 1 - e) in net.closed
+    b_other_closed = (rid2, 1 - e2) in net.closed
+    for key in [(rid, 0), (rid, 1), (rid2, 0), (rid2, 1)]:
+        net.closed.discard(key)
+    del net.roads[rid]
+    del net.roads[rid2]
+    net.user.discard(rid)
+    net.user.discard(rid2)
+    nid = net.add_road(new_ids)
+    if user:
+        net.user.add(nid)
+    if a_other_closed:
+        net.closed.add((nid, 0))
+    if b_other_closed:
+        net.closed.add((nid, 1))
+
+
+# ============================================================================ output
+
+
+def _node_tangents(net: _Net) -> dict[int, np.ndarray]:
+    tans: dict[int, np.ndarray] = {}
+    for ids in net.roads.values():
+        P = np.asarray([net.xy[i] for i in ids])
+        for k, i in enumerate(ids):
+            if net.tan[i] is not None and net.kind[i] in (CURVY, JUNCTION):
+                tans.setdefault(i, net.tan[i])
+                continue
+            a = P[max(0, k - 1)]
+            b = P[min(len(P) - 1, k + 1)]
+            d = b - a
+            nn_ = np.hypot(*d)
+            if nn_ > 1e-9:
+                tans.setdefault(i, d / nn_)
+    return tans
+
+
+def _road_width_px(net: _Net, ids: list[int], dist_hint: np.ndarray | None, default_px: float,
+                   lo: float, hi: float) -> float:
+    if dist_hint is None:
+        return default_px
+    P = np.asarray([net.xy[i] for i in ids])
+    seg = np.hypot(*np.diff(P, axis=0).T)
+    n = max(2, int(seg.sum()) + 1)
+    s = np.r_[0, np.cumsum(seg)]
+    t = np.linspace(0, s[-1], n)
+    c = np.interp(t, s, P[:, 0]).round().astype(int)
+    r = np.interp(t, s, P[:, 1]).round().astype(int)
+    H, W = dist_hint.shape
+    ok = (c >= 0) & (c < W) & (r >= 0) & (r < H)
+    v = dist_hint[r[ok], c[ok]]
+    v = v[v > 0]
+    if v.size < max(3, 0.3 * n):
+        return default_px
+    return float(np.clip(2.0 * np.median(v), lo, hi))
+
+
+def network_to_geodataframes(net: _Net, transform: Affine, crs, widths_m: dict[int, float]):
+    """Nodes and edges GeoDataFrames (CRS coordinates) of a merged network.
+
+    Nodes: ``node_id, type, tangent_x, tangent_y, geometry`` (tangents are unit vectors in
+    CRS axes).  Edges: one per consecutive node pair of each road: ``edge_id, u, v,
+    road_id, width_m, geometry``.
+    """
+    used = sorted({i for ids in net.roads.values() for i in ids})
+    remap = {old: new for new, old in enumerate(used)}
+    tans = _node_tangents(net)
+    P = np.asarray([net.xy[i] for i in used], float).reshape(-1, 2)
+    xs, ys = pixel_to_world(transform, P[:, 0], P[:, 1], centre=True)
+    tx, ty = [], []
+    for i in used:
+        t = tans.get(i, np.array([1.0, 0.0]))
+        wx = transform.a * t[0] + transform.b * t[1]
+        wy = transform.d * t[0] + transform.e * t[1]
+        nrm = math.hypot(wx, wy) or 1.0
+        tx.append(wx / nrm)
+        ty.append(wy / nrm)
+    nodes = gpd.GeoDataFrame(
+        {"node_id": np.arange(len(used), dtype=np.int64), "type": [net.kind[i] for i in used],
+         "tangent_x": np.asarray(tx, float), "tangent_y": np.asarray(ty, float)},
+        geometry=[Point(x, y) for x, y in zip(xs, ys)], crs=crs)
+    rows = []
+    for road_no, (rid, ids) in enumerate(sorted(net.roads.items())):
+        for u, v in zip(ids[:-1], ids[1:]):
+            if u == v:
+                continue
+            rows.append((remap[u], remap[v], road_no, widths_m.get(rid, 5.0),
+                         LineString([(xs[remap[u]], ys[remap[u]]), (xs[remap[v]], ys[remap[v]])])))
+    edges = gpd.GeoDataFrame(
+        {"edge_id": np.arange(len(rows), dtype=np.int64),
+         "u": np.asarray([r[0] for r in rows], np.int64), "v": np.asarray([r[1] for r in rows], np.int64),
+         "road_id": np.asarray([r[2] for r in rows], np.int64),
+         "width_m": np.asarray([r[3] for r in rows], float)},
+        geometry=gpd.GeoSeries([r[4] for r in rows], crs=crs), crs=crs)
+    return nodes, edges
+
+
+def to_networkx(nodes: gpd.GeoDataFrame, edges: gpd.GeoDataFrame):
+    """Load a road graph (nodes / edges GeoDataFrames) into an undirected ``networkx.Graph``.
+
+    Node attributes: ``type, tangent (tx, ty), x, y``; edge attributes: ``edge_id, road_id,
+    width_m, length`` (CRS units) and ``geometry``.
+
+    Raises
+    ------
+    InputError
+        If an edge refers to a node id that is not in ``nodes``.
+    """
+    import networkx as nx
+
+    for col in ("node_id", "type", "tangent_x", "tangent_y"):
+        if col not in nodes.columns:
+            raise InputError("road_nodes", f"missing column {col!r}")
+    for col in ("u", "v", "width_m"):
+        if col not in edges.columns:
+            raise InputError("road_edges", f"missing column {col!r}")
+    G = nx.Graph()
+    for row in nodes.itertuples(index=False):
+        G.add_node(int(row.node_id), type=row.type, tangent=(float(row.tangent_x), float(row.tangent_y)),
+                   x=float(row.geometry.x), y=float(row.geometry.y))
+    known = set(G.nodes)
+    for row in edges.itertuples(index=False):
+        if int(row.u) not in known or int(row.v) not in known:
+            raise InputError("road_edges", f"edge {getattr(row, 'edge_id', '?')} refers to a missing node")
+        G.add_edge(int(row.u), int(row.v), edge_id=int(getattr(row, "edge_id", -1)),
+                   road_id=int(getattr(row, "road_id", -1)), width_m=float(row.width_m),
+                   length=float(row.geometry.length), geometry=row.geometry)
+    return G
+
+
+# ============================================================================ driver
+
+
+def _empty_network(crs):
+    nodes = gpd.GeoDataFrame({"node_id": pd.Series(dtype="int64"), "type": pd.Series(dtype="object"),
+                              "tangent_x": pd.Series(dtype="float64"), "tangent_y": pd.Series(dtype="float64")},
+                             geometry=gpd.GeoSeries([], crs=crs), crs=crs)
+    edges = gpd.GeoDataFrame({"edge_id": pd.Series(dtype="int64"), "u": pd.Series(dtype="int64"),
+                              "v": pd.Series(dtype="int64"), "road_id": pd.Series(dtype="int64"),
+                              "width_m": pd.Series(dtype="float64")},
+                             geometry=gpd.GeoSeries([], crs=crs), crs=crs)
+    return nodes, edges
+
+
+def _user_polylines_px(hint_polylines, transform: Affine, shape, name="road hints"):
+    """CRS polylines -> pixel (col, row index) polylines clipped to the image; warnings."""
+    from shapely.geometry import box as _box
+
+    H, W = shape
+    out, warnings = [], []
+    if hint_polylines is None:
+        return out, warnings
+    if isinstance(hint_polylines, gpd.GeoDataFrame):
+        geoms = list(hint_polylines.geometry)
+    else:
+        geoms = list(hint_polylines)
+    frame = _box(-0.5, -0.5, W - 0.5, H - 0.5)
+    for k, g in enumerate(geoms):
+        if isinstance(g, (LineString,)):
+            coords = np.asarray(g.coords, float)
+        else:
+            try:
+                coords = np.asarray(getattr(g, "coords", g), float)
+            except (TypeError, ValueError) as e:
+                raise InputError(name, f"hint {k}: not a polyline ({e})") from e
+        if coords.ndim != 2 or coords.shape[1] < 2 or len(coords) < 2:
+            raise InputError(name, f"hint {k}: a polyline needs at least 2 (x, y) points, got shape {coords.shape}")
+        if not np.isfinite(coords[:, :2]).all():
+            raise InputError(name, f"hint {k}: non-finite coordinates")
+        cols, rows = world_to_pixel(transform, coords[:, 0], coords[:, 1])
+        px = np.c_[cols - 0.5, rows - 0.5]
+        if np.hypot(*np.diff(px, axis=0).T).sum() < 1e-6:
+            raise InputError(name, f"hint {k}: zero-length polyline")
+        clipped = LineString(px).intersection(frame)
+        if clipped.is_empty:
+            warnings.append(f"hint {k} lies outside the tile and was ignored")
+            continue
+        parts = list(getattr(clipped, "geoms", [clipped]))
+        for part in parts:
+            if isinstance(part, LineString) and part.length > 1e-6:
+                out.append(np.asarray(part.coords, float))
+    return out, warnings
+
+
+def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: float, *, transform: Affine,
+                         crs=None, params: RoadParams | None = None, valid: np.ndarray | None = None,
+                         hint_polylines=None, hint_model=None) -> RoadNetwork:
+    """Road network of one tile (section 6.2, Algorithm 1).
+
+    Parameters
+    ----------
+    rgb : ndarray uint8 (H, W, 3)
+        Tile(+halo) image.
+    background : ndarray bool (H, W)
+        Background mask (neither field nor tree); roads are searched only here.
+    pixel_size : float
+        Metres per pixel of ``rgb``.
+    transform, crs
+        Of ``rgb``; outputs are in CRS coordinates.
+    params : RoadParams
+    valid : ndarray bool (H, W), optional
+    hint_polylines : GeoDataFrame / list of LineString or (N, 2) arrays in CRS coords, optional
+        User-drawn road hints (interactive editing).  Hints outside the tile are ignored with
+        a warning in ``info['warnings']``.
+    hint_model : torch module, optional
+        A loaded :class:`DeepLabV3Plus`; else ``params.hint_model_path`` is loaded when set;
+        else the classical detector is used.
+
+    Returns
+    -------
+    RoadNetwork
+
+    Raises
+    ------
+    InputError
+        Malformed arrays or hint polylines.
+    """
+    t_start = time.perf_counter()
+    params = (params or RoadParams()).validate()
+    rgb = np.asarray(rgb)
+    if rgb.ndim != 3 or rgb.shape[2] < 3 or rgb.dtype != np.uint8:
+        raise InputError("rgb", f"expected an (H, W, 3) uint8 image, got {rgb.dtype} {rgb.shape}")
+    if not (pixel_size and pixel_size > 0):
+        raise InputError("pixel_size", f"must be > 0, got {pixel_size}")
+    bg = np.asarray(background)
+    if bg.shape != rgb.shape[:2]:
+        raise InputError("background mask", f"shape {bg.shape} does not match the image {rgb.shape[:2]}")
+    bg = bg.astype(bool)
+    if valid is not None:
+        v = np.asarray(valid)
+        if v.shape != bg.shape:
+            raise InputError("valid", f"shape {v.shape} does not match the image {rgb.shape[:2]}")
+        bg &= v.astype(bool)
+    info: dict = {"warnings": [], "background_share": float(bg.mean()) if bg.size else 0.0}
+    # working resolution
+    f = min(1.0, pixel_size / params.work_pixel_m)
+    H, W = bg.shape
+    if f < 1.0:
+        w_w, w_h = max(1, int(round(W * f))), max(1, int(round(H * f)))
+        img = cv2.resize(rgb[..., :3], (w_w, w_h), interpolation=cv2.INTER_AREA)
+        bgw = cv2.resize(bg.astype(np.uint8), (w_w, w_h), interpolation=cv2.INTER_NEAREST).astype(bool)
+        wtf = transform * Affine.scale(W / w_w, H / w_h)
+        wpx = pixel_size * W / w_w
+    else:
+        img, bgw, wtf, wpx = rgb[..., :3], bg, transform, pixel_size
+    info["work_pixel_m"] = float(wpx)
+    user_px, warns = _user_polylines_px(hint_polylines, wtf, bgw.shape)
+    info["warnings"].extend(warns)
+    info["user_hints"] = len(user_px)
+    crs_out = crs
+    if not bgw.any() and not user_px:
+        info["warnings"].append("no background pixels: no roads searched")
+        nodes, edges = _empty_network(crs_out)
+        info.update(seconds=time.perf_counter() - t_start, roads=0)
+        return RoadNetwork(nodes, edges, np.zeros(bgw.shape, bool), wtf, info)
+
+    # ---- line 7: road hints
+    t0 = time.perf_counter()
+    if hint_model is None and params.hint_model_path:
+        hint_model = load_road_model(params.hint_model_path, params.hint_model_backbone)
+    if hint_model is not None:
+        prob = predict_road_probability(hint_model, img)
+        strength = np.where(bgw, prob, 0).astype(np.float32)
+        hint = hint_mask_from_strength(strength, params.hint_model_threshold, wpx, params.hint_min_length_m, bgw)
+        info["hint_source"] = "deeplabv3plus"
+    else:
+        strength, _ = classical_road_hints(img, bgw, wpx, params)
+        hint = hint_mask_from_strength(strength, params.hint_threshold, wpx, params.hint_min_length_m, bgw)
+        info["hint_source"] = "classical"
+    if user_px:
+        hint |= _rasterise_polylines(bgw.shape, user_px, params.hint_polyline_width_m / wpx)
+    info["hint_seconds"] = time.perf_counter() - t0
+    info["hint_share"] = float(hint.mean())
+
+    # ---- line 1 + 8: potential segments, near the hints
+    t0 = time.perf_counter()
+    from .trees import skeleton_polylines
+
+    zone_r = max(2, int(round((params.cluster_distance_m + 2.0) / wpx)))
+    zone = cv2.dilate(hint.astype(np.uint8), cv2.getStructuringElement(cv2.MORPH_ELLIPSE,
+                                                                         (2 * zone_r + 1, 2 * zone_r + 1))).astype(bool)
+    zone &= bgw | hint
+    hint_lines = skeleton_polylines(hint) if hint.any() else []
+    gray = cv2.cvtColor(np.ascontiguousarray(img), cv2.COLOR_RGB2GRAY)
+    segs, n_strands = potential_segments(gray, zone, wpx, params, extra_polylines=hint_lines)
+    info.update(strands=int(n_strands), segments=int(len(segs)), segment_seconds=time.perf_counter() - t0)
+
+    # ---- lines 2-6: clustering + PCA
+    t0 = time.perf_counter()
+    clusters, members = cluster_segments(segs, params.cluster_angle_deg, params.cluster_distance_m / wpx,
+                                         params.cluster_gap_m / wpx)
+    # keep clusters supported by the hints
+    keep = []
+    for cl in clusters:
+        n = max(2, int(math.ceil(np.hypot(cl[2] - cl[0], cl[3] - cl[1]))) + 1)
+        t = np.linspace(0, 1, n)[:, None]
+        P = np.round(cl[:2] * (1 - t) + cl[2:] * t).astype(int)
+        ok = (P[:, 0] >= 0) & (P[:, 0] < zone.shape[1]) & (P[:, 1] >= 0) & (P[:, 1] < zone.shape[0])
+        sup = zone[P[ok, 1], P[ok, 0]].mean() if ok.any() else 0.0
+        keep.append(sup >= params.hint_support and (n - 1) * wpx >= params.min_segment_m)
+    clusters = clusters[np.asarray(keep, bool)] if len(clusters) else clusters
+    info.update(clusters=int(len(clusters)), cluster_seconds=time.perf_counter() - t0)
+
+    # ---- lines 9-12: merging
+    t0 = time.perf_counter()
+    net, stats = merge_network(clusters, params, wpx, user_polylines=user_px)
+    # drop isolated short roads (both ends open, not user-drawn)
+    node_roads: dict[int, int] = {}
+    for rid, ids in net.roads.items():
+        for i in set(ids):
+            node_roads[i] = node_roads.get(i, 0) + 1
+    for rid in list(net.roads):
+        ids = net.roads[rid]
+        connected = any(node_roads.get(i, 0) > 1 for i in ids)
+        if not connected and rid not in net.user and net.length(rid) * wpx < params.min_road_m:
+            del net.roads[rid]
+    info.update(stats)
+    info["merge_seconds"] = time.perf_counter() - t0
+    # widths from the hint mask's distance transform
+    dist = cv2.distanceTransform(hint.astype(np.uint8), cv2.DIST_L2, 3) if hint.any() else None
+    widths = {}
+    for rid, ids in net.roads.items():
+        widths[rid] = wpx * _road_width_px(net, ids, dist, params.default_width_m / wpx,
+                                           params.min_width_m / wpx, params.max_width_m / wpx)
+    # remap road ids in output order
+    ordered = {rid: widths[rid] for rid in sorted(net.roads)}
+    if not net.roads:
+        nodes, edges = _empty_network(crs_out)
+    else:
+        nodes, edges = network_to_geodataframes(net, wtf, crs_out, ordered)
+    info["roads"] = len(net.roads)
+    info["nodes"] = int(len(nodes))
+    info["edges"] = int(len(edges))
+    info["node_types"] = {k: int((nodes["type"] == k).sum()) for k in NODE_TYPES} if len(nodes) else {}
+    info["seconds"] = time.perf_counter() - t_start
+    return RoadNetwork(nodes, edges, hint, wtf, info)
