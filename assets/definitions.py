@@ -19,7 +19,9 @@ from .registry import TILE_JOB_NAME
 #: stage modules, in data-flow order
 _MODULES = [
     "assets.ingest",
+    "assets.edits",
     "assets.registry",
+    "assets.schedules",
 ]
 
 ASSETS, CHECKS, JOBS, SENSORS, SCHEDULES = [], [], [], [], []
@@ -35,7 +37,7 @@ for _name in _MODULES:
 def _tile_asset_keys():
     keys = []
     for a in ASSETS:
-        if getattr(a, "partitions_def", None) == tiles_partitions:
+        if getattr(a, "partitions_def", None) == tiles_partitions and getattr(a, "is_materializable", False):
             keys.extend(a.keys)
     return keys
 

@@ -85,13 +85,13 @@ class SegmentParams:
     """
 
     work_pixel_size: float = 1.0
-    superpixel_m: float = 10.0
+    superpixel_m: float = 8.0
     slic_ruler: float = 12.0
-    smooth_m: float = 1.0
-    merge_threshold: float = 0.35
+    smooth_m: float = 2.0
+    merge_threshold: float = 1.2
     colour_weight: float = 1.0
     texture_weight: float = 0.25
-    edge_weight: float = 1.0
+    edge_weight: float = 5.0
     small_area_m2: float = 2500.0
     min_area_m2: float = 150.0
     line_weight: float = 0.0

@@ -100,8 +100,8 @@ _CROP_STYLE = {
                  weak=(126, 128, 70), soil=(118, 98, 78), nir=(100, 200), contrast=1.0),
     "sugarcane": dict(spacing=(2.5, 3.5), cover=(0.7, 0.9), healthy=(66, 108, 68),
                       weak=(132, 134, 88), soil=(124, 104, 86), nir=(105, 205), contrast=0.9),
-    "wheat": dict(spacing=(1.5, 2.0), cover=(0.7, 0.85), healthy=(128, 140, 72),
-                  weak=(184, 166, 104), soil=(150, 128, 98), nir=(100, 170), contrast=0.65),
+    "wheat": dict(spacing=(2.0, 3.0), cover=(0.7, 0.85), healthy=(128, 140, 72),
+                  weak=(184, 166, 104), soil=(112, 98, 78), nir=(100, 170), contrast=0.7),
     "harvested": dict(spacing=(3.0, 6.0), cover=(0.5, 0.5), healthy=(196, 178, 132),
                       weak=(170, 150, 110), soil=(150, 128, 100), nir=(115, 135), contrast=0.5),
     "bare_soil": dict(spacing=(2.0, 3.5), cover=(0.5, 0.5), healthy=(132, 108, 86),
@@ -606,7 +606,7 @@ def _render_field(crop: str, phi: np.ndarray, ang: np.ndarray, vit: np.ndarray, 
     sin_t = np.sin(2 * np.pi * t)
     soil = np.asarray(st["soil"], np.float32) * style_jitter
     mott = 1.0 + 0.06 * _noise(r, shape, 12.0 / px) + 0.03 * _noise(r, shape, 3.0 / px)
-    grain = _noise(r, shape, 1.0)
+    grain = _noise(r, shape, 1.4)
     # side lighting of the row ridges: the side facing the sun is brighter
     s = _sun_vector()
     nrm = np.stack([-np.sin(ang), np.cos(ang)])  # row normal (col, row)
@@ -617,7 +617,7 @@ def _render_field(crop: str, phi: np.ndarray, ang: np.ndarray, vit: np.ndarray, 
         spx = spacing / px
         cov = _row_profile(t, cover, spx, soft=0.08 + 0.1 * (1.0 - st["contrast"]))
         cov = np.clip(cov + 0.08 * _noise(r, shape, 1.2 / px), 0.0, 1.0)
-        cov = st["contrast"] * cov + (1.0 - st["contrast"]) * np.clip(cover + 0.1 * grain, 0, 1)
+        cov = st["contrast"] * cov + (1.0 - st["contrast"]) * np.clip(cover + 0.05 * grain, 0, 1)
         healthy = np.asarray(st["healthy"], np.float32) * style_jitter
         weak = np.asarray(st["weak"], np.float32) * style_jitter
         v3 = vit[..., None]
@@ -912,7 +912,7 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
     rb = rng(seed, "synth", "ground")
     gn1 = _fbm(rb, (H, W), 25.0 / px, 3)
     gn2 = _noise(rb, (H, W), 2.5 / px)
-    grain = _noise(rb, (H, W), 1.0)
+    grain = _noise(rb, (H, W), 1.4)
     dry = np.clip(0.35 + 0.35 * _noise(rb, (H, W), 60.0 / px), 0.0, 1.0)
     rgb = (_GRASS_RGB + (_GRASS_DRY_RGB - _GRASS_RGB) * dry[..., None])
     rgb = rgb * (1.0 + 0.07 * gn1 + 0.05 * gn2 + 0.03 * grain)[..., None]
@@ -1046,7 +1046,7 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
     rs_ = rng(seed, "synth", "sensor")
     rgb *= hs[..., None]
     nir *= hs
-    rgb += rs_.normal(0.0, 1.2, rgb.shape).astype(np.float32)
+    rgb += rs_.normal(0.0, 0.6, rgb.shape).astype(np.float32)
     rgb_u8 = np.clip(np.rint(rgb), 0, 255).astype(np.uint8)
     nir_u8 = np.clip(np.rint(nir), 0, 255).astype(np.uint8)
 

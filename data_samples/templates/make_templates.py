@@ -19,7 +19,7 @@ import numpy as np
 
 from farm_pipeline.synth import CROPS, generate_farm
 
-SIZE = 96  # pixels (48 m at 0.5 m)
+SIZE = 128  # pixels (64 m at 0.5 m)
 PIXEL_SIZE = 0.5
 
 

@@ -1,0 +1,213 @@
+"""User edits of a region (paper section 7, "interactive editing").
+
+A region's edits file (YAML; ``edits:`` in the region config) changes what the PLMs
+produce without touching code:
+
+.. code-block:: yaml
+
+    version: 1
+    fields:                      # per field: pick it by tile + field id, or by a point inside it
+      - tile: naip_kansas__c000_r000
+        field_id: 12
+        crop: corn               # template / crop type (a built-in or one declared in the config)
+        row_spacing_m: 0.76      # planting density
+        plant_spacing_m: 0.2
+        growth_stage: 2          # force a growth stage ...
+      - at: [322100.0, 4301000.0]   # x, y in the imagery CRS
+        vitality_offset: -0.2    # ... or shift the vitality map
+    region:                      # per region
+      tree_count: 400            # trees per tile in clustered regions
+      cluster_weights: [0, 0.1, 0.45, 0.45]
+      tree_spacing_m: 8          # spacing h of linear tree regions
+      grass_projection: 0.6      # grass projection intensity
+    roads:                       # user-drawn road polylines (interactive road hints)
+      - points: [[322000, 4301100], [322400, 4301150]]
+        width_m: 6
+
+Which tiles an edit touches: a field edit by ``tile`` touches that tile; by ``at`` every
+tile whose halo contains the point (the field under the point is edited in each, so a
+field that crosses a seam near the point changes on both sides); region edits touch every
+tile; a road hint touches every tile whose halo its polyline crosses.  The per-tile subset
+is hashed (:func:`tile_edits_version`) so Dagster marks only touched tiles stale.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from pathlib import Path
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+
+from .errors import ConfigError
+from .tiles import KEY_RE, Tile
+
+__all__ = ["FieldEdit", "RegionEdit", "RoadHint", "Edits", "load_edits", "edits_for_tile",
+           "tile_edits_version", "save_edits", "EMPTY_EDITS"]
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class FieldEdit(_Strict):
+    """Edits of one field."""
+
+    tile: str | None = Field(default=None, description="tile key of the field")
+    field_id: int | None = Field(default=None, ge=1, description="field id within the tile")
+    at: tuple[float, float] | None = Field(default=None, description="a point (x, y, imagery CRS) inside the field")
+    crop: str | None = Field(default=None, description="template / crop type")
+    row_spacing_m: float | None = Field(default=None, gt=0, le=20)
+    plant_spacing_m: float | None = Field(default=None, gt=0, le=20)
+    growth_stage: int | None = Field(default=None, ge=1, le=10)
+    vitality_offset: float | None = Field(default=None, ge=-1, le=1)
+
+    @field_validator("tile")
+    @classmethod
+    def _tile_key(cls, v):
+        if v is not None and not KEY_RE.match(v):
+            raise ValueError("not a tile key '<region>__c<col>_r<row>'")
+        return v
+
+    @field_validator("crop")
+    @classmethod
+    def _crop_name(cls, v):
+        if v is not None and not v.replace("_", "").replace("-", "").isalnum():
+            raise ValueError("crop names use letters, digits, '_' and '-'")
+        return v
+
+    @model_validator(mode="after")
+    def _target(self):
+        by_id = self.tile is not None and self.field_id is not None
+        if by_id == (self.at is not None):
+            raise ValueError("give either 'tile' and 'field_id', or 'at' (a point inside the field)")
+        if (self.tile is None) != (self.field_id is None):
+            raise ValueError("'tile' and 'field_id' go together")
+        if all(getattr(self, k) is None for k in ("crop", "row_spacing_m", "plant_spacing_m", "growth_stage",
+                                                    "vitality_offset")):
+            raise ValueError("a field edit must change something (crop, spacing, growth_stage or vitality_offset)")
+        if self.growth_stage is not None and self.vitality_offset is not None:
+            raise ValueError("give growth_stage or vitality_offset, not both")
+        return self
+
+
+class RegionEdit(_Strict):
+    """Edits that apply to the whole region."""
+
+    tree_count: int | None = Field(default=None, ge=0, le=1_000_000)
+    cluster_weights: tuple[float, ...] | None = None
+    tree_spacing_m: float | None = Field(default=None, gt=0, le=200)
+    grass_projection: float | None = Field(default=None, ge=0, le=1)
+
+    @field_validator("cluster_weights")
+    @classmethod
+    def _weights(cls, v):
+        if v is not None:
+            if len(v) < 1 or any(w < 0 for w in v) or sum(v) <= 0:
+                raise ValueError("cluster_weights must be non-negative with a positive sum")
+        return v
+
+
+class RoadHint(_Strict):
+    """A user-drawn road polyline (imagery CRS)."""
+
+    points: tuple[tuple[float, float], ...] = Field(min_length=2)
+    width_m: float = Field(default=6.0, gt=0, le=60)
+
+
+class Edits(_Strict):
+    version: int = 1
+    fields: tuple[FieldEdit, ...] = ()
+    region: RegionEdit = RegionEdit()
+    roads: tuple[RoadHint, ...] = ()
+
+    @field_validator("version")
+    @classmethod
+    def _v(cls, v):
+        if v != 1:
+            raise ValueError("only version 1 is known")
+        return v
+
+
+EMPTY_EDITS = Edits()
+
+
+def _errors(exc: ValidationError) -> str:
+    out = []
+    for e in exc.errors():
+        loc = ".".join(str(x) for x in e["loc"]) or "(file)"
+        out.append(f"{loc}: {'unknown key' if e['type'] == 'extra_forbidden' else e['msg']}")
+    return "; ".join(out)
+
+
+def load_edits(path: str | Path | None) -> Edits:
+    """Load and validate an edits file; ``None`` gives no edits.
+
+    Raises
+    ------
+    ConfigError
+        Missing file, invalid YAML, unknown keys or impossible values (named).
+    """
+    if path is None:
+        return EMPTY_EDITS
+    p = Path(path)
+    if not p.is_file():
+        raise ConfigError(p, "edits file does not exist")
+    try:
+        data = yaml.safe_load(p.read_text(encoding="utf-8"))
+    except (yaml.YAMLError, UnicodeDecodeError) as exc:
+        raise ConfigError(p, f"not a valid YAML file: {exc}") from None
+    if data is None:
+        return EMPTY_EDITS
+    if not isinstance(data, dict):
+        raise ConfigError(p, "an edits file must be a mapping with keys version, fields, region, roads")
+    try:
+        return Edits.model_validate(data)
+    except ValidationError as exc:
+        raise ConfigError(p, "invalid edits: " + _errors(exc)) from None
+
+
+def save_edits(edits: Edits, path: str | Path) -> None:
+    """Write an edits file (atomic)."""
+    from .raster_io import atomic_path
+
+    data = edits.model_dump(mode="json", exclude_defaults=True)
+    with atomic_path(Path(path)) as tmp:
+        tmp.write_text(yaml.safe_dump(data, sort_keys=False))
+
+
+def _in_bounds(x: float, y: float, b) -> bool:
+    return b[0] <= x <= b[2] and b[1] <= y <= b[3]
+
+
+def edits_for_tile(edits: Edits, tile: Tile) -> dict:
+    """The part of ``edits`` that touches ``tile``, as a canonical JSON-able dict.
+
+    ``fields`` entries resolved by point keep their ``at`` so the field stage can look up the
+    field under it; entries by id keep ``field_id``.
+    """
+    from shapely.geometry import LineString, box
+
+    hb = tile.halo_bounds
+    fields = []
+    for f in edits.fields:
+        if f.tile is not None:
+            if f.tile != tile.key:
+                continue
+        elif not _in_bounds(f.at[0], f.at[1], hb):
+            continue
+        fields.append(f.model_dump(mode="json", exclude_none=True, exclude={"tile"}))
+    halo = box(*hb)
+    roads = [r.model_dump(mode="json") for r in edits.roads if LineString(r.points).intersects(halo)]
+    return {
+        "fields": fields,
+        "region": edits.region.model_dump(mode="json", exclude_none=True),
+        "roads": roads,
+    }
+
+
+def tile_edits_version(edits: Edits, tile: Tile) -> str:
+    """A short hash of the edits touching ``tile`` (its Dagster data version)."""
+    blob = json.dumps(edits_for_tile(edits, tile), sort_keys=True, separators=(",", ":"))
+    return hashlib.sha256(blob.encode()).hexdigest()[:16]

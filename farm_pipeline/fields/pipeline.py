@@ -1,0 +1,274 @@
+"""The field PLM of one tile: L = (R_s, P_l, M_n) of eq. (2) applied to every field (sec. 5).
+
+For each field (a mask M_n of the layer masks) with subcategory s (sec. 5.1) and crop
+parameters P_l (``crops.yaml``), following the layout rules R_s:
+
+1. orientation map (sec. 5.2.1, :func:`~farm_pipeline.fields.orientation.orientation_field`);
+2. sparse strands by arc sampling (eq. 3, :func:`~farm_pipeline.fields.strands.trace_strands`);
+3. strand deformation (eq. 4, :func:`~farm_pipeline.fields.deform.deform_strands`);
+4. dense strands by iterative sampling (sec. 5.2.2, :func:`~farm_pipeline.fields.dense.dense_strands`);
+5. vitality map (sec. 5.3, :func:`~farm_pipeline.fields.vitality.vitality_map`);
+6. crop instances (:func:`~farm_pipeline.fields.crops.place_plants`).
+
+Bad inputs are reported per field in the summary's ``note`` instead of failing the tile:
+a field too small or too thin for a row gets no strands; a field whose texture shows no
+row direction (coherence below ``min_coherence``) is laid out along its longest boundary
+direction (``orientation_source = 'boundary_fallback'``).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+
+import cv2
+import numpy as np
+import pandas as pd
+from affine import Affine
+from pydantic import BaseModel, ConfigDict, Field
+
+from ..errors import InputError
+from .crops import PLANT_COLUMNS, place_plants
+from .deform import DeformParams, boundary_field, deform_strands
+from .dense import DenseParams, dense_strands, strand_spacing
+from .orientation import field_coherence, orientation_field
+from .strands import StrandParams, trace_strands
+from .templates import CropParams
+
+__all__ = ["OrientationParams", "FieldPLMParams", "FieldLayout", "layout_fields", "longest_boundary_direction",
+           "field_crop_instances", "FIELD_PLM_VERSION"]
+
+#: bump when any step's algorithm changes (Dagster code_version)
+FIELD_PLM_VERSION = "1"
+
+
+class OrientationParams(BaseModel):
+    """Parameters of the orientation map (sec. 5.2.1)."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    n_orient: int = Field(32, ge=32)
+    iterations: int = Field(3, ge=1)
+    min_period_m: float = Field(2.0, gt=0)
+    max_period_m: float = Field(16.0, gt=0)
+
+
+class FieldPLMParams(BaseModel):
+    """All parameters of the field PLM; defaults are the paper's values where it gives them.
+
+    Pixel-valued parameters of :class:`StrandParams`, :class:`DeformParams` and
+    :class:`DenseParams` that are tied to ground distances are set from the ``*_m`` values
+    here and the tile's pixel size.
+    """
+
+    model_config = ConfigDict(extra="forbid")
+
+    orientation: OrientationParams = Field(default_factory=OrientationParams)
+    strands: StrandParams = Field(default_factory=StrandParams)
+    deform: DeformParams = Field(default_factory=DeformParams)
+    dense: DenseParams = Field(default_factory=DenseParams)
+    seed_spacing_m: float = Field(8.0, gt=0, description="spacing of sparse strands (m)")
+    arc_radius_m: float = Field(2.0, gt=0, description="arc radius r of the tracer (m), at least 3 px")
+    boundary_range_m: float = Field(12.0, gt=0, description="l of beta = max(1 - m/l, 0) (m)")
+    min_strand_px: float = Field(4.0, ge=2, description="dense strands at least this many px apart")
+    min_field_area_m2: float = Field(100.0, ge=0)
+    min_width_m: float = Field(3.0, ge=0, description="fields thinner than this hold no row")
+    min_coherence: float = Field(0.12, ge=0, le=1, description="below: no orientation signal")
+    vitality_effect: float = Field(0.5, ge=0, le=1)
+    vitality_noise: float = Field(0.001, ge=0, lt=0.5)
+    vitality_scale: float | None = Field(None, gt=0)
+
+
+@dataclass
+class FieldLayout:
+    """Result of :func:`layout_fields` for one tile.
+
+    Attributes
+    ----------
+    angle, confidence : ndarray float32 (H, W)
+        Orientation map (0 outside fields).
+    strands : list of (field_id, kind, ndarray)
+        kind is 'sparse', 'deformed' or 'dense'; points are (col, row) pixel indices.
+    summary : DataFrame
+        One row per field: field_id, subcategory, area_m2, orientation_source, coherence,
+        mean_angle, spacing_px, rows_per_strand, n_sparse, n_deformed, n_dense, rounds, note.
+    step_seconds : dict
+        Seconds per step, summed over fields.
+    """
+
+    angle: np.ndarray
+    confidence: np.ndarray
+    strands: list = field(default_factory=list)
+    summary: pd.DataFrame = field(default_factory=pd.DataFrame)
+    step_seconds: dict = field(default_factory=dict)
+
+
+def longest_boundary_direction(mask: np.ndarray) -> float:
+    """Direction (radians mod pi, image space) of the longest edge of a field's outline."""
+    m = np.asarray(mask, np.uint8)
+    cs, _ = cv2.findContours(m, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
+    if not cs:
+        return 0.0
+    c = max(cs, key=cv2.contourArea)
+    eps = max(1.0, 0.01 * cv2.arcLength(c, True))
+    poly = cv2.approxPolyDP(c, eps, True).reshape(-1, 2).astype(float)
+    if len(poly) < 2:
+        return 0.0
+    d = np.roll(poly, -1, axis=0) - poly
+    j = int(np.argmax(np.hypot(d[:, 0], d[:, 1])))
+    return float(math.atan2(d[j, 1], d[j, 0]) % math.pi)
+
+
+def _bbox(m: np.ndarray, pad: int, shape):
+    rr, cc = np.nonzero(m)
+    H, W = shape
+    return max(0, rr.min() - pad), min(H, rr.max() + 1 + pad), max(0, cc.min() - pad), min(W, cc.max() + 1 + pad)
+
+
+def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, subcategory: dict,
+                  crop_table: dict[str, CropParams], params: FieldPLMParams | None = None,
+                  valid: np.ndarray | None = None) -> FieldLayout:
+    """Orientation map, sparse, deformed and dense strands of every field of a tile.
+
+    Parameters
+    ----------
+    rgb : ndarray (H, W, 3) uint8
+    field_ids : ndarray int (H, W)
+        0 = not a field.
+    pixel_size : float
+    subcategory : dict
+        field id -> subcategory / crop name (from template matching); unknown ids use the
+        first crop of ``crop_table`` for the row spacing.
+    crop_table : dict of CropParams
+    params : FieldPLMParams, optional
+    valid : ndarray of bool, optional
+        Pixels with data; fields are clipped to it.
+
+    Raises
+    ------
+    InputError
+        Mismatched shapes or a non-positive pixel size.
+    """
+    p = params or FieldPLMParams()
+    ids = np.asarray(field_ids)
+    rgb = np.asarray(rgb)
+    if ids.shape != rgb.shape[:2]:
+        raise InputError("field_ids", f"shape {ids.shape} does not match image {rgb.shape[:2]}")
+    if not pixel_size or pixel_size <= 0:
+        raise InputError("pixel_size", f"must be > 0, got {pixel_size!r}")
+    if valid is not None:
+        ids = np.where(valid, ids, 0)
+    H, W = ids.shape
+    px = float(pixel_size)
+    angle = np.zeros((H, W), np.float32)
+    conf = np.zeros((H, W), np.float32)
+    steps = {"orientation": 0.0, "sparse_strands": 0.0, "deform": 0.0, "dense": 0.0}
+    out_strands = []
+    rows = []
+    r_px = max(3.0, p.arc_radius_m / px)
+    seed_px = max(2 * r_px, p.seed_spacing_m / px)
+    sp_params = p.strands.model_copy(update={"radius_px": r_px, "seed_spacing_px": seed_px,
+                                             "seed_window_px": int(max(3, round(seed_px / 2))) | 1})
+    df_params = p.deform.model_copy(update={"boundary_range_px": p.boundary_range_m / px,
+                                            "point_spacing_px": r_px,
+                                            "neighbour_radius_px": 1.5 * seed_px})
+    dn_params = p.dense.model_copy(update={"reference_radius_px": max(p.dense.reference_radius_px, 3 * seed_px)})
+    default_crop = next(iter(crop_table.values()))
+    for fid in [int(f) for f in np.unique(ids) if f != 0]:
+        fm_full = ids == fid
+        area_m2 = float(fm_full.sum()) * px * px
+        sub = subcategory.get(fid)
+        crop = crop_table.get(sub, default_crop) if sub is not None else default_crop
+        spacing_px, k = strand_spacing(crop.row_spacing_m, px, p.min_strand_px)
+        rec = dict(field_id=fid, subcategory=sub, area_m2=area_m2, orientation_source="image", coherence=np.nan,
+                   mean_angle=np.nan, spacing_px=spacing_px, rows_per_strand=k, n_sparse=0, n_deformed=0,
+                   n_dense=0, rounds=0, note="")
+        r0, r1, c0, c1 = _bbox(fm_full, 4, (H, W))
+        fm = fm_full[r0:r1, c0:c1]
+        inscribed = cv2.distanceTransform(np.pad(fm, 1).astype(np.uint8), cv2.DIST_L2, 5)[1:-1, 1:-1]
+        width_m = 2.0 * float(inscribed.max()) * px
+        if area_m2 < p.min_field_area_m2 or width_m < max(p.min_width_m, spacing_px * px):
+            rec["orientation_source"] = "none"
+            rec["note"] = (f"field too small or too thin for a row (area {area_m2:.0f} m2, width {width_m:.1f} m; "
+                           f"needs >= {p.min_field_area_m2:.0f} m2 and >= {max(p.min_width_m, spacing_px * px):.1f} m)")
+            rows.append(rec)
+            continue
+        t = time.perf_counter()
+        a, c = orientation_field(rgb[r0:r1, c0:c1], fm, px, p.orientation.n_orient, p.orientation.iterations,
+                                 min_period_m=p.orientation.min_period_m, max_period_m=p.orientation.max_period_m)
+        steps["orientation"] += time.perf_counter() - t
+        angle[r0:r1, c0:c1][fm] = a[fm]
+        conf[r0:r1, c0:c1][fm] = c[fm]
+        mean_a, coh = field_coherence(a, c, fm)
+        rec["coherence"], rec["mean_angle"] = coh, mean_a
+        off = np.array([c0, r0], float)
+        if coh < p.min_coherence:
+            fb = longest_boundary_direction(fm)
+            rec["orientation_source"] = "boundary_fallback"
+            rec["mean_angle"] = fb
+            rec["note"] = (f"no orientation signal (coherence {coh:.3f} < {p.min_coherence}): rows follow the "
+                           f"longest boundary direction ({math.degrees(fb):.1f} deg)")
+            deformed = []
+            fallback = fb
+        else:
+            t = time.perf_counter()
+            sparse = trace_strands(a, c, fm, sp_params)
+            steps["sparse_strands"] += time.perf_counter() - t
+            t = time.perf_counter()
+            deformed = deform_strands(sparse, fm, df_params, boundary_field(fm))
+            steps["deform"] += time.perf_counter() - t
+            out_strands += [(fid, "sparse", s + off) for s in sparse]
+            out_strands += [(fid, "deformed", s + off) for s in deformed]
+            rec["n_sparse"], rec["n_deformed"] = len(sparse), len(deformed)
+            fallback = a
+            if not deformed:
+                rec["note"] = "no sparse strand could be traced; dense rows follow the orientation map"
+        t = time.perf_counter()
+        res = dense_strands(fm, deformed, spacing_px, dn_params, fallback_angle=fallback)
+        steps["dense"] += time.perf_counter() - t
+        out_strands += [(fid, "dense", s + off) for s in res.strands]
+        rec["n_dense"], rec["rounds"] = len(res.strands), res.rounds
+        rows.append(rec)
+    summary = pd.DataFrame(rows, columns=["field_id", "subcategory", "area_m2", "orientation_source", "coherence",
+                                          "mean_angle", "spacing_px", "rows_per_strand", "n_sparse", "n_deformed",
+                                          "n_dense", "rounds", "note"])
+    return FieldLayout(angle, conf, out_strands, summary, steps)
+
+
+def field_crop_instances(layout: FieldLayout, field_ids: np.ndarray, pixel_size: float, subcategory: dict,
+                         crop_table: dict[str, CropParams], vitality: np.ndarray | None, transform,
+                         rng_for, dem: np.ndarray | None = None, keep=None) -> pd.DataFrame:
+    """Crop instances of every field of a tile along its dense strands (sec. 5.2.2 / 5.3).
+
+    ``rng_for(field_id)`` returns the seeded generator of a field (e.g.
+    ``lambda f: seeding.rng(seed, tile_key, "plants", f)``); ``keep(x, y)`` filters anchors
+    (e.g. to the tile core).  Returns a DataFrame with :data:`PLANT_COLUMNS`.
+    """
+    ids = np.asarray(field_ids)
+    H, W = ids.shape
+    by_field: dict[int, list] = {}
+    for fid, kind, s in layout.strands:
+        if kind == "dense":
+            by_field.setdefault(int(fid), []).append(s)
+    parts = []
+    summ = layout.summary.set_index("field_id") if len(layout.summary) else None
+    for fid, strands in sorted(by_field.items()):
+        sub = subcategory.get(fid)
+        if sub is None or sub not in crop_table:
+            continue
+        crop = crop_table[sub]
+        k = int(summ.loc[fid, "rows_per_strand"]) if summ is not None and fid in summ.index else 1
+        fm_full = ids == fid
+        r0, r1, c0, c1 = _bbox(fm_full, 4, (H, W))
+        off = np.array([c0, r0], float)
+        vit = None if vitality is None else vitality[r0:r1, c0:c1]
+        dm = None if dem is None else dem[r0:r1, c0:c1]
+        tr = transform * Affine.translation(c0, r0)
+        df = place_plants([s - off for s in strands], fm_full[r0:r1, c0:c1], crop, pixel_size, k, vit,
+                          rng_for(fid), tr, fid, dm, keep)
+        if len(df):
+            parts.append(df)
+    if not parts:
+        return pd.DataFrame({c: pd.Series(dtype="float64") for c in PLANT_COLUMNS})
+    return pd.concat(parts, ignore_index=True)
