@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import importlib
 
-from dagster import AssetSelection, Definitions, define_asset_job, multiprocess_executor
+from dagster import AssetSelection, Backoff, Definitions, RetryPolicy, define_asset_job, multiprocess_executor
 
 from resources import FarmArtifactIOManager, RegionCatalog
 
@@ -44,12 +44,17 @@ def _tile_asset_keys():
 
 TILE_ASSET_KEYS = _tile_asset_keys()
 
+#: transient storage errors (network filesystems, object stores) are retried; a permanent
+#: failure fails this tile's run only: every tile is its own run, so neighbours go on.
+TILE_RETRY_POLICY = RetryPolicy(max_retries=2, delay=0.5, backoff=Backoff.EXPONENTIAL)
+
 farm_tile_job = define_asset_job(
     TILE_JOB_NAME,
     selection=AssetSelection.assets(*TILE_ASSET_KEYS),
     partitions_def=tiles_partitions,
     description="Materialise every stage of one tile (select the tile as the partition).",
     tags={"farm/kind": "tile"},
+    op_retry_policy=TILE_RETRY_POLICY,
 )
 
 RESOURCES = {
@@ -57,13 +62,19 @@ RESOURCES = {
     "io_manager": FarmArtifactIOManager(),
 }
 
-defs = Definitions(
-    assets=ASSETS,
-    asset_checks=CHECKS,
-    jobs=[farm_tile_job, *JOBS],
-    sensors=SENSORS,
-    schedules=SCHEDULES,
-    resources=RESOURCES,
-    # two cores: never run more than two steps of a run at once
-    executor=multiprocess_executor.configured({"max_concurrent": 2}),
-)
+
+def build_defs(**resources) -> Definitions:
+    """The code location's Definitions, with any resource replaced (tests, benchmarks)."""
+    return Definitions(
+        assets=ASSETS,
+        asset_checks=CHECKS,
+        jobs=[farm_tile_job, *JOBS],
+        sensors=SENSORS,
+        schedules=SCHEDULES,
+        resources={**RESOURCES, **resources},
+        # two cores: never run more than two steps of a run at once
+        executor=multiprocess_executor.configured({"max_concurrent": 2}),
+    )
+
+
+defs = build_defs()

@@ -64,6 +64,29 @@ def render_truth_overlay(scene: synth.SynthScene) -> np.ndarray:
     return img
 
 
+def crop_gallery(scene: synth.SynthScene, size: int = 120, zoom: int = 3) -> np.ndarray:
+    """A 1:zoom close-up of the centre of one field per (crop, row kind), labelled."""
+    tiles = []
+    f = scene.fields
+    for crop in synth.CROPS:
+        row = []
+        for kind in synth.ROW_KINDS:
+            sel = f[(f.crop == crop) & (f.row_kind == kind)]
+            tile = np.zeros((size * zoom, size * zoom, 3), np.uint8)
+            if len(sel):
+                fid = int(sel.field_id.iloc[int(np.argmax(sel.geometry.area.values))])
+                rr, cc = np.nonzero(scene.field_id_map == fid)
+                r0 = int(np.clip(np.median(rr) - size // 2, 0, scene.shape[0] - size))
+                c0 = int(np.clip(np.median(cc) - size // 2, 0, scene.shape[1] - size))
+                tile = cv2.resize(scene.rgb[r0:r0 + size, c0:c0 + size], None, fx=zoom, fy=zoom,
+                                  interpolation=cv2.INTER_NEAREST)
+            tile = np.ascontiguousarray(tile)
+            cv2.putText(tile, f"{crop}/{kind}", (4, 16), cv2.FONT_HERSHEY_SIMPLEX, 0.5, (255, 255, 255), 1)
+            row.append(tile)
+        tiles.append(np.concatenate(row, 1))
+    return np.concatenate(tiles, 0)
+
+
 def save_previews(scene: synth.SynthScene, out: Path) -> list[Path]:
     out.mkdir(parents=True, exist_ok=True)
     cm_lut = np.array([[110, 150, 80], [230, 200, 60], [20, 90, 20], [128, 128, 128]], np.uint8)
@@ -82,6 +105,7 @@ def save_previews(scene: synth.SynthScene, out: Path) -> list[Path]:
     H, W = scene.rgb.shape[:2]
     c0, r0 = W // 2 - 256, H // 2 - 256
     imgs["image_crop"] = scene.rgb[max(r0, 0):r0 + 512, max(c0, 0):c0 + 512]
+    imgs["crop_gallery"] = crop_gallery(scene)
     paths = []
     for k, v in imgs.items():
         p = out / f"synth_{k}.png"

@@ -487,16 +487,24 @@ def synthetic_scenes(seeds: Sequence[int], size_m: float = 384.0, pixel_size: fl
     return out
 
 
-def scene_samples(scene: dict, segment_params=None, min_purity: float = 0.6):
-    """Propose regions on a scene and return (X, y, w) of its labelled regions."""
+#: Proposer settings whose regions are used as training samples: the default and a finer
+#: over-segmentation (more, smaller regions; the classifier must handle both).
+TRAIN_SEGMENT_VARIANTS = (None, {"merge_threshold": 0.6})
+
+
+def scene_samples(scene: dict, variants=TRAIN_SEGMENT_VARIANTS, min_purity: float = 0.6) -> list:
+    """Propose regions on a scene (once per variant); return [(X, y, w), ...] of its labelled regions."""
     from .segment import propose_regions
 
-    labels = propose_regions(scene["rgb"], None, scene["pixel_size"], segment_params)
-    ids, X = region_descriptors(scene["rgb"], labels, scene["pixel_size"])
-    y = region_truth(labels, scene["truth"], ids, min_purity)
-    area = np.bincount(labels.ravel(), minlength=int(ids.max(initial=0)) + 1)[ids] * scene["pixel_size"] ** 2
-    keep = y >= 0
-    return X[keep], y[keep], np.sqrt(area[keep]).astype(np.float32)
+    out = []
+    for params in variants:
+        labels = propose_regions(scene["rgb"], None, scene["pixel_size"], params)
+        ids, X = region_descriptors(scene["rgb"], labels, scene["pixel_size"])
+        y = region_truth(labels, scene["truth"], ids, min_purity)
+        area = np.bincount(labels.ravel(), minlength=int(ids.max(initial=0)) + 1)[ids] * scene["pixel_size"] ** 2
+        keep = y >= 0
+        out.append((X[keep], y[keep], np.sqrt(area[keep]).astype(np.float32)))
+    return out
 
 
 def _accuracy(model, X, y, w):
@@ -527,21 +535,19 @@ def train_command(argv: Sequence[str] | None = None) -> dict:
     names = list(samples)
 
     def stack(keys):
-        X = np.concatenate([samples[k][0] for k in keys])
-        y = np.concatenate([samples[k][1] for k in keys])
-        w = np.concatenate([samples[k][2] for k in keys])
-        return X, y, w
+        parts = [v for k in keys for v in samples[k]]
+        return tuple(np.concatenate([p[i] for p in parts]) for i in range(3))
 
-    report: dict[str, Any] = {"n_regions": {k: int(len(samples[k][1])) for k in names}}
+    report: dict[str, Any] = {"n_regions": {k: int(sum(len(v[1]) for v in samples[k])) for k in names}}
     held = {}
     for sc in naip:  # leave-one-NAIP-scene-out
         train_keys = [k for k in names if k != sc["name"]]
         m = fit_classifier(*stack(train_keys), seed=args.seed, epochs=args.epochs)
-        acc, wacc = _accuracy(m, *samples[sc["name"]])
+        acc, wacc = _accuracy(m, *samples[sc["name"]][0])  # default proposer regions
         held[sc["name"]] = {"accuracy": round(acc, 4), "area_weighted_accuracy": round(wacc, 4)}
     if seeds:  # a held-out synthetic farm, unseen in training
         test = synthetic_scenes([max(seeds) + 101])[0]
-        Xs, ys, ws = scene_samples(test)
+        Xs, ys, ws = scene_samples(test, variants=(None,))[0]
         m = fit_classifier(*stack(names), seed=args.seed, epochs=args.epochs)
         acc, wacc = _accuracy(m, Xs, ys, ws)
         held[test["name"] + "_heldout"] = {"accuracy": round(acc, 4), "area_weighted_accuracy": round(wacc, 4)}

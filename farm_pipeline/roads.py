@@ -78,8 +78,10 @@ class RoadParams:
         Images finer than this are downsampled to it for road extraction.
     hint_widths_m, hint_length_m, hint_orientations
         Strip widths, strip length and number of orientations of the classical hint detector.
-    hint_threshold : float
-        Threshold on the detector's contrast-to-texture ratio.
+    hint_polarity : str
+        ``'bright'`` (roads lighter than both sides) or ``'both'`` (colour difference).
+    hint_threshold, hint_low_threshold : float
+        Hysteresis thresholds on the detector's contrast-to-texture ratio.
     hint_min_length_m : float
         Hint components whose centre line is shorter than this are dropped.
     hint_model_path : str or None
@@ -110,6 +112,8 @@ class RoadParams:
         Length of the rays cast from segment ends.
     ray_cone_deg : float
         Largest angle between a ray and the direction to another road's end it may join.
+    max_turn_deg : float
+        Largest change of direction an end-to-end merge may introduce.
     junction_end_m : float
         A ray hit closer than this to the hit road's end counts as meeting that end.
     curve_step_m : float
@@ -126,10 +130,12 @@ class RoadParams:
 
     work_pixel_m: float = 1.0
     hint_widths_m: Sequence[float] = (4.0, 8.0)
-    hint_length_m: float = 30.0
+    hint_length_m: float = 50.0
     hint_orientations: int = 12
-    hint_threshold: float = 1.2
-    hint_min_length_m: float = 40.0
+    hint_polarity: str = "bright"
+    hint_threshold: float = 0.8
+    hint_low_threshold: float = 0.4
+    hint_min_length_m: float = 80.0
     hint_model_path: str | None = None
     hint_model_backbone: str = "resnet34"
     hint_model_threshold: float = 0.5
@@ -138,12 +144,13 @@ class RoadParams:
     simplify_m: float = 1.5
     min_segment_m: float = 6.0
     cluster_angle_deg: float = 5.0
-    cluster_distance_m: float = 3.0
+    cluster_distance_m: float = 5.0
     cluster_gap_m: float = 12.0
     hint_support: float = 0.6
     merge_angle_deg: float = 5.0
     ray_length_m: float = 40.0
     ray_cone_deg: float = 35.0
+    max_turn_deg: float = 75.0
     junction_end_m: float = 5.0
     curve_step_m: float = 3.0
     min_road_m: float = 30.0
@@ -168,6 +175,8 @@ class RoadParams:
             raise ConfigError("roads.hint_support", f"must be in [0, 1], got {self.hint_support}")
         if self.hint_orientations < 4:
             raise ConfigError("roads.hint_orientations", "need at least 4 orientations")
+        if self.hint_polarity not in ("bright", "both"):
+            raise ConfigError("roads.hint_polarity", f"must be 'bright' or 'both', got {self.hint_polarity!r}")
         if self.hint_model_backbone not in ("resnet34", "resnet50", "resnet101"):
             raise ConfigError("roads.hint_model_backbone", f"unknown backbone {self.hint_model_backbone!r}")
         return self
@@ -361,17 +370,20 @@ def classical_road_hints(rgb: np.ndarray, mask: np.ndarray, pixel_size: float,
                          params: RoadParams | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Classical road-hint strength: an oriented homogeneous-strip detector (section 6.2 line 7).
 
-    For each orientation ``theta`` and strip width ``w`` the mean colour (CIE Lab, chroma
-    weighted x1.5) of a centre strip of length ``hint_length_m`` is compared with the two
-    flanking strips of the same size; the response is::
+    For each orientation ``theta`` and strip width ``w`` the mean lightness (CIE L*) ``C`` of
+    a centre strip of length ``hint_length_m`` is compared with the two flanking strips
+    ``F_l, F_r`` of the same size.  With ``hint_polarity='bright'`` (default: paved and gravel
+    roads are lighter than the vegetation and soil beside them; tuned on the DeepGlobe road
+    samples, where mapped roads are ~15-40 L* levels lighter than the scene median)::
 
-        R = sqrt(min(|C - F_left|^2, |C - F_right|^2)) / (sigma_C + 4)  if C is lighter (or
-            darker) than both flanks, else 0
+        R = min(C - F_l, C - F_r) / (sigma_C + 4)
 
-    where ``sigma_C`` is the colour standard deviation inside the centre strip (roads are
-    long, homogeneous and differ from both sides; field texture and buildings are not
-    homogeneous along a strip).  The maximum over orientations and widths is the hint
-    strength; pixels outside ``mask`` get 0.
+    where ``sigma_C`` is the standard deviation of L* inside the centre strip: roads are
+    long, homogeneous strips that differ from both sides, whereas crop rows, bunds along
+    textured fields and buildings are not homogeneous along a 30-50 m strip.  With
+    ``'both'`` the colour (L*, 1.5 a*, 1.5 b*) distance to the nearer flank is used for roads
+    of either polarity.  The maximum over orientations and widths is the hint strength;
+    pixels outside ``mask`` get 0.
 
     Returns
     -------
@@ -381,11 +393,15 @@ def classical_road_hints(rgb: np.ndarray, mask: np.ndarray, pixel_size: float,
     params = params or RoadParams()
     rgb = np.asarray(rgb)[..., :3]
     lab = cv2.cvtColor(np.ascontiguousarray(rgb.astype(np.uint8)), cv2.COLOR_RGB2LAB).astype(np.float32)
-    chans = [lab[..., 0], (lab[..., 1] - 128) * 1.5, (lab[..., 2] - 128) * 1.5]
+    if params.hint_polarity == "bright":
+        chans = [lab[..., 0]]
+    else:
+        chans = [lab[..., 0], (lab[..., 1] - 128) * 1.5, (lab[..., 2] - 128) * 1.5]
     sq = [c * c for c in chans]
-    best = np.zeros(rgb.shape[:2], np.float32)
-    bang = np.zeros_like(best)
+    best = np.full(rgb.shape[:2], -np.inf, np.float32)
+    bang = np.zeros(rgb.shape[:2], np.float32)
     n = int(params.hint_orientations)
+    bt = cv2.BORDER_REFLECT
     for wm in params.hint_widths_m:
         w = max(1.5, wm / pixel_size)
         ln = max(3.0, params.hint_length_m / pixel_size)
@@ -394,46 +410,58 @@ def classical_road_hints(rgb: np.ndarray, mask: np.ndarray, pixel_size: float,
             kc = _strip_kernel(th, ln, w, 0.0)
             kl = _strip_kernel(th, ln, w, w)
             kr = _strip_kernel(th, ln, w, -w)
-            dl = np.zeros_like(best)
-            dr = np.zeros_like(best)
-            var = np.zeros_like(best)
-            same = None
-            for ci, (ch, ch2) in enumerate(zip(chans, sq)):
-                c = cv2.filter2D(ch, -1, kc, borderType=cv2.BORDER_REFLECT)
-                a = cv2.filter2D(ch, -1, kl, borderType=cv2.BORDER_REFLECT)
-                b = cv2.filter2D(ch, -1, kr, borderType=cv2.BORDER_REFLECT)
-                c2 = cv2.filter2D(ch2, -1, kc, borderType=cv2.BORDER_REFLECT)
-                dl += (c - a) ** 2
-                dr += (c - b) ** 2
-                var += np.maximum(c2 - c * c, 0)
-                if ci == 0:
-                    same = ((c - a) * (c - b)) > 0
-            r = np.sqrt(np.minimum(dl, dr)) / (np.sqrt(var) + 4.0) * same
+            var = np.zeros(rgb.shape[:2], np.float32)
+            if params.hint_polarity == "bright":
+                L = chans[0]
+                c = cv2.filter2D(L, -1, kc, borderType=bt)
+                a = cv2.filter2D(L, -1, kl, borderType=bt)
+                b = cv2.filter2D(L, -1, kr, borderType=bt)
+                var = np.maximum(cv2.filter2D(sq[0], -1, kc, borderType=bt) - c * c, 0)
+                contrast = np.minimum(c - a, c - b)
+            else:
+                dl = np.zeros_like(var)
+                dr = np.zeros_like(var)
+                same = None
+                for ci, (ch, ch2) in enumerate(zip(chans, sq)):
+                    c = cv2.filter2D(ch, -1, kc, borderType=bt)
+                    a = cv2.filter2D(ch, -1, kl, borderType=bt)
+                    b = cv2.filter2D(ch, -1, kr, borderType=bt)
+                    var += np.maximum(cv2.filter2D(ch2, -1, kc, borderType=bt) - c * c, 0)
+                    dl += (c - a) ** 2
+                    dr += (c - b) ** 2
+                    if ci == 0:
+                        same = ((c - a) * (c - b)) > 0
+                contrast = np.sqrt(np.minimum(dl, dr)) * same
+            r = contrast / (np.sqrt(var) + 4.0)
             upd = r > best
             best[upd] = r[upd]
             bang[upd] = th
+    best = np.maximum(best, 0)
     m = np.asarray(mask, bool)
     best[~m] = 0
     return best, bang
 
 
 def hint_mask_from_strength(strength: np.ndarray, threshold: float, pixel_size: float,
-                            min_length_m: float, mask: np.ndarray | None = None) -> np.ndarray:
-    """Binary hint mask: ``strength > threshold``, thinned to ridges of the strength, cleaned.
+                            min_length_m: float, mask: np.ndarray | None = None,
+                            low_threshold: float | None = None) -> np.ndarray:
+    """Binary hint mask from a strength map by hysteresis thresholding, cleaned by length.
 
-    Pixels are kept where the strength exceeds the threshold and is a ridge (maximum across
-    the strip within +-1 px after light smoothing); components whose skeleton length is
-    below ``min_length_m`` are removed; the rest is dilated by 1 px.
+    Pixels above ``threshold`` seed the mask, which grows through connected pixels above
+    ``low_threshold`` (Canny-style hysteresis, so a road's weaker stretches stay attached);
+    components whose skeleton is shorter than ``min_length_m`` are removed.
     """
+    from skimage.filters import apply_hysteresis_threshold
+    from skimage.morphology import skeletonize
+
     s = cv2.GaussianBlur(np.asarray(strength, np.float32), (0, 0), 1.0)
-    m = s > threshold
+    lo = threshold if low_threshold is None else min(low_threshold, threshold)
+    m = apply_hysteresis_threshold(s, lo, threshold)
     if mask is not None:
         m &= np.asarray(mask, bool)
     if not m.any():
         return m
     m = cv2.morphologyEx(m.astype(np.uint8), cv2.MORPH_CLOSE, np.ones((3, 3), np.uint8)).astype(bool)
-    from skimage.morphology import skeletonize
-
     sk = skeletonize(m)
     n, lab = cv2.connectedComponents(m.astype(np.uint8), connectivity=8)
     if n <= 1:
@@ -774,85 +802,101 @@ def merge_network(segments: np.ndarray, params: RoadParams, pixel_size: float,
     stats = {"junctions": 0, "linear_merges": 0, "curvy_merges": 0, "iterations": 0}
     for _it in range(params.max_iterations):
         stats["iterations"] = _it + 1
-        E, owner, pos = net.edges_array()
-        if len(E) == 0:
+        actions = _candidate_actions(net, R, end_tol, cone, math.radians(params.max_turn_deg))
+        if not actions:
             break
-        best = None  # (distance, action tuple)
-        ends = [(rid, e) for rid in sorted(net.roads, key=lambda r: -net.length(r)) for e in (0, 1)
-                if (rid, e) not in net.closed]
-        for rid, e in ends:
-            p, d = net.end(rid, e)
-            # (a) junction: ray hits the interior of another road
-            t, s = _ray_hits(p, d, E, R)
-            t[owner == rid] = np.inf
-            # an end lying (almost) on another road snaps onto it
-            a, v = E[:, :2], E[:, 2:] - E[:, :2]
-            vv = np.maximum((v * v).sum(1), 1e-12)
-            ss = np.clip(((p - a) * v).sum(1) / vv, 0, 1)
-            dist = np.hypot(*(a + ss[:, None] * v - p).T)
-            snap = (dist <= max(1.0, 0.5 * end_tol)) & (owner != rid)
-            for k in np.flatnonzero(np.isfinite(t) | snap):
-                if np.isfinite(t[k]):
-                    hit, dd, sk = p + t[k] * d, float(t[k]), float(s[k])
-                else:
-                    hit, dd, sk = a[k] + ss[k] * v[k], float(dist[k]), float(ss[k])
-                ob = int(owner[k])
+        touched: set[int] = set()
+        applied = 0
+        for dist_, act in sorted(actions, key=lambda x: (x[0], x[1][1], x[1][2])):
+            involved = {act[1], act[3]}
+            if involved & touched or any(r not in net.roads for r in involved):
+                continue
+            touched |= involved
+            if act[0] == "junction":
+                _, rid, e, ob, k, hit = act
+                jn = net.add_node(hit, JUNCTION, None)
                 ids_b = net.roads[ob]
-                p_first, p_last = net.xy[ids_b[0]], net.xy[ids_b[-1]]
-                near_end = None
-                if np.hypot(*(hit - p_first)) <= end_tol and (ob, 0) not in net.closed:
-                    near_end = 0
-                elif np.hypot(*(hit - p_last)) <= end_tol and (ob, 1) not in net.closed:
-                    near_end = 1
-                if near_end is not None:
-                    act = ("end", rid, e, ob, near_end)
+                a_, b_ = net.xy[ids_b[k]], net.xy[ids_b[k + 1]]
+                net.tan[jn] = (b_ - a_) / max(np.hypot(*(b_ - a_)), 1e-9)
+                ids_b.insert(k + 1, jn)
+                ids = net.roads[rid]
+                if e == 0:
+                    ids.insert(0, jn)
                 else:
-                    act = ("junction", rid, e, ob, int(pos[k]), hit, sk)
-                if best is None or dd < best[0]:
-                    best = (dd, act)
-            # (b) meeting another road's end
-            for rid2, e2 in ends:
-                if rid2 == rid:
-                    continue
-                q, dq = net.end(rid2, e2)
-                gap = q - p
-                dist_pq = float(np.hypot(*gap))
-                if dist_pq > R or (best is not None and dist_pq >= best[0]):
-                    continue
-                if dist_pq < 1e-6:
-                    ok = True
-                else:
-                    g = gap / dist_pq
-                    facing = (math.acos(np.clip(g @ d, -1, 1)) <= cone and
-                              math.acos(np.clip(-g @ dq, -1, 1)) <= cone)
-                    tt, uu = _ray_ray(p, d, q, dq)
-                    crossing = 0 < tt <= R and 0 < uu <= R
-                    ok = facing or crossing
-                if ok:
-                    best = (dist_pq, ("end", rid, e, rid2, e2))
-        if best is None:
-            break
-        act = best[1]
-        if act[0] == "junction":
-            _, rid, e, ob, k, hit, sk = act
-            jn = net.add_node(hit, JUNCTION, None)
-            ids_b = net.roads[ob]
-            # insert into the hit road between ids_b[k] and ids_b[k+1]
-            a_, b_ = net.xy[ids_b[k]], net.xy[ids_b[k + 1]]
-            tb = (b_ - a_) / max(np.hypot(*(b_ - a_)), 1e-9)
-            net.tan[jn] = tb
-            ids_b.insert(k + 1, jn)
-            ids = net.roads[rid]
-            if e == 0:
-                ids.insert(0, jn)
+                    ids.append(jn)
+                net.closed.add((rid, e))
+                stats["junctions"] += 1
             else:
-                ids.append(jn)
-            net.closed.add((rid, e))
-            stats["junctions"] += 1
-        else:
-            _, rid, e, rid2, e2 = act
-            _join_ends(net, rid, e, rid2, e2, merge_tol, step, stats)
+                _, rid, e, rid2, e2 = act
+                new_rid = _join_ends(net, rid, e, rid2, e2, merge_tol, step, stats)
+                touched.add(new_rid)
+            applied += 1
+        if applied == 0:
+            break
     return net, stats
+
+
+def _candidate_actions(net: _Net, R: float, end_tol: float, cone: float, max_turn: float):
+    """For every open end, its nearest merge event (junction or end-to-end), vectorised."""
+    E, owner, pos = net.edges_array()
+    ends = [(rid, e) for rid in sorted(net.roads) for e in (0, 1) if (rid, e) not in net.closed]
+    if not ends or len(E) == 0:
+        return []
+    P = np.zeros((len(ends), 2))
+    D = np.zeros((len(ends), 2))
+    for i, (rid, e) in enumerate(ends):
+        P[i], D[i] = net.end(rid, e)
+    end_rid = np.asarray([r for r, _ in ends])
+    a, v = E[:, :2], E[:, 2:] - E[:, :2]
+    vv = np.maximum((v * v).sum(1), 1e-12)
+    # end node positions of each road, for "hit near an end" tests
+    first = {rid: net.xy[ids[0]] for rid, ids in net.roads.items()}
+    last = {rid: net.xy[ids[-1]] for rid, ids in net.roads.items()}
+    cos_cone = math.cos(cone)
+    actions = []
+    for i, (rid, e) in enumerate(ends):
+        p, d = P[i], D[i]
+        best = None
+        # (a) ray hits another road (or the end lies on it)
+        t, s = _ray_hits(p, d, E, R)
+        ss = np.clip(((p - a) * v).sum(1) / vv, 0, 1)
+        dist = np.hypot(*(a + ss[:, None] * v - p).T)
+        snap = dist <= max(1.0, 0.5 * end_tol)
+        other = owner != rid
+        cost = np.where(other & snap, dist, np.where(other, t, np.inf))
+        k = int(np.argmin(cost)) if len(cost) else -1
+        if k >= 0 and np.isfinite(cost[k]):
+            hit = (a[k] + ss[k] * v[k]) if snap[k] else p + t[k] * d
+            ob = int(owner[k])
+            if np.hypot(*(hit - first[ob])) <= end_tol and (ob, 0) not in net.closed:
+                best = (float(cost[k]), ("end", rid, e, ob, 0))
+            elif np.hypot(*(hit - last[ob])) <= end_tol and (ob, 1) not in net.closed:
+                best = (float(cost[k]), ("end", rid, e, ob, 1))
+            elif (np.hypot(*(hit - first[ob])) > 1e-6 and np.hypot(*(hit - last[ob])) > 1e-6):
+                best = (float(cost[k]), ("junction", rid, e, ob, int(pos[k]), hit))
+        # (b) another road's end in reach whose ray meets this one (or that faces it)
+        G = P - p
+        gd = np.hypot(G[:, 0], G[:, 1])
+        ok = (end_rid != rid) & (gd <= R)
+        if best is not None:
+            ok &= gd < best[0]
+        if ok.any():
+            idx = np.flatnonzero(ok)
+            g = G[idx] / np.maximum(gd[idx, None], 1e-9)
+            facing = ((g @ d) >= cos_cone) & ((-(g * D[idx]).sum(1)) >= cos_cone)
+            den = d[0] * D[idx, 1] - d[1] * D[idx, 0]
+            with np.errstate(divide="ignore", invalid="ignore"):
+                tt = (G[idx, 0] * D[idx, 1] - G[idx, 1] * D[idx, 0]) / den
+                uu = (G[idx, 0] * d[1] - G[idx, 1] * d[0]) / den
+            crossing = (np.abs(den) > 1e-9) & (tt > 0) & (tt <= R) & (uu > 0) & (uu <= R)
+            turn_ok = (-(D[idx] @ d)) >= math.cos(max_turn)
+            good = ((facing | crossing) & turn_ok) | (gd[idx] < 1e-6)
+            if good.any():
+                j = idx[good][np.argmin(gd[idx][good])]
+                best = (float(gd[j]), ("end", rid, e, int(end_rid[j]), ends[j][1]))
+        if best is not None:
+            actions.append(best)
+    return actions
 
 
 def _straight_run(net: _Net, ids: list[int], tol_px: float = 1.5) -> list[int]:
@@ -875,7 +919,7 @@ def _join_ends(net: _Net, rid: int, e: int, rid2: int, e2: int, merge_tol: float
     _, da = net.end(rid, e)
     _, db = net.end(rid2, e2)
     # direction difference between the two end segments, as lines
-    diff = math.acos(np.clip(abs(float(da @ (-db))), 0, 1)) if True else 0.0
+    diff = math.acos(np.clip(abs(float(da @ (-db))), 0, 1))
     same_sense = float(da @ (-db)) > 0
     p, q = net.xy[A[-1]], net.xy[B[0]]
     gap = float(np.hypot(*(q - p)))
@@ -915,6 +959,7 @@ def _join_ends(net: _Net, rid: int, e: int, rid2: int, e2: int, merge_tol: float
         net.closed.add((nid, 0))
     if b_other_closed:
         net.closed.add((nid, 1))
+    return nid
 
 
 # ============================================================================ output
@@ -1167,7 +1212,8 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
         info["hint_source"] = "deeplabv3plus"
     else:
         strength, _ = classical_road_hints(img, bgw, wpx, params)
-        hint = hint_mask_from_strength(strength, params.hint_threshold, wpx, params.hint_min_length_m, bgw)
+        hint = hint_mask_from_strength(strength, params.hint_threshold, wpx, params.hint_min_length_m, bgw,
+                                       low_threshold=params.hint_low_threshold)
         info["hint_source"] = "classical"
     if user_px:
         hint |= _rasterise_polylines(bgw.shape, user_px, params.hint_polyline_width_m / wpx)
@@ -1178,7 +1224,7 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
     t0 = time.perf_counter()
     from .trees import skeleton_polylines
 
-    zone_r = max(2, int(round((params.cluster_distance_m + 2.0) / wpx)))
+    zone_r = max(1, int(round(1.0 / wpx)))
     zone = cv2.dilate(hint.astype(np.uint8), cv2.getStructuringElement(cv2.MORPH_ELLIPSE,
                                                                          (2 * zone_r + 1, 2 * zone_r + 1))).astype(bool)
     zone &= bgw | hint

@@ -59,6 +59,7 @@ __all__ = [
     "enu_to_ecef_matrix",
     "DEFAULT_LONLAT",
     "PLANT_SPACING_M",
+    "MAX_CROWN_RADIUS_M",
     "row_instances_for_fields",
 ]
 
@@ -71,6 +72,10 @@ _ARRAY_BUFFER, _ELEMENT_ARRAY_BUFFER = 34962, 34963
 #: where a region in a local metric CRS (no geodetic meaning) is put on the globe:
 #: (longitude, latitude) in degrees, height 0 - on the equator at the prime meridian.
 DEFAULT_LONLAT = (0.0, 0.0)
+
+#: trees' crown radii are clipped to this, so contents overhang their tile by less than the
+#: tileset's default horizontal margin
+MAX_CROWN_RADIUS_M = 25.0
 
 _ROAD_ASPHALT = (0.33, 0.33, 0.33)
 _ROAD_GRAVEL = (0.62, 0.57, 0.47)
@@ -226,7 +231,7 @@ def tree_instance_groups(tree_points, terrain: TerrainMesh, origin, bounds=None,
     cols = tree_points.columns
     r = _column(tree_points, "crown_radius" if "crown_radius" in cols else "crown_radius_m", 3.0, n)
     h = _column(tree_points, "height" if "height" in cols else "height_m", 8.0, n)
-    r = np.clip(r, 0.2, 60.0)
+    r = np.clip(r, 0.2, MAX_CROWN_RADIUS_M)
     h = np.clip(h, 0.5, 120.0)
     g = rng(seed, tile_key, "trees")
     shape_seed = g.integers(0, 1 << 30, n)
@@ -803,6 +808,7 @@ def region_tileset(
     height_range: tuple[float, float] = (-500.0, 9000.0),
     default_lonlat: tuple[float, float] = DEFAULT_LONLAT,
     leaf_geometric_error: float = 0.0,
+    margin_m: float = 32.0,
 ) -> dict:
     """OGC 3D Tiles 1.1 ``tileset.json`` of a region from its tile keys and core bounds only.
 
@@ -821,6 +827,10 @@ def region_tileset(
         default covers every terrain on Earth.
     leaf_geometric_error : float
         Geometric error of the leaves (full detail).
+    margin_m : float
+        Horizontal margin of the boxes around the core bounds: plants and tree crowns
+        anchored in the core overhang it (crown radii are clipped to
+        ``MAX_CROWN_RADIUS_M`` < the default margin).
 
     Returns
     -------
@@ -831,6 +841,8 @@ def region_tileset(
         3D Tiles: x east, y north, z up from the tile origin) into the root frame.
     """
     recs = _tile_records(tiles)
+    if not margin_m >= 0:
+        raise ConfigError("margin_m", f"must be >= 0, got {margin_m}")
     zmin, zmax = (float(v) for v in height_range)
     if not zmax > zmin:
         raise ConfigError("height_range", f"needs max > min, got {height_range}")
@@ -870,8 +882,9 @@ def region_tileset(
         else:
             m = np.eye(4)
             m[0, 3], m[1, 3] = b[0] - rx0, b[1] - ry0
-        box = _box(w / 2, h / 2, (zmin + zmax) / 2, w / 2, h / 2, (zmax - zmin) / 2)
-        corners = np.array([[x, y, z, 1.0] for x in (0, w) for y in (0, h) for z in (zmin, zmax)])
+        box = _box(w / 2, h / 2, (zmin + zmax) / 2, w / 2 + margin_m, h / 2 + margin_m, (zmax - zmin) / 2)
+        corners = np.array([[x, y, z, 1.0] for x in (-margin_m, w + margin_m) for y in (-margin_m, h + margin_m)
+                            for z in (zmin, zmax)])
         cr = (m @ corners.T).T[:, :3]
         node = {"boundingVolume": {"box": box}, "geometricError": float(leaf_geometric_error),
                 "content": {"uri": content_uri.format(key=key)},

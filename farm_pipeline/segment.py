@@ -492,23 +492,46 @@ def masks_to_labels(
     return relabel_sequential(fill_unassigned(lab, valid, min_pixels))
 
 
+_SAM_EMBED_DIM = {"vit_b": 768, "vit_l": 1024, "vit_h": 1280}
+
+
 def _load_sam(checkpoint: str | Path, model_type: str):
+    """Build a SAM of ``model_type`` and load a local checkpoint, with clear errors.
+
+    The state dict is read first (``torch.load(weights_only=True)``) and its image-encoder
+    width checked against ``model_type``, so a wrong file fails fast, before the (large)
+    model is built.
+    """
     if model_type not in SAM_MODEL_TYPES:
         raise ConfigError("sam_model_type", f"unknown SAM model type {model_type!r}; use one of {SAM_MODEL_TYPES}")
     path = Path(checkpoint)
     if not path.is_file():
         raise InputError(path, "SAM checkpoint file does not exist (configure resources.models.sam_checkpoint)")
+    import torch
+
+    try:
+        sd = torch.load(str(path), map_location="cpu", weights_only=True)
+    except Exception as e:  # unpickling garbage, truncated files, ...
+        raise InputError(path, f"cannot read SAM checkpoint: {type(e).__name__}: {str(e)[:200]}") from None
+    key = "image_encoder.patch_embed.proj.weight"
+    if not isinstance(sd, dict) or key not in sd:
+        raise InputError(path, "file is not a segment-anything SAM checkpoint (no image encoder weights)")
+    dim = int(sd[key].shape[0])
+    if dim != _SAM_EMBED_DIM[model_type]:
+        other = [k for k, v in _SAM_EMBED_DIM.items() if v == dim]
+        hint = f" (looks like {other[0]})" if other else ""
+        raise InputError(path, f"checkpoint does not hold a SAM {model_type} model: encoder width {dim}{hint}")
     try:
         from segment_anything import sam_model_registry
     except ImportError as e:  # pragma: no cover - dependency is pinned
         raise ConfigError("segment_anything", f"package not importable: {e}") from None
+    model = sam_model_registry[model_type](checkpoint=None)
     try:
-        return sam_model_registry[model_type](checkpoint=str(path))
+        model.load_state_dict(sd)
     except RuntimeError as e:
         msg = str(e).splitlines()[0][:200]
         raise InputError(path, f"checkpoint does not hold a SAM {model_type} model ({msg})") from None
-    except Exception as e:  # unpickling garbage, truncated files, ...
-        raise InputError(path, f"cannot read SAM checkpoint: {type(e).__name__}: {str(e)[:200]}") from None
+    return model
 
 
 def sam_regions(

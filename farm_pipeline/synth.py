@@ -39,6 +39,7 @@ from __future__ import annotations
 
 import math
 import os
+import re
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
@@ -94,19 +95,22 @@ SUN_ELEVATION_DEG = 50.0
 # Row spacings are "visible" spacings: at 0.5 m pixels rows closer than 3 px cannot be
 # resolved, so the generator uses max(spacing, 3 * pixel_size).
 _CROP_STYLE = {
-    "soybean": dict(spacing=(1.5, 2.2), cover=(0.55, 0.75), healthy=(64, 116, 46),
-                    weak=(150, 146, 84), soil=(128, 106, 84), nir=(110, 215), contrast=1.0),
-    "corn": dict(spacing=(2.0, 3.0), cover=(0.55, 0.8), healthy=(46, 86, 38),
-                 weak=(126, 128, 70), soil=(118, 98, 78), nir=(100, 200), contrast=1.0),
-    "sugarcane": dict(spacing=(2.5, 3.5), cover=(0.7, 0.9), healthy=(66, 108, 68),
-                      weak=(132, 134, 88), soil=(124, 104, 86), nir=(105, 205), contrast=0.9),
-    "wheat": dict(spacing=(2.0, 3.0), cover=(0.7, 0.85), healthy=(128, 140, 72),
+    "soybean": dict(spacing=(1.5, 2.2), cover=(0.45, 0.65), healthy=(64, 116, 46),
+                    weak=(150, 146, 84), soil=(128, 106, 84), nir=(130, 230), contrast=1.0),
+    "corn": dict(spacing=(2.0, 3.0), cover=(0.5, 0.7), healthy=(46, 86, 38),
+                 weak=(126, 128, 70), soil=(118, 98, 78), nir=(120, 220), contrast=1.0),
+    "sugarcane": dict(spacing=(2.5, 3.5), cover=(0.55, 0.72), healthy=(62, 104, 66),
+                      weak=(132, 134, 88), soil=(116, 100, 84), nir=(125, 225), contrast=0.95),
+    "wheat": dict(spacing=(2.0, 3.0), cover=(0.6, 0.75), healthy=(128, 140, 72),
                   weak=(184, 166, 104), soil=(112, 98, 78), nir=(100, 170), contrast=0.7),
-    "harvested": dict(spacing=(3.0, 6.0), cover=(0.5, 0.5), healthy=(196, 178, 132),
-                      weak=(170, 150, 110), soil=(150, 128, 100), nir=(115, 135), contrast=0.5),
-    "bare_soil": dict(spacing=(2.0, 3.5), cover=(0.5, 0.5), healthy=(132, 108, 86),
-                      weak=(112, 92, 74), soil=(132, 108, 86), nir=(70, 90), contrast=0.12),
+    "harvested": dict(spacing=(3.0, 6.0), cover=(0.5, 0.5), healthy=(190, 166, 122),
+                      weak=(170, 150, 110), soil=(140, 120, 96), nir=(115, 135), contrast=0.5),
+    "bare_soil": dict(spacing=(2.0, 3.5), cover=(0.5, 0.5), healthy=(140, 118, 94),
+                      weak=(118, 100, 82), soil=(140, 118, 94), nir=(70, 90), contrast=0.25),
 }
+
+#: region names as farm_pipeline.config.NAME_RE accepts them (tile keys are built from them)
+_REGION_NAME_RE = re.compile(r"^[a-z0-9](?:[a-z0-9-]|_(?!_))*$")
 
 _GRASS_RGB = np.array([98, 118, 70], np.float32)
 _GRASS_DRY_RGB = np.array([146, 142, 94], np.float32)
@@ -455,7 +459,9 @@ def _cluster_trees(r: np.random.Generator, region: Polygon, px: float):
     # gaps: thin by smooth noise (clearings) plus random misses
     nz = _noise(r, X.shape, max(2.0, 25.0 / cell))
     keep = (nz > r.uniform(-0.9, -0.4)) & (r.random(X.shape) > 0.12)
-    rad = np.clip(r.normal(rmean, 0.7, X.shape), 2.0, 5.0)
+    # mostly medium crowns, some big old trees
+    rad = np.clip(np.where(r.random(X.shape) < 0.12, r.normal(4.5, 0.4, X.shape), r.normal(rmean, 0.6, X.shape)),
+                  2.0, 5.0)
     hgt = np.clip(r.normal(16.0, 4.0, X.shape), 8.0, 28.0)
     X, Y, rad, hgt = X[keep], Y[keep], rad[keep], hgt[keep]
     if X.size == 0:
@@ -575,6 +581,32 @@ def _row_geometry(kind: str, m: np.ndarray, X: np.ndarray, Y: np.ndarray, px: fl
     raise ValueError(kind)
 
 
+def _field_vitality(r: np.random.Generator, m: np.ndarray, X: np.ndarray, Y: np.ndarray, dem: np.ndarray,
+                    px: float) -> np.ndarray:
+    """Vitality in [0, 1] of one field (paper sec. 5.3: healthier / weaker patches).
+
+    A field mean, smooth multi-scale noise, zero to three weak patches (noisy Gaussian
+    dips: poor soil, waterlogging) or a healthier patch, and a gentle terrain term
+    (hollows wetter and greener than crests).
+    """
+    shape = m.shape
+    vit = r.uniform(0.45, 0.75) + r.uniform(0.12, 0.2) * (
+        0.7 * _noise(r, shape, r.uniform(25.0, 60.0) / px) + 0.3 * _noise(r, shape, 8.0 / px))
+    rr, cc = np.nonzero(m)
+    for _ in range(int(r.integers(0, 4))):
+        j = int(r.integers(rr.size))
+        cx, cy = (cc[j] + 0.5) * px + X[0, 0] - 0.5 * px, (rr[j] + 0.5) * px + Y[0, 0] - 0.5 * px
+        sig = float(np.clip(r.uniform(0.08, 0.2) * math.sqrt(rr.size) * px, 4.0, 30.0))
+        d2 = ((X - cx) ** 2 + (Y - cy) ** 2) / (2 * sig * sig)
+        shape_n = 1.0 + 0.35 * _noise(r, shape, sig / px / 2.0)
+        sign = -1.0 if r.random() < 0.8 else 1.0
+        vit = vit + sign * r.uniform(0.15, 0.35) * np.exp(-d2 * shape_n.clip(0.3, None))
+    h = dem[m]
+    if h.size and float(np.ptp(h)) > 0.1:
+        vit = vit + 0.1 * (float(h.mean()) - dem) / max(float(np.ptp(h)), 1.0)
+    return np.clip(vit, 0.0, 1.0).astype(np.float32)
+
+
 def _smoothstep(e0, e1, x):
     t = np.clip((x - e0) / (e1 - e0), 0.0, 1.0)
     return t * t * (3.0 - 2.0 * t)
@@ -613,7 +645,9 @@ def _render_field(crop: str, phi: np.ndarray, ang: np.ndarray, vit: np.ndarray, 
     facing = nrm[0] * s[0] + nrm[1] * s[1]
     if crop in LIVING_CROPS:
         cover0 = r.uniform(*st["cover"])
-        cover = np.clip(cover0 + 0.45 * (vit - 0.55), 0.12, 0.97)
+        # healthier plants cover more of the row period; capped below canopy closure so
+        # the rows stay visible (orientation truth must be measurable in the image)
+        cover = np.clip(cover0 + 0.4 * (vit - 0.55), 0.15, 0.8)
         spx = spacing / px
         cov = _row_profile(t, cover, spx, soft=0.08 + 0.1 * (1.0 - st["contrast"]))
         cov = np.clip(cov + 0.08 * _noise(r, shape, 1.2 / px), 0.0, 1.0)
@@ -639,15 +673,17 @@ def _render_field(crop: str, phi: np.ndarray, ang: np.ndarray, vit: np.ndarray, 
             nir = nir * (1 - track[..., 0]) + 80.0 * track[..., 0]
     elif crop == "harvested":
         straw = np.asarray(st["healthy"], np.float32) * style_jitter
-        band = 1.0 + 0.08 * cos_t + 0.03 * _noise(r, shape, 6.0 / px)
-        patches = np.clip(0.5 + 0.8 * _noise(r, shape, 20.0 / px), 0, 1) * 0.35
+        # light / dark swaths of the combine passes plus a faint stubble texture
+        swath = _row_profile(t, np.float32(0.5), spacing / px, soft=0.12) - 0.5
+        band = 1.0 + 0.14 * swath + 0.025 * _noise(r, shape, 6.0 / px)
+        patches = np.clip(0.3 + 0.8 * _noise(r, shape, 20.0 / px), 0, 1) * 0.3
         col = straw[None, None, :] * (1 - patches[..., None]) + soil * patches[..., None]
         rgb = col * (band * mott + 0.04 * grain)[..., None]
         nir = (125.0 - 25.0 * patches) * band
     else:  # bare soil
-        wet = np.clip(0.5 + 0.5 * _noise(r, shape, 30.0 / px), 0, 1)[..., None]
-        col = soil * (1.0 - 0.18 * wet)
-        tex = 1.0 + 0.045 * cos_t * (0.6 + 0.4 * facing) + 0.05 * grain
+        wet = np.clip(0.4 + 0.3 * _noise(r, shape, 40.0 / px), 0, 1)[..., None]
+        col = soil * (1.0 - 0.12 * wet)
+        tex = 1.0 + 0.07 * cos_t * (0.7 + 0.3 * facing) + 0.04 * grain
         rgb = col * (mott * tex)[..., None]
         nir = 80.0 * mott * tex * (1.0 - 0.15 * wet[..., 0])
     return rgb.astype(np.float32), nir.astype(np.float32)
@@ -739,7 +775,9 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
         nr, nc = np.nonzero(near)
         d[nr, nc] = shapely.distance(rd["line"], shapely.points((nc + 0.5) * px, (nr + 0.5) * px))
         d = d - 0.5 * rd["width_m"]  # signed distance to the road edge (m)
-        better = d < road_dist
+        # a pixel already on an earlier (more important) road stays with it: the main
+        # road's surface runs through the junction
+        better = (d < road_dist) & ~((road_dist <= 0.0) & (d <= 0.0))
         road_dist[better] = d[better]
         road_idx[better] = i
     road_mask = road_dist <= 0.0
@@ -913,9 +951,9 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
     gn1 = _fbm(rb, (H, W), 25.0 / px, 3)
     gn2 = _noise(rb, (H, W), 2.5 / px)
     grain = _noise(rb, (H, W), 1.4)
-    dry = np.clip(0.35 + 0.35 * _noise(rb, (H, W), 60.0 / px), 0.0, 1.0)
+    dry = np.clip(0.3 + 0.22 * _fbm(rb, (H, W), 90.0 / px, 2), 0.0, 1.0)
     rgb = (_GRASS_RGB + (_GRASS_DRY_RGB - _GRASS_RGB) * dry[..., None])
-    rgb = rgb * (1.0 + 0.07 * gn1 + 0.05 * gn2 + 0.03 * grain)[..., None]
+    rgb = rgb * (1.0 + 0.05 * gn1 + 0.05 * gn2 + 0.03 * grain)[..., None]
     nir = (165.0 - 40.0 * dry) * (1.0 + 0.05 * gn1 + 0.03 * grain)
     # pasture parcels: a bit more yellow/patchy
     grass_parcels = [parcels[k] for k in range(n) if use[k] == "grass"]
@@ -924,9 +962,12 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
                                          dtype="uint8").astype(bool) & (class_map == CLASS_GRASS)
         rgb[gm] = rgb[gm] * np.array([1.08, 1.03, 0.95], np.float32)
     # woodlot ground (gaps between crowns)
-    wm = tree_region_mask & ~road_mask
-    rgb[wm] = (_WOOD_GROUND_RGB * (1.0 + 0.08 * gn1[wm] + 0.05 * grain[wm])[:, None])
-    nir[wm] = 140.0 * (1.0 + 0.05 * gn1[wm])
+    # (shrubby, shaded understorey fading into the surrounding grass, no hard edge)
+    wf = cv2.GaussianBlur(tree_region_mask.astype(np.float32), (0, 0), 2.0 / px)
+    wf = np.clip(wf * 1.6, 0.0, 1.0) * ~road_mask
+    under = _WOOD_GROUND_RGB * (1.0 + 0.12 * gn2 + 0.06 * grain)[..., None]
+    rgb = rgb * (1.0 - 0.75 * wf[..., None]) + under * (0.75 * wf[..., None])
+    nir = nir * (1.0 - 0.3 * wf)
 
     # ---------------------------------------------------------------- fields
     row_angle = np.full((H, W), np.nan, np.float32)
@@ -990,11 +1031,10 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
         phi, ang = _row_geometry(kind, m, X, Y, px, params)
         # vitality: field mean + smooth patches (healthier / weaker), paper sec. 5.3
         if crop in LIVING_CROPS:
-            vn = 0.7 * _noise(r, m.shape, r.uniform(25.0, 60.0) / px) + 0.3 * _noise(r, m.shape, 8.0 / px)
-            vit = np.clip(r.uniform(0.45, 0.75) + r.uniform(0.15, 0.25) * vn, 0.0, 1.0).astype(np.float32)
+            vit = _field_vitality(r, m, X, Y, dem[rs, cs], px)
         else:
             vit = np.zeros(m.shape, np.float32)
-        jitter = r.uniform(0.93, 1.07, 3).astype(np.float32) * r.uniform(0.95, 1.05)
+        jitter = (r.uniform(0.97, 1.03, 3) * r.uniform(0.92, 1.08)).astype(np.float32)
         frgb, fnir = _render_field(crop, phi, ang, vit, spacing, r, px, jitter)
         sub_rgb = rgb[rs, cs]
         sub_rgb[m] = frgb[m]
@@ -1031,7 +1071,7 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
         tcol = np.clip(rtc.normal([52, 78, 42], [6, 8, 5], (len(all_trees), 3)), 25, 120).astype(np.float32)
         chn = ch + np.where(canopy, 0.35 * _noise(rtc, (H, W), 1.3 / px) + 0.2 * grain, 0.0).astype(np.float32)
         gr, gc = np.gradient(chn, px)
-        shade = np.clip(_lambert(gc, gr), 0.25, 1.6)
+        shade = np.clip(_lambert(gc, gr), 0.3, 1.3)
         cm = canopy
         tc = tcol[tid[cm]] * (shade[cm] * (1.0 - 0.45 * shadow[cm]))[:, None]
         rgb[cm] = tc
@@ -1093,8 +1133,12 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
 
 
 def _atomic_path(final: Path) -> Path:
+    """A fresh temp file beside ``final`` (same filesystem, so os.replace is atomic)."""
     fd, tmp = tempfile.mkstemp(prefix="." + final.name + ".", suffix=".tmp", dir=final.parent)
     os.close(fd)
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; published files get normal permissions
     return Path(tmp)
 
 
@@ -1162,8 +1206,9 @@ def write_synthetic_region(out_dir, name: str, seed: int, size_m: float, pixel_s
     InputError
         When ``out_dir`` cannot be created or written.
     """
-    if not isinstance(name, str) or not name or not all(ch.isalnum() or ch in "_-" for ch in name):
-        raise ConfigError("name", f"must be a non-empty identifier of letters, digits, '_' or '-', got {name!r}")
+    if not isinstance(name, str) or not _REGION_NAME_RE.match(name):
+        raise ConfigError("name", "must be lowercase letters, digits, '-' or single '_' (the region name rule "
+                                  f"of farm_pipeline.config), got {name!r}")
     for key, v in (("tile_size_m", tile_size_m), ("halo_m", halo_m)):
         if not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0 or (key == "tile_size_m" and v <= 0):
             raise ConfigError(key, f"must be a positive number, got {v!r}")

@@ -89,7 +89,13 @@ class TreeParams:
         ``t``, the number of trees of the clustered regions of the tile. ``None``: derived
         from the canopy area and the crown size (:func:`default_tree_count`).
     crown_radius_m : float or None
-        Mean crown radius. ``None``: estimated from the image (:func:`estimate_crown_radius`).
+        Mean crown radius (default 3 m, a typical broadleaf crown). ``None``: estimated from
+        the image by LoG scale selection (:func:`estimate_crown_radius`; biased low on
+        textured crowns, so not the default).
+    box_scale : float
+        Half-size of the rejection bounding box in crown radii.  1.0 is the full crown box
+        (crowns never overlap); the default 0.5 boxes the crown core, so crowns may
+        interlock as in dense stands (section 6.1's box test, applied to the core).
     crown_radius_jitter : float
         Relative standard deviation of the per-tree crown radius.
     height_ratio : float
@@ -97,7 +103,9 @@ class TreeParams:
     height_jitter : float
         Relative standard deviation of tree height.
     line_spacing_m : float or None
-        ``h``: spacing of trees along linear regions. ``None``: 2.2 crown radii.
+        ``h``: spacing of trees along linear regions. ``None``: estimated per region from the
+        image, as the centre-line length divided by the number of crown brightness peaks
+        along it (clipped to 1.5-5 crown radii; 2.5 radii when no peak is found).
     line_jitter : float
         Relative jitter of the spacing ``h`` (uniform in ``[-j, j] * h``) and lateral jitter.
     line_min_length_m : float
@@ -116,7 +124,8 @@ class TreeParams:
     weights: Sequence[float] | None = None
     shadow_weight: float = 0.1
     n_trees: int | None = None
-    crown_radius_m: float | None = None
+    crown_radius_m: float | None = 3.0
+    box_scale: float = 0.5
     crown_radius_jitter: float = 0.15
     height_ratio: float = 2.6
     height_jitter: float = 0.15
@@ -142,6 +151,8 @@ class TreeParams:
             raise ConfigError("trees.n_trees", f"must be >= 0, got {self.n_trees}")
         if self.crown_radius_m is not None and not (0.2 <= self.crown_radius_m <= 30):
             raise ConfigError("trees.crown_radius_m", f"must be in [0.2, 30] m, got {self.crown_radius_m}")
+        if not (0.1 <= self.box_scale <= 1.5):
+            raise ConfigError("trees.box_scale", f"must be in [0.1, 1.5], got {self.box_scale}")
         if self.line_spacing_m is not None and self.line_spacing_m <= 0:
             raise ConfigError("trees.line_spacing_m", f"must be > 0, got {self.line_spacing_m}")
         if not self.species:
@@ -510,10 +521,11 @@ def place_cluster_trees(labels: np.ndarray, probabilities: np.ndarray, n_trees: 
             pix = m[min(int(u[j] * m.size), m.size - 1)]  # eq. 6: uniform in C_i
             c = (pix % w) + off[j, 0]
             r_ = (pix // w) + off[j, 1]
-            if index.overlaps(c, r_, rr[j]):
+            hb = params.box_scale * rr[j]
+            if index.overlaps(c, r_, hb):
                 rejected += 1
                 continue
-            index.add(c, r_, rr[j])
+            index.add(c, r_, hb)
             cols.append(c)
             rows.append(r_)
             radii.append(rr[j])
@@ -590,8 +602,55 @@ def _polyline_length(p: np.ndarray) -> float:
     return float(np.linalg.norm(np.diff(p, axis=0), axis=1).sum()) if len(p) > 1 else 0.0
 
 
-def place_line_trees(region_mask: np.ndarray, pixel_size: float, r_mean_m: float, spacing_m: float,
-                     gen: np.random.Generator, index: BoxIndex, params: TreeParams):
+def _smooth_lines(lines: list[np.ndarray], min_len_px: float) -> list[np.ndarray]:
+    out = []
+    for ln in lines:
+        if _polyline_length(ln) < min_len_px:
+            continue
+        if len(ln) >= 5:  # light smoothing of the pixel staircase
+            ker = np.ones(5) / 5
+            ln = np.c_[np.convolve(np.pad(ln[:, 0], 2, mode="edge"), ker, "valid"),
+                       np.convolve(np.pad(ln[:, 1], 2, mode="edge"), ker, "valid")]
+        out.append(ln)
+    return out
+
+
+def estimate_line_spacing(lum: np.ndarray, lines: list[np.ndarray], pixel_size: float, r_mean_m: float) -> float:
+    """Tree spacing ``h`` of a linear region from the image (section 6.1's distance rule).
+
+    The lightness, smoothed with sigma = 1 m, is sampled every 0.5 px along the centre
+    lines; crowns show as peaks (lit crown tops between darker gaps and shadows).  ``h`` is
+    the total centre-line length divided by the number of peaks at least 0.6 crown radius
+    apart with a prominence of 3 grey levels, clipped to 1.5-5 crown radii.
+    """
+    from scipy.signal import find_peaks
+
+    g = cv2.GaussianBlur(lum.astype(np.float32), (0, 0), max(0.5, 1.0 / pixel_size))
+    total, peaks = 0.0, 0
+    for ln in lines:
+        seg = np.linalg.norm(np.diff(ln, axis=0), axis=1)
+        cum = np.r_[0.0, np.cumsum(seg)]
+        if cum[-1] <= 1:
+            continue
+        t = np.arange(0, cum[-1], 0.5)
+        c = np.interp(t, cum, ln[:, 0])
+        r = np.interp(t, cum, ln[:, 1])
+        prof = cv2.remap(g, c.astype(np.float32).reshape(1, -1), r.astype(np.float32).reshape(1, -1),
+                         cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE).ravel()
+        pk, _ = find_peaks(prof, distance=max(1, int(0.6 * r_mean_m / pixel_size / 0.5)), prominence=3.0)
+        total += cum[-1] * pixel_size
+        peaks += len(pk)
+    if peaks == 0 or total <= 0:
+        return 2.5 * r_mean_m
+    return float(np.clip(total / peaks, 1.5 * r_mean_m, 5.0 * r_mean_m))
+
+
+__all__.append("estimate_line_spacing")
+
+
+def place_line_trees(region_mask: np.ndarray, pixel_size: float, r_mean_m: float, spacing_m: float | None,
+                     gen: np.random.Generator, index: BoxIndex, params: TreeParams,
+                     lum: np.ndarray | None = None):
     """Trees along the centre line of a linear tree region (section 6.1, distance rule ``h``).
 
     The region's skeleton branches longer than ``line_min_length_m`` are smoothed and
@@ -602,20 +661,14 @@ def place_line_trees(region_mask: np.ndarray, pixel_size: float, r_mean_m: float
     -------
     cols, rows, radii : ndarrays (pixel space)
     """
-    lines = skeleton_polylines(region_mask)
+    lines = _smooth_lines(skeleton_polylines(region_mask), params.line_min_length_m / pixel_size)
     cols, rows, radii = [], [], []
+    if spacing_m is None:
+        spacing_m = (estimate_line_spacing(lum, lines, pixel_size, r_mean_m) if lum is not None
+                     else 2.5 * r_mean_m)
     h_px = spacing_m / pixel_size
     r_px = r_mean_m / pixel_size
-    for ln in lines:
-        L = _polyline_length(ln)
-        if L * pixel_size < params.line_min_length_m:
-            continue
-        if len(ln) >= 5:  # light smoothing of the pixel staircase
-            ker = np.ones(5) / 5
-            sm = np.c_[np.convolve(np.pad(ln[:, 0], 2, mode="edge"), ker, "valid"),
-                       np.convolve(np.pad(ln[:, 1], 2, mode="edge"), ker, "valid")]
-        else:
-            sm = ln
+    for sm in lines:
         seg = np.linalg.norm(np.diff(sm, axis=0), axis=1)
         cum = np.r_[0.0, np.cumsum(seg)]
         if cum[-1] <= 0:
@@ -629,13 +682,14 @@ def place_line_trees(region_mask: np.ndarray, pixel_size: float, r_mean_m: float
             nrm = np.array([-d[1], d[0]]) / (np.linalg.norm(d) + 1e-9)
             pt = pt + nrm * gen.uniform(-params.line_jitter, params.line_jitter) * r_px
             rr = r_px * float(np.clip(1.0 + params.crown_radius_jitter * gen.standard_normal(), 0.6, 1.4))
-            if not index.overlaps(pt[0] + 0.5, pt[1] + 0.5, rr):
-                index.add(pt[0] + 0.5, pt[1] + 0.5, rr)
+            hb = params.box_scale * rr
+            if not index.overlaps(pt[0] + 0.5, pt[1] + 0.5, hb):
+                index.add(pt[0] + 0.5, pt[1] + 0.5, hb)
                 cols.append(pt[0] + 0.5)
                 rows.append(pt[1] + 0.5)
                 radii.append(rr)
             s += h_px * (1.0 + gen.uniform(-params.line_jitter, params.line_jitter))
-    return np.asarray(cols), np.asarray(rows), np.asarray(radii)
+    return np.asarray(cols), np.asarray(rows), np.asarray(radii), float(spacing_m)
 
 
 def _empty_points(crs) -> gpd.GeoDataFrame:
@@ -708,7 +762,7 @@ def place_trees(rgb: np.ndarray, tree_region_ids: np.ndarray, region_kinds: Mapp
     if r_mean_m is None:
         r_mean_m = estimate_crown_radius(rgb, forest | np.isin(ids, linear_ids), pixel_size) if present else 3.0
     info["crown_radius_m"] = float(r_mean_m)
-    index = BoxIndex(r_max=1.41 * r_mean_m / pixel_size + 1e-6)
+    index = BoxIndex(r_max=params.box_scale * 1.41 * r_mean_m / pixel_size + 1e-6)
     cols_all, rows_all, rad_all, src_all, reg_all = [], [], [], [], []
 
     if forest.sum() >= params.min_region_px:
@@ -739,16 +793,20 @@ def place_trees(rgb: np.ndarray, tree_region_ids: np.ndarray, region_kinds: Mapp
     else:
         info.update(cluster_trees=0)
 
-    spacing = params.line_spacing_m if params.line_spacing_m is not None else 2.2 * r_mean_m
     n_line = 0
+    lum = _luminance(rgb) if linear_ids else None
+    spacings = []
     for rid in linear_ids:
         gen = _rng(seed, tile_key, "trees", "line", rid)
-        c, r, rad = place_line_trees(ids == rid, pixel_size, r_mean_m, spacing, gen, index, params)
+        c, r, rad, h = place_line_trees(ids == rid, pixel_size, r_mean_m, params.line_spacing_m, gen, index,
+                                        params, lum=lum)
+        spacings.append(h)
         n_line += len(c)
         cols_all.append(c); rows_all.append(r); rad_all.append(rad)
         src_all.append(np.full(len(c), "line", object)); reg_all.append(np.full(len(c), rid, np.int64))
     info["line_trees"] = int(n_line)
-    info["line_spacing_m"] = float(spacing)
+    info["line_spacing_m"] = float(np.mean(spacings)) if spacings else None
+    info["box_scale"] = float(params.box_scale)
 
     if not cols_all or sum(len(c) for c in cols_all) == 0:
         info["trees"] = 0

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from dagster import DagsterInstance, DagsterRunStatus, SkipReason, build_schedule_context
+from dagster import DagsterInstance, DagsterRunStatus, SkipReason, build_schedule_context, instance_for_test
 
 from assets.partitions import TILES
 from assets.schedules import REBUILD_CRON, rebuild_requests, regional_rebuild_schedule
@@ -24,30 +24,36 @@ def _catalog(tmp_path):
 
 def test_schedule_requests_one_run_per_registered_tile(tmp_path):
     catalog = _catalog(tmp_path)
-    instance = DagsterInstance.ephemeral()
+    with instance_for_test() as instance:
+        _check_schedule(instance, catalog)
+
+
+def _check_schedule(instance, catalog):
     keys = catalog.tile_keys()
     assert len(keys) == 4
     # a tile of a region that is no longer configured is left out
     instance.add_dynamic_partitions(TILES, keys + ["gone__c000_r000"])
     when = dt.datetime(2026, 12, 1, 2, 0, tzinfo=dt.timezone.utc)
-    ctx = build_schedule_context(instance=instance, scheduled_execution_time=when, resources={"regions": catalog})
-    reqs = list(regional_rebuild_schedule(ctx))
+    with build_schedule_context(instance=instance, scheduled_execution_time=when,
+                                resources={"regions": catalog}) as ctx:
+        reqs = list(regional_rebuild_schedule(ctx))
     assert sorted(r.partition_key for r in reqs) == sorted(keys)
     assert len({r.run_key for r in reqs}) == 4 and all("2026-12" in r.run_key for r in reqs)
     assert all(r.tags["farm/trigger"] == "regional_rebuild" and r.tags["farm/region"] == "alpha" for r in reqs)
     # next month: new run keys, the same tiles
-    ctx2 = build_schedule_context(instance=instance, scheduled_execution_time=when.replace(year=2027, month=1),
-                                  resources={"regions": catalog})
-    reqs2 = list(regional_rebuild_schedule(ctx2))
+    with build_schedule_context(instance=instance, scheduled_execution_time=when.replace(year=2027, month=1),
+                                resources={"regions": catalog}) as ctx2:
+        reqs2 = list(regional_rebuild_schedule(ctx2))
     assert {r.partition_key for r in reqs2} == set(keys)
     assert not {r.run_key for r in reqs} & {r.run_key for r in reqs2}
 
 
 def test_schedule_skips_without_tiles(tmp_path):
-    ctx = build_schedule_context(instance=DagsterInstance.ephemeral(), resources={"regions": _catalog(tmp_path)},
-                                 scheduled_execution_time=dt.datetime(2026, 1, 1, tzinfo=dt.timezone.utc))
-    res = regional_rebuild_schedule(ctx)
-    assert isinstance(res, SkipReason) and "no tiles registered" in res.skip_message
+    with instance_for_test() as instance:
+        with build_schedule_context(instance=instance, resources={"regions": _catalog(tmp_path)},
+                                    scheduled_execution_time=dt.datetime(2026, 1, 1, tzinfo=dt.timezone.utc)) as ctx:
+            res = regional_rebuild_schedule(ctx)
+        assert isinstance(res, SkipReason) and "no tiles registered" in res.skip_message
 
 
 def test_rebuild_requests_validates_and_orders():
@@ -100,11 +106,18 @@ def test_queue_dequeues_one_backfill_run_at_a_time(tmp_path):
     from dagster._core.test_utils import create_run_for_test
     from dagster._daemon.run_coordinator.queued_run_coordinator_daemon import QueuedRunCoordinatorDaemon
 
+    from dagster._core.remote_origin import RegisteredCodeLocationOrigin, RemoteJobOrigin, RemoteRepositoryOrigin
+
+    repo = RemoteRepositoryOrigin(RegisteredCodeLocationOrigin("farm-scene"), "__repository__")
+
+    def queued(job_name, tags=None):
+        return create_run_for_test(instance, job_name=job_name, status=DagsterRunStatus.QUEUED, tags=tags,
+                                   remote_job_origin=RemoteJobOrigin(repo, job_name))
+
     with _queued_instance(tmp_path) as instance:
-        backfill = [create_run_for_test(instance, job_name="__ASSET_JOB", status=DagsterRunStatus.QUEUED,
-                                        tags={"dagster/backfill": "bf1", "dagster/partition": f"t{i}"})
+        backfill = [queued("__ASSET_JOB", {"dagster/backfill": "bf1", "dagster/partition": f"t{i}"})
                     for i in range(5)]
-        other = create_run_for_test(instance, job_name="register_tiles_job", status=DagsterRunStatus.QUEUED)
+        other = queued("register_tiles_job")
         daemon = QueuedRunCoordinatorDaemon(interval_seconds=1)
         cfg = instance.get_concurrency_config()
         picked = daemon._get_runs_to_dequeue(instance, cfg, None)
@@ -117,11 +130,16 @@ def test_queue_dequeues_one_backfill_run_at_a_time(tmp_path):
         instance.run_storage.handle_run_event(other.run_id, _event(other, "PIPELINE_SUCCESS"))
         picked2 = daemon._get_runs_to_dequeue(instance, cfg, None)
         assert picked2 == []
-        # tile runs of farm_tile_job (schedule, sensor) are limited the same way
-        tiles = [create_run_for_test(instance, job_name="farm_tile_job", status=DagsterRunStatus.QUEUED,
-                                     tags={"farm/kind": "tile"}) for _ in range(3)]
-        picked3 = daemon._get_runs_to_dequeue(instance, cfg, None)
-        assert len(picked3) == 1 and picked3[0].run_id in {r.run_id for r in tiles}
+        # the backfill is over (the rest cancelled): both slots are free again, but tile runs of
+        # farm_tile_job (schedule, sensor) still start one at a time
+        instance.run_storage.handle_run_event(first.run_id, _event(first, "PIPELINE_SUCCESS"))
+        for r in backfill:
+            if r.run_id != first.run_id:
+                instance.delete_run(r.run_id)
+        tiles = [queued("farm_tile_job", {"farm/kind": "tile"}) for _ in range(3)]
+        small = queued("register_tiles_job")
+        picked3 = {r.run_id for r in daemon._get_runs_to_dequeue(instance, cfg, None)}
+        assert len(picked3 & {r.run_id for r in tiles}) == 1 and small.run_id in picked3 and len(picked3) == 2
 
 
 def _event(run, kind):

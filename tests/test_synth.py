@@ -119,7 +119,7 @@ def test_invalid_arguments_raise_config_error():
     with pytest.raises(ConfigError, match="seed"):
         synth.generate_farm(seed="x", size_m=256.0)
     with pytest.raises(ConfigError, match="name"):
-        synth.write_synthetic_region("/tmp/never", name="bad name", seed=0, size_m=128.0, pixel_size=1.0)
+        synth.write_synthetic_region("/tmp/never", name="Bad name", seed=0, size_m=128.0, pixel_size=1.0)
 
 
 # ----------------------------------------------------------------------------- determinism
@@ -154,6 +154,10 @@ def test_written_files_read_back(tmp_path):
     cfg = yaml.safe_load((tmp_path / "region.yaml").read_text())
     assert cfg == {"name": "r1", "imagery": "image.tif", "elevation": "dem.tif", "tile_size_m": 64.0,
                    "halo_m": 8.0, "seed": 5}
+    config = pytest.importorskip("farm_pipeline.config")
+    rc = config.load_region(tmp_path / "region.yaml")
+    assert rc.name == "r1" and rc.seed == 5 and rc.tile_size_m == 64.0
+    assert rc.imagery_path == str((tmp_path / "image.tif").resolve())
     with rasterio.open(tmp_path / "image.tif") as src:
         assert src.count == 4 and src.crs == scene.crs and src.transform == scene.transform
         assert src.profile["tiled"] and src.compression.name.lower() == "deflate"

@@ -70,6 +70,8 @@ class DenseParams(BaseModel):
     min_length_factor : float
         Strands shorter than this many spacings are dropped.
     max_rounds : int
+    min_gap_share : float
+        Rounds also stop when the uncovered pixels are fewer than this share of the field.
     grid_stride : int
         Stride (pixels) of the precomputed reference direction field.
     """
@@ -85,6 +87,7 @@ class DenseParams(BaseModel):
     gap_factor: float = Field(0.6, gt=0)
     min_length_factor: float = Field(1.0, ge=0)
     max_rounds: int = Field(300, ge=1)
+    min_gap_share: float = Field(0.002, ge=0, lt=1)
     grid_stride: int = Field(2, ge=1)
 
 
@@ -282,6 +285,7 @@ def dense_strands(mask: np.ndarray, reference: list[np.ndarray], spacing_px: flo
     centre = np.zeros((H, W), np.uint8)  # thin raster of all sampled strands
     tried = np.zeros((H, W), np.uint8)
     sampled: list[np.ndarray] = []
+    n_mask = int(m.sum())
     svx = np.zeros((H, W), np.float32)
     svy = np.zeros((H, W), np.float32)
     shas = np.zeros((H, W), bool)
@@ -326,9 +330,12 @@ def dense_strands(mask: np.ndarray, reference: list[np.ndarray], spacing_px: flo
             else:
                 ds = np.full((H, W), 1e9, np.float32)
             score = np.minimum(ds, bdist + 0.5 * sp)
-            score[~m | (tried > 0) | (owner > 0)] = -1
+            # only pixels where a seed would not conflict with sampled strands can start a round
+            d_own = cv2.distanceTransform((owner == 0).astype(np.uint8), cv2.DIST_L2, 5)
+            score[~m | (tried > 0) | (d_own <= rc + 0.5)] = -1
             flat = int(np.argmax(score))
-            if score.flat[flat] <= p.gap_factor * sp:
+            gap = score > p.gap_factor * sp
+            if score.flat[flat] <= p.gap_factor * sp or gap.sum() < p.min_gap_share * n_mask:
                 break
             start = np.array([flat % W, flat // W], float)
         res.rounds = rnd + 1
@@ -366,7 +373,7 @@ def dense_strands(mask: np.ndarray, reference: list[np.ndarray], spacing_px: flo
         seeds = seeds[ok]
         if len(seeds) == 0:
             rr0, cc0 = int(start[1]), int(start[0])
-            cv2.circle(tried, (cc0, rr0), max(1, int(sp)), 1, -1)
+            cv2.circle(tried, (cc0, rr0), max(2, int(2 * sp)), 1, -1)
             continue
         K = len(seeds)
         ids = np.arange(next_id, next_id + K)
@@ -383,7 +390,8 @@ def dense_strands(mask: np.ndarray, reference: list[np.ndarray], spacing_px: flo
         cc = np.clip(c0[:, None] + dc[None], 0, W - 1)
         free = owner[rr, cc] == 0
         owner[rr[free], cc[free]] = np.repeat(ids, free.sum(1))
-        paths = [[t.copy()] for t in tip]
+        hist = [tip.copy()]  # tip positions after every step (frozen once stopped)
+        alive = [np.ones(2 * K, bool)]
         active = np.ones(2 * K, bool)
         for _ in range(max_steps):
             ia = np.flatnonzero(active)
@@ -421,14 +429,16 @@ def dense_strands(mask: np.ndarray, reference: list[np.ndarray], spacing_px: flo
             cc = np.clip(cg[:, None] + dc[None], 0, W - 1)
             free = owner[rr, cc] == 0
             owner[rr[free], cc[free]] = np.repeat(tid[go], free.sum(1))
-            for g in go:
-                paths[g].append(tip[g].copy())
+            hist.append(tip.copy())
+            alive.append(active.copy())
         # assemble strands of the round
         new = []
         dropped = []
+        hist_a = np.stack(hist)  # (S, 2K, 2)
+        alive_a = np.stack(alive)  # (S, 2K)
         for k in range(K):
-            fw = np.asarray(paths[k])
-            bw = np.asarray(paths[K + k])
+            fw = hist_a[alive_a[:, k], k]
+            bw = hist_a[alive_a[:, K + k], K + k]
             s = np.concatenate([bw[::-1], fw[1:]]) if len(fw) > 1 else bw[::-1]
             length = np.hypot(*np.diff(s, axis=0).T).sum() if len(s) > 1 else 0.0
             if len(s) >= 2 and length >= p.min_length_factor * sp:
@@ -438,7 +448,7 @@ def dense_strands(mask: np.ndarray, reference: list[np.ndarray], spacing_px: flo
         if dropped:
             owner[np.isin(owner, dropped)] = 0
         if not new:
-            cv2.circle(tried, (int(start[0]), int(start[1])), max(1, int(sp)), 1, -1)
+            cv2.circle(tried, (int(start[0]), int(start[1])), max(2, int(2 * sp)), 1, -1)
             continue
         for s in new:
             cv2.polylines(centre, [np.round(s).astype(np.int32).reshape(-1, 1, 2)], False, 1, 1)

@@ -110,7 +110,7 @@ def orientation_field(
     n_orient: int = 32,
     iterations: int = 3,
     *,
-    min_period_m: float = 2.0,
+    min_period_m: float = 1.5,
     max_period_m: float = 16.0,
     smooth_periods: float = 1.0,
     contrast_floor: float = 2.0,
@@ -168,7 +168,7 @@ def orientation_field(
         return angle, conf
 
     # Work on the bounding box of the mask plus a margin (saves time on small fields).
-    lam0 = max(4.0, min_period_m / pixel_size)
+    lam0 = max(3.0, min_period_m / pixel_size)
     n_levels = 1
     while lam0 * 2**n_levels * pixel_size <= max_period_m * 1.001 and n_levels < 6:
         n_levels += 1

@@ -12,7 +12,7 @@ parameters P_l (``crops.yaml``), following the layout rules R_s:
 
 Bad inputs are reported per field in the summary's ``note`` instead of failing the tile:
 a field too small or too thin for a row gets no strands; a field whose texture shows no
-row direction (coherence below ``min_coherence``) is laid out along its longest boundary
+row direction (mean confidence below ``min_confidence``) is laid out along its longest boundary
 direction (``orientation_source = 'boundary_fallback'``).
 """
 
@@ -50,7 +50,7 @@ class OrientationParams(BaseModel):
 
     n_orient: int = Field(32, ge=32)
     iterations: int = Field(3, ge=1)
-    min_period_m: float = Field(2.0, gt=0)
+    min_period_m: float = Field(1.5, gt=0)
     max_period_m: float = Field(16.0, gt=0)
 
 
@@ -74,7 +74,8 @@ class FieldPLMParams(BaseModel):
     min_strand_px: float = Field(4.0, ge=2, description="dense strands at least this many px apart")
     min_field_area_m2: float = Field(100.0, ge=0)
     min_width_m: float = Field(3.0, ge=0, description="fields thinner than this hold no row")
-    min_coherence: float = Field(0.12, ge=0, le=1, description="below: no orientation signal")
+    min_confidence: float = Field(0.1, ge=0, le=1, description="mean confidence below: no orientation signal")
+    min_seed_confidence: float = Field(0.1, ge=0, le=1)
     vitality_effect: float = Field(0.5, ge=0, le=1)
     vitality_noise: float = Field(0.001, ge=0, lt=0.5)
     vitality_scale: float | None = Field(None, gt=0)
@@ -169,7 +170,8 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, sub
     r_px = max(3.0, p.arc_radius_m / px)
     seed_px = max(2 * r_px, p.seed_spacing_m / px)
     sp_params = p.strands.model_copy(update={"radius_px": r_px, "seed_spacing_px": seed_px,
-                                             "seed_window_px": int(max(3, round(seed_px / 2))) | 1})
+                                             "seed_window_px": int(max(3, round(seed_px / 2))) | 1,
+                                             "min_seed_confidence": p.min_seed_confidence})
     df_params = p.deform.model_copy(update={"boundary_range_px": p.boundary_range_m / px,
                                             "point_spacing_px": r_px,
                                             "neighbour_radius_px": 1.5 * seed_px})
@@ -181,7 +183,8 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, sub
         sub = subcategory.get(fid)
         crop = crop_table.get(sub, default_crop) if sub is not None else default_crop
         spacing_px, k = strand_spacing(crop.row_spacing_m, px, p.min_strand_px)
-        rec = dict(field_id=fid, subcategory=sub, area_m2=area_m2, orientation_source="image", coherence=np.nan,
+        rec = dict(field_id=fid, subcategory=sub, area_m2=area_m2, orientation_source="image", confidence=np.nan,
+                   coherence=np.nan,
                    mean_angle=np.nan, spacing_px=spacing_px, rows_per_strand=k, n_sparse=0, n_deformed=0,
                    n_dense=0, rounds=0, note="")
         r0, r1, c0, c1 = _bbox(fm_full, 4, (H, W))
@@ -201,13 +204,14 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, sub
         angle[r0:r1, c0:c1][fm] = a[fm]
         conf[r0:r1, c0:c1][fm] = c[fm]
         mean_a, coh = field_coherence(a, c, fm)
-        rec["coherence"], rec["mean_angle"] = coh, mean_a
+        mean_c = float(c[fm].mean())
+        rec["coherence"], rec["mean_angle"], rec["confidence"] = coh, mean_a, mean_c
         off = np.array([c0, r0], float)
-        if coh < p.min_coherence:
+        if mean_c < p.min_confidence:
             fb = longest_boundary_direction(fm)
             rec["orientation_source"] = "boundary_fallback"
             rec["mean_angle"] = fb
-            rec["note"] = (f"no orientation signal (coherence {coh:.3f} < {p.min_coherence}): rows follow the "
+            rec["note"] = (f"no orientation signal (mean confidence {mean_c:.3f} < {p.min_confidence}): rows follow the "
                            f"longest boundary direction ({math.degrees(fb):.1f} deg)")
             deformed = []
             fallback = fb
@@ -230,7 +234,7 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, sub
         out_strands += [(fid, "dense", s + off) for s in res.strands]
         rec["n_dense"], rec["rounds"] = len(res.strands), res.rounds
         rows.append(rec)
-    summary = pd.DataFrame(rows, columns=["field_id", "subcategory", "area_m2", "orientation_source", "coherence",
+    summary = pd.DataFrame(rows, columns=["field_id", "subcategory", "area_m2", "orientation_source", "confidence", "coherence",
                                           "mean_angle", "spacing_px", "rows_per_strand", "n_sparse", "n_deformed",
                                           "n_dense", "rounds", "note"])
     return FieldLayout(angle, conf, out_strands, summary, steps)

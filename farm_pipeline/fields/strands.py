@@ -137,6 +137,22 @@ def find_seeds(confidence: np.ndarray, mask: np.ndarray, params: StrandParams) -
     return np.stack([cc[order], rr[order]], axis=1)
 
 
+def _paths(c0: int, r0: int, cand: np.ndarray):
+    """Bresenham pixels of all candidate paths, padded: (cols (J, L), rows (J, L), valid (J, L))."""
+    offs = [_bresenham_cached(int(round(qc)) - c0, int(round(qr)) - r0) for qc, qr in cand]
+    L = max(len(o) for o in offs)
+    J = len(offs)
+    pc = np.zeros((J, L), np.int64)
+    pr = np.zeros((J, L), np.int64)
+    ok = np.zeros((J, L), bool)
+    for j, o in enumerate(offs):
+        n = len(o)
+        pc[j, :n] = o[:, 0]
+        pr[j, :n] = o[:, 1]
+        ok[j, :n] = True
+    return pc + c0, pr + r0, ok
+
+
 def arc_scores(angle: np.ndarray, mask: np.ndarray, p: np.ndarray, theta_p: float,
                cand: np.ndarray, lam: float, alpha: float) -> np.ndarray:
     """Eq. (3) score S(q_j) of every candidate ``cand (J, 2)`` (col, row) from point ``p``.
@@ -149,20 +165,17 @@ def arc_scores(angle: np.ndarray, mask: np.ndarray, p: np.ndarray, theta_p: floa
     """
     H, W = angle.shape
     c0, r0 = int(round(p[0])), int(round(p[1]))
-    out = np.zeros(len(cand))
-    # direction of travel p_i -> q_j: the direction the current point takes on this path
     phi = np.arctan2(cand[:, 1] - p[1], cand[:, 0] - p[0])
-    for j, (qc, qr) in enumerate(cand):
-        pix = bresenham(c0, r0, int(round(qc)), int(round(qr)))
-        inside = (pix[:, 0] >= 0) & (pix[:, 0] < W) & (pix[:, 1] >= 0) & (pix[:, 1] < H)
-        d = np.full(len(pix), np.pi / 2)
-        pi_ = pix[inside]
-        ok = mask[pi_[:, 1], pi_[:, 0]]
-        th = angle[pi_[:, 1], pi_[:, 0]]
-        dd = np.abs(np.mod(th - phi[j] + np.pi / 2, np.pi) - np.pi / 2)
-        d[np.nonzero(inside)[0]] = np.where(ok, dd, np.pi / 2)
-        out[j] = np.mean((d <= lam) * (1.0 - d / (2.0 * alpha)))
-    return out
+    pc, pr, ok = _paths(c0, r0, cand)
+    inside = ok & (pc >= 0) & (pc < W) & (pr >= 0) & (pr < H)
+    pcc = np.clip(pc, 0, W - 1)
+    prc = np.clip(pr, 0, H - 1)
+    th = angle[prc, pcc]
+    dd = np.abs(np.mod(th - phi[:, None] + np.pi / 2, np.pi) - np.pi / 2)
+    dd = np.where(inside & mask[prc, pcc], dd, np.pi / 2)
+    val = (dd <= lam) * (1.0 - dd / (2.0 * alpha))
+    n = ok.sum(1)
+    return (val * ok).sum(1) / np.maximum(n, 1)
 
 
 def _trace_direction(angle, mask, blocked, p0, t0, params: StrandParams) -> list[np.ndarray]:
