@@ -91,8 +91,8 @@ def _imagery_info_cached(path: str, mtime: float, pixel_size, origin, crs_text) 
         bands = tuple(i for i in range(1, src.count + 1) if i not in alpha)
         if len(bands) < 3:
             raise InputError(path, f"imagery needs at least 3 colour bands (R, G, B), found {len(bands)}")
-        if src.width < 1 or src.height < 1:
-            raise InputError(path, "raster has no pixels")
+        if src.width < 16 or src.height < 16:
+            raise InputError(path, f"raster is too small ({src.width} x {src.height} px; at least 16 x 16 needed)")
         descs = [src.descriptions[i - 1] for i in bands]
         names = tuple(
             (d.lower() if d else (DEFAULT_BAND_NAMES[k] if k < len(DEFAULT_BAND_NAMES) else f"band{k + 1}"))

@@ -1143,17 +1143,20 @@ def _atomic_path(final: Path) -> Path:
 
 
 def _write_tif(path: Path, data: np.ndarray, transform: Affine, crs: CRS, nodata=None,
-               descriptions: tuple[str, ...] = ()) -> None:
-    """Tiled, deflate-compressed GeoTIFF written atomically (temp file + os.replace)."""
+               descriptions: tuple[str, ...] = (), compress: str = "deflate") -> None:
+    """Tiled, compressed GeoTIFF written atomically (temp file + os.replace)."""
     if data.ndim == 2:
         data = data[None]
     bands, H, W = data.shape
-    predictor = 3 if data.dtype.kind == "f" else 2
     tmp = _atomic_path(path)
     try:
         profile = dict(driver="GTiff", width=W, height=H, count=bands, dtype=data.dtype.name, crs=crs,
-                       transform=transform, tiled=True, blockxsize=256, blockysize=256, compress="deflate",
-                       predictor=predictor, zlevel=9, interleave="pixel" if bands > 1 else "band")
+                       transform=transform, tiled=True, blockxsize=256, blockysize=256,
+                       interleave="pixel" if bands > 1 else "band")
+        if compress == "jpeg":
+            profile.update(compress="jpeg", jpeg_quality=92)
+        else:
+            profile.update(compress="deflate", predictor=3 if data.dtype.kind == "f" else 2, zlevel=9)
         if nodata is not None:
             profile["nodata"] = nodata
         with rasterio.open(tmp, "w", **profile) as dst:
@@ -1184,7 +1187,7 @@ def _quantise(a: np.ndarray, step_pow2: int) -> np.ndarray:
 
 def write_synthetic_region(out_dir, name: str, seed: int, size_m: float, pixel_size: float,
                            tile_size_m: float = 512, halo_m: float = 32, crs="EPSG:32615",
-                           origin=(500000.0, 4600000.0)) -> SynthScene:
+                           origin=(500000.0, 4600000.0), image_compress: str = "deflate") -> SynthScene:
     """Generate a scene and write it as a region folder.
 
     Writes ``image.tif`` (R, G, B, NIR uint8), ``dem.tif`` (float32 metres),
@@ -1193,6 +1196,21 @@ def write_synthetic_region(out_dir, name: str, seed: int, size_m: float, pixel_s
     roads,junctions}.parquet`` (GeoParquet) and ``region.yaml`` (keys ``name, imagery,
     elevation, tile_size_m, halo_m, seed``; paths relative to the folder). Every file is
     written atomically and is byte-identical for identical arguments.
+
+    Parameters
+    ----------
+    out_dir : str or Path
+        Region folder (created if missing).
+    name : str
+        Region name (``farm_pipeline.config`` name rule: lowercase, digits, '-', '_').
+    seed, size_m, pixel_size, crs, origin
+        As in :func:`generate_farm`.
+    tile_size_m, halo_m : float
+        Tiling written to ``region.yaml``.
+    image_compress : {"deflate", "jpeg"}
+        Compression of ``image.tif``: lossless deflate (default; the file holds exactly
+        ``scene.rgb`` / ``scene.nir``) or JPEG quality 92 (about 2.5x smaller, lossy,
+        like NAIP's own delivery). Truth rasters are always deflate.
 
     Returns
     -------
@@ -1212,6 +1230,8 @@ def write_synthetic_region(out_dir, name: str, seed: int, size_m: float, pixel_s
     for key, v in (("tile_size_m", tile_size_m), ("halo_m", halo_m)):
         if not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0 or (key == "tile_size_m" and v <= 0):
             raise ConfigError(key, f"must be a positive number, got {v!r}")
+    if image_compress not in ("deflate", "jpeg"):
+        raise ConfigError("image_compress", f"must be 'deflate' or 'jpeg', got {image_compress!r}")
     scene = generate_farm(seed=seed, size_m=size_m, pixel_size=pixel_size, crs=crs, origin=origin)
     out = Path(out_dir)
     try:
@@ -1220,7 +1240,7 @@ def write_synthetic_region(out_dir, name: str, seed: int, size_m: float, pixel_s
         raise InputError(out, f"cannot create output folder: {exc}") from None
     t, c = scene.transform, scene.crs
     img = np.concatenate([np.moveaxis(scene.rgb, -1, 0), scene.nir[None]], axis=0)
-    _write_tif(out / "image.tif", img, t, c, descriptions=("red", "green", "blue", "nir"))
+    _write_tif(out / "image.tif", img, t, c, descriptions=("red", "green", "blue", "nir"), compress=image_compress)
     _write_tif(out / "dem.tif", _quantise(scene.dem, 8), t, c, nodata=-9999.0, descriptions=("elevation",))
     _write_tif(out / "truth" / "class_map.tif", scene.class_map, t, c, descriptions=("class",))
     _write_tif(out / "truth" / "field_id.tif", scene.field_id_map, t, c, descriptions=("field_id",))

@@ -135,7 +135,7 @@ class TreeParams:
     species: Sequence[str] = ("broadleaf_a", "broadleaf_b", "conifer_a")
     species_weights: Sequence[float] | None = (0.45, 0.35, 0.2)
     max_attempts: int = 40
-    kmeans_sample: int = 60000
+    kmeans_sample: int = 20000
     min_region_px: int = 16
 
     def validate(self) -> "TreeParams":
@@ -306,8 +306,57 @@ __all__.append("count_box_overlaps")
 # ----------------------------------------------------------------------------- clustering
 
 
+def _assign(X: np.ndarray, C: np.ndarray) -> np.ndarray:
+    best = np.full(len(X), np.inf, np.float32)
+    lab = np.zeros(len(X), np.int64)
+    for j in range(len(C)):
+        d = ((X - C[j].astype(X.dtype)) ** 2).sum(1)
+        upd = d < best
+        best[upd] = d[upd]
+        lab[upd] = j
+    return lab
+
+
+def kmeans(X: np.ndarray, k: int, rng: np.random.Generator, n_init: int = 3, iters: int = 50) -> np.ndarray:
+    """Lloyd's K-means with k-means++ seeding (Arthur & Vassilvitskii 2007), numpy only.
+
+    Deterministic for a given generator (no global RNG state).  Returns the ``(k, D)``
+    centres of the best of ``n_init`` runs (lowest inertia).
+    """
+    X = np.asarray(X, np.float32)
+    best, best_inertia = None, np.inf
+    for _ in range(n_init):
+        C = np.empty((k, X.shape[1]), np.float32)
+        C[0] = X[rng.integers(len(X))]
+        d2 = ((X - C[0]) ** 2).sum(1)
+        for j in range(1, k):
+            tot = d2.sum()
+            idx = rng.choice(len(X), p=d2 / tot) if tot > 0 else rng.integers(len(X))
+            C[j] = X[idx]
+            d2 = np.minimum(d2, ((X - C[j]) ** 2).sum(1))
+        for _it in range(iters):
+            lab = _assign(X, C)
+            newC = C.copy()
+            for j in range(k):
+                m = lab == j
+                if m.any():
+                    newC[j] = X[m].mean(0)
+            shift = np.abs(newC - C).max()
+            C = newC
+            if shift < 0.05:
+                break
+        lab = _assign(X, C)
+        inertia = ((X - C[lab]) ** 2).sum()
+        if inertia < best_inertia:
+            best, best_inertia = C, inertia
+    return best
+
+
+__all__.append("kmeans")
+
+
 def cluster_colours(rgb: np.ndarray, mask: np.ndarray, k: int, rng: np.random.Generator,
-                    sample: int = 60000) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+                    sample: int = 20000) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """K-means in colour space within the forest mask (section 6.1).
 
     Colours are clustered in CIE L*a*b* (perceptually even distances).  K-means is fitted on
@@ -334,8 +383,6 @@ def cluster_colours(rgb: np.ndarray, mask: np.ndarray, k: int, rng: np.random.Ge
     InputError
         If the mask is empty.
     """
-    from sklearn.cluster import KMeans
-
     rgb = _check_rgb(rgb)
     mask = _check_mask(mask, rgb.shape[:2], "forest mask").astype(bool)
     idx = np.flatnonzero(mask.ravel())
@@ -346,9 +393,8 @@ def cluster_colours(rgb: np.ndarray, mask: np.ndarray, k: int, rng: np.random.Ge
     n_distinct = len(np.unique(feats[:: max(1, len(feats) // 20000)], axis=0))
     k = int(max(1, min(k, n_distinct, idx.size)))
     fit = feats if idx.size <= sample else feats[rng.choice(idx.size, sample, replace=False)]
-    km = KMeans(n_clusters=k, n_init=3, random_state=int(rng.integers(0, 2**31 - 1)), max_iter=100)
-    km.fit(fit)
-    lab_labels = km.predict(feats)
+    C = kmeans(fit, k, rng)
+    lab_labels = _assign(feats, C)
     flat_rgb = rgb.reshape(-1, 3)[idx].astype(float)
     centres = np.zeros((k, 3))
     counts = np.bincount(lab_labels, minlength=k).astype(float)

@@ -34,7 +34,7 @@ from scipy.spatial import cKDTree
 from ..errors import InputError
 from .strands import resample_polyline
 
-__all__ = ["DeformParams", "BoundaryField", "boundary_field", "deform_strands", "strand_energy"]
+__all__ = ["DeformParams", "BoundaryField", "boundary_field", "boundary_field_labels", "deform_strands", "strand_energy"]
 
 
 class DeformParams(BaseModel):
@@ -122,6 +122,42 @@ def boundary_field(mask: np.ndarray, smooth_px: float = 2.0) -> BoundaryField:
     return BoundaryField(dist.astype(np.float32), tan)
 
 
+def boundary_field_labels(labels: np.ndarray, smooth_px: float = 2.0) -> BoundaryField:
+    """:class:`BoundaryField` of every field of a label image at once (0 = not a field).
+
+    A field pixel is on the boundary where a 4-neighbour has another label. The nearest
+    boundary pixel of a point inside field A is always on A's own boundary (any other
+    field's boundary lies beyond it), so one distance transform serves all fields.  The
+    tangent is that of the smoothed indicator of the pixel's own field.
+    """
+    lab = np.asarray(labels)
+    H, W = lab.shape
+    pad = np.pad(lab, 1, mode="edge")
+    c = pad[1:-1, 1:-1]
+    diff = (pad[:-2, 1:-1] != c) | (pad[2:, 1:-1] != c) | (pad[1:-1, :-2] != c) | (pad[1:-1, 2:] != c)
+    bnd = (c != 0) & diff
+    if not bnd.any():
+        return BoundaryField(np.full((H, W), np.inf, np.float32), np.zeros((H, W, 2), np.float32))
+    tx = np.zeros((H, W), np.float32)
+    ty = np.zeros((H, W), np.float32)
+    for fid in np.unique(lab[bnd]):
+        rr, cc = np.nonzero(lab == fid)
+        r0, r1 = max(0, rr.min() - 4), min(H, rr.max() + 5)
+        c0, c1 = max(0, cc.min() - 4), min(W, cc.max() + 5)
+        sub = (lab[r0:r1, c0:c1] == fid).astype(np.float32)
+        sm = cv2.GaussianBlur(sub, (0, 0), smooth_px)
+        gy, gx = np.gradient(sm)
+        sel = bnd[r0:r1, c0:c1] & (sub > 0)
+        tx[r0:r1, c0:c1][sel] = -gy[sel]
+        ty[r0:r1, c0:c1][sel] = gx[sel]
+    nrm = np.hypot(tx, ty)
+    nrm[nrm == 0] = 1
+    tx, ty = tx / nrm, ty / nrm
+    dist, (ir, ic) = ndimage.distance_transform_edt(~bnd, return_indices=True)
+    tan = np.stack([tx[ir, ic], ty[ir, ic]], axis=-1).astype(np.float32)
+    return BoundaryField(dist.astype(np.float32), tan)
+
+
 def _directions(P: torch.Tensor, prev: torch.Tensor, nxt: torch.Tensor) -> torch.Tensor:
     v = P[nxt] - P[prev]
     return v / (torch.linalg.norm(v, dim=1, keepdim=True) + 1e-9)
@@ -146,7 +182,7 @@ def strand_energy(P, Pbar, prev, nxt, interior, beta, tb, pairs, params: DeformP
 
 
 def deform_strands(strands: list[np.ndarray], mask: np.ndarray, params: DeformParams | None = None,
-                   boundary: BoundaryField | None = None) -> list[np.ndarray]:
+                   boundary: BoundaryField | None = None, groups=None) -> list[np.ndarray]:
     """Deform sparse strands by minimising eq. (4) with Adam (sec. 5.2.2).
 
     Parameters
@@ -157,22 +193,36 @@ def deform_strands(strands: list[np.ndarray], mask: np.ndarray, params: DeformPa
         The field; defines m(p) and B(p).
     params : DeformParams, optional
     boundary : BoundaryField, optional
-        Precomputed :func:`boundary_field` of ``mask``.
+        Precomputed :func:`boundary_field` of ``mask`` (or :func:`boundary_field_labels`).
+    groups : sequence of int, optional
+        Field id of every strand: all fields of a tile are then optimised in one run,
+        ``mask`` is the label image, neighbourhoods N(p) stay inside a field and each
+        strand is trimmed to its own field.
 
     Returns
     -------
     list of ndarray
-        The deformed strands, resampled at ``point_spacing_px``, trimmed to the mask.
+        The deformed strands, resampled at ``point_spacing_px``, trimmed to the mask
+        (with ``groups``: a list of ``(group, strand)`` pairs).
     """
     params = params or DeformParams()
-    m = np.asarray(mask, bool)
-    if m.ndim != 2:
-        raise InputError("mask", f"expected (H, W), got shape {m.shape}")
-    rs = [resample_polyline(s, params.point_spacing_px) for s in strands if len(s) >= 2]
-    rs = [s for s in rs if len(s) >= 3]
-    if not rs:
+    lab = np.asarray(mask)
+    if lab.ndim != 2:
+        raise InputError("mask", f"expected (H, W), got shape {lab.shape}")
+    if groups is None:
+        lab = lab.astype(bool).astype(np.int32)
+        gl = [1] * len(strands)
+    else:
+        gl = [int(g) for g in groups]
+        if len(gl) != len(strands):
+            raise InputError("groups", f"{len(gl)} groups for {len(strands)} strands")
+    keep = [(g, resample_polyline(s, params.point_spacing_px)) for g, s in zip(gl, strands) if len(s) >= 2]
+    keep = [(g, s) for g, s in keep if len(s) >= 3]
+    if not keep:
         return []
-    bf = boundary or boundary_field(m)
+    rs = [s for _, s in keep]
+    sgroup = np.array([g for g, _ in keep])
+    bf = boundary or (boundary_field(lab > 0) if groups is None else boundary_field_labels(lab))
     lens = np.array([len(s) for s in rs])
     start = np.concatenate([[0], np.cumsum(lens)[:-1]])
     sid = np.repeat(np.arange(len(rs)), lens)
@@ -196,6 +246,7 @@ def deform_strands(strands: list[np.ndarray], mask: np.ndarray, params: DeformPa
         ok = np.isfinite(dist) & (nb < len(P0))
         nbc = np.where(ok, nb, 0)
         ok &= sid[nbc] != sid[:, None]
+        ok &= sgroup[sid[nbc]] == sgroup[sid][:, None]
         ok &= np.abs((d0[nbc] * d0[:, None, :]).sum(-1)) >= math.cos(params.neighbour_angle)
         # keep the max_neighbours nearest valid ones
         rank = np.cumsum(ok, axis=1)
@@ -218,14 +269,14 @@ def deform_strands(strands: list[np.ndarray], mask: np.ndarray, params: DeformPa
         E.backward()
         opt.step()
     out = P.detach().numpy().astype(np.float64)
-    H, W = m.shape
+    H, W = lab.shape
     res = []
-    for s0, n in zip(start, lens):
+    for s0, n, g in zip(start, lens, sgroup):
         s = out[s0 : s0 + n]
         c = np.round(s[:, 0]).astype(int)
         r = np.round(s[:, 1]).astype(int)
         inside = (c >= 0) & (c < W) & (r >= 0) & (r < H)
-        inside[inside] = m[r[inside], c[inside]]
+        inside[inside] = lab[r[inside], c[inside]] == g
         # keep the longest run of points inside the mask
         if not inside.any():
             continue
@@ -233,5 +284,5 @@ def deform_strands(strands: list[np.ndarray], mask: np.ndarray, params: DeformPa
         st, en = runs[0::2], runs[1::2]
         j = int(np.argmax(en - st))
         if en[j] - st[j] >= 2:
-            res.append(s[st[j] : en[j]])
+            res.append(s[st[j] : en[j]] if groups is None else (int(g), s[st[j] : en[j]]))
     return res

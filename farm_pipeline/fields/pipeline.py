@@ -30,7 +30,7 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from ..errors import InputError
 from .crops import PLANT_COLUMNS, place_plants
-from .deform import DeformParams, boundary_field, deform_strands
+from .deform import DeformParams, deform_strands
 from .dense import DenseParams, dense_strands, strand_spacing
 from .orientation import field_coherence, orientation_field
 from .strands import StrandParams, trace_strands
@@ -177,6 +177,8 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, sub
                                             "neighbour_radius_px": 1.5 * seed_px})
     dn_params = p.dense.model_copy(update={"reference_radius_px": max(p.dense.reference_radius_px, 3 * seed_px)})
     default_crop = next(iter(crop_table.values()))
+    todo = []  # (rec, bbox, fallback) of fields that get strands
+    sparse_all: list = []
     for fid in [int(f) for f in np.unique(ids) if f != 0]:
         fm_full = ids == fid
         area_m2 = float(fm_full.sum()) * px * px
@@ -184,18 +186,18 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, sub
         crop = crop_table.get(sub, default_crop) if sub is not None else default_crop
         spacing_px, k = strand_spacing(crop.row_spacing_m, px, p.min_strand_px)
         rec = dict(field_id=fid, subcategory=sub, area_m2=area_m2, orientation_source="image", confidence=np.nan,
-                   coherence=np.nan,
-                   mean_angle=np.nan, spacing_px=spacing_px, rows_per_strand=k, n_sparse=0, n_deformed=0,
-                   n_dense=0, rounds=0, note="")
+                   coherence=np.nan, mean_angle=np.nan, spacing_px=spacing_px, rows_per_strand=k, n_sparse=0,
+                   n_deformed=0, n_dense=0, rounds=0, note="")
+        rows.append(rec)
         r0, r1, c0, c1 = _bbox(fm_full, 4, (H, W))
         fm = fm_full[r0:r1, c0:c1]
         inscribed = cv2.distanceTransform(np.pad(fm, 1).astype(np.uint8), cv2.DIST_L2, 5)[1:-1, 1:-1]
         width_m = 2.0 * float(inscribed.max()) * px
-        if area_m2 < p.min_field_area_m2 or width_m < max(p.min_width_m, spacing_px * px):
+        need_w = max(p.min_width_m, spacing_px * px)
+        if area_m2 < p.min_field_area_m2 or width_m < need_w:
             rec["orientation_source"] = "none"
             rec["note"] = (f"field too small or too thin for a row (area {area_m2:.0f} m2, width {width_m:.1f} m; "
-                           f"needs >= {p.min_field_area_m2:.0f} m2 and >= {max(p.min_width_m, spacing_px * px):.1f} m)")
-            rows.append(rec)
+                           f"needs >= {p.min_field_area_m2:.0f} m2 and >= {need_w:.1f} m)")
             continue
         t = time.perf_counter()
         a, c = orientation_field(rgb[r0:r1, c0:c1], fm, px, p.orientation.n_orient, p.orientation.iterations,
@@ -211,29 +213,42 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, sub
             fb = longest_boundary_direction(fm)
             rec["orientation_source"] = "boundary_fallback"
             rec["mean_angle"] = fb
-            rec["note"] = (f"no orientation signal (mean confidence {mean_c:.3f} < {p.min_confidence}): rows follow the "
-                           f"longest boundary direction ({math.degrees(fb):.1f} deg)")
-            deformed = []
-            fallback = fb
-        else:
-            t = time.perf_counter()
-            sparse = trace_strands(a, c, fm, sp_params)
-            steps["sparse_strands"] += time.perf_counter() - t
-            t = time.perf_counter()
-            deformed = deform_strands(sparse, fm, df_params, boundary_field(fm))
-            steps["deform"] += time.perf_counter() - t
-            out_strands += [(fid, "sparse", s + off) for s in sparse]
-            out_strands += [(fid, "deformed", s + off) for s in deformed]
-            rec["n_sparse"], rec["n_deformed"] = len(sparse), len(deformed)
-            fallback = a
-            if not deformed:
-                rec["note"] = "no sparse strand could be traced; dense rows follow the orientation map"
+            rec["note"] = (f"no orientation signal (mean confidence {mean_c:.3f} < {p.min_confidence}): rows follow "
+                           f"the longest boundary direction ({math.degrees(fb):.1f} deg)")
+            todo.append((rec, (r0, r1, c0, c1), fb))
+            continue
         t = time.perf_counter()
-        res = dense_strands(fm, deformed, spacing_px, dn_params, fallback_angle=fallback)
+        sparse = trace_strands(a, c, fm, sp_params)
+        steps["sparse_strands"] += time.perf_counter() - t
+        out_strands += [(fid, "sparse", s + off) for s in sparse]
+        sparse_all += [(fid, s + off) for s in sparse]
+        rec["n_sparse"] = len(sparse)
+        todo.append((rec, (r0, r1, c0, c1), None))
+    # strand deformation (eq. 4) of all fields of the tile in one optimisation
+    t = time.perf_counter()
+    deformed_all = []
+    if sparse_all:
+        lab = np.where(np.isin(ids, [f for f, _ in sparse_all]), ids, 0)
+        deformed_all = deform_strands([s for _, s in sparse_all], lab, df_params, groups=[f for f, _ in sparse_all])
+    steps["deform"] += time.perf_counter() - t
+    by_field: dict[int, list] = {}
+    for fid, s in deformed_all:
+        by_field.setdefault(fid, []).append(s)
+        out_strands.append((fid, "deformed", s))
+    for rec, (r0, r1, c0, c1), fb in todo:
+        fid = rec["field_id"]
+        fm = ids[r0:r1, c0:c1] == fid
+        off = np.array([c0, r0], float)
+        deformed = [s - off for s in by_field.get(fid, [])]
+        rec["n_deformed"] = len(deformed)
+        if fb is None and not deformed:
+            rec["note"] = "no sparse strand could be traced; dense rows follow the orientation map"
+        fallback = fb if fb is not None else angle[r0:r1, c0:c1]
+        t = time.perf_counter()
+        res = dense_strands(fm, deformed, rec["spacing_px"], dn_params, fallback_angle=fallback)
         steps["dense"] += time.perf_counter() - t
         out_strands += [(fid, "dense", s + off) for s in res.strands]
         rec["n_dense"], rec["rounds"] = len(res.strands), res.rounds
-        rows.append(rec)
     summary = pd.DataFrame(rows, columns=["field_id", "subcategory", "area_m2", "orientation_source", "confidence", "coherence",
                                           "mean_angle", "spacing_px", "rows_per_strand", "n_sparse", "n_deformed",
                                           "n_dense", "rounds", "note"])
