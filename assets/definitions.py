@@ -12,6 +12,7 @@ import importlib
 from dagster import AssetSelection, Backoff, Definitions, RetryPolicy, define_asset_job, multiprocess_executor
 
 from resources import FarmArtifactIOManager, RegionCatalog
+from resources.models import ModelWeights
 
 from .partitions import tiles_partitions
 from .registry import TILE_JOB_NAME
@@ -19,6 +20,7 @@ from .registry import TILE_JOB_NAME
 #: stage modules, in data-flow order
 _MODULES = [
     "assets.ingest",
+    "assets.segmentation",
     "assets.edits",
     "assets.registry",
     "assets.schedules",
@@ -60,6 +62,7 @@ farm_tile_job = define_asset_job(
 RESOURCES = {
     "regions": RegionCatalog(),
     "io_manager": FarmArtifactIOManager(),
+    "models": ModelWeights(),
 }
 
 

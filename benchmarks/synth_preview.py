@@ -121,17 +121,18 @@ def main(argv=None) -> int:
     ap.add_argument("--seed", type=int, default=7)
     ap.add_argument("--out", type=Path, default=Path("/tmp/synth_preview"))
     a = ap.parse_args(argv)
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     scene = synth.generate_farm(seed=a.seed, size_m=a.size, pixel_size=a.pixel)
-    dt = time.perf_counter() - t0
+    dt, cpu = time.perf_counter() - t0, time.process_time() - c0
     save_previews(scene, a.out)
     H, W = scene.shape
     res = dict(benchmark="synth_generate", size_m=a.size, pixel_size=a.pixel, pixels=H * W, seconds=round(dt, 3),
+               cpu_seconds=round(cpu, 3),
                n_fields=len(scene.fields), n_trees=len(scene.trees), n_tree_regions=len(scene.tree_regions),
                n_roads=len(scene.roads), crops=sorted(set(scene.fields.crop)),
                row_kinds=sorted(set(scene.fields.row_kind)))
-    print(f"{'size_m':>8} {'pixel':>6} {'pixels':>10} {'seconds':>8} {'fields':>7} {'trees':>6}")
-    print(f"{a.size:8.0f} {a.pixel:6.2f} {H * W:10d} {dt:8.2f} {len(scene.fields):7d} {len(scene.trees):6d}")
+    print(f"{'size_m':>8} {'pixel':>6} {'pixels':>10} {'wall_s':>8} {'cpu_s':>8} {'fields':>7} {'trees':>6}")
+    print(f"{a.size:8.0f} {a.pixel:6.2f} {H * W:10d} {dt:8.2f} {cpu:8.2f} {len(scene.fields):7d} {len(scene.trees):6d}")
     print(f"previews in {a.out}")
     print(json.dumps(res))
     return 0

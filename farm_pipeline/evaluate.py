@@ -537,17 +537,30 @@ def row_direction_agreement(render, image, field_ids, pixel_size: float, *, tole
 
 
 def _otsu(values: np.ndarray) -> float:
-    v = np.clip(np.asarray(values, np.float64), 0, 255).astype(np.uint8)
+    """Otsu's (1979) threshold of 0-255 values: dark class ``<= t`` maximises the
+    between-class variance; among equal maxima the middle one is taken."""
+    v = np.clip(np.round(np.asarray(values, np.float64)), 0, 255).astype(np.int64).ravel()
     if v.size == 0:
         return math.nan
-    thr, _ = cv2.threshold(v.reshape(-1, 1), 0, 255, cv2.THRESH_BINARY + cv2.THRESH_OTSU)
-    return float(thr)
+    hist = np.bincount(v, minlength=256).astype(np.float64)
+    p = hist / hist.sum()
+    w0 = np.cumsum(p)
+    mu = np.cumsum(p * np.arange(256))
+    w1 = 1.0 - w0
+    with np.errstate(invalid="ignore", divide="ignore"):
+        sb = (mu[-1] * w0 - mu) ** 2 / (w0 * w1)
+    sb = np.where((w0 > 0) & (w1 > 0), sb, -1.0)
+    if sb.max() < 0:
+        return math.nan  # one single value: no split
+    best = np.flatnonzero(sb >= sb.max() * (1 - 1e-12))
+    return float(best[len(best) // 2])
 
 
 def canopy_mask(rgb, region=None, *, threshold: float | None = None, veg_min: float = 0.02) -> tuple[np.ndarray, float]:
     """Tree canopy pixels: green and darker than ``threshold`` (luminance 0-255).
 
-    ``threshold`` None: Otsu's threshold of the luminance of the green pixels in ``region``
+    A pixel is canopy when its rounded luminance is ``<= threshold``; ``threshold`` None:
+    Otsu's threshold of the luminance of the green pixels in ``region``
     (all pixels if None).  Returns ``(mask, threshold)``; the mask is False outside ``region``.
     """
     a = _as_rgb(rgb, "image").astype(np.float32)
@@ -562,7 +575,8 @@ def canopy_mask(rgb, region=None, *, threshold: float | None = None, veg_min: fl
         threshold = _otsu(lum[veg]) if veg.sum() >= 16 else math.nan
     if not np.isfinite(threshold):
         return np.zeros(a.shape[:2], bool), float("nan")
-    return veg & (lum < threshold), float(threshold)
+    # Otsu's classes as cv2 forms them: dark = rounded luminance <= threshold
+    return veg & (np.round(lum) <= threshold), float(threshold)
 
 
 def tree_cover_agreement(render, image, region=None, *, veg_min: float = 0.02) -> dict:

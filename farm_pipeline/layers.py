@@ -37,6 +37,10 @@ __all__ = [
     "build_layers",
     "to_geodataframes",
     "tree_kind",
+    "layers_from_rasters",
+    "preview_regions",
+    "preview_classes",
+    "CLASS_COLOURS",
 ]
 
 LAYERS_VERSION = "1"
@@ -58,15 +62,15 @@ class LayerParams:
         A tree area at most this wide (crown belt width) ...
     linear_min_elongation : float
         ... and at least this many times longer than wide is *linear*.
-    simplify_px : float
-        Douglas-Peucker tolerance of the output polygons, in pixels.
+    simplify_m : float
+        Douglas-Peucker tolerance of the output polygons, in metres.
     """
 
     min_field_m2: float = 200.0
     min_tree_m2: float = 20.0
     linear_max_width_m: float = 25.0
     linear_min_elongation: float = 4.0
-    simplify_px: float = 0.5
+    simplify_m: float = 1.0
 
 
 @dataclass
@@ -241,50 +245,113 @@ def build_layers(
     # ---- trees: connected tree areas (adjacent tree regions form one area)
     tree_mask = cls == CLASS_TREE
     comp, nt = ndi.label(tree_mask, structure=np.ones((3, 3), bool))
-    tree_ids = np.zeros(lab.shape, np.int32)
-    tree_rows = []
     if nt:
         sizes = np.bincount(comp.ravel(), minlength=nt + 1)
-        objs = ndi.find_objects(comp)
-        nxt = 1
-        for k in range(1, nt + 1):
-            if sizes[k] * px_area < p.min_tree_m2:
-                cls[comp == k] = CLASS_BACKGROUND
-                continue
-            sl = objs[k - 1]
-            m = comp[sl] == k
-            kind, width, length = tree_kind(m, ps, p)
-            tree_ids[sl][m] = nxt
-            tree_rows.append((nxt, kind, float(sizes[k] * px_area), width, length))
-            nxt += 1
-
-    # ---- polygons (pixel space)
-    fpolys = _polygons(field_ids, p.simplify_px)
-    f_area = np.bincount(field_ids.ravel(), minlength=int(field_ids.max(initial=0)) + 1) * px_area
-    region_of = {}
+        tiny = np.flatnonzero(sizes * px_area < p.min_tree_m2)
+        tiny = tiny[tiny > 0]
+        if tiny.size:
+            cls[np.isin(comp, tiny)] = CLASS_BACKGROUND
+            comp[np.isin(comp, tiny)] = 0
+        comp = _sequential(comp)
+    out = layers_from_rasters(cls, field_ids, comp.astype(np.int32), ps, p, valid=valid)
     if keep.size:
-        region_of = {int(fid_lut[r]): int(r) for r in keep}
+        fid_region = {int(fid_lut[r]): int(r) for r in keep}
+        out.fields["region_id"] = [fid_region.get(int(k), 0) for k in out.fields["field_id"]]
+    return out
+
+
+def _sequential(ids: np.ndarray) -> np.ndarray:
+    u = np.unique(ids)
+    u = u[u > 0]
+    lut = np.zeros(int(ids.max(initial=0)) + 1, np.int32)
+    lut[u] = np.arange(1, u.size + 1, dtype=np.int32)
+    return lut[ids]
+
+
+def layers_from_rasters(
+    class_map: np.ndarray,
+    field_ids: np.ndarray,
+    tree_region_ids: np.ndarray,
+    pixel_size: float,
+    params: LayerParams | None = None,
+    valid: np.ndarray | None = None,
+) -> Layers:
+    """Rebuild :class:`Layers` (polygon tables, tree kinds) from the three layer rasters.
+
+    Used by the polygon assets, which read the stored ``layer_masks`` raster.
+    """
+    p = params or LayerParams()
+    ps = float(pixel_size)
+    px_area = ps * ps
+    cls = np.asarray(class_map).astype(np.uint8)
+    field_ids = np.asarray(field_ids).astype(np.int32)
+    tree_ids = np.asarray(tree_region_ids).astype(np.int32)
+    valid = np.ones(cls.shape, bool) if valid is None else np.asarray(valid, bool)
+    tree_rows = []
+    nt = int(tree_ids.max(initial=0))
+    if nt:
+        sizes = np.bincount(tree_ids.ravel(), minlength=nt + 1)
+        objs = ndi.find_objects(tree_ids)
+        for k in range(1, nt + 1):
+            sl = objs[k - 1]
+            if sl is None:
+                continue
+            kind, width, length = tree_kind(tree_ids[sl] == k, ps, p)
+            tree_rows.append((k, kind, float(sizes[k] * px_area), width, length))
+    fpolys = _polygons(field_ids, p.simplify_m / ps)
+    f_area = np.bincount(field_ids.ravel(), minlength=int(field_ids.max(initial=0)) + 1) * px_area
+    fkeys = sorted(fpolys)
     fields = pd.DataFrame(
         {
-            "field_id": np.array(sorted(fpolys), dtype=np.int32),
-            "area_m2": [float(f_area[k]) for k in sorted(fpolys)],
-            "region_id": [region_of.get(k, 0) for k in sorted(fpolys)],
-            "geometry": [fpolys[k] for k in sorted(fpolys)],
+            "field_id": np.array(fkeys, dtype=np.int32),
+            "area_m2": [float(f_area[k]) for k in fkeys],
+            "region_id": np.zeros(len(fkeys), np.int64),
+            "geometry": [fpolys[k] for k in fkeys],
         }
     )
-    tpolys = _polygons(tree_ids, p.simplify_px)
+    tpolys = _polygons(tree_ids, p.simplify_m / ps)
     trees = pd.DataFrame(
         {
             "region_id": np.array([r[0] for r in tree_rows], dtype=np.int32),
-            "kind": [r[1] for r in tree_rows],
-            "area_m2": [r[2] for r in tree_rows],
-            "width_m": [r[3] for r in tree_rows],
-            "length_m": [r[4] for r in tree_rows],
+            "kind": pd.Series([r[1] for r in tree_rows], dtype=object),
+            "area_m2": np.array([r[2] for r in tree_rows], dtype=np.float64),
+            "width_m": np.array([r[3] for r in tree_rows], dtype=np.float64),
+            "length_m": np.array([r[4] for r in tree_rows], dtype=np.float64),
             "geometry": [tpolys.get(r[0]) for r in tree_rows],
         }
     )
     background = valid & (cls == CLASS_BACKGROUND)
     return Layers(cls, field_ids, tree_ids, background, valid, fields, trees, ps)
+
+
+def preview_regions(rgb: np.ndarray, labels: np.ndarray) -> np.ndarray:
+    """Region masks over the image: random colours, red boundaries (Dagster preview)."""
+    import cv2
+
+    from . import preview
+
+    ov = preview.overlay(rgb, preview.colorize_labels(labels), 0.35)
+    edge = cv2.morphologyEx(np.asarray(labels, np.float32), cv2.MORPH_GRADIENT, np.ones((3, 3))) > 0
+    ov[edge] = (255, 0, 0)
+    return ov
+
+
+#: preview colours of the classes: background magenta, field yellow, tree green
+CLASS_COLOURS = np.array([[200, 0, 200], [255, 220, 0], [0, 190, 0]], np.uint8)
+
+
+def preview_classes(rgb: np.ndarray, class_map: np.ndarray, field_ids: np.ndarray | None = None, valid=None) -> np.ndarray:
+    """Class colours over the image, field outlines in red (Dagster preview)."""
+    import cv2
+
+    from . import preview
+
+    cm = np.clip(np.asarray(class_map), 0, 2)
+    ov = preview.overlay(rgb, CLASS_COLOURS[cm], 0.45, mask=valid)
+    if field_ids is not None:
+        edge = cv2.morphologyEx(np.asarray(field_ids, np.float32), cv2.MORPH_GRADIENT, np.ones((3, 3))) > 0
+        ov[edge] = (255, 0, 0)
+    return ov
 
 
 def to_geodataframes(layers: Layers, transform, crs, keep_in: tuple[float, float, float, float] | None = None):

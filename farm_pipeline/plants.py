@@ -66,12 +66,13 @@ VITALITY_BINS = 3
 #: (white, less green canopy) at low vitality.
 CROP_STAGES: dict[str, tuple[tuple[int, float, float], ...]] = {
     "corn": ((1, 0.0, 0.3), (2, 0.3, 1.0)),
-    "wheat": ((1, 0.0, 0.5), (2, 0.5, 1.0)),
-    "soybean": ((1, 0.0, 1.0),),
-    "sugarcane": ((1, 0.0, 1.0),),
+    "wheat": ((1, 0.0, 0.4), (2, 0.4, 1.0)),
+    "soybean": ((1, 0.0, 0.35), (2, 0.35, 0.7), (3, 0.7, 1.0)),
+    "sugarcane": ((1, 0.0, 0.4), (2, 0.4, 1.0)),
     "cotton": ((1, 0.0, 0.5), (2, 0.5, 1.0)),
     "harvested": ((1, 0.0, 1.0),),
 }
+# (the stage intervals match data_samples/templates/crops.yaml of the crop-layout stage)
 #: crops that carry no plant model
 NO_MODEL_CROPS = frozenset({"bare_soil", "background", "none", ""})
 
@@ -376,8 +377,10 @@ def _build_wheat(stage: int, v: float, t: float, g):
 
 def _build_soybean(stage: int, v: float, t: float, g):
     soup = _Soup()
-    height = 0.3 + 0.5 * t
-    n = _iround((6 + 6 * t))
+    f = ((stage - 1) + t) / 3.0  # overall growth in [0, 1] across the three stages
+    height = 0.15 + 0.8 * f
+    t = f
+    n = _iround((4 + 9 * t))
     green = _lerp(_GREEN_LOW, (0.22, 0.48, 0.14), min(1.0, 0.3 + v))
     for k in range(n):
         yaw = 2.39996323 * k + g.uniform(-0.2, 0.2)
@@ -394,8 +397,9 @@ def _build_soybean(stage: int, v: float, t: float, g):
 
 def _build_sugarcane(stage: int, v: float, t: float, g):
     soup = _Soup()
-    height = 2.0 + 1.6 * t
-    n_stalks = 3 + _iround((2 * t))
+    t = ((stage - 1) + t) / 2.0  # overall growth across the two stages
+    height = 1.2 + 2.6 * t
+    n_stalks = 2 + _iround((3 * t))
     green = _lerp(_GREEN_LOW, (0.25, 0.50, 0.16), min(1.0, 0.4 + v))
     stalk = np.array([0.55, 0.58, 0.30])
     leaves = 0
@@ -675,6 +679,9 @@ def assign_crop_models(crop, vitality, stage=None) -> tuple[np.ndarray, list[str
     return codes, [labels[i] for i in order]
 
 
+#: species ids of farm_pipeline.trees (TreeParams.species) with their crown shapes
+_SPECIES_IDS = {"broadleaf_a": "round", "broadleaf_b": "spreading", "conifer_a": "conifer"}
+
 _SPECIES_SHAPE = (
     (("conifer", "pine", "spruce", "fir", "cedar", "juniper", "larch"), "conifer"),
     (("poplar", "cypress", "oval", "columnar", "birch"), "oval"),
@@ -706,7 +713,9 @@ def assign_tree_models(height_m, species=None, shape_seed: np.ndarray | None = N
     shape_idx = np.full(n, -1, dtype=np.int64)
     if species is not None:
         sp = np.char.lower(np.asarray(species, dtype=str))
-        for words, shape in _SPECIES_SHAPE:
+        for sid, shape in _SPECIES_IDS.items():
+            shape_idx[sp == sid] = TREE_SHAPES.index(shape)
+        for words, shape in _SPECIES_SHAPE:  # free-text species names
             hit = np.zeros(n, dtype=bool)
             for w in words:
                 hit |= np.char.find(sp, w) >= 0

@@ -56,6 +56,7 @@ __all__ = [
     "potential_segments",
     "simplify_polyline",
     "cluster_segments",
+    "suppress_duplicates",
     "catmull_rom_centripetal",
     "merge_network",
     "extract_road_network",
@@ -79,7 +80,8 @@ class RoadParams:
     hint_widths_m, hint_length_m, hint_orientations
         Strip widths, strip length and number of orientations of the classical hint detector.
     hint_polarity : str
-        ``'bright'`` (roads lighter than both sides) or ``'both'`` (colour difference).
+        Cues of the classical detector: ``'bright'`` (roads lighter than both sides),
+        ``'grey'`` (less saturated than both sides) or ``'auto'`` (cue ``L* - chroma``).
     hint_threshold, hint_low_threshold : float
         Hysteresis thresholds on the detector's contrast-to-texture ratio.
     hint_min_length_m : float
@@ -87,7 +89,7 @@ class RoadParams:
     hint_model_path : str or None
         Local DeepLabV3+ weights (``.pt`` state dict); ``None``: classical hints.
     hint_model_backbone : str
-        ``resnet34`` / ``resnet50`` / ``resnet101``.
+        ``resnet18`` / ``resnet34`` / ``resnet50`` / ``resnet101``.
     hint_model_threshold : float
         Probability threshold for the network's road mask.
     use_strands : bool
@@ -106,6 +108,8 @@ class RoadParams:
         Largest gap along the axis between a segment and its cluster.
     hint_support : float
         Share of a cluster's length that must lie on the (dilated) hint mask.
+    dedup_m : float
+        Parallel cluster segments closer than this to a longer one are duplicates.
     merge_angle_deg : float
         Angle threshold between PCA merge (Linear) and Catmull-Rom transition (Curvy).
     ray_length_m : float
@@ -132,7 +136,7 @@ class RoadParams:
     hint_widths_m: Sequence[float] = (4.0, 8.0)
     hint_length_m: float = 50.0
     hint_orientations: int = 12
-    hint_polarity: str = "bright"
+    hint_polarity: str = "auto"
     hint_threshold: float = 0.8
     hint_low_threshold: float = 0.4
     hint_min_length_m: float = 80.0
@@ -147,10 +151,11 @@ class RoadParams:
     cluster_distance_m: float = 5.0
     cluster_gap_m: float = 12.0
     hint_support: float = 0.6
+    dedup_m: float = 6.0
     merge_angle_deg: float = 5.0
     ray_length_m: float = 40.0
     ray_cone_deg: float = 35.0
-    max_turn_deg: float = 75.0
+    max_turn_deg: float = 100.0
     junction_end_m: float = 5.0
     curve_step_m: float = 3.0
     min_road_m: float = 30.0
@@ -175,9 +180,9 @@ class RoadParams:
             raise ConfigError("roads.hint_support", f"must be in [0, 1], got {self.hint_support}")
         if self.hint_orientations < 4:
             raise ConfigError("roads.hint_orientations", "need at least 4 orientations")
-        if self.hint_polarity not in ("bright", "both"):
-            raise ConfigError("roads.hint_polarity", f"must be 'bright' or 'both', got {self.hint_polarity!r}")
-        if self.hint_model_backbone not in ("resnet34", "resnet50", "resnet101"):
+        if self.hint_polarity not in ("bright", "grey", "auto"):
+            raise ConfigError("roads.hint_polarity", f"must be 'bright', 'grey' or 'auto', got {self.hint_polarity!r}")
+        if self.hint_model_backbone not in ("resnet18", "resnet34", "resnet50", "resnet101"):
             raise ConfigError("roads.hint_model_backbone", f"unknown backbone {self.hint_model_backbone!r}")
         return self
 
@@ -233,15 +238,16 @@ def _make_deeplab():
         Parameters
         ----------
         backbone : str
-            ``resnet34``, ``resnet50`` or ``resnet101``.
+            ``resnet18``, ``resnet34`` (the usual DeepLabV3+ road backbone), ``resnet50`` or
+            ``resnet101``.
         num_classes : int
             1 (sigmoid road probability) or 2 (softmax, class 1 = road).
         """
 
         def __init__(self, backbone: str = "resnet34", num_classes: int = 1):
             super().__init__()
-            if backbone == "resnet34":
-                net = torchvision.models.resnet34(weights=None)
+            if backbone in ("resnet18", "resnet34"):
+                net = getattr(torchvision.models, backbone)(weights=None)
                 # dilate the last stage (BasicBlock has no dilation switch in torchvision)
                 net.layer4[0].conv1.stride = (1, 1)
                 net.layer4[0].downsample[0].stride = (1, 1)
@@ -370,20 +376,20 @@ def classical_road_hints(rgb: np.ndarray, mask: np.ndarray, pixel_size: float,
                          params: RoadParams | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Classical road-hint strength: an oriented homogeneous-strip detector (section 6.2 line 7).
 
-    For each orientation ``theta`` and strip width ``w`` the mean lightness (CIE L*) ``C`` of
+    For each orientation ``theta`` and strip width ``w`` the mean ``C`` of a cue image over
     a centre strip of length ``hint_length_m`` is compared with the two flanking strips
-    ``F_l, F_r`` of the same size.  With ``hint_polarity='bright'`` (default: paved and gravel
-    roads are lighter than the vegetation and soil beside them; tuned on the DeepGlobe road
-    samples, where mapped roads are ~15-40 L* levels lighter than the scene median)::
+    ``F_l, F_r`` of the same size::
 
         R = min(C - F_l, C - F_r) / (sigma_C + 4)
 
-    where ``sigma_C`` is the standard deviation of L* inside the centre strip: roads are
-    long, homogeneous strips that differ from both sides, whereas crop rows, bunds along
-    textured fields and buildings are not homogeneous along a 30-50 m strip.  With
-    ``'both'`` the colour (L*, 1.5 a*, 1.5 b*) distance to the nearer flank is used for roads
-    of either polarity.  The maximum over orientations and widths is the hint strength;
-    pixels outside ``mask`` get 0.
+    where ``sigma_C`` is the cue's standard deviation inside the centre strip: roads are
+    long, homogeneous strips that differ from both sides in the same sense, whereas crop
+    rows, bunds along textured fields and buildings are not homogeneous along a 30-50 m
+    strip.  Cues: CIE L* (paved and gravel roads are lighter than vegetation and soil; on
+    the DeepGlobe road samples mapped roads are 15-40 L* levels above the scene median) and
+    the negated chroma ``-sqrt(a*^2 + b*^2)`` (asphalt is greyer than the grass beside it).
+    ``hint_polarity`` picks one cue or their sum ``L* - chroma`` ('auto', the default).  The maximum over
+    orientations, widths and cues is the hint strength; pixels outside ``mask`` get 0.
 
     Returns
     -------
@@ -393,11 +399,16 @@ def classical_road_hints(rgb: np.ndarray, mask: np.ndarray, pixel_size: float,
     params = params or RoadParams()
     rgb = np.asarray(rgb)[..., :3]
     lab = cv2.cvtColor(np.ascontiguousarray(rgb.astype(np.uint8)), cv2.COLOR_RGB2LAB).astype(np.float32)
+    # cue images: lightness (roads lighter than both sides) and negated chroma (roads greyer
+    # than both sides: asphalt / gravel next to vegetation or soil)
+    L = lab[..., 0]
+    chroma = np.hypot(lab[..., 1] - 128.0, lab[..., 2] - 128.0)
     if params.hint_polarity == "bright":
-        chans = [lab[..., 0]]
-    else:
-        chans = [lab[..., 0], (lab[..., 1] - 128) * 1.5, (lab[..., 2] - 128) * 1.5]
-    sq = [c * c for c in chans]
+        cues = [L]
+    elif params.hint_polarity == "grey":
+        cues = [-chroma]
+    else:  # 'auto': one cue that rises with lightness and with greyness
+        cues = [L - chroma]
     best = np.full(rgb.shape[:2], -np.inf, np.float32)
     bang = np.zeros(rgb.shape[:2], np.float32)
     n = int(params.hint_orientations)
@@ -410,33 +421,26 @@ def classical_road_hints(rgb: np.ndarray, mask: np.ndarray, pixel_size: float,
             kc = _strip_kernel(th, ln, w, 0.0)
             kl = _strip_kernel(th, ln, w, w)
             kr = _strip_kernel(th, ln, w, -w)
-            var = np.zeros(rgb.shape[:2], np.float32)
-            if params.hint_polarity == "bright":
-                L = chans[0]
-                c = cv2.filter2D(L, -1, kc, borderType=bt)
-                a = cv2.filter2D(L, -1, kl, borderType=bt)
-                b = cv2.filter2D(L, -1, kr, borderType=bt)
-                var = np.maximum(cv2.filter2D(sq[0], -1, kc, borderType=bt) - c * c, 0)
-                contrast = np.minimum(c - a, c - b)
-            else:
-                dl = np.zeros_like(var)
-                dr = np.zeros_like(var)
-                same = None
-                for ci, (ch, ch2) in enumerate(zip(chans, sq)):
-                    c = cv2.filter2D(ch, -1, kc, borderType=bt)
-                    a = cv2.filter2D(ch, -1, kl, borderType=bt)
-                    b = cv2.filter2D(ch, -1, kr, borderType=bt)
-                    var += np.maximum(cv2.filter2D(ch2, -1, kc, borderType=bt) - c * c, 0)
-                    dl += (c - a) ** 2
-                    dr += (c - b) ** 2
-                    if ci == 0:
-                        same = ((c - a) * (c - b)) > 0
-                contrast = np.sqrt(np.minimum(dl, dr)) * same
-            r = contrast / (np.sqrt(var) + 4.0)
-            upd = r > best
-            best[upd] = r[upd]
-            bang[upd] = th
+            for cue in cues:
+                c = cv2.filter2D(cue, -1, kc, borderType=bt)
+                a = cv2.filter2D(cue, -1, kl, borderType=bt)
+                b = cv2.filter2D(cue, -1, kr, borderType=bt)
+                var = np.maximum(cv2.filter2D(cue * cue, -1, kc, borderType=bt) - c * c, 0)
+                r = np.minimum(c - a, c - b) / (np.sqrt(var) + 4.0)
+                upd = r > best
+                best[upd] = r[upd]
+                bang[upd] = th
     best = np.maximum(best, 0)
+    # strips running along the image border are artefacts of the border extension
+    band = int(math.ceil(1.5 * max(params.hint_widths_m) / pixel_size))
+    H, W = best.shape
+    par_h = np.abs(np.sin(bang)) < math.sin(math.radians(20))  # runs along a row
+    par_v = np.abs(np.cos(bang)) < math.sin(math.radians(20))  # runs along a column
+    rows = np.arange(H)[:, None]
+    cols = np.arange(W)[None, :]
+    near_h = (rows < band) | (rows >= H - band)
+    near_v = (cols < band) | (cols >= W - band)
+    best[(near_h & par_h) | (near_v & par_v)] = 0
     m = np.asarray(mask, bool)
     best[~m] = 0
     return best, bang
@@ -632,6 +636,48 @@ def cluster_segments(segments: np.ndarray, angle_deg: float, distance_px: float,
         out.append(np.r_[mu + s.min() * e, mu + s.max() * e])
         members.append(np.asarray(mem))
     return np.asarray(out, float).reshape(-1, 4), members
+
+
+def _point_segment_distance(P: np.ndarray, S: np.ndarray) -> np.ndarray:
+    """Distances ``(N, M)`` from points ``P (N, 2)`` to segments ``S (M, 4)``."""
+    a = S[None, :, :2]
+    v = S[None, :, 2:] - S[None, :, :2]
+    w = P[:, None, :] - a
+    t = np.clip((w * v).sum(-1) / np.maximum((v * v).sum(-1), 1e-12), 0, 1)
+    return np.linalg.norm(w - t[..., None] * v, axis=-1)
+
+
+def suppress_duplicates(clusters: np.ndarray, dist_px: float, share: float = 0.7,
+                        angle_deg: float = 20.0, priority: np.ndarray | None = None) -> np.ndarray:
+    """Non-maximum suppression of parallel cluster segments that trace the same road.
+
+    Longest first; a segment is dropped when at least ``share`` of its length lies within
+    ``dist_px`` of an already kept segment of similar direction (strands along both road
+    edges and the hint centre line would otherwise give parallel duplicates).  Segments in
+    ``priority`` (user-drawn hints) count as kept before all others and are not returned.
+    """
+    C0 = np.asarray(clusters, float).reshape(-1, 4)
+    Pr = np.zeros((0, 4)) if priority is None else np.asarray(priority, float).reshape(-1, 4)
+    if len(C0) + len(Pr) < 2 or len(C0) == 0:
+        return C0
+    C = np.concatenate([Pr, C0])
+    L = np.hypot(C[:, 2] - C[:, 0], C[:, 3] - C[:, 1])
+    ang = _angle_of(C)
+    kept: list[int] = list(range(len(Pr)))
+    for i in len(Pr) + np.argsort(-L[len(Pr):], kind="stable"):
+        if kept:
+            K = np.asarray(kept)
+            similar = K[_ang_diff(ang[K], ang[i]) <= math.radians(angle_deg)]
+            if similar.size:
+                n = max(2, int(math.ceil(L[i])) + 1)
+                t = np.linspace(0, 1, n)[:, None]
+                P = C[i, :2] * (1 - t) + C[i, 2:] * t
+                d = _point_segment_distance(P, C[similar]).min(axis=1)
+                if (d <= dist_px).mean() >= share:
+                    continue
+        kept.append(int(i))
+    out = np.sort(np.asarray([k for k in kept if k >= len(Pr)], int))
+    return C[out] if len(out) else np.zeros((0, 4))
 
 
 # ============================================================================ splines
@@ -1229,8 +1275,10 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
                                                                          (2 * zone_r + 1, 2 * zone_r + 1))).astype(bool)
     zone &= bgw | hint
     hint_lines = skeleton_polylines(hint) if hint.any() else []
-    gray = cv2.cvtColor(np.ascontiguousarray(img), cv2.COLOR_RGB2GRAY)
-    segs, n_strands = potential_segments(gray, zone, wpx, params, extra_polylines=hint_lines)
+    # the strands are traced on the road-likeness image (its ridge is the road centre line)
+    ridge = np.clip(strength / max(float(np.percentile(strength[zone], 99)) if zone.any() else 1.0, 1e-6), 0, 1)
+    segs, n_strands = potential_segments((ridge * 255).astype(np.float32), zone, wpx, params,
+                                         extra_polylines=hint_lines)
     info.update(strands=int(n_strands), segments=int(len(segs)), segment_seconds=time.perf_counter() - t0)
 
     # ---- lines 2-6: clustering + PCA
@@ -1247,7 +1295,11 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
         sup = zone[P[ok, 1], P[ok, 0]].mean() if ok.any() else 0.0
         keep.append(sup >= params.hint_support and (n - 1) * wpx >= params.min_segment_m)
     clusters = clusters[np.asarray(keep, bool)] if len(clusters) else clusters
-    info.update(clusters=int(len(clusters)), cluster_seconds=time.perf_counter() - t0)
+    n_before = len(clusters)
+    user_segs = np.asarray([np.r_[a, b] for pl in user_px for a, b in zip(pl[:-1], pl[1:])], float).reshape(-1, 4)
+    clusters = suppress_duplicates(clusters, params.dedup_m / wpx, priority=user_segs)
+    info.update(clusters=int(len(clusters)), duplicates_removed=int(n_before - len(clusters)),
+                cluster_seconds=time.perf_counter() - t0)
 
     # ---- lines 9-12: merging
     t0 = time.perf_counter()

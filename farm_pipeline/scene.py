@@ -112,17 +112,17 @@ class InstanceGroup:
 def yaw_to_quaternion(yaw) -> np.ndarray:
     """Quaternions ``(N, 4)`` (x, y, z, w) turning a model's +x towards ``yaw``.
 
-    ``yaw`` is in radians in image/map space as everywhere in the project: from east (+col)
-    towards south (+row), i.e. clockwise seen from above.  In glTF's frame (x east, y up,
-    z south) that is a rotation of ``-yaw`` about +y.
+    ``yaw`` is in radians in map (CRS) space, counter-clockwise from east (+x) towards
+    north (+y), as written by the crop-layout stage (``fields.crops``).  In glTF's frame
+    (x east, y up, z south) that is a rotation of ``yaw`` about +y.
 
-    >>> q = yaw_to_quaternion([np.pi / 2])[0]   # +x turned to the south (+z)
-    >>> bool(np.allclose(q, [0, -np.sqrt(0.5), 0, np.sqrt(0.5)]))
+    >>> q = yaw_to_quaternion([np.pi / 2])[0]   # +x turned to the north (-z)
+    >>> bool(np.allclose(q, [0, np.sqrt(0.5), 0, np.sqrt(0.5)]))
     True
     """
     yaw = np.asarray(yaw, dtype=np.float64).reshape(-1)
     q = np.zeros((len(yaw), 4), dtype=np.float64)
-    q[:, 1] = -np.sin(yaw / 2.0)
+    q[:, 1] = np.sin(yaw / 2.0)
     q[:, 3] = np.cos(yaw / 2.0)
     return q
 
@@ -178,8 +178,9 @@ def crop_instance_groups(crop_instances, terrain: TerrainMesh, origin, bounds=No
     crop_instances : GeoDataFrame or DataFrame
         Points (``geometry`` or ``x``, ``y`` in the terrain CRS) with columns ``crop``,
         ``vitality`` (default 0.5), optional ``stage``, ``model_id`` (overrides the model
-        choice of :func:`plants.assign_crop_models`), ``yaw`` (radians, image space,
-        default 0) and ``scale`` (default 1).
+        choice of :func:`plants.assign_crop_models`), ``yaw`` (radians, counter-clockwise
+        from east, default 0), ``height_m`` (where finite the model is scaled uniformly
+        to this height) and else ``scale`` (uniform, default 1).
     terrain : TerrainMesh
         Gives every plant its height.
     origin : tuple
@@ -210,7 +211,12 @@ def crop_instance_groups(crop_instances, terrain: TerrainMesh, origin, bounds=No
     x, y, codes = x[idx], y[idx], codes[idx]
     z = terrain_height(terrain, x, y)
     rot = yaw_to_quaternion(_column(crop_instances, "yaw", 0.0, n)[idx])
-    s = np.clip(_column(crop_instances, "scale", 1.0, n)[idx], 1e-3, 1e3)
+    s = _column(crop_instances, "scale", 1.0, n)[idx]
+    if "height_m" in crop_instances.columns:
+        hm = _column(crop_instances, "height_m", np.nan, n)[idx]
+        nominal = np.array([get_model(i).nominal_height for i in ids]) if ids else np.ones(1)
+        s = np.where(np.isfinite(hm) & (hm > 0), hm / nominal[codes], s)
+    s = np.clip(s, 1e-3, 1e3)
     return _groups(codes, ids, x, y, z, origin, rot, np.repeat(s[:, None], 3, axis=1))
 
 
@@ -932,15 +938,16 @@ PLANT_SPACING_M = {"corn": 0.3, "wheat": 0.25, "soybean": 0.25, "sugarcane": 0.5
 
 def row_instances_for_fields(fields, *, vitality: GeoRaster | None = None, bounds=None, seed: int = 0,
                              tile_key: str = "", plant_spacing_m: dict | None = None,
-                             default_row_spacing_m: float = 0.75):
+                             row_spacing_m: dict | None = None, default_row_spacing_m: float = 0.75):
     """Straight-row crop instances inside field polygons (a stand-in for the strand stage).
 
     The crop-layout stage (paper sec. 5.2) places plants along deformed strands; this
     reference placement (for demos, tests and benchmarks that run without it) puts them
     on straight rows at each field's ``row_angle`` (radians, image space; the polygon's
-    long axis where NaN), ``row_spacing_m`` apart, ``plant_spacing_m[crop]`` along the
+    long axis where NaN), the field's ``row_spacing_m`` apart (or ``row_spacing_m[crop]``
+    where given), ``plant_spacing_m[crop]`` along the
     row, with vitality sampled from ``vitality`` (band 0, default 0.6) and a yaw across
-    the row with seeded jitter.  Vectorised per field.
+    the row (counter-clockwise from east) with seeded jitter.  Vectorised per field.
 
     Returns
     -------
@@ -967,7 +974,10 @@ def row_instances_for_fields(fields, *, vitality: GeoRaster | None = None, bound
             e1, e2 = rect[1] - rect[0], rect[2] - rect[1]
             e = e1 if np.hypot(*e1) >= np.hypot(*e2) else e2
             th = float(np.arctan2(-e[1], e[0]))  # world (x, north) -> image-space angle
-        rs = float(getattr(row, "row_spacing_m", default_row_spacing_m) or default_row_spacing_m)
+        if row_spacing_m and crop in row_spacing_m:
+            rs = float(row_spacing_m[crop])
+        else:
+            rs = float(getattr(row, "row_spacing_m", default_row_spacing_m) or default_row_spacing_m)
         ps = float(spacing[crop])
         d = np.array([np.cos(th), -np.sin(th)])
         n = np.array([np.sin(th), np.cos(th)])
@@ -987,7 +997,7 @@ def row_instances_for_fields(fields, *, vitality: GeoRaster | None = None, bound
         cols["x"].append(x)
         cols["y"].append(y)
         cols["crop"].append(np.full(len(x), crop, dtype=object))
-        cols["yaw"].append(th + np.pi / 2 + g.normal(0, 0.35, len(x)))
+        cols["yaw"].append(-th + np.pi / 2 + g.normal(0, 0.35, len(x)))  # across the row, CCW from east
         cols["field_id"].append(np.full(len(x), int(getattr(row, "field_id", i))))
         if vitality is not None:
             from .terrain import sample_dem

@@ -14,8 +14,10 @@ north-west corner of the scene):
 1. road network: a straight west-east road, a straight north-south road crossing it
    (X junction), a straight road starting on the north-south road (T junction) and a
    curved (cubic Bezier) road ending on the west-east road (T junction);
-2. blocks = scene minus road corridors, recursively split into parcels by straight or
-   wavy cuts; parcels become fields (with grass margins), woodlots or pasture;
+2. a meandering stream with a riparian tree belt and a winding grassed waterway;
+   blocks = scene minus road corridors and these strips, recursively split into
+   parcels by straight or wavy cuts; parcels become fields (with grass margins),
+   woodlots or pasture;
 3. tree lines along some roads and field edges (spacing ``h`` = 6-10 m with gaps,
    sec. 6.1) and clustered trees with gaps in woodlots;
 4. per-field row geometry: rows are level sets of a phase function ``phi`` (metres):
@@ -50,6 +52,7 @@ import numpy as np
 import rasterio
 import rasterio.features
 import shapely
+from scipy import ndimage
 import yaml
 from affine import Affine
 from rasterio.crs import CRS
@@ -95,10 +98,10 @@ SUN_ELEVATION_DEG = 50.0
 # Row spacings are "visible" spacings: at 0.5 m pixels rows closer than 3 px cannot be
 # resolved, so the generator uses max(spacing, 3 * pixel_size).
 _CROP_STYLE = {
-    "soybean": dict(spacing=(1.5, 2.2), cover=(0.45, 0.65), healthy=(64, 116, 46),
-                    weak=(150, 146, 84), soil=(128, 106, 84), nir=(130, 230), contrast=1.0),
-    "corn": dict(spacing=(2.0, 3.0), cover=(0.5, 0.7), healthy=(46, 86, 38),
-                 weak=(126, 128, 70), soil=(118, 98, 78), nir=(120, 220), contrast=1.0),
+    "soybean": dict(spacing=(1.5, 2.2), cover=(0.45, 0.65), healthy=(60, 110, 44),
+                    weak=(128, 134, 72), soil=(128, 106, 84), nir=(130, 230), contrast=1.0),
+    "corn": dict(spacing=(2.0, 3.0), cover=(0.5, 0.7), healthy=(42, 80, 34),
+                 weak=(110, 118, 62), soil=(118, 98, 78), nir=(120, 220), contrast=1.0),
     "sugarcane": dict(spacing=(2.5, 3.5), cover=(0.55, 0.72), healthy=(62, 104, 66),
                       weak=(132, 134, 88), soil=(116, 100, 84), nir=(125, 225), contrast=0.95),
     "wheat": dict(spacing=(2.0, 3.0), cover=(0.6, 0.75), healthy=(128, 140, 72),
@@ -191,7 +194,29 @@ class SynthScene:
 
 # =================================================================================
 # small helpers
-# =================================================================================
+
+
+def _det(fn):
+    """Wrap a numpy transcendental so it is evaluated in float64.
+
+    numpy's float32 SIMD kernels (sin, cos, exp, arctan2, ...) may round the last bit
+    differently in vector and scalar code paths, and which elements take which path
+    depends on memory alignment; evaluating in float64 and rounding to float32 makes
+    the written files byte-identical run to run.
+    """
+
+    def wrapped(*args):
+        arrs = [np.asarray(a) for a in args]
+        out = fn(*[a.astype(np.float64) if a.dtype == np.float32 else a for a in arrs])
+        if any(a.dtype == np.float32 for a in arrs):
+            return out.astype(np.float32)
+        return out
+
+    wrapped.__name__ = "_" + fn.__name__
+    return wrapped
+
+
+_cos, _sin, _exp, _arctan, _arctan2 = (_det(f) for f in (np.cos, np.sin, np.exp, np.arctan, np.arctan2))
 
 
 def _noise(r: np.random.Generator, shape: tuple[int, int], scale_px: float) -> np.ndarray:
@@ -269,7 +294,7 @@ def _halfplane_cut(poly: Polygon, centre, direction, amplitude, wavelength, phas
     nx, ny = -uy, ux
     R = 4.0 * math.sqrt(poly.area) + 4.0 * poly.length
     t = np.linspace(-R, R, 257)
-    off = amplitude * np.sin(2 * np.pi * t / wavelength + phase) if amplitude > 0 else 0.0 * t
+    off = amplitude * _sin(2 * np.pi * t / wavelength + phase) if amplitude > 0 else 0.0 * t
     xs = centre[0] + t * ux + off * nx
     ys = centre[1] + t * uy + off * ny
     side = Polygon(list(zip(xs, ys)) + [(xs[-1] + R * nx, ys[-1] + R * ny), (xs[0] + R * nx, ys[0] + R * ny)])
@@ -322,7 +347,7 @@ def _make_dem(seed: int, H: int, W: int, px: float) -> np.ndarray:
     for _ in range(int(r.integers(4, 7))):
         cx, cy = r.uniform(-0.2 * S, 1.2 * S, 2)
         sig = r.uniform(0.18, 0.5) * S
-        z += r.uniform(-1.0, 1.0) * np.exp(-((gx - cx) ** 2 + (gy - cy) ** 2) / (2 * sig * sig))
+        z += r.uniform(-1.0, 1.0) * _exp(-((gx - cx) ** 2 + (gy - cy) ** 2) / (2 * sig * sig))
     z += 0.15 * _noise(r, (g, g), g / 4.0)
     z = (z - z.min()) / max(z.max() - z.min(), 1e-9)
     relief = r.uniform(20.0, 40.0)
@@ -363,14 +388,56 @@ def _make_roads(seed: int, S: float):
     pts = _bezier(p0, p1, p2, (pa.x, pa.y), n=96)
     D = LineString(pts)
     roads = [
-        dict(road_id=1, width_m=float(r.uniform(6.0, 8.0)), surface="asphalt", line=A),
-        dict(road_id=2, width_m=float(r.uniform(5.0, 7.0)), surface="gravel", line=B),
-        dict(road_id=3, width_m=float(r.uniform(4.0, 6.0)), surface="gravel", line=C),
-        dict(road_id=4, width_m=float(r.uniform(4.0, 5.5)), surface="gravel", line=D),
+        dict(road_id=1, width_m=float(r.uniform(6.0, 8.0)), surface="asphalt", kind="straight", line=A),
+        dict(road_id=2, width_m=float(r.uniform(5.0, 7.0)), surface="gravel", kind="straight", line=B),
+        dict(road_id=3, width_m=float(r.uniform(4.0, 6.0)), surface="gravel", kind="straight", line=C),
+        dict(road_id=4, width_m=float(r.uniform(4.0, 5.5)), surface="gravel", kind="curved", line=D),
     ]
     pab = A.intersection(B)
     junctions = [("X", Point(pab.x, pab.y)), ("T", Point(pc.x, pc.y)), ("T", Point(pa.x, pa.y))]
     return roads, junctions
+
+
+def _strip(r: np.random.Generator, pts: np.ndarray, half_width: tuple[float, float], wiggle: float,
+           wavelength: float) -> tuple[LineString, Polygon]:
+    """A meandering centreline through ``pts`` (Bezier control points) and a strip of
+    smoothly varying width around it."""
+    c = _bezier(*pts, n=200)
+    seg = np.diff(c, axis=0)
+    s = np.r_[0.0, np.cumsum(np.hypot(*seg.T))]
+    t = np.gradient(c, axis=0)
+    t /= np.hypot(*t.T)[:, None]
+    nrm = np.c_[-t[:, 1], t[:, 0]]
+    c = c + nrm * (wiggle * np.sin(2 * np.pi * s / wavelength + r.uniform(0, 2 * np.pi)))[:, None]
+    hw = r.uniform(*half_width) * (1.0 + 0.3 * np.sin(2 * np.pi * s / (0.7 * wavelength) + r.uniform(0, 6.3)))
+    left = c + nrm * hw[:, None]
+    right = c - nrm * hw[:, None]
+    poly = Polygon(np.r_[left, right[::-1]]).buffer(0)
+    return LineString(c), _largest(poly)
+
+
+def _natural_strips(seed: int, S: float, roads: list) -> tuple[Polygon | None, Polygon | None]:
+    """Riparian tree belt (east of the north-south road, crossing the eastern road) and a
+    grassed waterway (west of it, south of the main road), both in local metres."""
+    r = rng(seed, "synth", "streams")
+    ext = 0.1 * S
+    # belt: from the east edge, across road C, to the south edge
+    y0 = r.uniform(0.48, 0.6) * S
+    x3 = r.uniform(0.72, 0.92) * S
+    pts = np.array([(S + ext, y0), (r.uniform(0.8, 0.95) * S, y0 + r.uniform(0.1, 0.2) * S),
+                    (x3 + r.uniform(-0.1, 0.1) * S, r.uniform(0.75, 0.9) * S), (x3, S + ext)])
+    _, belt = _strip(r, pts, (7.0, 13.0), r.uniform(6.0, 14.0), r.uniform(90.0, 160.0))
+    # waterway: a narrow winding strip from the main road down towards the south
+    A = roads[0]["line"]
+    xa = r.uniform(0.36, 0.46) * S
+    pa = LineString([(xa, -ext), (xa, S + ext)]).intersection(A)
+    pts = np.array([(pa.x, pa.y), (xa + r.uniform(-0.05, 0.05) * S, pa.y + 0.15 * S),
+                    (xa + r.uniform(-0.08, 0.02) * S, pa.y + 0.3 * S),
+                    (xa + r.uniform(-0.1, 0.0) * S, pa.y + r.uniform(0.38, 0.5) * S)])
+    _, waterway = _strip(r, pts, (3.0, 5.0), r.uniform(4.0, 10.0), r.uniform(70.0, 120.0))
+    clip = box(0.0, 0.0, S, S)
+    return (belt.intersection(clip) if belt is not None else None,
+            waterway.intersection(clip) if waterway is not None else None)
 
 
 def _split_parcels(seed: int, block: Polygon, block_id: int, target: float) -> list[Polygon]:
@@ -413,9 +480,9 @@ def _blob(r: np.random.Generator, cx: float, cy: float, rx: float, ry: float, ro
     th = np.linspace(0, 2 * np.pi, 97)[:-1]
     rad = np.ones_like(th)
     for k in range(2, 6):
-        rad += r.uniform(0.03, 0.12) / (k - 1) ** 0.5 * np.sin(k * th + r.uniform(0, 2 * np.pi))
-    x = rx * rad * np.cos(th)
-    y = ry * rad * np.sin(th)
+        rad += r.uniform(0.03, 0.12) / (k - 1) ** 0.5 * _sin(k * th + r.uniform(0, 2 * np.pi))
+    x = rx * rad * _cos(th)
+    y = ry * rad * _sin(th)
     cr, sr = math.cos(rot), math.sin(rot)
     return Polygon(np.c_[cx + cr * x - sr * y, cy + sr * x + cr * y]).buffer(0)
 
@@ -458,7 +525,7 @@ def _cluster_trees(r: np.random.Generator, region: Polygon, px: float):
     Y = Y + r.uniform(-0.35, 0.35, Y.shape) * cell
     # gaps: thin by smooth noise (clearings) plus random misses
     nz = _noise(r, X.shape, max(2.0, 25.0 / cell))
-    keep = (nz > r.uniform(-0.9, -0.4)) & (r.random(X.shape) > 0.12)
+    keep = (nz > r.uniform(-1.0, -0.6)) & (r.random(X.shape) > 0.08)
     # mostly medium crowns, some big old trees
     rad = np.clip(np.where(r.random(X.shape) < 0.12, r.normal(4.5, 0.4, X.shape), r.normal(rmean, 0.6, X.shape)),
                   2.0, 5.0)
@@ -566,17 +633,17 @@ def _row_geometry(kind: str, m: np.ndarray, X: np.ndarray, Y: np.ndarray, px: fl
         u = dx * math.cos(th) + dy * math.sin(th)
         v = -dx * math.sin(th) + dy * math.cos(th)
         a, L, p, k = params["amp"], params["wavelength"], params["phase"], params["curv"]
-        phi = v + a * np.sin(2 * np.pi * u / L + p) + 0.5 * k * u * u
-        dphidu = a * 2 * np.pi / L * np.cos(2 * np.pi * u / L + p) + k * u
-        ang = np.mod(th + np.arctan(-dphidu), np.pi)
+        phi = v + a * _sin(2 * np.pi * u / L + p) + 0.5 * k * u * u
+        dphidu = a * 2 * np.pi / L * _cos(2 * np.pi * u / L + p) + k * u
+        ang = np.mod(th + _arctan(-dphidu), np.pi)
         return np.broadcast_to(phi, m.shape).astype(np.float32), np.broadcast_to(ang, m.shape).astype(np.float32)
     if kind == "boundary":
-        src = np.pad(m.astype(np.uint8), 1)
-        dist = cv2.distanceTransform(src, cv2.DIST_L2, cv2.DIST_MASK_PRECISE)[1:-1, 1:-1]
+        # exact EDT (scipy): cv2's precise distance transform is not bit-reproducible run to run
+        dist = ndimage.distance_transform_edt(np.pad(m, 1)).astype(np.float32)[1:-1, 1:-1]
         phi = (dist - 0.5) * px
         phi = cv2.GaussianBlur(phi.astype(np.float32), (0, 0), 1.2)
         gr, gc = np.gradient(phi)
-        ang = np.mod(np.arctan2(gr, gc) + np.pi / 2, np.pi).astype(np.float32)
+        ang = np.mod(_arctan2(gr, gc) + np.pi / 2, np.pi).astype(np.float32)
         return phi.astype(np.float32), ang
     raise ValueError(kind)
 
@@ -590,7 +657,7 @@ def _field_vitality(r: np.random.Generator, m: np.ndarray, X: np.ndarray, Y: np.
     (hollows wetter and greener than crests).
     """
     shape = m.shape
-    vit = r.uniform(0.45, 0.75) + r.uniform(0.12, 0.2) * (
+    vit = r.uniform(0.45, 0.75) + r.uniform(0.08, 0.15) * (
         0.7 * _noise(r, shape, r.uniform(25.0, 60.0) / px) + 0.3 * _noise(r, shape, 8.0 / px))
     rr, cc = np.nonzero(m)
     for _ in range(int(r.integers(0, 4))):
@@ -600,7 +667,7 @@ def _field_vitality(r: np.random.Generator, m: np.ndarray, X: np.ndarray, Y: np.
         d2 = ((X - cx) ** 2 + (Y - cy) ** 2) / (2 * sig * sig)
         shape_n = 1.0 + 0.35 * _noise(r, shape, sig / px / 2.0)
         sign = -1.0 if r.random() < 0.8 else 1.0
-        vit = vit + sign * r.uniform(0.15, 0.35) * np.exp(-d2 * shape_n.clip(0.3, None))
+        vit = vit + sign * r.uniform(0.15, 0.35) * _exp(-d2 * shape_n.clip(0.3, None))
     h = dem[m]
     if h.size and float(np.ptp(h)) > 0.1:
         vit = vit + 0.1 * (float(h.mean()) - dem) / max(float(np.ptp(h)), 1.0)
@@ -623,8 +690,8 @@ def _row_profile(t: np.ndarray, cover: np.ndarray, spacing_px: float, soft: floa
     K = max(1, min(4, int(spacing_px / 2.2)))
     out = np.array(cover, dtype=np.float32, copy=True) * np.ones_like(t, dtype=np.float32)
     for k in range(1, K + 1):
-        a = 2.0 * np.sin(np.pi * k * cover) / (np.pi * k) * math.exp(-((k * soft * np.pi) ** 2) / 2.0)
-        out += (a * np.cos(2.0 * np.pi * k * t)).astype(np.float32)
+        a = 2.0 * _sin(np.pi * k * cover) / (np.pi * k) * math.exp(-((k * soft * np.pi) ** 2) / 2.0)
+        out += (a * _cos(2.0 * np.pi * k * t)).astype(np.float32)
     return np.clip(out, 0.0, 1.0)
 
 
@@ -634,14 +701,14 @@ def _render_field(crop: str, phi: np.ndarray, ang: np.ndarray, vit: np.ndarray, 
     st = _CROP_STYLE[crop]
     shape = phi.shape
     t = phi / spacing
-    cos_t = np.cos(2 * np.pi * t)
-    sin_t = np.sin(2 * np.pi * t)
+    cos_t = _cos(2 * np.pi * t)
+    sin_t = _sin(2 * np.pi * t)
     soil = np.asarray(st["soil"], np.float32) * style_jitter
     mott = 1.0 + 0.06 * _noise(r, shape, 12.0 / px) + 0.03 * _noise(r, shape, 3.0 / px)
     grain = _noise(r, shape, 1.4)
     # side lighting of the row ridges: the side facing the sun is brighter
     s = _sun_vector()
-    nrm = np.stack([-np.sin(ang), np.cos(ang)])  # row normal (col, row)
+    nrm = np.stack([-_sin(ang), _cos(ang)])  # row normal (col, row)
     facing = nrm[0] * s[0] + nrm[1] * s[1]
     if crop in LIVING_CROPS:
         cover0 = r.uniform(*st["cover"])
@@ -667,7 +734,7 @@ def _render_field(crop: str, phi: np.ndarray, ang: np.ndarray, vit: np.ndarray, 
             T = r.uniform(18.0, 24.0)
             ph = np.mod(phi - r.uniform(0, T), T)
             tw = max(0.4, 0.7 * px)
-            track = np.exp(-((ph - 0.0) / tw) ** 2) + np.exp(-((ph - 1.9) / tw) ** 2)
+            track = _exp(-((ph - 0.0) / tw) ** 2) + _exp(-((ph - 1.9) / tw) ** 2)
             track = np.clip(track * 0.7, 0, 0.8)[..., None]
             rgb = rgb * (1 - track) + soil * 0.95 * track
             nir = nir * (1 - track[..., 0]) + 80.0 * track[..., 0]
@@ -766,13 +833,12 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
     road_dist = np.full((H, W), np.inf, np.float32)
     road_idx = np.full((H, W), -1, np.int16)
     for i, rd in enumerate(roads):
-        cl = np.full((H, W), 255, np.uint8)
-        pts = (np.asarray(rd["line"].coords) / px - 0.5) * 8.0
-        cv2.polylines(cl, [np.round(pts).astype(np.int32).reshape(-1, 1, 2)], False, 0, 1, cv2.LINE_8, 3)
-        d = cv2.distanceTransform(cl, cv2.DIST_L2, cv2.DIST_MASK_PRECISE) * px
-        # exact distance to the centreline near the road (the raster line is +-0.5 px off)
-        near = d < 0.5 * rd["width_m"] + 4.0 * px + 2.0
-        nr, nc = np.nonzero(near)
+        # exact distance to the centreline, computed for the pixels of a band around the
+        # road (everything rendered or classified from road_dist lies inside the band)
+        band = rasterio.features.rasterize([rd["line"].buffer(0.5 * rd["width_m"] + 2.0 + 4.0 * px)],
+                                           out_shape=(H, W), transform=to_px, fill=0, dtype="uint8")
+        nr, nc = np.nonzero(band)
+        d = np.full((H, W), np.inf, np.float32)
         d[nr, nc] = shapely.distance(rd["line"], shapely.points((nc + 0.5) * px, (nr + 0.5) * px))
         d = d - 0.5 * rd["width_m"]  # signed distance to the road edge (m)
         # a pixel already on an earlier (more important) road stays with it: the main
@@ -783,7 +849,14 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
     road_mask = road_dist <= 0.0
 
     # ---------------------------------------------------------------- parcels
-    blocks = [p for p in _polys(scene_box.difference(corridors)) if p.area > 400.0]
+    # natural features cutting the blocks: a stream with a riparian tree belt (a long
+    # clustered tree region) and a grassed waterway (a winding grass strip)
+    belt, waterway = _natural_strips(seed, S, roads)
+    belts = [g for g in _polys(belt.difference(corridors.buffer(1.0)))] if belt is not None else []
+    belts = [g for g in belts if g.area > 500.0]
+    waterway = waterway.difference(corridors) if waterway is not None else None
+    cut = unary_union([corridors, waterway] + [g.buffer(2.0) for g in belts])
+    blocks = [p for p in _polys(scene_box.difference(cut)) if p.area > 400.0]
     blocks.sort(key=lambda p: (round(p.centroid.y, 3), round(p.centroid.x, 3)))
     target = float(np.clip(S * S / 34.0, 1500.0, 60000.0))
     parcels: list[Polygon] = []
@@ -805,7 +878,7 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
         use[k] = "grass"
 
     # woodlots: irregular shapes inside their parcel; a second blob bites a corner of a field
-    woods: list[Polygon] = []
+    woods: list[Polygon] = [g.simplify(0.1) for g in belts]
     for k in range(n):
         if use[k] != "wood":
             continue
@@ -831,6 +904,7 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
         g = _largest(blob.intersection(p.buffer(-1.5)))
         if g is not None and g.area > 300.0:
             woods.append(g)
+    woods = [w.simplify(0.1) for w in woods]  # (vertex count: exact shape is not needed)
     wood_union = unary_union(woods) if woods else Polygon()
 
     # field polygons: parcel minus margins and woodlots
@@ -912,7 +986,7 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
             linear_parts.append(g)
     line_trees = kept
     linear_regions = _polys(unary_union(linear_parts).difference(road_core)) if linear_parts else []
-    linear_regions = [g for g in linear_regions if g.area > 1.0]
+    linear_regions = [g.simplify(0.1) for g in linear_regions if g.area > 1.0]
 
     # fields lose the strips under tree-line crowns
     if linear_regions:
@@ -923,6 +997,7 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
             if g2 is not None and g2.area > 300.0:
                 new.append((k, g2))
         field_polys = new
+    field_polys = [(k, g.simplify(0.1)) for k, g in field_polys]
 
     cluster_trees: list[tuple] = []
     for wi, wpoly in enumerate(woods):
@@ -961,13 +1036,23 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
         gm = rasterio.features.rasterize([(g, 1) for g in grass_parcels], out_shape=(H, W), transform=to_px,
                                          dtype="uint8").astype(bool) & (class_map == CLASS_GRASS)
         rgb[gm] = rgb[gm] * np.array([1.08, 1.03, 0.95], np.float32)
+    if waterway is not None and not waterway.is_empty:  # lush grass in the waterway
+        wwm = rasterio.features.rasterize([waterway], out_shape=(H, W), transform=to_px,
+                                          dtype="uint8").astype(bool) & (class_map == CLASS_GRASS)
+        rgb[wwm] = rgb[wwm] * np.array([0.86, 1.0, 0.86], np.float32)
+        nir[wwm] = nir[wwm] * 1.08
     # woodlot ground (gaps between crowns)
     # (shrubby, shaded understorey fading into the surrounding grass, no hard edge)
-    wf = cv2.GaussianBlur(tree_region_mask.astype(np.float32), (0, 0), 2.0 / px)
-    wf = np.clip(wf * 1.6, 0.0, 1.0) * ~road_mask
-    under = _WOOD_GROUND_RGB * (1.0 + 0.12 * gn2 + 0.06 * grain)[..., None]
-    rgb = rgb * (1.0 - 0.75 * wf[..., None]) + under * (0.75 * wf[..., None])
-    nir = nir * (1.0 - 0.3 * wf)
+    if tree_region_mask.any():
+        tr, tc = np.nonzero(tree_region_mask)
+        pad = int(math.ceil(8.0 / px))
+        ws = (slice(max(tr.min() - pad, 0), min(tr.max() + pad + 1, H)),
+              slice(max(tc.min() - pad, 0), min(tc.max() + pad + 1, W)))
+        wf = cv2.GaussianBlur(tree_region_mask[ws].astype(np.float32), (0, 0), 2.0 / px)
+        wf = np.clip(wf * 1.6, 0.0, 1.0) * ~road_mask[ws]
+        under = _WOOD_GROUND_RGB * (1.0 + 0.12 * gn2[ws] + 0.06 * grain[ws])[..., None]
+        rgb[ws] = rgb[ws] * (1.0 - 0.75 * wf[..., None]) + under * (0.75 * wf[..., None])
+        nir[ws] = nir[ws] * (1.0 - 0.3 * wf)
 
     # ---------------------------------------------------------------- fields
     row_angle = np.full((H, W), np.nan, np.float32)
@@ -1055,7 +1140,7 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
         base = _GRAVEL_RGB * g + _ASPHALT_RGB * (1 - g)
         dcent = road_dist[near] + 0.5 * widths[idx]  # distance to centreline (m)
         # wheel tracks on gravel, darker shoulders on both
-        track = g[:, 0] * 0.10 * np.exp(-((dcent - 0.24 * widths[idx]) / 0.5) ** 2)
+        track = g[:, 0] * 0.10 * _exp(-((dcent - 0.24 * widths[idx]) / 0.5) ** 2)
         shoulder = 0.10 * _smoothstep(-1.2, 0.0, road_dist[near])
         col = base * (1.0 - track - shoulder + 0.05 * gn2[near] + 0.04 * grain[near])[:, None]
         alpha = np.clip(0.5 - road_dist[near] / px, 0.0, 1.0)[:, None]
@@ -1113,8 +1198,8 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
         if ln.geom_type != "LineString":
             ln = max(getattr(ln, "geoms", [ln]), key=lambda q: q.length)
         road_rec.append(dict(road_id=rd["road_id"], width_m=rd["width_m"], surface=rd["surface"],
-                             geometry=affinity.affine_transform(ln, local_to_crs)))
-    roads_gdf = gpd.GeoDataFrame(road_rec, columns=["road_id", "width_m", "surface", "geometry"],
+                             kind=rd["kind"], geometry=affinity.affine_transform(ln, local_to_crs)))
+    roads_gdf = gpd.GeoDataFrame(road_rec, columns=["road_id", "width_m", "surface", "kind", "geometry"],
                                  geometry="geometry", crs=crs_str).astype({"road_id": "int32"})
     junctions_gdf = gpd.GeoDataFrame(
         [dict(kind=kd, geometry=affinity.affine_transform(p, local_to_crs)) for kd, p in junctions],

@@ -419,10 +419,11 @@ def auto_cluster_weights(centres: np.ndarray, shadow_weight: float = 0.1) -> tup
 
     * **shadow**: the darkest cluster, when ``k >= 3`` and it is clearly darker than the
       next (luminance below 0.8 of the second darkest) -> ``shadow_weight``;
-    * **ground**: the cluster least like vegetation (lowest excess green ``2g - r - b``
-      of chromaticities, ties broken towards brighter), when it is clearly less green than
-      the greenest cluster (gap > 0.06) or clearly brighter than the canopy (luminance > 1.3
-      times the canopy mean) -> 0;
+    * **ground**: among the clusters but the darkest, the one least like vegetation (lowest
+      excess green ``2g - r - b`` of chromaticities, ties broken towards brighter), when it
+      is not green (excess green < 0.35 and 0.06 below the greenest cluster) or, with
+      ``k >= 3``, clearly brighter than the rest (luminance > 1.3 times their mean: gaps
+      show lit grass or soil) -> 0;
     * **canopy**: every other cluster, equal shares of ``1 - shadow_weight``.
 
     With four clusters ground / shadow / two canopy this gives the paper's
@@ -447,10 +448,9 @@ def auto_cluster_weights(centres: np.ndarray, shadow_weight: float = 0.1) -> tup
         cand = int(pool[np.lexsort((-lum[pool], exg[pool]))[0]])
         others = [i for i in range(k) if i != cand]
         green_gap = exg.max() - exg[cand]
-        bright = lum[cand] > 1.3 * float(np.mean(lum[others]))
-        if (green_gap > 0.06 or bright) and cand != int(np.argmin(lum)):
-            roles[cand] = ROLE_GROUND
-        elif k == 2 and green_gap > 0.06:
+        not_green = green_gap > 0.06 and exg[cand] < 0.35
+        bright = k >= 3 and lum[cand] > 1.3 * float(np.mean(lum[others]))
+        if not_green or bright:
             roles[cand] = ROLE_GROUND
     if k >= 3:
         rest = [i for i in range(k) if roles[i] != ROLE_GROUND]

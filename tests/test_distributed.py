@@ -2,7 +2,7 @@
 worker processes (dagster-dask), compared byte for byte with a local in-process run.
 
 The job's steps are shipped to the dask workers, which rebuild the job from a reconstructable
-pointer (``dask_tile_job`` below), write their events to the shared sqlite instance and their
+pointer (``deploy.dask_executor.dask_tile_job``), write their events to the shared sqlite instance and their
 artifacts to the shared artifact root.  Each event carries the pid of the process that made it:
 the steps' STEP_START events must come from at least two distinct worker pids, none of them the
 test process.
@@ -14,30 +14,11 @@ import time
 from pathlib import Path
 
 import pytest
-from dagster import (
-    AssetSelection,
-    DagsterEventType,
-    Definitions,
-    define_asset_job,
-    execute_job,
-    instance_for_test,
-    reconstructable,
-)
+from dagster import DagsterEventType, execute_job, instance_for_test, reconstructable
+
+from deploy.dask_executor import dask_tile_job
 
 REPO = Path(__file__).resolve().parents[1]
-DASK_JOB = "farm_tile_job_dask"
-
-
-def dask_tile_job():
-    """farm_tile_job's selection with the dask executor (module level: workers import it)."""
-    from dagster_dask import dask_executor
-
-    from assets import definitions as d
-
-    sel = getattr(d.farm_tile_job, "selection", None) or AssetSelection.assets(*d.TILE_ASSET_KEYS)
-    job = define_asset_job(DASK_JOB, selection=sel, partitions_def=d.tiles_partitions, executor_def=dask_executor)
-    defs = Definitions(assets=d.ASSETS, asset_checks=d.CHECKS, jobs=[job], resources=d.RESOURCES)
-    return defs.resolve_job_def(DASK_JOB)
 
 
 def _resources_config(region_yaml, root):

@@ -133,7 +133,7 @@ def test_instances_stand_on_the_terrain_with_rotation_from_yaw(tile):
     assert checked == ts.instances
 
 
-def test_yaw_quaternion_turns_model_x_to_image_direction():
+def test_yaw_quaternion_turns_model_x_to_the_map_direction():
     yaw = np.array([0.0, np.pi / 2, np.pi / 4])
     q = yaw_to_quaternion(yaw)
     v = np.array([1.0, 0.0, 0.0])
@@ -142,8 +142,8 @@ def test_yaw_quaternion_turns_model_x_to_image_direction():
         u = np.array([x, y, z])
         out.append(v + 2 * np.cross(u, np.cross(u, v) + w * v))
     out = np.array(out)
-    # image direction (cos yaw, sin yaw) in (east, south) == glTF (x, z)
-    assert np.allclose(out[:, 0], np.cos(yaw)) and np.allclose(out[:, 2], np.sin(yaw)) and np.allclose(out[:, 1], 0)
+    # map direction (cos yaw, sin yaw) in (east, north) == glTF (x, -z)
+    assert np.allclose(out[:, 0], np.cos(yaw)) and np.allclose(-out[:, 2], np.sin(yaw)) and np.allclose(out[:, 1], 0)
 
 
 def test_glb_is_deterministic_and_records_the_origin(tile):
@@ -359,3 +359,30 @@ def test_khronos_gltf_validator_reports_no_errors(tmp_path, tile):
         assert r["errors"] == 0, r
         assert r["warnings"] == 0, r
     assert res.returncode == 0
+
+
+def test_fields_stage_table_format_is_accepted(tile):
+    """crop_instances as written by fields.crops (PLANT_COLUMNS): height_m drives the scale."""
+    mesh = tile[0]
+    b = mesh.bounds
+    df = gpd.GeoDataFrame({
+        "field_id": [1, 1, 2], "crop": ["soybean", "corn", "harvested"], "model": ["soybean_v1", "corn_v1", "stubble_v1"],
+        "stage": np.array([3, 2, 0], np.int16), "vitality": np.array([0.9, 0.5, np.nan], np.float32),
+        "yaw": np.array([0.3, 1.0, 2.0], np.float32), "scale": np.ones(3, np.float32),
+        "height_m": np.array([0.9, 2.4, np.nan], np.float32),
+        "x": [b[0] + 5, b[0] + 6, b[0] + 7], "y": [b[1] + 5, b[1] + 6, b[1] + 7], "z": [0.0, 0.0, 0.0]},
+        geometry=gpd.points_from_xy([b[0] + 5, b[0] + 6, b[0] + 7], [b[1] + 5, b[1] + 6, b[1] + 7]), crs=CRS)
+    ts = build_tile_scene(mesh, crop_instances=df)
+    assert ts.instance_counts == {"corn_stage2_v0": 1, "harvested_stage1_v1": 1, "soybean_stage3_v1": 1}
+    doc, binv = read_glb(ts.glb)
+    for n in doc["nodes"]:
+        ext = n.get("extensions", {}).get("EXT_mesh_gpu_instancing")
+        if not ext:
+            continue
+        s = accessor_array(doc, binv, ext["attributes"]["SCALE"])[0]
+        mid = n["extras"]["model_id"]
+        want = {"corn_stage2_v0": 2.4, "soybean_stage3_v1": 0.9}.get(mid)
+        if want is not None:
+            assert s[1] * get_model(mid).nominal_height == pytest.approx(want, rel=1e-5)
+        else:
+            assert s[1] == pytest.approx(1.0)

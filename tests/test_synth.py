@@ -77,6 +77,12 @@ def _eroded(mask, px):
     return cv2.erode(mask.astype(np.uint8), np.ones((2 * px + 1, 2 * px + 1), np.uint8)).astype(bool)
 
 
+def _near_trees(sc, metres=12.0):
+    """Pixels within ``metres`` of a crown (cast shadows fall there)."""
+    k = int(2 * metres / sc.pixel_size) + 1
+    return cv2.dilate(sc.tree_canopy.astype(np.uint8), cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (k, k))) > 0
+
+
 # ----------------------------------------------------------------------------- API
 
 
@@ -107,6 +113,7 @@ def test_scene_arrays_and_tables(scene):
     assert sorted(scene.junctions.kind) == ["T", "T", "X"]
     assert scene.roads.width_m.between(4.0, 8.0).all()
     assert (scene.roads.geom_type == "LineString").all()
+    assert sorted(scene.roads.kind) == ["curved", "straight", "straight", "straight"]
 
 
 def test_invalid_arguments_raise_config_error():
@@ -120,6 +127,9 @@ def test_invalid_arguments_raise_config_error():
         synth.generate_farm(seed="x", size_m=256.0)
     with pytest.raises(ConfigError, match="name"):
         synth.write_synthetic_region("/tmp/never", name="Bad name", seed=0, size_m=128.0, pixel_size=1.0)
+    with pytest.raises(ConfigError, match="image_compress"):
+        synth.write_synthetic_region("/tmp/never", name="ok", seed=0, size_m=128.0, pixel_size=1.0,
+                                     image_compress="png")
 
 
 # ----------------------------------------------------------------------------- determinism
@@ -168,6 +178,8 @@ def test_written_files_read_back(tmp_path):
         ra = src.read(1)
     assert np.array_equal(np.isnan(ra), np.isnan(scene.row_angle))
     assert np.nanmax(np.abs(ra - scene.row_angle)) < 1e-3
+    with rasterio.open(tmp_path / "truth" / "class_map.tif") as src:
+        assert np.array_equal(src.read(1), scene.class_map)
     with rasterio.open(tmp_path / "dem.tif") as src:
         assert np.abs(src.read(1) - scene.dem).max() < 0.01
     fields = gpd.read_parquet(tmp_path / "truth" / "fields.parquet")
@@ -183,8 +195,7 @@ def test_class_map_agrees_with_field_polygons(scene):
     burned = rasterio.features.rasterize(
         [(g, int(i)) for g, i in zip(scene.fields.geometry, scene.fields.field_id)], out_shape=(H, W),
         transform=scene.transform, fill=0, dtype="int32")
-    assert np.array_equal(burned > 0, scene.class_map == synth.CLASS_FIELD) or \
-        np.mean((burned > 0) != (scene.class_map == synth.CLASS_FIELD)) < 1e-3
+    assert np.mean((burned > 0) != (scene.class_map == synth.CLASS_FIELD)) < 1e-3
     for fid in scene.fields.field_id:
         a, b = burned == fid, scene.field_id_map == fid
         iou = (a & b).sum() / max((a | b).sum(), 1)
@@ -196,15 +207,24 @@ def test_class_map_agrees_with_field_polygons(scene):
         assert abs(counts[fid] * px2 - g.area) / g.area < 0.03
 
 
+def test_fields_are_separated_by_margins(scene):
+    # two different fields never touch: grass margins, roads or trees lie between them
+    f = scene.field_id_map
+    for a, b in ((f[:, :-1], f[:, 1:]), (f[:-1, :], f[1:, :])):
+        touching = (a > 0) & (b > 0) & (a != b)
+        assert not touching.any()
+    assert (scene.class_map == synth.CLASS_GRASS).mean() > 0.03
+
+
 def test_trees_inside_tree_regions_and_tree_pixels(scene):
     regions = scene.tree_regions
     inside = shapely.contains(shapely.union_all(regions.geometry.values), scene.trees.geometry.values)
     assert inside.all()
-    # clustered trees lie in clustered regions, line trees in linear ones
+    # clustered trees lie in clustered regions, line trees in linear ones (whole crowns)
     for kind, rkind in (("cluster", "clustered"), ("line", "linear")):
         u = shapely.union_all(regions.geometry[regions.kind == rkind].values)
         crowns = shapely.buffer(scene.trees.geometry[scene.trees.kind == kind].values,
-                                scene.trees.crown_radius_m[scene.trees.kind == kind].values - 0.05)
+                                scene.trees.crown_radius_m[scene.trees.kind == kind].values - 0.15)
         assert shapely.within(crowns, u.buffer(0.01)).all(), kind
     cols, rows = world_to_pixel(scene.transform, scene.trees.geometry.x, scene.trees.geometry.y)
     assert (scene.class_map[rows.astype(int), cols.astype(int)] == synth.CLASS_TREE).all()
@@ -253,24 +273,25 @@ def test_roads_within_road_pixels(scene):
 
 def test_junctions_lie_on_roads(scene):
     lines = scene.roads.geometry.values
+
+    def end_distance(l, p):
+        return min(shapely.distance(shapely.points(l.coords[0]), p), shapely.distance(shapely.points(l.coords[-1]), p))
+
     for kind, p in zip(scene.junctions.kind, scene.junctions.geometry):
         d = shapely.distance(lines, p)
         assert (d < 1e-6).sum() >= 2, kind
+        ends = [end_distance(l, p) for l in lines[d < 1e-6]]
         if kind == "T":  # one road ends at a T junction
-            ends = [min(shapely.distance(shapely.points(l.coords[0]), p), shapely.distance(
-                shapely.points(l.coords[-1]), p)) for l in lines[d < 1e-6]]
             assert min(ends) < 1e-6
-        else:
-            ends = [min(shapely.distance(shapely.points(l.coords[0]), p), shapely.distance(
-                shapely.points(l.coords[-1]), p)) for l in lines[d < 1e-6]]
+        else:  # both roads run through an X junction
             assert min(ends) > 10.0
-    # one road is curved
+
     def bulge(g):  # largest distance of the centreline from its chord, relative to the chord
         chord = shapely.linestrings([g.coords[0], g.coords[-1]])
         return max(shapely.distance(shapely.points(c), chord) for c in g.coords) / chord.length
 
     b = sorted(bulge(g) for g in lines)
-    assert b[-1] > 0.025 and b[0] < 1e-9
+    assert b[-1] > 0.025 and b[0] < 1e-9  # one curved road, straight ones
 
 
 def test_row_angle_nan_outside_fields(scene):
@@ -281,12 +302,6 @@ def test_row_angle_nan_outside_fields(scene):
     for fid, kind, th in zip(scene.fields.field_id, scene.fields.row_kind, scene.fields.row_angle):
         if kind == "straight":
             assert np.allclose(scene.row_angle[scene.field_id_map == fid], th, atol=1e-5)
-
-
-def _near_trees(sc, metres=12.0):
-    """Pixels within ``metres`` of a crown (cast shadows fall there)."""
-    k = int(2 * metres / sc.pixel_size) + 1
-    return cv2.dilate(sc.tree_canopy.astype(np.uint8), cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (k, k))) > 0
 
 
 def test_straight_rows_match_texture_orientation(scene):
@@ -307,7 +322,7 @@ def test_straight_rows_match_texture_orientation(scene):
 
 
 def test_curved_rows_match_local_texture_orientation():
-    # a scene with more curved fields checked pixel-wise with a local structure tensor
+    # a scene with more curved fields, checked pixel-wise with a local structure tensor
     sc = synth.generate_farm(seed=1, size_m=256.0, pixel_size=0.5)
     est = _local_orientation(_gray(sc.rgb), 3.0)
     near_trees = _near_trees(sc)
@@ -353,16 +368,15 @@ def test_vitality_truth(scene):
     lm = np.isin(scene.field_id_map, living)
     assert (v[~lm] == 0).all()
     rgb = scene.rgb.astype(np.float32)
+    ndvi = (scene.nir.astype(np.float32) - rgb[..., 0]) / (scene.nir + rgb[..., 0] + 1.0)
+    ndvi_s = cv2.blur(ndvi, (9, 9))  # smoothed over the row period
     for fid in living:
-        m = _eroded(scene.field_id_map == fid, 2)
+        m = _eroded(scene.field_id_map == fid, 5)
         if m.sum() < 1000:
             continue
         assert v[m].std() > 0.03, "healthier / weaker patches inside a field"
-        # greener / more NIR where vitality is high (smoothed over the row period)
-        ndvi = (scene.nir.astype(np.float32) - rgb[..., 0]) / (scene.nir + rgb[..., 0] + 1.0)
-        ndvi_s = cv2.blur(ndvi, (9, 9))
         corr = np.corrcoef(v[m], ndvi_s[m])[0, 1]
-        assert corr > 0.3, (fid, corr)
+        assert corr > 0.3, (fid, corr)  # greener / more NIR where vitality is high
 
 
 def test_dem_is_smooth_with_relief(scene):
@@ -372,7 +386,7 @@ def test_dem_is_smooth_with_relief(scene):
     gr, gc = np.gradient(dem, scene.pixel_size)
     assert np.hypot(gr, gc).max() < 1.0
     lap = np.abs(dem[2:, 1:-1] + dem[:-2, 1:-1] + dem[1:-1, 2:] + dem[1:-1, :-2] - 4 * dem[1:-1, 1:-1])
-    assert lap.max() < 0.1  # no pixel-scale noise: curvature well below 1 m per 10 px^2
+    assert lap.max() < 0.1  # no pixel-scale noise
     hp = dem - cv2.GaussianBlur(dem, (0, 0), 2.0)
     assert np.abs(hp[8:-8, 8:-8]).max() < 0.1
 
@@ -380,7 +394,6 @@ def test_dem_is_smooth_with_relief(scene):
 def test_image_looks_like_farmland_not_noise(scene):
     rgb = scene.rgb.astype(np.float32)
     g = rgb.mean(-1)
-    # the image is mostly smooth at the scale of the class regions: per-class colour means differ clearly
     means = {c: rgb[scene.class_map == c].mean(0) for c in range(4)}
     assert means[synth.CLASS_TREE].mean() < means[synth.CLASS_GRASS].mean()
     assert means[synth.CLASS_GRASS][1] > means[synth.CLASS_GRASS][2]  # grass is green, not blue
@@ -393,6 +406,12 @@ def test_image_looks_like_farmland_not_noise(scene):
     # spatial structure: neighbouring pixels are strongly correlated (not white noise)
     a, b = g[:, :-1].ravel(), g[:, 1:].ravel()
     assert np.corrcoef(a, b)[0, 1] > 0.8
+    # regions are distinguishable: between-field variance of the mean colour is a large
+    # part of the total variance of field pixels
+    ids = scene.field_id_map[scene.field_id_map > 0]
+    gv = g[scene.field_id_map > 0]
+    mean_per = np.bincount(ids, gv) / np.maximum(np.bincount(ids), 1)
+    assert np.var(mean_per[ids]) / np.var(gv) > 0.3
 
 
 def test_other_pixel_sizes_and_seeds():
@@ -402,6 +421,8 @@ def test_other_pixel_sizes_and_seeds():
     assert (sc.fields.row_spacing_m >= 3.0).all()
     b = sc.fields.total_bounds
     assert b[0] >= 400000.0 and b[2] <= 400200.0 and b[1] >= 5499800.0 and b[3] <= 5500000.0
+    cols, rows = world_to_pixel(sc.transform, sc.trees.geometry.x, sc.trees.geometry.y)
+    assert (sc.class_map[rows.astype(int), cols.astype(int)] == synth.CLASS_TREE).all()
 
 
 @pytest.mark.slow

@@ -253,22 +253,12 @@ def deform_strands(strands: list[np.ndarray], mask: np.ndarray, params: DeformPa
         ok &= rank <= params.max_neighbours
         pairs = np.stack([ii[ok], nbc[ok]], axis=1).astype(np.int64)
 
-    P = torch.tensor(P0, requires_grad=True)
-    Pbar = torch.tensor(P0)
-    t_prev, t_nxt = torch.from_numpy(prev), torch.from_numpy(nxt)
-    t_int = torch.from_numpy(interior)
-    t_pairs = torch.from_numpy(pairs)
-    opt = torch.optim.Adam([P], lr=params.lr)
-    for _ in range(params.iterations):
-        with torch.no_grad():
-            mdist, tb = bf.sample(P.detach().numpy())
-            beta = torch.from_numpy(np.maximum(1.0 - mdist / params.boundary_range_px, 0.0).astype(np.float32))
-            tbt = torch.from_numpy(np.ascontiguousarray(tb))
-        opt.zero_grad()
-        E = strand_energy(P, Pbar, t_prev, t_nxt, t_int, beta, tbt, t_pairs, params)
-        E.backward()
-        opt.step()
-    out = P.detach().numpy().astype(np.float64)
+    n_threads = torch.get_num_threads()
+    torch.set_num_threads(1)  # tiny tensors: extra threads only add synchronisation cost
+    try:
+        out = _optimise(P0, prev, nxt, interior, pairs, bf, params)
+    finally:
+        torch.set_num_threads(n_threads)
     H, W = lab.shape
     res = []
     for s0, n, g in zip(start, lens, sgroup):
@@ -286,3 +276,23 @@ def deform_strands(strands: list[np.ndarray], mask: np.ndarray, params: DeformPa
         if en[j] - st[j] >= 2:
             res.append(s[st[j] : en[j]] if groups is None else (int(g), s[st[j] : en[j]]))
     return res
+
+
+def _optimise(P0, prev, nxt, interior, pairs, bf: BoundaryField, params: DeformParams) -> np.ndarray:
+    """Adam on eq. (4); beta and d(B(p)) are re-read at the current positions every iteration."""
+    P = torch.tensor(P0, requires_grad=True)
+    Pbar = torch.tensor(P0)
+    t_prev, t_nxt = torch.from_numpy(prev), torch.from_numpy(nxt)
+    t_int = torch.from_numpy(interior)
+    t_pairs = torch.from_numpy(pairs)
+    opt = torch.optim.Adam([P], lr=params.lr)
+    for _ in range(params.iterations):
+        with torch.no_grad():
+            mdist, tb = bf.sample(P.detach().numpy())
+            beta = torch.from_numpy(np.maximum(1.0 - mdist / params.boundary_range_px, 0.0).astype(np.float32))
+            tbt = torch.from_numpy(np.ascontiguousarray(tb))
+        opt.zero_grad()
+        E = strand_energy(P, Pbar, t_prev, t_nxt, t_int, beta, tbt, t_pairs, params)
+        E.backward()
+        opt.step()
+    return P.detach().numpy().astype(np.float64)

@@ -84,7 +84,7 @@ class DenseParams(BaseModel):
     deviation_stop: float = Field(math.pi / 4, gt=0, le=math.pi / 2)
     max_turn: float = Field(math.pi / 12, gt=0)
     conflict_factor: float = Field(0.45, gt=0, lt=1)
-    gap_factor: float = Field(0.6, gt=0)
+    gap_factor: float = Field(0.55, gt=0)
     min_length_factor: float = Field(1.0, ge=0)
     max_rounds: int = Field(300, ge=1)
     min_gap_share: float = Field(0.002, ge=0, lt=1)
@@ -191,28 +191,26 @@ def reference_direction_field(shape, mask, strands, radius, stride=2, k=12):
     return vx, vy, has & mask
 
 
-def _sampled_field(shape, strands, sigma):
-    """Rule 2: direction field of the sampled strands (normalised convolution of tangents)."""
-    H, W = shape
-    ax = np.zeros((H, W), np.float32)
-    ay = np.zeros((H, W), np.float32)
-    wt = np.zeros((H, W), np.float32)
+def _splat_tangents(acc: np.ndarray, strands) -> None:
+    """Add the doubled-angle tangents of ``strands`` to ``acc (3, H, W)`` (cos 2a, sin 2a, count)."""
+    _, H, W = acc.shape
     for s in strands:
         t = _tangents(s)
-        c2 = t[:, 0] ** 2 - t[:, 1] ** 2
-        s2 = 2 * t[:, 0] * t[:, 1]
         c = np.clip(np.round(s[:, 0]).astype(int), 0, W - 1)
         r = np.clip(np.round(s[:, 1]).astype(int), 0, H - 1)
-        np.add.at(ax, (r, c), c2)
-        np.add.at(ay, (r, c), s2)
-        np.add.at(wt, (r, c), 1.0)
-    ax = cv2.GaussianBlur(ax, (0, 0), sigma)
-    ay = cv2.GaussianBlur(ay, (0, 0), sigma)
-    wt = cv2.GaussianBlur(wt, (0, 0), sigma)
-    n = np.hypot(ax, ay)
+        np.add.at(acc[0], (r, c), t[:, 0] ** 2 - t[:, 1] ** 2)
+        np.add.at(acc[1], (r, c), 2 * t[:, 0] * t[:, 1])
+        np.add.at(acc[2], (r, c), 1.0)
+
+
+def _sampled_field(acc: np.ndarray, sigma: float):
+    """Rule 2: direction field of the sampled strands (normalised convolution of tangents)."""
+    ax = cv2.GaussianBlur(acc[0], (0, 0), sigma)
+    ay = cv2.GaussianBlur(acc[1], (0, 0), sigma)
+    wt = cv2.GaussianBlur(acc[2], (0, 0), sigma)
+    n = np.maximum(np.hypot(ax, ay), 1e-9)
     has = wt > 0.05 / sigma
-    with np.errstate(invalid="ignore", divide="ignore"):
-        return np.where(has, ax / np.maximum(n, 1e-9), 0), np.where(has, ay / np.maximum(n, 1e-9), 0), has
+    return np.where(has, ax / n, 0), np.where(has, ay / n, 0), has
 
 
 def _disk(radius: float) -> tuple[np.ndarray, np.ndarray]:
@@ -285,6 +283,7 @@ def dense_strands(mask: np.ndarray, reference: list[np.ndarray], spacing_px: flo
     centre = np.zeros((H, W), np.uint8)  # thin raster of all sampled strands
     tried = np.zeros((H, W), np.uint8)
     sampled: list[np.ndarray] = []
+    acc = np.zeros((3, H, W), np.float32)
     n_mask = int(m.sum())
     svx = np.zeros((H, W), np.float32)
     svy = np.zeros((H, W), np.float32)
@@ -311,9 +310,8 @@ def dense_strands(mask: np.ndarray, reference: list[np.ndarray], spacing_px: flo
         return ok, np.clip(c, 0, W - 1), np.clip(r, 0, H - 1)
 
     def conflict_free(c, r):
-        rr = np.clip(r[:, None] + dr[None], 0, H - 1)
-        cc = np.clip(c[:, None] + dc[None], 0, W - 1)
-        return ~(owner[rr, cc] > 0).any(axis=1)
+        # a seed may lie anywhere farther than the conflict distance from sampled strands
+        return owner[r, c] == 0
 
     for rnd in range(p.max_rounds):
         # ---- step 1: start point -------------------------------------------------------
@@ -331,8 +329,7 @@ def dense_strands(mask: np.ndarray, reference: list[np.ndarray], spacing_px: flo
                 ds = np.full((H, W), 1e9, np.float32)
             score = np.minimum(ds, bdist + 0.5 * sp)
             # only pixels where a seed would not conflict with sampled strands can start a round
-            d_own = cv2.distanceTransform((owner == 0).astype(np.uint8), cv2.DIST_L2, 5)
-            score[~m | (tried > 0) | (d_own <= rc + 0.5)] = -1
+            score[~m | (tried > 0) | (owner > 0) | (ds <= rc + 1.0)] = -1
             flat = int(np.argmax(score))
             gap = score > p.gap_factor * sp
             if score.flat[flat] <= p.gap_factor * sp or gap.sum() < p.min_gap_share * n_mask:
@@ -416,6 +413,14 @@ def dense_strands(mask: np.ndarray, reference: list[np.ndarray], spacing_px: flo
             ra_ = ref_ang[r, c]
             dev = np.abs(np.mod(ra_ - np.mod(h, math.pi) + math.pi / 2, math.pi) - math.pi / 2)
             ok &= ~((ra_ >= 0) & (dev > p.deviation_stop))
+            # two tips of this step meeting each other: the later one stops
+            cand = np.flatnonzero(ok)
+            if len(cand) > 1:
+                pairs = cKDTree(nxt[cand]).query_pairs(2.0 * rc, output_type="ndarray")
+                if len(pairs):
+                    ti, tj = cand[pairs[:, 0]], cand[pairs[:, 1]]
+                    diff = tid[ia[ti]] != tid[ia[tj]]
+                    ok[np.maximum(ti, tj)[diff]] = False
             stop = ia[~ok]
             active[stop] = False
             go = ia[ok]
@@ -453,7 +458,8 @@ def dense_strands(mask: np.ndarray, reference: list[np.ndarray], spacing_px: flo
         for s in new:
             cv2.polylines(centre, [np.round(s).astype(np.int32).reshape(-1, 1, 2)], False, 1, 1)
         sampled.extend(new)
-        svx, svy, shas = _sampled_field((H, W), sampled, max(1.0, sp))
+        _splat_tangents(acc, new)
+        svx, svy, shas = _sampled_field(acc, max(1.0, sp))
         shas &= m
     res.strands = sampled
     return res

@@ -33,9 +33,11 @@ perpendicular to the Gabor wave vector.
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 
 import cv2
 import numpy as np
+from scipy import ndimage
 
 from ..errors import InputError
 
@@ -59,6 +61,7 @@ def angle_difference(a, b):
     return d
 
 
+@lru_cache(maxsize=512)
 def gabor_pair(wavelength_px: float, theta: float, aspect: float = 0.5):
     """Zero-mean even/odd Gabor kernels (float32) whose *stripes* run along ``theta``.
 
@@ -85,7 +88,10 @@ def gabor_pair(wavelength_px: float, theta: float, aspect: float = 0.5):
     even -= env * (even.sum() / env.sum())  # remove the DC response
     odd -= env * (odd.sum() / env.sum())
     norm = math.sqrt(float((even**2).sum() + (odd**2).sum()) / 2.0)
-    return (even / norm).astype(np.float32), (odd / norm).astype(np.float32)
+    even, odd = (even / norm).astype(np.float32), (odd / norm).astype(np.float32)
+    even.setflags(write=False)
+    odd.setflags(write=False)
+    return even, odd
 
 
 def _masked_blur(img: np.ndarray, m: np.ndarray, sigma: float) -> np.ndarray:
@@ -103,6 +109,30 @@ def _normalise(gray: np.ndarray, m: np.ndarray, sigma: float, contrast_floor: fl
     return (hp / (np.sqrt(var) + contrast_floor)).astype(np.float32)
 
 
+def _groups(lab: np.ndarray, pad: int):
+    """(id, slice_r, slice_c) of every label > 0 of a compact label image, padded."""
+    H, W = lab.shape
+    out = []
+    for i, sl in enumerate(ndimage.find_objects(lab)):
+        if sl is None:
+            continue
+        rs, cs = sl
+        out.append((i + 1, slice(max(0, rs.start - pad), min(H, rs.stop + pad)),
+                    slice(max(0, cs.start - pad), min(W, cs.stop + pad))))
+    return out
+
+
+def _normalise_groups(img: np.ndarray, lab: np.ndarray, sigma: float, floor: float) -> np.ndarray:
+    """:func:`_normalise` done separately inside every label (no mixing across fields)."""
+    out = np.zeros(img.shape, np.float32)
+    pad = int(math.ceil(3 * sigma))
+    for i, rs, cs in _groups(lab, pad):
+        mi = (lab[rs, cs] == i)
+        n = _normalise(img[rs, cs], mi.astype(np.float32), sigma, floor)
+        out[rs, cs][mi] = n[mi]
+    return out
+
+
 def orientation_field(
     gray_or_rgb: np.ndarray,
     mask: np.ndarray,
@@ -110,6 +140,7 @@ def orientation_field(
     n_orient: int = 32,
     iterations: int = 3,
     *,
+    labels: np.ndarray | None = None,
     min_period_m: float = 1.5,
     max_period_m: float = 16.0,
     smooth_periods: float = 1.0,
@@ -129,6 +160,11 @@ def orientation_field(
         Number of filter orientations over [0, pi); at least 32 (Chai et al.).
     iterations : int
         1 = filter bank only; each further iteration is one refinement round.
+    labels : ndarray of int (H, W), optional
+        Field ids (0 = none); with it the contrast normalisation and the refinement are
+        done per field, so neighbouring fields do not mix, while the filter bank runs
+        once over the whole image (much faster than one call per field).  ``mask`` is
+        then intersected with ``labels > 0``.
     min_period_m, max_period_m : float
         Range of stripe periods (metres) the pyramid of filter banks covers.
     smooth_periods : float
@@ -147,12 +183,17 @@ def orientation_field(
     Raises
     ------
     InputError
-        On mismatched shapes, an empty mask, a non-positive pixel size or n_orient < 32.
+        On mismatched shapes, a non-positive pixel size or n_orient < 32.
     """
     gray = to_gray(gray_or_rgb)
     m = np.asarray(mask).astype(bool)
     if m.shape != gray.shape:
         raise InputError("mask", f"shape {m.shape} does not match image shape {gray.shape}")
+    if labels is not None:
+        labels = np.asarray(labels)
+        if labels.shape != gray.shape:
+            raise InputError("labels", f"shape {labels.shape} does not match image shape {gray.shape}")
+        m = m & (labels > 0)
     if not (pixel_size and pixel_size > 0):
         raise InputError("pixel_size", f"must be > 0, got {pixel_size!r}")
     if n_orient < 32:
@@ -167,17 +208,24 @@ def orientation_field(
     if not m.any():
         return angle, conf
 
-    # Work on the bounding box of the mask plus a margin (saves time on small fields).
     lam0 = max(3.0, min_period_m / pixel_size)
     n_levels = 1
     while lam0 * 2**n_levels * pixel_size <= max_period_m * 1.001 and n_levels < 6:
         n_levels += 1
-    margin = int(math.ceil(3 * lam0 * 2 ** (n_levels - 1)))
+    # Work on the bounding box of the mask plus a small margin (the normalised image is
+    # zero outside the mask, so filter responses need no wider context).
+    margin = int(math.ceil(2 * lam0))
     rr, cc = np.nonzero(m)
     r0, r1 = max(0, rr.min() - margin), min(H, rr.max() + 1 + margin)
     c0, c1 = max(0, cc.min() - margin), min(W, cc.max() + 1 + margin)
     g = gray[r0:r1, c0:c1]
-    mf = m[r0:r1, c0:c1].astype(np.float32)
+    msub = m[r0:r1, c0:c1]
+    if labels is not None:
+        _, inv = np.unique(np.where(msub, labels[r0:r1, c0:c1], 0), return_inverse=True)
+        lab0 = inv.reshape(msub.shape).astype(np.int32)  # compact ids, 0 stays 0
+    else:
+        lab0 = msub.astype(np.int32)
+    mf = msub.astype(np.float32)
     h, w = g.shape
 
     thetas = np.arange(n_orient, dtype=np.float64) * np.pi / n_orient
@@ -185,18 +233,18 @@ def orientation_field(
     vx = np.zeros((h, w), np.float32)
     vy = np.zeros((h, w), np.float32)
     tot = np.zeros((h, w), np.float32)
-    img, msk = g, mf
+    img = g
     for lev in range(n_levels):
         if lev > 0:
             img = cv2.pyrDown(img)
-            msk = cv2.pyrDown(msk)
+        lab_l = lab0 if lev == 0 else cv2.resize(lab0, (img.shape[1], img.shape[0]), interpolation=cv2.INTER_NEAREST)
         lam = lam0
-        norm = _normalise(img, (msk > 0.5).astype(np.float32), 1.5 * lam, contrast_floor)
+        norm = _normalise_groups(img, lab_l, 1.5 * lam, contrast_floor)
         lx = np.zeros(img.shape, np.float32)
         ly = np.zeros(img.shape, np.float32)
         lt = np.zeros(img.shape, np.float32)
         for k, th in enumerate(thetas):
-            ke, ko = gabor_pair(lam, th)
+            ke, ko = gabor_pair(lam, float(th))
             re = cv2.filter2D(norm, cv2.CV_32F, ke, borderType=cv2.BORDER_CONSTANT)
             ro = cv2.filter2D(norm, cv2.CV_32F, ko, borderType=cv2.BORDER_CONSTANT)
             e2 = re * re + ro * ro  # squared quadrature energy F_k^2
@@ -216,18 +264,26 @@ def orientation_field(
     ang = 0.5 * np.arctan2(vy, vx)
     c = np.clip(peak, 0.0, 1.0) * mf
     sig = max(1.0, smooth_periods * lam0)
+    groups = _groups(lab0, int(math.ceil(3 * sig)))
     for _ in range(iterations - 1):
-        wx = _masked_blur(c * np.cos(2 * ang), mf, sig)
-        wy = _masked_blur(c * np.sin(2 * ang), mf, sig)
-        cm = _masked_blur(c, mf, sig)
-        ang = 0.5 * np.arctan2(wy, wx)
-        coh = np.sqrt(wx * wx + wy * wy) / np.maximum(cm, 1e-6)  # local coherence in [0, 1]
-        c = np.clip(np.sqrt(wx * wx + wy * wy) * np.sqrt(np.clip(coh, 0, 1)), 0, 1) * mf
+        new_a = np.zeros_like(ang)
+        new_c = np.zeros_like(c)
+        for i, rs, cs in groups:
+            mi = (lab0[rs, cs] == i).astype(np.float32)
+            cg, ag = c[rs, cs], ang[rs, cs]
+            wx = _masked_blur(cg * np.cos(2 * ag), mi, sig)
+            wy = _masked_blur(cg * np.sin(2 * ag), mi, sig)
+            cm = _masked_blur(cg, mi, sig)
+            res = np.sqrt(wx * wx + wy * wy)
+            coh = res / np.maximum(cm, 1e-6)  # local coherence in [0, 1]
+            sel = mi > 0
+            new_a[rs, cs][sel] = (0.5 * np.arctan2(wy, wx))[sel]
+            new_c[rs, cs][sel] = np.clip(res * np.sqrt(np.clip(coh, 0, 1)), 0, 1)[sel]
+        ang, c = new_a, new_c
     # gabor_pair(theta) is tuned to stripes running along theta: `ang` is the row direction.
     row_dir = np.mod(ang, np.pi).astype(np.float32)
-    sub = m[r0:r1, c0:c1]
-    angle[r0:r1, c0:c1] = np.where(sub, row_dir, 0)
-    conf[r0:r1, c0:c1] = np.where(sub, c, 0)
+    angle[r0:r1, c0:c1] = np.where(msub, row_dir, 0)
+    conf[r0:r1, c0:c1] = np.where(msub, c, 0)
     return angle, conf
 
 

@@ -179,32 +179,45 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, sub
     default_crop = next(iter(crop_table.values()))
     todo = []  # (rec, bbox, fallback) of fields that get strands
     sparse_all: list = []
-    for fid in [int(f) for f in np.unique(ids) if f != 0]:
+    # pass 1: size checks; the orientation map of all usable fields in one filter-bank run
+    fids = [int(f) for f in np.unique(ids) if f != 0]
+    usable = []
+    checks = {}
+    for fid in fids:
         fm_full = ids == fid
         area_m2 = float(fm_full.sum()) * px * px
         sub = subcategory.get(fid)
         crop = crop_table.get(sub, default_crop) if sub is not None else default_crop
         spacing_px, k = strand_spacing(crop.row_spacing_m, px, p.min_strand_px)
-        rec = dict(field_id=fid, subcategory=sub, area_m2=area_m2, orientation_source="image", confidence=np.nan,
-                   coherence=np.nan, mean_angle=np.nan, spacing_px=spacing_px, rows_per_strand=k, n_sparse=0,
-                   n_deformed=0, n_dense=0, rounds=0, note="")
-        rows.append(rec)
         r0, r1, c0, c1 = _bbox(fm_full, 4, (H, W))
         fm = fm_full[r0:r1, c0:c1]
         inscribed = cv2.distanceTransform(np.pad(fm, 1).astype(np.uint8), cv2.DIST_L2, 5)[1:-1, 1:-1]
         width_m = 2.0 * float(inscribed.max()) * px
         need_w = max(p.min_width_m, spacing_px * px)
-        if area_m2 < p.min_field_area_m2 or width_m < need_w:
+        ok = area_m2 >= p.min_field_area_m2 and width_m >= need_w
+        checks[fid] = (area_m2, sub, spacing_px, k, (r0, r1, c0, c1), width_m, need_w, ok)
+        if ok:
+            usable.append(fid)
+    t = time.perf_counter()
+    if usable:
+        lab_u = np.where(np.isin(ids, usable), ids, 0)
+        angle, conf = orientation_field(rgb, lab_u > 0, px, p.orientation.n_orient, p.orientation.iterations,
+                                        labels=lab_u, min_period_m=p.orientation.min_period_m,
+                                        max_period_m=p.orientation.max_period_m)
+    steps["orientation"] += time.perf_counter() - t
+    for fid in fids:
+        area_m2, sub, spacing_px, k, (r0, r1, c0, c1), width_m, need_w, ok = checks[fid]
+        rec = dict(field_id=fid, subcategory=sub, area_m2=area_m2, orientation_source="image", confidence=np.nan,
+                   coherence=np.nan, mean_angle=np.nan, spacing_px=spacing_px, rows_per_strand=k, n_sparse=0,
+                   n_deformed=0, n_dense=0, rounds=0, note="")
+        rows.append(rec)
+        fm = ids[r0:r1, c0:c1] == fid
+        if not ok:
             rec["orientation_source"] = "none"
             rec["note"] = (f"field too small or too thin for a row (area {area_m2:.0f} m2, width {width_m:.1f} m; "
                            f"needs >= {p.min_field_area_m2:.0f} m2 and >= {need_w:.1f} m)")
             continue
-        t = time.perf_counter()
-        a, c = orientation_field(rgb[r0:r1, c0:c1], fm, px, p.orientation.n_orient, p.orientation.iterations,
-                                 min_period_m=p.orientation.min_period_m, max_period_m=p.orientation.max_period_m)
-        steps["orientation"] += time.perf_counter() - t
-        angle[r0:r1, c0:c1][fm] = a[fm]
-        conf[r0:r1, c0:c1][fm] = c[fm]
+        a, c = angle[r0:r1, c0:c1], conf[r0:r1, c0:c1]
         mean_a, coh = field_coherence(a, c, fm)
         mean_c = float(c[fm].mean())
         rec["coherence"], rec["mean_angle"], rec["confidence"] = coh, mean_a, mean_c

@@ -138,19 +138,23 @@ def find_seeds(confidence: np.ndarray, mask: np.ndarray, params: StrandParams) -
 
 
 def _paths(c0: int, r0: int, cand: np.ndarray):
-    """Bresenham pixels of all candidate paths, padded: (cols (J, L), rows (J, L), valid (J, L))."""
-    offs = [_bresenham_cached(int(round(qc)) - c0, int(round(qr)) - r0) for qc, qr in cand]
-    L = max(len(o) for o in offs)
-    J = len(offs)
-    pc = np.zeros((J, L), np.int64)
-    pr = np.zeros((J, L), np.int64)
-    ok = np.zeros((J, L), bool)
-    for j, o in enumerate(offs):
-        n = len(o)
-        pc[j, :n] = o[:, 0]
-        pr[j, :n] = o[:, 1]
-        ok[j, :n] = True
-    return pc + c0, pr + r0, ok
+    """Bresenham pixels of all candidate paths from (c0, r0), padded to a common length.
+
+    Bresenham's algorithm steps along the major axis and takes, at every step, the pixel
+    nearest to the ideal line; that is computed here for all candidates at once.
+    Returns ``cols (J, L)``, ``rows (J, L)`` and ``valid (J, L)``; the start is excluded.
+    """
+    dx = np.round(cand[:, 0]).astype(np.int64) - c0
+    dy = np.round(cand[:, 1]).astype(np.int64) - r0
+    n = np.maximum(np.abs(dx), np.abs(dy))
+    L = max(1, int(n.max()))
+    t = np.arange(1, L + 1)[None, :]
+    nn = np.maximum(n, 1)[:, None]
+    # nearest pixel on the minor axis, ties towards the start (integer arithmetic, as Bresenham)
+    pc = c0 + np.sign(dx)[:, None] * ((2 * np.abs(dx)[:, None] * t + nn - 1) // (2 * nn))
+    pr = r0 + np.sign(dy)[:, None] * ((2 * np.abs(dy)[:, None] * t + nn - 1) // (2 * nn))
+    ok = t <= np.maximum(n, 1)[:, None]
+    return pc, pr, ok
 
 
 def arc_scores(angle: np.ndarray, mask: np.ndarray, p: np.ndarray, theta_p: float,

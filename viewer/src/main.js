@@ -29,7 +29,12 @@ scene.background = new THREE.Color(0xaecde8);
 scene.fog = new THREE.Fog(0xaecde8, 2000, 8000);
 const camera = new THREE.PerspectiveCamera(50, window.innerWidth / window.innerHeight, 0.1, 20000);
 const controls = new OrbitControls(camera, renderer.domElement);
-controls.enableDamping = true;
+// render on demand only (no animation loop): cheap on CPU-only machines and lets headless
+// screenshots settle
+function draw() {
+  renderer.render(scene, camera);
+}
+controls.addEventListener("change", draw);
 scene.add(new THREE.HemisphereLight(0xdfefff, 0x4a4030, 1.4));
 const sun = new THREE.DirectionalLight(0xfff4e0, 2.2);
 sun.position.set(0.35, 0.85, 0.4);
@@ -129,7 +134,7 @@ function frame(view) {
     camera.position.set(p.x, ground + 1.7, p.z);
     controls.target.set(p.x + 40, ground + 1.2, p.z - 40);
   } else {
-    camera.position.set(centre.x - span * 0.45, centre.y + span * 0.45, centre.z + span * 0.55);
+    camera.position.set(centre.x - span * 0.6, centre.y + span * 0.6, centre.z + span * 0.75);
   }
   camera.near = Math.max(0.05, span / 20000);
   camera.far = span * 20;
@@ -169,10 +174,7 @@ window.addEventListener("resize", () => {
   camera.aspect = window.innerWidth / window.innerHeight;
   camera.updateProjectionMatrix();
   renderer.setSize(window.innerWidth, window.innerHeight);
+  draw();
 });
 
-renderer.setAnimationLoop(() => {
-  controls.update();
-  renderer.render(scene, camera);
-});
 main();

@@ -1,0 +1,171 @@
+"""Segmentation assets (paper section 4): region masks -> region labels -> layers.
+
+Thin wrappers around :mod:`farm_pipeline.segment`, :mod:`farm_pipeline.classify` and
+:mod:`farm_pipeline.layers`; the model weights come from the ``models`` resource
+(:class:`resources.models.ModelWeights`).
+"""
+
+import numpy as np
+from dagster import AssetExecutionContext, Config, MetadataValue, asset
+from pydantic import Field
+
+from farm_pipeline import classify, features, layers, segment
+from farm_pipeline.geo import GeoRaster
+from resources.models import ModelWeights
+from resources.regions import RegionCatalog
+
+from .common import preview_md, tile_metadata, tile_of, timer
+from .partitions import tiles_partitions
+
+_SEG_VERSION = f"seg{segment.SEGMENT_VERSION}"
+_CLS_VERSION = f"cls{classify.CLASSIFY_VERSION}-feat{features.FEATURE_VERSION}"
+_LAYER_VERSION = f"lay{layers.LAYERS_VERSION}"
+
+_D = segment.SegmentParams()
+_L = layers.LayerParams()
+
+
+class RegionMaskConfig(Config):
+    """Classical proposer parameters (defaults tuned on the shared NAIP scenes); SAM when
+    ``models.sam_checkpoint`` is set."""
+
+    work_pixel_size: float = Field(_D.work_pixel_size, description="proposer working resolution (m)")
+    superpixel_m: float = Field(_D.superpixel_m, description="SLIC superpixel size (m)")
+    smooth_m: float = Field(_D.smooth_m, description="Gaussian pre-smoothing (m)")
+    merge_threshold: float = Field(_D.merge_threshold, description="RAG merging stops above this cost")
+    edge_weight: float = Field(_D.edge_weight, description="weight of boundary gradient in the merge cost")
+    min_area_m2: float = Field(_D.min_area_m2, description="smallest region kept (m²)")
+    sam_points_per_side: int = Field(32, description="SAM automatic mask generator grid")
+
+
+class LayerConfig(Config):
+    min_field_m2: float = Field(_L.min_field_m2, description="smaller field regions become background")
+    min_tree_m2: float = Field(_L.min_tree_m2, description="smaller tree areas become background")
+    linear_max_width_m: float = Field(_L.linear_max_width_m, description="max width of a linear tree row")
+    linear_min_elongation: float = Field(_L.linear_min_elongation, description="min length/width of a tree row")
+
+
+def _rgb_valid(img: GeoRaster):
+    rgb = img.rgb()
+    valid = img.valid if img.valid is not None else np.ones(rgb.shape[:2], bool)
+    return rgb, valid
+
+
+def _layers_of(raster: GeoRaster, cfg: LayerConfig | None = None) -> layers.Layers:
+    p = layers.LayerParams() if cfg is None else layers.LayerParams(
+        min_field_m2=cfg.min_field_m2, min_tree_m2=cfg.min_tree_m2,
+        linear_max_width_m=cfg.linear_max_width_m, linear_min_elongation=cfg.linear_min_elongation)
+    valid = raster.valid if raster.valid is not None else None
+    return layers.layers_from_rasters(raster.band("class"), raster.band("field_id"), raster.band("tree_region_id"),
+                                      raster.pixel_size, p, valid=valid)
+
+
+@asset(partitions_def=tiles_partitions, group_name="segmentation", code_version=_SEG_VERSION,
+       description="Non-overlapping region masks over tile+halo (sec. 4 stage 1): SAM automatic masks when a "
+                   "checkpoint is configured, else SLIC superpixels + boundary-aware RAG merging.")
+def region_masks(context: AssetExecutionContext, config: RegionMaskConfig, imagery_tile: GeoRaster,
+                 models: ModelWeights) -> GeoRaster:
+    rgb, valid = _rgb_valid(imagery_tile)
+    with timer() as t:
+        if models.uses_sam:
+            labels = segment.sam_regions(rgb, models.sam_checkpoint, models.sam_model_type, valid=valid,
+                                         pixel_size=imagery_tile.pixel_size,
+                                         points_per_side=config.sam_points_per_side, device=models.device)
+        else:
+            params = {k: getattr(config, k) for k in ("work_pixel_size", "superpixel_m", "smooth_m",
+                                                      "merge_threshold", "edge_weight", "min_area_m2")}
+            labels = segment.propose_regions(rgb, valid, imagery_tile.pixel_size, params)
+    out = GeoRaster(labels[None].astype(np.int32), imagery_tile.transform, imagery_tile.crs, nodata=0,
+                    band_names=("region_id",), valid=valid)
+    context.add_output_metadata({
+        "tile": context.partition_key,
+        "seconds": round(t(), 3),
+        "proposer": "sam " + models.sam_model_type if models.uses_sam else "classical",
+        "n_regions": int(labels.max()),
+        "preview": preview_md(layers.preview_regions(rgb, labels), "region masks"),
+    })
+    return out
+
+
+@asset(partitions_def=tiles_partitions, group_name="segmentation", code_version=_CLS_VERSION,
+       description="Eq. (1) Y = c(f(I ⊙ M)): field / tree / background per region, with class probabilities.")
+def region_labels(context: AssetExecutionContext, imagery_tile: GeoRaster, region_masks: GeoRaster,
+                  models: ModelWeights):
+    rgb, _ = _rgb_valid(imagery_tile)
+    labels = region_masks.band("region_id")
+    with timer() as t:
+        df = classify.classify_regions(rgb, labels, imagery_tile.pixel_size, models.classifier(), models.resnet())
+    counts = df["label"].value_counts().to_dict()
+    lut = np.zeros(int(labels.max(initial=0)) + 1, np.uint8)
+    lut[df["region_id"].to_numpy()] = [{"background": 0, "field": 1, "tree": 2}[v] for v in df["label"]]
+    context.add_output_metadata({
+        "tile": context.partition_key,
+        "seconds": round(t(), 3),
+        "n_regions": len(df),
+        "counts": MetadataValue.json({k: int(v) for k, v in counts.items()}),
+        "preview": preview_md(layers.preview_classes(rgb, lut[labels], valid=labels > 0), "region labels"),
+    })
+    return df
+
+
+@asset(partitions_def=tiles_partitions, group_name="segmentation", code_version=_LAYER_VERSION,
+       description="Layer rasters over tile+halo: class (0 background, 1 field, 2 tree), field_id, tree_region_id.")
+def layer_masks(context: AssetExecutionContext, config: LayerConfig, imagery_tile: GeoRaster,
+                region_masks: GeoRaster, region_labels) -> GeoRaster:
+    rgb, _ = _rgb_valid(imagery_tile)
+    p = layers.LayerParams(min_field_m2=config.min_field_m2, min_tree_m2=config.min_tree_m2,
+                           linear_max_width_m=config.linear_max_width_m,
+                           linear_min_elongation=config.linear_min_elongation)
+    with timer() as t:
+        lay = layers.build_layers(region_masks.band("region_id"), region_labels, rgb, imagery_tile.pixel_size, p)
+    data = np.stack([lay.class_map.astype(np.int32), lay.field_ids, lay.tree_region_ids])
+    valid = region_masks.valid
+    area = float(imagery_tile.pixel_size) ** 2
+    context.add_output_metadata({
+        "tile": context.partition_key,
+        "seconds": round(t(), 3),
+        "field_share": float((lay.class_map == 1).mean()),
+        "tree_share": float((lay.class_map == 2).mean()),
+        "background_m2": float(lay.background.sum() * area),
+        "n_fields": int(lay.field_ids.max(initial=0)),
+        "n_tree_regions": int(lay.tree_region_ids.max(initial=0)),
+        "preview": preview_md(layers.preview_classes(rgb, lay.class_map, lay.field_ids, valid=lay.valid), "layers"),
+    })
+    return GeoRaster(data, region_masks.transform, region_masks.crs, nodata=None,
+                     band_names=("class", "field_id", "tree_region_id"), valid=valid)
+
+
+@asset(partitions_def=tiles_partitions, group_name="segmentation", code_version=_LAYER_VERSION,
+       description="Field polygons (field_id, area_m2) whose representative point lies in the tile core.")
+def field_polygons(context: AssetExecutionContext, layer_masks: GeoRaster, regions: RegionCatalog):
+    _, tile = tile_of(context, regions)
+    with timer() as t:
+        fields, _ = layers.to_geodataframes(_layers_of(layer_masks), layer_masks.transform, layer_masks.crs,
+                                            keep_in=tile.core_bounds)
+    fields["tile"] = tile.key
+    context.add_output_metadata({
+        **tile_metadata(tile, t()),
+        "n_fields": len(fields),
+        "area_m2_total": float(fields["area_m2"].sum()) if len(fields) else 0.0,
+    })
+    return fields
+
+
+@asset(partitions_def=tiles_partitions, group_name="segmentation", code_version=_LAYER_VERSION,
+       description="Tree regions classified clustered (woodlot) or linear (tree line) by shape, anchored in the core.")
+def tree_regions(context: AssetExecutionContext, layer_masks: GeoRaster, regions: RegionCatalog):
+    _, tile = tile_of(context, regions)
+    with timer() as t:
+        _, trees = layers.to_geodataframes(_layers_of(layer_masks), layer_masks.transform, layer_masks.crs,
+                                           keep_in=tile.core_bounds)
+    trees["tile"] = tile.key
+    kinds = trees["kind"].value_counts().to_dict() if len(trees) else {}
+    context.add_output_metadata({
+        **tile_metadata(tile, t()),
+        "n_tree_regions": len(trees),
+        "kinds": MetadataValue.json({k: int(v) for k, v in kinds.items()}),
+    })
+    return trees
+
+
+ASSETS = [region_masks, region_labels, layer_masks, field_polygons, tree_regions]

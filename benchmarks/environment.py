@@ -1,0 +1,232 @@
+"""Benchmark of the environmental elements (paper section 6): trees and roads.
+
+Usage
+-----
+Synthetic scenes (truth from ``farm_pipeline.synth``; the true layer masks are the input,
+so this measures section 6 alone, not the segmentation of section 4)::
+
+    .venv/bin/python benchmarks/environment.py --seeds 0 1 2 --size-m 512
+
+A real scene (DeepGlobe format: road pixels 255 in an RGB/grey PNG; the whole image is
+the background mask, since no field/tree layers exist for it, so unlabelled farm tracks
+and field bunds count against precision)::
+
+    .venv/bin/python benchmarks/environment.py --image ../shared/data/deepglobe_road/113_sat.jpg \
+        --pixel-size 0.5 --roads ../shared/data/deepglobe_road/113_mask.png
+
+Metrics
+-------
+* ``tree_count_error``: (placed - true) / true trees (signed, relative; target |.| <= 0.15).
+* ``canopy_cover_error``: (area of the union of placed crown discs - true crown area) /
+  true crown area (signed, relative; target |.| <= 0.15).
+* ``tree_overlap_share``: share of trees whose rejection box (``box_scale`` x crown radius,
+  section 6.1's bounding-box test) overlaps another tree's (target 0).
+  ``crown_box_overlap_share`` reports the same for the full crown boxes (information).
+* ``road_precision`` / ``road_recall`` / ``road_f1``: predicted and true centre lines sampled
+  every 1 m; a sample matches when it lies within 3 m of the other centre line.  For real
+  scenes the true centre line is the skeleton of the road mask (binarised at 128).
+* ``junction_recall``: share of true junctions with a predicted *Junction* node within 10 m
+  (synthetic only).
+* ``seconds_per_km2``: wall time of tree placement plus road extraction per km^2.
+
+The last printed line is one JSON object (means over the synthetic seeds).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+import cv2  # noqa: E402
+from affine import Affine  # noqa: E402
+from scipy.spatial import cKDTree  # noqa: E402
+
+from farm_pipeline import roads as R  # noqa: E402
+from farm_pipeline import trees as T  # noqa: E402
+
+TOL_M = 3.0
+JUNCTION_TOL_M = 10.0
+
+
+def sample_lines(geoms, step: float = 1.0) -> np.ndarray:
+    """Points every ``step`` metres along LineStrings (CRS units)."""
+    out = []
+    for g in geoms:
+        if g is None or g.is_empty:
+            continue
+        L = g.length
+        n = max(2, int(math.ceil(L / step)) + 1)
+        out.append(np.array([g.interpolate(t).coords[0][:2] for t in np.linspace(0, L, n)]))
+    return np.concatenate(out) if out else np.zeros((0, 2))
+
+
+def centreline_prf(pred: np.ndarray, truth: np.ndarray, tol: float = TOL_M):
+    """(precision, recall, f1) of centre-line samples within ``tol`` of the other line."""
+    if len(truth) == 0:
+        return (0.0 if len(pred) else 1.0), 1.0, (0.0 if len(pred) else 1.0)
+    if len(pred) == 0:
+        return 1.0, 0.0, 0.0
+    p = float((cKDTree(truth).query(pred)[0] <= tol).mean())
+    r = float((cKDTree(pred).query(truth)[0] <= tol).mean())
+    f = 2 * p * r / (p + r) if p + r > 0 else 0.0
+    return p, r, f
+
+
+def crown_cover_m2(points, transform: Affine, shape, pixel_size: float) -> float:
+    """Area of the union of the crown discs of ``points`` rasterised on the image grid."""
+    m = np.zeros(shape, np.uint8)
+    inv = ~transform
+    for x, y, r in zip(points["x"], points["y"], points["crown_radius"]):
+        c, rw = inv * (x, y)
+        cv2.circle(m, (int(round(c * 16 - 8)), int(round(rw * 16 - 8))), int(round(r / pixel_size * 16)), 1, -1,
+                   shift=4)
+    return float(m.sum()) * pixel_size**2
+
+
+def overlap_share(points, scale: float) -> float:
+    x = points["x"].to_numpy()
+    y = points["y"].to_numpy()
+    r = points["crown_radius"].to_numpy() * scale
+    if len(x) < 2:
+        return 0.0
+    tree = cKDTree(np.c_[x, y])
+    pairs = tree.query_pairs(2.0 * float(r.max()) * math.sqrt(2.0) + 1e-9, output_type="ndarray")
+    if len(pairs) == 0:
+        return 0.0
+    a, b = pairs[:, 0], pairs[:, 1]
+    lim = r[a] + r[b] - 1e-9
+    hit = (np.abs(x[a] - x[b]) < lim) & (np.abs(y[a] - y[b]) < lim)
+    involved = np.unique(np.r_[a[hit], b[hit]])
+    return float(len(involved)) / len(x)
+
+
+def run_synthetic(seed: int, size_m: float, pixel_size: float) -> dict:
+    import rasterio.features
+
+    from farm_pipeline.synth import CLASS_GRASS, CLASS_ROAD, generate_farm
+
+    s = generate_farm(seed=seed, size_m=size_m, pixel_size=pixel_size)
+    ids = rasterio.features.rasterize(
+        [(g, int(r)) for g, r in zip(s.tree_regions.geometry, s.tree_regions.region_id)],
+        out_shape=s.shape, transform=s.transform, fill=0).astype(np.int32) if len(s.tree_regions) else \
+        np.zeros(s.shape, np.int32)
+    kinds = {int(r): k for r, k in zip(s.tree_regions.region_id, s.tree_regions.kind)}
+    background = np.isin(s.class_map, [CLASS_GRASS, CLASS_ROAD])
+    t0 = time.perf_counter()
+    tp = T.place_trees(s.rgb, ids, kinds, s.pixel_size, transform=s.transform, crs=s.crs, seed=seed,
+                       tile_key=f"synth{seed}", dem=s.dem)
+    t_trees = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    net = R.extract_road_network(s.rgb, background, s.pixel_size, transform=s.transform, crs=s.crs)
+    t_roads = time.perf_counter() - t0
+    pts = tp.points
+    n_true = len(s.trees)
+    cover_true = float(s.tree_canopy.sum()) * s.pixel_size**2
+    cover_pred = crown_cover_m2(pts, s.transform, s.shape, s.pixel_size)
+    x0, y0 = s.transform.c, s.transform.f - size_m
+    truth = sample_lines(s.roads.geometry)
+    inside = (truth[:, 0] >= x0) & (truth[:, 0] <= x0 + size_m) & (truth[:, 1] >= y0) & (truth[:, 1] <= y0 + size_m)
+    truth = truth[inside]
+    p, r, f = centreline_prf(sample_lines(net.edges.geometry), truth)
+    J = np.array([(g.x, g.y) for g in s.junctions.geometry]).reshape(-1, 2)
+    jn = net.nodes[net.nodes["type"] == "Junction"]
+    if len(J) and len(jn):
+        jr = float((cKDTree(np.array([(g.x, g.y) for g in jn.geometry])).query(J)[0] <= JUNCTION_TOL_M).mean())
+    else:
+        jr = 0.0 if len(J) else 1.0
+    area_km2 = (s.shape[0] * s.shape[1]) * s.pixel_size**2 / 1e6
+    return {
+        "scene": f"synthetic seed {seed}",
+        "trees": int(len(pts)), "trees_true": int(n_true),
+        "tree_count_error": (len(pts) - n_true) / max(n_true, 1),
+        "canopy_cover_error": (cover_pred - cover_true) / max(cover_true, 1e-9),
+        "tree_overlap_share": overlap_share(pts, tp.info.get("box_scale", 1.0)),
+        "crown_box_overlap_share": overlap_share(pts, 1.0),
+        "road_precision": p, "road_recall": r, "road_f1": f, "junction_recall": jr,
+        "seconds_trees": t_trees, "seconds_roads": t_roads,
+        "seconds_per_km2": (t_trees + t_roads) / area_km2,
+        "road_nodes": dict(net.info.get("node_types", {})),
+    }
+
+
+def run_real(image: str, pixel_size: float, roads_mask: str | None) -> dict:
+    from skimage.morphology import skeletonize
+
+    bgr = cv2.imread(image, cv2.IMREAD_COLOR)
+    if bgr is None:
+        raise SystemExit(f"{image}: cannot read the image")
+    rgb = cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB)
+    H, W = rgb.shape[:2]
+    tf = Affine(pixel_size, 0, 0, 0, -pixel_size, H * pixel_size)
+    t0 = time.perf_counter()
+    net = R.extract_road_network(rgb, np.ones((H, W), bool), pixel_size, transform=tf, crs=None)
+    t_roads = time.perf_counter() - t0
+    out = {"scene": Path(image).name, "seconds_roads": t_roads,
+           "seconds_per_km2": t_roads / (H * W * pixel_size**2 / 1e6),
+           "road_nodes": dict(net.info.get("node_types", {})),
+           "tree_count_error": None, "canopy_cover_error": None, "tree_overlap_share": None,
+           "junction_recall": None}
+    if roads_mask:
+        m = cv2.imread(roads_mask, cv2.IMREAD_GRAYSCALE)
+        if m is None or m.shape != (H, W):
+            raise SystemExit(f"{roads_mask}: cannot read the mask or its size differs from the image")
+        sk = skeletonize(m >= 128)
+        rr, cc = np.nonzero(sk)
+        xs, ys = tf * (cc + 0.5, rr + 0.5)
+        p, r, f = centreline_prf(sample_lines(net.edges.geometry), np.c_[xs, ys])
+        out.update(road_precision=p, road_recall=r, road_f1=f)
+    else:
+        out.update(road_precision=None, road_recall=None, road_f1=None)
+    return out
+
+
+def _fmt(v):
+    if v is None:
+        return "-"
+    if isinstance(v, float):
+        return f"{v:.3f}"
+    return str(v)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--seeds", type=int, nargs="*", default=[0, 1, 2])
+    ap.add_argument("--size-m", type=float, default=512.0)
+    ap.add_argument("--synthetic-pixel-size", type=float, default=0.5)
+    ap.add_argument("--image", help="real scene (RGB image); the synthetic scenes are skipped")
+    ap.add_argument("--pixel-size", type=float, help="metres per pixel of --image")
+    ap.add_argument("--roads", help="road mask PNG of --image (DeepGlobe format, road = 255)")
+    a = ap.parse_args(argv)
+    rows = []
+    if a.image:
+        if not a.pixel_size:
+            ap.error("--pixel-size is required with --image")
+        rows.append(run_real(a.image, a.pixel_size, a.roads))
+    else:
+        for seed in a.seeds:
+            rows.append(run_synthetic(seed, a.size_m, a.synthetic_pixel_size))
+    keys = ["tree_count_error", "canopy_cover_error", "tree_overlap_share", "road_precision", "road_recall",
+            "road_f1", "junction_recall", "seconds_per_km2"]
+    print(f"{'scene':24s} " + " ".join(f"{k[:14]:>14s}" for k in keys))
+    for row in rows:
+        print(f"{row['scene'][:24]:24s} " + " ".join(f"{_fmt(row.get(k)):>14s}" for k in keys))
+        extra = {k: v for k, v in row.items() if k not in keys and k != "scene"}
+        print("    " + json.dumps(extra, default=float))
+    summary = {}
+    for k in keys + ["crown_box_overlap_share"]:
+        vals = [row.get(k) for row in rows if row.get(k) is not None]
+        summary[k] = float(np.mean(vals)) if vals else None
+    summary["scenes"] = [row["scene"] for row in rows]
+    print(json.dumps(summary))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,205 @@
+"""Scene benchmark (issue 6): terrain, tile glb, render seconds per km², sizes, peak RSS.
+
+Runs the scene stages tile by tile (512 m tiles, 32 m halo, windowed reads through the
+foundation's ``raster_io``) on
+
+* ``sample``: the bundled region ``data_samples/synth_farm`` (1 km² at 0.5 m), and
+* ``synth``: a freshly generated synthetic region of 1 km² at 0.5 m (another seed),
+
+with the region's ground truth standing in for the upstream stages that are measured by
+their own benchmarks (fields: straight-row placement at the crop table's real row and
+plant spacing, :func:`farm_pipeline.scene.row_instances_for_fields`; trees and roads: the
+truth tables; grass: :func:`farm_pipeline.grass.ground_colour` on the truth classes).
+
+Stages timed per tile: ``grass`` (ground colour), ``placement`` (the row stand-in),
+``terrain`` (RTIN mesh), ``scene`` (instances + roads + texture + glb bytes), ``render``
+(orthographic top-down at the imagery pixel size, moderngl/EGL on CPU); ``tileset`` once
+per region.  Also checked: every pair of neighbouring terrain meshes shares bit-identical
+border vertices.
+
+Usage: ``python benchmarks/scene.py [--quick] [--regions sample,synth] [--out DIR]``.
+The last line printed is one JSON object.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import resource
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO))
+
+import geopandas as gpd  # noqa: E402
+import rasterio  # noqa: E402
+import yaml  # noqa: E402
+
+from farm_pipeline import grass, synth  # noqa: E402
+from farm_pipeline.config import load_region  # noqa: E402
+from farm_pipeline.geo import GeoRaster  # noqa: E402
+from farm_pipeline.raster_io import read_tile_elevation, read_tile_imagery, region_grid  # noqa: E402
+from farm_pipeline.render import render_topdown  # noqa: E402
+from farm_pipeline.scene import build_tile_scene, region_tileset, row_instances_for_fields  # noqa: E402
+from farm_pipeline.terrain import border_vertices, terrain_mesh  # noqa: E402
+
+STAGES = ["grass", "placement", "terrain", "scene", "render", "tileset"]
+
+
+def _crop_spacing():
+    p = REPO / "data_samples" / "templates" / "crops.yaml"
+    t = yaml.safe_load(p.read_text())["crops"]
+    rows = {k: float(v["row_spacing_m"]) for k, v in t.items()}
+    plants = {k: float(v["plant_spacing_m"]) for k, v in t.items() if v.get("plant_spacing_m")}
+    plants.setdefault("harvested", 0.5)  # stubble clumps
+    rows["harvested"] = 0.5
+    return rows, plants
+
+
+def _window_array(path: Path, tile) -> np.ndarray:
+    with rasterio.open(path) as src:
+        return src.read(1, window=tile.halo_window, boundless=True, fill_value=0)
+
+
+def run_region(region_dir: Path, out_dir: Path, quick: bool, log) -> dict:
+    cfg = load_region(region_dir / "region.yaml")
+    info, grid = region_grid(cfg)
+    truth = region_dir / "truth"
+    fields = gpd.read_parquet(truth / "fields.parquet")
+    trees = gpd.read_parquet(truth / "trees.parquet")
+    roads = gpd.read_parquet(truth / "roads.parquet")
+    rows, plants = _crop_spacing()
+    times = {s: 0.0 for s in STAGES}
+    meshes, per_tile = {}, []
+    tiles = list(grid.tiles())
+    if quick:
+        tiles = tiles[:2]
+    area_km2 = 0.0
+    recs = []
+    for tile in tiles:
+        b = tile.core_bounds
+        area_km2 += (b[2] - b[0]) * (b[3] - b[1]) / 1e6
+        img = read_tile_imagery(cfg, tile)
+        dem = read_tile_elevation(cfg, tile, info.crs)
+        cls = _window_array(truth / "class_map.tif", tile)
+        vit = _window_array(truth / "vitality.tif", tile).astype(np.float32)
+        t0 = time.perf_counter()
+        road_mask = cls == synth.CLASS_ROAD
+        cls3 = np.where(road_mask, 0, cls).astype(np.uint8)
+        g = grass.ground_colour(img.rgb(), cls3, img.pixel_size, road_mask=road_mask, valid=img.valid)
+        ground = GeoRaster(np.moveaxis(g, -1, 0), img.transform, img.crs)
+        t1 = time.perf_counter()
+        ci = row_instances_for_fields(fields, vitality=GeoRaster(vit[None], img.transform, img.crs), bounds=b,
+                                      seed=cfg.seed, tile_key=tile.key, plant_spacing_m=plants, row_spacing_m=rows)
+        t2 = time.perf_counter()
+        mesh = terrain_mesh(dem, b, grid_step_m=1.0, max_error_m=0.15)
+        t3 = time.perf_counter()
+        ts = build_tile_scene(mesh, ground=ground, crop_instances=ci, tree_points=trees, road_edges=roads,
+                              tile_key=tile.key, seed=cfg.seed)
+        t4 = time.perf_counter()
+        h = int(round((b[3] - b[1]) / img.pixel_size))
+        w = int(round((b[2] - b[0]) / img.pixel_size))
+        rgb = render_topdown(ts, b, (h, w), supersample=2)
+        t5 = time.perf_counter()
+        for k, dt in zip(STAGES, (t1 - t0, t2 - t1, t3 - t2, t4 - t3, t5 - t4)):
+            times[k] += dt
+        meshes[(tile.col, tile.row)] = mesh
+        (out_dir / f"{tile.key}.glb").write_bytes(ts.glb)
+        import cv2
+
+        cv2.imwrite(str(out_dir / f"{tile.key}_render.png"), cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR))
+        recs.append({"key": tile.key, "core_bounds": b})
+        per_tile.append({"tile": tile.key, "instances": ts.instances, "triangles": ts.triangles,
+                         "terrain_triangles": ts.terrain_triangles, "terrain_max_error_m": round(mesh.max_error, 4),
+                         "glb_mb": round(len(ts.glb) / 1e6, 2),
+                         "seconds": {k: round(v, 2) for k, v in zip(STAGES, (t1 - t0, t2 - t1, t3 - t2, t4 - t3, t5 - t4))}})
+        log(f"  {tile.key}: {ts.instances:,} instances, {ts.triangles:,} triangles, {len(ts.glb) / 1e6:.1f} MB glb, "
+            f"terrain {ts.terrain_triangles:,} tris (err {mesh.max_error:.3f} m), "
+            + ", ".join(f"{k} {v:.2f}s" for k, v in per_tile[-1]["seconds"].items()))
+    t0 = time.perf_counter()
+    tileset = region_tileset(recs, info.crs)
+    times["tileset"] = time.perf_counter() - t0
+    (out_dir / "tileset.json").write_text(json.dumps(tileset))
+    seams, seams_ok = 0, 0
+    for (c, r), m in meshes.items():
+        for (dc, dr, s1, s2) in ((1, 0, "east", "west"), (0, 1, "south", "north")):
+            other = meshes.get((c + dc, r + dr))
+            if other is None:
+                continue
+            seams += 1
+            seams_ok += int(np.array_equal(border_vertices(m, s1), border_vertices(other, s2)))
+    return {
+        "area_km2": area_km2,
+        "seconds": times,
+        "instances": int(sum(t["instances"] for t in per_tile)),
+        "triangles": int(sum(t["triangles"] for t in per_tile)),
+        "glb_mb": float(sum(t["glb_mb"] for t in per_tile)),
+        "seams_identical": f"{seams_ok}/{seams}",
+        "tiles": per_tile,
+    }
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--quick", action="store_true", help="two tiles per region only")
+    ap.add_argument("--regions", default="sample,synth")
+    ap.add_argument("--out", default=None, help="folder for glb, renders and tileset.json (default: a temp dir)")
+    a = ap.parse_args(argv)
+    out_root = Path(a.out) if a.out else Path(tempfile.mkdtemp(prefix="scene-bench-"))
+    log = lambda s: print(s, flush=True)  # noqa: E731
+    results = {}
+    for name in a.regions.split(","):
+        if name == "sample":
+            rdir = REPO / "data_samples" / "synth_farm"
+        elif name == "synth":
+            rdir = out_root / "synth_region"
+            if not (rdir / "region.yaml").exists():
+                synth.write_synthetic_region(rdir, "bench_synth", seed=11, size_m=1024.0, pixel_size=0.5)
+        else:
+            raise SystemExit(f"unknown region {name!r}")
+        od = out_root / name
+        od.mkdir(parents=True, exist_ok=True)
+        log(f"region {name} ({rdir}):")
+        results[name] = run_region(rdir, od, a.quick, log)
+    peak_gb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024 ** 2
+
+    log("")
+    log(f"{'region':8s} {'km2':>5s} " + " ".join(f"{s:>10s}" for s in STAGES) + f" {'total':>8s}  (s/km²)")
+    for name, r in results.items():
+        per = {k: v / r["area_km2"] for k, v in r["seconds"].items()}
+        log(f"{name:8s} {r['area_km2']:5.2f} " + " ".join(f"{per[s]:10.2f}" for s in STAGES)
+            + f" {sum(per.values()):8.2f}")
+    log("")
+    for name, r in results.items():
+        log(f"{name}: {r['instances']:,} instances, {r['triangles']:,} triangles drawn, "
+            f"{r['glb_mb'] / r['area_km2']:.1f} MB glb per km², seams identical {r['seams_identical']}")
+    log(f"peak RSS {peak_gb:.2f} GB; outputs in {out_root}")
+    main_r = results.get("synth") or next(iter(results.values()))
+    area = main_r["area_km2"]
+    per = {k: round(v / area, 3) for k, v in main_r["seconds"].items()}
+    summary = {
+        "benchmark": "scene",
+        "region": "synth" if "synth" in results else next(iter(results)),
+        "stage_seconds_per_km2": per,
+        "total_seconds_per_km2": round(sum(per.values()), 3),
+        "scene_render_seconds_per_km2": round(per["terrain"] + per["scene"] + per["render"] + per["tileset"], 3),
+        "instances": main_r["instances"],
+        "triangles": main_r["triangles"],
+        "glb_mb_per_km2": round(main_r["glb_mb"] / area, 2),
+        "peak_rss_gb": round(peak_gb, 3),
+        "seams_identical": main_r["seams_identical"],
+        "by_region": {k: {"stage_seconds_per_km2": {s: round(v / r["area_km2"], 3) for s, v in r["seconds"].items()},
+                          "instances": r["instances"], "triangles": r["triangles"],
+                          "glb_mb_per_km2": round(r["glb_mb"] / r["area_km2"], 2)} for k, r in results.items()},
+    }
+    print(json.dumps(summary, sort_keys=True))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

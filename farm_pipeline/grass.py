@@ -1,0 +1,168 @@
+"""Grassland layer: the ground colour of the scene (paper sections 3 and 6).
+
+The paper models grassland, the background left after the road network is extracted, with
+no layout model: "considering their complex and unordered textures, we merely implement a
+projection intensity parameter to regulate the addition of color offsets for the
+corresponding sections of the satellite image in the 3D scene's ground" (section 3).
+
+This module builds that ground colour raster for a tile.  For every pixel of class ``c``
+(background / field / tree) with satellite colour ``I(p)``::
+
+    G(p) = B_c + k_c * (I_s(p) - mean_c(I_s))
+
+where ``B_c`` is the base ground colour of the class (grass, bare soil under fields, forest
+floor under trees), ``mean_c(I_s)`` the mean satellite colour of the class in the tile and
+``k_c`` the projection intensity in [0, 1]: 0 gives a uniform base colour, 1 projects the
+full satellite colour variation onto it (and, with ``base=None``, reproduces the satellite
+image exactly).  ``I_s`` is the satellite image blurred with ``blur_m`` so single-pixel
+noise is not projected.  Fields get the soil colour (the crops are modelled on top of it);
+roads, when a mask is given, get the road surface colour.
+
+Example
+-------
+>>> import numpy as np
+>>> rgb = np.full((8, 8, 3), 100, np.uint8); rgb[:, 4:] = 140
+>>> cls = np.zeros((8, 8), np.uint8)
+>>> g = ground_colour(rgb, cls, 1.0, GrassParams(projection_intensity=0.0))
+>>> bool((g == g[0, 0]).all())
+True
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Sequence
+
+import cv2
+import numpy as np
+
+from .errors import ConfigError, InputError
+
+__all__ = ["GrassParams", "ground_colour", "grass_mask", "CLASS_BACKGROUND", "CLASS_FIELD", "CLASS_TREE"]
+
+CLASS_BACKGROUND, CLASS_FIELD, CLASS_TREE = 0, 1, 2
+
+
+@dataclass(frozen=True)
+class GrassParams:
+    """Parameters of the grassland layer.
+
+    Attributes
+    ----------
+    projection_intensity : float
+        ``k`` for grass (background) pixels, in [0, 1] (the paper's parameter).
+    field_intensity, tree_intensity : float
+        ``k`` under fields and under trees (the soil and forest floor are mostly hidden by
+        plants, so little of the satellite colour is projected there by default).
+    grass_colour : (r, g, b) or None
+        Base grass colour; ``None``: the mean satellite colour of the tile's grass pixels.
+    soil_colour, forest_floor_colour, road_colour : (r, g, b)
+        Base colours under fields, under trees and on roads.
+    blur_m : float
+        Gaussian sigma (metres) applied to the satellite image before projection.
+    """
+
+    projection_intensity: float = 0.6
+    field_intensity: float = 0.15
+    tree_intensity: float = 0.1
+    grass_colour: Sequence[float] | None = (96.0, 118.0, 68.0)
+    soil_colour: Sequence[float] = (122.0, 100.0, 76.0)
+    forest_floor_colour: Sequence[float] = (72.0, 84.0, 52.0)
+    road_colour: Sequence[float] = (150.0, 146.0, 138.0)
+    blur_m: float = 1.0
+
+    def validate(self) -> "GrassParams":
+        for name in ("projection_intensity", "field_intensity", "tree_intensity"):
+            v = getattr(self, name)
+            if not (0.0 <= float(v) <= 1.0):
+                raise ConfigError(f"grass.{name}", f"must be in [0, 1], got {v}")
+        for name in ("grass_colour", "soil_colour", "forest_floor_colour", "road_colour"):
+            v = getattr(self, name)
+            if v is None and name == "grass_colour":
+                continue
+            a = np.asarray(v, float)
+            if a.shape != (3,) or not np.isfinite(a).all() or (a < 0).any() or (a > 255).any():
+                raise ConfigError(f"grass.{name}", f"must be three values in 0..255, got {v!r}")
+        if not (0 <= self.blur_m <= 50):
+            raise ConfigError("grass.blur_m", f"must be in [0, 50] m, got {self.blur_m}")
+        return self
+
+
+def grass_mask(class_map: np.ndarray, road_mask: np.ndarray | None = None) -> np.ndarray:
+    """Grassland pixels: background (class 0) minus the roads (section 3)."""
+    m = np.asarray(class_map) == CLASS_BACKGROUND
+    if road_mask is not None:
+        m &= ~np.asarray(road_mask, bool)
+    return m
+
+
+def ground_colour(rgb: np.ndarray, class_map: np.ndarray, pixel_size: float,
+                  params: GrassParams | None = None, road_mask: np.ndarray | None = None,
+                  valid: np.ndarray | None = None) -> np.ndarray:
+    """Ground colour raster ``(H, W, 3)`` uint8 of a tile (projection intensity, section 3).
+
+    Parameters
+    ----------
+    rgb : ndarray uint8 (H, W, 3)
+        Satellite image of the tile.
+    class_map : ndarray (H, W)
+        0 background, 1 field, 2 tree (``layer_masks`` band ``class``).
+    pixel_size : float
+        Metres per pixel (for ``blur_m``).
+    params : GrassParams
+    road_mask : ndarray bool (H, W), optional
+        Road surface pixels (painted ``road_colour``).
+    valid : ndarray bool (H, W), optional
+        Invalid pixels get the base grass colour.
+
+    Returns
+    -------
+    ndarray uint8 (H, W, 3)
+
+    Raises
+    ------
+    InputError
+        On mismatched shapes, non-uint8 images or unknown class values.
+    """
+    params = (params or GrassParams()).validate()
+    rgb = np.asarray(rgb)
+    if rgb.ndim != 3 or rgb.shape[2] < 3 or rgb.dtype != np.uint8:
+        raise InputError("rgb", f"expected an (H, W, 3) uint8 image, got {rgb.dtype} {rgb.shape}")
+    cls = np.asarray(class_map)
+    if cls.shape != rgb.shape[:2]:
+        raise InputError("class_map", f"shape {cls.shape} does not match the image {rgb.shape[:2]}")
+    bad = ~np.isin(cls, (CLASS_BACKGROUND, CLASS_FIELD, CLASS_TREE))
+    if bad.any():
+        raise InputError("class_map", f"unknown class values {np.unique(cls[bad])[:5].tolist()} "
+                                      "(expected 0 background, 1 field, 2 tree)")
+    if not (pixel_size and pixel_size > 0):
+        raise InputError("pixel_size", f"must be > 0, got {pixel_size}")
+    img = rgb[..., :3].astype(np.float32)
+    sig = params.blur_m / pixel_size
+    if sig >= 0.3:
+        img = cv2.GaussianBlur(img, (0, 0), sig)
+    ok = np.ones(cls.shape, bool) if valid is None else np.asarray(valid, bool)
+    if ok.shape != cls.shape:
+        raise InputError("valid", f"shape {ok.shape} does not match the image {cls.shape}")
+    roads = np.zeros(cls.shape, bool) if road_mask is None else np.asarray(road_mask, bool)
+    if roads.shape != cls.shape:
+        raise InputError("road_mask", f"shape {roads.shape} does not match the image {cls.shape}")
+    grass = (cls == CLASS_BACKGROUND) & ~roads & ok
+    grass_base = (np.asarray(params.grass_colour, np.float32) if params.grass_colour is not None
+                  else (img[grass].mean(0) if grass.any() else np.array([96.0, 118.0, 68.0], np.float32)))
+    out = np.empty_like(img)
+    out[:] = grass_base
+    layers = [
+        ((cls == CLASS_BACKGROUND) & ~roads, grass_base, params.projection_intensity),
+        (cls == CLASS_FIELD, np.asarray(params.soil_colour, np.float32), params.field_intensity),
+        (cls == CLASS_TREE, np.asarray(params.forest_floor_colour, np.float32), params.tree_intensity),
+    ]
+    for m, base, k in layers:
+        sel = m & ok
+        if not sel.any():
+            continue
+        mean = img[sel].mean(0)
+        out[sel] = base + k * (img[sel] - mean)
+    if roads.any():
+        out[roads & ok] = np.asarray(params.road_colour, np.float32)
+    return np.clip(np.rint(out), 0, 255).astype(np.uint8)
