@@ -21,6 +21,10 @@ from .registry import TILE_JOB_NAME
 _MODULES = [
     "assets.ingest",
     "assets.segmentation",
+    "assets.fields",
+    "assets.environment",
+    "assets.scene",
+    "assets.evaluation",
     "assets.edits",
     "assets.registry",
     "assets.schedules",

@@ -27,7 +27,8 @@ Metrics
   scenes the true centre line is the skeleton of the road mask (binarised at 128).
 * ``junction_recall``: share of true junctions with a predicted *Junction* node within 10 m
   (synthetic only).
-* ``seconds_per_km2``: wall time of tree placement plus road extraction per km^2.
+* ``seconds_per_km2``: wall time of tree placement plus road extraction per km^2
+  (``cpu_seconds_per_km2``: the process CPU time, less sensitive to other load).
 
 The last printed line is one JSON object (means over the synthetic seeds).
 """
@@ -120,6 +121,7 @@ def run_synthetic(seed: int, size_m: float, pixel_size: float) -> dict:
         np.zeros(s.shape, np.int32)
     kinds = {int(r): k for r, k in zip(s.tree_regions.region_id, s.tree_regions.kind)}
     background = np.isin(s.class_map, [CLASS_GRASS, CLASS_ROAD])
+    c0 = time.process_time()
     t0 = time.perf_counter()
     tp = T.place_trees(s.rgb, ids, kinds, s.pixel_size, transform=s.transform, crs=s.crs, seed=seed,
                        tile_key=f"synth{seed}", dem=s.dem)
@@ -127,6 +129,7 @@ def run_synthetic(seed: int, size_m: float, pixel_size: float) -> dict:
     t0 = time.perf_counter()
     net = R.extract_road_network(s.rgb, background, s.pixel_size, transform=s.transform, crs=s.crs)
     t_roads = time.perf_counter() - t0
+    cpu = time.process_time() - c0
     pts = tp.points
     n_true = len(s.trees)
     cover_true = float(s.tree_canopy.sum()) * s.pixel_size**2
@@ -153,6 +156,7 @@ def run_synthetic(seed: int, size_m: float, pixel_size: float) -> dict:
         "road_precision": p, "road_recall": r, "road_f1": f, "junction_recall": jr,
         "seconds_trees": t_trees, "seconds_roads": t_roads,
         "seconds_per_km2": (t_trees + t_roads) / area_km2,
+        "cpu_seconds_per_km2": cpu / area_km2,
         "road_nodes": dict(net.info.get("node_types", {})),
     }
 
@@ -166,11 +170,14 @@ def run_real(image: str, pixel_size: float, roads_mask: str | None) -> dict:
     rgb = cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB)
     H, W = rgb.shape[:2]
     tf = Affine(pixel_size, 0, 0, 0, -pixel_size, H * pixel_size)
+    c0 = time.process_time()
     t0 = time.perf_counter()
     net = R.extract_road_network(rgb, np.ones((H, W), bool), pixel_size, transform=tf, crs=None)
     t_roads = time.perf_counter() - t0
+    cpu = time.process_time() - c0
     out = {"scene": Path(image).name, "seconds_roads": t_roads,
            "seconds_per_km2": t_roads / (H * W * pixel_size**2 / 1e6),
+           "cpu_seconds_per_km2": cpu / (H * W * pixel_size**2 / 1e6),
            "road_nodes": dict(net.info.get("node_types", {})),
            "tree_count_error": None, "canopy_cover_error": None, "tree_overlap_share": None,
            "junction_recall": None}
@@ -196,6 +203,16 @@ def _fmt(v):
     return str(v)
 
 
+def _warm_up():
+    """Run both stages once on a small image so imports and caches are not timed."""
+    rs = np.random.default_rng(0)
+    rgb = rs.integers(60, 140, (96, 96, 3), dtype=np.uint8)
+    ids = np.zeros((96, 96), np.int32)
+    ids[10:60, 10:60] = 1
+    T.place_trees(rgb, ids, {1: "clustered"}, 1.0, transform=Affine.identity(), crs=None)
+    R.extract_road_network(rgb, np.ones((96, 96), bool), 1.0, transform=Affine.identity())
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--seeds", type=int, nargs="*", default=[0, 1, 2])
@@ -205,6 +222,7 @@ def main(argv=None):
     ap.add_argument("--pixel-size", type=float, help="metres per pixel of --image")
     ap.add_argument("--roads", help="road mask PNG of --image (DeepGlobe format, road = 255)")
     a = ap.parse_args(argv)
+    _warm_up()
     rows = []
     if a.image:
         if not a.pixel_size:
@@ -221,7 +239,7 @@ def main(argv=None):
         extra = {k: v for k, v in row.items() if k not in keys and k != "scene"}
         print("    " + json.dumps(extra, default=float))
     summary = {}
-    for k in keys + ["crown_box_overlap_share"]:
+    for k in keys + ["crown_box_overlap_share", "cpu_seconds_per_km2"]:
         vals = [row.get(k) for row in rows if row.get(k) is not None]
         summary[k] = float(np.mean(vals)) if vals else None
     summary["scenes"] = [row["scene"] for row in rows]

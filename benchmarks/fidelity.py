@@ -35,7 +35,6 @@ from __future__ import annotations
 import argparse
 import importlib
 import json
-import math
 import re
 import sys
 import time
@@ -49,6 +48,7 @@ sys.path.insert(0, str(ROOT))
 from farm_pipeline import evaluate as ev  # noqa: E402
 from farm_pipeline.baseline import BaselineParams, baseline_crop_instances, baseline_tree_points  # noqa: E402
 from farm_pipeline.errors import InputError  # noqa: E402
+from farm_pipeline.geo import GeoRaster  # noqa: E402
 
 METHODS = ("baseline", "ours", "no_crop_layout", "no_vitality", "no_trees")
 SHARED = ROOT.parent / "shared" / "data"
@@ -72,12 +72,10 @@ def _need(module: str, *names: str):
 
 
 def _grass_function():
-    """The grass layer stage (issue 5, sec. 6): the ground colour raster of the background."""
-    m = _need("farm_pipeline.grass")
-    for name in ("grass_layer", "ground_colour", "ground_color", "grass_ground"):
-        if hasattr(m, name):
-            return getattr(m, name)
-    raise MissingStage("farm_pipeline.grass has no grass_layer() (ground colour raster); no numbers without it")
+    """The grass layer stage (issue 5, sec. 3/6): the ground colour raster of the tile."""
+    fn, params = _need("farm_pipeline.grass", "ground_colour", "GrassParams")
+    return lambda rgb, class_map, px, road_mask, valid: fn(rgb, class_map, px, params(), road_mask=road_mask,
+                                                           valid=valid)
 
 
 def check_stages() -> dict:
@@ -85,7 +83,7 @@ def check_stages() -> dict:
     s = {}
     s["propose_regions"] = _need("farm_pipeline.segment", "propose_regions")
     s["classify_regions"] = _need("farm_pipeline.classify", "classify_regions")
-    s["build_layers"], s["to_geodataframes"] = _need("farm_pipeline.layers", "build_layers", "to_geodataframes")
+    s["build_layers"] = _need("farm_pipeline.layers", "build_layers")
     s["region_templates"], s["match_fields"], s["load_crop_table"] = _need(
         "farm_pipeline.fields.templates", "region_templates", "match_fields", "load_crop_table")
     s["layout_fields"], s["field_crop_instances"], s["FieldPLMParams"] = _need(
@@ -148,7 +146,7 @@ def scene_configs(args) -> list[tuple[object, Path | None]]:
 
 
 def run_tile(stages: dict, cfg, tile, lpips, lpips_note: str, road_ref_full=None, methods=METHODS,
-             save_dir: Path | None = None) -> dict:
+             save_dir: Path | None = None, supersample: int = 2) -> dict:
     """All methods on one tile: {method: metrics dict} plus 'seconds' per stage."""
     from farm_pipeline.fields.crops import plants_to_geodataframe
     from farm_pipeline.raster_io import open_imagery, read_tile_elevation, read_tile_imagery
@@ -175,7 +173,6 @@ def run_tile(stages: dict, cfg, tile, lpips, lpips_note: str, road_ref_full=None
     labels = timed("segmentation", stages["propose_regions"], rgb, valid, px)
     classes = timed("segmentation", stages["classify_regions"], rgb, labels, px)
     lay = timed("segmentation", stages["build_layers"], labels, classes, rgb, px, valid=valid)
-    fields_gdf, _ = stages["to_geodataframes"](lay, tr, crs)
     crop_table = stages["load_crop_table"](overrides=cfg.crops or None)
     templates = stages["region_templates"](cfg, crop_table)
     match = timed("templates", stages["match_fields"], rgb, lay.field_ids, px, templates)
@@ -184,9 +181,11 @@ def run_tile(stages: dict, cfg, tile, lpips, lpips_note: str, road_ref_full=None
     kinds = {int(r.region_id): str(r.kind) for r in lay.tree_regions.itertuples()} if len(lay.tree_regions) else {}
     roads = timed("roads", stages["extract_road_network"], rgb, lay.background, px, transform=tr, crs=crs,
                   valid=valid)
-    ground = timed("grass", _call_grass, stages["grass"], img, lay)
-    terrain = timed("terrain", stages["terrain_mesh"], dem, core_bounds)
     road_pred = ev.road_mask_from_edges(roads.edges, tr, rgb.shape[:2])
+    ground_rgb = timed("grass", stages["grass"], rgb, lay.class_map, px, road_pred, valid)
+    ground = GeoRaster(np.moveaxis(ground_rgb, -1, 0).copy(), tr, crs, band_names=("red", "green", "blue"),
+                       valid=valid)
+    terrain = timed("terrain", stages["terrain_mesh"], dem, core_bounds)
     road_ref = None
     if road_ref_full is not None:
         w = tile.halo_window
@@ -225,7 +224,8 @@ def run_tile(stages: dict, cfg, tile, lpips, lpips_note: str, road_ref_full=None
                 lay_v = layout
                 if not sw.crop_layout:
                     angles = ev.field_angles_for_ablation(lay.field_ids, sw, seed, key)
-                    lay_v = ev.layout_without_image_rows(lay.field_ids, px, sub, crop_table, angles, fp, valid=valid)
+                    lay_v = ev.layout_without_image_rows(lay.field_ids, px, sub, crop_table, angles, fp, valid=valid,
+                                                         rgb=rgb)
                 crops = crops_for(lay_v, ev.switch_vitality(vit, sw))
             if sw.trees_plm:
                 trees = full_trees.points
@@ -237,16 +237,16 @@ def run_tile(stages: dict, cfg, tile, lpips, lpips_note: str, road_ref_full=None
         secs[f"layout_{method}"] = time.perf_counter() - t0
         t0 = time.perf_counter()
         scene = stages["build_tile_scene"](terrain, ground=ground, crop_instances=crops, tree_points=trees,
-                                           road_edges=roads.edges, soil_polygons=fields_gdf, tile_key=key, seed=seed)
+                                           road_edges=roads.edges, tile_key=key, seed=seed)
         secs["scene"] = secs.get("scene", 0.0) + time.perf_counter() - t0
         t0 = time.perf_counter()
         cr = core
         shape = (cr[0].stop - cr[0].start, cr[1].stop - cr[1].start)
-        render = stages["render_topdown"](scene, bounds=core_bounds, shape=shape)
+        render = stages["render_topdown"](scene, bounds=core_bounds, shape=shape, supersample=supersample)
         secs["render"] = secs.get("render", 0.0) + time.perf_counter() - t0
         t0 = time.perf_counter()
         m = ev.fidelity_metrics(render, rgb, pixel_size=px, core=core, valid=valid, field_ids=lay.field_ids,
-                                road_pred=road_pred, road_reference=road_ref, lpips=lpips, lpips_note=lpips_note)
+                                tree_region_ids=lay.tree_region_ids, road_pred=road_pred, road_reference=road_ref, lpips=lpips, lpips_note=lpips_note)
         secs["metrics"] = secs.get("metrics", 0.0) + time.perf_counter() - t0
         m["instances"] = int(scene.instances)
         m.pop("row_per_field", None)
@@ -257,14 +257,6 @@ def run_tile(stages: dict, cfg, tile, lpips, lpips_note: str, road_ref_full=None
         _save_preview(save_dir / f"{key}_image.png", rgb[core])
     out["seconds"] = {k: round(v, 2) for k, v in secs.items()}
     return out
-
-
-def _call_grass(fn, img, lay):
-    """The grass stage with the tile image and the background mask (ground colour GeoRaster)."""
-    try:
-        return fn(img, lay.background)
-    except TypeError:
-        return fn(img.rgb(), lay.background, img.pixel_size, transform=img.transform, crs=img.crs)
 
 
 def _save_preview(path: Path, rgb):
@@ -314,6 +306,9 @@ def main(argv=None) -> int:
     ap.add_argument("--tile-size-m", type=float, default=512.0)
     ap.add_argument("--halo-m", type=float, default=32.0)
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--supersample", type=int, default=2,
+                    help="render supersampling (1-4), the same for every method (default: the topdown_render "
+                         "asset's 2)")
     ap.add_argument("--previews", type=Path, default=None, help="write renders and image cores here (PNG)")
     args = ap.parse_args(argv)
     if not (args.sample or args.shared or args.image):
@@ -342,7 +337,7 @@ def main(argv=None) -> int:
         scene_tiles = []
         for tile in tiles:
             t0 = time.perf_counter()
-            r = run_tile(stages, cfg, tile, lpips, note, ref, save_dir=args.previews)
+            r = run_tile(stages, cfg, tile, lpips, note, ref, save_dir=args.previews, supersample=args.supersample)
             print(f"{tile.key}: {time.perf_counter() - t0:.1f} s  " + "  ".join(
                 f"{m}={r[m]['psnr']:.2f}dB/{_fmt(r[m]['ms_ssim'], 4)}" for m in METHODS), flush=True)
             print(f"  seconds: {json.dumps(r['seconds'])}", flush=True)

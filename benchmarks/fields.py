@@ -15,8 +15,10 @@ strands vs the true row direction on straight-row fields), ``direction_error_med
 (contour-farmed fields), ``direction_error_median_boundary_deg`` (rows parallel to an irregular
 boundary), ``coverage`` (share of field area within half a strand spacing of a dense strand),
 ``crossings_per_km2`` (dense strands of one field crossing each other, per km2 of field),
-``seconds_per_km2`` (the whole field PLM: template matching, orientation, strands, deformation,
-dense sampling, vitality, crop instances; per km2 of image) and ``step_seconds``.
+``seconds_per_km2`` (wall time of the whole field PLM: template matching, orientation, strands,
+deformation, dense sampling, vitality, crop instances; per km2 of image), ``cpu_seconds_per_km2``
+(the same in CPU time of the process: less sensitive to other jobs on a shared machine),
+``load_average_1min`` and ``step_seconds`` (wall, summed over scenes).
 Targets (issue 4): accuracy >= 0.9, median direction error <= 5 deg (<= 8 deg curved),
 coverage >= 0.95, crossings ~ 0, <= 30 s per km2 at 0.5 m on 2 cores.
 """
@@ -25,6 +27,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 import time
 from pathlib import Path
@@ -137,13 +140,16 @@ def synthetic(args):
     crossings = 0
     field_km2 = 0.0
     total_s = 0.0
+    total_cpu = 0.0
     area_km2 = 0.0
     for seed in args.seeds:
         sc = generate_farm(seed=seed, size_m=args.size_m, pixel_size=args.pixel_size)
         t = time.perf_counter()
+        tc = time.process_time()
         sub_df, layout, vit, plants, steps = run_plm(sc.rgb, sc.field_id_map, sc.pixel_size, sc.transform,
                                                      table, templates, seed=seed, key=f"synth{seed}")
         dt = time.perf_counter() - t
+        total_cpu += time.process_time() - tc
         total_s += dt
         area_km2 += sc.rgb.shape[0] * sc.rgb.shape[1] * sc.pixel_size**2 / 1e6
         for k, v in steps.items():
@@ -180,6 +186,8 @@ def synthetic(args):
         "coverage": round(cov_num / max(cov_den, 1e-12), 4),
         "crossings_per_km2": round(crossings / max(field_km2, 1e-12), 3),
         "seconds_per_km2": round(total_s / max(area_km2, 1e-12), 2),
+        "cpu_seconds_per_km2": round(total_cpu / max(area_km2, 1e-12), 2),
+        "load_average_1min": round(os.getloadavg()[0], 2),
         "step_seconds": {k: round(v, 3) for k, v in all_steps.items()},
         "scenes": len(args.seeds),
         "pixel_size": args.pixel_size,
@@ -213,9 +221,11 @@ def real(args):
 
     transform = Affine(args.pixel_size, 0, 0, 0, -args.pixel_size, 0)
     t = time.perf_counter()
+    tc = time.process_time()
     sub_df, layout, vit, plants, steps = run_plm(rgb, ids, args.pixel_size, transform, load_crop_table(),
                                                  builtin_templates())
     dt = time.perf_counter() - t
+    cpu = time.process_time() - tc
     km2 = H * W * args.pixel_size**2 / 1e6
     s = layout.summary
     print(s[["field_id", "subcategory", "orientation_source", "confidence", "n_sparse", "n_dense"]].to_string())
@@ -230,6 +240,8 @@ def real(args):
         "plants": int(len(plants)),
         "subcategories": sub_df.subcategory.value_counts().to_dict(),
         "seconds_per_km2": round(dt / km2, 2),
+        "cpu_seconds_per_km2": round(cpu / km2, 2),
+        "load_average_1min": round(os.getloadavg()[0], 2),
         "step_seconds": {k: round(v, 3) for k, v in steps.items()},
     }
     print(json.dumps(out))

@@ -11,6 +11,7 @@ their own benchmarks (fields: straight-row placement at the crop table's real ro
 plant spacing, :func:`farm_pipeline.scene.row_instances_for_fields`; trees and roads: the
 truth tables; grass: :func:`farm_pipeline.grass.ground_colour` on the truth classes).
 
+Each tile runs in a forked child process, so ``peak_rss_gb`` is the largest per-tile peak.
 Stages timed per tile: ``grass`` (ground colour), ``placement`` (the row stand-in),
 ``terrain`` (RTIN mesh), ``scene`` (instances + roads + texture + glb bytes), ``render``
 (orthographic top-down at the imagery pixel size, moderngl/EGL on CPU); ``tileset`` once
@@ -66,61 +67,77 @@ def _window_array(path: Path, tile) -> np.ndarray:
         return src.read(1, window=tile.halo_window, boundless=True, fill_value=0)
 
 
-def run_region(region_dir: Path, out_dir: Path, quick: bool, log) -> dict:
+def _tile_job(region_dir: Path, key: str, out_dir: Path) -> dict:
+    """All scene stages of one tile (run in a forked child so its peak RSS is the tile's own)."""
+    import cv2
+
     cfg = load_region(region_dir / "region.yaml")
     info, grid = region_grid(cfg)
+    tile = grid.tile_for_key(key)
     truth = region_dir / "truth"
     fields = gpd.read_parquet(truth / "fields.parquet")
     trees = gpd.read_parquet(truth / "trees.parquet")
     roads = gpd.read_parquet(truth / "roads.parquet")
     rows, plants = _crop_spacing()
-    times = {s: 0.0 for s in STAGES}
-    meshes, per_tile = {}, []
-    tiles = list(grid.tiles())
-    if quick:
-        tiles = tiles[:2]
-    area_km2 = 0.0
-    recs = []
-    for tile in tiles:
-        b = tile.core_bounds
-        area_km2 += (b[2] - b[0]) * (b[3] - b[1]) / 1e6
-        img = read_tile_imagery(cfg, tile)
-        dem = read_tile_elevation(cfg, tile, info.crs)
-        cls = _window_array(truth / "class_map.tif", tile)
-        vit = _window_array(truth / "vitality.tif", tile).astype(np.float32)
-        t0 = time.perf_counter()
-        road_mask = cls == synth.CLASS_ROAD
-        cls3 = np.where(road_mask, 0, cls).astype(np.uint8)
-        g = grass.ground_colour(img.rgb(), cls3, img.pixel_size, road_mask=road_mask, valid=img.valid)
-        ground = GeoRaster(np.moveaxis(g, -1, 0), img.transform, img.crs)
-        t1 = time.perf_counter()
-        ci = row_instances_for_fields(fields, vitality=GeoRaster(vit[None], img.transform, img.crs), bounds=b,
-                                      seed=cfg.seed, tile_key=tile.key, plant_spacing_m=plants, row_spacing_m=rows)
-        t2 = time.perf_counter()
-        mesh = terrain_mesh(dem, b, grid_step_m=1.0, max_error_m=0.15)
-        t3 = time.perf_counter()
-        ts = build_tile_scene(mesh, ground=ground, crop_instances=ci, tree_points=trees, road_edges=roads,
-                              tile_key=tile.key, seed=cfg.seed)
-        t4 = time.perf_counter()
-        h = int(round((b[3] - b[1]) / img.pixel_size))
-        w = int(round((b[2] - b[0]) / img.pixel_size))
-        rgb = render_topdown(ts, b, (h, w), supersample=2)
-        t5 = time.perf_counter()
-        for k, dt in zip(STAGES, (t1 - t0, t2 - t1, t3 - t2, t4 - t3, t5 - t4)):
-            times[k] += dt
-        meshes[(tile.col, tile.row)] = mesh
-        (out_dir / f"{tile.key}.glb").write_bytes(ts.glb)
-        import cv2
+    b = tile.core_bounds
+    img = read_tile_imagery(cfg, tile)
+    dem = read_tile_elevation(cfg, tile, info.crs)
+    cls = _window_array(truth / "class_map.tif", tile)
+    vit = _window_array(truth / "vitality.tif", tile).astype(np.float32)
+    t0 = time.perf_counter()
+    road_mask = cls == synth.CLASS_ROAD
+    cls3 = np.where(road_mask, 0, cls).astype(np.uint8)
+    g = grass.ground_colour(img.rgb(), cls3, img.pixel_size, road_mask=road_mask, valid=img.valid)
+    ground = GeoRaster(np.moveaxis(g, -1, 0), img.transform, img.crs)
+    t1 = time.perf_counter()
+    ci = row_instances_for_fields(fields, vitality=GeoRaster(vit[None], img.transform, img.crs), bounds=b,
+                                  seed=cfg.seed, tile_key=tile.key, plant_spacing_m=plants, row_spacing_m=rows)
+    t2 = time.perf_counter()
+    mesh = terrain_mesh(dem, b, grid_step_m=1.0, max_error_m=0.15)
+    t3 = time.perf_counter()
+    ts = build_tile_scene(mesh, ground=ground, crop_instances=ci, tree_points=trees, road_edges=roads,
+                          tile_key=tile.key, seed=cfg.seed)
+    t4 = time.perf_counter()
+    h = int(round((b[3] - b[1]) / img.pixel_size))
+    w = int(round((b[2] - b[0]) / img.pixel_size))
+    rgb = render_topdown(ts, b, (h, w), supersample=2)
+    t5 = time.perf_counter()
+    (out_dir / f"{tile.key}.glb").write_bytes(ts.glb)
+    cv2.imwrite(str(out_dir / f"{tile.key}_render.png"), cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR))
+    return {"tile": tile.key, "col": tile.col, "row": tile.row, "core_bounds": list(b),
+            "instances": ts.instances, "triangles": ts.triangles,
+            "terrain_triangles": ts.terrain_triangles, "terrain_max_error_m": round(mesh.max_error, 4),
+            "glb_mb": round(len(ts.glb) / 1e6, 2), "terrain": mesh.to_bytes(),
+            "peak_rss_gb": round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024 ** 2, 3),
+            "seconds": dict(zip(STAGES, (t1 - t0, t2 - t1, t3 - t2, t4 - t3, t5 - t4)))}
 
-        cv2.imwrite(str(out_dir / f"{tile.key}_render.png"), cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR))
-        recs.append({"key": tile.key, "core_bounds": b})
-        per_tile.append({"tile": tile.key, "instances": ts.instances, "triangles": ts.triangles,
-                         "terrain_triangles": ts.terrain_triangles, "terrain_max_error_m": round(mesh.max_error, 4),
-                         "glb_mb": round(len(ts.glb) / 1e6, 2),
-                         "seconds": {k: round(v, 2) for k, v in zip(STAGES, (t1 - t0, t2 - t1, t3 - t2, t4 - t3, t5 - t4))}})
-        log(f"  {tile.key}: {ts.instances:,} instances, {ts.triangles:,} triangles, {len(ts.glb) / 1e6:.1f} MB glb, "
-            f"terrain {ts.terrain_triangles:,} tris (err {mesh.max_error:.3f} m), "
-            + ", ".join(f"{k} {v:.2f}s" for k, v in per_tile[-1]["seconds"].items()))
+
+def run_region(region_dir: Path, out_dir: Path, quick: bool, log) -> dict:
+    import multiprocessing as mp
+    from concurrent.futures import ProcessPoolExecutor
+
+    from farm_pipeline.terrain import TerrainMesh
+
+    cfg = load_region(region_dir / "region.yaml")
+    info, grid = region_grid(cfg)
+    times = {s: 0.0 for s in STAGES}
+    meshes, per_tile, recs = {}, [], []
+    keys = grid.keys()[:2] if quick else grid.keys()
+    area_km2 = 0.0
+    for key in keys:
+        with ProcessPoolExecutor(max_workers=1, mp_context=mp.get_context("fork")) as ex:
+            r = ex.submit(_tile_job, region_dir, key, out_dir).result()
+        b = r["core_bounds"]
+        area_km2 += (b[2] - b[0]) * (b[3] - b[1]) / 1e6
+        for k, v in r["seconds"].items():
+            times[k] += v
+        meshes[(r["col"], r["row"])] = TerrainMesh.from_bytes(r.pop("terrain"))
+        recs.append({"key": key, "core_bounds": tuple(b)})
+        r["seconds"] = {k: round(v, 2) for k, v in r["seconds"].items()}
+        per_tile.append(r)
+        log(f"  {key}: {r['instances']:,} instances, {r['triangles']:,} triangles, {r['glb_mb']:.1f} MB glb, "
+            f"terrain {r['terrain_triangles']:,} tris (err {r['terrain_max_error_m']:.3f} m), "
+            f"peak RSS {r['peak_rss_gb']:.2f} GB, " + ", ".join(f"{k} {v:.2f}s" for k, v in r["seconds"].items()))
     t0 = time.perf_counter()
     tileset = region_tileset(recs, info.crs)
     times["tileset"] = time.perf_counter() - t0
@@ -139,6 +156,7 @@ def run_region(region_dir: Path, out_dir: Path, quick: bool, log) -> dict:
         "instances": int(sum(t["instances"] for t in per_tile)),
         "triangles": int(sum(t["triangles"] for t in per_tile)),
         "glb_mb": float(sum(t["glb_mb"] for t in per_tile)),
+        "peak_rss_gb_per_tile": float(max(t["peak_rss_gb"] for t in per_tile)),
         "seams_identical": f"{seams_ok}/{seams}",
         "tiles": per_tile,
     }
@@ -166,7 +184,7 @@ def main(argv=None) -> int:
         od.mkdir(parents=True, exist_ok=True)
         log(f"region {name} ({rdir}):")
         results[name] = run_region(rdir, od, a.quick, log)
-    peak_gb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024 ** 2
+    peak_gb = max(r["peak_rss_gb_per_tile"] for r in results.values())
 
     log("")
     log(f"{'region':8s} {'km2':>5s} " + " ".join(f"{s:>10s}" for s in STAGES) + f" {'total':>8s}  (s/km²)")
@@ -178,7 +196,7 @@ def main(argv=None) -> int:
     for name, r in results.items():
         log(f"{name}: {r['instances']:,} instances, {r['triangles']:,} triangles drawn, "
             f"{r['glb_mb'] / r['area_km2']:.1f} MB glb per km², seams identical {r['seams_identical']}")
-    log(f"peak RSS {peak_gb:.2f} GB; outputs in {out_root}")
+    log(f"peak RSS per tile {peak_gb:.2f} GB (each tile in its own forked process); outputs in {out_root}")
     main_r = results.get("synth") or next(iter(results.values()))
     area = main_r["area_km2"]
     per = {k: round(v / area, 3) for k, v in main_r["seconds"].items()}

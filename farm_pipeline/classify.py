@@ -473,17 +473,23 @@ def field_polygons_from_vgg(entry: dict) -> list[np.ndarray]:
 
 
 def synthetic_scenes(seeds: Sequence[int], size_m: float = 384.0, pixel_size: float = 0.5) -> list[dict]:
-    """Synthetic farms (:func:`farm_pipeline.synth.generate_farm`) with exact truth."""
+    """Synthetic farms (:func:`farm_pipeline.synth.generate_farm`) with exact truth.
+
+    A negative seed ``-s`` means seed ``s`` at twice the pixel size (coarser imagery), so
+    one seed list covers both resolutions.
+    """
     from . import synth
 
     out = []
     for s in seeds:
-        sc = synth.generate_farm(seed=int(s), size_m=size_m, pixel_size=pixel_size)
+        s = int(s)
+        px = pixel_size if s >= 0 else 2 * pixel_size
+        sc = synth.generate_farm(seed=abs(s), size_m=size_m if s >= 0 else 2 * size_m, pixel_size=px)
         cm = np.asarray(sc.class_map)
         truth = np.zeros(cm.shape, np.uint8)  # grass & road -> background
         truth[cm == synth.CLASS_FIELD] = 1
         truth[cm == synth.CLASS_TREE] = 2
-        out.append({"name": f"synth_{s}", "rgb": sc.rgb, "pixel_size": float(pixel_size), "truth": truth})
+        out.append({"name": f"synth_{s}", "rgb": sc.rgb, "pixel_size": float(px), "truth": truth})
     return out
 
 
@@ -520,7 +526,8 @@ def train_command(argv: Sequence[str] | None = None) -> dict:
     ap.add_argument("--out", default=str(DEFAULT_MODEL_PATH), help="where to write the weights")
     ap.add_argument("--data-dir", default=None, help="shared data folder (default ../shared/data)")
     ap.add_argument("--labels-dir", default=None, help="tree/background GeoJSON folder (default data_samples/labels)")
-    ap.add_argument("--synthetic-seeds", default="0,1,2,3,4,5", help="comma separated synthetic farm seeds")
+    ap.add_argument("--synthetic-seeds", default="0,1,2,3,4,5,-6,-7",
+                    help="comma separated synthetic farm seeds (384 m at 0.5 m; negative: 768 m at 1 m)")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--epochs", type=int, default=400)
     ap.add_argument("--no-naip", action="store_true", help="train on synthetic scenes only")
@@ -546,7 +553,7 @@ def train_command(argv: Sequence[str] | None = None) -> dict:
         acc, wacc = _accuracy(m, *samples[sc["name"]][0])  # default proposer regions
         held[sc["name"]] = {"accuracy": round(acc, 4), "area_weighted_accuracy": round(wacc, 4)}
     if seeds:  # a held-out synthetic farm, unseen in training
-        test = synthetic_scenes([max(seeds) + 101])[0]
+        test = synthetic_scenes([max(abs(s) for s in seeds) + 101])[0]
         Xs, ys, ws = scene_samples(test, variants=(None,))[0]
         m = fit_classifier(*stack(names), seed=args.seed, epochs=args.epochs)
         acc, wacc = _accuracy(m, Xs, ys, ws)

@@ -31,11 +31,14 @@ coherence is at least ``min_coherence`` (fields with visible rows), the area-wei
 of fields whose render direction lies within ``tolerance_deg`` (10 deg) of the image
 direction *and* whose render coherence is at least ``min_coherence`` (a render without
 visible rows does not agree).  Also reported: ``row_direction_mean_cos`` (area-weighted mean
-of ``|cos(delta)|``, 1 = parallel, 0 = perpendicular; a random direction scores 2/pi ~ 0.64
-on average) and ``row_direction_median_error_deg``.
+of ``|cos(delta)|``, 1 = parallel, 0 = perpendicular or no visible rows in the render; a
+random direction scores 2/pi ~ 0.64 on average) and ``row_direction_median_error_deg``
+(over all evaluated fields, whatever the render's coherence).
 
 **Tree-cover agreement** (``tree_cover_iou``): the IoU of the canopy masks of image and render
-in the non-field part of the core.  A pixel is canopy when it is green (excess-green
+in the non-field part of the core, within the tree regions of the layer masks grown by
+``tree_margin_m`` when they are given (where tree layouts differ; open grass would otherwise
+dominate the score).  A pixel is canopy when it is green (excess-green
 chromaticity ``(2G - R - B) / (R + G + B) > veg_min``) and darker than a luminance threshold
 chosen on the *image* by Otsu's method over the evaluated area; the same threshold is
 applied to the render, so one detector judges both.
@@ -68,6 +71,7 @@ __all__ = [
     "MS_SSIM_MIN_SIDE",
     "EVALUATE_VERSION",
     "core_slices_of",
+    "slices_of_bounds",
     "align_to_core",
     "psnr",
     "ssim",
@@ -135,6 +139,30 @@ def _check_pair(a, b, valid=None):
 def core_slices_of(tile) -> tuple[slice, slice]:
     """``(row slice, col slice)`` of a :class:`farm_pipeline.tiles.Tile`'s core inside its halo array."""
     return tile.core_in_halo
+
+
+def slices_of_bounds(transform, bounds, shape) -> tuple[slice, slice]:
+    """``(row slice, col slice)`` of the CRS ``bounds`` (x0, y0, x1, y1) in an array on ``transform``.
+
+    Raises
+    ------
+    InputError
+        If the bounds are not inside the array or not on its pixel grid (to 1 % of a pixel).
+    """
+    from .geo import world_to_pixel
+
+    x0, y0, x1, y1 = (float(v) for v in bounds)
+    c0, r0 = world_to_pixel(transform, x0, y1)
+    c1, r1 = world_to_pixel(transform, x1, y0)
+    vals = np.array([float(c0), float(r0), float(c1), float(r1)])
+    iv = np.round(vals)
+    if np.abs(vals - iv).max() > 0.01:
+        raise InputError("bounds", f"bounds {bounds} are not on the raster's pixel grid (offsets {vals - iv})")
+    c0, r0, c1, r1 = (int(v) for v in iv)
+    h, w = int(shape[0]), int(shape[1])
+    if not (0 <= r0 < r1 <= h and 0 <= c0 < c1 <= w):
+        raise InputError("bounds", f"bounds {bounds} -> rows {r0}:{r1}, cols {c0}:{c1} outside the {h}x{w} raster")
+    return slice(r0, r1), slice(c0, c1)
 
 
 def align_to_core(render: np.ndarray, image: np.ndarray, core: tuple[slice, slice] | None,
@@ -526,7 +554,8 @@ def row_direction_agreement(render, image, field_ids, pixel_size: float, *, tole
     delta = ev["delta_deg"].to_numpy(float)
     seen = (ev["render_coherence"].to_numpy(float) >= min_coherence) & np.isfinite(delta)
     ok = seen & (np.nan_to_num(delta, nan=90.0) <= tolerance_deg)
-    cosd = np.where(np.isfinite(delta), np.abs(np.cos(np.radians(np.nan_to_num(delta, nan=90.0)))), 0.0)
+    # a render without visible rows scores 0 (it does not agree), as in the share above
+    cosd = np.where(seen, np.abs(np.cos(np.radians(np.nan_to_num(delta, nan=90.0)))), 0.0)
     out["row_direction_agreement"] = float((w * ok).sum() / w.sum())
     out["row_direction_mean_cos"] = float((w * cosd).sum() / w.sum())
     out["row_direction_median_error_deg"] = float(np.median(np.nan_to_num(delta, nan=90.0)))
@@ -643,9 +672,10 @@ def road_overlap(pred, reference, pixel_size: float, *, tol_m: float = 3.0, regi
 
 
 def fidelity_metrics(render, image, *, pixel_size: float, core: tuple[slice, slice] | None = None,
-                     valid=None, field_ids=None, road_pred=None, road_reference=None,
+                     valid=None, field_ids=None, tree_region_ids=None, road_pred=None, road_reference=None,
                      lpips: LPIPS | None = None, lpips_note: str | None = None,
-                     row_tolerance_deg: float = 10.0, row_min_coherence: float = 0.1) -> dict:
+                     row_tolerance_deg: float = 10.0, row_min_coherence: float = 0.1,
+                     tree_margin_m: float = 5.0) -> dict:
     """Every Table-2 measure and the structural measures of one render against its image.
 
     Parameters
@@ -657,9 +687,11 @@ def fidelity_metrics(render, image, *, pixel_size: float, core: tuple[slice, sli
     pixel_size : float
     core : (row slice, col slice), optional
         Tile core inside ``image``; metrics are computed there only.
-    valid, field_ids, road_pred, road_reference : ndarray, optional
+    valid, field_ids, tree_region_ids, road_pred, road_reference : ndarray, optional
         Image-sized masks: data pixels; field ids (0 = no field) for the row directions and
-        to exclude fields from the tree cover; rendered and reference road masks.
+        to exclude fields from the tree cover; tree region ids (0 = none): the tree cover is
+        compared within these regions grown by ``tree_margin_m`` (else over all non-field
+        pixels); rendered and reference road masks.
     lpips : LPIPS, optional
         When None, ``lpips`` is None and ``lpips_note`` says why.
 
@@ -670,8 +702,8 @@ def fidelity_metrics(render, image, *, pixel_size: float, core: tuple[slice, sli
     row_fields_evaluated, tree_cover_iou, tree_cover_image, tree_cover_render, road_*``,
     ``core_shape`` and ``notes``.
     """
-    render, image, valid, field_ids, road_pred, road_reference = align_to_core(
-        render, image, core, valid, field_ids, road_pred, road_reference)
+    render, image, valid, field_ids, tree_region_ids, road_pred, road_reference = align_to_core(
+        render, image, core, valid, field_ids, tree_region_ids, road_pred, road_reference)
     a, b, valid = _check_pair(render, image, valid)
     notes = []
     out: dict = {"core_shape": [int(a.shape[0]), int(a.shape[1])]}
@@ -701,6 +733,11 @@ def fidelity_metrics(render, image, *, pixel_size: float, core: tuple[slice, sli
         out.update(row_direction_agreement=None, row_direction_mean_cos=None, row_direction_median_error_deg=None,
                    row_fields_evaluated=0)
         notes.append("no field ids given: row-direction agreement not computed")
+    if tree_region_ids is not None:
+        t = np.asarray(tree_region_ids) > 0
+        r = max(1, int(round(tree_margin_m / pixel_size)))
+        t = cv2.dilate(t.astype(np.uint8), cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * r + 1, 2 * r + 1)))
+        region &= t.astype(bool)
     out.update(tree_cover_agreement(a, b, region))
     if road_pred is not None and road_reference is not None:
         out.update(road_overlap(road_pred, road_reference, pixel_size, region=valid))
@@ -739,7 +776,9 @@ class PLMSwitches(BaseModel):
         Off ("w/o crop layout"): dense rows do not take their direction from the image: the
         orientation map and the traced/deformed strands are replaced by one direction per
         field (``layout_orientation``: ``'random'`` - seeded per field - or ``'fixed'`` at
-        ``fixed_angle_deg``) before the same dense sampler of sec. 5.2.2 runs.
+        ``fixed_angle_deg``) before the same dense sampler of sec. 5.2.2 runs; ``'boundary'``
+        feeds the field PLM an orientation map without confidence, so every field takes its
+        no-signal fallback (rows along the longest boundary).
     crop_vitality : bool
         Off ("w/o crop vitality"): the vitality map is replaced by one constant value
         (``constant_vitality``, default the tile's mean vitality over fields), so every
@@ -755,7 +794,7 @@ class PLMSwitches(BaseModel):
     crop_layout: bool = True
     crop_vitality: bool = True
     trees_plm: bool = True
-    layout_orientation: Literal["random", "fixed"] = "random"
+    layout_orientation: Literal["random", "fixed", "boundary"] = "random"
     fixed_angle_deg: float = Field(0.0, ge=0.0, lt=180.0)
     constant_vitality: float | None = Field(None, ge=0.0, le=1.0)
 
@@ -780,12 +819,16 @@ VARIANT_LABELS = {
 }
 
 
-def field_angles_for_ablation(field_ids, switches: PLMSwitches, seed: int = 0, tile_key: str = "") -> dict[int, float]:
+def field_angles_for_ablation(field_ids, switches: PLMSwitches, seed: int = 0,
+                              tile_key: str = "") -> dict[int, float] | None:
     """One row direction per field for the "w/o crop layout" ablation (radians mod pi).
 
     Random angles are drawn from ``seeding.rng(seed, tile_key, "ablation_layout", field_id)``
-    (deterministic, independent of the field order).
+    (deterministic, independent of the field order).  None for ``layout_orientation =
+    'boundary'`` (the pipeline's own no-signal fallback decides).
     """
+    if switches.layout_orientation == "boundary":
+        return None
     ids = [int(f) for f in np.unique(np.asarray(field_ids)) if f > 0]
     if switches.layout_orientation == "fixed":
         a = math.radians(switches.fixed_angle_deg) % math.pi
@@ -794,20 +837,28 @@ def field_angles_for_ablation(field_ids, switches: PLMSwitches, seed: int = 0, t
 
 
 def layout_without_image_rows(field_ids, pixel_size: float, subcategory: Mapping, crop_table: Mapping,
-                              angles: Mapping[int, float], params=None, valid=None):
+                              angles: Mapping[int, float] | None, params=None, valid=None, overrides=None,
+                              rgb=None):
     """Field layout with the image's row directions switched off ("w/o crop layout").
 
-    The orientation map of sec. 5.2.1 is replaced by the constant ``angles[field_id]`` and the
-    reference set (deformed strands) is empty; the dense strands then come from the same
-    iterative sampler :func:`farm_pipeline.fields.dense.dense_strands` with the same spacing
-    and parameters as :func:`farm_pipeline.fields.pipeline.layout_fields` uses, and the same
-    size checks.  The result is a :class:`~farm_pipeline.fields.pipeline.FieldLayout` that
+    ``angles`` given (``layout_orientation`` 'random' or 'fixed'): the orientation map of
+    sec. 5.2.1 is replaced by the constant ``angles[field_id]`` and the reference set
+    (traced and deformed strands) is empty; the dense strands then come from the same
+    iterative sampler :func:`farm_pipeline.fields.dense.dense_strands`, with the spacing and
+    size checks of :func:`farm_pipeline.fields.pipeline.field_checks` - what
+    :func:`~farm_pipeline.fields.pipeline.layout_fields` uses.
+
+    ``angles`` None ('boundary'): :func:`~farm_pipeline.fields.pipeline.layout_fields` itself
+    runs with an orientation map of zero confidence as its input, so every field takes its
+    pipeline's no-signal fallback (rows along the longest boundary).  ``rgb`` is needed then.
+
+    Returns a :class:`~farm_pipeline.fields.pipeline.FieldLayout` that
     :func:`~farm_pipeline.fields.pipeline.field_crop_instances` consumes unchanged.
     """
     import pandas as pd
 
-    from .fields.dense import dense_strands, strand_spacing
-    from .fields.pipeline import FieldLayout, FieldPLMParams
+    from .fields.dense import dense_strands
+    from .fields.pipeline import FieldLayout, FieldPLMParams, field_checks, layout_fields
 
     p = params or FieldPLMParams()
     ids = np.asarray(field_ids)
@@ -815,41 +866,38 @@ def layout_without_image_rows(field_ids, pixel_size: float, subcategory: Mapping
         ids = np.where(np.asarray(valid, bool), ids, 0)
     if not pixel_size or pixel_size <= 0:
         raise InputError("pixel_size", f"must be > 0, got {pixel_size!r}")
+    if angles is None:
+        if rgb is None:
+            raise InputError("rgb", "the 'boundary' layout ablation runs layout_fields and needs the image")
+        zero = np.zeros(ids.shape, np.float32)
+        return layout_fields(rgb, ids, pixel_size, dict(subcategory), dict(crop_table), p, valid=valid,
+                             orientation=(zero, zero), overrides=overrides)
     px = float(pixel_size)
     H, W = ids.shape
     angle = np.zeros((H, W), np.float32)
     conf = np.zeros((H, W), np.float32)
-    default_crop = next(iter(crop_table.values()))
     strands, rows = [], []
-    for fid in [int(f) for f in np.unique(ids) if f != 0]:
-        fm_full = ids == fid
-        sub = subcategory.get(fid)
-        crop = crop_table.get(sub, default_crop) if sub is not None else default_crop
-        spacing_px, k = strand_spacing(crop.row_spacing_m, px, p.min_strand_px)
-        area_m2 = float(fm_full.sum()) * px * px
-        rr, cc = np.nonzero(fm_full)
-        r0, r1 = max(0, rr.min() - 4), min(H, rr.max() + 5)
-        c0, c1 = max(0, cc.min() - 4), min(W, cc.max() + 5)
-        fm = fm_full[r0:r1, c0:c1]
-        inscribed = cv2.distanceTransform(np.pad(fm, 1).astype(np.uint8), cv2.DIST_L2, 5)[1:-1, 1:-1]
-        width_m = 2.0 * float(inscribed.max()) * px
+    checks = field_checks(ids, px, dict(subcategory), dict(crop_table), p, overrides)
+    for fid in sorted(checks):
+        area_m2, sub, spacing_px, k, (r0, r1, c0, c1), width_m, need_w, ok = checks[fid]
         th = float(angles.get(fid, 0.0)) % math.pi
-        rec = dict(field_id=fid, subcategory=sub, area_m2=area_m2, orientation_source="ablation_constant", coherence=np.nan, mean_angle=th, spacing_px=spacing_px, rows_per_strand=k, n_sparse=0,
-                   n_deformed=0, n_dense=0, rounds=0, note="w/o crop layout: one direction per field")
-        if area_m2 < p.min_field_area_m2 or width_m < max(p.min_width_m, spacing_px * px):
+        rec = dict(field_id=fid, subcategory=sub, area_m2=area_m2, orientation_source="ablation_constant",
+                   confidence=np.nan, coherence=np.nan, mean_angle=th, spacing_px=spacing_px, rows_per_strand=k,
+                   n_sparse=0, n_deformed=0, n_dense=0, rounds=0, note="w/o crop layout: one direction per field")
+        rows.append(rec)
+        if not ok:
             rec["orientation_source"] = "none"
             rec["note"] = "field too small or too thin for a row"
-            rows.append(rec)
             continue
+        fm = ids[r0:r1, c0:c1] == fid
         angle[r0:r1, c0:c1][fm] = th
         res = dense_strands(fm, [], spacing_px, p.dense, fallback_angle=th)
         off = np.array([c0, r0], float)
         strands += [(fid, "dense", s + off) for s in res.strands]
         rec["n_dense"], rec["rounds"] = len(res.strands), res.rounds
-        rows.append(rec)
-    summary = pd.DataFrame(rows, columns=["field_id", "subcategory", "area_m2", "orientation_source", "coherence",
-                                          "mean_angle", "spacing_px", "rows_per_strand", "n_sparse", "n_deformed",
-                                          "n_dense", "rounds", "note"])
+    summary = pd.DataFrame(rows, columns=["field_id", "subcategory", "area_m2", "orientation_source", "confidence",
+                                          "coherence", "mean_angle", "spacing_px", "rows_per_strand", "n_sparse",
+                                          "n_deformed", "n_dense", "rounds", "note"])
     return FieldLayout(angle, conf, strands, summary, {})
 
 

@@ -166,3 +166,8 @@ def ground_colour(rgb: np.ndarray, class_map: np.ndarray, pixel_size: float,
     if roads.any():
         out[roads & ok] = np.asarray(params.road_colour, np.float32)
     return np.clip(np.rint(out), 0, 255).astype(np.uint8)
+
+
+#: bump when the ground colour model changes (Dagster code_version of grass_layer)
+GRASS_VERSION = "1"
+__all__ += ["GRASS_VERSION"]

@@ -370,8 +370,13 @@ def _build_wheat(stage: int, v: float, t: float, g):
                   (col * 0.8, col), segments=3, fold=0.0)
         else:
             _prism(soup, base, top, 0.004, 0.003, 3, col * 0.9, cap=False)
-            ear_top = top + (top - base) / np.linalg.norm(top - base) * 0.08
-            _prism(soup, top, ear_top, 0.012, 0.006, 4, col * 1.05)
+            ear_top = top + (top - base) / np.linalg.norm(top - base) * 0.09
+            _prism(soup, top, ear_top, 0.016, 0.008, 4, col * 1.05)
+            # two blades per stem: the canopy closes over the soil when the wheat is headed
+            for j in range(2):
+                _leaf(soup, base + (top - base) * (0.35 + 0.2 * j), a + np.pi * j + g.uniform(-0.4, 0.4),
+                      np.radians(35), 0.16 + 0.06 * t, 0.018, np.radians(50), (col * 0.8, col * 0.95), segments=2,
+                      fold=0.0)
     return soup, n, height, height
 
 
@@ -431,9 +436,9 @@ def _build_cotton(stage: int, v: float, t: float, g):
         f = (k + 1) / (n + 1)
         y = height * (0.2 + 0.75 * f)
         d = _horizontal(yaw)
-        tip = np.array([0.0, y, 0.0]) + d * 0.18 * (1.2 - f)
+        tip = np.array([0.0, y, 0.0]) + d * 0.22 * (1.2 - f)
         _prism(soup, (0, y * 0.8, 0), tip, 0.005, 0.004, 3, (0.40, 0.35, 0.22), cap=False)
-        _leaf(soup, tip, yaw, np.radians(10), 0.09, 0.09, np.radians(30), (green * 0.85, green), segments=2, fold=0.05)
+        _leaf(soup, tip, yaw, np.radians(10), 0.15, 0.14, np.radians(30), (green * 0.85, green), segments=2, fold=0.05)
         if stage == 1:
             _blob(soup, tip + np.array([0, 0.03, 0]), (0.035, 0.03, 0.035), (0.96, 0.95, 0.92), g, subdiv=0,
                   jitter=0.2, shade=0.1)

@@ -12,10 +12,11 @@ procedural model (``EXT_mesh_gpu_instancing``: translation, quaternion rotation,
 The input image is never pasted onto fields or trees.
 
 Backend: moderngl with a headless EGL context (Mesa llvmpipe on CPU).  It was chosen over
-open3d 0.19's OffscreenRenderer by measurement: open3d has no instancing, so a tile's
-millions of plants would have to be expanded into one mesh (hundreds of millions of
-triangles), while moderngl draws them with ``glDrawElementsInstanced`` (see
-benchmarks/scene.py for the timings).
+open3d 0.19's OffscreenRenderer by measurement: open3d has no instancing, so the plants
+must be expanded into one mesh first.  On a 256 m synthetic tile (40,718 instances,
+8.5 M triangles, 1024^2 px, 2 shared cores): open3d 13.8 s to expand + 11.2 s to render;
+moderngl 1.3 s drawing the same instanced geometry, 0.34 s with impostors.  A 512 m tile
+with 1.4 M plants takes ~3.5 s with impostors (benchmarks/scene.py).
 
 Shading: linear-space Lambert lighting normalised so that flat, upward-facing ground keeps
 exactly its texture colour (``k = ambient + (1 - ambient) * max(n.l, 0) / l_y``), vertex and
@@ -56,6 +57,39 @@ void main() {
     vec3 p = qrot(i_q, in_pos * i_s) + i_t;
     gl_Position = mvp * vec4(p, 1.0);
     v_nrm = qrot(i_q, in_nrm / i_s); v_col = in_col; v_uv = vec2(0.0);
+}
+"""
+
+_VS_IMP = """
+#version 330
+uniform mat4 mvp;
+in vec3 in_pos; in vec2 in_uv;
+in vec3 i_t; in vec4 i_q; in vec3 i_s;
+out vec2 v_uv;
+flat out int v_id;
+vec3 qrot(vec4 q, vec3 v) { return v + 2.0 * cross(q.xyz, cross(q.xyz, v) + q.w * v); }
+void main() {
+    gl_Position = mvp * vec4(qrot(i_q, in_pos * i_s) + i_t, 1.0);
+    v_uv = in_uv;
+    v_id = gl_InstanceID;
+}
+"""
+
+_FS_IMP = """
+#version 330
+uniform sampler2D tex;
+in vec2 v_uv;
+flat in int v_id;
+out vec4 f_col;
+uint hash(uint x) { x ^= x >> 16; x *= 0x7feb352du; x ^= x >> 15; x *= 0x846ca68bu; x ^= x >> 16; return x; }
+void main() {
+    vec4 c = texture(tex, v_uv);
+    // stochastic transparency: the coverage becomes the share of (super)samples kept,
+    // independently per instance so overlapping plants combine as 1 - prod(1 - a)
+    uvec2 p = uvec2(gl_FragCoord.xy);
+    uint hsh = hash(p.x * 73856093u ^ p.y * 19349663u ^ hash(uint(v_id)));
+    if (c.a <= (float(hsh & 65535u) + 0.5) / 65536.0) discard;
+    f_col = vec4(c.rgb / max(c.a, 1e-4), 1.0);
 }
 """
 
@@ -156,8 +190,63 @@ def scene_buffers(scene) -> SceneBuffers:
                     "q": accessor_array(doc, binv, a["ROTATION"]).astype(np.float32),
                     "s": accessor_array(doc, binv, a["SCALE"]).astype(np.float32)}
         for d in prim_arrays(node["mesh"]):
-            out.append(dict(d, instances=inst, name=node.get("name", "")))
+            out.append(dict(d, instances=inst, name=node.get("name", ""),
+                            model_id=node.get("extras", {}).get("model_id") if inst is not None else None))
     return SceneBuffers(out, tuple(meta["origin"]), tuple(meta["bounds"]))
+
+
+def _impostor(ctx, prog, model, light, ambient, res: int = 48, ss: int = 4):
+    """Top-down impostor of a crop model: an RGBA texture (premultiplied sRGB) and a quad.
+
+    The model is drawn once, from straight above with the scene's lighting, into a
+    ``res``-pixel square covering its horizontal extent; the instances are then drawn as
+    one textured horizontal quad each (2 triangles instead of a few hundred).  Seen from
+    straight above with an orthographic camera the quad shows exactly the model's top view.
+    """
+    import cv2
+    import moderngl
+
+    p = model.positions
+    x0, x1 = float(p[:, 0].min()), float(p[:, 0].max())
+    z0, z1 = float(p[:, 2].min()), float(p[:, 2].max())
+    cx, cz = (x0 + x1) / 2, (z0 + z1) / 2
+    half = max(x1 - x0, z1 - z0) / 2 * 1.02 + 1e-3
+    x0, x1, z0, z1 = cx - half, cx + half, cz - half, cz + half
+    ymax = float(p[:, 1].max()) + 0.01
+    m = np.zeros((4, 4))
+    m[0, 0], m[0, 3] = 1.0 / half, -cx / half
+    m[1, 2], m[1, 3] = -1.0 / half, cz / half  # north (-z) up
+    m[2, 1], m[2, 3] = -2.0 / (ymax + 0.02), 1.0 - 0.02 / (ymax + 0.02)
+    m[3, 3] = 1.0
+    n = res * ss
+    fbo = ctx.framebuffer(color_attachments=[ctx.renderbuffer((n, n), 4)], depth_attachment=ctx.depth_renderbuffer((n, n)))
+    fbo.use()
+    ctx.viewport = (0, 0, n, n)
+    fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
+    prog["mvp"].write(m.T.astype("f4").tobytes())
+    prog["use_tex"].value = 0
+    cols = model.colors.astype(np.float32) / 255.0
+    vdata = np.hstack([p, model.normals, cols, np.zeros((len(p), 2), np.float32)]).astype("f4")
+    vbo = ctx.buffer(vdata.tobytes())
+    ibo = ctx.buffer(model.indices.astype("u4").tobytes())
+    vao = ctx.vertex_array(prog, [(vbo, "3f 3f 4f 2f", "in_pos", "in_nrm", "in_col", "in_uv")], ibo)
+    vao.render(moderngl.TRIANGLES)
+    raw = np.frombuffer(fbo.read(components=4, alignment=1), np.uint8).reshape(n, n, 4).astype(np.float32)
+    for o in (vao, vbo, ibo, fbo):
+        o.release()
+    raw[..., 3:4] = (raw[..., 3:4] > 0) * 255.0  # drawn pixels are opaque
+    a = raw[..., 3:4] / 255.0
+    prem = np.concatenate([raw[..., :3] * a, raw[..., 3:4]], axis=2)
+    small = cv2.resize(prem, (res, res), interpolation=cv2.INTER_AREA)
+    tex = ctx.texture((res, res), 4, np.clip(np.round(small), 0, 255).astype(np.uint8).tobytes())
+    tex.build_mipmaps()
+    tex.filter = (moderngl.LINEAR_MIPMAP_LINEAR, moderngl.LINEAR)
+    tex.repeat_x = tex.repeat_y = False
+    # quad at 70 % of the height (above the ground on any plausible slope), uv as rendered:
+    # texture row 0 (v = 0) is the bottom of the framebuffer = south (+z)
+    yq = 0.7 * ymax
+    quad = np.array([[x0, yq, z1, 0, 0], [x1, yq, z1, 1, 0], [x1, yq, z0, 1, 1], [x0, yq, z0, 0, 1]], np.float32)
+    return tex, quad
 
 
 def _ortho(bounds, origin, y_range) -> np.ndarray:
@@ -192,6 +281,7 @@ def render_topdown(
     ambient: float = 0.45,
     background: tuple[int, int, int] = (0, 0, 0),
     buffers: SceneBuffers | None = None,
+    impostors: bool = True,
 ) -> np.ndarray:
     """Render a tile scene from straight above with an orthographic camera.
 
@@ -214,6 +304,11 @@ def render_topdown(
         Share of light that reaches surfaces facing away from the sun.
     background : tuple
         sRGB colour where nothing is drawn.
+    impostors : bool
+        Draw crop instances as top-down impostors of their models (one textured quad per
+        plant, rendered once per model from the model itself; exact for this straight-down
+        orthographic view up to the texture resolution); trees, terrain and roads are
+        always drawn as geometry.
 
     Returns
     -------
@@ -269,12 +364,31 @@ def render_topdown(
         ctx.enable(moderngl.DEPTH_TEST)
         prog_m = ctx.program(vertex_shader=_VS_MESH, fragment_shader=_FS)
         prog_i = ctx.program(vertex_shader=_VS_INST, fragment_shader=_FS)
+        prog_q = ctx.program(vertex_shader=_VS_IMP, fragment_shader=_FS_IMP)
         for p in (prog_m, prog_i):
-            p["mvp"].write(mvp.T.astype("f4").tobytes())
             p["light"].value = tuple(float(v) for v in lt)
             p["ambient"].value = float(ambient)
             if "tex" in p:
                 p["tex"].value = 0
+        imp = {}
+        if impostors:
+            from .plants import get_model
+
+            for m in sb.meshes:
+                mid = m.get("model_id")
+                if m["instances"] is None or mid is None or mid in imp or len(m["instances"]["t"]) == 0:
+                    continue
+                try:
+                    model = get_model(mid)
+                except Exception:  # noqa: BLE001 - not one of ours: draw its geometry
+                    continue
+                if model.kind == "crop":
+                    imp[mid] = _impostor(ctx, prog_m, model, lt, ambient)
+            fbo.use()
+            ctx.viewport = (0, 0, w * ss, h * ss)
+        for p in (prog_m, prog_i, prog_q):
+            p["mvp"].write(mvp.T.astype("f4").tobytes())
+        prog_q["tex"].value = 0
         textures = {}
         for m in sb.meshes:
             vdata = np.hstack([m["positions"], m["normals"], m["colors"], m["uv"]]).astype("f4")
@@ -295,6 +409,25 @@ def render_topdown(
                 prog["use_tex"].value = 1 if tex is not None else 0
                 vao = ctx.vertex_array(prog, [(vbo, "3f 3f 4f 2f", "in_pos", "in_nrm", "in_col", "in_uv")], ibo)
                 vao.render(moderngl.TRIANGLES)
+            elif m.get("model_id") in imp:
+                tex, quad = imp[m["model_id"]]
+                tex.use(0)
+                inst = m["instances"]
+                n = len(inst["t"])
+                qbo = ctx.buffer(quad.astype("f4").tobytes())
+                qib = ctx.buffer(np.array([0, 1, 2, 0, 2, 3], "u4").tobytes())
+                idata = np.hstack([inst["t"], inst["q"], inst["s"]]).astype("f4")
+                step = 1 << 20
+                for s0 in range(0, n, step):
+                    chunk = idata[s0 : s0 + step]
+                    ib = ctx.buffer(chunk.tobytes())
+                    vao = ctx.vertex_array(prog_q, [(qbo, "3f 2f", "in_pos", "in_uv"),
+                                                    (ib, "3f 4f 3f/i", "i_t", "i_q", "i_s")], qib)
+                    vao.render(moderngl.TRIANGLES, instances=len(chunk))
+                    vao.release()
+                    ib.release()
+                qbo.release()
+                qib.release()
             else:
                 inst = m["instances"]
                 n = len(inst["t"])

@@ -54,6 +54,7 @@ __all__ = [
     "classical_road_hints",
     "hint_mask_from_strength",
     "potential_segments",
+    "road_orientation_field",
     "simplify_polyline",
     "cluster_segments",
     "suppress_duplicates",
@@ -81,7 +82,7 @@ class RoadParams:
         Strip widths, strip length and number of orientations of the classical hint detector.
     hint_polarity : str
         Cues of the classical detector: ``'bright'`` (roads lighter than both sides),
-        ``'grey'`` (less saturated than both sides) or ``'auto'`` (cue ``L* - chroma``).
+        ``'grey'`` (less saturated than both sides) or ``'auto'`` (the larger of the two).
     hint_threshold, hint_low_threshold : float
         Hysteresis thresholds on the detector's contrast-to-texture ratio.
     hint_min_length_m : float
@@ -110,6 +111,9 @@ class RoadParams:
         Share of a cluster's length that must lie on the (dilated) hint mask.
     dedup_m : float
         Parallel cluster segments closer than this to a longer one are duplicates.
+    extend_threshold : float or None
+        Open road ends are extended by strands seeded at them through pixels whose hint
+        strength stays above this (hysteresis-connected to the hints); ``None``: off.
     merge_angle_deg : float
         Angle threshold between PCA merge (Linear) and Catmull-Rom transition (Curvy).
     ray_length_m : float
@@ -133,12 +137,12 @@ class RoadParams:
     """
 
     work_pixel_m: float = 1.0
-    hint_widths_m: Sequence[float] = (4.0, 8.0)
+    hint_widths_m: Sequence[float] = (6.0,)
     hint_length_m: float = 50.0
     hint_orientations: int = 12
     hint_polarity: str = "auto"
-    hint_threshold: float = 0.8
-    hint_low_threshold: float = 0.4
+    hint_threshold: float = 1.0
+    hint_low_threshold: float = 0.5
     hint_min_length_m: float = 80.0
     hint_model_path: str | None = None
     hint_model_backbone: str = "resnet34"
@@ -152,6 +156,7 @@ class RoadParams:
     cluster_gap_m: float = 12.0
     hint_support: float = 0.6
     dedup_m: float = 6.0
+    extend_threshold: float | None = 0.35
     merge_angle_deg: float = 5.0
     ray_length_m: float = 40.0
     ray_cone_deg: float = 35.0
@@ -388,7 +393,7 @@ def classical_road_hints(rgb: np.ndarray, mask: np.ndarray, pixel_size: float,
     strip.  Cues: CIE L* (paved and gravel roads are lighter than vegetation and soil; on
     the DeepGlobe road samples mapped roads are 15-40 L* levels above the scene median) and
     the negated chroma ``-sqrt(a*^2 + b*^2)`` (asphalt is greyer than the grass beside it).
-    ``hint_polarity`` picks one cue or their sum ``L* - chroma`` ('auto', the default).  The maximum over
+    ``hint_polarity`` picks one cue or the larger response of both ('auto', the default).  The maximum over
     orientations, widths and cues is the hint strength; pixels outside ``mask`` get 0.
 
     Returns
@@ -407,8 +412,11 @@ def classical_road_hints(rgb: np.ndarray, mask: np.ndarray, pixel_size: float,
         cues = [L]
     elif params.hint_polarity == "grey":
         cues = [-chroma]
-    else:  # 'auto': one cue that rises with lightness and with greyness
-        cues = [L - chroma]
+    else:  # 'auto': the larger response of the two cues
+        cues = [L, -chroma]
+    nc = len(cues)
+    stack = np.dstack(cues + [c * c for c in cues]).astype(np.float32)  # cues, then squares
+    first = np.ascontiguousarray(stack[..., :nc])
     best = np.full(rgb.shape[:2], -np.inf, np.float32)
     bang = np.zeros(rgb.shape[:2], np.float32)
     n = int(params.hint_orientations)
@@ -418,15 +426,13 @@ def classical_road_hints(rgb: np.ndarray, mask: np.ndarray, pixel_size: float,
         ln = max(3.0, params.hint_length_m / pixel_size)
         for k in range(n):
             th = k * math.pi / n
-            kc = _strip_kernel(th, ln, w, 0.0)
-            kl = _strip_kernel(th, ln, w, w)
-            kr = _strip_kernel(th, ln, w, -w)
-            for cue in cues:
-                c = cv2.filter2D(cue, -1, kc, borderType=bt)
-                a = cv2.filter2D(cue, -1, kl, borderType=bt)
-                b = cv2.filter2D(cue, -1, kr, borderType=bt)
-                var = np.maximum(cv2.filter2D(cue * cue, -1, kc, borderType=bt) - c * c, 0)
-                r = np.minimum(c - a, c - b) / (np.sqrt(var) + 4.0)
+            c_all = cv2.filter2D(stack, -1, _strip_kernel(th, ln, w, 0.0), borderType=bt).reshape(*L.shape, 2 * nc)
+            a = cv2.filter2D(first, -1, _strip_kernel(th, ln, w, w), borderType=bt).reshape(*L.shape, nc)
+            b = cv2.filter2D(first, -1, _strip_kernel(th, ln, w, -w), borderType=bt).reshape(*L.shape, nc)
+            for ci in range(nc):
+                c = c_all[..., ci]
+                var = np.maximum(c_all[..., nc + ci] - c * c, 0)
+                r = np.minimum(c - a[..., ci], c - b[..., ci]) / (np.sqrt(var) + 4.0)
                 upd = r > best
                 best[upd] = r[upd]
                 bang[upd] = th
@@ -510,12 +516,17 @@ def _segments_from_polylines(polylines: list[np.ndarray], tol: float, min_len: f
 
 
 def potential_segments(gray_or_rgb: np.ndarray, mask: np.ndarray, pixel_size: float,
-                       params: RoadParams | None = None, extra_polylines: list[np.ndarray] | None = None):
+                       params: RoadParams | None = None, extra_polylines: list[np.ndarray] | None = None,
+                       seed_points: np.ndarray | None = None,
+                       field: tuple[np.ndarray, np.ndarray] | None = None):
     """Potential road line segments (Alg. 1 line 1) inside ``mask``.
 
     The orientation field (section 5.2.1, Chai et al. 2012) of the image is computed in the
     mask and traced with :func:`farm_pipeline.fields.strands.trace_strands`; strands and
     ``extra_polylines`` (the hint centre lines) are simplified into straight segments.
+    With ``seed_points`` (col, row), strands start only within 3 px of those points (used
+    to extend open road ends, Alg. 1 line 8).  ``field`` passes a precomputed
+    ``(angle, confidence)`` orientation field (computed over a superset of ``mask``).
 
     Returns
     -------
@@ -530,12 +541,19 @@ def potential_segments(gray_or_rgb: np.ndarray, mask: np.ndarray, pixel_size: fl
         from .fields.orientation import orientation_field
         from .fields.strands import StrandParams, trace_strands
 
-        angle, conf = orientation_field(gray_or_rgb, m, pixel_size, n_orient=32, iterations=2,
-                                        min_period_m=max(2.0, 2 * pixel_size * 2),
-                                        max_period_m=max(8.0, 4 * pixel_size * 4))
+        if field is None:
+            angle, conf = road_orientation_field(gray_or_rgb, m, pixel_size)
+        else:
+            angle, conf = field
+            conf = np.where(m, conf, 0).astype(np.float32)
         r_px = max(1.5, params.strand_radius_m / pixel_size)
         sp = StrandParams(radius_px=r_px, seed_spacing_px=max(4.0, 2.0 * r_px), min_points=3,
                           min_seed_confidence=0.2)
+        if seed_points is not None:
+            near = np.zeros(m.shape, np.uint8)
+            for c, r in np.asarray(seed_points, float).reshape(-1, 2):
+                cv2.circle(near, (int(round(c)), int(round(r))), 3, 1, -1)
+            conf = np.where(near > 0, np.maximum(conf, 0.21), 0).astype(np.float32)
         strands = trace_strands(angle, conf, m, sp)
         n_strands = len(strands)
         polys.extend(strands)
@@ -543,6 +561,15 @@ def potential_segments(gray_or_rgb: np.ndarray, mask: np.ndarray, pixel_size: fl
         polys.extend(extra_polylines)
     segs = _segments_from_polylines(polys, params.simplify_m / pixel_size, params.min_segment_m / pixel_size)
     return segs, n_strands
+
+
+def road_orientation_field(image: np.ndarray, mask: np.ndarray, pixel_size: float):
+    """The section 5.2.1 orientation field (Chai et al. 2012, the fields module's one
+    implementation) with stripe periods suited to roads (4 px to 8 m or 16 px)."""
+    from .fields.orientation import orientation_field
+
+    return orientation_field(image, mask, pixel_size, n_orient=32, iterations=2,
+                             min_period_m=max(2.0, 2 * pixel_size * 2), max_period_m=max(8.0, 4 * pixel_size * 4))
 
 
 def _angle_of(seg: np.ndarray) -> np.ndarray:
@@ -789,17 +816,6 @@ def _ray_hits(p, d, E, R):
     return np.where(ok, t, np.inf), s
 
 
-def _ray_ray(p, d, q, e):
-    """Intersection parameters (t, u) of p + t d and q + u e (inf if parallel)."""
-    den = d[0] * e[1] - d[1] * e[0]
-    if abs(den) < 1e-9:
-        return math.inf, math.inf
-    w = q - p
-    t = (w[0] * e[1] - w[1] * e[0]) / den
-    u = (w[0] * d[1] - w[1] * d[0]) / den
-    return t, u
-
-
 def _pca_straighten(net: _Net, ids: list[int]):
     """Project the Linear nodes ``ids`` onto their PCA principal axis (Linear merge)."""
     P = np.asarray([net.xy[i] for i in ids])
@@ -879,7 +895,40 @@ def merge_network(segments: np.ndarray, params: RoadParams, pixel_size: float,
             applied += 1
         if applied == 0:
             break
+    stats["crossings"] = _split_crossings(net)
+    stats["junctions"] += stats["crossings"]
     return net, stats
+
+
+def _split_crossings(net: _Net, max_new: int = 10000) -> int:
+    """Insert a shared *Junction* node where edges of two roads cross in their interiors
+    (an X crossing has no segment end near it, so no ray finds it)."""
+    made = 0
+    while made < max_new:
+        E, owner, pos = net.edges_array()
+        if len(E) < 2:
+            return made
+        a, v = E[:, :2], E[:, 2:] - E[:, :2]
+        # pairwise segment intersection parameters
+        den = v[:, None, 0] * v[None, :, 1] - v[:, None, 1] * v[None, :, 0]
+        w = a[None, :, :] - a[:, None, :]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = (w[..., 0] * v[None, :, 1] - w[..., 1] * v[None, :, 0]) / den
+            u = (w[..., 0] * v[:, None, 1] - w[..., 1] * v[:, None, 0]) / den
+        eps = 1e-6
+        ok = (np.abs(den) > 1e-9) & (t > eps) & (t < 1 - eps) & (u > eps) & (u < 1 - eps)
+        ok &= owner[:, None] != owner[None, :]
+        ij = np.argwhere(np.triu(ok, 1))
+        if len(ij) == 0:
+            return made
+        i, j = ij[0]
+        hit = a[i] + t[i, j] * v[i]
+        jn = net.add_node(hit, JUNCTION, v[i] / max(np.hypot(*v[i]), 1e-9))
+        ra, ka, rb, kb = int(owner[i]), int(pos[i]), int(owner[j]), int(pos[j])
+        net.roads[ra].insert(ka + 1, jn)
+        net.roads[rb].insert(kb + 1, jn)
+        made += 1
+    return made
 
 
 def _candidate_actions(net: _Net, R: float, end_tol: float, cone: float, max_turn: float):
@@ -1261,6 +1310,7 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
         hint = hint_mask_from_strength(strength, params.hint_threshold, wpx, params.hint_min_length_m, bgw,
                                        low_threshold=params.hint_low_threshold)
         info["hint_source"] = "classical"
+    hint_detected = hint.copy()  # user polylines become roads directly, not via their skeleton
     if user_px:
         hint |= _rasterise_polylines(bgw.shape, user_px, params.hint_polyline_width_m / wpx)
     info["hint_seconds"] = time.perf_counter() - t0
@@ -1274,11 +1324,23 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
     zone = cv2.dilate(hint.astype(np.uint8), cv2.getStructuringElement(cv2.MORPH_ELLIPSE,
                                                                          (2 * zone_r + 1, 2 * zone_r + 1))).astype(bool)
     zone &= bgw | hint
-    hint_lines = skeleton_polylines(hint) if hint.any() else []
+    hint_lines = skeleton_polylines(hint_detected) if hint_detected.any() else []
     # the strands are traced on the road-likeness image (its ridge is the road centre line)
-    ridge = np.clip(strength / max(float(np.percentile(strength[zone], 99)) if zone.any() else 1.0, 1e-6), 0, 1)
-    segs, n_strands = potential_segments((ridge * 255).astype(np.float32), zone, wpx, params,
-                                         extra_polylines=hint_lines)
+    ridge_scale = max(float(np.percentile(strength[zone], 99)) if zone.any() else 0.0,
+                      params.hint_threshold if hint_model is None else params.hint_model_threshold)
+    ridge = np.clip(strength / max(ridge_scale, 1e-6), 0, 1)
+    ridge_img = (ridge * 255).astype(np.float32)
+    relaxed = None
+    field = None
+    if params.extend_threshold is not None:
+        from skimage.filters import apply_hysteresis_threshold
+
+        relaxed = apply_hysteresis_threshold(cv2.GaussianBlur(strength, (0, 0), 1.0),
+                                             min(params.extend_threshold, params.hint_low_threshold),
+                                             params.hint_threshold) & (bgw | hint)
+    if params.use_strands and (zone.any() or (relaxed is not None and relaxed.any())):
+        field = road_orientation_field(ridge_img, zone | relaxed if relaxed is not None else zone, wpx)
+    segs, n_strands = potential_segments(ridge_img, zone, wpx, params, extra_polylines=hint_lines, field=field)
     info.update(strands=int(n_strands), segments=int(len(segs)), segment_seconds=time.perf_counter() - t0)
 
     # ---- lines 2-6: clustering + PCA
@@ -1304,6 +1366,19 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
     # ---- lines 9-12: merging
     t0 = time.perf_counter()
     net, stats = merge_network(clusters, params, wpx, user_polylines=user_px)
+    if params.extend_threshold is not None and net.roads:
+        # line 8, "extend search from hint positions": strands seeded at the open road ends
+        # run on through weaker road-likeness (hysteresis down to extend_threshold)
+        ends = np.asarray([net.end(rid, e)[0] for rid in net.roads for e in (0, 1)
+                           if (rid, e) not in net.closed]).reshape(-1, 2)
+        if len(ends) and relaxed is not None and relaxed.any():
+            ext, n_ext = potential_segments(ridge_img, relaxed, wpx, params, seed_points=ends, field=field)
+            prio = np.concatenate([clusters.reshape(-1, 4), user_segs])
+            ext = suppress_duplicates(ext, params.dedup_m / wpx, priority=prio)
+            info["extension_segments"] = int(len(ext))
+            if len(ext):
+                net, stats = merge_network(np.concatenate([clusters.reshape(-1, 4), ext]), params, wpx,
+                                           user_polylines=user_px)
     # drop isolated short roads (both ends open, not user-drawn)
     node_roads: dict[int, int] = {}
     for rid, ids in net.roads.items():
@@ -1334,3 +1409,52 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
     info["node_types"] = {k: int((nodes["type"] == k).sum()) for k in NODE_TYPES} if len(nodes) else {}
     info["seconds"] = time.perf_counter() - t_start
     return RoadNetwork(nodes, edges, hint, wtf, info)
+
+
+#: bump when the road algorithm changes (Dagster code_version of road_graph)
+ROADS_VERSION = "1"
+__all__ += ["ROADS_VERSION", "preview_network", "road_mask_from_edges"]
+
+_NODE_COLOURS = {LINEAR: (0, 220, 0), CURVY: (255, 0, 255), JUNCTION: (255, 60, 0)}
+
+
+def preview_network(rgb: np.ndarray, nodes: gpd.GeoDataFrame, edges: gpd.GeoDataFrame, transform) -> np.ndarray:
+    """The image with road edges (cyan) and nodes coloured by type (green Linear, magenta
+    Curvy, orange Junction)."""
+    out = np.ascontiguousarray(np.asarray(rgb)[..., :3].copy())
+    inv = ~transform
+    th = max(1, int(round(out.shape[0] / 300)))
+    for g in edges.geometry:
+        c = np.asarray([inv * xy for xy in g.coords])
+        cv2.polylines(out, [np.round(c).astype(np.int32).reshape(-1, 1, 2)], False, (0, 255, 255), th)
+    for t, g in zip(nodes["type"], nodes.geometry):
+        c, r = inv * (g.x, g.y)
+        cv2.circle(out, (int(c), int(r)), 2 * th, _NODE_COLOURS.get(t, (255, 255, 255)), -1)
+    return out
+
+
+def road_mask_from_edges(edges: gpd.GeoDataFrame, transform, shape) -> np.ndarray:
+    """Raster ``(H, W)`` bool of the road surfaces: each edge buffered by half its width."""
+    import rasterio.features
+
+    if len(edges) == 0:
+        return np.zeros(shape, bool)
+    shapes = [(g.buffer(w / 2.0, cap_style="round"), 1) for g, w in zip(edges.geometry, edges["width_m"])]
+    return rasterio.features.rasterize(shapes, out_shape=shape, transform=transform, fill=0).astype(bool)
+
+
+def keep_in_bounds(nodes: gpd.GeoDataFrame, edges: gpd.GeoDataFrame, bounds):
+    """Edges whose midpoint lies in ``bounds`` (x0, y0, x1, y1; the tile core, half-open) and
+    the nodes they use, so neighbouring tiles do not both keep an edge at a seam."""
+    if len(edges) == 0:
+        return nodes.iloc[0:0].copy(), edges.copy()
+    x0, y0, x1, y1 = bounds
+    mid = edges.geometry.interpolate(0.5, normalized=True)
+    keep = (mid.x >= x0) & (mid.x < x1) & (mid.y >= y0) & (mid.y < y1)
+    e = edges[keep.to_numpy()].copy()
+    used = set(e["u"]).union(e["v"])
+    n = nodes[nodes["node_id"].isin(used)].copy()
+    return n, e
+
+
+__all__.append("keep_in_bounds")

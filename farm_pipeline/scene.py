@@ -31,6 +31,7 @@ import json
 import math
 import struct
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import numpy as np
 
@@ -42,6 +43,7 @@ from .seeding import rng
 from .terrain import TerrainMesh, terrain_height
 
 __all__ = [
+    "SCENE_VERSION",
     "InstanceGroup",
     "RoadMesh",
     "TileScene",
@@ -56,12 +58,16 @@ __all__ = [
     "accessor_array",
     "glb_instance_counts",
     "region_tileset",
+    "combine_tilesets",
     "enu_to_ecef_matrix",
     "DEFAULT_LONLAT",
     "PLANT_SPACING_M",
     "MAX_CROWN_RADIUS_M",
     "row_instances_for_fields",
 ]
+
+#: bumped whenever the glb changes for the same inputs (Dagster code_version)
+SCENE_VERSION = "1"
 
 _GLB_MAGIC = 0x46546C67
 _CHUNK_JSON = 0x4E4F534A
@@ -146,8 +152,10 @@ def _column(df, name: str, default, n: int) -> np.ndarray:
 
 
 def _in_core(x, y, bounds) -> np.ndarray:
+    """Anchors owned by the tile core, the convention of ``tiles.Tile.core_contains``:
+    ``[x0, x1) x (y0, y1]`` (north-up rasters own their top edge)."""
     x0, y0, x1, y1 = bounds
-    return (x >= x0) & (x < x1) & (y >= y0) & (y < y1) & np.isfinite(x) & np.isfinite(y)
+    return (x >= x0) & (x < x1) & (y > y0) & (y <= y1) & np.isfinite(x) & np.isfinite(y)
 
 
 def _groups(codes, ids, x, y, z, origin, rot, scale) -> list[InstanceGroup]:
@@ -186,7 +194,7 @@ def crop_instance_groups(crop_instances, terrain: TerrainMesh, origin, bounds=No
     origin : tuple
         Local frame origin ``(ox, oy, oz)`` in CRS coordinates.
     bounds : tuple, optional
-        Keep only anchors in ``[x0, x1) x [y0, y1)`` (default: the terrain bounds).
+        Keep only anchors in ``[x0, x1) x (y0, y1]`` (default: the terrain bounds).
     """
     if crop_instances is None or len(crop_instances) == 0:
         return []
@@ -465,15 +473,10 @@ class _Gltf:
         js += b" " * ((-len(js)) % 4)
         binpad = (-self.offset) % 4
         total = 12 + 8 + len(js) + 8 + self.offset + binpad
-        out = bytearray()
-        out += struct.pack("<III", _GLB_MAGIC, 2, total)
-        out += struct.pack("<II", len(js), _CHUNK_JSON) + js
-        out += struct.pack("<II", self.offset + binpad, _CHUNK_BIN)
-        for c in self.chunks:
-            out += c
-        out += b"\0" * binpad
-        self.chunks = []
-        return bytes(out)
+        head = (struct.pack("<III", _GLB_MAGIC, 2, total) + struct.pack("<II", len(js), _CHUNK_JSON) + js
+                + struct.pack("<II", self.offset + binpad, _CHUNK_BIN))
+        chunks, self.chunks = self.chunks, []
+        return b"".join([head, *chunks, b"\0" * binpad])  # one copy of the buffers
 
 
 def _to_local(p_world: np.ndarray, origin) -> np.ndarray:
@@ -759,12 +762,18 @@ def _geodetic(crs):
     return c
 
 
+@lru_cache(maxsize=8)
+def _transformers(crs_wkt: str):
+    from pyproj import CRS, Transformer
+
+    c = CRS.from_wkt(crs_wkt)
+    return (Transformer.from_crs(c, "EPSG:4979", always_xy=True),
+            Transformer.from_crs("EPSG:4979", "EPSG:4978", always_xy=True))
+
+
 def _tile_frame_matrix(crs, x: float, y: float, delta: float = 50.0) -> np.ndarray:
     """Linearisation of ``(dx, dy, h)`` in a projected CRS at ``(x, y)`` -> ECEF (4x4)."""
-    from pyproj import Transformer
-
-    to_ll = Transformer.from_crs(crs, "EPSG:4979", always_xy=True)
-    to_ecef = Transformer.from_crs("EPSG:4979", "EPSG:4978", always_xy=True)
+    to_ll, to_ecef = _transformers(crs.to_wkt())
     xs = np.array([x, x + delta, x - delta, x, x])
     ys = np.array([y, y, y, y + delta, y - delta])
     lon, lat = to_ll.transform(xs, ys)
@@ -803,7 +812,7 @@ def _tile_records(tiles) -> list[tuple[str, tuple[float, float, float, float]]]:
 
 
 def _box(cx, cy, cz, hx, hy, hz) -> list[float]:
-    return [cx, cy, cz, hx, 0.0, 0.0, 0.0, hy, 0.0, 0.0, 0.0, hz]
+    return [float(v) for v in (cx, cy, cz, hx, 0.0, 0.0, 0.0, hy, 0.0, 0.0, 0.0, hz)]
 
 
 def region_tileset(
@@ -1014,3 +1023,33 @@ def row_instances_for_fields(fields, *, vitality: GeoRaster | None = None, bound
     data["stage"] = np.zeros(len(x), dtype=np.int64)  # 0: from vitality
     data["scale"] = np.ones(len(x))
     return gpd.GeoDataFrame(data, geometry=gpd.points_from_xy(x, y), crs=fields.crs)
+
+
+def combine_tilesets(tilesets: dict) -> dict:
+    """One tileset.json for several regions: each region's root becomes a child of a root in ECEF.
+
+    A single region is returned unchanged.  The combined root's box is the ECEF
+    axis-aligned box of the regions' root boxes (after their transforms).
+    """
+    if not tilesets:
+        raise InputError("tilesets", "nothing to combine")
+    if len(tilesets) == 1:
+        return next(iter(tilesets.values()))
+    kids, los, his, ges = [], [], [], []
+    for name in sorted(tilesets):
+        r = dict(tilesets[name]["root"])
+        m = np.array(r["transform"]).reshape(4, 4).T
+        b = r["boundingVolume"]["box"]
+        c, ax = np.array(b[:3]), np.array(b[3:]).reshape(3, 3)
+        corners = np.array([c + sx * ax[0] + sy * ax[1] + sz * ax[2] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
+        pc = (m @ np.column_stack([corners, np.ones(8)]).T).T[:, :3]
+        los.append(pc.min(0))
+        his.append(pc.max(0))
+        ges.append(float(tilesets[name]["geometricError"]))
+        r["extras"] = {"region": name}
+        kids.append(r)
+    lo, hi = np.min(los, axis=0), np.max(his, axis=0)
+    ctr, hlf = (lo + hi) / 2, (hi - lo) / 2 + 1e-3
+    root = {"boundingVolume": {"box": _box(*ctr, *hlf)}, "geometricError": max(ges), "refine": "ADD", "children": kids}
+    return {"asset": {"version": "1.1", "generator": f"farm-scene {__version__}"}, "geometricError": 2 * max(ges),
+            "root": root, "extras": {"farm_scene": {"regions": sorted(tilesets)}}}

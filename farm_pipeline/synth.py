@@ -40,6 +40,7 @@ for the same arguments.
 from __future__ import annotations
 
 import math
+import numbers
 import os
 import re
 import tempfile
@@ -57,10 +58,11 @@ import yaml
 from affine import Affine
 from rasterio.crs import CRS
 from shapely import affinity
-from shapely.geometry import LineString, MultiPolygon, Point, Polygon, box
+from shapely.geometry import LineString, Point, Polygon, box
 from shapely.ops import unary_union
 
 from .errors import ConfigError, InputError
+from .geo import GeoRaster
 from .seeding import rng
 
 __all__ = [
@@ -185,6 +187,17 @@ class SynthScene:
     @property
     def shape(self) -> tuple[int, int]:
         return self.class_map.shape
+
+    def image_raster(self) -> GeoRaster:
+        """The image as a :class:`~farm_pipeline.geo.GeoRaster` (bands red, green, blue, nir)."""
+        data = np.concatenate([np.moveaxis(self.rgb, -1, 0), self.nir[None]], axis=0)
+        return GeoRaster(data=data, transform=self.transform, crs=self.crs, nodata=None,
+                         band_names=("red", "green", "blue", "nir"), valid=np.ones(self.shape, bool))
+
+    def dem_raster(self) -> GeoRaster:
+        """The DEM as a one-band float32 :class:`~farm_pipeline.geo.GeoRaster` (metres)."""
+        return GeoRaster(data=self.dem[None], transform=self.transform, crs=self.crs, nodata=None,
+                         band_names=("elevation",), valid=np.ones(self.shape, bool))
 
     @property
     def local_to_crs(self) -> list[float]:
@@ -545,7 +558,7 @@ def _cluster_trees(r: np.random.Generator, region: Polygon, px: float):
     return [(float(a), float(b), float(c), float(d)) for a, b, c, d in zip(X[ok], Y[ok], rad[ok], hgt[ok])]
 
 
-def _render_canopy(trees: list, H: int, W: int, px: float, seed: int):
+def _render_canopy(trees: list, H: int, W: int, px: float):
     """Crown surface height (m), per-pixel tree index and crown mask (max-composited domes)."""
     ch = np.zeros((H, W), np.float32)
     tid = np.full((H, W), -1, np.int32)
@@ -727,7 +740,8 @@ def _render_field(crop: str, phi: np.ndarray, ang: np.ndarray, vit: np.ndarray, 
         # (a product of two row-frequency terms has energy at 2x the row frequency:
         # only used where that is still below the Nyquist limit)
         light = 1.0 - (0.12 * st["contrast"] * (sin_t * facing) if spx >= 4.4 else 0.0 * sin_t)
-        rgb = soil[None, None, :] * mott[..., None] * (1.0 - cov[..., None]) + canopy * leaf * light[..., None] * cov[..., None]
+        c3 = cov[..., None]
+        rgb = soil[None, None, :] * mott[..., None] * (1.0 - c3) + canopy * leaf * light[..., None] * c3
         n0, n1 = st["nir"]
         nir = (n0 + (n1 - n0) * vit) * cov + 80.0 * mott * (1.0 - cov)
         if crop == "wheat":  # tramlines: paired wheel tracks every 18-24 m
@@ -762,15 +776,14 @@ def _render_field(crop: str, phi: np.ndarray, ang: np.ndarray, vit: np.ndarray, 
 
 
 def _validate(seed, size_m, pixel_size, crs, origin):
-    try:
-        seed = int(seed)
-    except (TypeError, ValueError):
-        raise ConfigError("seed", f"must be an integer, got {seed!r}") from None
+    if isinstance(seed, bool) or not isinstance(seed, numbers.Integral):
+        raise ConfigError("seed", f"must be an integer, got {seed!r}")
+    seed = int(seed)
     if seed < 0:
         raise ConfigError("seed", f"must be >= 0, got {seed}")
-    if not (isinstance(size_m, (int, float)) and math.isfinite(size_m)) or size_m < 128.0:
+    if not (isinstance(size_m, numbers.Real) and math.isfinite(size_m)) or size_m < 128.0:
         raise ConfigError("size_m", f"must be a number >= 128 m (room for roads and fields), got {size_m!r}")
-    if not (isinstance(pixel_size, (int, float)) and math.isfinite(pixel_size)) or not (0.1 <= pixel_size <= 2.0):
+    if not (isinstance(pixel_size, numbers.Real) and math.isfinite(pixel_size)) or not (0.1 <= pixel_size <= 2.0):
         raise ConfigError("pixel_size", f"must be between 0.1 and 2.0 m (rows must be resolvable), got {pixel_size!r}")
     n = int(round(size_m / pixel_size))
     if n > 8192:
@@ -921,7 +934,6 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
 
     # ---------------------------------------------------------------- tree lines
     rt = rng(seed, "synth", "tree_lines")
-    line_trees: list[tuple] = []
     tree_line_runs: list[list[tuple]] = []
     lined = set(int(v) for v in rt.choice(len(roads), size=2, replace=False))
     for ri, rd in enumerate(roads):
@@ -985,7 +997,8 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
                 g = unary_union([g, LineString([(t[0], t[1]) for t in pc]).buffer(w, cap_style="round")])
             linear_parts.append(g)
     line_trees = kept
-    linear_regions = _polys(unary_union(linear_parts).difference(road_core)) if linear_parts else []
+    linear_regions = _polys(unary_union(linear_parts).difference(unary_union([road_core, wood_union])))\
+        if linear_parts else []
     linear_regions = [g.simplify(0.1) for g in linear_regions if g.area > 1.0]
 
     # fields lose the strips under tree-line crowns
@@ -1066,16 +1079,18 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
         crop = CROPS[crops_cycle[i % len(CROPS)]] if i < len(CROPS) else CROPS[int(r.integers(len(CROPS)))]
         if i >= len(CROPS) and r.random() < 0.35:  # more living crops than bare land
             crop = ("soybean", "corn", "wheat")[int(r.integers(3))]
-        # irregular = clearly non-convex or many-sided (after simplification)
+        # irregular = the parcel (before tree-line bites) is clearly non-convex or has
+        # curved / many sides; farmers follow such boundaries with their rows
+        pk = parcels[k]
         concave = 1.0 - g.area / max(g.convex_hull.area, 1e-9)
-        n_sides = len(g.simplify(2.0).exterior.coords) - 1
-        irregular = concave > 0.03 or n_sides > 6
+        n_sides = len(pk.simplify(1.5).exterior.coords) - 1
+        irregular = concave > 0.06 or n_sides > 8
         roll = r.random()
-        if irregular and roll < 0.7:
+        if irregular and roll < 0.4:
             kind = "boundary"
-        elif roll < 0.68:
+        elif roll < 0.74:
             kind = "straight"
-        elif roll < 0.88:
+        elif roll < 0.92:
             kind = "contour"
         else:
             kind = "boundary"
@@ -1149,7 +1164,7 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
 
     # ---------------------------------------------------------------- trees
     all_trees = [t + ("cluster",) for t in cluster_trees] + [t + ("line",) for t in line_trees]
-    ch, tid, canopy = _render_canopy([t[:4] for t in all_trees], H, W, px, seed)
+    ch, tid, canopy = _render_canopy([t[:4] for t in all_trees], H, W, px)
     rtc = rng(seed, "synth", "tree_colour")
     shadow = _cast_shadow(ch, px)
     if all_trees:
@@ -1176,9 +1191,8 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
     nir_u8 = np.clip(np.rint(nir), 0, 255).astype(np.uint8)
 
     # ---------------------------------------------------------------- vector truth
-    crs_str = crs_obj
     fields = gpd.GeoDataFrame(records, columns=["field_id", "crop", "row_kind", "row_angle", "row_spacing_m",
-                                                "geometry"], geometry="geometry", crs=crs_str)
+                                                "geometry"], geometry="geometry", crs=crs_obj)
     fields = fields.astype({"field_id": "int32", "row_angle": "float64", "row_spacing_m": "float64"})
     tx, ty = ox, oy
     trec = []
@@ -1186,12 +1200,12 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
         trec.append(dict(tree_id=j + 1, crown_radius_m=float(rad), height_m=float(hgt), kind=kind,
                          geometry=Point(tx + x, ty - y)))
     trees = gpd.GeoDataFrame(trec, columns=["tree_id", "crown_radius_m", "height_m", "kind", "geometry"],
-                             geometry="geometry", crs=crs_str)
+                             geometry="geometry", crs=crs_obj)
     trees = trees.astype({"tree_id": "int32"})
     tree_regions = gpd.GeoDataFrame(
         [dict(region_id=j + 1, kind=kd, geometry=affinity.affine_transform(g, local_to_crs))
          for j, (g, kd) in enumerate(tree_regions_local)],
-        columns=["region_id", "kind", "geometry"], geometry="geometry", crs=crs_str).astype({"region_id": "int32"})
+        columns=["region_id", "kind", "geometry"], geometry="geometry", crs=crs_obj).astype({"region_id": "int32"})
     road_rec = []
     for rd in roads:
         ln = rd["line"].intersection(scene_box)
@@ -1200,10 +1214,10 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
         road_rec.append(dict(road_id=rd["road_id"], width_m=rd["width_m"], surface=rd["surface"],
                              kind=rd["kind"], geometry=affinity.affine_transform(ln, local_to_crs)))
     roads_gdf = gpd.GeoDataFrame(road_rec, columns=["road_id", "width_m", "surface", "kind", "geometry"],
-                                 geometry="geometry", crs=crs_str).astype({"road_id": "int32"})
+                                 geometry="geometry", crs=crs_obj).astype({"road_id": "int32"})
     junctions_gdf = gpd.GeoDataFrame(
         [dict(kind=kd, geometry=affinity.affine_transform(p, local_to_crs)) for kd, p in junctions],
-        columns=["kind", "geometry"], geometry="geometry", crs=crs_str)
+        columns=["kind", "geometry"], geometry="geometry", crs=crs_obj)
 
     return SynthScene(
         rgb=rgb_u8, nir=nir_u8, dem=dem, transform=Affine(px, 0.0, ox, 0.0, -px, oy), crs=crs_obj,
@@ -1313,7 +1327,7 @@ def write_synthetic_region(out_dir, name: str, seed: int, size_m: float, pixel_s
         raise ConfigError("name", "must be lowercase letters, digits, '-' or single '_' (the region name rule "
                                   f"of farm_pipeline.config), got {name!r}")
     for key, v in (("tile_size_m", tile_size_m), ("halo_m", halo_m)):
-        if not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0 or (key == "tile_size_m" and v <= 0):
+        if not isinstance(v, numbers.Real) or not math.isfinite(v) or v < 0 or (key == "tile_size_m" and v <= 0):
             raise ConfigError(key, f"must be a positive number, got {v!r}")
     if image_compress not in ("deflate", "jpeg"):
         raise ConfigError("image_compress", f"must be 'deflate' or 'jpeg', got {image_compress!r}")

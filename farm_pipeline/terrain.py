@@ -33,8 +33,8 @@ Examples
 >>> mesh = terrain_mesh(dem, bounds=(0, 0, 64, 64), grid_step_m=1.0, max_error_m=0.05)
 >>> len(mesh.triangles) < 64 * 64 * 2      # a plane simplifies to a few triangles
 True
->>> round(float(terrain_height(mesh, 10.25, 3.0)[0]), 6)
-1.0
+>>> round(float(terrain_height(mesh, [10.25], [3.0])[0]), 6)   # 0.1 per pixel column
+1.075
 """
 
 from __future__ import annotations
@@ -50,13 +50,18 @@ from .errors import ConfigError, InputError
 from .geo import GeoRaster
 
 __all__ = [
+    "TERRAIN_VERSION",
     "TerrainMesh",
     "terrain_mesh",
     "terrain_height",
     "sample_dem",
     "lattice_coordinates",
     "border_vertices",
+    "lattice_cells",
 ]
+
+#: bumped whenever the meshes change for the same inputs (Dagster code_version)
+TERRAIN_VERSION = "1"
 
 #: fractional DEM pixel positions are snapped to multiples of 1 / _SNAP
 _SNAP = 4096.0
@@ -114,6 +119,46 @@ class TerrainMesh:
             np.add.at(n, t[:, k], fn)
         n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)
         return n
+
+    def to_bytes(self) -> bytes:
+        """Exact, deterministic serialisation (uncompressed ``.npz``) for the artifact store."""
+        import io
+        import json
+
+        buf = io.BytesIO()
+        meta = {"bounds": list(self.bounds), "crs": None if self.crs is None else str(
+            self.crs.to_wkt() if hasattr(self.crs, "to_wkt") else self.crs),
+            "tolerance": self.tolerance, "max_error": self.max_error, "version": TERRAIN_VERSION}
+        np.savez(buf, vertices=self.vertices, triangles=self.triangles, lattice_ij=self.lattice_ij,
+                 surface=self.surface, cell_main_diagonal=self.cell_main_diagonal,
+                 meta=np.frombuffer(json.dumps(meta, sort_keys=True).encode(), dtype=np.uint8))
+        return buf.getvalue()
+
+    @classmethod
+    def from_bytes(cls, data: bytes) -> "TerrainMesh":
+        """Inverse of :meth:`to_bytes`."""
+        import io
+        import json
+
+        try:
+            z = np.load(io.BytesIO(bytes(data)), allow_pickle=False)
+            meta = json.loads(z["meta"].tobytes().decode())
+            return cls(z["vertices"], z["triangles"], z["lattice_ij"], z["surface"], z["cell_main_diagonal"],
+                       tuple(meta["bounds"]), meta["crs"], float(meta["tolerance"]), float(meta["max_error"]))
+        except (OSError, KeyError, ValueError) as e:
+            raise InputError("terrain_mesh", f"not a serialised TerrainMesh ({e})") from None
+
+    def hillshade(self, size: int = 256) -> np.ndarray:
+        """A small shaded-relief RGB preview ``(size, size, 3)`` of the mesh surface."""
+        import cv2
+
+        z = cv2.resize(self.surface.astype(np.float32), (size, size), interpolation=cv2.INTER_AREA)
+        x0, y0, x1, y1 = self.bounds
+        gy, gx = np.gradient(z, (y1 - y0) / size, (x1 - x0) / size)
+        shade = np.clip(0.6 + 0.4 * (-gx * 0.5 + gy * 0.5) / np.sqrt(1 + gx ** 2 + gy ** 2), 0, 1)
+        zn = (z - z.min()) / max(float(np.ptp(z)), 1e-6)
+        rgb = np.stack([0.45 + 0.4 * zn, 0.55 + 0.25 * zn, 0.35 + 0.2 * zn], -1) * shade[..., None]
+        return np.clip(rgb * 255, 0, 255).astype(np.uint8)
 
     def to_open3d(self, origin: tuple[float, float, float] = (0.0, 0.0, 0.0)):
         """The mesh as an ``open3d.geometry.TriangleMesh`` (vertices minus ``origin``)."""
@@ -323,6 +368,17 @@ def _rasterise_surface(tris: np.ndarray, h: np.ndarray, n: int) -> np.ndarray:
 # ----------------------------------------------------------------------------- public API
 
 
+def lattice_cells(side_m: float, grid_step_m: float) -> int:
+    """Cells per side ``N = 2^k``, the smallest giving a spacing ``<= grid_step_m`` over ``side_m``.
+
+    Pass the region's *nominal* tile size so every tile, including the cropped tiles on the
+    region's edge, has the same ``N`` and neighbours share their border vertices.
+    """
+    if not (side_m > 0 and grid_step_m > 0):
+        raise ConfigError("grid_step_m", f"side and step must be > 0, got {side_m}, {grid_step_m}")
+    return 1 << max(1, int(math.ceil(math.log2(side_m / grid_step_m - 1e-9))))
+
+
 def terrain_mesh(
     dem: GeoRaster,
     bounds: tuple[float, float, float, float] | None = None,
@@ -375,7 +431,7 @@ def terrain_mesh(
         step = float(grid_step_m) if grid_step_m is not None else dem.pixel_size
         if not step > 0:
             raise ConfigError("grid_step_m", f"must be > 0, got {grid_step_m}")
-        cells = 1 << max(1, int(math.ceil(math.log2(max(x1 - x0, y1 - y0) / step - 1e-9))))
+        cells = lattice_cells(max(x1 - x0, y1 - y0), step)
     cells = int(cells)
     if cells < 2 or cells & (cells - 1) or cells > 4096:
         raise ConfigError("cells", f"must be a power of two in [2, 4096], got {cells}")

@@ -34,7 +34,7 @@ True
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from typing import Mapping, Sequence
 
 import cv2
@@ -886,3 +886,22 @@ def place_trees(rgb: np.ndarray, tree_region_ids: np.ndarray, region_kinds: Mapp
     pts = gpd.GeoDataFrame(df, geometry=_shp_points(df["x"].to_numpy(), df["y"].to_numpy()), crs=crs)
     info["trees"] = int(len(pts))
     return TreePlacement(pts, clusters, info)
+
+
+#: bump when the placement algorithm changes (Dagster code_version of tree_points)
+TREES_VERSION = "1"
+__all__ += ["TREES_VERSION", "preview_trees"]
+
+
+def preview_trees(rgb: np.ndarray, points: gpd.GeoDataFrame, transform) -> np.ndarray:
+    """The image with each tree's crown drawn as a circle (red: cluster rule, yellow: line rule)."""
+    out = np.ascontiguousarray(np.asarray(rgb)[..., :3].copy())
+    if len(points) == 0:
+        return out
+    inv = ~transform
+    px = abs(transform.a)
+    for x, y, r, src in zip(points["x"], points["y"], points["crown_radius"], points["source"]):
+        c, rw = inv * (x, y)
+        cv2.circle(out, (int(c), int(rw)), max(1, int(round(r / px))),
+                   (255, 40, 40) if src == "cluster" else (255, 230, 0), max(1, int(round(0.3 / px))))
+    return out

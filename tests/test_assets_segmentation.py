@@ -61,7 +61,8 @@ def test_materialize_segmentation_assets(synth_region, tmp_path):
         truth = src.read(1, window=win.round_offsets().round_lengths())
     truth = truth[: cls.shape[0], : cls.shape[1]]
     f_t, f_p = truth == synth.CLASS_FIELD, cls == 1
-    assert (f_t & f_p).sum() / max((f_t | f_p).sum(), 1) > 0.6
+    iou = (f_t & f_p).sum() / max((f_t | f_p).sum(), 1)
+    assert iou > max(0.7, f_t.mean())  # better than calling everything field
 
     fields = read_geoparquet(tmp_path / "art" / "field_polygons" / f"{key}.parquet")
     trees = read_geoparquet(tmp_path / "art" / "tree_regions" / f"{key}.parquet")
@@ -88,5 +89,9 @@ def test_missing_sam_checkpoint_fails_with_clear_message(synth_region, tmp_path)
     )
     assert not res.success
     failures = [e for e in res.all_events if e.is_step_failure]
-    msg = failures[0].step_failure_data.error.message
+    err = failures[0].step_failure_data.error
+    msg = ""
+    while err is not None:
+        msg += err.message
+        err = err.cause
     assert "nope.pth" in msg and "does not exist" in msg

@@ -43,31 +43,43 @@ def region(tmp_path_factory):
 @pytest.fixture
 def dask_cluster(tmp_path):
     distributed = pytest.importorskip("distributed")
-    cluster = distributed.LocalCluster(n_workers=2, processes=True, threads_per_worker=1, host="127.0.0.1",
-                                       dashboard_address=None, local_directory=str(tmp_path / "dask"),
-                                       silence_logs=40, memory_limit="3GiB")
+    import dask
+
+    # dask's nanny sets OMP/MKL/OPENBLAS_NUM_THREADS=1 in its workers by default; several stages'
+    # floating-point results depend on the BLAS/OpenMP thread count, so the workers get the
+    # test process's environment unchanged: the comparison is then about processes, not threads
+    with dask.config.set({"distributed.nanny.pre-spawn-environ": {}}):
+        cluster = distributed.LocalCluster(n_workers=2, processes=True, threads_per_worker=1, host="127.0.0.1",
+                                           dashboard_address=None, local_directory=str(tmp_path / "dask"),
+                                           silence_logs=40, memory_limit="3GiB")
     try:
         yield cluster
     finally:
+        import psutil
+
         pids = [w.process.pid for w in cluster.workers.values() if getattr(w, "process", None) and w.process.pid]
         cluster.close(timeout=20)
-        for pid in pids:  # never leave a worker behind
+        for pid in pids:  # never leave a worker behind (only our own children, by pid)
             try:
-                os.kill(pid, 9)
-            except ProcessLookupError:
+                p = psutil.Process(pid)
+                if p.ppid() == os.getpid() and p.is_running():
+                    p.kill()
+            except psutil.NoSuchProcess:
                 pass
+
+
+def _step_starts(instance, run_id) -> dict[str, int]:
+    """step key -> pid of the process that started the step."""
+    return {e.dagster_event.step_key: e.dagster_event.pid
+            for e in instance.all_logs(run_id, of_type=DagsterEventType.STEP_START)}
 
 
 def test_dask_run_matches_local_run_byte_for_byte(region, tmp_path, dask_cluster):
     from resources import RegionCatalog
 
     keys = RegionCatalog(region_configs=[str(region)]).tile_keys()
-    run_keys = [keys[0], keys[-1]]  # two tiles: a corner with and one without a left halo
-    assert len(set(run_keys)) == 2
-    workers = dask_cluster.scheduler_info["workers"]
-    assert len(workers) == 2
-    t0 = time.perf_counter()
-
+    key = keys[-1]  # an inner corner tile: halo on two sides, clipped on two
+    assert len(dask_cluster.scheduler_info["workers"]) == 2
     (tmp_path / "home").mkdir()
     with instance_for_test(temp_dir=str(tmp_path / "home")) as instance:
         instance.add_dynamic_partitions("tiles", keys)
@@ -75,39 +87,37 @@ def test_dask_run_matches_local_run_byte_for_byte(region, tmp_path, dask_cluster
         cfg = {"resources": _resources_config(region, dist_root),
                "execution": {"config": {"cluster": {"existing": {"address": dask_cluster.scheduler_address}}}},
                "loggers": {"console": {"config": {"log_level": "WARNING"}}}}
-        step_pids: dict[str, int] = {}
-        for key in run_keys:
-            with execute_job(reconstructable(dask_tile_job), instance=instance, run_config=cfg,
-                             tags={"dagster/partition": key}) as res:
-                assert res.success, [e.message for e in res.all_events if e.is_failure]
-                starts = instance.all_logs(res.run_id, of_type=DagsterEventType.STEP_START)
-                for e in starts:
-                    step_pids[f"{key}:{e.dagster_event.step_key}"] = e.dagster_event.pid
+        t0 = time.perf_counter()
+        with execute_job(reconstructable(dask_tile_job), instance=instance, run_config=cfg,
+                         tags={"dagster/partition": key}) as res:
+            assert res.success, [e.message for e in res.all_events if e.is_failure]
+            dist_steps = _step_starts(instance, res.run_id)
         t_dist = time.perf_counter() - t0
 
         # the same job, in process, on its own artifact root
         from assets.definitions import defs
 
-        local_job = defs.resolve_job_def("farm_tile_job")
-        for key in run_keys:
-            r = local_job.execute_in_process(partition_key=key, instance=instance,
-                                             run_config={"resources": _resources_config(region, local_root)})
-            assert r.success
+        t0 = time.perf_counter()
+        local = defs.resolve_job_def("farm_tile_job").execute_in_process(
+            partition_key=key, instance=instance, run_config={"resources": _resources_config(region, local_root)})
+        assert local.success
+        t_local = time.perf_counter() - t0
+        local_steps = _step_starts(instance, local.run_id)
 
-    n_steps = len(step_pids)
-    from assets.definitions import TILE_ASSET_KEYS
-
-    assert n_steps >= 2 * len(TILE_ASSET_KEYS) >= 4
-    pids = set(step_pids.values())
-    print(f"\n{n_steps} steps on worker pids {sorted(pids)}; distributed run {t_dist:.1f} s")
+    pids = set(dist_steps.values())
+    print(f"\n{len(dist_steps)} steps on worker pids {sorted(pids)}; dask run {t_dist:.1f} s, "
+          f"in-process run {t_local:.1f} s")
+    # every step of the tile ran, on the workers, in two different processes
+    assert set(dist_steps) == set(local_steps) and len(dist_steps) >= 2
+    assert set(local_steps.values()) == {os.getpid()}
     assert os.getpid() not in pids
-    assert len(pids) >= 2, f"all steps ran in one process: {step_pids}"
-    worker_pids = {w.process.pid for w in dask_cluster.workers.values()}
-    assert pids <= worker_pids
+    assert len(pids) >= 2, f"all steps ran in one process: {dist_steps}"
+    assert pids <= {w.process.pid for w in dask_cluster.workers.values()}
 
-    dist, local = _digest_tree(dist_root), _digest_tree(local_root)
-    # one artifact per asset and tile, the same names, the same bytes
-    assert len(dist) >= 2 * len(TILE_ASSET_KEYS)
-    assert sorted(dist) == sorted(local)
-    differing = [k for k in dist if dist[k] != local[k]]
+    # one artifact per asset output, the same names, the same bytes
+    dist, local_files = _digest_tree(dist_root), _digest_tree(local_root)
+    assert len(dist) >= len(dist_steps)
+    assert all(k.endswith(key + k[k.rindex("."):]) for k in dist)
+    assert sorted(dist) == sorted(local_files)
+    differing = [k for k in dist if dist[k] != local_files[k]]
     assert not differing, f"distributed artifacts differ from the local run: {differing}"

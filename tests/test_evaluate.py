@@ -368,3 +368,20 @@ def test_summarise_metrics():
                               "c": {"psnr": float("inf")}})
     assert s["tiles"] == 3 and s["psnr"]["mean"] == 15.0 and s["psnr"]["count"] == 2
     assert s["ms_ssim"]["count"] == 1 and s["lpips"]["count"] == 0
+
+
+def test_boundary_layout_ablation_runs_the_field_plm_without_orientation_signal():
+    from farm_pipeline.fields.templates import load_crop_table
+
+    table = load_crop_table()
+    ids = np.zeros((100, 140), np.int32)
+    ids[10:50, 10:130] = 1  # long side along +col
+    rgb = _stripes(100, 140, 90.0)  # image rows across the long side
+    sw = ev.PLMSwitches(crop_layout=False, layout_orientation="boundary")
+    assert ev.field_angles_for_ablation(ids, sw) is None
+    lay = ev.layout_without_image_rows(ids, 0.5, {1: "corn"}, table, None, rgb=rgb)
+    assert (lay.summary["orientation_source"] == "boundary_fallback").all()
+    dense = [s for f, k, s in lay.strands if k == "dense"]
+    d = np.concatenate([np.diff(s, axis=0) for s in dense])
+    ang = np.degrees(np.arctan2(np.abs(d[:, 1]), np.abs(d[:, 0])))
+    assert np.median(ang) < 5.0  # along the boundary, not the image's 90 degrees

@@ -75,8 +75,11 @@ def test_curved_field_strands_follow_circles():
     S = trace_strands(angle, conf, mask, StrandParams(seed_spacing_px=14))
     assert len(S) >= 5
     for s in S:
-        rad = np.hypot(s[:, 0] - 80, s[:, 1] - 260)
-        assert rad.std() < 1.5  # stays on its circle
+        inner = (s[:, 0] > 12) & (s[:, 0] < W - 12) & (s[:, 1] > 12) & (s[:, 1] < H - 12)
+        if inner.sum() < 10:
+            continue  # strands running along the mask edge bend with it
+        rad = np.hypot(s[inner, 0] - 80, s[inner, 1] - 260)
+        assert rad.std() < 1.0  # stays on its circle
 
 
 def test_curvature_stop_at_a_kink():

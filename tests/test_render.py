@@ -103,3 +103,18 @@ def test_crops_render_with_their_own_colours():
     outer = img[:10, :].reshape(-1, 3)
     assert np.abs(outer - np.array(GRASS)).max() <= 3
     assert np.abs(inner - np.array(GRASS)).sum(axis=1).mean() > 20  # the field looks different from grass
+
+
+def test_impostors_match_the_geometry_render_statistically():
+    from farm_pipeline.render import render_topdown
+
+    g = np.random.default_rng(1)
+    xs, ys = np.meshgrid(np.arange(X0 + 8, X0 + 56, 0.3), np.arange(Y0 + 8, Y0 + 56, 0.76))
+    crops = gpd.GeoDataFrame({"crop": "corn", "vitality": 0.7, "yaw": np.pi / 2 + g.normal(0, 0.3, xs.size)},
+                             geometry=gpd.points_from_xy(xs.ravel(), ys.ravel()), crs=CRS)
+    ts, b = _flat_scene(crops=crops)
+    geo = render_topdown(ts, b, (128, 128), impostors=False).astype(float)[24:104, 24:104]
+    imp = render_topdown(ts, b, (128, 128), impostors=True).astype(float)[24:104, 24:104]
+    assert np.abs(geo.mean(axis=(0, 1)) - imp.mean(axis=(0, 1))).max() < 4.0
+    # and the crop cover differs clearly from bare grass in both
+    assert np.abs(geo.mean(axis=(0, 1)) - np.array(GRASS)).max() > 15

@@ -86,7 +86,7 @@ def tile():
 
 def _in(b, gdf):
     x, y = shapely.get_x(gdf.geometry.values), shapely.get_y(gdf.geometry.values)
-    return (x >= b[0]) & (x < b[2]) & (y >= b[1]) & (y < b[3])
+    return (x >= b[0]) & (x < b[2]) & (y > b[1]) & (y <= b[3])
 
 
 def test_instance_counts_match_inputs_in_the_core(tile):
@@ -386,3 +386,84 @@ def test_fields_stage_table_format_is_accepted(tile):
             assert s[1] * get_model(mid).nominal_height == pytest.approx(want, rel=1e-5)
         else:
             assert s[1] == pytest.approx(1.0)
+
+
+@pytest.mark.slow
+def test_scene_assets_materialize_for_two_neighbouring_tiles(tmp_path):
+    """terrain_mesh -> tile_scene -> topdown_render per tile, then region_tileset (Dagster materialize)."""
+    from dagster import DagsterInstance, SourceAsset, materialize
+
+    from assets import scene as scene_assets
+    from assets.partitions import tiles_partitions
+    from assets.ingest import elevation_tile, imagery_tile
+    from assets.partitions import TILES
+    from farm_pipeline.raster_io import read_geotiff, write_geoparquet, write_geotiff
+    from farm_pipeline.synth import write_synthetic_region
+    from farm_pipeline.terrain import TerrainMesh, border_vertices
+    from resources import FarmArtifactIOManager, RegionCatalog
+
+    sc = write_synthetic_region(tmp_path / "reg", name="scn", seed=5, size_m=256, pixel_size=1.0, tile_size_m=128,
+                                halo_m=16)
+    catalog = RegionCatalog(region_configs=[str(tmp_path / "reg" / "region.yaml")])
+    keys = catalog.tile_keys()[:2]  # c000_r000 and its eastern neighbour c001_r000
+    art = tmp_path / "art"
+    instance = DagsterInstance.ephemeral()
+    instance.add_dynamic_partitions(TILES, catalog.tile_keys())
+    io = FarmArtifactIOManager(root=str(art))
+    for key in keys:
+        _, tile = catalog.tile(key)
+        # upstream stages other engineers own: stand-ins written where their assets would be
+        if "grass_layer" in scene_assets.AVAILABLE_INPUTS:
+            g = GeoRaster(np.stack([np.full((144, 144), v, np.uint8) for v in (90, 130, 60)]), tile.halo_transform, CRS)
+            write_geotiff(g, (art / "grass_layer").mkdir(parents=True, exist_ok=True) or art / "grass_layer" / f"{key}.tif")
+        if "tree_points" in scene_assets.AVAILABLE_INPUTS:
+            t = sc.trees.rename(columns={"crown_radius_m": "crown_radius", "height_m": "height"})
+            write_geoparquet(t[tile.core_contains(t.geometry.x, t.geometry.y)],
+                             (art / "tree_points").mkdir(parents=True, exist_ok=True) or art / "tree_points" / f"{key}.parquet")
+        if "road_edges" in scene_assets.AVAILABLE_INPUTS:
+            write_geoparquet(sc.roads, (art / "road_edges").mkdir(parents=True, exist_ok=True) or art / "road_edges" / f"{key}.parquet")
+        if "crop_instances" in scene_assets.AVAILABLE_INPUTS:
+            ci = row_instances_for_fields(sc.fields, bounds=tile.core_bounds)
+            write_geoparquet(ci, (art / "crop_instances").mkdir(parents=True, exist_ok=True) or art / "crop_instances" / f"{key}.parquet")
+        sources = [SourceAsset(k, partitions_def=tiles_partitions) for k in scene_assets.AVAILABLE_INPUTS]
+        res = materialize([imagery_tile, elevation_tile, scene_assets.terrain_mesh, scene_assets.tile_scene,
+                           scene_assets.topdown_render, *sources], partition_key=key, instance=instance,
+                          resources={"regions": catalog, "io_manager": io})
+        assert res.success
+        md = res.asset_materializations_for_node("tile_scene")[0].metadata
+        assert md["origin"].value == [tile.core_bounds[0], tile.core_bounds[1], 0.0]
+        assert "data:image/png;base64" in md["preview"].value
+        glb = (art / "tile_scene" / f"{key}.glb").read_bytes()
+        assert glb[:4] == b"glTF"
+        if "tree_points" in scene_assets.AVAILABLE_INPUTS:
+            assert sum(v for k, v in glb_instance_counts(glb).items() if k.startswith("tree_")) > 0
+        r = read_geotiff(art / "topdown_render" / f"{key}.tif")
+        img = read_geotiff(art / "imagery_tile" / f"{key}.tif")
+        assert r.data.shape[1:] == img.data.shape[1:] and r.transform == img.transform
+    m0 = TerrainMesh.from_bytes((art / "terrain_mesh" / f"{keys[0]}.bin").read_bytes())
+    m1 = TerrainMesh.from_bytes((art / "terrain_mesh" / f"{keys[1]}.bin").read_bytes())
+    assert np.array_equal(border_vertices(m0, "east"), border_vertices(m1, "west"))
+    res = materialize([scene_assets.region_tileset], instance=instance, resources={"regions": catalog, "io_manager": io})
+    assert res.success
+    ts = json.loads((art / "region_tileset" / "region_tileset.json").read_text())
+    uris = [n["content"]["uri"] for n, _, _ in _walk(ts["root"], np.eye(4)) if "content" in n]
+    assert len(uris) == 4
+    base = art / "region_tileset"
+    assert sum((base / u).resolve().exists() for u in uris) == 2  # the two materialised tiles resolve
+
+
+def test_combined_tileset_of_two_regions_contains_both(tmp_path):
+    from farm_pipeline.scene import combine_tilesets
+
+    a = region_tileset([("a__c000_r000", (X0, Y0, X0 + 64, Y0 + 64))], CRS, height_range=(0, 100))
+    b = region_tileset([("b__c000_r000", (X0 + 5000, Y0, X0 + 5064, Y0 + 64))], CRS, height_range=(0, 100))
+    c = combine_tilesets({"a": a, "b": b})
+    json.dumps(c)  # plain JSON types only
+    assert [k["extras"]["region"] for k in c["root"]["children"]] == ["a", "b"]
+    assert "transform" not in c["root"]  # ECEF root; the regions keep their ENU transforms
+    for k in c["root"]["children"]:
+        m = np.array(k["transform"]).reshape(4, 4).T
+        bx = k["boundingVolume"]["box"]
+        ctr = m @ np.array([*bx[:3], 1.0])
+        assert _box_contains(c["root"]["boundingVolume"]["box"], ctr[:3], ctr[:3])
+    assert combine_tilesets({"a": a}) is a

@@ -116,6 +116,16 @@ def test_scene_arrays_and_tables(scene):
     assert sorted(scene.roads.kind) == ["curved", "straight", "straight", "straight"]
 
 
+def test_georaster_views(scene):
+    img = scene.image_raster()
+    assert img.band_names == ("red", "green", "blue", "nir") and img.crs == scene.crs
+    assert np.array_equal(img.rgb(), scene.rgb) and np.array_equal(img.band("nir"), scene.nir)
+    assert img.pixel_size == scene.pixel_size
+    b = img.bounds
+    assert b == (500000.0, 4600000.0 - 256.0, 500256.0, 4600000.0)
+    assert scene.dem_raster().data.shape == (1,) + scene.shape
+
+
 def test_invalid_arguments_raise_config_error():
     with pytest.raises(ConfigError, match="size_m"):
         synth.generate_farm(size_m=50.0)

@@ -160,3 +160,32 @@ def test_open3d_export_and_normals_point_up():
     o3 = m.to_open3d(origin=(X0, Y1 - 128, 0.0))
     assert len(o3.triangles) == len(m.triangles)
     assert np.allclose(np.asarray(o3.vertices)[:, 0].min(), 0.0)
+
+
+def test_serialisation_round_trip_is_exact():
+    from farm_pipeline.terrain import TerrainMesh
+
+    z = _big_dem(seed=4)
+    m = terrain_mesh(_tile_dem(z, 1, 1), _tile_bounds(1, 1), grid_step_m=1.0)
+    data = m.to_bytes()
+    assert data == m.to_bytes()  # deterministic bytes
+    back = TerrainMesh.from_bytes(data)
+    assert np.array_equal(back.vertices, m.vertices) and np.array_equal(back.triangles, m.triangles)
+    assert np.array_equal(back.surface, m.surface) and back.bounds == m.bounds and back.max_error == m.max_error
+    assert m.hillshade(64).shape == (64, 64, 3)
+    with pytest.raises(InputError):
+        TerrainMesh.from_bytes(b"garbage")
+
+
+def test_cropped_edge_tile_matches_its_full_neighbour_with_nominal_cells():
+    from farm_pipeline.terrain import lattice_cells
+
+    z = _big_dem(seed=9)
+    full = _tile_bounds(0, 0)
+    x0, y0, x1, y1 = _tile_bounds(1, 0)
+    cropped = (x0, y0, x0 + 40.0, y1)  # a region-edge tile only 40 m wide
+    n = lattice_cells(128.0, 1.0)
+    a = terrain_mesh(_tile_dem(z, 0, 0), full, cells=n)
+    b = terrain_mesh(_tile_dem(z, 1, 0), cropped, cells=n)
+    assert np.array_equal(border_vertices(a, "east"), border_vertices(b, "west"))
+    assert b.max_error <= b.tolerance

@@ -96,6 +96,7 @@ def test_viewer_draws_a_tile_glb(served, tmp_path):
     assert green.mean() > 0.05  # terrain grass, crops and trees
 
 
+@pytest.mark.slow
 def test_viewer_draws_the_region_tileset(served, tmp_path):
     base, _ = served
     img = _shot(base, "?tileset=data/tileset.json&view=top", tmp_path / "tileset.png")

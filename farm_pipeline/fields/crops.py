@@ -64,7 +64,8 @@ def crop_rows(strands: list[np.ndarray], k: int, row_spacing_px: float, step_px:
 
 def place_plants(strands: list[np.ndarray], field_mask: np.ndarray, crop: CropParams, pixel_size: float,
                  k: int, vitality: np.ndarray | None, rng: np.random.Generator, transform,
-                 field_id: int, dem: np.ndarray | None = None, keep=None) -> pd.DataFrame:
+                 field_id: int, dem: np.ndarray | None = None, keep=None, vitality_offset: float = 0.0,
+                 growth_stage: int | None = None) -> pd.DataFrame:
     """Plant instances of one field along its dense strands.
 
     Parameters
@@ -88,6 +89,10 @@ def place_plants(strands: list[np.ndarray], field_mask: np.ndarray, crop: CropPa
         Terrain height on the same grid (z of each plant); NaN when absent.
     keep : callable, optional
         ``keep(x, y) -> bool array``: e.g. the tile core test; plants outside are dropped.
+    vitality_offset : float
+        User edit: added to every plant's vitality (clipped to [0, 1]) before the stage.
+    growth_stage : int, optional
+        User edit: every plant gets this stage.
 
     Returns
     -------
@@ -141,7 +146,11 @@ def place_plants(strands: list[np.ndarray], field_mask: np.ndarray, crop: CropPa
         v = plant_vitality(vitality, pts[:, 0], pts[:, 1], crop.coverage_radius_m / pixel_size)
     else:
         v = np.full(len(pts), np.nan, np.float32)
+    if vitality_offset:
+        v = np.clip(v + np.float32(vitality_offset), 0.0, 1.0).astype(np.float32)
     stage = stage_of(np.nan_to_num(v, nan=-1.0), crop.stages)
+    if growth_stage is not None:
+        stage = np.full(len(pts), int(growth_stage), np.int16)
     h_stage = np.array([crop.stage_height_m.get(int(s), np.nan) for s in range(int(stage.max(initial=0)) + 1)])
     height = np.where(stage > 0, h_stage[stage] * (0.85 + 0.3 * np.nan_to_num(v)), np.nan)
     scale = np.where(np.isfinite(v), 0.7 + 0.6 * np.nan_to_num(v), 1.0) * rng.uniform(0.9, 1.1, len(pts))

@@ -58,6 +58,11 @@ class DeformParams(BaseModel):
         Maximum direction difference (radians) of a neighbour in N(p).
     max_neighbours : int
         At most this many nearest neighbours per point enter N(p).
+    length_unit_px : float, optional
+        Unit of length of E_R (default: ``point_spacing_px``).  The paper does not state
+        the unit of p; measuring positions in strand-point spacings makes the weights
+        omega1, omega2 act the same at every image resolution (in raw pixels E_R would
+        dwarf E_B at fine resolutions and no strand would bend).
     """
 
     model_config = ConfigDict(extra="forbid")
@@ -66,11 +71,12 @@ class DeformParams(BaseModel):
     omega2: float = Field(50.0, ge=0)
     iterations: int = Field(50, ge=0)
     boundary_range_px: float = Field(20.0, gt=0)
-    lr: float = Field(0.3, gt=0)
+    lr: float = Field(0.5, gt=0)
     point_spacing_px: float = Field(4.0, gt=0)
     neighbour_radius_px: float = Field(24.0, gt=0)
     neighbour_angle: float = Field(math.pi / 6, gt=0, le=math.pi / 2)
     max_neighbours: int = Field(4, ge=0)
+    length_unit_px: float | None = Field(None, gt=0)
 
 
 class BoundaryField:
@@ -176,8 +182,9 @@ def strand_energy(P, Pbar, prev, nxt, interior, beta, tb, pairs, params: DeformP
     if pairs.shape[0]:
         dots = torch.abs((d[pairs[:, 0]] * d[pairs[:, 1]]).sum(1))
         e_n = e_n.index_add(0, pairs[:, 0], 1.0 - dots) * (1.0 - beta)
-    lap = P[prev] - 2 * P + P[nxt]
-    e_r = ((P - Pbar) ** 2).sum(1) + params.omega1 * (lap**2).sum(1) * interior
+    unit = params.length_unit_px or params.point_spacing_px
+    lap = (P[prev] - 2 * P + P[nxt]) / unit
+    e_r = (((P - Pbar) / unit) ** 2).sum(1) + params.omega1 * (lap**2).sum(1) * interior
     return (params.omega2 * (e_b + e_n) + e_r).sum()
 
 

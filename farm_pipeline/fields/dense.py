@@ -78,7 +78,7 @@ class DenseParams(BaseModel):
 
     model_config = ConfigDict(extra="forbid")
 
-    step_px: float = Field(2.0, gt=0)
+    step_px: float = Field(3.0, gt=0)
     reference_radius_px: float = Field(80.0, gt=0)
     sampled_radius_factor: float = Field(2.0, gt=0)
     deviation_stop: float = Field(math.pi / 4, gt=0, le=math.pi / 2)
@@ -267,7 +267,7 @@ def dense_strands(mask: np.ndarray, reference: list[np.ndarray], spacing_px: flo
             raise InputError("fallback_angle", f"shape {fb.shape} does not match mask {m.shape}")
     reference = [np.asarray(s, float) for s in reference if len(s) >= 2]
     sp = float(spacing_px)
-    step = min(p.step_px, 0.5 * sp)
+    step = min(p.step_px, 0.75 * sp)  # <= 2 x conflict radius: the stamped band stays continuous
     rc = p.conflict_factor * sp
     dr, dc = _disk(max(rc, 0.75))
     rvx, rvy, rhas = reference_direction_field((H, W), m, reference, p.reference_radius_px, p.grid_stride)
@@ -291,28 +291,38 @@ def dense_strands(mask: np.ndarray, reference: list[np.ndarray], spacing_px: flo
     next_id = 1
     max_steps = int(4 * (H + W) / step) + 10
 
-    def direction_at(pts: np.ndarray) -> np.ndarray:
-        """Rules 1 and 2 (and fallbacks) at ``pts (K, 2)``: doubled-angle -> angle mod pi."""
-        c = np.clip(np.round(pts[:, 0]).astype(int), 0, W - 1)
-        r = np.clip(np.round(pts[:, 1]).astype(int), 0, H - 1)
-        hr, hs = rhas[r, c], shas[r, c]
-        cx = np.where(hr, rvx[r, c], 0.0) + np.where(hs, svx[r, c], 0.0) * np.where(hr, 0.5, 1.0)
-        cy = np.where(hr, rvy[r, c], 0.0) + np.where(hs, svy[r, c], 0.0) * np.where(hr, 0.5, 1.0)
-        none = ~(hr | hs)
-        ang = 0.5 * np.arctan2(cy, cx)
-        return np.where(none, fb[r, c], ang), none
+    def rebuild_direction():
+        """Rules 1 and 2 (and fallbacks) on the whole field: doubled-angle mean -> angle mod pi."""
+        w_s = np.where(rhas, 0.5, 1.0)
+        cx = np.where(rhas, rvx, 0.0) + np.where(shas, svx, 0.0) * w_s
+        cy = np.where(rhas, rvy, 0.0) + np.where(shas, svy, 0.0) * w_s
+        none = ~(rhas | shas)
+        return np.where(none, fb, 0.5 * np.arctan2(cy, cx)).astype(np.float32), none
+
+    def idx(pts):
+        c = np.floor(pts[:, 0] + 0.5).astype(np.int64)
+        r = np.floor(pts[:, 1] + 0.5).astype(np.int64)
+        return c, r
+
+    def direction_at(pts: np.ndarray):
+        c, r = idx(pts)
+        c = np.minimum(np.maximum(c, 0), W - 1)
+        r = np.minimum(np.maximum(r, 0), H - 1)
+        return dir_img[r, c], none_img[r, c]
 
     def inside(pts):
-        c = np.round(pts[:, 0]).astype(int)
-        r = np.round(pts[:, 1]).astype(int)
+        c, r = idx(pts)
         ok = (c >= 0) & (c < W) & (r >= 0) & (r < H)
-        ok[ok] = m[r[ok], c[ok]]
-        return ok, np.clip(c, 0, W - 1), np.clip(r, 0, H - 1)
+        c = np.minimum(np.maximum(c, 0), W - 1)
+        r = np.minimum(np.maximum(r, 0), H - 1)
+        ok &= m[r, c]
+        return ok, c, r
 
     def conflict_free(c, r):
         # a seed may lie anywhere farther than the conflict distance from sampled strands
         return owner[r, c] == 0
 
+    dir_img, none_img = rebuild_direction()
     for rnd in range(p.max_rounds):
         # ---- step 1: start point -------------------------------------------------------
         if rnd == 0 and reference:
@@ -353,7 +363,7 @@ def dense_strands(mask: np.ndarray, reference: list[np.ndarray], spacing_px: flo
                 if n_loc @ nrm < 0:
                     n_loc = -n_loc
                 nrm = n_loc
-                sub = min(step, sp)
+                sub = min(step, sp - travelled)
                 pt = pt + sub * nrm
                 travelled += sub
                 ok, c, r = inside(pt[None])
@@ -430,8 +440,8 @@ def dense_strands(mask: np.ndarray, reference: list[np.ndarray], spacing_px: flo
             head[go] = h[ok]
             # stamp the conflict disks of the advanced tips
             cg, rg = c[ok], r[ok]
-            rr = np.clip(rg[:, None] + dr[None], 0, H - 1)
-            cc = np.clip(cg[:, None] + dc[None], 0, W - 1)
+            rr = np.minimum(np.maximum(rg[:, None] + dr[None], 0), H - 1)
+            cc = np.minimum(np.maximum(cg[:, None] + dc[None], 0), W - 1)
             free = owner[rr, cc] == 0
             owner[rr[free], cc[free]] = np.repeat(tid[go], free.sum(1))
             hist.append(tip.copy())
@@ -461,5 +471,6 @@ def dense_strands(mask: np.ndarray, reference: list[np.ndarray], spacing_px: flo
         _splat_tangents(acc, new)
         svx, svy, shas = _sampled_field(acc, max(1.0, sp))
         shas &= m
+        dir_img, none_img = rebuild_direction()
     res.strands = sampled
     return res

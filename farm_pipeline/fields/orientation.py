@@ -15,7 +15,8 @@ This module implements that scheme for the striped texture of farmland:
   from ``pixel_size``).  The response is the phase-invariant energy.
 * The image is mean-removed and contrast-normalised *inside the mask only* (normalised
   convolution), so that the field boundary itself (a step edge to a road or a tree line)
-  does not dominate the responses.
+  does not dominate the responses; each energy is divided by the filter's energy inside
+  the mask, so that the mask edge does not make isotropic texture look oriented.
 * Per pixel the orientation of maximum response is estimated without bin quantisation from
   the doubled-angle moment of the squared responses, ``sum_k F_k^2 exp(2 i theta_k)``; its
   relative length (1 for a single sharp peak, 0 for a flat response) is the peakedness
@@ -92,6 +93,15 @@ def gabor_pair(wavelength_px: float, theta: float, aspect: float = 0.5):
     even.setflags(write=False)
     odd.setflags(write=False)
     return even, odd
+
+
+@lru_cache(maxsize=512)
+def _kernel_energy(wavelength_px: float, theta: float) -> np.ndarray:
+    """even^2 + odd^2 of :func:`gabor_pair` (sums to 2): the pair's energy on unit white noise."""
+    e, o = gabor_pair(wavelength_px, theta)
+    k = (e * e + o * o).astype(np.float32)
+    k.setflags(write=False)
+    return k
 
 
 def _masked_blur(img: np.ndarray, m: np.ndarray, sigma: float) -> np.ndarray:
@@ -234,12 +244,21 @@ def orientation_field(
     vy = np.zeros((h, w), np.float32)
     tot = np.zeros((h, w), np.float32)
     img = g
+    wgt = mf
     for lev in range(n_levels):
         if lev > 0:
-            img = cv2.pyrDown(img)
+            # masked pyramid: outside pixels (roads, grass) must not bleed into field edges
+            num = cv2.pyrDown(img * wgt)
+            wgt = cv2.pyrDown(wgt)
+            img = num / np.maximum(wgt, 1e-3)
         lab_l = lab0 if lev == 0 else cv2.resize(lab0, (img.shape[1], img.shape[0]), interpolation=cv2.INTER_NEAREST)
         lam = lam0
         norm = _normalise_groups(img, lab_l, 1.5 * lam, contrast_floor)
+        mk = (lab_l > 0).astype(np.float32)
+        # the kernel energy inside the mask is smooth: compute it at half resolution
+        half = min(mk.shape) >= 64
+        mk_h = cv2.resize(mk, ((mk.shape[1] + 1) // 2, (mk.shape[0] + 1) // 2), interpolation=cv2.INTER_AREA) \
+            if half else mk
         lx = np.zeros(img.shape, np.float32)
         ly = np.zeros(img.shape, np.float32)
         lt = np.zeros(img.shape, np.float32)
@@ -248,6 +267,15 @@ def orientation_field(
             re = cv2.filter2D(norm, cv2.CV_32F, ke, borderType=cv2.BORDER_CONSTANT)
             ro = cv2.filter2D(norm, cv2.CV_32F, ko, borderType=cv2.BORDER_CONSTANT)
             e2 = re * re + ro * ro  # squared quadrature energy F_k^2
+            # normalised convolution: divide by the kernel energy inside the mask, so that a
+            # field edge (texture on one side, nothing on the other) does not look oriented
+            if half:
+                inside = cv2.filter2D(mk_h, cv2.CV_32F, _kernel_energy(lam / 2, float(th)),
+                                      borderType=cv2.BORDER_CONSTANT)
+                inside = cv2.resize(inside, (mk.shape[1], mk.shape[0]), interpolation=cv2.INTER_LINEAR)
+            else:
+                inside = cv2.filter2D(mk, cv2.CV_32F, _kernel_energy(lam, float(th)), borderType=cv2.BORDER_CONSTANT)
+            e2 = e2 * (2.0 / np.maximum(inside, 0.5))
             lx += e2 * np.float32(cos2[k])
             ly += e2 * np.float32(sin2[k])
             lt += e2
@@ -282,6 +310,7 @@ def orientation_field(
         ang, c = new_a, new_c
     # gabor_pair(theta) is tuned to stripes running along theta: `ang` is the row direction.
     row_dir = np.mod(ang, np.pi).astype(np.float32)
+    row_dir[row_dir >= np.float32(np.pi)] = 0.0  # float32 rounding of mod can give pi
     angle[r0:r1, c0:c1] = np.where(msub, row_dir, 0)
     conf[r0:r1, c0:c1] = np.where(msub, c, 0)
     return angle, conf

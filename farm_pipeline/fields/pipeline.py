@@ -25,6 +25,7 @@ from dataclasses import dataclass, field
 import cv2
 import numpy as np
 import pandas as pd
+from scipy import ndimage
 from affine import Affine
 from pydantic import BaseModel, ConfigDict, Field
 
@@ -37,6 +38,7 @@ from .strands import StrandParams, trace_strands
 from .templates import CropParams
 
 __all__ = ["OrientationParams", "FieldPLMParams", "FieldLayout", "layout_fields", "longest_boundary_direction",
+           "field_checks", "fields_orientation", "resolve_field_edits", "edited_crop",
            "field_crop_instances", "FIELD_PLM_VERSION"]
 
 #: bump when any step's algorithm changes (Dagster code_version)
@@ -70,7 +72,8 @@ class FieldPLMParams(BaseModel):
     dense: DenseParams = Field(default_factory=DenseParams)
     seed_spacing_m: float = Field(8.0, gt=0, description="spacing of sparse strands (m)")
     arc_radius_m: float = Field(2.0, gt=0, description="arc radius r of the tracer (m), at least 3 px")
-    boundary_range_m: float = Field(12.0, gt=0, description="l of beta = max(1 - m/l, 0) (m)")
+    boundary_range_m: float = Field(6.0, gt=0, description="l of beta = max(1 - m/l, 0) (m)")
+    deform_unit_m: float = Field(1.0, gt=0, description="unit of length of E_R in eq. (4) (m)")
     min_strand_px: float = Field(4.0, ge=2, description="dense strands at least this many px apart")
     min_field_area_m2: float = Field(100.0, ge=0)
     min_width_m: float = Field(3.0, ge=0, description="fields thinner than this hold no row")
@@ -127,9 +130,57 @@ def _bbox(m: np.ndarray, pad: int, shape):
     return max(0, rr.min() - pad), min(H, rr.max() + 1 + pad), max(0, cc.min() - pad), min(W, cc.max() + 1 + pad)
 
 
+def field_checks(field_ids: np.ndarray, pixel_size: float, subcategory: dict, crop_table: dict[str, CropParams],
+                 params: FieldPLMParams | None = None, overrides: dict | None = None) -> dict:
+    """Per field: area, subcategory, strand spacing, rows per strand, bbox and whether it can hold rows.
+
+    Returns ``{field_id: (area_m2, subcategory, spacing_px, k, (r0, r1, c0, c1), width_m, needed_width_m, ok)}``.
+    """
+    p = params or FieldPLMParams()
+    ids = np.asarray(field_ids)
+    H, W = ids.shape
+    px = float(pixel_size)
+    default_crop = next(iter(crop_table.values()))
+    out = {}
+    objs = ndimage.find_objects(np.where(ids > 0, ids, 0).astype(np.int64))
+    for i, sl in enumerate(objs):
+        if sl is None:
+            continue
+        fid = i + 1
+        rs, cs = sl
+        r0, r1 = max(0, rs.start - 4), min(H, rs.stop + 4)
+        c0, c1 = max(0, cs.start - 4), min(W, cs.stop + 4)
+        fm = ids[r0:r1, c0:c1] == fid
+        area_m2 = float(fm.sum()) * px * px
+        sub = subcategory.get(fid)
+        crop = crop_table.get(sub, default_crop) if sub is not None else default_crop
+        crop = (overrides or {}).get(fid, crop)
+        spacing_px, k = strand_spacing(crop.row_spacing_m, px, p.min_strand_px)
+        inscribed = cv2.distanceTransform(np.pad(fm, 1).astype(np.uint8), cv2.DIST_L2, 5)[1:-1, 1:-1]
+        width_m = 2.0 * float(inscribed.max()) * px
+        need_w = max(p.min_width_m, spacing_px * px)
+        ok = area_m2 >= p.min_field_area_m2 and width_m >= need_w
+        out[fid] = (area_m2, sub, spacing_px, k, (r0, r1, c0, c1), width_m, need_w, ok)
+    return out
+
+
+def fields_orientation(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, usable,
+                       params: FieldPLMParams | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Orientation map (sec. 5.2.1) of the ``usable`` fields in one filter-bank run (0 elsewhere)."""
+    p = params or FieldPLMParams()
+    ids = np.asarray(field_ids)
+    usable = list(usable)
+    if not usable:
+        return np.zeros(ids.shape, np.float32), np.zeros(ids.shape, np.float32)
+    lab_u = np.where(np.isin(ids, usable), ids, 0)
+    return orientation_field(rgb, lab_u > 0, pixel_size, p.orientation.n_orient, p.orientation.iterations,
+                             labels=lab_u, min_period_m=p.orientation.min_period_m,
+                             max_period_m=p.orientation.max_period_m)
+
+
 def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, subcategory: dict,
                   crop_table: dict[str, CropParams], params: FieldPLMParams | None = None,
-                  valid: np.ndarray | None = None) -> FieldLayout:
+                  valid: np.ndarray | None = None, orientation=None, overrides: dict | None = None) -> FieldLayout:
     """Orientation map, sparse, deformed and dense strands of every field of a tile.
 
     Parameters
@@ -145,6 +196,11 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, sub
     params : FieldPLMParams, optional
     valid : ndarray of bool, optional
         Pixels with data; fields are clipped to it.
+    orientation : (angle, confidence), optional
+        A precomputed orientation map (e.g. the ``orientation_map`` asset); computed
+        with :func:`fields_orientation` when absent.
+    overrides : dict, optional
+        field id -> :class:`CropParams` replacing the table's (user edits of spacings).
 
     Raises
     ------
@@ -173,37 +229,23 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, sub
                                              "seed_window_px": int(max(3, round(seed_px / 2))) | 1,
                                              "min_seed_confidence": p.min_seed_confidence})
     df_params = p.deform.model_copy(update={"boundary_range_px": p.boundary_range_m / px,
+                                            "length_unit_px": p.deform_unit_m / px,
                                             "point_spacing_px": r_px,
                                             "neighbour_radius_px": 1.5 * seed_px})
     dn_params = p.dense.model_copy(update={"reference_radius_px": max(p.dense.reference_radius_px, 3 * seed_px)})
-    default_crop = next(iter(crop_table.values()))
     todo = []  # (rec, bbox, fallback) of fields that get strands
     sparse_all: list = []
     # pass 1: size checks; the orientation map of all usable fields in one filter-bank run
-    fids = [int(f) for f in np.unique(ids) if f != 0]
-    usable = []
-    checks = {}
-    for fid in fids:
-        fm_full = ids == fid
-        area_m2 = float(fm_full.sum()) * px * px
-        sub = subcategory.get(fid)
-        crop = crop_table.get(sub, default_crop) if sub is not None else default_crop
-        spacing_px, k = strand_spacing(crop.row_spacing_m, px, p.min_strand_px)
-        r0, r1, c0, c1 = _bbox(fm_full, 4, (H, W))
-        fm = fm_full[r0:r1, c0:c1]
-        inscribed = cv2.distanceTransform(np.pad(fm, 1).astype(np.uint8), cv2.DIST_L2, 5)[1:-1, 1:-1]
-        width_m = 2.0 * float(inscribed.max()) * px
-        need_w = max(p.min_width_m, spacing_px * px)
-        ok = area_m2 >= p.min_field_area_m2 and width_m >= need_w
-        checks[fid] = (area_m2, sub, spacing_px, k, (r0, r1, c0, c1), width_m, need_w, ok)
-        if ok:
-            usable.append(fid)
+    checks = field_checks(ids, px, subcategory, crop_table, p, overrides)
+    fids = sorted(checks)
+    usable = [f for f in fids if checks[f][-1]]
     t = time.perf_counter()
-    if usable:
-        lab_u = np.where(np.isin(ids, usable), ids, 0)
-        angle, conf = orientation_field(rgb, lab_u > 0, px, p.orientation.n_orient, p.orientation.iterations,
-                                        labels=lab_u, min_period_m=p.orientation.min_period_m,
-                                        max_period_m=p.orientation.max_period_m)
+    if orientation is None:
+        angle, conf = fields_orientation(rgb, ids, px, usable, p)
+    else:
+        angle, conf = (np.asarray(a, np.float32) for a in orientation)
+        if angle.shape != ids.shape or conf.shape != ids.shape:
+            raise InputError("orientation", f"orientation map shape {angle.shape} does not match {ids.shape}")
     steps["orientation"] += time.perf_counter() - t
     for fid in fids:
         area_m2, sub, spacing_px, k, (r0, r1, c0, c1), width_m, need_w, ok = checks[fid]
@@ -270,12 +312,15 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, sub
 
 def field_crop_instances(layout: FieldLayout, field_ids: np.ndarray, pixel_size: float, subcategory: dict,
                          crop_table: dict[str, CropParams], vitality: np.ndarray | None, transform,
-                         rng_for, dem: np.ndarray | None = None, keep=None) -> pd.DataFrame:
+                         rng_for, dem: np.ndarray | None = None, keep=None, rows_per_strand: dict | None = None,
+                         field_edits: dict | None = None) -> pd.DataFrame:
     """Crop instances of every field of a tile along its dense strands (sec. 5.2.2 / 5.3).
 
     ``rng_for(field_id)`` returns the seeded generator of a field (e.g.
     ``lambda f: seeding.rng(seed, tile_key, "plants", f)``); ``keep(x, y)`` filters anchors
-    (e.g. to the tile core).  Returns a DataFrame with :data:`PLANT_COLUMNS`.
+    (e.g. to the tile core); ``rows_per_strand`` (field id -> k) replaces the layout
+    summary's; ``field_edits`` (:func:`resolve_field_edits`) applies user edits of spacing,
+    growth stage and vitality offset.  Returns a DataFrame with :data:`PLANT_COLUMNS`.
     """
     ids = np.asarray(field_ids)
     H, W = ids.shape
@@ -289,8 +334,12 @@ def field_crop_instances(layout: FieldLayout, field_ids: np.ndarray, pixel_size:
         sub = subcategory.get(fid)
         if sub is None or sub not in crop_table:
             continue
-        crop = crop_table[sub]
-        k = int(summ.loc[fid, "rows_per_strand"]) if summ is not None and fid in summ.index else 1
+        ed = (field_edits or {}).get(fid, {})
+        crop = edited_crop(crop_table[sub], ed)
+        if rows_per_strand and fid in rows_per_strand:
+            k = int(rows_per_strand[fid])
+        else:
+            k = int(summ.loc[fid, "rows_per_strand"]) if summ is not None and fid in summ.index else 1
         fm_full = ids == fid
         r0, r1, c0, c1 = _bbox(fm_full, 4, (H, W))
         off = np.array([c0, r0], float)
@@ -298,9 +347,44 @@ def field_crop_instances(layout: FieldLayout, field_ids: np.ndarray, pixel_size:
         dm = None if dem is None else dem[r0:r1, c0:c1]
         tr = transform * Affine.translation(c0, r0)
         df = place_plants([s - off for s in strands], fm_full[r0:r1, c0:c1], crop, pixel_size, k, vit,
-                          rng_for(fid), tr, fid, dm, keep)
+                          rng_for(fid), tr, fid, dm, keep, vitality_offset=float(ed.get("vitality_offset") or 0.0),
+                          growth_stage=ed.get("growth_stage"))
         if len(df):
             parts.append(df)
     if not parts:
         return pd.DataFrame({c: pd.Series(dtype="float64") for c in PLANT_COLUMNS})
     return pd.concat(parts, ignore_index=True)
+
+
+def resolve_field_edits(tile_edits: dict, field_ids: np.ndarray, transform) -> dict[int, dict]:
+    """Per-field user edits of one tile: ``{field_id: {crop, row_spacing_m, ...}}``.
+
+    ``tile_edits`` is :func:`farm_pipeline.edits.edits_for_tile` output; entries given by a
+    point ``at`` are resolved to the field under that point (ignored off any field).
+    """
+    from ..geo import world_to_pixel
+
+    ids = np.asarray(field_ids)
+    H, W = ids.shape
+    out: dict[int, dict] = {}
+    for e in (tile_edits or {}).get("fields", []):
+        e = dict(e)
+        if "field_id" in e:
+            fid = int(e.pop("field_id"))
+        elif "at" in e:
+            x, y = e.pop("at")
+            c, r = world_to_pixel(transform, [x], [y])
+            c, r = int(np.floor(c[0])), int(np.floor(r[0]))
+            if not (0 <= r < H and 0 <= c < W) or ids[r, c] == 0:
+                continue
+            fid = int(ids[r, c])
+        else:
+            continue
+        out.setdefault(fid, {}).update(e)
+    return out
+
+
+def edited_crop(crop: CropParams, edit: dict) -> CropParams:
+    """Crop parameters with a field edit's spacings applied."""
+    upd = {k: edit[k] for k in ("row_spacing_m", "plant_spacing_m") if edit.get(k) is not None}
+    return crop.model_copy(update=upd) if upd else crop

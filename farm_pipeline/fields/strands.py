@@ -204,7 +204,14 @@ def _trace_direction(angle, mask, blocked, p0, t0, params: StrandParams) -> list
         j = int(np.argmax(s))
         if s[j] < params.min_score:
             break
-        q = cand[j]
+        # the arc is continuous: refine the best candidate's angle between its neighbours
+        # (parabola through the three scores), so the step is not quantised to the arc grid
+        phi = phis[j]
+        if 0 < j < len(phis) - 1:
+            den = s[j - 1] - 2 * s[j] + s[j + 1]
+            if den < -1e-12:
+                phi += float(np.clip(0.5 * (s[j - 1] - s[j + 1]) / den, -0.5, 0.5)) * (phis[1] - phis[0])
+        q = np.array([p[0] + r * math.cos(phi), p[1] + r * math.sin(phi)])
         qc, qr = int(round(q[0])), int(round(q[1]))
         if not (0 <= qc < W and 0 <= qr < H) or not mask[qr, qc] or blocked[qr, qc]:
             break

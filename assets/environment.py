@@ -1,0 +1,214 @@
+"""Environmental element assets (paper section 6): tree points, road graph, grass layer.
+
+Thin wrappers around :mod:`farm_pipeline.trees`, :mod:`farm_pipeline.roads` and
+:mod:`farm_pipeline.grass`.  Each runs on the tile+halo arrays of ``imagery_tile`` and
+``layer_masks`` and keeps the objects anchored in the tile core.
+
+* ``tree_points`` (GeoParquet points): section 6.1.
+* ``road_nodes`` + ``road_edges``: one ``multi_asset`` (``road_graph``) with two outputs,
+  the graph's nodes and edges as GeoParquet (load them with
+  :func:`farm_pipeline.roads.to_networkx`): section 6.2, Algorithm 1.
+* ``grass_layer`` (GeoTIFF, RGB ground colour): the projection-intensity rule of section 3.
+
+Region edits (``tile_edits``) override ``tree_count``, ``cluster_weights``,
+``tree_spacing_m``, ``grass_projection`` and add user-drawn road polylines.
+"""
+
+
+import numpy as np
+from dagster import AssetExecutionContext, AssetOut, Config, MetadataValue, Output, asset, multi_asset
+from pydantic import Field
+from shapely.geometry import LineString
+
+from farm_pipeline import grass, layers, roads, trees
+from farm_pipeline.edits import edits_for_tile
+from farm_pipeline.geo import GeoRaster
+
+from .common import preview_md, tile_metadata, tile_of, timer
+from .edits import region_edits, tile_edits
+from .partitions import tiles_partitions
+from resources.regions import RegionCatalog
+
+_T = trees.TreeParams()
+_R = roads.RoadParams()
+_G = grass.GrassParams()
+
+
+class TreeConfig(Config):
+    """Tree PLM parameters (section 6.1); edits override tree_count / cluster_weights / spacing."""
+
+    k: int = Field(_T.k, description="colour clusters in the forest mask")
+    cluster_weights: list[float] | None = Field(None, description="w_i per cluster (darkest first); None = automatic")
+    shadow_weight: float = Field(_T.shadow_weight, description="automatic weight of the shadow cluster")
+    tree_count: int | None = Field(None, description="trees per tile core in clustered regions; None = from canopy")
+    crown_radius_m: float | None = Field(_T.crown_radius_m, description="mean crown radius; None = from the image")
+    box_scale: float = Field(_T.box_scale, description="rejection box half-size in crown radii")
+    line_spacing_m: float | None = Field(None, description="spacing h of linear regions; None = from the image")
+
+
+class RoadConfig(Config):
+    """Road PLM parameters (section 6.2, Algorithm 1)."""
+
+    hint_model_path: str = Field("", description="local DeepLabV3+ weights (.pt); empty = classical hints")
+    hint_model_backbone: str = Field(_R.hint_model_backbone, description="resnet18 | resnet34 | resnet50 | resnet101")
+    hint_threshold: float = Field(_R.hint_threshold, description="classical hint detector threshold")
+    cluster_angle_deg: float = Field(_R.cluster_angle_deg, description="clustering angle deviation")
+    cluster_distance_m: float = Field(_R.cluster_distance_m, description="clustering projection distance")
+    merge_angle_deg: float = Field(_R.merge_angle_deg, description="PCA (Linear) vs Catmull-Rom (Curvy) threshold")
+    ray_length_m: float = Field(_R.ray_length_m, description="rays cast from segment ends")
+    default_width_m: float = Field(_R.default_width_m, description="road width when not measurable")
+
+
+class GrassConfig(Config):
+    projection_intensity: float = Field(_G.projection_intensity, description="satellite colour offset share, 0..1")
+    field_intensity: float = Field(_G.field_intensity, description="projection under fields (soil)")
+    blur_m: float = Field(_G.blur_m, description="smoothing before projection (m)")
+
+
+def _rgb_valid(img: GeoRaster):
+    rgb = img.rgb()
+    valid = img.valid if img.valid is not None else np.ones(rgb.shape[:2], bool)
+    return rgb, valid
+
+
+def _tile_edits(cfg, tile) -> dict:
+    return edits_for_tile(region_edits(cfg), tile)
+
+
+def _region_kinds(layer_masks: GeoRaster, tree_regions) -> dict[int, str]:
+    """Kind of every tree region id of the tile+halo raster: from ``tree_regions`` where the
+    region is anchored in the core, else classified the same way (layers.tree_kind)."""
+    ids = layer_masks.band("tree_region_id")
+    kinds = {int(r): str(k) for r, k in zip(tree_regions["region_id"], tree_regions["kind"])} if len(tree_regions) else {}
+    from scipy import ndimage as ndi
+
+    objs = ndi.find_objects(ids.astype(np.int32))
+    for k, sl in enumerate(objs, start=1):
+        if sl is None or k in kinds:
+            continue
+        kinds[k] = layers.tree_kind(ids[sl] == k, layer_masks.pixel_size)[0]
+    return kinds
+
+
+@asset(partitions_def=tiles_partitions, group_name="environment", code_version=f"trees{trees.TREES_VERSION}",
+       deps=[tile_edits],
+       description="Tree instances (sec. 6.1): K-means colour clusters + Multinomial(S) with bounding-box rejection "
+                   "in clustered regions, spacing-h rule along linear ones; points anchored in the tile core.")
+def tree_points(context: AssetExecutionContext, config: TreeConfig, imagery_tile: GeoRaster,
+                elevation_tile: GeoRaster, layer_masks: GeoRaster, tree_regions, regions: RegionCatalog):
+    cfg, tile = tile_of(context, regions)
+    ed = _tile_edits(cfg, tile)["region"]
+    rgb, valid = _rgb_valid(imagery_tile)
+    ids = layer_masks.band("tree_region_id").astype(np.int32)
+    kinds = _region_kinds(layer_masks, tree_regions)
+    weights = ed.get("cluster_weights", config.cluster_weights)
+    count = ed.get("tree_count", config.tree_count)
+    n_trees = None
+    if count is not None:  # per core -> per tile+halo, by the forest pixels inside the core
+        forest = np.isin(ids, [k for k, v in kinds.items() if v == "clustered"])
+        cols, rows = np.meshgrid(np.arange(ids.shape[1]) + 0.5, np.arange(ids.shape[0]) + 0.5)
+        xs, ys = layer_masks.transform * (cols, rows)
+        core = tile.core_contains(xs, ys)
+        n_core = max(int((forest & core).sum()), 1)
+        n_trees = int(round(count * forest.sum() / n_core))
+    params = trees.TreeParams(
+        k=config.k if weights is None else len(weights), weights=None if weights is None else tuple(weights),
+        shadow_weight=config.shadow_weight, n_trees=n_trees, crown_radius_m=config.crown_radius_m,
+        box_scale=config.box_scale, line_spacing_m=ed.get("tree_spacing_m", config.line_spacing_m))
+    with timer() as t:
+        res = trees.place_trees(rgb, ids, kinds, imagery_tile.pixel_size, transform=imagery_tile.transform,
+                                crs=imagery_tile.crs, params=params, seed=cfg.seed, tile_key=tile.key,
+                                dem=elevation_tile.data[0], valid=valid, keep_bounds=tile.core_bounds)
+    pts = res.points
+    pts["tile"] = tile.key
+    md = {
+        **tile_metadata(tile, t()),
+        "n_trees": len(pts),
+        "by_source": MetadataValue.json({k: int(v) for k, v in pts["source"].value_counts().items()}),
+        "info": MetadataValue.json({k: v for k, v in res.info.items() if isinstance(v, (int, float, str, type(None)))}),
+        "preview": preview_md(trees.preview_trees(rgb, pts, imagery_tile.transform), "trees"),
+    }
+    if res.clusters is not None:
+        md["clusters"] = MetadataValue.md(res.clusters.table().to_markdown(index=False)
+                                          if _has_tabulate() else res.clusters.table().to_string(index=False))
+    context.add_output_metadata(md)
+    return pts
+
+
+def _has_tabulate() -> bool:
+    try:
+        import tabulate  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+@multi_asset(
+    outs={
+        "road_nodes": AssetOut(description="Road graph nodes (sec. 6.2): node_id, type Linear/Curvy/Junction, "
+                                           "tangent_x, tangent_y, Point.", group_name="environment",
+                               code_version=f"roads{roads.ROADS_VERSION}"),
+        "road_edges": AssetOut(description="Road graph edges: edge_id, u, v, road_id, width_m, LineString; edges "
+                                           "whose midpoint lies in the tile core.", group_name="environment",
+                               code_version=f"roads{roads.ROADS_VERSION}"),
+    },
+    partitions_def=tiles_partitions, deps=[tile_edits], name="road_graph",
+    description="Algorithm 1: strands in the background -> clustering + PCA -> hints -> ray-cast merging.",
+)
+def road_graph(context: AssetExecutionContext, config: RoadConfig, imagery_tile: GeoRaster, layer_masks: GeoRaster,
+               regions: RegionCatalog):
+    cfg, tile = tile_of(context, regions)
+    hints = [LineString(r["points"]) for r in _tile_edits(cfg, tile)["roads"]]
+    rgb, valid = _rgb_valid(imagery_tile)
+    background = layer_masks.band("class") == 0
+    params = roads.RoadParams(
+        hint_model_path=config.hint_model_path or None, hint_model_backbone=config.hint_model_backbone,
+        hint_threshold=config.hint_threshold, cluster_angle_deg=config.cluster_angle_deg,
+        cluster_distance_m=config.cluster_distance_m, merge_angle_deg=config.merge_angle_deg,
+        ray_length_m=config.ray_length_m, default_width_m=config.default_width_m)
+    with timer() as t:
+        net = roads.extract_road_network(rgb, background, imagery_tile.pixel_size, transform=imagery_tile.transform,
+                                         crs=imagery_tile.crs, params=params, valid=valid, hint_polylines=hints)
+    nodes, edges = roads.keep_in_bounds(net.nodes, net.edges, tile.core_bounds)
+    nodes["tile"] = tile.key
+    edges["tile"] = tile.key
+    for w in net.info.get("warnings", []):
+        context.log.warning(f"{tile.key}: {w}")
+    info = {k: v for k, v in net.info.items() if isinstance(v, (int, float, str))}
+    prev = preview_md(roads.preview_network(rgb, nodes, edges, imagery_tile.transform), "roads")
+    yield Output(nodes, output_name="road_nodes", metadata={
+        **tile_metadata(tile, t()), "n_nodes": len(nodes),
+        "node_types": MetadataValue.json({k: int((nodes["type"] == k).sum()) for k in roads.NODE_TYPES}),
+        "info": MetadataValue.json(info), "preview": prev})
+    yield Output(edges, output_name="road_edges", metadata={
+        **tile_metadata(tile, t()), "n_edges": len(edges),
+        "length_m": float(edges.geometry.length.sum()) if len(edges) else 0.0,
+        "user_hints": len(hints), "preview": prev})
+
+
+@asset(partitions_def=tiles_partitions, group_name="environment", code_version=f"grass{grass.GRASS_VERSION}",
+       deps=[tile_edits],
+       description="Ground colour (RGB) over tile+halo: base grass / soil / forest-floor colours plus the projection "
+                   "intensity share of the satellite colour offsets (sec. 3); road surfaces painted.")
+def grass_layer(context: AssetExecutionContext, config: GrassConfig, imagery_tile: GeoRaster,
+                layer_masks: GeoRaster, road_edges, regions: RegionCatalog) -> GeoRaster:
+    cfg, tile = tile_of(context, regions)
+    ed = _tile_edits(cfg, tile)["region"]
+    rgb, valid = _rgb_valid(imagery_tile)
+    cls = layer_masks.band("class").astype(np.uint8)
+    k = float(ed.get("grass_projection", config.projection_intensity))
+    p = grass.GrassParams(projection_intensity=k, field_intensity=config.field_intensity, blur_m=config.blur_m)
+    with timer() as t:
+        road_mask = roads.road_mask_from_edges(road_edges, imagery_tile.transform, cls.shape)
+        ground = grass.ground_colour(rgb, cls, imagery_tile.pixel_size, p, road_mask=road_mask, valid=valid)
+    context.add_output_metadata({
+        **tile_metadata(tile, t()),
+        "projection_intensity": k,
+        "grass_share": float(grass.grass_mask(cls, road_mask).mean()),
+        "preview": preview_md(ground, "ground colour"),
+    })
+    return GeoRaster(np.moveaxis(ground, -1, 0).copy(), imagery_tile.transform, imagery_tile.crs, nodata=None,
+                     band_names=("red", "green", "blue"), valid=valid)
+
+
+ASSETS = [tree_points, road_graph, grass_layer]

@@ -1,0 +1,139 @@
+"""Evaluation assets (paper sec. 8.1, Table 2): per-tile fidelity of the top-down render and a
+region summary.
+
+* ``fidelity_metrics`` (per tile): PSNR, SSIM, MS-SSIM, LPIPS (when local weights are
+  configured, else None), row-direction agreement, tree-cover agreement of
+  ``topdown_render`` against ``imagery_tile`` over the tile core
+  (:func:`farm_pipeline.evaluate.fidelity_metrics`). Stored as JSON.
+* ``fidelity_summary`` (unpartitioned): mean / min / max of every metric over the tiles
+  whose ``fidelity_metrics`` JSON exists. It reads only those small JSON files under the
+  IO manager's root (never the rasters) and only for registered tile keys, so it stays
+  cheap for regions of thousands of tiles.
+"""
+
+import json
+
+import numpy as np
+from dagster import AssetExecutionContext, AssetKey, Config, MetadataValue, asset
+from pydantic import Field
+
+from farm_pipeline import evaluate
+from farm_pipeline.errors import InputError
+from farm_pipeline.geo import GeoRaster
+from resources.regions import RegionCatalog
+
+from .common import preview_md, tile_metadata, tile_of, timer
+from .partitions import TILES, tiles_partitions
+
+_VERSION = f"eval{evaluate.EVALUATE_VERSION}"
+
+
+class FidelityConfig(Config):
+    """Evaluation settings; LPIPS needs both weight files on local disk (nothing is downloaded)."""
+
+    lpips_net: str = Field("alex", description="'alex' or 'vgg'")
+    lpips_backbone_weights: str = Field("", description="torchvision alexnet/vgg16 state dict (.pth); "
+                                                        "empty: $FARM_LPIPS_BACKBONE or LPIPS unavailable")
+    lpips_linear_weights: str = Field("", description="LPIPS v0.1 linear layers (.pth); "
+                                                      "empty: $FARM_LPIPS_LINEAR or LPIPS unavailable")
+    row_tolerance_deg: float = Field(10.0, description="row directions within this agree")
+    row_min_coherence: float = Field(0.1, description="structure-tensor coherence for 'visible rows'")
+
+
+def _lpips(config: FidelityConfig):
+    env = evaluate.LPIPSConfig.from_env()
+    cfg = evaluate.LPIPSConfig(net=config.lpips_net if config.lpips_net else env.net,
+                               backbone_weights=config.lpips_backbone_weights or env.backbone_weights,
+                               linear_weights=config.lpips_linear_weights or env.linear_weights)
+    return evaluate.load_lpips(cfg)
+
+
+def _core(raster: GeoRaster, bounds, name: str) -> np.ndarray:
+    """The ``(bands, h, w)`` part of ``raster`` covering the tile core ``bounds``."""
+    data = raster.data
+    try:
+        rs, cs = evaluate.slices_of_bounds(raster.transform, bounds, data.shape[1:])
+    except InputError as exc:
+        raise InputError(name, f"does not cover the tile core on its pixel grid: {exc.problem}") from None
+    return data[:, rs, cs]
+
+
+@asset(partitions_def=tiles_partitions, group_name="evaluation", code_version=_VERSION,
+       description="PSNR / SSIM / MS-SSIM / LPIPS (or None) and structural measures (row-direction agreement, "
+                   "tree cover) of the top-down render against the imagery, over the tile core (sec. 8.1).")
+def fidelity_metrics(context: AssetExecutionContext, config: FidelityConfig, regions: RegionCatalog,
+                     topdown_render: GeoRaster, imagery_tile: GeoRaster, layer_masks: GeoRaster) -> dict:
+    _, tile = tile_of(context, regions)
+    bounds = tile.core_bounds
+    with timer() as t:
+        img = _core(imagery_tile, bounds, "imagery_tile")
+        ren = _core(topdown_render, bounds, "topdown_render")
+        valid = None
+        if imagery_tile.valid is not None:
+            rs, cs = evaluate.slices_of_bounds(imagery_tile.transform, bounds, imagery_tile.valid.shape)
+            valid = imagery_tile.valid[rs, cs]
+        lm = _core(layer_masks, bounds, "layer_masks")
+        fids = lm[layer_masks.band_names.index("field_id")]
+        trees = (lm[layer_masks.band_names.index("tree_region_id")] if "tree_region_id" in layer_masks.band_names
+                 else None)
+        lp, note = _lpips(config)
+        rgb_img = np.ascontiguousarray(np.moveaxis(img[:3], 0, -1)).astype(np.uint8)
+        rgb_ren = np.ascontiguousarray(np.moveaxis(ren[:3], 0, -1)).astype(np.uint8)
+        m = evaluate.fidelity_metrics(rgb_ren, rgb_img, pixel_size=imagery_tile.pixel_size, valid=valid,
+                                      field_ids=fids, tree_region_ids=trees, lpips=lp, lpips_note=note,
+                                      row_tolerance_deg=config.row_tolerance_deg,
+                                      row_min_coherence=config.row_min_coherence)
+    m["tile"] = tile.key
+    m["psnr"] = None if not np.isfinite(m["psnr"]) else m["psnr"]  # JSON has no inf: identical -> None + note
+    if m["psnr"] is None:
+        m["notes"].append("PSNR infinite: render identical to the image")
+    side = np.concatenate([rgb_img, rgb_ren], axis=1)
+    context.add_output_metadata({
+        **tile_metadata(tile, t()),
+        "psnr_db": MetadataValue.float(float(m["psnr"])) if m["psnr"] is not None else MetadataValue.text("inf"),
+        "ms_ssim": MetadataValue.float(float(m["ms_ssim"])) if m["ms_ssim"] is not None else MetadataValue.text("n/a"),
+        "lpips": MetadataValue.float(float(m["lpips"])) if m["lpips"] is not None else MetadataValue.text("n/a"),
+        "row_direction_agreement": (MetadataValue.float(float(m["row_direction_agreement"]))
+                                    if m["row_direction_agreement"] is not None else MetadataValue.text("n/a")),
+        "notes": MetadataValue.json(m["notes"]),
+        "preview": preview_md(side, "image | render", max_size=480),
+    })
+    return m
+
+
+@asset(group_name="evaluation", code_version=_VERSION, deps=[AssetKey("fidelity_metrics")],
+       required_resource_keys={"io_manager"},
+       description="Region-level summary of fidelity_metrics (mean/min/max per metric) from the per-tile JSON "
+                   "files; reads no raster.")
+def fidelity_summary(context: AssetExecutionContext) -> dict:
+    root = getattr(context.resources.io_manager, "root", None)
+    if root is None:
+        raise ValueError("fidelity_summary needs the FarmArtifactIOManager (with a root folder) as io_manager")
+    from upath import UPath
+
+    folder = UPath(root) / "fidelity_metrics"
+    keys = context.instance.get_dynamic_partitions(TILES)
+    per_tile, missing = {}, 0
+    for k in keys:
+        p = folder / f"{k}.json"
+        if p.exists():
+            per_tile[k] = json.loads(p.read_text())
+        else:
+            missing += 1
+    out = evaluate.summarise_metrics(per_tile)
+    out["tiles_without_metrics"] = missing
+    out["by_region"] = {}
+    for reg in sorted({k.split("__")[0] for k in per_tile}):
+        out["by_region"][reg] = evaluate.summarise_metrics({k: v for k, v in per_tile.items()
+                                                             if k.split("__")[0] == reg})
+    context.add_output_metadata({
+        "tiles": len(per_tile),
+        "tiles_without_metrics": missing,
+        **{f"{k}_mean": (MetadataValue.float(float(out[k]["mean"])) if out[k]["mean"] is not None
+                         else MetadataValue.text("n/a"))
+           for k in ("psnr", "ms_ssim", "lpips", "row_direction_agreement", "tree_cover_iou")},
+    })
+    return out
+
+
+ASSETS = [fidelity_metrics, fidelity_summary]

@@ -1,0 +1,296 @@
+"""Field PLM assets (paper section 5): subcategories, orientation map, strands, vitality, crops.
+
+Thin wrappers around :mod:`farm_pipeline.fields`; every artifact of the section is its own
+tile-partitioned asset:
+
+``field_subcategories`` (5.1)  GeoDataFrame, one row per field of the tile+halo raster:
+    subcategory (best template), crop, similarity to every template (``sim_<name>``),
+    ``in_core`` (anchored in this tile), geometry where ``field_polygons`` has it.
+``orientation_map`` (5.2.1)    GeoRaster bands ``angle`` (radians mod pi) and ``confidence``.
+``strands`` (5.2.1-5.2.2)      GeoDataFrame LineStrings ``field_id, kind`` (sparse / deformed /
+    dense), ``spacing_m``, ``rows_per_strand``, clipped to the tile core.
+``vitality_map`` (5.3)         GeoRaster band ``vitality`` in [0, 1], NaN off fields and on
+    harvested land / bare soil.
+``crop_instances`` (5.3)       GeoDataFrame points with crop, model, stage, vitality, yaw,
+    scale, height_m, z; anchored in the tile core.
+
+Layer parameters come from the region config's ``params: {fields: {...}}``
+(:class:`farm_pipeline.fields.pipeline.FieldPLMParams`) and the Dagster run config below;
+per-field user edits (crop, spacings, growth stage, vitality offset) from the region's
+edits file (``deps=[tile_edits]``).
+"""
+
+
+import math
+
+import geopandas as gpd
+import numpy as np
+import pandas as pd
+from dagster import AssetExecutionContext, Config, MetadataValue, asset
+from pydantic import Field
+from shapely import box as shp_box
+from shapely.geometry import LineString
+
+from farm_pipeline import preview
+from farm_pipeline.edits import edits_for_tile, load_edits
+from farm_pipeline.errors import ConfigError
+from farm_pipeline.fields import pipeline as plm
+from farm_pipeline.fields.crops import plants_to_geodataframe
+from farm_pipeline.fields.templates import load_crop_table, match_fields, region_templates
+from farm_pipeline.fields.vitality import vitality_map as compute_vitality
+from farm_pipeline.geo import GeoRaster, pixel_to_world, world_to_pixel
+from farm_pipeline.seeding import rng
+from resources.regions import RegionCatalog
+
+from .common import preview_md, tile_metadata, tile_of, timer
+from .edits import tile_edits
+from .partitions import tiles_partitions
+
+_V = f"fields{plm.FIELD_PLM_VERSION}"
+_P = plm.FieldPLMParams()
+
+
+class FieldLayoutConfig(Config):
+    """Run-config knobs of the field PLM; defaults are the paper's values (sec. 5.2)."""
+
+    lam: float = Field(_P.strands.lam, description="lambda of eq. (3): angular threshold (rad), paper pi/16")
+    alpha: float = Field(_P.strands.alpha, description="half-opening of the sampling arc (rad), paper pi/4")
+    epsilon: float = Field(_P.strands.epsilon, description="curvature-change stop threshold, paper 0.4")
+    omega1: float = Field(_P.deform.omega1, description="eq. (4) smoothness weight, paper 10")
+    omega2: float = Field(_P.deform.omega2, description="eq. (4) constraint weight, paper 50")
+    iterations: int = Field(_P.deform.iterations, description="Adam iterations, paper 50")
+    boundary_range_m: float = Field(_P.boundary_range_m, description="l of beta = max(1 - m/l, 0) (m)")
+    seed_spacing_m: float = Field(_P.seed_spacing_m, description="spacing of sparse strands (m)")
+    min_confidence: float = Field(_P.min_confidence, description="below: no orientation signal, boundary fallback")
+
+
+def _params(cfg, config: FieldLayoutConfig | None) -> plm.FieldPLMParams:
+    raw = dict((cfg.params or {}).get("fields", {}) or {})
+    try:
+        p = plm.FieldPLMParams(**raw)
+    except Exception as exc:  # pydantic ValidationError -> a config error naming the key
+        raise ConfigError(f"{cfg.name}: params.fields", str(exc)) from None
+    if config is None:
+        return p
+    return p.model_copy(update={
+        "strands": p.strands.model_copy(update={"lam": config.lam, "alpha": config.alpha, "epsilon": config.epsilon}),
+        "deform": p.deform.model_copy(update={"omega1": config.omega1, "omega2": config.omega2,
+                                              "iterations": config.iterations}),
+        "boundary_range_m": config.boundary_range_m,
+        "seed_spacing_m": config.seed_spacing_m,
+        "min_confidence": config.min_confidence,
+    })
+
+
+def _field_edits(cfg, tile, layer_masks: GeoRaster) -> dict[int, dict]:
+    ed = edits_for_tile(load_edits(cfg.edits_path), tile)
+    return plm.resolve_field_edits(ed, layer_masks.band("field_id"), layer_masks.transform)
+
+
+def _crop_table(cfg):
+    return load_crop_table(overrides=cfg.crops or None)
+
+
+def _subcats(field_subcategories) -> dict[int, str]:
+    if field_subcategories is None or len(field_subcategories) == 0:
+        return {}
+    return {int(f): s for f, s in zip(field_subcategories["field_id"], field_subcategories["subcategory"])
+            if isinstance(s, str)}
+
+
+def _overrides(table, subcats, edits):
+    out = {}
+    for fid, e in edits.items():
+        sub = subcats.get(fid)
+        if sub in table:
+            c = plm.edited_crop(table[sub], e)
+            if c is not table[sub]:
+                out[fid] = c
+    return out
+
+
+@asset(partitions_def=tiles_partitions, group_name="fields", code_version=_V, deps=[tile_edits],
+       description="Sec. 5.1 texture matching: each field's best template (cosine similarity of the shared "
+                   "texture features) and its similarity to every template; user crop edits override.")
+def field_subcategories(context: AssetExecutionContext, imagery_tile: GeoRaster, layer_masks: GeoRaster,
+                        field_polygons, regions: RegionCatalog):
+    cfg, tile = tile_of(context, regions)
+    ids = layer_masks.band("field_id").astype(np.int32)
+    rgb = imagery_tile.rgb()
+    with timer() as t:
+        templates = region_templates(cfg, _crop_table(cfg))
+        df = match_fields(rgb, ids, imagery_tile.pixel_size, templates)
+    edits = _field_edits(cfg, tile, layer_masks)
+    df["edited"] = False
+    for fid, e in edits.items():
+        if e.get("crop") and (df["field_id"] == fid).any():
+            df.loc[df["field_id"] == fid, ["subcategory", "crop", "edited"]] = [e["crop"], e["crop"], True]
+    geoms = {}
+    if field_polygons is not None and len(field_polygons):
+        geoms = dict(zip(field_polygons["field_id"].astype(int), field_polygons.geometry))
+    df["in_core"] = df["field_id"].map(lambda f: int(f) in geoms)
+    gdf = gpd.GeoDataFrame(df, geometry=[geoms.get(int(f)) for f in df["field_id"]], crs=layer_masks.crs)
+    gdf["tile"] = tile.key
+    counts = df.loc[df["in_core"], "subcategory"].value_counts().to_dict()
+    notes = [n for n in df["note"] if n]
+    context.add_output_metadata({
+        **tile_metadata(tile, t()),
+        "n_fields": int(len(df)),
+        "templates": MetadataValue.json([tp.name for tp in templates]),
+        "subcategories": MetadataValue.json({str(k): int(v) for k, v in counts.items()}),
+        "edited_fields": int(df["edited"].sum()),
+        "notes": MetadataValue.json(notes[:20]),
+    })
+    return gdf
+
+
+@asset(partitions_def=tiles_partitions, group_name="fields", code_version=_V,
+       description="Sec. 5.2.1 orientation map (Chai et al. 2012 filter bank, >= 32 orientations, iterative "
+                   "refinement) over the fields that can hold rows: bands angle (rad mod pi), confidence.")
+def orientation_map(context: AssetExecutionContext, config: FieldLayoutConfig, imagery_tile: GeoRaster,
+                    layer_masks: GeoRaster, field_subcategories, regions: RegionCatalog) -> GeoRaster:
+    cfg, tile = tile_of(context, regions)
+    p = _params(cfg, config)
+    ids = layer_masks.band("field_id").astype(np.int32)
+    table = _crop_table(cfg)
+    subcats = _subcats(field_subcategories)
+    with timer() as t:
+        checks = plm.field_checks(ids, imagery_tile.pixel_size, subcats, table, p,
+                                  _overrides(table, subcats, _field_edits(cfg, tile, layer_masks)))
+        usable = [f for f, c in checks.items() if c[-1]]
+        angle, conf = plm.fields_orientation(imagery_tile.rgb(), ids, imagery_tile.pixel_size, usable, p)
+    m = np.isin(ids, usable)
+    hue = preview.overlay(imagery_tile.rgb(), preview.scalar_to_rgb(np.where(m, angle, np.nan), 0, math.pi), 0.6, m)
+    context.add_output_metadata({
+        **tile_metadata(tile, t()),
+        "n_fields": len(usable),
+        "mean_confidence": float(conf[m].mean()) if m.any() else 0.0,
+        "preview": preview_md(hue, "orientation"),
+    })
+    return GeoRaster(np.stack([angle, conf]).astype(np.float32), layer_masks.transform, layer_masks.crs,
+                     nodata=None, band_names=("angle", "confidence"), valid=layer_masks.valid)
+
+
+def _to_world(transform, pts):
+    x, y = pixel_to_world(transform, pts[:, 0], pts[:, 1])
+    return np.stack([x, y], axis=1)
+
+
+@asset(partitions_def=tiles_partitions, group_name="fields", code_version=_V, deps=[tile_edits],
+       description="Sec. 5.2 strands: sparse (arc sampling, eq. 3), deformed (eq. 4, Adam) and dense (iterative "
+                   "rule-based sampling at the crop's row spacing) LineStrings, clipped to the tile core.")
+def strands(context: AssetExecutionContext, config: FieldLayoutConfig, imagery_tile: GeoRaster,
+            layer_masks: GeoRaster, orientation_map: GeoRaster, field_subcategories, regions: RegionCatalog):
+    cfg, tile = tile_of(context, regions)
+    p = _params(cfg, config)
+    ids = layer_masks.band("field_id").astype(np.int32)
+    table = _crop_table(cfg)
+    subcats = _subcats(field_subcategories)
+    ovr = _overrides(table, subcats, _field_edits(cfg, tile, layer_masks))
+    with timer() as t:
+        lay = plm.layout_fields(imagery_tile.rgb(), ids, imagery_tile.pixel_size, subcats, table, p,
+                                valid=layer_masks.valid,
+                                orientation=(orientation_map.band("angle"), orientation_map.band("confidence")),
+                                overrides=ovr)
+    px = imagery_tile.pixel_size
+    summ = lay.summary.set_index("field_id")
+    core = shp_box(*tile.core_bounds)
+    rows = []
+    for fid, kind, pts in lay.strands:
+        if len(pts) < 2:
+            continue
+        g = LineString(_to_world(layer_masks.transform, pts)).intersection(core)
+        if g.is_empty:
+            continue
+        parts = list(g.geoms) if hasattr(g, "geoms") else [g]
+        for part in parts:
+            if part.geom_type == "LineString" and part.length > 0:
+                rows.append((int(fid), kind, float(summ.loc[fid, "spacing_px"]) * px,
+                             int(summ.loc[fid, "rows_per_strand"]), part))
+    gdf = gpd.GeoDataFrame(pd.DataFrame(rows, columns=["field_id", "kind", "spacing_m", "rows_per_strand",
+                                                        "geometry"]), geometry="geometry", crs=layer_masks.crs)
+    gdf["tile"] = tile.key
+    img = imagery_tile.rgb().copy()
+    import cv2
+
+    for fid, kind, pts in lay.strands:
+        if kind in ("dense", "deformed") and len(pts) >= 2:
+            cv2.polylines(img, [np.round(pts).astype(np.int32).reshape(-1, 1, 2)], False,
+                          (255, 0, 0) if kind == "dense" else (255, 255, 0), 1)
+    notes = {int(f): n for f, n in zip(lay.summary["field_id"], lay.summary["note"]) if n}
+    context.add_output_metadata({
+        **tile_metadata(tile, t()),
+        "counts": MetadataValue.json({k: int(v) for k, v in gdf["kind"].value_counts().to_dict().items()}),
+        "fallback_fields": MetadataValue.json(
+            [int(f) for f, s in zip(lay.summary["field_id"], lay.summary["orientation_source"])
+             if s == "boundary_fallback"]),
+        "field_notes": MetadataValue.json({str(k): v for k, v in list(notes.items())[:30]}),
+        "step_seconds": MetadataValue.json({k: round(v, 3) for k, v in lay.step_seconds.items()}),
+        "preview": preview_md(img, "strands", max_size=512),
+    })
+    return gdf
+
+
+@asset(partitions_def=tiles_partitions, group_name="fields", code_version=_V,
+       description="Sec. 5.3 vitality map: Grundland & Dodgson (2007) Decolorize per field, normalised to [0, 1]; "
+                   "NaN off fields and on harvested land / bare soil.")
+def vitality_map(context: AssetExecutionContext, imagery_tile: GeoRaster, layer_masks: GeoRaster,
+                 field_subcategories, regions: RegionCatalog) -> GeoRaster:
+    cfg, tile = tile_of(context, regions)
+    p = _params(cfg, None)
+    with timer() as t:
+        v = compute_vitality(imagery_tile.rgb(), layer_masks.band("field_id").astype(np.int32),
+                             _subcats(field_subcategories), effect=p.vitality_effect, scale=p.vitality_scale,
+                             noise=p.vitality_noise, seed=cfg.seed)
+    fin = np.isfinite(v)
+    context.add_output_metadata({
+        **tile_metadata(tile, t()),
+        "field_share_with_vitality": float(fin.mean()),
+        "mean_vitality": float(v[fin].mean()) if fin.any() else float("nan"),
+        "preview": preview_md(preview.scalar_to_rgb(v, 0.0, 1.0), "vitality"),
+    })
+    return GeoRaster(v[None].astype(np.float32), layer_masks.transform, layer_masks.crs, nodata=None,
+                     band_names=("vitality",), valid=layer_masks.valid)
+
+
+@asset(partitions_def=tiles_partitions, group_name="fields", code_version=_V, deps=[tile_edits],
+       description="Crop instances along the dense strands at the crop's row and plant spacing: crop, model, "
+                   "growth stage (vitality intervals), vitality (mean over the coverage area), yaw, scale, z.")
+def crop_instances(context: AssetExecutionContext, strands, vitality_map: GeoRaster, layer_masks: GeoRaster,
+                   field_subcategories, elevation_tile: GeoRaster, regions: RegionCatalog):
+    cfg, tile = tile_of(context, regions)
+    ids = layer_masks.band("field_id").astype(np.int32)
+    table = _crop_table(cfg)
+    subcats = _subcats(field_subcategories)
+    edits = _field_edits(cfg, tile, layer_masks)
+    tr = layer_masks.transform
+    dense = strands[strands["kind"] == "dense"] if len(strands) else strands
+    lay_strands = []
+    k_of: dict[int, int] = {}
+    for fid, k, g in zip(dense["field_id"], dense["rows_per_strand"], dense.geometry):
+        xy = np.asarray(g.coords)
+        c, r = world_to_pixel(tr, xy[:, 0], xy[:, 1])
+        lay_strands.append((int(fid), "dense", np.stack([c - 0.5, r - 0.5], axis=1)))
+        k_of[int(fid)] = int(k)
+    layout = plm.FieldLayout(np.zeros(ids.shape, np.float32), np.zeros(ids.shape, np.float32), lay_strands)
+    dem = elevation_tile.data[0] if elevation_tile.data.shape[1:] == ids.shape else None
+    x0, y0, x1, y1 = tile.core_bounds
+    with timer() as t:
+        df = plm.field_crop_instances(layout, ids, layer_masks.pixel_size, subcats, table, vitality_map.band("vitality"),
+                                      tr, lambda f: rng(cfg.seed, tile.key, "plants", f), dem=dem,
+                                      keep=tile.core_contains,
+                                      rows_per_strand=k_of, field_edits=edits)
+    gdf = plants_to_geodataframe(df, layer_masks.crs)
+    gdf["tile"] = tile.key
+    area_km2 = max((x1 - x0) * (y1 - y0) / 1e6, 1e-12)
+    context.add_output_metadata({
+        **tile_metadata(tile, t()),
+        "n_plants": int(len(gdf)),
+        "plants_per_km2": float(len(gdf) / area_km2),
+        "by_crop": MetadataValue.json({str(k): int(v) for k, v in gdf["crop"].value_counts().to_dict().items()}
+                                      if len(gdf) else {}),
+    })
+    return gdf
+
+
+ASSETS = [field_subcategories, orientation_map, strands, vitality_map, crop_instances]

@@ -1,0 +1,192 @@
+"""Scene assets (issue 6): terrain mesh, tile glb, top-down render, region 3D Tiles tileset.
+
+Thin wrappers around :mod:`farm_pipeline.terrain`, :mod:`farm_pipeline.scene` and
+:mod:`farm_pipeline.render`.
+
+* ``terrain_mesh`` (tiles): RTIN heightfield of the tile core from ``elevation_tile``,
+  stored exactly (``.bin`` = ``TerrainMesh.to_bytes()``).
+* ``tile_scene`` (tiles): binary glTF 2.0 with ``EXT_mesh_gpu_instancing``.  Its optional
+  inputs ``grass_layer``, ``crop_instances``, ``tree_points``, ``road_edges`` are wired
+  when another asset module of this code location defines them (looked up when this
+  module is imported); a missing one is simply left out of the scene (logged).
+* ``topdown_render`` (tiles): orthographic render over the extent and pixel grid of
+  ``imagery_tile`` (valid = the tile core), a GeoTIFF.
+* ``region_tileset`` (unpartitioned): 3D Tiles 1.1 tileset.json built from the tile
+  grids' keys and core bounds only (content URIs point at the ``tile_scene`` files next
+  to it in the artifact store: ``../tile_scene/<key>.glb``).
+"""
+
+
+import importlib
+import importlib.util
+import sys
+
+import numpy as np
+from dagster import AssetExecutionContext, AssetIn, Config, MetadataValue, asset
+from pydantic import Field
+
+from farm_pipeline import render, scene, terrain
+from farm_pipeline.geo import GeoRaster
+from resources.regions import RegionCatalog
+
+from .common import preview_md, tile_metadata, tile_of, timer
+from .partitions import tiles_partitions
+
+#: optional upstream assets of tile_scene (produced by the fields / environment stages)
+OPTIONAL_INPUTS = ("grass_layer", "crop_instances", "tree_points", "road_edges")
+_FALLBACK_MODULES = ("assets.ingest", "assets.segmentation", "assets.fields", "assets.environment",
+                     "assets.trees", "assets.roads", "assets.grass")
+
+
+def _defined_asset_keys() -> set[str]:
+    """Asset keys defined by the other asset modules of the code location."""
+    defs = sys.modules.get("assets.definitions")
+    names = list(getattr(defs, "_MODULES", None) or _FALLBACK_MODULES)
+    keys: set[str] = set()
+    for name in names:
+        if name == __name__:
+            continue
+        try:
+            if name not in sys.modules and importlib.util.find_spec(name) is None:
+                continue
+            mod = importlib.import_module(name)
+        except Exception:  # noqa: BLE001 - a broken sibling module is reported by definitions itself
+            continue
+        for a in getattr(mod, "ASSETS", []):
+            for k in getattr(a, "keys", []):
+                keys.add(k.to_user_string())
+    return keys
+
+
+AVAILABLE_INPUTS = tuple(k for k in OPTIONAL_INPUTS if k in _defined_asset_keys())
+
+
+class TerrainConfig(Config):
+    grid_step_m: float = Field(1.0, description="lattice spacing of the terrain heightfield (m, rounded to a power-of-two split of the tile)")
+    max_error_m: float = Field(0.15, description="maximum vertical error of the simplified mesh (m)")
+
+
+class SceneConfig(Config):
+    texture_max_px: int = Field(1024, description="longest side of the ground colour texture")
+    max_instances_per_node: int = Field(1 << 20, description="instances of one model per glTF node")
+
+
+class RenderConfig(Config):
+    supersample: int = Field(2, description="supersampling factor (1-4)")
+    impostors: bool = Field(True, description="draw crops as top-down impostors of their models (fast, exact from above)")
+
+
+class TilesetConfig(Config):
+    min_height_m: float = Field(-500.0, description="lowest elevation in the bounding volumes")
+    max_height_m: float = Field(9000.0, description="highest elevation in the bounding volumes")
+
+
+@asset(partitions_def=tiles_partitions, group_name="scene", code_version=f"terrain{terrain.TERRAIN_VERSION}",
+       metadata={"format": "bin"},
+       description="Simplified heightfield (RTIN) of the tile core within a vertical tolerance; border "
+                   "vertices at full lattice resolution, identical to the neighbours' (no cracks).")
+def terrain_mesh(context: AssetExecutionContext, config: TerrainConfig, elevation_tile: GeoRaster,
+                 regions: RegionCatalog) -> bytes:
+    cfg, tile = tile_of(context, regions)
+    # N from the nominal tile size: cropped tiles on the region edge match their neighbours
+    cells = terrain.lattice_cells(cfg.tile_size_m, config.grid_step_m)
+    with timer() as t:
+        mesh = terrain.terrain_mesh(elevation_tile, tile.core_bounds, cells=cells, max_error_m=config.max_error_m)
+    context.add_output_metadata({
+        **tile_metadata(tile, t()),
+        "triangles": int(len(mesh.triangles)),
+        "vertices": int(len(mesh.vertices)),
+        "cells": mesh.cells,
+        "max_error_m": round(mesh.max_error, 4),
+        "preview": preview_md(mesh.hillshade(), "terrain"),
+    })
+    return mesh.to_bytes()
+
+
+def _tile_scene(context: AssetExecutionContext, config: SceneConfig, terrain_mesh: bytes, regions: RegionCatalog,
+                **upstream) -> bytes:
+    cfg, tile = tile_of(context, regions)
+    mesh = terrain.TerrainMesh.from_bytes(terrain_mesh)
+    missing = [k for k in OPTIONAL_INPUTS if k not in upstream]
+    if missing:
+        context.log.warning(f"{tile.key}: upstream assets not defined in this code location, left out: {missing}")
+    with timer() as t:
+        ts = scene.build_tile_scene(mesh, ground=upstream.get("grass_layer"),
+                                    crop_instances=upstream.get("crop_instances"),
+                                    tree_points=upstream.get("tree_points"), road_edges=upstream.get("road_edges"),
+                                    tile_key=tile.key, seed=cfg.seed, texture_max_px=config.texture_max_px,
+                                    max_instances_per_node=config.max_instances_per_node)
+    with timer() as tr:
+        pv = render.render_topdown(ts, tile.core_bounds, (256, 256), supersample=1)
+    context.add_output_metadata({
+        **tile_metadata(tile, t()),
+        "origin": MetadataValue.json(list(ts.origin)),
+        "frame": "metres from origin; x east, y up (absolute elevation), z south",
+        "crs": str(ts.crs),
+        "instances": ts.instances,
+        "instance_counts": MetadataValue.json(ts.instance_counts),
+        "triangles_drawn": ts.triangles,
+        "triangles_unique": ts.unique_triangles,
+        "glb_mb": round(len(ts.glb) / 1e6, 3),
+        "inputs_missing": MetadataValue.json(missing),
+        "preview_seconds": round(tr(), 3),
+        "preview": preview_md(pv, "tile scene"),
+    })
+    return ts.glb
+
+
+tile_scene = asset(
+    name="tile_scene", partitions_def=tiles_partitions, group_name="scene",
+    code_version=f"scene{scene.SCENE_VERSION}", metadata={"format": "glb"},
+    ins={"terrain_mesh": AssetIn("terrain_mesh"), **{k: AssetIn(k) for k in AVAILABLE_INPUTS}},
+    description="Binary glTF 2.0 of the tile: terrain with the ground colour texture, draped road ribbons, "
+                "crops and trees as EXT_mesh_gpu_instancing instances of shared procedural models.",
+)(_tile_scene)
+
+
+@asset(partitions_def=tiles_partitions, group_name="scene", code_version=f"render{scene.SCENE_VERSION}",
+       description="Orthographic top-down render of tile_scene over the extent and pixel grid of imagery_tile "
+                   "(moderngl/EGL on CPU); valid = the tile core.")
+def topdown_render(context: AssetExecutionContext, config: RenderConfig, tile_scene: bytes, imagery_tile: GeoRaster,
+                   regions: RegionCatalog) -> GeoRaster:
+    _, tile = tile_of(context, regions)
+    with timer() as t:
+        rgb = render.render_topdown(tile_scene, imagery_tile.bounds, (imagery_tile.height, imagery_tile.width),
+                                    supersample=config.supersample, impostors=config.impostors)
+    valid = np.zeros((imagery_tile.height, imagery_tile.width), bool)
+    rs, cs = tile.core_in_halo
+    valid[rs, cs] = True
+    context.add_output_metadata({
+        **tile_metadata(tile, t()),
+        "shape": MetadataValue.json([imagery_tile.height, imagery_tile.width]),
+        "pixel_size_m": float(imagery_tile.pixel_size),
+        "preview": preview_md(rgb, "top-down render"),
+    })
+    return GeoRaster(np.moveaxis(rgb, -1, 0), imagery_tile.transform, imagery_tile.crs,
+                     band_names=("red", "green", "blue"), valid=valid)
+
+
+@asset(group_name="scene", code_version=f"tileset{scene.SCENE_VERSION}", deps=[tile_scene],
+       description="OGC 3D Tiles 1.1 tileset.json of every region (quadtree of the tile grid, box volumes, "
+                   "geometric error decreasing with depth, globe placement from the imagery CRS). Reads tile "
+                   "keys and bounds only; content URIs are ../tile_scene/<key>.glb.")
+def region_tileset(context: AssetExecutionContext, config: TilesetConfig, regions: RegionCatalog) -> dict:
+    out = {}
+    with timer() as t:
+        for name in sorted(regions.regions()):
+            info, grid = regions.grid(name)
+            out[name] = scene.region_tileset(list(grid.tiles()), info.crs, content_uri="../tile_scene/{key}.glb",
+                                             height_range=(config.min_height_m, config.max_height_m))
+    if not out:
+        raise ValueError("no regions configured")
+    ts = scene.combine_tilesets(out)
+    context.add_output_metadata({
+        "seconds": round(t(), 3),
+        "regions": MetadataValue.json(sorted(out)),
+        "tiles": int(sum(v["extras"]["farm_scene"]["tiles"] for v in out.values())),
+        "origin_lonlat": MetadataValue.json({k: v["extras"]["farm_scene"]["origin_lonlat"] for k, v in out.items()}),
+    })
+    return ts
+
+
+ASSETS = [terrain_mesh, tile_scene, topdown_render, region_tileset]

@@ -1,0 +1,220 @@
+"""Table 1 of the paper (sec. 8): computation time per stage, and how it scales with region size.
+
+For each size (default 1, 4 and 16 km²) it writes a synthetic farm region at 0.5 m
+(:func:`farm_pipeline.synth.write_synthetic_region`, 512 m tiles with a 32 m halo), registers
+its tiles in a fresh Dagster instance and materialises every tile-partitioned asset of the
+code location through the tile job with the **multiprocess executor** (each step in its own
+worker process, at most 2 at once, as the code location is configured), one run per tile.
+
+Reported:
+
+* seconds per Table-1 stage (Seg., Field, Tree, Road, Scene, Rendering, Eval), summed over
+  tiles from the step start / success events of the runs;
+* wall seconds and seconds per km² for each size (cost per km² should stay flat);
+* peak RSS of a worker (the largest step process; ``getrusage(RUSAGE_CHILDREN)``);
+* the time to re-materialise after changing one field's parameters with
+  ``python -m assets.edit_cli <region.yaml> field --tile T --field-id F --row-spacing ...``
+  (only that tile's assets downstream of ``tile_edits`` are re-run), measured as the wall
+  time of that command.
+
+Last line: one JSON object with ``seconds_per_km2`` (keyed by size in km²), ``peak_rss_gb``,
+``edit_rematerialize_seconds``, ``stage_seconds`` and ``wall_seconds`` (keyed by size).
+
+    .venv/bin/python benchmarks/scale.py --sizes 1            # ~ one 1 km² region
+    .venv/bin/python benchmarks/scale.py --sizes 1 4 16
+"""
+
+import argparse
+import json
+import math
+import os
+import resource
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO))
+
+#: Table 1 columns, by asset name (then by asset group)
+STAGE_OF_ASSET = {"tree_points": "Tree", "road_graph": "Road", "road_nodes": "Road", "road_edges": "Road",
+                  "topdown_render": "Rendering",
+                  "grass_layer": "Scene", "terrain_mesh": "Scene", "tile_scene": "Scene"}
+STAGE_OF_GROUP = {"ingest": "Ingest", "segmentation": "Seg.", "fields": "Field", "environment": "Tree",
+                  "scene": "Scene", "evaluation": "Eval"}
+STAGES = ["Ingest", "Seg.", "Field", "Tree", "Road", "Scene", "Rendering", "Eval", "Other"]
+
+
+def tile_job():
+    """The tile job of the code location (module-level, so the multiprocess executor can rebuild it)."""
+    from assets.definitions import defs
+    from assets.registry import TILE_JOB_NAME
+
+    return defs.resolve_job_def(TILE_JOB_NAME)
+
+
+def make_region(workdir: Path, km2: float, seed: int) -> Path:
+    """A synthetic region of ``km2`` square kilometres at 0.5 m, with an edits file declared."""
+    from farm_pipeline.synth import write_synthetic_region
+
+    side = math.sqrt(km2) * 1000.0
+    name = f"scale_{str(km2).replace('.', 'p')}km2"
+    d = workdir / name
+    cfg = d / "region.yaml"
+    if not cfg.exists():
+        d.mkdir(parents=True, exist_ok=True)
+        write_synthetic_region(d, name=name, seed=seed, size_m=side, pixel_size=0.5, tile_size_m=512.0, halo_m=32.0)
+    text = cfg.read_text()
+    if "edits:" not in text:
+        cfg.write_text(text.rstrip("\n") + "\nedits: edits.yaml\n")
+    return cfg
+
+
+def _stage(asset_name: str, groups: dict) -> str:
+    if asset_name in STAGE_OF_ASSET:
+        return STAGE_OF_ASSET[asset_name]
+    return STAGE_OF_GROUP.get(groups.get(asset_name, ""), "Other")
+
+
+def step_seconds(instance, run_id: str) -> dict[str, float]:
+    """Seconds of each step of a run (start -> success) from its event log."""
+    from dagster import DagsterEventType
+
+    start, out = {}, {}
+    for rec in instance.all_logs(run_id, of_type={DagsterEventType.STEP_START, DagsterEventType.STEP_SUCCESS}):
+        ev = rec.dagster_event
+        if ev.event_type == DagsterEventType.STEP_START:
+            start[ev.step_key] = rec.timestamp
+        elif ev.step_key in start:
+            out[ev.step_key] = rec.timestamp - start[ev.step_key]
+    return out
+
+
+def run_size(cfg_path: Path, km2: float, workdir: Path, edit: bool) -> dict:
+    """Materialise a region through Dagster in a child process (fresh imports, its own env)."""
+    env = dict(os.environ)
+    home = workdir / f"dagster_home_{cfg_path.parent.name}"
+    home.mkdir(parents=True, exist_ok=True)
+    env.update(DAGSTER_HOME=str(home), FARM_REGIONS=str(cfg_path),
+               FARM_ARTIFACT_ROOT=str(workdir / f"artifacts_{cfg_path.parent.name}"))
+    cmd = [sys.executable, str(Path(__file__).resolve()), "--child", str(cfg_path), "--km2", str(km2)]
+    if not edit:
+        cmd.append("--no-edit")
+    p = subprocess.run(cmd, env=env, capture_output=True, text=True)
+    sys.stderr.write(p.stderr[-4000:])
+    lines = [ln for ln in p.stdout.splitlines() if ln.startswith("{")]
+    if p.returncode != 0 or not lines:
+        print(p.stdout[-4000:])
+        raise SystemExit(f"scale run for {km2} km² failed (exit {p.returncode})")
+    return json.loads(lines[-1])
+
+
+def child(cfg_path: Path, km2: float, edit: bool) -> int:
+    """Inside the child: register tiles, run every tile with the multiprocess executor, then edit."""
+    from dagster import DagsterInstance, execute_job, reconstructable
+
+    from assets.definitions import RESOURCES, defs
+    from assets.registry import register_tiles
+
+    instance = DagsterInstance.get()
+    keys = register_tiles(instance, RESOURCES["regions"])
+    groups = {}
+    for a in defs.assets:
+        for k in getattr(a, "keys", []):
+            try:
+                groups[k.path[-1]] = a.group_names_by_key[k]
+            except (AttributeError, KeyError):
+                pass
+    job = reconstructable(tile_job)
+    stages = {s: 0.0 for s in STAGES}
+    failed = []
+    t0 = time.perf_counter()
+    for i, key in enumerate(keys, 1):
+        t1 = time.perf_counter()
+        with execute_job(job, instance=instance, tags={"dagster/partition": key}, raise_on_error=False) as res:
+            ok = res.success
+            run_id = res.run_id
+        for step, s in step_seconds(instance, run_id).items():
+            stages[_stage(step, groups)] += s
+        print(f"[{i}/{len(keys)}] {key}: {'ok' if ok else 'FAILED'} {time.perf_counter() - t1:.1f} s",
+              file=sys.stderr, flush=True)
+        if not ok:
+            failed.append(key)
+    wall = time.perf_counter() - t0
+    rss_workers = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024 ** 2  # KiB -> GiB
+    rss_self = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024 ** 2
+    out = {"km2": km2, "tiles": len(keys), "failed": failed, "wall_seconds": wall, "stage_seconds": stages,
+           "peak_rss_worker_gb": rss_workers, "peak_rss_parent_gb": rss_self, "edit_seconds": None}
+    if edit and not failed:
+        out["edit_seconds"], out["edit_output"] = edit_one_field(cfg_path, keys)
+    print(json.dumps(out))
+    return 0 if not failed else 1
+
+
+def edit_one_field(cfg_path: Path, keys: list[str]):
+    """Change one field's row spacing with the edit CLI; wall seconds of the command."""
+    import geopandas as gpd
+
+    root = Path(os.environ["FARM_ARTIFACT_ROOT"])
+    key, fid = None, None
+    for k in keys:
+        p = root / "field_polygons" / f"{k}.parquet"
+        if p.exists():
+            df = gpd.read_parquet(p)
+            if len(df):
+                key, fid = k, int(df.sort_values("area_m2").iloc[-1]["field_id"])
+                break
+    if key is None:
+        return None, "no field to edit (field_polygons missing or empty)"
+    cmd = [sys.executable, "-m", "assets.edit_cli", str(cfg_path), "field", "--tile", key, "--field-id", str(fid),
+           "--row-spacing", "0.9"]
+    t0 = time.perf_counter()
+    p = subprocess.run(cmd, cwd=str(REPO), capture_output=True, text=True, env=dict(os.environ))
+    dt = time.perf_counter() - t0
+    return (dt if p.returncode == 0 else None), (p.stdout + p.stderr)[-800:]
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--sizes", type=float, nargs="+", default=[1.0, 4.0, 16.0], help="region sizes in km²")
+    ap.add_argument("--workdir", type=Path, default=Path("/tmp/farm_scale"))
+    ap.add_argument("--seed", type=int, default=11)
+    ap.add_argument("--child", type=Path, help=argparse.SUPPRESS)
+    ap.add_argument("--km2", type=float, help=argparse.SUPPRESS)
+    ap.add_argument("--no-edit", action="store_true", help="skip the one-field edit measurement")
+    args = ap.parse_args(argv)
+    if args.child:
+        return child(args.child, args.km2, not args.no_edit)
+    args.workdir.mkdir(parents=True, exist_ok=True)
+    results = {}
+    for km2 in args.sizes:
+        t0 = time.perf_counter()
+        cfg = make_region(args.workdir, km2, args.seed)
+        print(f"{km2:g} km²: region written in {time.perf_counter() - t0:.1f} s", flush=True)
+        results[km2] = run_size(cfg, km2, args.workdir, edit=not args.no_edit and km2 == min(args.sizes))
+    print(f"\n{'km²':>6}{'tiles':>7}" + "".join(f"{s:>10}" for s in STAGES) + f"{'wall s':>9}{'s/km²':>9}"
+          f"{'RSS GB':>8}")
+    for km2, r in results.items():
+        print(f"{km2:>6g}{r['tiles']:>7}" + "".join(f"{r['stage_seconds'][s]:>10.1f}" for s in STAGES)
+              + f"{r['wall_seconds']:>9.1f}{r['wall_seconds'] / km2:>9.1f}{r['peak_rss_worker_gb']:>8.2f}")
+    edit = next((r["edit_seconds"] for r in results.values() if r.get("edit_seconds") is not None), None)
+    for r in results.values():
+        if r.get("edit_output"):
+            print(f"\none-field edit ({edit if edit is None else round(edit, 1)} s):\n{r['edit_output']}")
+    spk = [r["wall_seconds"] / k for k, r in results.items()]
+    if len(spk) > 1:
+        print(f"cost per km² varies by {100 * (max(spk) / min(spk) - 1):.1f}% across sizes")
+    print(json.dumps({
+        "seconds_per_km2": {f"{k:g}": r["wall_seconds"] / k for k, r in results.items()},
+        "peak_rss_gb": max(r["peak_rss_worker_gb"] for r in results.values()),
+        "edit_rematerialize_seconds": edit,
+        "stage_seconds": {f"{k:g}": r["stage_seconds"] for k, r in results.items()},
+        "wall_seconds": {f"{k:g}": r["wall_seconds"] for k, r in results.items()},
+        "failed_tiles": {f"{k:g}": r["failed"] for k, r in results.items()},
+    }))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
