@@ -158,7 +158,8 @@ def _has_tabulate() -> bool:
 def road_graph(context: AssetExecutionContext, config: RoadConfig, imagery_tile: GeoRaster, layer_masks: GeoRaster,
                regions: RegionCatalog):
     cfg, tile = tile_of(context, regions)
-    hints = [LineString(r["points"]) for r in _tile_edits(cfg, tile)["roads"]]
+    road_edits = _tile_edits(cfg, tile)["roads"]
+    hints = [LineString(r["points"]) for r in road_edits]
     rgb, valid = _rgb_valid(imagery_tile)
     background = layer_masks.band("class") == 0
     params = roads.RoadParams(
@@ -168,7 +169,8 @@ def road_graph(context: AssetExecutionContext, config: RoadConfig, imagery_tile:
         ray_length_m=config.ray_length_m, default_width_m=config.default_width_m)
     with timer() as t:
         net = roads.extract_road_network(rgb, background, imagery_tile.pixel_size, transform=imagery_tile.transform,
-                                         crs=imagery_tile.crs, params=params, valid=valid, hint_polylines=hints)
+                                         crs=imagery_tile.crs, params=params, valid=valid, hint_polylines=hints,
+                                         hint_widths=[float(r.get("width_m", 6.0)) for r in road_edits])
     nodes, edges = roads.keep_in_bounds(net.nodes, net.edges, tile.core_bounds)
     nodes["tile"] = tile.key
     edges["tile"] = tile.key

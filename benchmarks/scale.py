@@ -68,6 +68,9 @@ def make_region(workdir: Path, km2: float, seed: int) -> Path:
     text = cfg.read_text()
     if "edits:" not in text:
         cfg.write_text(text.rstrip("\n") + "\nedits: edits.yaml\n")
+    from farm_pipeline.edits import load_edits, save_edits
+
+    save_edits(load_edits(None), d / "edits.yaml")  # start every measurement from no edits
     return cfg
 
 
@@ -101,8 +104,7 @@ def run_size(cfg_path: Path, km2: float, workdir: Path, edit: bool) -> dict:
     cmd = [sys.executable, str(Path(__file__).resolve()), "--child", str(cfg_path), "--km2", str(km2)]
     if not edit:
         cmd.append("--no-edit")
-    p = subprocess.run(cmd, env=env, capture_output=True, text=True)
-    sys.stderr.write(p.stderr[-4000:])
+    p = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, text=True)  # progress goes to stderr as it runs
     lines = [ln for ln in p.stdout.splitlines() if ln.startswith("{")]
     if p.returncode != 0 or not lines:
         print(p.stdout[-4000:])

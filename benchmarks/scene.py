@@ -62,6 +62,12 @@ def _crop_spacing():
     return rows, plants
 
 
+def _cpu() -> float:
+    """CPU seconds of this process, all threads (llvmpipe renders on worker threads)."""
+    r = resource.getrusage(resource.RUSAGE_SELF)
+    return r.ru_utime + r.ru_stime
+
+
 def _window_array(path: Path, tile) -> np.ndarray:
     with rasterio.open(path) as src:
         return src.read(1, window=tile.halo_window, boundless=True, fill_value=0)
@@ -84,24 +90,24 @@ def _tile_job(region_dir: Path, key: str, out_dir: Path) -> dict:
     dem = read_tile_elevation(cfg, tile, info.crs)
     cls = _window_array(truth / "class_map.tif", tile)
     vit = _window_array(truth / "vitality.tif", tile).astype(np.float32)
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), _cpu()
     road_mask = cls == synth.CLASS_ROAD
     cls3 = np.where(road_mask, 0, cls).astype(np.uint8)
     g = grass.ground_colour(img.rgb(), cls3, img.pixel_size, road_mask=road_mask, valid=img.valid)
     ground = GeoRaster(np.moveaxis(g, -1, 0), img.transform, img.crs)
-    t1 = time.perf_counter()
+    t1, c1 = time.perf_counter(), _cpu()
     ci = row_instances_for_fields(fields, vitality=GeoRaster(vit[None], img.transform, img.crs), bounds=b,
                                   seed=cfg.seed, tile_key=tile.key, plant_spacing_m=plants, row_spacing_m=rows)
-    t2 = time.perf_counter()
+    t2, c2 = time.perf_counter(), _cpu()
     mesh = terrain_mesh(dem, b, grid_step_m=1.0, max_error_m=0.15)
-    t3 = time.perf_counter()
+    t3, c3 = time.perf_counter(), _cpu()
     ts = build_tile_scene(mesh, ground=ground, crop_instances=ci, tree_points=trees, road_edges=roads,
                           tile_key=tile.key, seed=cfg.seed)
-    t4 = time.perf_counter()
+    t4, c4 = time.perf_counter(), _cpu()
     h = int(round((b[3] - b[1]) / img.pixel_size))
     w = int(round((b[2] - b[0]) / img.pixel_size))
     rgb = render_topdown(ts, b, (h, w), supersample=2)
-    t5 = time.perf_counter()
+    t5, c5 = time.perf_counter(), _cpu()
     (out_dir / f"{tile.key}.glb").write_bytes(ts.glb)
     cv2.imwrite(str(out_dir / f"{tile.key}_render.png"), cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR))
     return {"tile": tile.key, "col": tile.col, "row": tile.row, "core_bounds": list(b),
@@ -109,7 +115,8 @@ def _tile_job(region_dir: Path, key: str, out_dir: Path) -> dict:
             "terrain_triangles": ts.terrain_triangles, "terrain_max_error_m": round(mesh.max_error, 4),
             "glb_mb": round(len(ts.glb) / 1e6, 2), "terrain": mesh.to_bytes(),
             "peak_rss_gb": round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024 ** 2, 3),
-            "seconds": dict(zip(STAGES, (t1 - t0, t2 - t1, t3 - t2, t4 - t3, t5 - t4)))}
+            "seconds": dict(zip(STAGES, (t1 - t0, t2 - t1, t3 - t2, t4 - t3, t5 - t4))),
+            "cpu_seconds": dict(zip(STAGES, (c1 - c0, c2 - c1, c3 - c2, c4 - c3, c5 - c4)))}
 
 
 def run_region(region_dir: Path, out_dir: Path, quick: bool, log) -> dict:
@@ -118,9 +125,14 @@ def run_region(region_dir: Path, out_dir: Path, quick: bool, log) -> dict:
 
     from farm_pipeline.terrain import TerrainMesh
 
+    from farm_pipeline.plants import get_model, model_ids
+
+    for mid in model_ids():  # build the shared models once; the forked tile processes inherit the cache
+        get_model(mid)
     cfg = load_region(region_dir / "region.yaml")
     info, grid = region_grid(cfg)
     times = {s: 0.0 for s in STAGES}
+    cpu = {s: 0.0 for s in STAGES}
     meshes, per_tile, recs = {}, [], []
     keys = grid.keys()[:2] if quick else grid.keys()
     area_km2 = 0.0
@@ -131,6 +143,8 @@ def run_region(region_dir: Path, out_dir: Path, quick: bool, log) -> dict:
         area_km2 += (b[2] - b[0]) * (b[3] - b[1]) / 1e6
         for k, v in r["seconds"].items():
             times[k] += v
+        for k, v in r["cpu_seconds"].items():
+            cpu[k] += v
         meshes[(r["col"], r["row"])] = TerrainMesh.from_bytes(r.pop("terrain"))
         recs.append({"key": key, "core_bounds": tuple(b)})
         r["seconds"] = {k: round(v, 2) for k, v in r["seconds"].items()}
@@ -153,6 +167,7 @@ def run_region(region_dir: Path, out_dir: Path, quick: bool, log) -> dict:
     return {
         "area_km2": area_km2,
         "seconds": times,
+        "cpu_seconds": cpu,
         "instances": int(sum(t["instances"] for t in per_tile)),
         "triangles": int(sum(t["triangles"] for t in per_tile)),
         "glb_mb": float(sum(t["glb_mb"] for t in per_tile)),
@@ -192,6 +207,11 @@ def main(argv=None) -> int:
         per = {k: v / r["area_km2"] for k, v in r["seconds"].items()}
         log(f"{name:8s} {r['area_km2']:5.2f} " + " ".join(f"{per[s]:10.2f}" for s in STAGES)
             + f" {sum(per.values()):8.2f}")
+    log("CPU seconds per km² (all threads; robust to other load on the machine):")
+    for name, r in results.items():
+        per = {k: v / r["area_km2"] for k, v in r["cpu_seconds"].items()}
+        log(f"{name:8s} {r['area_km2']:5.2f} " + " ".join(f"{per.get(s, 0.0):10.2f}" for s in STAGES)
+            + f" {sum(per.values()):8.2f}")
     log("")
     for name, r in results.items():
         log(f"{name}: {r['instances']:,} instances, {r['triangles']:,} triangles drawn, "
@@ -206,6 +226,8 @@ def main(argv=None) -> int:
         "stage_seconds_per_km2": per,
         "total_seconds_per_km2": round(sum(per.values()), 3),
         "scene_render_seconds_per_km2": round(per["terrain"] + per["scene"] + per["render"] + per["tileset"], 3),
+        "stage_cpu_seconds_per_km2": {k: round(v / area, 3) for k, v in main_r["cpu_seconds"].items()},
+        "load_average_1min": round(__import__("os").getloadavg()[0], 2),
         "instances": main_r["instances"],
         "triangles": main_r["triangles"],
         "glb_mb_per_km2": round(main_r["glb_mb"] / area, 2),

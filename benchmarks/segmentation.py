@@ -14,7 +14,8 @@ Metrics for a real scene with field polygons: ``field_iou`` (IoU of field pixels
 predicted field region). With a road mask: ``road_background_recall`` (share of road
 pixels put in the background layer, where the roads stage looks for them).
 ``seconds_per_km2`` is the wall time of propose + classify + layers per km² of the
-synthetic 0.5 m scenes (of the real scenes when ``--synthetic 0``).
+synthetic 0.5 m scenes (of the real scenes when ``--synthetic 0``); ``cpu_seconds_per_km2``
+the process CPU time of the same (wall time is inflated on a shared machine).
 
 Prints a table; the last line is one JSON object.
 
@@ -47,6 +48,7 @@ CLASS_NAMES = ("background", "field", "tree")
 def run_pipeline(rgb, pixel_size, model, sam_checkpoint=None, sam_model_type="vit_b"):
     """propose -> classify -> layers; returns (Layers, labels, seconds)."""
     t0 = time.perf_counter()
+    c0 = time.process_time()
     valid = np.ones(rgb.shape[:2], bool)
     if sam_checkpoint:
         labels = segment.sam_regions(rgb, sam_checkpoint, sam_model_type, valid=valid, pixel_size=pixel_size)
@@ -54,6 +56,7 @@ def run_pipeline(rgb, pixel_size, model, sam_checkpoint=None, sam_model_type="vi
         labels = segment.propose_regions(rgb, valid, pixel_size)
     df = classify.classify_regions(rgb, labels, pixel_size, model)
     lay = L.build_layers(labels, df, rgb, pixel_size)
+    run_pipeline.cpu_seconds = time.process_time() - c0
     return lay, labels, time.perf_counter() - t0
 
 
@@ -96,16 +99,19 @@ def main(argv=None):
     ap.add_argument("--roads", action="append", default=[], help="road mask PNG (white = road)")
     ap.add_argument("--synthetic", type=int, default=3, help="number of synthetic farms (0 = none)")
     ap.add_argument("--synthetic-size-m", type=float, default=512.0)
-    ap.add_argument("--classifier", default=None, help="classifier weights (default: committed)")
+    ap.add_argument("--classifier", action="append", default=[],
+                    help="classifier weights (default: committed); repeat once per --image to give each real "
+                         "scene its own (e.g. leave-one-scene-out) model")
     ap.add_argument("--sam-checkpoint", default=None, help="use the SAM path with this checkpoint")
     ap.add_argument("--sam-model-type", default="vit_b")
     ap.add_argument("--preview-dir", default=None, help="write overlay PNGs here")
     args = ap.parse_args(argv)
 
-    model = classify.load_classifier(args.classifier) if args.classifier else classify.load_default_classifier()
+    models = [classify.load_classifier(p) for p in args.classifier] or [classify.load_default_classifier()]
+    model = models[0]
     rows = []
     out: dict = {}
-    syn_time, syn_area = 0.0, 0.0
+    syn_time, syn_area, syn_cpu = 0.0, 0.0, 0.0
     if args.synthetic > 0:
         from farm_pipeline import synth
 
@@ -120,6 +126,7 @@ def main(argv=None):
             lay, labels, dt = run_pipeline(sc.rgb, 0.5, model, args.sam_checkpoint, args.sam_model_type)
             km2 = sc.rgb.shape[0] * sc.rgb.shape[1] * 0.25 / 1e6
             syn_time += dt
+            syn_cpu += run_pipeline.cpu_seconds
             syn_area += km2
             for k in range(3):
                 inter[k] += ((lay.class_map == k) & (truth == k)).sum()
@@ -153,7 +160,8 @@ def main(argv=None):
         if ps is None:
             ap.error("--pixel-size is required with --image")
         rgb = load_image(img)
-        lay, labels, dt = run_pipeline(rgb, ps, model, args.sam_checkpoint, args.sam_model_type)
+        m_i = models[i] if len(models) == len(args.image) else model
+        lay, labels, dt = run_pipeline(rgb, ps, m_i, args.sam_checkpoint, args.sam_model_type)
         km2 = rgb.shape[0] * rgb.shape[1] * ps * ps / 1e6
         real_time += dt
         real_area += km2
@@ -195,6 +203,7 @@ def main(argv=None):
         out["real_scenes"] = per_scene
     if syn_area > 0:
         out["seconds_per_km2"] = round(syn_time / syn_area, 3)
+        out["cpu_seconds_per_km2"] = round(syn_cpu / syn_area, 3)
     elif real_area > 0:
         out["seconds_per_km2"] = round(real_time / real_area, 3)
     if real_area > 0:

@@ -531,6 +531,7 @@ def train_command(argv: Sequence[str] | None = None) -> dict:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--epochs", type=int, default=400)
     ap.add_argument("--no-naip", action="store_true", help="train on synthetic scenes only")
+    ap.add_argument("--loso-out", default=None, help="also save each leave-one-NAIP-scene-out model here")
     args = ap.parse_args(argv)
     torch.set_num_threads(1)
     torch.use_deterministic_algorithms(True)
@@ -551,6 +552,9 @@ def train_command(argv: Sequence[str] | None = None) -> dict:
         train_keys = [k for k in names if k != sc["name"]]
         m = fit_classifier(*stack(train_keys), seed=args.seed, epochs=args.epochs)
         acc, wacc = _accuracy(m, *samples[sc["name"]][0])  # default proposer regions
+        if args.loso_out:
+            m.meta = {"held_out_scene": sc["name"], "accuracy": acc, "command": "loso"}
+            save_classifier(m, Path(args.loso_out) / f"loso_{sc['name']}.pt")
         held[sc["name"]] = {"accuracy": round(acc, 4), "area_weighted_accuracy": round(wacc, 4)}
     if seeds:  # a held-out synthetic farm, unseen in training
         test = synthetic_scenes([max(abs(s) for s in seeds) + 101])[0]

@@ -62,6 +62,7 @@ __all__ = [
     "merge_network",
     "extract_road_network",
     "network_to_geodataframes",
+    "profile_road_width",
     "to_networkx",
     "NODE_TYPES",
 ]
@@ -129,7 +130,8 @@ class RoadParams:
     min_road_m : float
         Isolated roads shorter than this are dropped at the end.
     default_width_m, min_width_m, max_width_m : float
-        Road width when it cannot be measured from the hint mask, and its bounds.
+        Road width when it cannot be measured (roads under 50 m, no cross-section contrast)
+        and its bounds; longer roads are measured by :func:`profile_road_width`.
     hint_polyline_width_m : float
         Width drawn into the hint mask for a user polyline.
     max_iterations : int
@@ -563,13 +565,35 @@ def potential_segments(gray_or_rgb: np.ndarray, mask: np.ndarray, pixel_size: fl
     return segs, n_strands
 
 
-def road_orientation_field(image: np.ndarray, mask: np.ndarray, pixel_size: float):
+def road_orientation_field(image: np.ndarray, mask: np.ndarray, pixel_size: float, field_pixel_m: float = 2.0):
     """The section 5.2.1 orientation field (Chai et al. 2012, the fields module's one
-    implementation) with stripe periods suited to roads (4 px to 8 m or 16 px)."""
+    implementation) of a road-likeness image, with stripe periods suited to roads.
+
+    The road-likeness map is smooth at the scale of a road's width, so the field is
+    computed at ``field_pixel_m`` (default 2 m) and brought back to the input grid by
+    interpolating the doubled-angle vector ``(cos 2a, sin 2a)`` and the confidence.
+    """
     from .fields.orientation import orientation_field
 
-    return orientation_field(image, mask, pixel_size, n_orient=32, iterations=2,
-                             min_period_m=max(2.0, 2 * pixel_size * 2), max_period_m=max(8.0, 4 * pixel_size * 4))
+    img = np.asarray(image, np.float32)
+    m = np.asarray(mask, bool)
+    H, W = m.shape
+    f = pixel_size / field_pixel_m
+    if f >= 0.75 or min(H, W) * f < 32:
+        return orientation_field(img, m, pixel_size, n_orient=32, iterations=2,
+                                 min_period_m=max(2.0, 4 * pixel_size), max_period_m=max(8.0, 16 * pixel_size))
+    w, h = max(1, int(round(W * f))), max(1, int(round(H * f)))
+    ps = pixel_size * W / w
+    small = cv2.resize(img, (w, h), interpolation=cv2.INTER_AREA)
+    ms = cv2.resize(m.astype(np.uint8), (w, h), interpolation=cv2.INTER_NEAREST).astype(bool)
+    ms |= cv2.resize(cv2.dilate(m.astype(np.uint8), np.ones((3, 3), np.uint8)), (w, h),
+                     interpolation=cv2.INTER_AREA) > 0
+    a, c = orientation_field(small, ms, ps, n_orient=32, iterations=2, min_period_m=4 * ps, max_period_m=8 * ps)
+    cx = cv2.resize(np.cos(2 * a) * c, (W, H), interpolation=cv2.INTER_LINEAR)
+    cy = cv2.resize(np.sin(2 * a) * c, (W, H), interpolation=cv2.INTER_LINEAR)
+    conf = cv2.resize(c, (W, H), interpolation=cv2.INTER_LINEAR)
+    angle = np.mod(0.5 * np.arctan2(cy, cx), np.pi).astype(np.float32)
+    return np.where(m, angle, 0).astype(np.float32), np.where(m, np.clip(conf, 0, 1), 0).astype(np.float32)
 
 
 def _angle_of(seg: np.ndarray) -> np.ndarray:
@@ -1077,6 +1101,47 @@ def _node_tangents(net: _Net) -> dict[int, np.ndarray]:
     return tans
 
 
+def profile_road_width(cues: list[np.ndarray], polyline: np.ndarray, lo_px: float, hi_px: float,
+                       flank_px: float, step_px: float = 0.5) -> float | None:
+    """Road width (px) from the cross-section of the image along a road centre line.
+
+    Profiles of each cue image perpendicular to the polyline (every 2 px along it) are
+    median-averaged; for each candidate width ``w`` the contrast of the centre interval
+    ``|o| <= w/2`` against the two flanks ``w/2 < |o| <= w/2 + flank`` is
+    ``min(C - F_l, C - F_r) / (std_C + 2)``, which is largest when ``w`` matches the
+    road's width (narrower: the flanks are still road; wider: the centre mixes in verge).
+    Returns ``None`` when no width gives a positive contrast.
+    """
+    P = np.asarray(polyline, float)
+    seg = np.hypot(*np.diff(P, axis=0).T)
+    if len(P) < 2 or seg.sum() < 2:
+        return None
+    s = np.r_[0, np.cumsum(seg)]
+    t = np.arange(0, s[-1], 2.0)
+    c = np.interp(t, s, P[:, 0])
+    r = np.interp(t, s, P[:, 1])
+    k = np.clip(np.searchsorted(s, t, side="right") - 1, 0, len(seg) - 1)
+    d = (P[k + 1] - P[k]) / np.maximum(seg[k, None], 1e-9)
+    nrm = np.c_[-d[:, 1], d[:, 0]]
+    R_ = hi_px / 2 + flank_px + 1
+    off = np.arange(-R_, R_ + 1e-9, step_px)
+    X = (c[:, None] + off[None, :] * nrm[:, 0:1]).astype(np.float32)
+    Y = (r[:, None] + off[None, :] * nrm[:, 1:2]).astype(np.float32)
+    best_w, best_v = None, 0.0
+    profs = [np.median(cv2.remap(cue, X, Y, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE), axis=0)
+             for cue in cues]
+    for w in np.arange(lo_px, hi_px + 1e-9, step_px):
+        cen = np.abs(off) <= w / 2
+        lft = (off < -w / 2) & (off >= -w / 2 - flank_px)
+        rgt = (off > w / 2) & (off <= w / 2 + flank_px)
+        for prof in profs:
+            v = min(prof[cen].mean() - prof[lft].mean(), prof[cen].mean() - prof[rgt].mean())
+            v /= prof[cen].std() + 2.0  # a homogeneous centre: widths beyond the road mix in verge
+            if v > best_v:
+                best_v, best_w = v, float(w)
+    return best_w
+
+
 def _road_width_px(net: _Net, ids: list[int], dist_hint: np.ndarray | None, default_px: float,
                    lo: float, hi: float) -> float:
     if dist_hint is None:
@@ -1094,7 +1159,8 @@ def _road_width_px(net: _Net, ids: list[int], dist_hint: np.ndarray | None, defa
     v = v[v > 0]
     if v.size < max(3, 0.3 * n):
         return default_px
-    return float(np.clip(2.0 * np.median(v), lo, hi))
+    # the distance transform counts the centre pixel itself: a w px wide strip peaks at (w + 1) / 2
+    return float(np.clip(2.0 * np.median(v) - 1.0, lo, hi))
 
 
 def network_to_geodataframes(net: _Net, transform: Affine, crs, widths_m: dict[int, float]):
@@ -1184,19 +1250,22 @@ def _empty_network(crs):
     return nodes, edges
 
 
-def _user_polylines_px(hint_polylines, transform: Affine, shape, name="road hints"):
-    """CRS polylines -> pixel (col, row index) polylines clipped to the image; warnings."""
+def _user_polylines_px(hint_polylines, transform: Affine, shape, name="road hints", widths=None):
+    """CRS polylines -> pixel (col, row index) polylines clipped to the image, the width of
+    each part's hint (or None) and warnings."""
     from shapely.geometry import box as _box
 
     H, W = shape
-    out, warnings = [], []
+    out, out_w, warnings = [], [], []
     if hint_polylines is None:
-        return out, warnings
+        return out, out_w, warnings
     if isinstance(hint_polylines, gpd.GeoDataFrame):
         geoms = list(hint_polylines.geometry)
     else:
         geoms = list(hint_polylines)
     frame = _box(-0.5, -0.5, W - 0.5, H - 0.5)
+    if widths is not None and len(widths) != len(geoms):
+        raise InputError(name, f"{len(widths)} widths given for {len(geoms)} hint polylines")
     for k, g in enumerate(geoms):
         if isinstance(g, (LineString,)):
             coords = np.asarray(g.coords, float)
@@ -1221,12 +1290,14 @@ def _user_polylines_px(hint_polylines, transform: Affine, shape, name="road hint
         for part in parts:
             if isinstance(part, LineString) and part.length > 1e-6:
                 out.append(np.asarray(part.coords, float))
-    return out, warnings
+                out_w.append(None if widths is None else float(widths[k]))
+    return out, out_w, warnings
 
 
 def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: float, *, transform: Affine,
                          crs=None, params: RoadParams | None = None, valid: np.ndarray | None = None,
-                         hint_polylines=None, hint_model=None) -> RoadNetwork:
+                         hint_polylines=None, hint_widths: Sequence[float] | None = None,
+                         hint_model=None) -> RoadNetwork:
     """Road network of one tile (section 6.2, Algorithm 1).
 
     Parameters
@@ -1244,6 +1315,8 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
     hint_polylines : GeoDataFrame / list of LineString or (N, 2) arrays in CRS coords, optional
         User-drawn road hints (interactive editing).  Hints outside the tile are ignored with
         a warning in ``info['warnings']``.
+    hint_widths : sequence of float, optional
+        Road width (m) of each hint polyline (default ``hint_polyline_width_m``).
     hint_model : torch module, optional
         A loaded :class:`DeepLabV3Plus`; else ``params.hint_model_path`` is loaded when set;
         else the classical detector is used.
@@ -1286,7 +1359,7 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
     else:
         img, bgw, wtf, wpx = rgb[..., :3], bg, transform, pixel_size
     info["work_pixel_m"] = float(wpx)
-    user_px, warns = _user_polylines_px(hint_polylines, wtf, bgw.shape)
+    user_px, user_w, warns = _user_polylines_px(hint_polylines, wtf, bgw.shape, widths=hint_widths)
     info["warnings"].extend(warns)
     info["user_hints"] = len(user_px)
     crs_out = crs
@@ -1311,8 +1384,8 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
                                        low_threshold=params.hint_low_threshold)
         info["hint_source"] = "classical"
     hint_detected = hint.copy()  # user polylines become roads directly, not via their skeleton
-    if user_px:
-        hint |= _rasterise_polylines(bgw.shape, user_px, params.hint_polyline_width_m / wpx)
+    for pl, wm in zip(user_px, user_w):
+        hint |= _rasterise_polylines(bgw.shape, [pl], (wm or params.hint_polyline_width_m) / wpx)
     info["hint_seconds"] = time.perf_counter() - t0
     info["hint_share"] = float(hint.mean())
 
@@ -1392,11 +1465,22 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
     info.update(stats)
     info["merge_seconds"] = time.perf_counter() - t0
     # widths from the hint mask's distance transform
-    dist = cv2.distanceTransform(hint.astype(np.uint8), cv2.DIST_L2, 3) if hint.any() else None
+    width_mask = hint | relaxed if relaxed is not None else hint
+    dist = cv2.distanceTransform(width_mask.astype(np.uint8), cv2.DIST_L2, 3) if width_mask.any() else None
+    lab = cv2.cvtColor(np.ascontiguousarray(img), cv2.COLOR_RGB2LAB).astype(np.float32)
+    cues = [lab[..., 0], -np.hypot(lab[..., 1] - 128.0, lab[..., 2] - 128.0).astype(np.float32)]
     widths = {}
+    lo, hi = params.min_width_m / wpx, params.max_width_m / wpx
     for rid, ids in net.roads.items():
-        widths[rid] = wpx * _road_width_px(net, ids, dist, params.default_width_m / wpx,
-                                           params.min_width_m / wpx, params.max_width_m / wpx)
+        if rid in net.user:  # user-drawn: the hint's own width, measured back from the hint mask
+            wp = _road_width_px(net, ids, dist, params.default_width_m / wpx, lo, hi)
+        elif net.length(rid) * wpx >= 50.0:  # long enough for a stable cross-section
+            wp = profile_road_width(cues, np.asarray([net.xy[i] for i in ids]), lo, hi, 3.0 / wpx, step_px=0.5)
+        else:
+            wp = None
+        if wp is None:
+            wp = params.default_width_m / wpx
+        widths[rid] = wpx * wp
     # remap road ids in output order
     ordered = {rid: widths[rid] for rid in sorted(net.roads)}
     if not net.roads:

@@ -87,7 +87,7 @@ class SegmentParams:
     work_pixel_size: float = 1.0
     superpixel_m: float = 8.0
     slic_ruler: float = 12.0
-    smooth_m: float = 2.0
+    smooth_m: float = 1.5
     merge_threshold: float = 1.2
     colour_weight: float = 1.0
     texture_weight: float = 0.25

@@ -53,11 +53,11 @@ def test_k8s_run_config_validates_against_tile_job():
     assert ex["job_namespace"] == "farm-scene" and ex["max_concurrent"] == 4
     assert ex["step_k8s_config"]["container_config"]["resources"]["requests"]["cpu"] == "2"
     assert res["resources"]["io_manager"]["config"]["root"] == "s3://farm-scene/artifacts"
-    from assets.definitions import TILE_ASSET_KEYS, defs
+    from assets.definitions import defs
 
     # the plan has one step per tile asset, the same as the local farm_tile_job
     local = _step_keys(defs.resolve_job_def("farm_tile_job"), {})
-    assert _step_keys(job, cfg) == local and len(local) >= len([k for k in TILE_ASSET_KEYS if k.path[0] != "tile_edits"])
+    assert _step_keys(job, cfg) == local and {"imagery_tile", "elevation_tile"} <= local
     # the machinery really checks: a misspelt key or a wrong type is refused
     bad = copy.deepcopy(cfg)
     bad["execution"]["config"]["max_concurent"] = 4

@@ -5,11 +5,16 @@ The job's steps are shipped to the dask workers, which rebuild the job from a re
 pointer (``deploy.dask_executor.dask_tile_job``), write their events to the shared sqlite instance and their
 artifacts to the shared artifact root.  Each event carries the pid of the process that made it:
 the steps' STEP_START events must come from at least two distinct worker pids, none of them the
-test process.
+test process.  The reference is farm_tile_job executed in process in a fresh interpreter started
+right after (same environment, same code on disk as the workers; the pytest process may hold
+modules imported much earlier).
 """
 
 import hashlib
+import json
 import os
+import subprocess
+import sys
 import time
 from pathlib import Path
 
@@ -19,6 +24,25 @@ from dagster import DagsterEventType, execute_job, instance_for_test, reconstruc
 from deploy.dask_executor import dask_tile_job
 
 REPO = Path(__file__).resolve().parents[1]
+
+
+_LOCAL_RUN = """
+import json, sys
+from dagster import DagsterEventType, DagsterInstance
+from assets.definitions import defs
+region, root, key = sys.argv[1:4]
+inst = DagsterInstance.ephemeral()
+inst.add_dynamic_partitions("tiles", [key])
+res = defs.resolve_job_def("farm_tile_job").execute_in_process(
+    partition_key=key, instance=inst,
+    run_config={"resources": {"regions": {"config": {"region_configs": [region]}},
+                              "io_manager": {"config": {"root": root}}},
+                "loggers": {"console": {"config": {"log_level": "ERROR"}}}})
+assert res.success
+steps = {e.dagster_event.step_key: e.dagster_event.pid
+         for e in inst.all_logs(res.run_id, of_type=DagsterEventType.STEP_START)}
+print(json.dumps(steps))
+"""
 
 
 def _resources_config(region_yaml, root):
@@ -94,22 +118,21 @@ def test_dask_run_matches_local_run_byte_for_byte(region, tmp_path, dask_cluster
             dist_steps = _step_starts(instance, res.run_id)
         t_dist = time.perf_counter() - t0
 
-        # the same job, in process, on its own artifact root
-        from assets.definitions import defs
-
-        t0 = time.perf_counter()
-        local = defs.resolve_job_def("farm_tile_job").execute_in_process(
-            partition_key=key, instance=instance, run_config={"resources": _resources_config(region, local_root)})
-        assert local.success
-        t_local = time.perf_counter() - t0
-        local_steps = _step_starts(instance, local.run_id)
+    # the same job in process (multiprocess executor replaced by in-process), in a fresh
+    # interpreter with the same environment, on its own artifact root
+    t0 = time.perf_counter()
+    out = subprocess.run([sys.executable, "-c", _LOCAL_RUN, str(region), str(local_root), key], cwd=REPO,
+                         env=os.environ.copy(), capture_output=True, text=True, timeout=400)
+    assert out.returncode == 0, out.stderr[-3000:]
+    local_steps = json.loads(out.stdout.strip().splitlines()[-1])
+    t_local = time.perf_counter() - t0
 
     pids = set(dist_steps.values())
     print(f"\n{len(dist_steps)} steps on worker pids {sorted(pids)}; dask run {t_dist:.1f} s, "
           f"in-process run {t_local:.1f} s")
     # every step of the tile ran, on the workers, in two different processes
     assert set(dist_steps) == set(local_steps) and len(dist_steps) >= 2
-    assert set(local_steps.values()) == {os.getpid()}
+    assert len(set(local_steps.values())) == 1  # the reference ran every step in one process
     assert os.getpid() not in pids
     assert len(pids) >= 2, f"all steps ran in one process: {dist_steps}"
     assert pids <= {w.process.pid for w in dask_cluster.workers.values()}

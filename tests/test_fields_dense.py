@@ -182,3 +182,11 @@ def test_dense_bad_inputs():
         dense_strands(np.ones((10, 10), bool), [], 4.0, fallback_angle=np.zeros((5, 5)))
     assert dense_strands(np.zeros((10, 10), bool), [], 4.0).strands == []
     assert DenseParams().deviation_stop == pytest.approx(math.pi / 4)
+
+
+def test_dense_sampling_is_deterministic():
+    m = _rot_rect_mask((160, 160), (80, 80), (120, 90), 10)
+    refs = [np.array([[30.0, 70.0], [130.0, 88.0]]), np.array([[30.0, 90.0], [130.0, 108.0]])]
+    a = dense_strands(m, refs, 5.0)
+    b = dense_strands(m, refs, 5.0)
+    assert len(a.strands) == len(b.strands) and all(np.array_equal(x, y) for x, y in zip(a.strands, b.strands))

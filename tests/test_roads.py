@@ -197,8 +197,10 @@ def test_no_background_and_hint_outside_tile():
 def test_user_hint_polyline_becomes_road():
     rgb = np.full((120, 120, 3), 120, np.uint8)
     hint = LineString([(500010.0, 4599940.0), (500110.0, 4599940.0)])  # row 60, cols 10..110
-    net = R.extract_road_network(rgb, np.ones((120, 120), bool), 1.0, transform=TF1, hint_polylines=[hint])
+    net = R.extract_road_network(rgb, np.ones((120, 120), bool), 1.0, transform=TF1, hint_polylines=[hint],
+                                 hint_widths=[9.0])
     assert net.info["user_hints"] == 1
+    assert net.edges.width_m.between(7.5, 10.5).all()  # the hint's width, measured back from the hint mask
     pts = _samples(net.edges.geometry)
     assert len(pts) > 0 and np.abs(pts[:, 1] - 4599940.0).max() <= 1.0
     assert pts[:, 0].max() - pts[:, 0].min() >= 95
@@ -209,6 +211,9 @@ def test_bad_hints_and_inputs():
     bg = np.ones((50, 50), bool)
     with pytest.raises(InputError, match="zero-length"):
         R.extract_road_network(rgb, bg, 1.0, transform=TF1, hint_polylines=[np.array([[500010.0, 4599990.0]] * 2)])
+    with pytest.raises(InputError, match="widths"):
+        R.extract_road_network(rgb, bg, 1.0, transform=TF1, hint_polylines=[LineString([(0, 0), (1, 1)])],
+                               hint_widths=[1.0, 2.0])
     with pytest.raises(InputError, match="at least 2"):
         R.extract_road_network(rgb, bg, 1.0, transform=TF1, hint_polylines=[np.array([[1.0, 2.0]])])
     with pytest.raises(InputError, match="background"):
@@ -276,3 +281,14 @@ def test_deepglobe_113_main_road_found():
     # honest floor of the classical detector on this real scene (see benchmarks/environment.py)
     # (measured: P 0.55, R 0.26, F1 0.36 -- the main road through the village is found in part)
     assert p >= 0.5 and r >= 0.15 and f >= 0.25, (p, r, f)
+
+
+def test_profile_road_width_matches_drawn_road():
+    rs = np.random.default_rng(2)
+    img = np.full((120, 200), 90.0, np.float32) + rs.normal(0, 3, (120, 200)).astype(np.float32)
+    img[56:64] = 150.0  # an 8 px wide bright road along row 60 (rows 56..63)
+    line = np.array([[10.0, 59.5], [190.0, 59.5]])
+    w = R.profile_road_width([img], line, 2.0, 20.0, 3.0)
+    assert w == pytest.approx(8.0, abs=1.0)
+    assert R.profile_road_width([np.full((50, 50), 9.0, np.float32)], np.array([[5.0, 25.0], [45.0, 25.0]]),
+                                2.0, 10.0, 3.0) is None  # flat: no contrast

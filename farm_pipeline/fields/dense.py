@@ -72,6 +72,9 @@ class DenseParams(BaseModel):
     max_rounds : int
     min_gap_share : float
         Rounds also stop when the uncovered pixels are fewer than this share of the field.
+    starts_per_round : int
+        Gaps farther than 4 spacings apart are independent rounds; up to this many of them
+        are started together (like running those rounds one after another, in fewer passes).
     grid_stride : int
         Stride (pixels) of the precomputed reference direction field.
     """
@@ -88,6 +91,7 @@ class DenseParams(BaseModel):
     min_length_factor: float = Field(1.0, ge=0)
     max_rounds: int = Field(300, ge=1)
     min_gap_share: float = Field(0.002, ge=0, lt=1)
+    starts_per_round: int = Field(8, ge=1)
     grid_stride: int = Field(2, ge=1)
 
 
@@ -324,15 +328,15 @@ def dense_strands(mask: np.ndarray, reference: list[np.ndarray], spacing_px: flo
 
     dir_img, none_img = rebuild_direction()
     for rnd in range(p.max_rounds):
-        # ---- step 1: start point -------------------------------------------------------
+        # ---- step 1: start point(s) ----------------------------------------------------
+        starts = []
         if rnd == 0 and reference:
             longest = max(reference, key=lambda s: np.hypot(*np.diff(s, axis=0).T).sum())
             cand = longest[len(longest) // 2]
             ok, _, _ = inside(cand[None])
-            start = cand if ok[0] else None
-        else:
-            start = None
-        if start is None:
+            if ok[0]:
+                starts = [cand]
+        if not starts:
             if centre.any():
                 ds = cv2.distanceTransform((centre == 0).astype(np.uint8), cv2.DIST_L2, 5)
             else:
@@ -340,47 +344,64 @@ def dense_strands(mask: np.ndarray, reference: list[np.ndarray], spacing_px: flo
             score = np.minimum(ds, bdist + 0.5 * sp)
             # only pixels where a seed would not conflict with sampled strands can start a round
             score[~m | (tried > 0) | (owner > 0) | (ds <= rc + 1.0)] = -1
-            flat = int(np.argmax(score))
             gap = score > p.gap_factor * sp
-            if score.flat[flat] <= p.gap_factor * sp or gap.sum() < p.min_gap_share * n_mask:
+            if not gap.any() or gap.sum() < p.min_gap_share * n_mask:
                 break
-            start = np.array([flat % W, flat // W], float)
-        res.rounds = rnd + 1
-        # ---- step 2: initial direction -------------------------------------------------
-        a0, none0 = direction_at(start[None])
-        if none0[0]:
-            res.notes.append(f"round {rnd}: no strand near start, used fallback direction")
-        # ---- step 3: initial points along both normals (walking the local normal) ------
-        seeds = [start.copy()]
-        for sgn in (1.0, -1.0):
-            pt = start.copy()
-            ang = float(a0[0])
-            nrm = np.array([-math.sin(ang), math.cos(ang)]) * sgn
-            travelled = 0.0
-            for _ in range(max_steps):
-                a, _ = direction_at(pt[None])
-                n_loc = np.array([-math.sin(a[0]), math.cos(a[0])])
-                if n_loc @ nrm < 0:
-                    n_loc = -n_loc
-                nrm = n_loc
-                sub = min(step, sp - travelled)
-                pt = pt + sub * nrm
-                travelled += sub
-                ok, c, r = inside(pt[None])
-                if not ok[0]:
+            # several far-apart gaps are filled in one pass (they are independent rounds)
+            sup = max(2, int(4 * sp))
+            for _ in range(p.starts_per_round):
+                flat = int(np.argmax(score))
+                if score.flat[flat] <= p.gap_factor * sp:
                     break
-                if travelled + 1e-9 >= sp:
-                    if not conflict_free(c, r)[0]:
+                sc_, sr_ = flat % W, flat // W
+                starts.append(np.array([sc_, sr_], float))
+                score[max(0, sr_ - sup):sr_ + sup + 1, max(0, sc_ - sup):sc_ + sup + 1] = -1
+            if not starts:
+                break
+        res.rounds = rnd + 1
+        seeds = []
+        for start in starts:
+            # ---- step 2: initial direction ---------------------------------------------
+            a0, none0 = direction_at(start[None])
+            if none0[0]:
+                res.notes.append(f"round {rnd}: no strand near start, used fallback direction")
+            # ---- step 3: initial points along both normals (walking the local normal) --
+            seeds.append(start.copy())
+            for sgn in (1.0, -1.0):
+                pt = start.copy()
+                ang = float(a0[0])
+                nrm = np.array([-math.sin(ang), math.cos(ang)]) * sgn
+                travelled = 0.0
+                for _ in range(max_steps):
+                    a, _ = direction_at(pt[None])
+                    n_loc = np.array([-math.sin(a[0]), math.cos(a[0])])
+                    if n_loc @ nrm < 0:
+                        n_loc = -n_loc
+                    nrm = n_loc
+                    sub = min(step, sp - travelled)
+                    pt = pt + sub * nrm
+                    travelled += sub
+                    ok, c, r = inside(pt[None])
+                    if not ok[0]:
                         break
-                    seeds.append(pt.copy())
-                    travelled = 0.0
+                    if travelled + 1e-9 >= sp:
+                        if not conflict_free(c, r)[0]:
+                            break
+                        seeds.append(pt.copy())
+                        travelled = 0.0
         seeds = np.asarray(seeds)
         ok, c, r = inside(seeds)
         ok &= conflict_free(c, r)
         seeds = seeds[ok]
+        if len(seeds) > 1:  # walks from different starts may overlap: keep seeds >= 0.9 spacing apart
+            keep = np.ones(len(seeds), bool)
+            for i, j in sorted(cKDTree(seeds).query_pairs(0.9 * sp)):
+                if keep[i] and keep[j]:
+                    keep[j] = False
+            seeds = seeds[keep]
         if len(seeds) == 0:
-            rr0, cc0 = int(start[1]), int(start[0])
-            cv2.circle(tried, (cc0, rr0), max(2, int(2 * sp)), 1, -1)
+            for st_ in starts:
+                cv2.circle(tried, (int(st_[0]), int(st_[1])), max(2, int(2 * sp)), 1, -1)
             continue
         K = len(seeds)
         ids = np.arange(next_id, next_id + K)
@@ -463,7 +484,8 @@ def dense_strands(mask: np.ndarray, reference: list[np.ndarray], spacing_px: flo
         if dropped:
             owner[np.isin(owner, dropped)] = 0
         if not new:
-            cv2.circle(tried, (int(start[0]), int(start[1])), max(2, int(2 * sp)), 1, -1)
+            for st_ in starts:
+                cv2.circle(tried, (int(st_[0]), int(st_[1])), max(2, int(2 * sp)), 1, -1)
             continue
         for s in new:
             cv2.polylines(centre, [np.round(s).astype(np.int32).reshape(-1, 1, 2)], False, 1, 1)

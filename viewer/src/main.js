@@ -4,7 +4,7 @@
 //
 // URL parameters:
 //   ?glb=URL          a tile glb (default: data/scene.glb when no tileset is given)
-//   ?tileset=URL      a tileset.json; every leaf content is loaded (max ?max=64 tiles,
+//   ?tileset=URL      a tileset.json; every leaf content is loaded (max ?max=16 tiles,
 //                     nearest to the region centre first) and placed by the tiles'
 //                     transforms relative to the root (the root's globe transform is dropped)
 //   ?view=oblique|top|eye   initial camera (default oblique)
@@ -149,7 +149,7 @@ async function main() {
   try {
     let label;
     if (tileset) {
-      const r = await loadTileset(tileset, parseInt(params.get("max") || "64", 10));
+      const r = await loadTileset(tileset, parseInt(params.get("max") || "16", 10));
       label = `${tileset}: ${r.shown}/${r.total} tiles`;
     } else {
       say(`loading ${glb}`);
