@@ -65,6 +65,7 @@ class FieldLayoutConfig(Config):
 
 
 def _params(cfg, config: FieldLayoutConfig | None) -> plm.FieldPLMParams:
+    """Region ``params.fields`` first; run-config values that differ from the defaults win."""
     raw = dict((cfg.params or {}).get("fields", {}) or {})
     try:
         p = plm.FieldPLMParams(**raw)
@@ -72,14 +73,13 @@ def _params(cfg, config: FieldLayoutConfig | None) -> plm.FieldPLMParams:
         raise ConfigError(f"{cfg.name}: params.fields", str(exc)) from None
     if config is None:
         return p
-    return p.model_copy(update={
-        "strands": p.strands.model_copy(update={"lam": config.lam, "alpha": config.alpha, "epsilon": config.epsilon}),
-        "deform": p.deform.model_copy(update={"omega1": config.omega1, "omega2": config.omega2,
-                                              "iterations": config.iterations}),
-        "boundary_range_m": config.boundary_range_m,
-        "seed_spacing_m": config.seed_spacing_m,
-        "min_confidence": config.min_confidence,
-    })
+    d = FieldLayoutConfig()
+    changed = {k for k in FieldLayoutConfig.model_fields if getattr(config, k) != getattr(d, k)}
+    st = {k: getattr(config, k) for k in ("lam", "alpha", "epsilon") if k in changed}
+    de = {k: getattr(config, k) for k in ("omega1", "omega2", "iterations") if k in changed}
+    top = {k: getattr(config, k) for k in ("boundary_range_m", "seed_spacing_m", "min_confidence") if k in changed}
+    return p.model_copy(update={"strands": p.strands.model_copy(update=st),
+                                "deform": p.deform.model_copy(update=de), **top})
 
 
 def _field_edits(cfg, tile, layer_masks: GeoRaster) -> dict[int, dict]:

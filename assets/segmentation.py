@@ -35,6 +35,8 @@ class RegionMaskConfig(Config):
     merge_threshold: float = Field(_D.merge_threshold, description="RAG merging stops above this cost")
     edge_weight: float = Field(_D.edge_weight, description="weight of boundary gradient in the merge cost")
     min_area_m2: float = Field(_D.min_area_m2, description="smallest region kept (m²)")
+    small_area_m2: float = Field(_D.small_area_m2, description="regions below this merge more readily; "
+                                 "~400 for small-parcel landscapes (fields < 0.1 ha)")
     sam_points_per_side: int = Field(32, description="SAM automatic mask generator grid")
 
 
@@ -73,7 +75,7 @@ def region_masks(context: AssetExecutionContext, config: RegionMaskConfig, image
                                          points_per_side=config.sam_points_per_side, device=models.device)
         else:
             params = {k: getattr(config, k) for k in ("work_pixel_size", "superpixel_m", "smooth_m",
-                                                      "merge_threshold", "edge_weight", "min_area_m2")}
+                                                      "merge_threshold", "edge_weight", "min_area_m2", "small_area_m2")}
             labels = segment.propose_regions(rgb, valid, imagery_tile.pixel_size, params)
     out = GeoRaster(labels[None].astype(np.int32), imagery_tile.transform, imagery_tile.crs, nodata=0,
                     band_names=("region_id",), valid=valid)

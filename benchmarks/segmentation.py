@@ -45,6 +45,9 @@ from farm_pipeline.errors import InputError  # noqa: E402
 CLASS_NAMES = ("background", "field", "tree")
 
 
+SEGMENT_PARAMS: dict = {}
+
+
 def run_pipeline(rgb, pixel_size, model, sam_checkpoint=None, sam_model_type="vit_b"):
     """propose -> classify -> layers; returns (Layers, labels, seconds)."""
     t0 = time.perf_counter()
@@ -53,7 +56,7 @@ def run_pipeline(rgb, pixel_size, model, sam_checkpoint=None, sam_model_type="vi
     if sam_checkpoint:
         labels = segment.sam_regions(rgb, sam_checkpoint, sam_model_type, valid=valid, pixel_size=pixel_size)
     else:
-        labels = segment.propose_regions(rgb, valid, pixel_size)
+        labels = segment.propose_regions(rgb, valid, pixel_size, SEGMENT_PARAMS or None)
     df = classify.classify_regions(rgb, labels, pixel_size, model)
     lay = L.build_layers(labels, df, rgb, pixel_size)
     run_pipeline.cpu_seconds = time.process_time() - c0
@@ -105,7 +108,13 @@ def main(argv=None):
     ap.add_argument("--sam-checkpoint", default=None, help="use the SAM path with this checkpoint")
     ap.add_argument("--sam-model-type", default="vit_b")
     ap.add_argument("--preview-dir", default=None, help="write overlay PNGs here")
+    ap.add_argument("--segment", action="append", default=[], metavar="KEY=VALUE",
+                    help="override a SegmentParams default of the classical proposer")
     args = ap.parse_args(argv)
+    SEGMENT_PARAMS.clear()
+    for kv in args.segment:
+        k, _, v = kv.partition("=")
+        SEGMENT_PARAMS[k.strip()] = float(v)
 
     models = [classify.load_classifier(p) for p in args.classifier] or [classify.load_default_classifier()]
     model = models[0]
@@ -209,6 +218,8 @@ def main(argv=None):
     if real_area > 0:
         out["seconds_per_km2_real"] = round(real_time / real_area, 3)
     out["path"] = "sam" if args.sam_checkpoint else "classical"
+    if SEGMENT_PARAMS:
+        out["segment_params"] = dict(SEGMENT_PARAMS)
 
     cols = ["scene", "px_m", "regions", "iou_background", "iou_field", "iou_tree", "field_iou", "poly_iou_med", "road_bg_recall", "s_per_km2"]
     print(" ".join(f"{c:>24s}" if c == "scene" else f"{c:>14s}" for c in cols))

@@ -64,6 +64,13 @@ class LayerParams:
         ... and at least this many times longer than wide is *linear*.
     simplify_m : float
         Douglas-Peucker tolerance of the output polygons, in metres.
+    trim_edge_m : float
+        Field edge trimming: pixels within this distance of a field region's border whose
+        colour is an outlier (``trim_z`` robust standard deviations in CIE Lab) with
+        respect to the region's interior become background -- the grass margins, verges
+        and track edges that region boundaries at the proposer's working resolution
+        absorb. 0 disables it (and it needs ``rgb``).
+    trim_z : float
     """
 
     min_field_m2: float = 200.0
@@ -71,6 +78,8 @@ class LayerParams:
     linear_max_width_m: float = 25.0
     linear_min_elongation: float = 4.0
     simplify_m: float = 1.0
+    trim_edge_m: float = 5.0
+    trim_z: float = 2.0
 
 
 @dataclass
@@ -242,6 +251,11 @@ def build_layers(
         fid_lut[keep[order]] = np.arange(1, keep.size + 1, dtype=np.int32)
         field_ids = np.where(valid, fid_lut[np.clip(lab, 0, n_max)], 0).astype(np.int32)
 
+    if rgb is not None and p.trim_edge_m > 0 and field_ids.any():
+        trim = _edge_outliers(np.asarray(rgb), field_ids, ps, p.trim_edge_m, p.trim_z)
+        field_ids[trim] = 0
+        cls[trim] = CLASS_BACKGROUND
+
     # ---- trees: connected tree areas (adjacent tree regions form one area)
     tree_mask = cls == CLASS_TREE
     comp, nt = ndi.label(tree_mask, structure=np.ones((3, 3), bool))
@@ -257,6 +271,43 @@ def build_layers(
     if keep.size:
         fid_region = {int(fid_lut[r]): int(r) for r in keep}
         out.fields["region_id"] = [fid_region.get(int(k), 0) for k in out.fields["field_id"]]
+    return out
+
+
+def _edge_outliers(rgb: np.ndarray, ids: np.ndarray, pixel_size: float, band_m: float, z: float) -> np.ndarray:
+    """Pixels of the border band of each id whose Lab colour is an outlier of its interior."""
+    import cv2
+
+    n = int(ids.max())
+    pad = np.pad(ids, 1, mode="edge")
+    c = pad[1:-1, 1:-1]
+    border = (c != pad[:-2, 1:-1]) | (c != pad[2:, 1:-1]) | (c != pad[1:-1, :-2]) | (c != pad[1:-1, 2:])
+    dist = ndi.distance_transform_edt(~border) * pixel_size
+    band = (ids > 0) & (dist <= band_m)
+    interior = (ids > 0) & ~band
+    sig = max(0.0, 0.5 / pixel_size)
+    img = cv2.GaussianBlur(np.ascontiguousarray(rgb[:, :, :3]), (0, 0), sig) if sig > 0.3 else rgb[:, :, :3]
+    lab = cv2.cvtColor(np.ascontiguousarray(img), cv2.COLOR_RGB2LAB).astype(np.float32)
+    flat_i = np.where(interior, ids, 0).ravel()
+    cnt = np.bincount(flat_i, minlength=n + 1).astype(np.float64)
+    ok = cnt >= 30
+    out = np.zeros(ids.shape, bool)
+    score = np.zeros(ids.shape, np.float32)
+    for ch in range(3):
+        v = lab[:, :, ch].ravel().astype(np.float64)
+        m = np.bincount(flat_i, weights=v, minlength=n + 1) / np.maximum(cnt, 1)
+        var = np.bincount(flat_i, weights=v * v, minlength=n + 1) / np.maximum(cnt, 1) - m * m
+        sd = np.sqrt(np.maximum(var, 0)) + 3.0  # floor: 3 Lab units (noise, JPEG)
+        zc = np.abs(lab[:, :, ch] - m[ids].astype(np.float32)) / sd[ids].astype(np.float32)
+        score = np.maximum(score, zc)
+    out = band & ok[ids] & (score > z)
+    # keep only outliers that reach the region border (margins), not specks inside the band
+    comp, k = ndi.label(out)
+    if k:
+        touch = np.zeros(k + 1, bool)
+        touch[np.unique(comp[out & (dist <= 1.5 * pixel_size)])] = True
+        touch[0] = False
+        out = touch[comp]
     return out
 
 

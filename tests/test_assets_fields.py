@@ -67,3 +67,19 @@ def test_materialize_field_assets(synth_region, tmp_path):
     assert {"crop", "stage", "vitality", "yaw", "scale", "height_m", "z"} <= set(plants.columns)
     core = catalog.tile(key)[1]
     assert core.core_contains(plants.geometry.x, plants.geometry.y).all()
+
+
+def test_layer_params_from_region_config_and_run_config():
+    from assets.fields import FieldLayoutConfig, _params
+    from farm_pipeline.config import region_from_dict
+    from farm_pipeline.errors import ConfigError
+
+    cfg = region_from_dict({"name": "r", "imagery": "x.tif",
+                            "params": {"fields": {"boundary_range_m": 9.0, "strands": {"epsilon": 0.3}}}})
+    p = _params(cfg, FieldLayoutConfig())
+    assert p.boundary_range_m == 9.0 and p.strands.epsilon == 0.3
+    assert p.deform.omega1 == 10 and p.deform.omega2 == 50 and p.strands.lam == pytest.approx(np.pi / 16)
+    p = _params(cfg, FieldLayoutConfig(epsilon=0.5, omega2=20.0))
+    assert p.strands.epsilon == 0.5 and p.deform.omega2 == 20.0 and p.boundary_range_m == 9.0
+    with pytest.raises(ConfigError, match="params.fields"):
+        _params(region_from_dict({"name": "r", "imagery": "x.tif", "params": {"fields": {"bogus": 1}}}), None)

@@ -385,3 +385,18 @@ def test_boundary_layout_ablation_runs_the_field_plm_without_orientation_signal(
     d = np.concatenate([np.diff(s, axis=0) for s in dense])
     ang = np.degrees(np.arctan2(np.abs(d[:, 1]), np.abs(d[:, 0])))
     assert np.median(ang) < 5.0  # along the boundary, not the image's 90 degrees
+
+
+def test_fidelity_benchmark_names_a_missing_stage():
+    import importlib.util
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[1] / "benchmarks" / "fidelity.py"
+    spec = importlib.util.spec_from_file_location("fidelity_bench", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    with pytest.raises(mod.MissingStage, match="farm_pipeline.no_such_stage"):
+        mod._need("farm_pipeline.no_such_stage", "run")
+    with pytest.raises(mod.MissingStage, match="lacks no_such_function"):
+        mod._need("farm_pipeline.evaluate", "no_such_function")
+    assert set(mod.METHODS) == {"baseline", *ev.VARIANTS}

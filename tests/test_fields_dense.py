@@ -190,3 +190,16 @@ def test_dense_sampling_is_deterministic():
     a = dense_strands(m, refs, 5.0)
     b = dense_strands(m, refs, 5.0)
     assert len(a.strands) == len(b.strands) and all(np.array_equal(x, y) for x, y in zip(a.strands, b.strands))
+
+
+def test_rows_met_head_on_are_joined():
+    from farm_pipeline.fields.dense import _join_head_on
+
+    # strand 0 runs x 0..10 (forward tip at x=10), strand 1 runs x 20..12 (forward tip at x=12)
+    p0 = np.stack([np.arange(0, 11.0), np.zeros(11)], 1)
+    p1 = np.stack([np.arange(20, 11.0, -1), np.zeros(9)], 1)
+    p2 = np.stack([np.arange(0, 11.0), np.full(11, 5.0)], 1)
+    out = list(_join_head_on([p0, p1, p2], [(0, 1)], 3))  # half-strands 0 and 1 (forward tips) met
+    assert sorted(len(m) for m, _ in out) == [1, 2]
+    joined = next(s for m, s in out if len(m) == 2)
+    assert joined[0, 0] == 0 and joined[-1, 0] == 20 and np.all(np.diff(joined[:, 0]) > 0)

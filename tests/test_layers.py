@@ -103,3 +103,21 @@ def test_bad_inputs():
         L.build_layers(lab, {1: "field"}, None, -1.0)
     with pytest.raises(InputError):
         L.build_layers(lab, [("x", 1)], None, 1.0)
+
+
+def test_field_edge_trimming_removes_margin_of_other_colour():
+    """A field region that swallowed a 2 m grass margin of another colour gives it back."""
+    rs = np.random.default_rng(0)
+    rgb = np.zeros((100, 100, 3), np.float32)
+    rgb[:] = (150, 120, 60)  # field colour
+    rgb[:, 86:] = (60, 140, 50)  # 2 m grass margin (cols 86..89) + grass region
+    rgb += rs.normal(0, 4, rgb.shape)
+    rgb = np.clip(rgb, 0, 255).astype(np.uint8)
+    lab = np.ones((100, 100), np.int32)
+    lab[:, 90:] = 2  # the field region swallowed the margin
+    classes = {1: "field", 2: "background"}
+    lay = L.build_layers(lab, classes, rgb, 0.5)
+    assert (lay.class_map[:, 87:90] == 0).mean() > 0.9  # margin is background
+    assert (lay.class_map[:, :84] == 1).mean() > 0.99  # field interior untouched
+    off = L.build_layers(lab, classes, rgb, 0.5, L.LayerParams(trim_edge_m=0))
+    assert (off.class_map[:, :90] == 1).all()

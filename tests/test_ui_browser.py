@@ -76,7 +76,8 @@ def ui_home(tmp_path_factory):
     root = tmp_path_factory.mktemp("ui")
     home = root / "home"
     home.mkdir()
-    (home / "dagster.yaml").write_text("telemetry:\n  enabled: false\n")
+    # the project's instance config: its run-queue limits are what the backfill test checks
+    shutil.copy(REPO / "dagster_home" / "dagster.yaml", home / "dagster.yaml")
     write_synthetic_region(root / "region", name="ui_synth", seed=5, size_m=256, pixel_size=1.0,
                            tile_size_m=128, halo_m=16)
     region = root / "region" / "region.yaml"
@@ -129,7 +130,7 @@ def webserver(ui_home, tmp_path_factory):
             pytest.fail(f"dagster-webserver did not load the code location in time:\n{log.read_text()[-3000:]}")
         # dismiss the first-visit community dialog
         assert _graphql(base, "mutation { setNuxSeen }")["setNuxSeen"] is True
-        yield {"base": base, "location": location, "pid": proc.pid}
+        yield {"base": base, "location": location, "pid": proc.pid, "env": env}
     finally:
         _kill_group(proc)
 
@@ -183,7 +184,8 @@ class Chromium:
                 return v
             time.sleep(0.5)
         text = self.js("document.body ? document.body.innerText : ''") or ""
-        raise AssertionError(f"timed out waiting for {what}; page text: {text[:1500]!r}")
+        shot = self.screenshot(ARTIFACTS / "ui_failure.png")
+        raise AssertionError(f"timed out waiting for {what} (screenshot {shot}); page text: {text[:1500]!r}")
 
     def goto(self, url):
         self.call("Page.navigate", url=url)
@@ -261,13 +263,29 @@ def test_browser_asset_graph_and_partition_page(webserver, ui_home, browser):
 
     # 1. the asset graph of the ingest group
     browser.goto(f"{base}/locations/{location}/asset-groups/ingest")
-    browser.wait_for("document.body && ['imagery_tile', 'elevation_tile', '4 partitions']"
+    browser.wait_for("document.body && ['imagery_tile', '4 partitions', '50% filled']"
                      ".every(s => document.body.innerText.includes(s))", "the ingest asset graph")
+    time.sleep(1.0)  # let the graph layout settle for the screenshot
+    node_png = browser.screenshot(ARTIFACTS / "ui_asset_graph_node.png")  # 2 of 4 partitions: 50% filled
+    # the group's graph also draws every downstream asset as a link: zoom out (the graph's own
+    # zoom-out control) until both ingest nodes lie inside the viewport
+    both = """['imagery_tile', 'elevation_tile'].every(name => [...document.querySelectorAll('div, span, a')]
+        .filter(e => e.childElementCount === 0 && e.textContent.trim() === name).some(e => {
+            const r = e.getBoundingClientRect();
+            if (!(r.width > 0 && r.top >= 0 && r.left >= 0 && r.bottom <= innerHeight && r.right <= innerWidth)) return false;
+            const hit = document.elementFromPoint(r.left + r.width / 2, r.top + r.height / 2);  // not clipped or covered
+            return !!hit && (hit === e || e.contains(hit) || (hit.contains(e) && hit.getBoundingClientRect().height < 200)); }))"""
+    for _ in range(12):
+        time.sleep(0.5)
+        if browser.js(both):
+            break
+        assert browser.js("""(() => { const i = document.querySelector('button [aria-label="zoom_out"]');
+            if (!i) return false; i.closest('button').click(); return true; })()"""), "no zoom-out control on the graph"
+    browser.wait_for(both, "both ingest assets in the graph", timeout=20)
     time.sleep(1.0)  # let the graph layout settle for the screenshot
     graph_png = browser.screenshot(ARTIFACTS / "ui_asset_graph.png")
     graph_dom = browser.dump_dom(ARTIFACTS / "ui_asset_graph.html")
     assert "imagery_tile" in graph_dom and "elevation_tile" in graph_dom
-    assert "50% filled" in browser.text()  # 2 of 4 partitions materialised
 
     # 2. one asset's partition page: every tile listed, 2 materialised, the preview shows the stored PNG
     browser.goto(f"{base}/assets/imagery_tile?view=partitions&partition={key}")
@@ -287,7 +305,7 @@ def test_browser_asset_graph_and_partition_page(webserver, ui_home, browser):
     time.sleep(0.5)
     part_png = browser.screenshot(ARTIFACTS / "ui_partition_preview.png")
     dom = browser.dump_dom(ARTIFACTS / "ui_partition_preview.html")
-    print(f"\nscreenshots: {graph_png}  {part_png}  (browser part {time.perf_counter() - t0:.1f} s)")
+    print(f"\nscreenshots: {node_png}  {graph_png}  {part_png}  (browser part {time.perf_counter() - t0:.1f} s)")
 
     # the image in the page is the preview stored with that partition's materialisation
     shown = base64.b64decode(src.split(",", 1)[1])
@@ -304,5 +322,55 @@ def test_browser_asset_graph_and_partition_page(webserver, ui_home, browser):
     assert img.shape[:2] == (144, 144)  # tile (1, 0): 128 px core + 16 px halo
     assert img.std() > 5  # a farm, not a blank image
     assert key in dom
-    for p in (graph_png, part_png):
+    for p in (node_png, graph_png, part_png):
         assert p.stat().st_size > 10_000
+
+
+@pytest.mark.slow
+def test_ui_backfill_of_all_partitions_runs_one_tile_at_a_time(webserver, ui_home):
+    """The UI's "materialise all partitions" (the same GraphQL mutation), processed by a real
+    dagster-daemon: every tile gets materialised, and the run queue of the project's
+    dagster.yaml starts the backfill's runs one at a time (no two runs overlap)."""
+    base = webserver["base"]
+    data = _graphql(base, """mutation($p: LaunchBackfillParams!) { launchPartitionBackfill(backfillParams: $p) {
+        __typename ... on LaunchBackfillSuccess { backfillId } ... on PythonError { message } } }""",
+                    {"p": {"assetSelection": [{"path": ["imagery_tile"]}, {"path": ["elevation_tile"]}],
+                           "allPartitions": True}})["launchPartitionBackfill"]
+    assert data["__typename"] == "LaunchBackfillSuccess", data
+    bid = data["backfillId"]
+    exe = Path(sys.executable).with_name("dagster-daemon")
+    log = ui_home["home"] / "daemon.log"
+    with open(log, "wb") as fh:
+        daemon = subprocess.Popen([str(exe), "run", "-w", str(REPO / "workspace.yaml")], cwd=REPO,
+                                  env=webserver["env"], stdout=fh, stderr=subprocess.STDOUT, start_new_session=True)
+    q = """query($id: String!, $f: RunsFilter) {
+             partitionBackfillOrError(backfillId: $id) { ... on PartitionBackfill { status } }
+             runsOrError(filter: $f) { ... on Runs { results { runId status startTime endTime
+               tags { key value } } } } }"""
+    variables = {"id": bid, "f": {"tags": [{"key": "dagster/backfill", "value": bid}]}}
+    try:
+        deadline, status = time.monotonic() + 480, None
+        while time.monotonic() < deadline:
+            if daemon.poll() is not None:
+                pytest.fail(f"dagster-daemon exited with {daemon.returncode}:\n{log.read_text()[-3000:]}")
+            d = _graphql(base, q, variables)
+            status = d["partitionBackfillOrError"]["status"]
+            runs = d["runsOrError"]["results"]
+            running = [r for r in runs if r["status"] in ("STARTING", "STARTED")]
+            assert len(running) <= 1, f"two backfill runs at once: {running}"
+            if status in ("COMPLETED", "COMPLETED_SUCCESS", "COMPLETED_FAILED", "FAILED", "CANCELED"):
+                break
+            time.sleep(2.0)
+    finally:
+        _kill_group(daemon)
+    assert status in ("COMPLETED", "COMPLETED_SUCCESS"), f"backfill {bid} ended {status}:\n{log.read_text()[-3000:]}"
+    runs = _graphql(base, q, variables)["runsOrError"]["results"]
+    parts = sorted(next(t["value"] for t in r["tags"] if t["key"] == "dagster/partition") for r in runs)
+    assert parts == sorted(ui_home["keys"]) and all(r["status"] == "SUCCESS" for r in runs)
+    spans = sorted((r["startTime"], r["endTime"]) for r in runs)
+    for (s0, e0), (s1, _e1) in zip(spans, spans[1:]):
+        assert s1 >= e0 - 1e-3, f"backfill runs overlapped: {spans}"
+    nodes = _graphql(base, "{ assetNodes { assetKey { path } partitionStats { numMaterialized numPartitions } } }")
+    stats = {"/".join(n["assetKey"]["path"]): n["partitionStats"] for n in nodes["assetNodes"]}
+    assert stats["imagery_tile"] == stats["elevation_tile"] == {"numMaterialized": 4, "numPartitions": 4}
+    print(f"\nbackfill {bid}: {len(runs)} runs one after another, {spans[-1][1] - spans[0][0]:.0f} s")

@@ -73,8 +73,9 @@ class DenseParams(BaseModel):
     min_gap_share : float
         Rounds also stop when the uncovered pixels are fewer than this share of the field.
     starts_per_round : int
-        Gaps farther than 4 spacings apart are independent rounds; up to this many of them
-        are started together (like running those rounds one after another, in fewer passes).
+        Gaps more than 4 spacings apart are independent rounds; up to this many of them
+        are started together (like running those rounds one after another, in fewer
+        passes); rows traced from two starts that meet head-on are joined.
     grid_stride : int
         Stride (pixels) of the precomputed reference direction field.
     """
@@ -224,6 +225,48 @@ def _disk(radius: float) -> tuple[np.ndarray, np.ndarray]:
     return yy[keep], xx[keep]
 
 
+def _join_head_on(polys: list, merges: list, K: int):
+    """Join strands whose tips met head-on; yields ``(member strand indices, polyline)``.
+
+    ``polys[k]`` runs from its backward tip (half-strand ``K + k``) to its forward tip
+    (half-strand ``k``); ``merges`` pairs half-strands that met.
+    """
+    def end(g):
+        return (g % K, "f" if g < K else "b")
+
+    link: dict = {}
+    for g1, g2 in merges:
+        a, b = end(g1), end(g2)
+        if a in link or b in link or a[0] == b[0]:
+            continue
+        link[a] = b
+        link[b] = a
+    used: set = set()
+    for k in range(K):
+        if k in used:
+            continue
+        cur, free = k, "b"  # walk back to the start of k's chain
+        seen = {k}
+        while (cur, free) in link:
+            nk, ne = link[(cur, free)]
+            if nk in seen:
+                break
+            seen.add(nk)
+            cur, free = nk, ("f" if ne == "b" else "b")
+        members, parts, entry = [], [], free
+        while True:
+            used.add(cur)
+            members.append(cur)
+            pk = polys[cur] if entry == "b" else polys[cur][::-1]
+            parts.append(pk if not parts else pk[1:])
+            out = "f" if entry == "b" else "b"
+            nxt = link.get((cur, out))
+            if nxt is None or nxt[0] in used:
+                break
+            cur, entry = nxt
+        yield members, np.concatenate(parts)
+
+
 def dense_strands(mask: np.ndarray, reference: list[np.ndarray], spacing_px: float,
                   params: DenseParams | None = None, fallback_angle=None) -> DenseResult:
     """Fill one field with evenly spaced dense strands (sec. 5.2.2, iterative sampling).
@@ -347,9 +390,10 @@ def dense_strands(mask: np.ndarray, reference: list[np.ndarray], spacing_px: flo
             gap = score > p.gap_factor * sp
             if not gap.any() or gap.sum() < p.min_gap_share * n_mask:
                 break
-            # several far-apart gaps are filled in one pass (they are independent rounds)
+            # far-apart gaps are filled in one pass (independent rounds); rows traced from two
+            # of them that meet head-on are joined into one strand
             sup = max(2, int(4 * sp))
-            for _ in range(p.starts_per_round):
+            for _ in range(1 if rnd == 0 else p.starts_per_round):
                 flat = int(np.argmax(score))
                 if score.flat[flat] <= p.gap_factor * sp:
                     break
@@ -418,6 +462,7 @@ def dense_strands(mask: np.ndarray, reference: list[np.ndarray], spacing_px: flo
         cc = np.clip(c0[:, None] + dc[None], 0, W - 1)
         free = owner[rr, cc] == 0
         owner[rr[free], cc[free]] = np.repeat(ids, free.sum(1))
+        merges: list[tuple[int, int]] = []  # half-strands that met head-on
         hist = [tip.copy()]  # tip positions after every step (frozen once stopped)
         alive = [np.ones(2 * K, bool)]
         active = np.ones(2 * K, bool)
@@ -451,7 +496,13 @@ def dense_strands(mask: np.ndarray, reference: list[np.ndarray], spacing_px: flo
                 if len(pairs):
                     ti, tj = cand[pairs[:, 0]], cand[pairs[:, 1]]
                     diff = tid[ia[ti]] != tid[ia[tj]]
-                    ok[np.maximum(ti, tj)[diff]] = False
+                    # head-on (one row traced from two seeds): both stop and are joined later
+                    head_on = diff & (np.cos(h[ti] - h[tj]) < -0.8)
+                    for a_, b_ in zip(ia[ti[head_on]], ia[tj[head_on]]):
+                        merges.append((int(a_), int(b_)))
+                    ok[ti[head_on]] = False
+                    ok[tj[head_on]] = False
+                    ok[np.maximum(ti, tj)[diff & ~head_on]] = False
             stop = ia[~ok]
             active[stop] = False
             go = ia[ok]
@@ -472,15 +523,17 @@ def dense_strands(mask: np.ndarray, reference: list[np.ndarray], spacing_px: flo
         dropped = []
         hist_a = np.stack(hist)  # (S, 2K, 2)
         alive_a = np.stack(alive)  # (S, 2K)
+        polys = []
         for k in range(K):
             fw = hist_a[alive_a[:, k], k]
             bw = hist_a[alive_a[:, K + k], K + k]
-            s = np.concatenate([bw[::-1], fw[1:]]) if len(fw) > 1 else bw[::-1]
+            polys.append(np.concatenate([bw[::-1], fw[1:]]) if len(fw) > 1 else bw[::-1])
+        for members, s in _join_head_on(polys, merges, K):
             length = np.hypot(*np.diff(s, axis=0).T).sum() if len(s) > 1 else 0.0
             if len(s) >= 2 and length >= p.min_length_factor * sp:
                 new.append(s)
             else:
-                dropped.append(ids[k])
+                dropped.extend(ids[k] for k in members)
         if dropped:
             owner[np.isin(owner, dropped)] = 0
         if not new:
