@@ -40,7 +40,6 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from shapely import STRtree  # noqa: E402
 from shapely.geometry import LineString  # noqa: E402
 
-from farm_pipeline.fields.crops import PLANT_COLUMNS  # noqa: E402,F401
 from farm_pipeline.fields.orientation import angle_difference  # noqa: E402
 from farm_pipeline.fields.pipeline import field_crop_instances, layout_fields  # noqa: E402
 from farm_pipeline.fields.templates import builtin_templates, load_crop_table, match_fields  # noqa: E402

@@ -174,7 +174,9 @@ def edit_one_field(cfg_path: Path, keys: list[str]):
     t0 = time.perf_counter()
     p = subprocess.run(cmd, cwd=str(REPO), capture_output=True, text=True, env=dict(os.environ))
     dt = time.perf_counter() - t0
-    return (dt if p.returncode == 0 else None), (p.stdout + p.stderr)[-800:]
+    lines = [ln for ln in (p.stdout + p.stderr).splitlines()
+             if ln.strip() and " - DEBUG - " not in ln and "Warning" not in ln and "return fn(" not in ln]
+    return (dt if p.returncode == 0 else None), "\n".join([f"field {fid} of {key}: row spacing -> 0.9 m"] + lines[-12:])
 
 
 def main(argv=None) -> int:
@@ -195,11 +197,14 @@ def main(argv=None) -> int:
         cfg = make_region(args.workdir, km2, args.seed)
         print(f"{km2:g} km²: region written in {time.perf_counter() - t0:.1f} s", flush=True)
         results[km2] = run_size(cfg, km2, args.workdir, edit=not args.no_edit and km2 == min(args.sizes))
-    print(f"\n{'km²':>6}{'tiles':>7}" + "".join(f"{s:>10}" for s in STAGES) + f"{'wall s':>9}{'s/km²':>9}"
-          f"{'RSS GB':>8}")
+    print(f"\n{'km²':>6}{'tiles':>7}" + "".join(f"{s:>10}" for s in STAGES) + f"{'steps s':>9}{'wall s':>9}"
+          f"{'s/km²':>9}{'RSS GB':>8}")
     for km2, r in results.items():
         print(f"{km2:>6g}{r['tiles']:>7}" + "".join(f"{r['stage_seconds'][s]:>10.1f}" for s in STAGES)
-              + f"{r['wall_seconds']:>9.1f}{r['wall_seconds'] / km2:>9.1f}{r['peak_rss_worker_gb']:>8.2f}")
+              + f"{sum(r['stage_seconds'].values()):>9.1f}{r['wall_seconds']:>9.1f}{r['wall_seconds'] / km2:>9.1f}"
+              f"{r['peak_rss_worker_gb']:>8.2f}")
+    print("(stage columns: seconds inside the steps, summed over tiles; wall also holds the multiprocess "
+          "executor's per-step process start-up)")
     edit = next((r["edit_seconds"] for r in results.values() if r.get("edit_seconds") is not None), None)
     for r in results.values():
         if r.get("edit_output"):
@@ -213,6 +218,7 @@ def main(argv=None) -> int:
         "edit_rematerialize_seconds": edit,
         "stage_seconds": {f"{k:g}": r["stage_seconds"] for k, r in results.items()},
         "wall_seconds": {f"{k:g}": r["wall_seconds"] for k, r in results.items()},
+        "step_seconds_per_km2": {f"{k:g}": sum(r["stage_seconds"].values()) / k for k, r in results.items()},
         "failed_tiles": {f"{k:g}": r["failed"] for k, r in results.items()},
     }))
     return 0

@@ -5,6 +5,9 @@ webserver serves the project's workspace.yaml over it.  GraphQL asserts the cont
 nodes, partition keys and counts, the preview metadata); chromium, driven over the DevTools
 protocol, opens the asset graph and one asset's partition page, opens the preview and asserts
 that the PNG the page shows is the one stored.  Screenshots and the DOM go to tests/artifacts/.
+``test_ui_backfill_of_all_partitions_runs_one_tile_at_a_time`` (slow, ~1-2 min) launches the UI's
+"materialise all partitions" backfill through GraphQL and lets a real ``dagster-daemon`` process
+it under the project's run-queue limits.
 Every process started here is killed by process group with SIGKILL; waits are bounded.
 """
 

@@ -497,7 +497,9 @@ def dense_strands(mask: np.ndarray, reference: list[np.ndarray], spacing_px: flo
                     ti, tj = cand[pairs[:, 0]], cand[pairs[:, 1]]
                     diff = tid[ia[ti]] != tid[ia[tj]]
                     # head-on (one row traced from two seeds): both stop and are joined later
-                    head_on = diff & (np.cos(h[ti] - h[tj]) < -0.8)
+                    dvec = nxt[tj] - nxt[ti]
+                    lateral = np.abs(dvec[:, 0] * np.sin(h[ti]) - dvec[:, 1] * np.cos(h[ti]))
+                    head_on = diff & (np.cos(h[ti] - h[tj]) < -0.8) & (lateral < 0.35 * sp)
                     for a_, b_ in zip(ia[ti[head_on]], ia[tj[head_on]]):
                         merges.append((int(a_), int(b_)))
                     ok[ti[head_on]] = False
