@@ -25,6 +25,7 @@ _MODULES = [
     "assets.environment",
     "assets.scene",
     "assets.evaluation",
+    "assets.checks",
     "assets.edits",
     "assets.registry",
     "assets.schedules",
