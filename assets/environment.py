@@ -193,7 +193,7 @@ def road_graph(context: AssetExecutionContext, config: RoadConfig, imagery_tile:
        description="Ground colour (RGB) over tile+halo: base grass / soil / forest-floor colours plus the projection "
                    "intensity share of the satellite colour offsets (sec. 3); road surfaces painted.")
 def grass_layer(context: AssetExecutionContext, config: GrassConfig, imagery_tile: GeoRaster,
-                layer_masks: GeoRaster, road_edges, regions: RegionCatalog) -> GeoRaster:
+                layer_masks: GeoRaster, road_edges, field_subcategories, regions: RegionCatalog) -> GeoRaster:
     cfg, tile = tile_of(context, regions)
     ed = _tile_edits(cfg, tile)["region"]
     rgb, valid = _rgb_valid(imagery_tile)
@@ -202,7 +202,9 @@ def grass_layer(context: AssetExecutionContext, config: GrassConfig, imagery_til
     p = grass.GrassParams(projection_intensity=k, field_intensity=config.field_intensity, blur_m=config.blur_m)
     with timer() as t:
         road_mask = roads.road_mask_from_edges(road_edges, imagery_tile.transform, cls.shape)
-        ground = grass.ground_colour(rgb, cls, imagery_tile.pixel_size, p, road_mask=road_mask, valid=valid)
+        base = grass.field_base_colours(layer_masks.band("field_id"), _field_ground_colours(cfg, field_subcategories))
+        ground = grass.ground_colour(rgb, cls, imagery_tile.pixel_size, p, road_mask=road_mask, valid=valid,
+                                     field_base=base)
     context.add_output_metadata({
         **tile_metadata(tile, t()),
         "projection_intensity": k,
@@ -211,6 +213,23 @@ def grass_layer(context: AssetExecutionContext, config: GrassConfig, imagery_til
     })
     return GeoRaster(np.moveaxis(ground, -1, 0).copy(), imagery_tile.transform, imagery_tile.crs, nodata=None,
                      band_names=("red", "green", "blue"), valid=valid)
+
+
+def _field_ground_colours(cfg, field_subcategories) -> dict:
+    """Ground colour per field: crops without plant models (harvested, bare soil) show the mean
+    colour of their matched template patch; planted crops keep the soil colour."""
+    from farm_pipeline.fields.templates import load_crop_table, region_templates
+
+    table = load_crop_table(overrides=cfg.crops or None)
+    tmpl = {t.name: t for t in region_templates(cfg, table)}
+    out = {}
+    for fid, sub, crop in zip(field_subcategories["field_id"], field_subcategories["subcategory"],
+                              field_subcategories["crop"]):
+        p = table.get(crop) if isinstance(crop, str) else None
+        t = tmpl.get(sub) if isinstance(sub, str) else None
+        if p is not None and not p.vitality and t is not None:
+            out[int(fid)] = t.rgb.reshape(-1, 3).mean(0)
+    return out
 
 
 ASSETS = [tree_points, road_graph, grass_layer]

@@ -72,9 +72,17 @@ def _need(module: str, *names: str):
 
 
 def _grass_function():
-    """The grass layer stage (issue 5, sec. 3/6): the ground colour raster of the tile."""
+    """The grass layer stage (issue 5, sec. 3/6): the ground colour raster of the tile.
+
+    Honesty rule of the evaluation: no input pixel may reach field or tree areas of the
+    render, so the projection of satellite colour offsets is kept to grassland (the paper's
+    projection intensity, sec. 3): ``field_intensity = tree_intensity = 0`` here, for every
+    method and scene.  (With the grass stage's own defaults the image's striping shows
+    through the soil under sparse crops and the row-direction measure reads it back.)
+    """
     fn, params = _need("farm_pipeline.grass", "ground_colour", "GrassParams")
-    return lambda rgb, class_map, px, road_mask, valid: fn(rgb, class_map, px, params(), road_mask=road_mask,
+    p = params(field_intensity=0.0, tree_intensity=0.0)
+    return lambda rgb, class_map, px, road_mask, valid: fn(rgb, class_map, px, p, road_mask=road_mask,
                                                            valid=valid)
 
 

@@ -26,11 +26,17 @@ the gradient, ``theta = phi + pi/2 (mod pi)`` (image space, from +col towards +r
 project's convention).  Coherence ``c = (l1 - l2) / (l1 + l2)`` in [0, 1] says how
 one-directional the texture is.
 
-**Row-direction agreement** (``row_direction_agreement``): over the fields whose image
-coherence is at least ``min_coherence`` (fields with visible rows), the area-weighted share
-of fields whose render direction lies within ``tolerance_deg`` (10 deg) of the image
-direction *and* whose render coherence is at least ``min_coherence`` (a render without
-visible rows does not agree).  Also reported: ``row_direction_mean_cos`` (area-weighted mean
+A field shows **visible rows** when its coherence is at least ``min_coherence`` (0.1) *and*
+the *support* of its direction - the share of the field whose local structure tensor
+(3 px window) is coherent (>= 0.3), not flat (mean squared derivative >= 1 grey level^2 per
+pixel) and within 20 deg of the field direction - is at least ``min_support`` (0.2), so a
+stray edge across flat soil does not count as rows.
+
+**Row-direction agreement** (``row_direction_agreement``): over the fields with visible rows
+in the image, the area-weighted share of fields whose render direction lies within
+``tolerance_deg`` (10 deg) of the image direction *and* that show visible rows in the render
+(a render without visible rows does not agree).  What the render shows as stripes comes
+from the crop rows *and* from the plants' vitality pattern (sec. 5.3), so both PLMs count.  Also reported: ``row_direction_mean_cos`` (area-weighted mean
 of ``|cos(delta)|``, 1 = parallel, 0 = perpendicular or no visible rows in the render; a
 random direction scores 2/pi ~ 0.64 on average) and ``row_direction_median_error_deg``
 (over all evaluated fields, whatever the render's coherence).
@@ -80,6 +86,7 @@ __all__ = [
     "LPIPS",
     "load_lpips",
     "structure_tensor_direction",
+    "direction_support",
     "field_row_directions",
     "row_direction_agreement",
     "canopy_mask",
@@ -485,6 +492,38 @@ def _angle_diff(a: float, b: float) -> float:
     return min(d, math.pi - d)
 
 
+def direction_support(gray, mask, angle: float, *, sigma_px: float = 1.0, window_px: float = 3.0,
+                      min_local_coherence: float = 0.3, min_energy: float = 1.0,
+                      tolerance_deg: float = 20.0) -> float:
+    """Share of ``mask`` whose *local* texture runs along ``angle`` (0..1).
+
+    Local structure tensor (gradients at ``sigma_px``, integrated with a Gaussian of
+    ``window_px``); a pixel supports the direction when its local coherence is at least
+    ``min_local_coherence``, its gradient energy (mean squared derivative, grey levels per
+    pixel) at least ``min_energy`` and its local row direction within ``tolerance_deg`` of
+    ``angle``.  A single straight edge in an otherwise flat field gives a coherent field
+    tensor but little support, so support tells visible rows from stray edges.
+    """
+    m = np.asarray(mask, bool)
+    if not m.any() or not np.isfinite(angle):
+        return 0.0
+    g = _gray(gray)
+    if sigma_px > 0:
+        g = cv2.GaussianBlur(g, (0, 0), sigma_px)
+    gx = cv2.Sobel(g, cv2.CV_32F, 1, 0, ksize=3) / 8.0
+    gy = cv2.Sobel(g, cv2.CV_32F, 0, 1, ksize=3) / 8.0
+    jxx = cv2.GaussianBlur(gx * gx, (0, 0), window_px)
+    jyy = cv2.GaussianBlur(gy * gy, (0, 0), window_px)
+    jxy = cv2.GaussianBlur(gx * gy, (0, 0), window_px)
+    tr = jxx + jyy
+    coh = np.sqrt((jxx - jyy) ** 2 + 4 * jxy * jxy) / np.maximum(tr, 1e-9)
+    theta = (0.5 * np.arctan2(2 * jxy, jxx - jyy) + np.pi / 2) % np.pi
+    d = np.abs((theta - angle) % np.pi)
+    d = np.minimum(d, np.pi - d)
+    ok = (coh >= min_local_coherence) & (tr >= min_energy) & (d <= math.radians(tolerance_deg)) & m
+    return float(ok.sum() / m.sum())
+
+
 def field_row_directions(render, image, field_ids, pixel_size: float, *, edge_margin_m: float = 3.0,
                          sigma_px: float = 1.0, min_pixels: int = 100):
     """Per-field dominant row direction in the render and in the image.
@@ -492,8 +531,9 @@ def field_row_directions(render, image, field_ids, pixel_size: float, *, edge_ma
     Returns
     -------
     pandas.DataFrame
-        ``field_id, pixels, image_angle, image_coherence, render_angle, render_coherence,
-        delta_deg`` (angles in radians mod pi, image space).
+        ``field_id, pixels, image_angle, image_coherence, image_support, render_angle,
+        render_coherence, render_support, delta_deg`` (angles in radians mod pi, image
+        space; support from :func:`direction_support`).
     """
     import pandas as pd
 
@@ -519,16 +559,19 @@ def field_row_directions(render, image, field_ids, pixel_size: float, *, edge_ma
         sub = fm[r0:r1, c0:c1]
         ia, ic = structure_tensor_direction(gb[r0:r1, c0:c1], sub, sigma_px)
         ra, rc = structure_tensor_direction(ga[r0:r1, c0:c1], sub, sigma_px)
+        isup = direction_support(gb[r0:r1, c0:c1], sub, ia, sigma_px=sigma_px)
+        rsup = direction_support(ga[r0:r1, c0:c1], sub, ra, sigma_px=sigma_px)
         delta = math.degrees(_angle_diff(ra, ia)) if np.isfinite(ia) and np.isfinite(ra) else math.nan
-        rows.append(dict(field_id=fid, pixels=n, image_angle=ia, image_coherence=ic, render_angle=ra,
-                         render_coherence=rc, delta_deg=delta))
-    cols = ["field_id", "pixels", "image_angle", "image_coherence", "render_angle", "render_coherence", "delta_deg"]
+        rows.append(dict(field_id=fid, pixels=n, image_angle=ia, image_coherence=ic, image_support=isup,
+                         render_angle=ra, render_coherence=rc, render_support=rsup, delta_deg=delta))
+    cols = ["field_id", "pixels", "image_angle", "image_coherence", "image_support", "render_angle",
+            "render_coherence", "render_support", "delta_deg"]
     return pd.DataFrame(rows, columns=cols)
 
 
 def row_direction_agreement(render, image, field_ids, pixel_size: float, *, tolerance_deg: float = 10.0,
-                            min_coherence: float = 0.1, edge_margin_m: float = 3.0, sigma_px: float = 1.0,
-                            min_pixels: int = 100) -> dict:
+                            min_coherence: float = 0.1, min_support: float = 0.2, edge_margin_m: float = 3.0,
+                            sigma_px: float = 1.0, min_pixels: int = 100) -> dict:
     """Row-direction agreement of render and image over the fields (see module docstring).
 
     Returns
@@ -541,7 +584,8 @@ def row_direction_agreement(render, image, field_ids, pixel_size: float, *, tole
     """
     df = field_row_directions(render, image, field_ids, pixel_size, edge_margin_m=edge_margin_m,
                               sigma_px=sigma_px, min_pixels=min_pixels)
-    ev = df[(df["image_coherence"] >= min_coherence) & np.isfinite(df["image_angle"])]
+    ev = df[(df["image_coherence"] >= min_coherence) & (df["image_support"] >= min_support)
+            & np.isfinite(df["image_angle"])]
     out = {"row_fields_total": int(len(df)), "row_fields_evaluated": int(len(ev)),
            "row_direction_agreement": None, "row_direction_mean_cos": None,
            "row_direction_median_error_deg": None,
@@ -552,7 +596,8 @@ def row_direction_agreement(render, image, field_ids, pixel_size: float, *, tole
         return out
     w = ev["pixels"].to_numpy(float)
     delta = ev["delta_deg"].to_numpy(float)
-    seen = (ev["render_coherence"].to_numpy(float) >= min_coherence) & np.isfinite(delta)
+    seen = ((ev["render_coherence"].to_numpy(float) >= min_coherence)
+            & (ev["render_support"].to_numpy(float) >= min_support) & np.isfinite(delta))
     ok = seen & (np.nan_to_num(delta, nan=90.0) <= tolerance_deg)
     # a render without visible rows scores 0 (it does not agree), as in the share above
     cosd = np.where(seen, np.abs(np.cos(np.radians(np.nan_to_num(delta, nan=90.0)))), 0.0)
@@ -675,7 +720,7 @@ def fidelity_metrics(render, image, *, pixel_size: float, core: tuple[slice, sli
                      valid=None, field_ids=None, tree_region_ids=None, road_pred=None, road_reference=None,
                      lpips: LPIPS | None = None, lpips_note: str | None = None,
                      row_tolerance_deg: float = 10.0, row_min_coherence: float = 0.1,
-                     tree_margin_m: float = 5.0) -> dict:
+                     row_min_support: float = 0.2, tree_margin_m: float = 5.0) -> dict:
     """Every Table-2 measure and the structural measures of one render against its image.
 
     Parameters
@@ -725,7 +770,7 @@ def fidelity_metrics(render, image, *, pixel_size: float, core: tuple[slice, sli
     if field_ids is not None:
         fid = np.where(region, np.asarray(field_ids), 0)
         rd = row_direction_agreement(a, b, fid, pixel_size, tolerance_deg=row_tolerance_deg,
-                                     min_coherence=row_min_coherence)
+                                     min_coherence=row_min_coherence, min_support=row_min_support)
         out.update({k: v for k, v in rd.items() if k != "per_field"})
         out["row_per_field"] = rd["per_field"]
         region &= np.asarray(field_ids) == 0

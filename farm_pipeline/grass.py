@@ -63,8 +63,8 @@ class GrassParams:
     """
 
     projection_intensity: float = 0.6
-    field_intensity: float = 0.15
-    tree_intensity: float = 0.1
+    field_intensity: float = 0.0
+    tree_intensity: float = 0.0
     grass_colour: Sequence[float] | None = (96.0, 118.0, 68.0)
     soil_colour: Sequence[float] = (122.0, 100.0, 76.0)
     forest_floor_colour: Sequence[float] = (72.0, 84.0, 52.0)
@@ -98,7 +98,7 @@ def grass_mask(class_map: np.ndarray, road_mask: np.ndarray | None = None) -> np
 
 def ground_colour(rgb: np.ndarray, class_map: np.ndarray, pixel_size: float,
                   params: GrassParams | None = None, road_mask: np.ndarray | None = None,
-                  valid: np.ndarray | None = None) -> np.ndarray:
+                  valid: np.ndarray | None = None, field_base: np.ndarray | None = None) -> np.ndarray:
     """Ground colour raster ``(H, W, 3)`` uint8 of a tile (projection intensity, section 3).
 
     Parameters
@@ -114,6 +114,9 @@ def ground_colour(rgb: np.ndarray, class_map: np.ndarray, pixel_size: float,
         Road surface pixels (painted ``road_colour``).
     valid : ndarray bool (H, W), optional
         Invalid pixels get the base grass colour.
+    field_base : ndarray float (H, W, 3), optional
+        Per-pixel base colour under fields (a parameter of each field's crop, e.g. straw for
+        harvested land: :func:`field_base_colours`); NaN pixels use ``soil_colour``.
 
     Returns
     -------
@@ -163,11 +166,35 @@ def ground_colour(rgb: np.ndarray, class_map: np.ndarray, pixel_size: float,
             continue
         mean = img[sel].mean(0)
         out[sel] = base + k * (img[sel] - mean)
+    if field_base is not None:
+        fb = np.asarray(field_base, np.float32)
+        if fb.shape != cls.shape + (3,):
+            raise InputError("field_base", f"shape {fb.shape} does not match the image {cls.shape + (3,)}")
+        sel = (cls == CLASS_FIELD) & ok & np.isfinite(fb).all(axis=-1)
+        if sel.any():
+            mean = img[(cls == CLASS_FIELD) & ok].mean(0)
+            out[sel] = fb[sel] + params.field_intensity * (img[sel] - mean)
     if roads.any():
         out[roads & ok] = np.asarray(params.road_colour, np.float32)
     return np.clip(np.rint(out), 0, 255).astype(np.uint8)
 
 
+def field_base_colours(field_ids: np.ndarray, colour_of_field: dict) -> np.ndarray:
+    """``(H, W, 3)`` float base colours under fields from ``{field_id: (r, g, b)}`` (NaN elsewhere).
+
+    The colour of a field is a parameter of its crop: for crops whose look no plant model
+    carries (harvested land, bare soil) it is the mean colour of the crop's template patch
+    (paper sec. 5.1), never the field's own pixels.
+    """
+    ids = np.asarray(field_ids)
+    lut_n = int(ids.max()) + 1 if ids.size else 1
+    lut = np.full((lut_n, 3), np.nan, np.float32)
+    for f, c in colour_of_field.items():
+        if 0 < int(f) < lut_n and c is not None:
+            lut[int(f)] = np.asarray(c, np.float32)[:3]
+    return lut[np.clip(ids, 0, lut_n - 1)]
+
+
 #: bump when the ground colour model changes (Dagster code_version of grass_layer)
-GRASS_VERSION = "1"
-__all__ += ["GRASS_VERSION"]
+GRASS_VERSION = "2"
+__all__ += ["GRASS_VERSION", "field_base_colours"]

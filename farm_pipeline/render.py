@@ -270,6 +270,22 @@ def _ortho(bounds, origin, y_range) -> np.ndarray:
     return m
 
 
+def egl_context():
+    """A headless moderngl context on Mesa EGL (llvmpipe on CPU).
+
+    Mesa's llvmpipe and triton (which torch imports lazily, e.g. with its first optimizer
+    step) each bundle LLVM; importing triton *after* an llvmpipe context exists crashes the
+    process.  The CPU pipeline never uses triton, so it is made unimportable here unless it
+    is already loaded (then the order is safe).
+    """
+    import sys
+
+    import moderngl
+
+    sys.modules.setdefault("triton", None)
+    return moderngl.create_standalone_context(backend="egl")
+
+
 def render_topdown(
     scene,
     bounds: tuple[float, float, float, float] | None = None,
@@ -353,7 +369,7 @@ def render_topdown(
     y_range = (min(ys) - 1.0, max(ys) + 1.0)
     mvp = _ortho((x0, y0, x1, y1), sb.origin, y_range)
 
-    ctx = moderngl.create_standalone_context(backend="egl")
+    ctx = egl_context()
     try:
         fbo = ctx.framebuffer(color_attachments=[ctx.renderbuffer((w * ss, h * ss), 4)],
                               depth_attachment=ctx.depth_renderbuffer((w * ss, h * ss)))

@@ -400,3 +400,18 @@ def test_fidelity_benchmark_names_a_missing_stage():
     with pytest.raises(mod.MissingStage, match="lacks no_such_function"):
         mod._need("farm_pipeline.evaluate", "no_such_function")
     assert set(mod.METHODS) == {"baseline", *ev.VARIANTS}
+
+
+def test_a_stray_edge_in_flat_soil_is_not_rows():
+    """Flat field with one straight line across it: coherent tensor, but no support."""
+    h, w = 120, 120
+    ids = np.zeros((h, w), np.int32)
+    ids[5:115, 5:115] = 1
+    ren = np.full((h, w, 3), 110, np.uint8)
+    ren[58:61, :] = 40  # one dark line along +col
+    img = _stripes(h, w, 0.0)
+    df = ev.field_row_directions(ren, img, ids, 0.5)
+    assert df["render_coherence"][0] > 0.5 and df["render_support"][0] < 0.2
+    assert df["image_support"][0] > 0.5
+    r = ev.row_direction_agreement(ren, img, ids, 0.5)
+    assert r["row_fields_evaluated"] == 1 and r["row_direction_agreement"] == 0.0

@@ -21,7 +21,9 @@ GRASS = (100, 140, 60)
 
 def _egl_ok():
     try:
-        ctx = moderngl.create_standalone_context(backend="egl")
+        from farm_pipeline.render import egl_context
+
+        ctx = egl_context()
         ctx.release()
         return True
     except Exception:  # noqa: BLE001

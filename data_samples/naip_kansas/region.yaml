@@ -10,3 +10,12 @@ crs: EPSG:32615
 tile_size_m: 512
 halo_m: 32
 seed: 0
+# Crop templates as square windows of this image (paper sec. 5.1: the user picks one
+# representative patch per crop); sugarcane does not grow here, so the subset leaves it out.
+templates:
+  - {name: soybean, col: 180, row: 280, size: 96}    # dark, even canopy
+  - {name: corn, col: 800, row: 140, size: 96}       # dark green with row striping
+  - {name: wheat, col: 330, row: 420, size: 64}      # light green drill strips
+  - {name: harvested, col: 560, row: 140, size: 96}  # straw with swaths
+  - {name: bare_soil, col: 4, row: 440, size: 40}    # tilled soil
+template_subset: [soybean, corn, wheat, harvested, bare_soil]
