@@ -38,6 +38,7 @@ class FidelityConfig(Config):
                                                       "empty: $FARM_LPIPS_LINEAR or LPIPS unavailable")
     row_tolerance_deg: float = Field(10.0, description="row directions within this agree")
     row_min_coherence: float = Field(0.1, description="structure-tensor coherence for 'visible rows'")
+    row_min_support: float = Field(0.3, description="share of the field locally oriented along its direction")
 
 
 def _lpips(config: FidelityConfig):
@@ -82,7 +83,8 @@ def fidelity_metrics(context: AssetExecutionContext, config: FidelityConfig, reg
         m = evaluate.fidelity_metrics(rgb_ren, rgb_img, pixel_size=imagery_tile.pixel_size, valid=valid,
                                       field_ids=fids, tree_region_ids=trees, lpips=lp, lpips_note=note,
                                       row_tolerance_deg=config.row_tolerance_deg,
-                                      row_min_coherence=config.row_min_coherence)
+                                      row_min_coherence=config.row_min_coherence,
+                                      row_min_support=config.row_min_support)
     m["tile"] = tile.key
     m["psnr"] = None if not np.isfinite(m["psnr"]) else m["psnr"]  # JSON has no inf: identical -> None + note
     if m["psnr"] is None:

@@ -147,7 +147,18 @@ def scene_configs(args) -> list[tuple[object, Path | None]]:
         cfg = region_from_dict(data, source=str(path), base_dir=str(path.parent))
         mask = path.with_name(path.name.replace("_sat.jpg", "_mask.png"))
         out.append((cfg, mask if mask.is_file() and mask != path else None))
-    return out
+    # the same image twice (the bundled NAIP sample is one of the shared scenes) counts once
+    import hashlib
+
+    seen, unique = {}, []
+    for cfg, mask in out:
+        h = hashlib.sha1(Path(cfg.imagery_path).read_bytes()).hexdigest()
+        if h in seen:
+            print(f"{cfg.name}: same image as {seen[h]}, skipped", file=sys.stderr)
+            continue
+        seen[h] = cfg.name
+        unique.append((cfg, mask))
+    return unique
 
 
 # ----------------------------------------------------------------------------- one tile

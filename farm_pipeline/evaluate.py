@@ -29,7 +29,7 @@ one-directional the texture is.
 A field shows **visible rows** when its coherence is at least ``min_coherence`` (0.1) *and*
 the *support* of its direction - the share of the field whose local structure tensor
 (3 px window) is coherent (>= 0.3), not flat (mean squared derivative >= 1 grey level^2 per
-pixel) and within 20 deg of the field direction - is at least ``min_support`` (0.2), so a
+pixel) and within 20 deg of the field direction - is at least ``min_support`` (0.3), so a
 stray edge across flat soil does not count as rows.
 
 **Row-direction agreement** (``row_direction_agreement``): over the fields with visible rows
@@ -570,7 +570,7 @@ def field_row_directions(render, image, field_ids, pixel_size: float, *, edge_ma
 
 
 def row_direction_agreement(render, image, field_ids, pixel_size: float, *, tolerance_deg: float = 10.0,
-                            min_coherence: float = 0.1, min_support: float = 0.2, edge_margin_m: float = 3.0,
+                            min_coherence: float = 0.1, min_support: float = 0.3, edge_margin_m: float = 3.0,
                             sigma_px: float = 1.0, min_pixels: int = 100) -> dict:
     """Row-direction agreement of render and image over the fields (see module docstring).
 
@@ -720,7 +720,7 @@ def fidelity_metrics(render, image, *, pixel_size: float, core: tuple[slice, sli
                      valid=None, field_ids=None, tree_region_ids=None, road_pred=None, road_reference=None,
                      lpips: LPIPS | None = None, lpips_note: str | None = None,
                      row_tolerance_deg: float = 10.0, row_min_coherence: float = 0.1,
-                     row_min_support: float = 0.2, tree_margin_m: float = 5.0) -> dict:
+                     row_min_support: float = 0.3, tree_margin_m: float = 5.0) -> dict:
     """Every Table-2 measure and the structural measures of one render against its image.
 
     Parameters

@@ -6,9 +6,10 @@ import yaml
 from dagster import DagsterInstance, materialize
 
 from assets.environment import grass_layer, road_graph, tree_points
+from assets.fields import field_subcategories
 from assets.ingest import elevation_tile, imagery_tile
 from assets.partitions import TILES
-from assets.segmentation import layer_masks, region_labels, region_masks, tree_regions
+from assets.segmentation import field_polygons, layer_masks, region_labels, region_masks, tree_regions
 from farm_pipeline import roads, trees
 from farm_pipeline.raster_io import read_geoparquet, read_geotiff
 from resources import FarmArtifactIOManager, RegionCatalog
@@ -40,8 +41,8 @@ def test_materialize_environment_assets(synth_region, tmp_path):
     instance.add_dynamic_partitions(TILES, catalog.tile_keys())
     io = FarmArtifactIOManager(root=str(tmp_path / "art"))
     res = materialize(
-        [imagery_tile, elevation_tile, region_masks, region_labels, layer_masks, tree_regions,
-         tree_points, road_graph, grass_layer],
+        [imagery_tile, elevation_tile, region_masks, region_labels, layer_masks, tree_regions, field_polygons,
+         field_subcategories, tree_points, road_graph, grass_layer],
         partition_key=key, instance=instance,
         resources={"regions": catalog, "io_manager": io, "models": ModelWeights()},
     )

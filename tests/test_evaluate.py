@@ -411,7 +411,7 @@ def test_a_stray_edge_in_flat_soil_is_not_rows():
     ren[58:61, :] = 40  # one dark line along +col
     img = _stripes(h, w, 0.0)
     df = ev.field_row_directions(ren, img, ids, 0.5)
-    assert df["render_coherence"][0] > 0.5 and df["render_support"][0] < 0.2
+    assert df["render_coherence"][0] > 0.5 and df["render_support"][0] < 0.3
     assert df["image_support"][0] > 0.5
     r = ev.row_direction_agreement(ren, img, ids, 0.5)
     assert r["row_fields_evaluated"] == 1 and r["row_direction_agreement"] == 0.0
