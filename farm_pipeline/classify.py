@@ -451,6 +451,53 @@ def naip_scenes(data_dir: str | Path | None = None, labels_dir: str | Path | Non
     return out
 
 
+def labelled_scene(spec: str) -> dict:
+    """A user-labelled scene for the ``train`` command: ``IMAGE,PIXEL_SIZE,LABELS_GEOJSON``.
+
+    The GeoJSON holds polygons in pixel coordinates (col, row) of IMAGE with a ``class``
+    property ``field`` / ``tree`` / ``background`` (e.g. a few fields of a new crop such as
+    cotton, drawn in any GIS on the image); unlabelled pixels are ignored in training.
+
+    Raises
+    ------
+    InputError
+        Malformed spec, unreadable image or labels, or labels with no known class.
+    """
+    import cv2
+
+    parts = spec.split(",")
+    if len(parts) != 3:
+        raise InputError(spec, "expected IMAGE,PIXEL_SIZE,LABELS_GEOJSON")
+    img_path, ps, lab_path = parts[0], parts[1], parts[2]
+    try:
+        pixel_size = float(ps)
+    except ValueError:
+        raise InputError(spec, f"pixel size {ps!r} is not a number") from None
+    if not pixel_size > 0:
+        raise InputError(spec, "pixel size must be > 0")
+    bgr = cv2.imread(img_path, cv2.IMREAD_COLOR)
+    if bgr is None:
+        raise InputError(img_path, "cannot read image")
+    rgb = cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB)
+    try:
+        gj = json.loads(Path(lab_path).read_text())
+        feats = gj["features"]
+    except (OSError, ValueError, KeyError, TypeError) as exc:
+        raise InputError(lab_path, f"not a GeoJSON FeatureCollection: {exc}") from None
+    truth = np.full(rgb.shape[:2], 255, np.uint8)
+    n = 0
+    for f in feats:
+        val = {"background": 0, "field": 1, "tree": 2}.get((f.get("properties") or {}).get("class"))
+        if val is None:
+            continue
+        for ring in _rings(f["geometry"]):
+            cv2.fillPoly(truth, [np.round(np.asarray(ring)).astype(np.int32)], int(val))
+            n += 1
+    if n == 0:
+        raise InputError(lab_path, "no polygon with class field, tree or background")
+    return {"name": Path(img_path).stem, "rgb": rgb, "pixel_size": pixel_size, "truth": truth}
+
+
 def _rings(geom: dict) -> list:
     if geom["type"] == "Polygon":
         return [geom["coordinates"][0]]
@@ -532,6 +579,8 @@ def train_command(argv: Sequence[str] | None = None) -> dict:
     ap.add_argument("--epochs", type=int, default=400)
     ap.add_argument("--no-naip", action="store_true", help="train on synthetic scenes only")
     ap.add_argument("--loso-out", default=None, help="also save each leave-one-NAIP-scene-out model here")
+    ap.add_argument("--extra", action="append", default=[], metavar="IMAGE,PIXEL_SIZE,LABELS_GEOJSON",
+                    help="add a user-labelled scene (e.g. a few fields of a new crop); repeatable")
     args = ap.parse_args(argv)
     torch.set_num_threads(1)
     torch.use_deterministic_algorithms(True)
@@ -539,7 +588,8 @@ def train_command(argv: Sequence[str] | None = None) -> dict:
     seeds = [int(s) for s in args.synthetic_seeds.split(",") if s.strip()]
     scenes = synthetic_scenes(seeds)
     naip = [] if args.no_naip else naip_scenes(args.data_dir, args.labels_dir)
-    samples = {sc["name"]: scene_samples(sc) for sc in scenes + naip}
+    extra = [labelled_scene(e) for e in args.extra]
+    samples = {sc["name"]: scene_samples(sc) for sc in scenes + naip + extra}
     names = list(samples)
 
     def stack(keys):

@@ -63,3 +63,32 @@ def test_cotton_declared_in_config_is_matched_and_modelled(tmp_path):
     assert all(n.startswith("cotton_stage1") for n in names[:2]) and all(n.startswith("cotton_stage2") for n in names[2:])
     m = plants.get_model(names[0])
     assert m.kind == "crop" and 20 < len(m.indices) < 1000 and m.model_id.startswith("cotton")
+
+
+def test_train_command_accepts_user_labelled_fields(tmp_path):
+    """The classifier is retrained on a few user-labelled fields with the same `train` command."""
+    import json
+
+    import cv2
+    import pytest
+
+    from farm_pipeline.classify import labelled_scene
+    from farm_pipeline.errors import InputError
+    from farm_pipeline.synth import generate_farm
+
+    sc = generate_farm(seed=4, size_m=128, pixel_size=1.0)
+    cv2.imwrite(str(tmp_path / "img.png"), cv2.cvtColor(sc.rgb, cv2.COLOR_RGB2BGR))
+    gj = {"type": "FeatureCollection", "features": [
+        {"type": "Feature", "properties": {"class": "field"},
+         "geometry": {"type": "Polygon", "coordinates": [[[10, 10], [60, 10], [60, 50], [10, 50], [10, 10]]]}},
+        {"type": "Feature", "properties": {"class": "tree"},
+         "geometry": {"type": "Polygon", "coordinates": [[[70, 70], [90, 70], [90, 90], [70, 90], [70, 70]]]}}]}
+    (tmp_path / "lab.geojson").write_text(json.dumps(gj))
+    s = labelled_scene(f"{tmp_path / 'img.png'},1.0,{tmp_path / 'lab.geojson'}")
+    t = s["truth"]
+    assert t[30, 30] == 1 and t[80, 80] == 2 and t[5, 5] == 255 and s["pixel_size"] == 1.0
+    with pytest.raises(InputError, match="PIXEL_SIZE"):
+        labelled_scene("only,two")
+    (tmp_path / "empty.geojson").write_text('{"type": "FeatureCollection", "features": []}')
+    with pytest.raises(InputError, match="no polygon"):
+        labelled_scene(f"{tmp_path / 'img.png'},1.0,{tmp_path / 'empty.geojson'}")
