@@ -139,7 +139,9 @@ def test_dask_run_matches_local_run_byte_for_byte(region, tmp_path, dask_cluster
 
     # one artifact per asset output, the same names, the same bytes
     dist, local_files = _digest_tree(dist_root), _digest_tree(local_root)
-    assert len(dist) >= len(dist_steps)
+    from assets.definitions import TILE_ASSET_KEYS
+
+    assert len(dist) == len(TILE_ASSET_KEYS)  # one file per tile asset (asset-check steps write none)
     assert all(k.endswith(key + k[k.rindex("."):]) for k in dist)
     assert sorted(dist) == sorted(local_files)
     differing = [k for k in dist if dist[k] != local_files[k]]
