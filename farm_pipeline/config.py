@@ -28,7 +28,7 @@ from typing import Any
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
-from .errors import ConfigError
+from .errors import ConfigError, validation_problems
 
 __all__ = ["RegionConfig", "TemplateWindow", "load_region", "region_from_dict", "NAME_RE"]
 
@@ -125,14 +125,7 @@ def region_from_dict(data: Any, source: str = "<dict>", base_dir: str | None = N
     try:
         return RegionConfig.model_validate(data)
     except ValidationError as exc:
-        problems = []
-        for err in exc.errors():
-            loc = ".".join(str(x) for x in err["loc"]) or "(config)"
-            msg = err["msg"]
-            if err["type"] == "extra_forbidden":
-                msg = "unknown key"
-            problems.append(f"{loc}: {msg}")
-        raise ConfigError(source, "invalid region config: " + "; ".join(problems)) from None
+        raise ConfigError(source, "invalid region config: " + validation_problems(exc)) from None
 
 
 def load_region(path: str | Path) -> RegionConfig:

@@ -40,7 +40,7 @@ from pathlib import Path
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
-from .errors import ConfigError
+from .errors import ConfigError, validation_problems
 from .tiles import KEY_RE, Tile
 
 __all__ = ["FieldEdit", "RegionEdit", "RoadHint", "Edits", "load_edits", "edits_for_tile",
@@ -133,14 +133,6 @@ class Edits(_Strict):
 EMPTY_EDITS = Edits()
 
 
-def _errors(exc: ValidationError) -> str:
-    out = []
-    for e in exc.errors():
-        loc = ".".join(str(x) for x in e["loc"]) or "(file)"
-        out.append(f"{loc}: {'unknown key' if e['type'] == 'extra_forbidden' else e['msg']}")
-    return "; ".join(out)
-
-
 def load_edits(path: str | Path | None) -> Edits:
     """Load and validate an edits file; ``None`` gives no edits.
 
@@ -165,7 +157,7 @@ def load_edits(path: str | Path | None) -> Edits:
     try:
         return Edits.model_validate(data)
     except ValidationError as exc:
-        raise ConfigError(p, "invalid edits: " + _errors(exc)) from None
+        raise ConfigError(p, "invalid edits: " + validation_problems(exc)) from None
 
 
 def save_edits(edits: Edits, path: str | Path) -> None:

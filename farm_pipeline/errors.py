@@ -6,7 +6,7 @@ so a user reading the Dagster run log knows what to fix without a stack trace.
 
 from __future__ import annotations
 
-__all__ = ["FarmSceneError", "InputError", "ConfigError"]
+__all__ = ["FarmSceneError", "InputError", "ConfigError", "validation_problems"]
 
 
 class FarmSceneError(Exception):
@@ -32,3 +32,12 @@ class InputError(FarmSceneError, ValueError):
 
 class ConfigError(InputError):
     """A region config, edits file or parameter set is invalid."""
+
+
+def validation_problems(exc) -> str:
+    """One line naming each bad key of a pydantic ``ValidationError`` ("key.sub: problem; ...")."""
+    out = []
+    for e in exc.errors():
+        loc = ".".join(str(x) for x in e["loc"]) or "(config)"
+        out.append(f"{loc}: {'unknown key' if e['type'] == 'extra_forbidden' else e['msg']}")
+    return "; ".join(out)
