@@ -33,7 +33,7 @@ import numpy as np
 from .errors import ConfigError, InputError
 from .scene import TileScene, accessor_array, read_glb
 
-__all__ = ["render_topdown", "SceneBuffers", "scene_buffers"]
+__all__ = ["render_topdown", "perspective_view", "SceneBuffers", "scene_buffers"]
 
 _VS_MESH = """
 #version 330
@@ -270,6 +270,28 @@ def _ortho(bounds, origin, y_range) -> np.ndarray:
     return m
 
 
+def perspective_view(eye, target, fov_deg: float = 50.0, aspect: float = 16 / 10, near: float = 0.3,
+                     far: float = 3000.0) -> np.ndarray:
+    """Model-view-projection matrix of a perspective camera in a tile's local glTF frame
+    (metres, x east, y up, z south), for :func:`render_topdown`'s ``view_mvp``."""
+    e = np.asarray(eye, np.float64)
+    f = np.asarray(target, np.float64) - e
+    f /= np.linalg.norm(f)
+    up = np.array([0.0, 1.0, 0.0])
+    sd = np.cross(f, up)
+    sd /= np.linalg.norm(sd)
+    u = np.cross(sd, f)
+    view = np.eye(4)
+    view[0, :3], view[1, :3], view[2, :3] = sd, u, -f
+    view[:3, 3] = -view[:3, :3] @ e
+    t = 1.0 / np.tan(np.radians(fov_deg) / 2)
+    proj = np.zeros((4, 4))
+    proj[0, 0], proj[1, 1] = t / aspect, t
+    proj[2, 2], proj[2, 3] = (far + near) / (near - far), 2 * far * near / (near - far)
+    proj[3, 2] = -1.0
+    return proj @ view
+
+
 def egl_context():
     """A headless moderngl context on Mesa EGL (llvmpipe on CPU).
 
@@ -298,8 +320,12 @@ def render_topdown(
     background: tuple[int, int, int] = (0, 0, 0),
     buffers: SceneBuffers | None = None,
     impostors: bool = True,
+    view_mvp: np.ndarray | None = None,
 ) -> np.ndarray:
     """Render a tile scene from straight above with an orthographic camera.
+
+    With ``view_mvp`` (e.g. from :func:`perspective_view`) the same renderer draws any other
+    view (an eye-level picture); crops are then drawn as full geometry.
 
     Parameters
     ----------
@@ -368,6 +394,9 @@ def render_topdown(
             ys += [float(m["instances"]["t"][:, 1].min()) - top, float(m["instances"]["t"][:, 1].max()) + top]
     y_range = (min(ys) - 1.0, max(ys) + 1.0)
     mvp = _ortho((x0, y0, x1, y1), sb.origin, y_range)
+    if view_mvp is not None:
+        mvp = np.asarray(view_mvp, dtype=np.float64)
+        impostors = False
 
     ctx = egl_context()
     try:
