@@ -236,7 +236,15 @@ class RegionClassifier(torch.nn.Module):
             return np.zeros((0, len(CLASSES)), np.float32)
         if X.shape[1] != self.in_dim:
             raise InputError("features", f"classifier expects {self.in_dim} features, got {X.shape[1]}")
-        return torch.softmax(self(torch.from_numpy(np.asarray(X, np.float32))), dim=1).numpy()
+        # one intra-op thread: the float sums, and so the stored probabilities, are then the same
+        # bytes whatever the machine's or worker's thread count (the MLP is tiny; no speed lost)
+        n = torch.get_num_threads()
+        torch.set_num_threads(1)
+        try:
+            with torch.no_grad():
+                return torch.softmax(self(torch.from_numpy(np.asarray(X, np.float32))), dim=1).numpy()
+        finally:
+            torch.set_num_threads(n)
 
 
 def save_classifier(model: RegionClassifier, path: str | Path) -> Path:

@@ -25,11 +25,14 @@ def tiny_region(tmp_path_factory):
     return d / "region.yaml"
 
 
-def _run(region, root, keys, kill_suffix=None, nth=1):
+def _run(region, root, keys, kill_suffix=None, nth=1, env=None):
+    import os
+
     cmd = [sys.executable, "-m", "tests.crash_runner", str(region), str(root), ",".join(keys)]
     if kill_suffix:
         cmd += ["--kill-suffix", kill_suffix, "--kill-nth", str(nth)]
-    return subprocess.run(cmd, cwd=REPO, capture_output=True, text=True, timeout=900)
+    return subprocess.run(cmd, cwd=REPO, capture_output=True, text=True, timeout=900,
+                          env={**os.environ, **(env or {})})
 
 
 def _hashes(root: Path) -> dict[str, str]:
@@ -76,6 +79,17 @@ def test_two_clean_runs_and_other_order_are_byte_identical(tiny_region, clean_ru
     assert h.keys() == clean_run.keys()
     diff = [k for k in h if h[k] != clean_run[k]]
     assert not diff, f"artifacts differ between runs: {diff}"
+
+
+def test_single_threaded_worker_gives_the_same_bytes(tiny_region, clean_run, tmp_path):
+    """A worker with one math-library thread (as dask/celery workers often have) writes the
+    same artifacts as a default-threaded one."""
+    one = tmp_path / "one_thread"
+    r = _run(tiny_region, one, KEYS[:2], env={"OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1",
+                                               "MKL_NUM_THREADS": "1"})
+    assert r.returncode == 0, r.stderr[-3000:]
+    h = _hashes(one)
+    assert h and all(h[k] == clean_run[k] for k in h), [k for k in h if h[k] != clean_run[k]]
 
 
 @pytest.mark.parametrize("suffix", [".tif", ".parquet", ".glb"])
