@@ -194,18 +194,7 @@ def baseline_tree_points(tree_region_ids, pixel_size: float, transform, crs, *, 
     height = crown * p.height_ratio * np.clip(1.0 + p.height_jitter * g.standard_normal(n), 0.6, 1.5)
     species = np.asarray(p.species, object)[g.integers(0, len(p.species), n)]
     region = ids.ravel()[pick].astype(np.int64)
-    x, y = pixel_to_world(transform, cols, rows, centre=False)
-    if dem is not None:
-        z = np.asarray(dem, float)[np.clip(rows.astype(int), 0, H - 1), np.clip(cols.astype(int), 0, W - 1)]
-        z = np.where(np.isfinite(z), z, 0.0)
-    else:
-        z = np.zeros(n)
-    keep = np.ones(n, bool)
-    if keep_bounds is not None:
-        x0, y0, x1, y1 = keep_bounds
-        keep = (x >= x0) & (x < x1) & (y >= y0) & (y < y1)
-    df = pd.DataFrame({"tree_id": np.arange(int(keep.sum()), dtype=np.int64), "x": x[keep], "y": y[keep],
-                       "z": z[keep], "crown_radius": crown[keep], "height": height[keep],
-                       "species": species[keep], "source": np.full(int(keep.sum()), "baseline", object),
-                       "region_id": region[keep]})
-    return gpd.GeoDataFrame(df, geometry=gpd.points_from_xy(df["x"], df["y"]), crs=crs)
+    from .trees import tree_points_table
+
+    return tree_points_table(cols, rows, crown, height, species, "baseline", region, transform=transform, crs=crs,
+                             dem=dem, keep_bounds=keep_bounds)

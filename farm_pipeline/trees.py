@@ -867,6 +867,23 @@ def place_trees(rgb: np.ndarray, tree_region_ids: np.ndarray, region_kinds: Mapp
     species = sp[gen.choice(len(sp), size=n, p=None if pw is None else pw / pw.sum())]
     crown = rad_px * pixel_size
     height = crown * params.height_ratio * np.clip(1.0 + params.height_jitter * gen.standard_normal(n), 0.6, 1.5)
+    pts = tree_points_table(cols, rows, crown, height, species, src, reg, transform=transform, crs=crs, dem=dem,
+                            keep_bounds=keep_bounds)
+    info["trees"] = int(len(pts))
+    return TreePlacement(pts, clusters, info)
+
+
+def tree_points_table(cols, rows, crown, height, species, source, region_id, *, transform, crs, dem=None,
+                      keep_bounds=None) -> gpd.GeoDataFrame:
+    """Tree points (``TREE_COLUMNS``) from pixel positions and attributes.
+
+    ``z`` is sampled from ``dem`` (same grid as the pixel positions; 0 where missing);
+    only trees whose anchor lies in ``keep_bounds`` (x0, y0, x1, y1; half-open) are kept.
+    Shared by the tree PLM and the evaluation baseline.
+    """
+    cols = np.asarray(cols, float)
+    rows = np.asarray(rows, float)
+    n = len(cols)
     xs, ys = pixel_to_world(transform, cols, rows, centre=False)
     if dem is not None:
         z = np.asarray(dem, float)[np.clip(rows.astype(int), 0, dem.shape[0] - 1),
@@ -878,19 +895,21 @@ def place_trees(rgb: np.ndarray, tree_region_ids: np.ndarray, region_kinds: Mapp
     if keep_bounds is not None:
         x0, y0, x1, y1 = keep_bounds
         keep = (xs >= x0) & (xs < x1) & (ys >= y0) & (ys < y1)
+    src = np.asarray(source, object)
+    if src.ndim == 0:
+        src = np.full(n, src.item(), object)
     df = pd.DataFrame({
         "tree_id": np.arange(int(keep.sum()), dtype=np.int64),
-        "x": xs[keep], "y": ys[keep], "z": z[keep], "crown_radius": crown[keep], "height": height[keep],
-        "species": species[keep], "source": src[keep], "region_id": reg[keep].astype(np.int64),
+        "x": xs[keep], "y": ys[keep], "z": z[keep], "crown_radius": np.asarray(crown)[keep],
+        "height": np.asarray(height)[keep], "species": np.asarray(species, object)[keep], "source": src[keep],
+        "region_id": np.asarray(region_id)[keep].astype(np.int64),
     })
-    pts = gpd.GeoDataFrame(df, geometry=_shp_points(df["x"].to_numpy(), df["y"].to_numpy()), crs=crs)
-    info["trees"] = int(len(pts))
-    return TreePlacement(pts, clusters, info)
+    return gpd.GeoDataFrame(df, geometry=_shp_points(df["x"].to_numpy(), df["y"].to_numpy()), crs=crs)
 
 
 #: bump when the placement algorithm changes (Dagster code_version of tree_points)
 TREES_VERSION = "1"
-__all__ += ["TREES_VERSION", "preview_trees"]
+__all__ += ["TREES_VERSION", "preview_trees", "tree_points_table"]
 
 
 def preview_trees(rgb: np.ndarray, points: gpd.GeoDataFrame, transform) -> np.ndarray:
