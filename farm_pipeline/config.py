@@ -30,7 +30,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_valida
 
 from .errors import ConfigError, validation_problems
 
-__all__ = ["RegionConfig", "TemplateWindow", "load_region", "region_from_dict", "NAME_RE"]
+__all__ = ["RegionConfig", "TemplateWindow", "load_region", "region_from_dict", "read_yaml", "NAME_RE"]
 
 #: Allowed region names (they become part of partition keys and file names).
 NAME_RE = re.compile(r"^[a-z0-9](?:[a-z0-9-]|_(?!_))*$")
@@ -128,6 +128,17 @@ def region_from_dict(data: Any, source: str = "<dict>", base_dir: str | None = N
         raise ConfigError(source, "invalid region config: " + validation_problems(exc)) from None
 
 
+def read_yaml(path: str | Path, what: str):
+    """``yaml.safe_load`` of a file, with a ConfigError naming the file when it is missing or not YAML."""
+    p = Path(path)
+    if not p.is_file():
+        raise ConfigError(p, f"{what} file does not exist")
+    try:
+        return yaml.safe_load(p.read_text(encoding="utf-8"))
+    except (yaml.YAMLError, UnicodeDecodeError) as exc:
+        raise ConfigError(p, f"not a valid YAML file ({exc.__class__.__name__}: {exc})") from None
+
+
 def load_region(path: str | Path) -> RegionConfig:
     """Load and validate a region YAML file.
 
@@ -137,10 +148,5 @@ def load_region(path: str | Path) -> RegionConfig:
         If the file is missing, is not YAML, or holds unknown keys or impossible values.
     """
     p = Path(path)
-    if not p.is_file():
-        raise ConfigError(p, "region config file does not exist")
-    try:
-        data = yaml.safe_load(p.read_text(encoding="utf-8"))
-    except (yaml.YAMLError, UnicodeDecodeError) as exc:
-        raise ConfigError(p, f"not a valid YAML file ({exc.__class__.__name__}: {exc})") from None
+    data = read_yaml(p, "region config")
     return region_from_dict(data, source=str(p), base_dir=str(p.resolve().parent))

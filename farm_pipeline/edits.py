@@ -40,6 +40,7 @@ from pathlib import Path
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
+from .config import read_yaml
 from .errors import ConfigError, validation_problems
 from .tiles import KEY_RE, Tile
 
@@ -144,12 +145,7 @@ def load_edits(path: str | Path | None) -> Edits:
     if path is None:
         return EMPTY_EDITS
     p = Path(path)
-    if not p.is_file():
-        raise ConfigError(p, "edits file does not exist")
-    try:
-        data = yaml.safe_load(p.read_text(encoding="utf-8"))
-    except (yaml.YAMLError, UnicodeDecodeError) as exc:
-        raise ConfigError(p, f"not a valid YAML file: {exc}") from None
+    data = read_yaml(p, "edits")
     if data is None:
         return EMPTY_EDITS
     if not isinstance(data, dict):
