@@ -64,6 +64,14 @@ farm_tile_job = define_asset_job(
     op_retry_policy=TILE_RETRY_POLICY,
 )
 
+#: The multiprocess executor of every run: at most two steps at once (two cores), each step
+#: forked from a server that has already imported the pipeline (torch, OpenCV, rasterio,
+#: geopandas, the asset modules), so a step starts in well under a second instead of paying
+#: a fresh interpreter's imports (several seconds) as the default "spawn" start does.
+FORKSERVER_PRELOAD = ["assets.definitions", "farm_pipeline.preload"]
+TILE_EXECUTOR = multiprocess_executor.configured(
+    {"max_concurrent": 2, "start_method": {"forkserver": {"preload_modules": FORKSERVER_PRELOAD}}})
+
 RESOURCES = {
     "regions": RegionCatalog(),
     "io_manager": FarmArtifactIOManager(),
@@ -80,8 +88,7 @@ def build_defs(**resources) -> Definitions:
         sensors=SENSORS,
         schedules=SCHEDULES,
         resources={**RESOURCES, **resources},
-        # two cores: never run more than two steps of a run at once
-        executor=multiprocess_executor.configured({"max_concurrent": 2}),
+        executor=TILE_EXECUTOR,
     )
 
 

@@ -11,7 +11,10 @@ Reported:
 * seconds per Table-1 stage (Seg., Field, Tree, Road, Scene, Rendering, Eval), summed over
   tiles from the step start / success events of the runs;
 * wall seconds and seconds per km² for each size (cost per km² should stay flat);
-* peak RSS of a worker (the largest step process; ``getrusage(RUSAGE_CHILDREN)``);
+* CPU seconds per km² (user + system of every worker process, sampled with psutil every
+  0.25 s: insensitive to other load on the machine, unlike wall time);
+* peak RSS of a worker (the largest step process seen by the sampler, and
+  ``getrusage(RUSAGE_CHILDREN)`` as a cross-check);
 * the time to re-materialise after changing one field's parameters with
   ``python -m assets.edit_cli <region.yaml> field --tile T --field-id F --row-spacing ...``
   (only that tile's assets downstream of ``tile_edits`` are re-run), measured as the wall
@@ -112,6 +115,55 @@ def run_size(cfg_path: Path, km2: float, workdir: Path, edit: bool) -> dict:
     return json.loads(lines[-1])
 
 
+class ProcessSampler:
+    """Peak RSS and CPU seconds of every descendant process, sampled in a thread.
+
+    The multiprocess executor forks each step from a forkserver, so ``RUSAGE_CHILDREN`` of
+    this process does not see the step processes until the server exits; sampling the
+    process tree does.  CPU is the last seen user+system time of each process, summed (a
+    step's last < ``interval`` s is missed).
+    """
+
+    def __init__(self, interval: float = 0.25):
+        import threading
+
+        self.interval, self.cpu, self.rss = interval, {}, {}
+        self._stop = threading.Event()
+        self._t = threading.Thread(target=self._run, daemon=True)
+
+    def _run(self):
+        import psutil
+
+        me = psutil.Process()
+        while not self._stop.is_set():
+            for p in me.children(recursive=True):
+                try:
+                    with p.oneshot():
+                        c = p.cpu_times()
+                        key = (p.pid, p.create_time())
+                        self.cpu[key] = c.user + c.system
+                        self.rss[key] = max(self.rss.get(key, 0), p.memory_info().rss)
+                except (psutil.NoSuchProcess, psutil.AccessDenied, psutil.ZombieProcess):
+                    pass
+            self._stop.wait(self.interval)
+
+    def __enter__(self):
+        self._t.start()
+        return self
+
+    def __exit__(self, *exc):
+        self._stop.set()
+        self._t.join()
+
+    @property
+    def cpu_seconds(self) -> float:
+        return float(sum(self.cpu.values()))
+
+    @property
+    def peak_rss_gb(self) -> float:
+        return max(self.rss.values(), default=0) / 1024 ** 3
+
+
 def child(cfg_path: Path, km2: float, edit: bool) -> int:
     """Inside the child: register tiles, run every tile with the multiprocess executor, then edit."""
     from dagster import DagsterInstance, execute_job, reconstructable
@@ -132,6 +184,8 @@ def child(cfg_path: Path, km2: float, edit: bool) -> int:
     stages = {s: 0.0 for s in STAGES}
     failed = []
     t0 = time.perf_counter()
+    cpu0 = resource.getrusage(resource.RUSAGE_SELF)
+    sampler = ProcessSampler().__enter__()
     for i, key in enumerate(keys, 1):
         t1 = time.perf_counter()
         with execute_job(job, instance=instance, tags={"dagster/partition": key}, raise_on_error=False) as res:
@@ -144,10 +198,14 @@ def child(cfg_path: Path, km2: float, edit: bool) -> int:
         if not ok:
             failed.append(key)
     wall = time.perf_counter() - t0
+    sampler.__exit__(None, None, None)
+    cpu1 = resource.getrusage(resource.RUSAGE_SELF)
+    cpu_parent = (cpu1.ru_utime - cpu0.ru_utime) + (cpu1.ru_stime - cpu0.ru_stime)
     rss_workers = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024 ** 2  # KiB -> GiB
     rss_self = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024 ** 2
     out = {"km2": km2, "tiles": len(keys), "failed": failed, "wall_seconds": wall, "stage_seconds": stages,
-           "peak_rss_worker_gb": rss_workers, "peak_rss_parent_gb": rss_self, "edit_seconds": None}
+           "peak_rss_worker_gb": max(sampler.peak_rss_gb, rss_workers), "peak_rss_parent_gb": rss_self,
+           "cpu_seconds": sampler.cpu_seconds + cpu_parent, "edit_seconds": None}
     if edit and not failed:
         out["edit_seconds"], out["edit_output"] = edit_one_field(cfg_path, keys)
     print(json.dumps(out))
@@ -198,22 +256,26 @@ def main(argv=None) -> int:
         print(f"{km2:g} km²: region written in {time.perf_counter() - t0:.1f} s", flush=True)
         results[km2] = run_size(cfg, km2, args.workdir, edit=not args.no_edit and km2 == min(args.sizes))
     print(f"\n{'km²':>6}{'tiles':>7}" + "".join(f"{s:>10}" for s in STAGES) + f"{'steps s':>9}{'wall s':>9}"
-          f"{'s/km²':>9}{'RSS GB':>8}")
+          f"{'s/km²':>9}{'CPU s/km²':>10}{'RSS GB':>8}")
     for km2, r in results.items():
         print(f"{km2:>6g}{r['tiles']:>7}" + "".join(f"{r['stage_seconds'][s]:>10.1f}" for s in STAGES)
               + f"{sum(r['stage_seconds'].values()):>9.1f}{r['wall_seconds']:>9.1f}{r['wall_seconds'] / km2:>9.1f}"
+              f"{r['cpu_seconds'] / km2:>10.1f}"
               f"{r['peak_rss_worker_gb']:>8.2f}")
-    print("(stage columns: seconds inside the steps, summed over tiles; wall also holds the multiprocess "
-          "executor's per-step process start-up)")
+    print("(stage columns: seconds inside the steps, summed over tiles; wall also holds the executor's "
+          "per-step fork and event handling; CPU: user+system of all processes)")
     edit = next((r["edit_seconds"] for r in results.values() if r.get("edit_seconds") is not None), None)
     for r in results.values():
         if r.get("edit_output"):
             print(f"\none-field edit ({edit if edit is None else round(edit, 1)} s):\n{r['edit_output']}")
     spk = [r["wall_seconds"] / k for k, r in results.items()]
+    cpk = [r["cpu_seconds"] / k for k, r in results.items()]
     if len(spk) > 1:
-        print(f"cost per km² varies by {100 * (max(spk) / min(spk) - 1):.1f}% across sizes")
+        print(f"cost per km² varies by {100 * (max(spk) / min(spk) - 1):.1f}% (wall) and "
+              f"{100 * (max(cpk) / min(cpk) - 1):.1f}% (CPU) across sizes")
     print(json.dumps({
         "seconds_per_km2": {f"{k:g}": r["wall_seconds"] / k for k, r in results.items()},
+        "cpu_seconds_per_km2": {f"{k:g}": r["cpu_seconds"] / k for k, r in results.items()},
         "peak_rss_gb": max(r["peak_rss_worker_gb"] for r in results.values()),
         "edit_rematerialize_seconds": edit,
         "stage_seconds": {f"{k:g}": r["stage_seconds"] for k, r in results.items()},
