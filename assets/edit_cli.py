@@ -8,9 +8,11 @@
     python -m assets.edit_cli data_samples/naip_kansas/region.yaml rebuild     # after editing the file by hand
 
 The edit is written to the region's edits file (``edits:`` in its config; created beside the
-config as ``edits.yaml`` if the config names none and ``--edits`` is not given). Then
-``tile_edits`` is observed, the tiles whose edits changed are listed, and the assets
-downstream of ``tile_edits`` are re-materialised for those tiles only.
+config as ``edits.yaml`` if the config names none and ``--edits`` is not given). Then the
+edit sources (``field_crop_edits``, ``field_layout_edits``, ``tile_edits``: assets/edits.py)
+are observed, and for each touched tile only the assets downstream of the sources whose
+part of the edit changed are re-materialised (a row-spacing edit rebuilds strands, plants,
+scene, render and evaluation of one tile; trees, roads and template matching stay).
 """
 
 import argparse
@@ -104,10 +106,16 @@ def main(argv=None) -> int:
         return 2
     touched = None
     if args.what != "rebuild":
+        from assets.edits import SOURCE_PARTS
         from farm_pipeline.raster_io import region_grid
 
         _, grid = region_grid(cfg)
-        touched = [t.key for t in grid.tiles() if tile_edits_version(old, t) != tile_edits_version(new, t)]
+        touched = {}  # tile -> the edit sources whose part changed there
+        for t in grid.tiles():
+            srcs = [name for name, parts in SOURCE_PARTS.items()
+                    if tile_edits_version(old, t, parts) != tile_edits_version(new, t, parts)]
+            if srcs:
+                touched[t.key] = srcs
         save_edits(new, edits_path)
         print(f"wrote {edits_path}; the edit touches {len(touched)} tile(s)")
     if args.no_rebuild:
@@ -116,14 +124,26 @@ def main(argv=None) -> int:
     return rebuild(cfg.name, touched)
 
 
-def rebuild(region: str, touched: list[str] | None = None) -> int:
-    """Observe ``tile_edits`` and re-materialise the downstream assets of touched tiles.
+def _downstream(graph, sources) -> list:
+    from dagster import AssetKey, AssetSelection
 
-    ``touched`` defaults to the tiles where any asset downstream of ``tile_edits`` is stale.
+    from assets.definitions import TILE_ASSET_KEYS
+
+    sel = AssetSelection.assets(*[AssetKey(s) for s in sources]).downstream(include_self=False).resolve(graph)
+    return sorted((k for k in sel if k in set(TILE_ASSET_KEYS)), key=lambda k: k.to_user_string())
+
+
+def rebuild(region: str, touched: dict[str, list[str]] | None = None) -> int:
+    """Observe the edit sources and re-materialise, per touched tile, what their changes reach.
+
+    ``touched`` maps tile key -> the edit sources whose part changed there; by default, the
+    tiles where any asset downstream of an edit source is stale (and those stale assets'
+    sources).
     """
-    from dagster import AssetKey, AssetSelection, DagsterInstance
+    from dagster import DagsterInstance
 
-    from assets.definitions import RESOURCES, TILE_ASSET_KEYS, defs
+    from assets.definitions import RESOURCES, defs
+    from assets.edits import EDIT_SOURCES, SOURCE_PARTS
     from assets.registry import TILE_JOB_NAME, register_tiles
     from dagster._core.definitions.observe import observe
     from dagster._core.definitions.data_version import StaleStatus
@@ -131,30 +151,31 @@ def rebuild(region: str, touched: list[str] | None = None) -> int:
     instance = DagsterInstance.get()
     catalog = RESOURCES["regions"]
     keys = register_tiles(instance, catalog, region)
-    from assets.edits import tile_edits
-
-    observe([tile_edits], instance=instance, resources={"regions": catalog})
+    observe(EDIT_SOURCES, instance=instance, resources={"regions": catalog})
     graph = defs.resolve_asset_graph()
-    down_all = sorted(AssetSelection.assets(AssetKey("tile_edits")).downstream(include_self=False).resolve(graph),
-                      key=lambda k: k.to_user_string())
-    down_all = [k for k in down_all if k in set(TILE_ASSET_KEYS)]
-    if not down_all:
-        print("no asset depends on tile_edits yet; nothing to rebuild")
+    if not _downstream(graph, SOURCE_PARTS):
+        print("no asset depends on the edit sources yet; nothing to rebuild")
         return 0
     if touched is None:
         resolver = _stale_resolver(instance, defs)
-        touched = [k for k in keys if any(resolver.get_status(a, k) == StaleStatus.STALE for a in down_all)]
+        touched = {}
+        for k in keys:
+            srcs = [s for s in SOURCE_PARTS
+                    if any(resolver.get_status(a, k) == StaleStatus.STALE for a in _downstream(graph, [s]))]
+            if srcs:
+                touched[k] = srcs
     if not touched:
         print("nothing to rebuild: no tile's edits changed")
         return 0
     print(f"rebuilding {len(touched)} tile(s): {', '.join(touched)}")
     job = defs.resolve_job_def(TILE_JOB_NAME)
     failed = 0
-    for k in touched:
+    for k, srcs in touched.items():
+        sel = _downstream(graph, srcs)
         res = job.execute_in_process(partition_key=k, instance=instance, raise_on_error=False,
-                                     asset_selection=down_all,
+                                     asset_selection=sel,
                                      run_config={"loggers": {"console": {"config": {"log_level": "WARNING"}}}})
-        print(f"  {k}: {'ok' if res.success else 'FAILED'}")
+        print(f"  {k}: {'ok' if res.success else 'FAILED'} ({len(sel)} assets from {', '.join(srcs)})")
         failed += not res.success
     return 1 if failed else 0
 

@@ -216,20 +216,11 @@ def grass_layer(context: AssetExecutionContext, config: GrassConfig, imagery_til
 
 
 def _field_ground_colours(cfg, field_subcategories) -> dict:
-    """Ground colour per field: crops without plant models (harvested, bare soil) show the mean
-    colour of their matched template patch; planted crops keep the soil colour."""
-    from farm_pipeline.fields.templates import load_crop_table, region_templates
+    """Ground colour per field from its matched template (``templates.field_ground_colours``)."""
+    from farm_pipeline.fields.templates import field_ground_colours, load_crop_table, region_templates
 
     table = load_crop_table(overrides=cfg.crops or None)
-    tmpl = {t.name: t for t in region_templates(cfg, table)}
-    out = {}
-    for fid, sub, crop in zip(field_subcategories["field_id"], field_subcategories["subcategory"],
-                              field_subcategories["crop"]):
-        p = table.get(crop) if isinstance(crop, str) else None
-        t = tmpl.get(sub) if isinstance(sub, str) else None
-        if p is not None and not p.vitality and t is not None:
-            out[int(fid)] = t.rgb.reshape(-1, 3).mean(0)
-    return out
+    return field_ground_colours(field_subcategories, table, region_templates(cfg, table))
 
 
 ASSETS = [tree_points, road_graph, grass_layer]

@@ -17,7 +17,7 @@ tile-partitioned asset:
 Layer parameters come from the region config's ``params: {fields: {...}}``
 (:class:`farm_pipeline.fields.pipeline.FieldPLMParams`) and the Dagster run config below;
 per-field user edits (crop, spacings, growth stage, vitality offset) from the region's
-edits file (``deps=[tile_edits]``).
+edits file (``field_crop_edits`` for the crop, ``field_layout_edits`` for the rest).
 """
 
 
@@ -36,14 +36,15 @@ from farm_pipeline.edits import edits_for_tile, load_edits
 from farm_pipeline.errors import ConfigError
 from farm_pipeline.fields import pipeline as plm
 from farm_pipeline.fields.crops import plants_to_geodataframe
-from farm_pipeline.fields.templates import load_crop_table, match_fields, region_templates
-from farm_pipeline.fields.vitality import vitality_map as compute_vitality
+from farm_pipeline.fields.templates import (classify_fields, field_ground_colours, load_crop_table, region_templates, set_field_ground,
+                                            tile_soil_colour)
+from farm_pipeline.grass import GrassParams
 from farm_pipeline.geo import GeoRaster, pixel_to_world, world_to_pixel
 from farm_pipeline.seeding import rng
 from resources.regions import RegionCatalog
 
 from .common import preview_md, tile_metadata, tile_of, timer
-from .edits import tile_edits
+from .edits import field_crop_edits, field_layout_edits
 from .partitions import tiles_partitions
 
 _V = f"fields{plm.FIELD_PLM_VERSION}"
@@ -109,7 +110,7 @@ def _overrides(table, subcats, edits):
     return out
 
 
-@asset(partitions_def=tiles_partitions, group_name="fields", code_version=_V, deps=[tile_edits],
+@asset(partitions_def=tiles_partitions, group_name="fields", code_version=_V, deps=[field_crop_edits],
        description="Sec. 5.1 texture matching: each field's best template (cosine similarity of the shared "
                    "texture features) and its similarity to every template; user crop edits override.")
 def field_subcategories(context: AssetExecutionContext, imagery_tile: GeoRaster, layer_masks: GeoRaster,
@@ -118,13 +119,16 @@ def field_subcategories(context: AssetExecutionContext, imagery_tile: GeoRaster,
     ids = layer_masks.band("field_id").astype(np.int32)
     rgb = imagery_tile.rgb()
     with timer() as t:
-        templates = region_templates(cfg, _crop_table(cfg))
-        df = match_fields(rgb, ids, imagery_tile.pixel_size, templates)
+        table = _crop_table(cfg)
+        df, templates = classify_fields(rgb, ids, imagery_tile.pixel_size, region_templates(cfg, table), table,
+                                        soil_colour=GrassParams().soil_colour)
     edits = _field_edits(cfg, tile, layer_masks)
     df["edited"] = False
     for fid, e in edits.items():
         if e.get("crop") and (df["field_id"] == fid).any():
             df.loc[df["field_id"] == fid, ["subcategory", "crop", "edited"]] = [e["crop"], e["crop"], True]
+    if df["edited"].any():  # an edited crop brings its own ground (template colour or the tile's soil)
+        set_field_ground(df, table, templates, tile_soil_colour(templates, GrassParams().soil_colour))
     geoms = {}
     if field_polygons is not None and len(field_polygons):
         geoms = dict(zip(field_polygons["field_id"].astype(int), field_polygons.geometry))
@@ -136,7 +140,7 @@ def field_subcategories(context: AssetExecutionContext, imagery_tile: GeoRaster,
     context.add_output_metadata({
         **tile_metadata(tile, t()),
         "n_fields": int(len(df)),
-        "templates": MetadataValue.json([tp.name for tp in templates]),
+        "templates": MetadataValue.json({tp.name: tp.source for tp in templates}),
         "subcategories": MetadataValue.json({str(k): int(v) for k, v in counts.items()}),
         "edited_fields": int(df["edited"].sum()),
         "notes": MetadataValue.json(notes[:20]),
@@ -176,7 +180,7 @@ def _to_world(transform, pts):
     return np.stack([x, y], axis=1)
 
 
-@asset(partitions_def=tiles_partitions, group_name="fields", code_version=_V, deps=[tile_edits],
+@asset(partitions_def=tiles_partitions, group_name="fields", code_version=_V, deps=[field_layout_edits],
        description="Sec. 5.2 strands: sparse (arc sampling, eq. 3), deformed (eq. 4, Adam) and dense (iterative "
                    "rule-based sampling at the crop's row spacing) LineStrings, clipped to the tile core.")
 def strands(context: AssetExecutionContext, config: FieldLayoutConfig, imagery_tile: GeoRaster,
@@ -232,19 +236,21 @@ def strands(context: AssetExecutionContext, config: FieldLayoutConfig, imagery_t
 
 
 @asset(partitions_def=tiles_partitions, group_name="fields", code_version=_V,
-       description="Sec. 5.3 vitality map: Grundland & Dodgson (2007) Decolorize per field, normalised to [0, 1]; "
-                   "NaN off fields and on harvested land / bare soil.")
+       description="Sec. 5.3 vitality map in [0, 1]: by default the vitality whose plant models best reproduce "
+                   "the field's colour (appearance-calibrated); params.fields.vitality_method: decolorize gives the "
+                   "paper's per-field Grundland & Dodgson tone. NaN off fields and on harvested land / bare soil.")
 def vitality_map(context: AssetExecutionContext, imagery_tile: GeoRaster, layer_masks: GeoRaster,
                  field_subcategories, regions: RegionCatalog) -> GeoRaster:
     cfg, tile = tile_of(context, regions)
     p = _params(cfg, None)
     with timer() as t:
-        v = compute_vitality(imagery_tile.rgb(), layer_masks.band("field_id").astype(np.int32),
-                             _subcats(field_subcategories), effect=p.vitality_effect, scale=p.vitality_scale,
-                             noise=p.vitality_noise, seed=cfg.seed)
+        v = plm.field_vitality(imagery_tile.rgb(), layer_masks.band("field_id").astype(np.int32),
+                               _subcats(field_subcategories), _crop_table(cfg), imagery_tile.pixel_size, p,
+                               seed=cfg.seed, field_soil=field_ground_colours(field_subcategories, {}, []))
     fin = np.isfinite(v)
     context.add_output_metadata({
         **tile_metadata(tile, t()),
+        "vitality_method": p.vitality_method,
         "field_share_with_vitality": float(fin.mean()),
         "mean_vitality": float(v[fin].mean()) if fin.any() else float("nan"),
         "preview": preview_md(preview.scalar_to_rgb(v, 0.0, 1.0), "vitality"),
@@ -253,7 +259,7 @@ def vitality_map(context: AssetExecutionContext, imagery_tile: GeoRaster, layer_
                      band_names=("vitality",), valid=layer_masks.valid)
 
 
-@asset(partitions_def=tiles_partitions, group_name="fields", code_version=_V, deps=[tile_edits],
+@asset(partitions_def=tiles_partitions, group_name="fields", code_version=_V, deps=[field_layout_edits],
        description="Crop instances along the dense strands at the crop's row and plant spacing: crop, model, "
                    "growth stage (vitality intervals), vitality (mean over the coverage area), yaw, scale, z.")
 def crop_instances(context: AssetExecutionContext, strands, vitality_map: GeoRaster, layer_masks: GeoRaster,

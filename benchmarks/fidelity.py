@@ -82,8 +82,8 @@ def _grass_function():
     """
     fn, params = _need("farm_pipeline.grass", "ground_colour", "GrassParams")
     p = params(field_intensity=0.0, tree_intensity=0.0)
-    return lambda rgb, class_map, px, road_mask, valid: fn(rgb, class_map, px, p, road_mask=road_mask,
-                                                           valid=valid)
+    return lambda rgb, class_map, px, road_mask, valid, field_base=None: fn(
+        rgb, class_map, px, p, road_mask=road_mask, valid=valid, field_base=field_base)
 
 
 def check_stages() -> dict:
@@ -92,11 +92,11 @@ def check_stages() -> dict:
     s["propose_regions"] = _need("farm_pipeline.segment", "propose_regions")
     s["classify_regions"] = _need("farm_pipeline.classify", "classify_regions")
     s["build_layers"] = _need("farm_pipeline.layers", "build_layers")
-    s["region_templates"], s["match_fields"], s["load_crop_table"] = _need(
-        "farm_pipeline.fields.templates", "region_templates", "match_fields", "load_crop_table")
+    s["region_templates"], s["classify_fields"], s["load_crop_table"] = _need(
+        "farm_pipeline.fields.templates", "region_templates", "classify_fields", "load_crop_table")
     s["layout_fields"], s["field_crop_instances"], s["FieldPLMParams"] = _need(
         "farm_pipeline.fields.pipeline", "layout_fields", "field_crop_instances", "FieldPLMParams")
-    s["vitality_map"] = _need("farm_pipeline.fields.vitality", "vitality_map")
+    s["vitality_map"] = _need("farm_pipeline.fields.pipeline", "field_vitality")
     s["place_trees"], s["TreeParams"] = _need("farm_pipeline.trees", "place_trees", "TreeParams")
     s["extract_road_network"] = _need("farm_pipeline.roads", "extract_road_network")
     s["grass"] = _grass_function()
@@ -194,14 +194,22 @@ def run_tile(stages: dict, cfg, tile, lpips, lpips_note: str, road_ref_full=None
     lay = timed("segmentation", stages["build_layers"], labels, classes, rgb, px, valid=valid)
     crop_table = stages["load_crop_table"](overrides=cfg.crops or None)
     templates = stages["region_templates"](cfg, crop_table)
-    match = timed("templates", stages["match_fields"], rgb, lay.field_ids, px, templates)
+    from farm_pipeline.grass import GrassParams
+
+    match, templates = timed("templates", stages["classify_fields"], rgb, lay.field_ids, px, templates, crop_table,
+                             soil_colour=GrassParams().soil_colour)
     sub = {int(r.field_id): (r.crop if isinstance(r.crop, str) else r.subcategory)
            for r in match.itertuples() if isinstance(r.subcategory, str)}
     kinds = {int(r.region_id): str(r.kind) for r in lay.tree_regions.itertuples()} if len(lay.tree_regions) else {}
     roads = timed("roads", stages["extract_road_network"], rgb, lay.background, px, transform=tr, crs=crs,
                   valid=valid)
     road_pred = ev.road_mask_from_edges(roads.edges, tr, rgb.shape[:2])
-    ground_rgb = timed("grass", stages["grass"], rgb, lay.class_map, px, road_pred, valid)
+    from farm_pipeline.fields.templates import field_ground_colours
+    from farm_pipeline.grass import field_base_colours
+
+    field_ground = field_ground_colours(match, crop_table, templates)
+    base = field_base_colours(lay.field_ids, field_ground)
+    ground_rgb = timed("grass", stages["grass"], rgb, lay.class_map, px, road_pred, valid, base)
     ground = GeoRaster(np.moveaxis(ground_rgb, -1, 0).copy(), tr, crs, band_names=("red", "green", "blue"),
                        valid=valid)
     terrain = timed("terrain", stages["terrain_mesh"], dem, core_bounds)
@@ -212,7 +220,8 @@ def run_tile(stages: dict, cfg, tile, lpips, lpips_note: str, road_ref_full=None
 
     fp = stages["FieldPLMParams"]()
     layout = timed("fields", stages["layout_fields"], rgb, lay.field_ids, px, sub, crop_table, fp, valid=valid)
-    vit = timed("fields", stages["vitality_map"], rgb, lay.field_ids, sub, seed=seed)
+    vit = timed("fields", stages["vitality_map"], rgb, lay.field_ids, sub, crop_table, px, fp, seed=seed,
+                field_soil=field_ground)
     keep = tile.core_contains
 
     def crops_for(layout_, vit_):

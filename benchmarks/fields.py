@@ -41,9 +41,8 @@ from shapely import STRtree  # noqa: E402
 from shapely.geometry import LineString  # noqa: E402
 
 from farm_pipeline.fields.orientation import angle_difference  # noqa: E402
-from farm_pipeline.fields.pipeline import field_crop_instances, layout_fields  # noqa: E402
+from farm_pipeline.fields.pipeline import field_crop_instances, field_vitality, layout_fields  # noqa: E402
 from farm_pipeline.fields.templates import builtin_templates, load_crop_table, match_fields  # noqa: E402
-from farm_pipeline.fields.vitality import vitality_map  # noqa: E402
 from farm_pipeline.seeding import rng  # noqa: E402
 
 
@@ -51,13 +50,13 @@ def run_plm(rgb, field_ids, px, transform, table, templates, seed=0, key="bench"
     """The whole field PLM on one image; returns (subcats DataFrame, layout, vitality, plants, step seconds)."""
     steps = {}
     t = time.perf_counter()
-    sub_df = match_fields(rgb, field_ids, px, templates)
+    sub_df = match_fields(rgb, field_ids, px, templates, crop_table=table)
     steps["template_match"] = time.perf_counter() - t
     sub = {int(r.field_id): r.subcategory for r in sub_df.itertuples() if r.subcategory is not None}
     layout = layout_fields(rgb, field_ids, px, sub, table)
     steps.update(layout.step_seconds)
     t = time.perf_counter()
-    vit = vitality_map(rgb, field_ids, sub, seed=seed)
+    vit = field_vitality(rgb, field_ids, sub, table, px, seed=seed)
     steps["vitality"] = time.perf_counter() - t
     t = time.perf_counter()
     plants = field_crop_instances(layout, field_ids, px, sub, table, vit, transform,

@@ -45,7 +45,7 @@ from .errors import ConfigError, validation_problems
 from .tiles import KEY_RE, Tile
 
 __all__ = ["FieldEdit", "RegionEdit", "RoadHint", "Edits", "load_edits", "edits_for_tile",
-           "tile_edits_version", "save_edits", "EMPTY_EDITS"]
+           "tile_edits_version", "save_edits", "EMPTY_EDITS", "EDIT_PARTS"]
 
 
 class _Strict(BaseModel):
@@ -169,12 +169,36 @@ def _in_bounds(x: float, y: float, b) -> bool:
     return b[0] <= x <= b[2] and b[1] <= y <= b[3]
 
 
-def edits_for_tile(edits: Edits, tile: Tile) -> dict:
+#: The parts of an edit, each the input of different stages (one Dagster source each):
+#: a field's crop (template matching), its row/plant layout (strands, plants), the
+#: region-wide parameters (trees, grass) and the road hints.
+EDIT_PARTS = ("crop", "layout", "region", "roads")
+_FIELD_KEYS = {"crop": ("crop",), "layout": ("row_spacing_m", "plant_spacing_m", "growth_stage", "vitality_offset")}
+_LOCATOR = ("field_id", "at")
+
+
+def edits_for_tile(edits: Edits, tile: Tile, parts=None) -> dict:
     """The part of ``edits`` that touches ``tile``, as a canonical JSON-able dict.
 
     ``fields`` entries resolved by point keep their ``at`` so the field stage can look up the
-    field under it; entries by id keep ``field_id``.
+    field under it; entries by id keep ``field_id``.  ``parts`` (a subset of
+    :data:`EDIT_PARTS`) keeps only those parts: ``crop`` / ``layout`` keep the field entries
+    that set a crop / a layout key, with only those keys.
     """
+    if parts is not None:
+        unknown = set(parts) - set(EDIT_PARTS)
+        if unknown:
+            raise ConfigError("edits", f"unknown edit parts {sorted(unknown)}; known: {list(EDIT_PARTS)}")
+        full = edits_for_tile(edits, tile)
+        out = {}
+        for part in parts:
+            if part in _FIELD_KEYS:
+                keys = _FIELD_KEYS[part]
+                out[part] = [{k: v for k, v in f.items() if k in keys or k in _LOCATOR}
+                             for f in full["fields"] if any(k in f for k in keys)]
+            else:
+                out[part] = full[part]
+        return out
     from shapely.geometry import LineString, box
 
     hb = tile.halo_bounds
@@ -195,7 +219,8 @@ def edits_for_tile(edits: Edits, tile: Tile) -> dict:
     }
 
 
-def tile_edits_version(edits: Edits, tile: Tile) -> str:
-    """A short hash of the edits touching ``tile`` (its Dagster data version)."""
-    blob = json.dumps(edits_for_tile(edits, tile), sort_keys=True, separators=(",", ":"))
+def tile_edits_version(edits: Edits, tile: Tile, parts=None) -> str:
+    """A short hash of the edits touching ``tile`` (its Dagster data version); ``parts``:
+    only those parts (:func:`edits_for_tile`)."""
+    blob = json.dumps(edits_for_tile(edits, tile, parts), sort_keys=True, separators=(",", ":"))
     return hashlib.sha256(blob.encode()).hexdigest()[:16]

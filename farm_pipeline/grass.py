@@ -65,7 +65,7 @@ class GrassParams:
     projection_intensity: float = 0.6
     field_intensity: float = 0.0
     tree_intensity: float = 0.0
-    grass_colour: Sequence[float] | None = (96.0, 118.0, 68.0)
+    grass_colour: Sequence[float] | None = None
     soil_colour: Sequence[float] = (122.0, 100.0, 76.0)
     forest_floor_colour: Sequence[float] = (72.0, 84.0, 52.0)
     road_colour: Sequence[float] = (150.0, 146.0, 138.0)

@@ -11,6 +11,8 @@ import rasterio
 from affine import Affine
 
 os.environ.setdefault("EGL_PLATFORM", "surfaceless")
+# measured plant appearance curves (fields.appearance) are cached here, not in the user's home
+os.environ.setdefault("FARM_CACHE_DIR", str(Path(__import__("tempfile").mkdtemp(prefix="farm-cache-"))))
 
 REPO = Path(__file__).resolve().parents[1]
 SHARED_DATA = REPO.parent / "shared" / "data"

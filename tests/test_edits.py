@@ -8,7 +8,7 @@ from dagster._core.definitions.data_version import StaleStatus
 from dagster._core.definitions.observe import observe
 from dagster._utils.test.data_versions import get_stale_status_resolver
 
-from assets.edits import tile_edits
+from assets.edits import EDIT_SOURCES, field_crop_edits, field_layout_edits, tile_edits
 from assets.ingest import imagery_tile
 from assets.partitions import TILES, tiles_partitions
 from farm_pipeline.config import load_region
@@ -67,38 +67,70 @@ def test_which_tiles_an_edit_touches(region, tmp_path):
     assert touched({"roads": [{"points": [[500010, 4599990], [500040, 4599960]]}]}) == ["alpha__c000_r000"]
 
 
+def test_edit_parts_version_independently(region, tmp_path):
+    """A row-spacing edit changes only the layout part's version, a crop edit only the crop part's."""
+    from farm_pipeline.edits import EDIT_PARTS, edits_for_tile
+
+    cfg = load_region(region)
+    _, grid = region_grid(cfg)
+    t = grid.tile_for_key("alpha__c001_r000")
+    none = load_edits(None)
+
+    def changed(doc):
+        (tmp_path / "edits.yaml").write_text(yaml.safe_dump(doc))
+        e = load_edits(cfg.edits_path)
+        return [p for p in EDIT_PARTS if tile_edits_version(e, t, (p,)) != tile_edits_version(none, t, (p,))]
+
+    f = {"tile": "alpha__c001_r000", "field_id": 4}
+    assert changed({"fields": [{**f, "row_spacing_m": 0.9}]}) == ["layout"]
+    assert changed({"fields": [{**f, "crop": "corn"}]}) == ["crop"]
+    assert changed({"fields": [{**f, "crop": "corn", "growth_stage": 2}]}) == ["crop", "layout"]
+    assert changed({"region": {"tree_spacing_m": 9}}) == ["region"]
+    changed({"fields": [{**f, "crop": "corn", "growth_stage": 2}]})
+    e = load_edits(cfg.edits_path)
+    assert edits_for_tile(e, t, ("crop",)) == {"crop": [{"field_id": 4, "crop": "corn"}]}
+    with pytest.raises(ConfigError, match="unknown edit parts"):
+        edits_for_tile(e, t, ("colour",))
+
+
 def test_edit_one_field_marks_only_that_tile_stale(region, tmp_path):
     """After an edit of one field and an observation, only that tile's downstream is stale;
     re-materialising the stale set rebuilds nothing else."""
     calls = []
 
-    @asset(partitions_def=tiles_partitions, deps=[tile_edits])
+    @asset(partitions_def=tiles_partitions, deps=[field_crop_edits])
     def uses_edits(context, imagery_tile):
         calls.append(context.partition_key)
         return {"n": 1}
+
+    @asset(partitions_def=tiles_partitions, deps=[tile_edits, field_layout_edits])
+    def uses_other_parts(context, imagery_tile):
+        return {"n": 2}
 
     cat = RegionCatalog(region_configs=[str(region)])
     keys = cat.tile_keys()
     inst = DagsterInstance.ephemeral()
     inst.add_dynamic_partitions(TILES, keys)
     res = {"regions": cat, "io_manager": FarmArtifactIOManager(root=str(tmp_path / "art"))}
-    all_assets = [tile_edits, imagery_tile, uses_edits]
-    observe([tile_edits], instance=inst, resources=res)
+    all_assets = [*EDIT_SOURCES, imagery_tile, uses_edits, uses_other_parts]
+    observe(EDIT_SOURCES, instance=inst, resources=res)
     for k in keys:
-        assert materialize(all_assets, selection=[imagery_tile, uses_edits], partition_key=k, instance=inst,
-                           resources=res).success
+        assert materialize(all_assets, selection=[imagery_tile, uses_edits, uses_other_parts], partition_key=k,
+                           instance=inst, resources=res).success
 
-    def status():
+    def status(name="uses_edits"):
         r = get_stale_status_resolver(inst, all_assets)
-        return {k: r.get_status(AssetKey("uses_edits"), k) for k in keys}
+        return {k: r.get_status(AssetKey(name), k) for k in keys}
 
     assert set(status().values()) == {StaleStatus.FRESH}
     (tmp_path / "edits.yaml").write_text(yaml.safe_dump(
         {"fields": [{"tile": "alpha__c001_r000", "field_id": 3, "crop": "corn"}]}))
-    observe([tile_edits], instance=inst, resources=res)
+    observe(EDIT_SOURCES, instance=inst, resources=res)
     st = status()
     assert st.pop("alpha__c001_r000") == StaleStatus.STALE
     assert set(st.values()) == {StaleStatus.FRESH}
+    # a crop edit does not touch what reads only the layout, region and road parts
+    assert set(status("uses_other_parts").values()) == {StaleStatus.FRESH}
     # re-materialise the stale set: exactly one tile is recomputed, and everything is fresh again
     calls.clear()
     stale = [k for k, s in status().items() if s == StaleStatus.STALE]

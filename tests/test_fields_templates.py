@@ -91,3 +91,35 @@ def test_synthetic_scene_subcategory_accuracy():
     truth = dict(zip(sc.fields.field_id, sc.fields.crop))
     acc = np.mean([truth[f] == s for f, s in zip(df.field_id, df.subcategory)])
     assert acc >= 0.85
+
+
+def test_scene_templates_replace_library_patches_and_set_the_ground():
+    """Sec. 5.1's representative square per crop, cut from the scene: a bare field whose soil is much
+    lighter than the library's gets its own soil colour as ground; planted fields get the tile's soil."""
+    from farm_pipeline.fields.templates import classify_fields
+
+    table = load_crop_table()
+    T = builtin_templates()
+    lib = {t.name: t.rgb for t in T}
+    n = lib["bare_soil"].shape[0]
+    light_soil = np.clip(lib["bare_soil"].astype(int) + 70, 0, 255).astype(np.uint8)
+    img = np.zeros((n, 3 * n, 3), np.uint8)
+    img[:, :n], img[:, n:2 * n], img[:, 2 * n:] = light_soil, lib["soybean"], lib["corn"]
+    ids = np.zeros(img.shape[:2], np.int32)
+    ids[:, :n], ids[:, n:2 * n], ids[:, 2 * n:] = 1, 2, 3
+    df, used = classify_fields(img, ids, T[0].pixel_size, T, table, soil_colour=(1.0, 2.0, 3.0))
+    df = df.set_index("field_id")
+    assert df.loc[1, "subcategory"] == "bare_soil" and df.loc[1, "template_source"] == "scene field 1"
+    g1 = df.loc[1, ["ground_r", "ground_g", "ground_b"]].to_numpy(float)
+    inner = light_soil[n // 2 - 8:n // 2 + 8, n // 2 - 8:n // 2 + 8].reshape(-1, 3).mean(0)
+    np.testing.assert_allclose(g1, inner, atol=12)  # its own representative square, not the library's brown
+    assert np.abs(g1 - lib["bare_soil"].reshape(-1, 3).mean(0)).max() > 40
+    for f in (2, 3):  # planted fields stand on the tile's soil: the scene's bare-soil template colour
+        assert table[df.loc[f, "crop"]].plant_spacing_m is not None
+        np.testing.assert_allclose(df.loc[f, ["ground_r", "ground_g", "ground_b"]].to_numpy(float), g1, atol=1e-3)
+    # a region's own windows are never replaced; without a bare-soil exemplar the default soil is used
+    own = [template_from_window(img, "soybean", n, 0, n, T[0].pixel_size)]
+    df2, used2 = classify_fields(img[:, n:], ids[:, n:], T[0].pixel_size, own + T[1:], table,
+                                 soil_colour=(1.0, 2.0, 3.0))
+    assert used2[0] is own[0]
+    assert (df2[["ground_r", "ground_g", "ground_b"]].to_numpy(float) == [1.0, 2.0, 3.0]).all()

@@ -20,7 +20,8 @@ def scene(seed=0):
 
 def test_zero_intensity_gives_base_colours():
     rgb, cls = scene()
-    p = G.GrassParams(projection_intensity=0.0, field_intensity=0.0, tree_intensity=0.0)
+    p = G.GrassParams(projection_intensity=0.0, field_intensity=0.0, tree_intensity=0.0,
+                      grass_colour=(96.0, 118.0, 68.0))
     g = G.ground_colour(rgb, cls, 1.0, p)
     assert g.dtype == np.uint8 and g.shape == rgb.shape
     np.testing.assert_array_equal(g[cls == 0], np.rint(np.broadcast_to(p.grass_colour, ((cls == 0).sum(), 3))))
@@ -39,7 +40,7 @@ def test_full_intensity_without_base_reproduces_satellite():
 @pytest.mark.parametrize("k", [0.25, 0.5, 0.8])
 def test_intensity_scales_the_satellite_offsets(k):
     rgb, cls = scene(2)
-    p = G.GrassParams(projection_intensity=k, blur_m=0.0)
+    p = G.GrassParams(projection_intensity=k, blur_m=0.0, grass_colour=(96.0, 118.0, 68.0))
     g = G.ground_colour(rgb, cls, 1.0, p).astype(float)
     m = cls == 0
     src = rgb[m].astype(float)
@@ -77,3 +78,14 @@ def test_bad_inputs():
         G.ground_colour(rgb, cls, 1.0, G.GrassParams(projection_intensity=1.5))
     with pytest.raises(ConfigError):
         G.ground_colour(rgb, cls, 1.0, G.GrassParams(soil_colour=(300, 0, 0)))
+
+
+def test_default_grass_base_is_the_tiles_mean_grass_colour():
+    """GrassParams() (grass_colour None): the base is the mean satellite colour of the grass pixels,
+    so with k = 0 the grass is one colour equal to that mean, and k scales the offsets around it."""
+    rgb, cls = scene(3)
+    m = cls == 0
+    for k in (0.0, 0.6):
+        g = G.ground_colour(rgb, cls, 1.0, G.GrassParams(projection_intensity=k, blur_m=0.0)).astype(float)
+        np.testing.assert_allclose(g[m].mean(0), rgb[m].astype(float).mean(0), atol=1.0)
+        np.testing.assert_allclose(g[m].std(0), k * rgb[m].astype(float).std(0), rtol=0.05, atol=0.6)

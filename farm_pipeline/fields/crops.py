@@ -62,11 +62,41 @@ def crop_rows(strands: list[np.ndarray], k: int, row_spacing_px: float, step_px:
     return out
 
 
+#: how far (in strand spacings) a strand's rows may reach into a gap before Voronoi clipping
+_VORONOI_REACH = 1
+
+
+def _voronoi_keep(pts, tan, own, dist_own, strands, rs_px):
+    """Keep the row points nearer to their own strand than to any other (ties to the own one)."""
+    from scipy.spatial import cKDTree
+
+    samples, sid = [], []
+    for j, s in enumerate(strands):
+        if len(s) < 2:
+            continue
+        q, _ = _resample_with_tangents(np.asarray(s, float), 1.0)
+        q = np.concatenate([np.asarray(s, float)[:1], q, np.asarray(s, float)[-1:]])
+        samples.append(q)
+        sid.append(np.full(len(q), j))
+    tree = cKDTree(np.concatenate(samples))
+    sid = np.concatenate(sid)
+    d, i = tree.query(pts, k=1)
+    ok = (sid[i] == own) | (d >= dist_own - 0.25 * rs_px)
+    return pts[ok], tan[ok]
+
+
 def place_plants(strands: list[np.ndarray], field_mask: np.ndarray, crop: CropParams, pixel_size: float,
                  k: int, vitality: np.ndarray | None, rng: np.random.Generator, transform,
                  field_id: int, dem: np.ndarray | None = None, keep=None, vitality_offset: float = 0.0,
-                 growth_stage: int | None = None) -> pd.DataFrame:
+                 growth_stage: int | None = None, voronoi: bool = True) -> pd.DataFrame:
     """Plant instances of one field along its dense strands.
+
+    Every dense strand stands for ``k`` rows at the crop's row spacing (sec. 5.2.2).  Dense
+    strands are only roughly ``k`` rows apart where they follow the image, so with
+    ``voronoi`` (default) each strand lays rows out to one strand spacing on either side
+    and keeps those in its Voronoi cell (nearer to it than to any other strand): converging
+    strands do not stack rows on each other and diverging ones leave no bare band (up to
+    two spacings wide).
 
     Parameters
     ----------
@@ -103,23 +133,35 @@ def place_plants(strands: list[np.ndarray], field_mask: np.ndarray, crop: CropPa
         return empty
     rs_px = crop.row_spacing_m / pixel_size
     ps_px = crop.plant_spacing_m / pixel_size
-    offs = (np.arange(k) - (k - 1) / 2.0) * rs_px
-    P, Tn = [], []
-    for s in strands:
+    P, Tn, S = [], [], []
+    for j, s in enumerate(strands):
         if len(s) < 2:
             continue
         pts, tan = _resample_with_tangents(np.asarray(s, float), ps_px)
         if len(pts):
             P.append(pts)
             Tn.append(tan)
+            S.append(np.full(len(pts), j))
     if not P:
         return empty
     P = np.concatenate(P)
     Tn = np.concatenate(Tn)
+    S = np.concatenate(S)
     N = np.stack([-Tn[:, 1], Tn[:, 0]], axis=1)
-    # k offset rows: (k, n, 2) -> (k n, 2)
+    if voronoi and len(strands) > 1:
+        # rows out to one strand spacing either side, then each strand keeps the rows of its
+        # Voronoi cell: uneven strands neither overlap nor leave gaps (up to twice the spacing)
+        offs = (np.arange(2 * _VORONOI_REACH * k + 1) - _VORONOI_REACH * k) * rs_px
+    else:
+        offs = (np.arange(k) - (k - 1) / 2.0) * rs_px
+    K = len(offs)
+    # K offset rows: (K, n, 2) -> (K n, 2)
     pts = (P[None] + offs[:, None, None] * N[None]).reshape(-1, 2)
-    tan = np.broadcast_to(Tn[None], (k,) + Tn.shape).reshape(-1, 2)
+    tan = np.broadcast_to(Tn[None], (K,) + Tn.shape).reshape(-1, 2)
+    if voronoi and len(strands) > 1:
+        own = np.broadcast_to(S[None], (K, len(S))).reshape(-1)
+        dist_own = np.broadcast_to(np.abs(offs)[:, None], (K, len(S))).reshape(-1)
+        pts, tan = _voronoi_keep(pts, tan, own, dist_own, strands, rs_px)
     n = len(pts)
     jit = rng.normal(0.0, 0.08, (n, 2))  # along / across jitter in units of the spacings
     pts = pts + tan * (jit[:, :1] * ps_px) + np.stack([-tan[:, 1], tan[:, 0]], 1) * (jit[:, 1:] * 0.5 * min(rs_px, ps_px))

@@ -21,6 +21,7 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, field
+from typing import Literal
 
 import cv2
 import numpy as np
@@ -39,10 +40,10 @@ from .templates import CropParams
 
 __all__ = ["OrientationParams", "FieldPLMParams", "FieldLayout", "layout_fields", "longest_boundary_direction",
            "field_checks", "fields_orientation", "resolve_field_edits", "edited_crop",
-           "field_crop_instances", "FIELD_PLM_VERSION"]
+           "field_crop_instances", "field_vitality", "FIELD_PLM_VERSION"]
 
 #: bump when any step's algorithm changes (Dagster code_version)
-FIELD_PLM_VERSION = "1"
+FIELD_PLM_VERSION = "2"
 
 
 class OrientationParams(BaseModel):
@@ -82,6 +83,9 @@ class FieldPLMParams(BaseModel):
     vitality_effect: float = Field(0.5, ge=0, le=1)
     vitality_noise: float = Field(0.001, ge=0, lt=0.5)
     vitality_scale: float | None = Field(None, gt=0)
+    vitality_method: Literal["calibrated", "decolorize"] = Field(
+        "calibrated", description="'calibrated': the vitality whose plants best reproduce the field's colour "
+        "(fields.appearance); 'decolorize': the paper's per-field normalised Decolorize tone")
 
 
 @dataclass
@@ -308,6 +312,32 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, sub
                                           "mean_angle", "spacing_px", "rows_per_strand", "n_sparse", "n_deformed",
                                           "n_dense", "rounds", "note"])
     return FieldLayout(angle, conf, out_strands, summary, steps)
+
+
+def field_vitality(rgb: np.ndarray, field_ids: np.ndarray, subcategory: dict, crop_table: dict[str, CropParams],
+                   pixel_size: float, params: FieldPLMParams | None = None, *, seed: int = 0,
+                   soil_colour=None, field_soil: dict | None = None) -> np.ndarray:
+    """The tile's vitality map (sec. 5.3) by ``params.vitality_method``.
+
+    ``calibrated`` (default): :func:`farm_pipeline.fields.appearance.calibrated_vitality`
+    over the ground colour of each field (``field_soil``, from ``classify_fields``) or the
+    grass layer's soil colour; ``decolorize``: the paper's per-field normalised tone
+    (:func:`farm_pipeline.fields.vitality.vitality_map`).  NaN off fields and where a crop
+    has no vitality.
+    """
+    from .appearance import calibrated_vitality
+    from .vitality import vitality_map
+
+    p = params or FieldPLMParams()
+    if p.vitality_method == "decolorize":
+        return vitality_map(rgb, field_ids, subcategory, effect=p.vitality_effect, scale=p.vitality_scale,
+                            noise=p.vitality_noise, seed=seed)
+    if soil_colour is None:
+        from ..grass import GrassParams
+
+        soil_colour = GrassParams().soil_colour
+    return calibrated_vitality(rgb, field_ids, subcategory, crop_table, pixel_size, soil_colour,
+                               field_soil=field_soil)
 
 
 def field_crop_instances(layout: FieldLayout, field_ids: np.ndarray, pixel_size: float, subcategory: dict,

@@ -43,6 +43,13 @@ __all__ = [
     "region_templates",
     "match_fields",
     "stage_of",
+    "field_ground_colours",
+    "grvi",
+    "GRVI_VEGETATED",
+    "scene_templates",
+    "classify_fields",
+    "set_field_ground",
+    "tile_soil_colour",
 ]
 
 #: Folder of the built-in templates and crops.yaml.
@@ -229,9 +236,37 @@ def _template_features(templates: list[Template]) -> np.ndarray:
     return np.stack([region_features(t.rgb, np.ones(t.rgb.shape[:2], bool), t.pixel_size) for t in templates])
 
 
+#: GRVI above which a field is green vegetation (Motohashi et al. 2010: GRVI > 0 green plants,
+#: < 0 soil, water, senescent canopy); a small margin keeps grey-green soils out.
+GRVI_VEGETATED = 0.02
+
+
+def grvi(rgb: np.ndarray, mask: np.ndarray | None = None) -> float:
+    """Green-Red Vegetation Index ``(G - R) / (G + R)`` of the mean colour of ``mask``.
+
+    Motohashi, Tucker et al., *Green-Red Vegetation Index for remote sensing of vegetation
+    phenology*, Remote Sensing 2(10), 2010: the visible-band counterpart of NDVI whose sign
+    separates green vegetation (> 0) from soil and dry or senescent cover (< 0).
+    """
+    a = np.asarray(rgb)[..., :3].astype(np.float64)
+    px = a.reshape(-1, 3) if mask is None else a[np.asarray(mask, bool)]
+    if len(px) == 0:
+        return math.nan
+    r, g = px[:, 0].mean(), px[:, 1].mean()
+    return float((g - r) / max(g + r, 1e-9))
+
+
 def match_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, templates: list[Template],
-                 min_area_px: int = 16) -> pd.DataFrame:
+                 min_area_px: int = 16, crop_table: dict[str, CropParams] | None = None,
+                 grvi_vegetated: float | None = GRVI_VEGETATED) -> pd.DataFrame:
     """Assign every field its most similar template (sec. 5.1, cosine similarity).
+
+    With ``crop_table`` a vegetation test guards the texture match: a field whose GRVI
+    (:func:`grvi`) exceeds ``grvi_vegetated`` is green vegetation and cannot be a crop
+    without plants (harvested land, bare soil); it takes its most similar template among
+    the planted crops instead (noted in ``note``).  Texture features are standardised per
+    tile, so a template library from other imagery can rank a green field closest to bare
+    soil; the GRVI sign does not depend on the library.
 
     Parameters
     ----------
@@ -272,11 +307,160 @@ def match_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, temp
         fids, F = batch_region_features(rgb, lab, pixel_size)
         both = np.concatenate([T, F])
         S = cosine_similarity(F, T, center=both.mean(0), scale=both.std(0))
-        for fid, s in zip(fids, S):
+        planted = np.array([bool(crop_table is not None and t.crop in crop_table
+                                 and crop_table[t.crop].plant_spacing_m is not None and crop_table[t.crop].model)
+                            for t in templates])
+        gate = crop_table is not None and grvi_vegetated is not None and planted.any()
+        if gate:
+            from scipy import ndimage
+
+            g = np.asarray(rgb)[..., :3].astype(np.float64)
+            mr = ndimage.mean(g[..., 0], lab, fids)
+            mg = ndimage.mean(g[..., 1], lab, fids)
+            gv = (np.asarray(mg) - np.asarray(mr)) / np.maximum(np.asarray(mg) + np.asarray(mr), 1e-9)
+        for i, (fid, s) in enumerate(zip(fids, S)):
             j = int(np.argmax(s))
-            rows.append([int(fid), templates[j].name, templates[j].crop, float(s[j])] + [float(x) for x in s] + [""])
+            note = ""
+            if gate and not planted[j] and gv[i] > grvi_vegetated:
+                j = int(np.flatnonzero(planted)[np.argmax(s[planted])])
+                note = f"green (GRVI {gv[i]:.3f} > {grvi_vegetated}): best planted template"
+            rows.append([int(fid), templates[j].name, templates[j].crop, float(s[j])] + [float(x) for x in s] + [note])
     for fid, n in zip(present, counts):
         if n < min_area_px:
             rows.append([int(fid), None, None, math.nan] + [math.nan] * len(templates)
                         + [f"field too small for texture matching ({n} px < {min_area_px})"])
     return pd.DataFrame(rows, columns=cols).sort_values("field_id").reset_index(drop=True)
+
+
+def field_ground_colours(field_subcategories, crop_table: dict[str, CropParams], templates: list[Template]) -> dict:
+    """Ground colour per field from its matched template (sec. 5.1).
+
+    Crops whose look no plant model carries (harvested land, bare soil: ``vitality`` false)
+    show the mean colour of their matched template patch; planted crops keep the grass
+    layer's soil colour (absent from the result).  A table from :func:`classify_fields`
+    carries the ground of every field (``ground_r/g/b``), which is used as it is.  ``field_subcategories`` is the table of
+    :func:`match_fields` (columns ``field_id``, ``subcategory``, ``crop``).
+    """
+    tmpl = {t.name: t for t in templates}
+    out = {}
+    if field_subcategories is None or len(field_subcategories) == 0:
+        return out
+    if "ground_r" in field_subcategories:  # classify_fields recorded the ground of every field
+        g = field_subcategories[["ground_r", "ground_g", "ground_b"]].to_numpy(np.float64)
+        return {int(f): g[i] for i, f in enumerate(field_subcategories["field_id"]) if np.isfinite(g[i]).all()}
+    for fid, sub, crop in zip(field_subcategories["field_id"], field_subcategories["subcategory"],
+                              field_subcategories["crop"]):
+        p = crop_table.get(crop) if isinstance(crop, str) else None
+        t = tmpl.get(sub) if isinstance(sub, str) else None
+        if p is not None and not p.vitality and t is not None:
+            out[int(fid)] = t.rgb.reshape(-1, 3)[:, :3].mean(0)
+    return out
+
+
+def _inscribed_square(mask: np.ndarray, max_size: int) -> tuple[int, int, int] | None:
+    """(row, col, size) of a large square inside ``mask`` (centred on the farthest-inside pixel)."""
+    d = cv2.distanceTransform(np.pad(mask, 1).astype(np.uint8), cv2.DIST_L2, 5)[1:-1, 1:-1]
+    r, c = np.unravel_index(int(np.argmax(d)), d.shape)
+    half = int(min(d[r, c] / math.sqrt(2.0), max_size / 2.0))
+    if half < 1:
+        return None
+    size = 2 * half
+    r0, c0 = max(0, r - half), max(0, c - half)
+    r0, c0 = min(r0, mask.shape[0] - size), min(c0, mask.shape[1] - size)
+    return int(r0), int(c0), int(size)
+
+
+def scene_templates(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, match: pd.DataFrame,
+                    templates: list[Template], *, max_size_m: float = 96.0, min_size_m: float = 12.0,
+                    replace=None, crop_table: dict[str, CropParams] | None = None,
+                    min_similarity: float = 0.3) -> list[Template]:
+    """Templates cut from the scene itself: the paper's "representative square region" per crop.
+
+    Sec. 5.1 has the user pick, for every crop type, a square region of the satellite image
+    that contains it.  Where a region declares no window for a subcategory, this picks it
+    automatically: after a first match against the library, the template is replaced by the
+    largest square (``min_size_m`` .. ``max_size_m``) inside the field matched to it with the
+    highest similarity.  Only templates named in ``replace`` (default: the built-in library's;
+    a region's own windows are never replaced) are replaced; a template no field matched is
+    kept.  An exemplar must match with similarity >= ``min_similarity`` and, with
+    ``crop_table``, agree with the crop on the GRVI test (green for a planted crop, not green
+    for one without plants), so one doubtful field cannot teach a wrong template to the rest.
+    """
+    ids = np.asarray(field_ids)
+    out = []
+    lo_px, hi_px = max(4, int(round(min_size_m / pixel_size))), max(8, int(round(max_size_m / pixel_size)))
+    for t in templates:
+        builtin = str(t.source).startswith(str(TEMPLATE_DIR))
+        if (replace is not None and t.name not in replace) or (replace is None and not builtin):
+            out.append(t)
+            continue
+        cand = match[(match["subcategory"] == t.name) & (match["similarity"].astype(float) >= min_similarity)]
+        new = None
+        planted = None
+        if crop_table is not None and t.crop in crop_table:
+            planted = crop_table[t.crop].plant_spacing_m is not None and bool(crop_table[t.crop].model)
+        for fid in cand.sort_values("similarity", ascending=False)["field_id"].head(5):
+            fm = ids == int(fid)
+            if planted is not None and (grvi(rgb, fm) > GRVI_VEGETATED) != planted:
+                continue
+            rr, cc = np.nonzero(fm)
+            r0, c0 = rr.min(), cc.min()
+            sq = _inscribed_square(fm[r0:rr.max() + 1, c0:cc.max() + 1], hi_px)
+            if sq is None or sq[2] < lo_px:
+                continue
+            r, c, n = sq
+            patch = np.ascontiguousarray(np.asarray(rgb)[r0 + r:r0 + r + n, c0 + c:c0 + c + n, :3]).astype(np.uint8)
+            new = Template(t.name, t.crop, patch, float(pixel_size), f"scene field {int(fid)}")
+            break
+        out.append(new or t)
+    return out
+
+
+def classify_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, templates: list[Template],
+                    crop_table: dict[str, CropParams], *, scene_pass: bool = True,
+                    soil_colour=(122.0, 100.0, 76.0), **kw) -> tuple[pd.DataFrame, list[Template]]:
+    """Sec. 5.1 for one tile: match, cut scene templates, match again; ground colour per field.
+
+    Returns the :func:`match_fields` table with the ground colour under each field
+    (``ground_r, ground_g, ground_b``: the mean colour of the matched template for crops
+    without plants, else the tile's soil colour: the bare-soil template's mean colour when
+    it was cut from the scene, ``soil_colour`` otherwise), and the templates used.
+    """
+    match = match_fields(rgb, field_ids, pixel_size, templates, crop_table=crop_table, **kw)
+    used = templates
+    if scene_pass and len(match):
+        used = scene_templates(rgb, field_ids, pixel_size, match, templates, crop_table=crop_table)
+        if any(a is not b for a, b in zip(used, templates)):
+            match = match_fields(rgb, field_ids, pixel_size, used, crop_table=crop_table, **kw)
+    by_name = {t.name: t for t in used}
+    match = match.copy()
+    set_field_ground(match, crop_table, used, tile_soil_colour(used, soil_colour))
+    match["template_source"] = [by_name[s].source if isinstance(s, str) and s in by_name else None
+                                for s in match["subcategory"]]
+    return match, used
+
+
+def tile_soil_colour(templates: list[Template], default=(122.0, 100.0, 76.0)) -> np.ndarray:
+    """Soil colour under planted fields: the bare-soil template's mean colour when it was cut
+    from the scene (or is a region window), else ``default``."""
+    for t in templates:
+        if t.crop == "bare_soil" and not str(t.source).startswith(str(TEMPLATE_DIR)):
+            return t.rgb.reshape(-1, 3)[:, :3].mean(0).astype(np.float64)
+    return np.asarray(default, np.float64)
+
+
+def set_field_ground(match: pd.DataFrame, crop_table: dict[str, CropParams], templates: list[Template],
+                     soil) -> pd.DataFrame:
+    """Write ``ground_r/g/b`` in place: template mean colour for crops without plants, else ``soil``."""
+    by_name = {t.name: t for t in templates}
+    by_crop = {t.crop: t for t in templates}
+    ground = np.tile(np.asarray(soil, np.float64), (len(match), 1))
+    for i, (sub, crop) in enumerate(zip(match["subcategory"], match["crop"])):
+        p = crop_table.get(crop) if isinstance(crop, str) else None
+        t = (by_name.get(sub) if isinstance(sub, str) else None) or (by_crop.get(crop) if isinstance(crop, str)
+                                                                      else None)
+        if p is not None and not p.vitality and t is not None:
+            ground[i] = t.rgb.reshape(-1, 3)[:, :3].mean(0)
+    for j, ch in enumerate("rgb"):
+        match[f"ground_{ch}"] = ground[:, j].astype(np.float32) if len(match) else pd.Series(dtype="float32")
+    return match

@@ -1,0 +1,248 @@
+"""Appearance of a crop's plants seen from above, and vitality calibrated against it (sec. 5.3).
+
+The paper reads a plant's vitality ``v = Vitality(x, y)`` from the colour of the field and
+lets it select the growth stage and size of the plant's model ("crop size and growth
+stage"; fig. 7).  With the paper's Decolorize tone (:func:`farm_pipeline.fields.vitality.decolorize`)
+the tone is normalised field by field, so a uniform field is stretched to the whole range
+and the models' colour and cover need not match what the image shows.  This module closes
+that loop with the plant models themselves (analysis by synthesis):
+
+1. :func:`appearance_curve` *measures*, for each crop, what the full pipeline draws at a
+   vitality ``v``: plants laid by :func:`farm_pipeline.fields.crops.place_plants` at the
+   crop's row and plant spacing, with the stage, model, height and scale that vitality
+   implies, rendered top-down by :func:`farm_pipeline.render.render_topdown` over black
+   and over white ground.  The renderer writes gamma-encoded fragments and averages the
+   super-samples, so a pixel is linear in the ground colour ``S``::
+
+       A(v; S) = F(v) + (1 - c(v)) * S          (F = c * mean plant colour, c = canopy cover)
+
+   with ``F = A(v; black)`` and ``1 - c = (A(v; white) - A(v; black)) / 255``.  It is
+   measured at ``K`` vitality levels once per crop and pixel size (the render's sampling
+   changes how much ground small plants hide) and kept in memory and in a small JSON
+   cache (``$FARM_CACHE_DIR``, default ``~/.cache/farm-scene``) keyed by everything it
+   depends on.
+
+2. :func:`calibrated_vitality` gives every field pixel the vitality whose predicted
+   appearance ``A(v; S)`` is nearest (least squares in RGB) to the image colour smoothed
+   over a plant's coverage area (Gaussian, sigma = ``coverage_radius_m``, at least one
+   pixel), with a parabolic refinement between levels:
+
+       v*(p) = argmin_v || A(v; S) - (G_sigma * I)(p) ||^2
+
+   Crops are placed from that map exactly as from the paper's (the plant's vitality is its
+   mean over the coverage disk).  Only one scalar per location is learned: the image's
+   pixels never reach the render; the plants' own models and colours do.  Bare soil and
+   harvested land get no vitality (NaN), as in the paper (fig. 4).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from ..errors import InputError
+from .templates import CropParams
+
+__all__ = ["AppearanceCurve", "appearance_curve", "calibrated_vitality", "APPEARANCE_VERSION"]
+
+#: bump when the measurement changes (part of the cache key)
+APPEARANCE_VERSION = "1"
+_LEVELS = 21
+_BLOCK_PX = 32
+_MIN_BLOCK_M = 8.0
+_MEM: dict[str, "AppearanceCurve"] = {}
+
+
+@dataclass(frozen=True)
+class AppearanceCurve:
+    """What the pipeline draws for one crop at vitality levels ``v`` (sRGB 0..255).
+
+    ``plant[k]``: premultiplied plant colour F(v_k); ``bare[k]``: 1 - canopy cover at v_k.
+    """
+
+    crop: str
+    v: np.ndarray
+    plant: np.ndarray
+    bare: np.ndarray
+
+    def predict(self, soil) -> np.ndarray:
+        """``(K, 3)`` pixel colours over ground of colour ``soil`` (3 values, 0..255)."""
+        s = np.asarray(soil, np.float64).reshape(1, 3)
+        return self.plant + self.bare[:, None] * s
+
+    @property
+    def cover(self) -> np.ndarray:
+        return 1.0 - self.bare
+
+
+def _cache_dir() -> Path:
+    return Path(os.environ.get("FARM_CACHE_DIR") or Path.home() / ".cache" / "farm-scene") / "appearance"
+
+
+def _key(crop: CropParams, levels: int, pixel_size: float) -> str:
+    from .. import plants, render
+
+    blob = json.dumps({"crop": crop.model_dump(mode="json"), "levels": levels, "block": _BLOCK_PX,
+                       "min_block_m": _MIN_BLOCK_M, "px": round(float(pixel_size), 6), "v": APPEARANCE_VERSION,
+                       "plants": getattr(plants, "PLANTS_VERSION", None), "render": getattr(render, "RENDER_VERSION", None),
+                       "plants_src": hashlib.sha1(Path(plants.__file__).read_bytes()).hexdigest()},
+                      sort_keys=True)
+    return hashlib.sha1(blob.encode()).hexdigest()[:20]
+
+
+def _measure(crop: CropParams, levels: int, pixel_size: float, seed: int = 0) -> AppearanceCurve:
+    """Render ``levels`` blocks of plants at constant vitality over black and white ground.
+
+    The render uses the tile renderer's sampling at ``pixel_size`` (``topdown_render``'s
+    supersample 2): small plants cover a different share of coarse samples than of fine
+    ones, so a curve is only valid at the pixel size it was measured at.
+    """
+    import geopandas as gpd
+    from affine import Affine
+
+    from ..geo import GeoRaster
+    from ..render import render_topdown
+    from ..scene import build_tile_scene
+    from ..terrain import terrain_mesh
+    from .crops import place_plants, plants_to_geodataframe
+
+    px = float(pixel_size)
+    bw = max(_BLOCK_PX, int(math.ceil(_MIN_BLOCK_M / px)))
+    H, W = bw, bw * levels
+    x0, y0 = 500000.0, 4000000.0 + H * px
+    tr = Affine(px, 0.0, x0, 0.0, -px, y0)
+    crs = "EPSG:32615"
+    vs = np.linspace(0.0, 1.0, levels)
+    vmap = np.repeat(vs.astype(np.float32), bw)[None, :].repeat(H, 0)
+    rs = crop.row_spacing_m / px
+    strands = [np.array([[c, -1.0], [c, H + 1.0]]) for c in np.arange(rs / 2, W, rs)]
+    df = place_plants(strands, np.ones((H, W), bool), crop, px, 1, vmap, np.random.default_rng([seed, 7]), tr, 1,
+                      dem=np.zeros((H, W)))
+    gdf = plants_to_geodataframe(df, crs)
+    bounds = (x0, y0 - H * px, x0 + W * px, y0)
+    dem = GeoRaster(np.zeros((1, H, W), np.float32), tr, crs, band_names=("elevation",))
+    terrain = terrain_mesh(dem, bounds)
+    out = []
+    for level in (0, 255):
+        ground = GeoRaster(np.full((3, H, W), level, np.uint8), tr, crs, band_names=("red", "green", "blue"))
+        scene = build_tile_scene(terrain, ground=ground, crop_instances=gdf, tile_key="appearance", seed=seed)
+        out.append(render_topdown(scene, bounds=bounds, shape=(H, W), supersample=2).astype(np.float64))
+    black, white = out
+    m = max(1, bw // 5)  # skip the block borders (coverage disks straddle them)
+    plant, bare = [], []
+    for k in range(levels):
+        sl = (slice(m, H - m), slice(k * bw + m, (k + 1) * bw - m))
+        b = black[sl].reshape(-1, 3).mean(0)
+        w = white[sl].reshape(-1, 3).mean(0)
+        plant.append(b)
+        bare.append(float(np.clip(((w - b) / 255.0).mean(), 0.0, 1.0)))
+    return AppearanceCurve(crop.name, vs, np.array(plant), np.array(bare))
+
+
+def appearance_curve(crop: CropParams, pixel_size: float, levels: int = _LEVELS) -> AppearanceCurve | None:
+    """The measured :class:`AppearanceCurve` of ``crop`` at ``pixel_size`` (None for crops without plants)."""
+    if crop.plant_spacing_m is None or not crop.model or not crop.vitality:
+        return None
+    if not pixel_size or pixel_size <= 0:
+        raise InputError("pixel_size", f"must be > 0, got {pixel_size!r}")
+    key = _key(crop, levels, pixel_size)
+    if key in _MEM:
+        return _MEM[key]
+    path = _cache_dir() / f"{crop.name}_{key}.json"
+    curve = None
+    if path.is_file():
+        try:
+            d = json.loads(path.read_text())
+            curve = AppearanceCurve(d["crop"], np.asarray(d["v"], float), np.asarray(d["plant"], float),
+                                    np.asarray(d["bare"], float))
+        except (OSError, ValueError, KeyError):
+            curve = None
+    if curve is None:
+        curve = _measure(crop, levels, pixel_size)
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            tmp = path.with_suffix(f".tmp{os.getpid()}")
+            tmp.write_text(json.dumps({"crop": curve.crop, "v": curve.v.tolist(), "plant": curve.plant.tolist(),
+                                       "bare": curve.bare.tolist()}))
+            os.replace(tmp, path)
+        except OSError:
+            pass  # a read-only home only costs a re-measurement
+    _MEM[key] = curve
+    return curve
+
+
+def calibrated_vitality(rgb: np.ndarray, field_ids: np.ndarray, subcategory: dict, crop_table: dict,
+                        pixel_size: float, soil_colour=(122.0, 100.0, 76.0), *,
+                        field_soil: dict | None = None) -> np.ndarray:
+    """Vitality map in [0, 1] whose plants best reproduce the field's colour (module docstring).
+
+    Parameters
+    ----------
+    rgb : ndarray uint8 (H, W, 3)
+    field_ids : ndarray int (H, W)
+    subcategory : dict field id -> crop name
+    crop_table : dict name -> CropParams
+    pixel_size : float
+    soil_colour : 3 floats
+        Ground colour under planted fields (the grass layer's soil colour).
+    field_soil : dict field id -> 3 floats, optional
+        The ground colour of individual fields instead (``classify_fields``' ``ground_*``).
+
+    Returns
+    -------
+    ndarray float32 (H, W): NaN off fields, on crops without vitality and unknown crops.
+    """
+    a = np.asarray(rgb)
+    ids = np.asarray(field_ids)
+    if a.ndim != 3 or a.shape[2] < 3 or ids.shape != a.shape[:2]:
+        raise InputError("rgb/field_ids", f"expected (H, W, 3) and (H, W), got {a.shape} and {ids.shape}")
+    if not pixel_size or pixel_size <= 0:
+        raise InputError("pixel_size", f"must be > 0, got {pixel_size!r}")
+    out = np.full(ids.shape, np.nan, np.float32)
+    img = a[..., :3].astype(np.float32)
+    field_soil = field_soil or {}
+    flat = ids.ravel()
+    order = np.argsort(flat, kind="stable")
+    present = np.unique(flat[flat > 0])
+    bounds = np.searchsorted(flat[order], np.stack([present, present + 1]))
+    smoothed: dict[float, np.ndarray] = {}
+    for i, fid in enumerate(present):
+        name = subcategory.get(int(fid))
+        crop = crop_table.get(name) if isinstance(name, str) else None
+        curve = appearance_curve(crop, pixel_size) if crop is not None else None
+        if curve is None:
+            continue
+        sigma = max(1.0, crop.coverage_radius_m / pixel_size)
+        if sigma not in smoothed:
+            ksz = int(2 * math.ceil(3 * sigma) + 1)
+            smoothed[sigma] = cv2.GaussianBlur(img, (ksz, ksz), sigma).reshape(-1, 3)
+        pix = order[bounds[0, i]:bounds[1, i]]
+        p = smoothed[sigma][pix].astype(np.float64)  # (N, 3)
+        soil = field_soil.get(int(fid), soil_colour)
+        pred = curve.predict(soil)  # (K, 3)
+        err = (p * p).sum(1)[:, None] - 2 * p @ pred.T + (pred * pred).sum(1)[None]
+        out.reshape(-1)[pix] = _refine_argmin(err, curve.v)
+    return out
+
+
+def _refine_argmin(err: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """Argmin of ``err`` (N, K) over the levels ``v``, refined by a parabola through 3 levels."""
+    K = err.shape[1]
+    k = np.argmin(err, axis=1)
+    kc = np.clip(k, 1, K - 2)
+    r = np.arange(len(k))
+    e0, e1, e2 = err[r, kc - 1], err[r, kc], err[r, kc + 1]
+    den = e0 - 2 * e1 + e2
+    with np.errstate(invalid="ignore", divide="ignore"):
+        off = np.where(np.isfinite(den) & (den > 1e-12), 0.5 * (e0 - e2) / den, 0.0)
+    off = np.clip(off, -1.0, 1.0)
+    step = v[1] - v[0] if K > 1 else 1.0
+    est = np.where((k == kc), v[kc] + off * step, v[k])
+    return np.clip(est, 0.0, 1.0).astype(np.float32)
