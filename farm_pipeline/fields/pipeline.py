@@ -79,6 +79,10 @@ class FieldPLMParams(BaseModel):
     min_field_area_m2: float = Field(100.0, ge=0)
     min_width_m: float = Field(3.0, ge=0, description="fields thinner than this hold no row")
     min_confidence: float = Field(0.1, ge=0, le=1, description="mean confidence below: no orientation signal")
+    min_coherence: float = Field(0.15, ge=0, le=1, description="coherence of the field's directions below this, "
+                                 "with a mean confidence under strong_confidence: no row signal (boundary fallback)")
+    strong_confidence: float = Field(0.35, ge=0, le=1, description="mean confidence from which a field keeps its "
+                                     "image orientation however incoherent (curved, contour rows)")
     min_seed_confidence: float = Field(0.1, ge=0, le=1)
     vitality_effect: float = Field(0.5, ge=0, le=1)
     vitality_noise: float = Field(0.001, ge=0, lt=0.5)
@@ -268,12 +272,15 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, sub
         mean_c = float(c[fm].mean())
         rec["coherence"], rec["mean_angle"], rec["confidence"] = coh, mean_a, mean_c
         off = np.array([c0, r0], float)
-        if mean_c < p.min_confidence:
+        incoherent = coh < p.min_coherence and mean_c < p.strong_confidence
+        if mean_c < p.min_confidence or incoherent:
             fb = longest_boundary_direction(fm)
             rec["orientation_source"] = "boundary_fallback"
             rec["mean_angle"] = fb
-            rec["note"] = (f"no orientation signal (mean confidence {mean_c:.3f} < {p.min_confidence}): rows follow "
-                           f"the longest boundary direction ({math.degrees(fb):.1f} deg)")
+            why = (f"mean confidence {mean_c:.3f} < {p.min_confidence}" if mean_c < p.min_confidence else
+                   f"directions incoherent: coherence {coh:.3f} < {p.min_coherence} at confidence {mean_c:.3f}")
+            rec["note"] = (f"no orientation signal ({why}): rows follow the longest boundary direction "
+                           f"({math.degrees(fb):.1f} deg)")
             todo.append((rec, (r0, r1, c0, c1), fb))
             continue
         t = time.perf_counter()
