@@ -28,6 +28,9 @@ def _parser():
     ap.add_argument("config", help="region YAML")
     ap.add_argument("--edits", help="edits file (default: the config's 'edits', else edits.yaml beside it)")
     ap.add_argument("--no-rebuild", action="store_true", help="only write the edit")
+    ap.add_argument("--scene-only", action="store_true",
+                    help="rebuild up to the scene and its render; leave the evaluation group (fidelity_metrics) "
+                         "stale for a later 'materialize stale'")
     sub = ap.add_subparsers(dest="what", required=True)
     f = sub.add_parser("field", help="edit one field")
     f.add_argument("--tile")
@@ -121,19 +124,22 @@ def main(argv=None) -> int:
     if args.no_rebuild:
         return 0
     os.environ["FARM_REGIONS"] = str(cfg_path)
-    return rebuild(cfg.name, touched)
+    return rebuild(cfg.name, touched, scene_only=args.scene_only)
 
 
-def _downstream(graph, sources) -> list:
+def _downstream(graph, sources, scene_only: bool = False) -> list:
     from dagster import AssetKey, AssetSelection
 
     from assets.definitions import TILE_ASSET_KEYS
 
-    sel = AssetSelection.assets(*[AssetKey(s) for s in sources]).downstream(include_self=False).resolve(graph)
-    return sorted((k for k in sel if k in set(TILE_ASSET_KEYS)), key=lambda k: k.to_user_string())
+    sel = AssetSelection.assets(*[AssetKey(s) for s in sources]).downstream(include_self=False)
+    if scene_only:
+        sel = sel - AssetSelection.groups("evaluation")
+    keys = sel.resolve(graph)
+    return sorted((k for k in keys if k in set(TILE_ASSET_KEYS)), key=lambda k: k.to_user_string())
 
 
-def rebuild(region: str, touched: dict[str, list[str]] | None = None) -> int:
+def rebuild(region: str, touched: dict[str, list[str]] | None = None, scene_only: bool = False) -> int:
     """Observe the edit sources and re-materialise, per touched tile, what their changes reach.
 
     ``touched`` maps tile key -> the edit sources whose part changed there; by default, the
@@ -171,7 +177,7 @@ def rebuild(region: str, touched: dict[str, list[str]] | None = None) -> int:
     job = defs.resolve_job_def(TILE_JOB_NAME)
     failed = 0
     for k, srcs in touched.items():
-        sel = _downstream(graph, srcs)
+        sel = _downstream(graph, srcs, scene_only)
         res = job.execute_in_process(partition_key=k, instance=instance, raise_on_error=False,
                                      asset_selection=sel,
                                      run_config={"loggers": {"console": {"config": {"log_level": "WARNING"}}}})

@@ -39,6 +39,7 @@ from farm_pipeline.fields.crops import plants_to_geodataframe
 from farm_pipeline.fields.templates import (classify_fields, field_ground_colours, load_crop_table, region_templates, set_field_ground,
                                             tile_soil_colour)
 from farm_pipeline.grass import GrassParams
+from farm_pipeline.memo import memo_for
 from farm_pipeline.geo import GeoRaster, pixel_to_world, world_to_pixel
 from farm_pipeline.seeding import rng
 from resources.regions import RegionCatalog
@@ -191,11 +192,14 @@ def strands(context: AssetExecutionContext, config: FieldLayoutConfig, imagery_t
     table = _crop_table(cfg)
     subcats = _subcats(field_subcategories)
     ovr = _overrides(table, subcats, _field_edits(cfg, tile, layer_masks))
+    memo = memo_for("strands", tile.key)  # per-field results: an edit of one field redoes one field
     with timer() as t:
         lay = plm.layout_fields(imagery_tile.rgb(), ids, imagery_tile.pixel_size, subcats, table, p,
                                 valid=layer_masks.valid,
                                 orientation=(orientation_map.band("angle"), orientation_map.band("confidence")),
-                                overrides=ovr)
+                                overrides=ovr, memo=memo)
+    if memo is not None:
+        memo.prune()
     px = imagery_tile.pixel_size
     summ = lay.summary.set_index("field_id")
     core = shp_box(*tile.core_bounds)
@@ -230,6 +234,7 @@ def strands(context: AssetExecutionContext, config: FieldLayoutConfig, imagery_t
              if s == "boundary_fallback"]),
         "field_notes": MetadataValue.json({str(k): v for k, v in list(notes.items())[:30]}),
         "step_seconds": MetadataValue.json({k: round(v, 3) for k, v in lay.step_seconds.items()}),
+        "memo": MetadataValue.json({"hits": memo.hits, "misses": memo.misses} if memo is not None else None),
         "preview": preview_md(img, "strands", max_size=512),
     })
     return gdf

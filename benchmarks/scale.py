@@ -17,8 +17,9 @@ Reported:
   ``getrusage(RUSAGE_CHILDREN)`` as a cross-check);
 * the time to re-materialise after changing one field's parameters with
   ``python -m assets.edit_cli <region.yaml> field --tile T --field-id F --row-spacing ...``
-  (only that tile's assets downstream of ``tile_edits`` are re-run), measured as the wall
-  time of that command.
+  (only that tile's assets downstream of ``field_layout_edits`` are re-run; the strands
+  memo recomputes only that field), measured as the wall time of that command, for a first
+  and a second edit, and with ``--scene-only`` (evaluation left stale).
 
 Last line: one JSON object with ``seconds_per_km2`` (keyed by size in km²), ``peak_rss_gb``,
 ``edit_rematerialize_seconds``, ``stage_seconds`` and ``wall_seconds`` (keyed by size).
@@ -103,7 +104,8 @@ def run_size(cfg_path: Path, km2: float, workdir: Path, edit: bool) -> dict:
     home = workdir / f"dagster_home_{cfg_path.parent.name}"
     home.mkdir(parents=True, exist_ok=True)
     env.update(DAGSTER_HOME=str(home), FARM_REGIONS=str(cfg_path),
-               FARM_ARTIFACT_ROOT=str(workdir / f"artifacts_{cfg_path.parent.name}"))
+               FARM_ARTIFACT_ROOT=str(workdir / f"artifacts_{cfg_path.parent.name}"),
+               FARM_CACHE_DIR=str(workdir / f"cache_{cfg_path.parent.name}"))  # appearance curves, strands memo
     cmd = [sys.executable, str(Path(__file__).resolve()), "--child", str(cfg_path), "--km2", str(km2)]
     if not edit:
         cmd.append("--no-edit")
@@ -207,12 +209,14 @@ def child(cfg_path: Path, km2: float, edit: bool) -> int:
            "peak_rss_worker_gb": max(sampler.peak_rss_gb, rss_workers), "peak_rss_parent_gb": rss_self,
            "cpu_seconds": sampler.cpu_seconds + cpu_parent, "edit_seconds": None}
     if edit and not failed:
-        out["edit_seconds"], out["edit_output"] = edit_one_field(cfg_path, keys)
+        out["edit_seconds"], out["edit_output"] = edit_one_field(cfg_path, keys, 0.9)
+        out["edit_seconds_again"], _ = edit_one_field(cfg_path, keys, 0.8)
+        out["edit_scene_only_seconds"], _ = edit_one_field(cfg_path, keys, 0.7, "--scene-only")
     print(json.dumps(out))
     return 0 if not failed else 1
 
 
-def edit_one_field(cfg_path: Path, keys: list[str]):
+def edit_one_field(cfg_path: Path, keys: list[str], spacing: float = 0.9, *extra: str):
     """Change one field's row spacing with the edit CLI; wall seconds of the command."""
     import geopandas as gpd
 
@@ -227,14 +231,15 @@ def edit_one_field(cfg_path: Path, keys: list[str]):
                 break
     if key is None:
         return None, "no field to edit (field_polygons missing or empty)"
-    cmd = [sys.executable, "-m", "assets.edit_cli", str(cfg_path), "field", "--tile", key, "--field-id", str(fid),
-           "--row-spacing", "0.9"]
+    cmd = [sys.executable, "-m", "assets.edit_cli", str(cfg_path), *extra, "field", "--tile", key, "--field-id",
+           str(fid), "--row-spacing", str(spacing)]
     t0 = time.perf_counter()
     p = subprocess.run(cmd, cwd=str(REPO), capture_output=True, text=True, env=dict(os.environ))
     dt = time.perf_counter() - t0
     lines = [ln for ln in (p.stdout + p.stderr).splitlines()
              if ln.strip() and " - DEBUG - " not in ln and "Warning" not in ln and "return fn(" not in ln]
-    return (dt if p.returncode == 0 else None), "\n".join([f"field {fid} of {key}: row spacing -> 0.9 m"] + lines[-12:])
+    return (dt if p.returncode == 0 else None), "\n".join([f"field {fid} of {key}: row spacing -> {spacing} m"]
+                                                          + lines[-12:])
 
 
 def main(argv=None) -> int:
@@ -278,6 +283,10 @@ def main(argv=None) -> int:
         "cpu_seconds_per_km2": {f"{k:g}": r["cpu_seconds"] / k for k, r in results.items()},
         "peak_rss_gb": max(r["peak_rss_worker_gb"] for r in results.values()),
         "edit_rematerialize_seconds": edit,
+        "edit_rematerialize_seconds_second_edit": next((r.get("edit_seconds_again") for r in results.values()
+                                                        if r.get("edit_seconds_again") is not None), None),
+        "edit_scene_only_seconds": next((r.get("edit_scene_only_seconds") for r in results.values()
+                                         if r.get("edit_scene_only_seconds") is not None), None),
         "stage_seconds": {f"{k:g}": r["stage_seconds"] for k, r in results.items()},
         "wall_seconds": {f"{k:g}": r["wall_seconds"] for k, r in results.items()},
         "step_seconds_per_km2": {f"{k:g}": sum(r["stage_seconds"].values()) / k for k, r in results.items()},

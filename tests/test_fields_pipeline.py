@@ -96,3 +96,38 @@ def test_bad_inputs():
         layout_fields(rgb, ids[:-1], 0.5, {}, load_crop_table())
     with pytest.raises(InputError):
         layout_fields(rgb, ids, 0.0, {}, load_crop_table())
+
+
+def _dense_of(lay, f):
+    return [p for fid, k, p in lay.strands if fid == f and k == "dense"]
+
+
+def test_memoised_layout_is_identical_and_incremental(tmp_path):
+    from farm_pipeline.fields.pipeline import edited_crop
+    from farm_pipeline.memo import DiskMemo
+
+    rgb, ids, th = scene(1)
+    tab = load_crop_table()
+    sub = {1: "corn", 2: "corn"}
+    plain = layout_fields(rgb, ids, 0.5, sub, tab)
+    m1 = DiskMemo(tmp_path / "memo")
+    first = layout_fields(rgb, ids, 0.5, sub, tab, memo=m1)
+    assert m1.hits == 0 and m1.misses > 0
+    m2 = DiskMemo(tmp_path / "memo")
+    again = layout_fields(rgb, ids, 0.5, sub, tab, memo=m2)
+    assert m2.misses == 0 and m2.hits == m1.misses
+    for lay in (first, again):
+        assert len(lay.strands) == len(plain.strands)
+        for (f, k, p), (f0, k0, p0) in zip(lay.strands, plain.strands):
+            assert (f, k) == (f0, k0) and np.array_equal(p, p0)
+    # a row-spacing edit of field 1: its sparse/deformed strands are reused, its dense ones are not
+    ovr = {1: edited_crop(tab["corn"], {"row_spacing_m": 1.6})}
+    m3 = DiskMemo(tmp_path / "memo")
+    edited = layout_fields(rgb, ids, 0.5, sub, tab, overrides=ovr, memo=m3)
+    assert m3.misses == 1 and m3.hits == m2.hits - 1
+    fresh = layout_fields(rgb, ids, 0.5, sub, tab, overrides=ovr)
+    for f in (1, 2):
+        a, b = _dense_of(edited, f), _dense_of(fresh, f)
+        assert len(a) == len(b) and all(np.array_equal(x, y) for x, y in zip(a, b))
+    assert len(_dense_of(edited, 1)) < len(_dense_of(plain, 1))  # wider rows: fewer strands
+    assert m3.prune() == 1  # the old dense entry of field 1

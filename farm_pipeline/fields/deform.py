@@ -246,19 +246,29 @@ def deform_strands(strands: list[np.ndarray], mask: np.ndarray, params: DeformPa
     d0 = v / (np.linalg.norm(v, axis=1, keepdims=True) + 1e-9)
     pairs = np.zeros((0, 2), np.int64)
     if params.max_neighbours > 0 and len(rs) > 1:
-        tree = cKDTree(P0)
-        k = min(len(P0), params.max_neighbours * 4 + 1)
-        dist, nb = tree.query(P0, k=k, distance_upper_bound=params.neighbour_radius_px)
-        ii = np.repeat(idx[:, None], k, 1)
-        ok = np.isfinite(dist) & (nb < len(P0))
-        nbc = np.where(ok, nb, 0)
-        ok &= sid[nbc] != sid[:, None]
-        ok &= sgroup[sid[nbc]] == sgroup[sid][:, None]
-        ok &= np.abs((d0[nbc] * d0[:, None, :]).sum(-1)) >= math.cos(params.neighbour_angle)
-        # keep the max_neighbours nearest valid ones
-        rank = np.cumsum(ok, axis=1)
-        ok &= rank <= params.max_neighbours
-        pairs = np.stack([ii[ok], nbc[ok]], axis=1).astype(np.int64)
+        # neighbours are searched within each group (field) on its own, so a field's result
+        # does not depend on which other fields are optimised in the same batch
+        pgroup = sgroup[sid]
+        found = []
+        for g in np.unique(pgroup):
+            sel = np.flatnonzero(pgroup == g)
+            if len(sel) < 2:
+                continue
+            tree = cKDTree(P0[sel])
+            k = min(len(sel), params.max_neighbours * 4 + 1)
+            dist, nb = tree.query(P0[sel], k=k, distance_upper_bound=params.neighbour_radius_px)
+            dist, nb = dist.reshape(len(sel), -1), nb.reshape(len(sel), -1)
+            ok = np.isfinite(dist) & (nb < len(sel))
+            nbc = sel[np.where(ok, nb, 0)]
+            me = sel[:, None]
+            ok &= sid[nbc] != sid[me]
+            ok &= np.abs((d0[nbc] * d0[me]).sum(-1)) >= math.cos(params.neighbour_angle)
+            # keep the max_neighbours nearest valid ones
+            rank = np.cumsum(ok, axis=1)
+            ok &= rank <= params.max_neighbours
+            found.append(np.stack([np.broadcast_to(me, ok.shape)[ok], nbc[ok]], axis=1))
+        if found:
+            pairs = np.concatenate(found).astype(np.int64)
 
     n_threads = torch.get_num_threads()
     torch.set_num_threads(1)  # tiny tensors: extra threads only add synchronisation cost

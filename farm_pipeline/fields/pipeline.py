@@ -31,6 +31,7 @@ from affine import Affine
 from pydantic import BaseModel, ConfigDict, Field
 
 from ..errors import InputError
+from ..memo import digest
 from .crops import PLANT_COLUMNS, place_plants
 from .deform import DeformParams, deform_strands
 from .dense import DenseParams, dense_strands, strand_spacing
@@ -188,7 +189,8 @@ def fields_orientation(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float
 
 def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, subcategory: dict,
                   crop_table: dict[str, CropParams], params: FieldPLMParams | None = None,
-                  valid: np.ndarray | None = None, orientation=None, overrides: dict | None = None) -> FieldLayout:
+                  valid: np.ndarray | None = None, orientation=None, overrides: dict | None = None,
+                  memo=None) -> FieldLayout:
     """Orientation map, sparse, deformed and dense strands of every field of a tile.
 
     Parameters
@@ -209,6 +211,10 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, sub
         with :func:`fields_orientation` when absent.
     overrides : dict, optional
         field id -> :class:`CropParams` replacing the table's (user edits of spacings).
+    memo : :class:`farm_pipeline.memo.DiskMemo`, optional
+        Per-field memo of the sparse + deformed strands and of the dense strands, keyed by
+        a digest of everything each depends on (so an edit of one field's row spacing
+        recomputes that field's dense strands only); the result is identical without it.
 
     Raises
     ------
@@ -243,6 +249,8 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, sub
     dn_params = p.dense.model_copy(update={"reference_radius_px": max(p.dense.reference_radius_px, 3 * seed_px)})
     todo = []  # (rec, bbox, fallback) of fields that get strands
     sparse_all: list = []
+    memo_deformed: dict[int, list] = {}  # field -> deformed strands from the memo (global px)
+    to_memo: dict[int, tuple] = {}  # field -> (key, local sparse strands, offset) computed now
     # pass 1: size checks; the orientation map of all usable fields in one filter-bank run
     checks = field_checks(ids, px, subcategory, crop_table, p, overrides)
     fids = sorted(checks)
@@ -283,6 +291,18 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, sub
                            f"({math.degrees(fb):.1f} deg)")
             todo.append((rec, (r0, r1, c0, c1), fb))
             continue
+        key = None
+        if memo is not None:
+            key = digest("sparse+deformed", FIELD_PLM_VERSION, fm, a, c, (r0, c0, H, W),
+                         sp_params.model_dump(mode="json"), df_params.model_dump(mode="json"))
+            hit = memo.get(key)
+            if hit is not None:
+                sparse, deformed = hit
+                out_strands += [(fid, "sparse", s + off) for s in sparse]
+                rec["n_sparse"] = len(sparse)
+                memo_deformed[fid] = [s + off for s in deformed]
+                todo.append((rec, (r0, r1, c0, c1), None))
+                continue
         t = time.perf_counter()
         sparse = trace_strands(a, c, fm, sp_params)
         steps["sparse_strands"] += time.perf_counter() - t
@@ -290,17 +310,23 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, sub
         sparse_all += [(fid, s + off) for s in sparse]
         rec["n_sparse"] = len(sparse)
         todo.append((rec, (r0, r1, c0, c1), None))
-    # strand deformation (eq. 4) of all fields of the tile in one optimisation
+        if key is not None:
+            to_memo[fid] = (key, sparse, off)
+    # strand deformation (eq. 4) of all fields of the tile in one optimisation (each field's
+    # result depends on that field only, so memoised fields are simply left out)
     t = time.perf_counter()
     deformed_all = []
     if sparse_all:
         lab = np.where(np.isin(ids, [f for f, _ in sparse_all]), ids, 0)
         deformed_all = deform_strands([s for _, s in sparse_all], lab, df_params, groups=[f for f, _ in sparse_all])
     steps["deform"] += time.perf_counter() - t
-    by_field: dict[int, list] = {}
+    by_field: dict[int, list] = {f: list(v) for f, v in memo_deformed.items()}
     for fid, s in deformed_all:
         by_field.setdefault(fid, []).append(s)
-        out_strands.append((fid, "deformed", s))
+    for fid in sorted(by_field):
+        out_strands += [(fid, "deformed", s) for s in by_field[fid]]
+    for fid, (key, sparse, off) in to_memo.items():
+        memo.put(key, (sparse, [s - off for s in by_field.get(fid, [])]))
     for rec, (r0, r1, c0, c1), fb in todo:
         fid = rec["field_id"]
         fm = ids[r0:r1, c0:c1] == fid
@@ -310,9 +336,17 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, sub
         if fb is None and not deformed:
             rec["note"] = "no sparse strand could be traced; dense rows follow the orientation map"
         fallback = fb if fb is not None else angle[r0:r1, c0:c1]
-        t = time.perf_counter()
-        res = dense_strands(fm, deformed, rec["spacing_px"], dn_params, fallback_angle=fallback)
-        steps["dense"] += time.perf_counter() - t
+        key = res = None
+        if memo is not None:
+            key = digest("dense", FIELD_PLM_VERSION, fm, deformed, float(rec["spacing_px"]),
+                         dn_params.model_dump(mode="json"), fallback if fb is None else float(fb))
+            res = memo.get(key)
+        if res is None:
+            t = time.perf_counter()
+            res = dense_strands(fm, deformed, rec["spacing_px"], dn_params, fallback_angle=fallback)
+            steps["dense"] += time.perf_counter() - t
+            if key is not None:
+                memo.put(key, res)
         out_strands += [(fid, "dense", s + off) for s in res.strands]
         rec["n_dense"], rec["rounds"] = len(res.strands), res.rounds
     summary = pd.DataFrame(rows, columns=["field_id", "subcategory", "area_m2", "orientation_source", "confidence", "coherence",
