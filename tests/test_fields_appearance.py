@@ -86,3 +86,25 @@ def test_green_field_is_never_matched_to_a_crop_without_plants():
     # the texture ranking alone is unchanged without the crop table
     raw = match_fields(img, ids, T[0].pixel_size, T).set_index("field_id")
     assert raw.loc[1, "subcategory"] == "bare_soil"
+
+
+def test_without_gl_the_vitality_falls_back_to_decolorize(monkeypatch, tmp_path):
+    import farm_pipeline.fields.appearance as ap
+    import farm_pipeline.render as render
+    from farm_pipeline.fields.pipeline import field_vitality
+    from farm_pipeline.fields.vitality import vitality_map
+
+    def no_gl():
+        raise RuntimeError("libEGL missing")
+
+    monkeypatch.setattr(render, "egl_context", no_gl)
+    monkeypatch.setattr(ap, "_MEM", {})
+    monkeypatch.setenv("FARM_CACHE_DIR", str(tmp_path))
+    rng = np.random.default_rng(0)
+    rgb = rng.integers(40, 200, (48, 48, 3)).astype(np.uint8)
+    ids = np.zeros((48, 48), np.int32)
+    ids[4:44, 4:44] = 1
+    table = load_crop_table()
+    with pytest.warns(RuntimeWarning, match="no headless GL context"):
+        v = field_vitality(rgb, ids, {1: "corn"}, table, 0.5)
+    np.testing.assert_array_equal(v, vitality_map(rgb, ids, {1: "corn"}))

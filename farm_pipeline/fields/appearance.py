@@ -50,7 +50,11 @@ import numpy as np
 from ..errors import InputError
 from .templates import CropParams
 
-__all__ = ["AppearanceCurve", "appearance_curve", "calibrated_vitality", "APPEARANCE_VERSION"]
+__all__ = ["AppearanceCurve", "appearance_curve", "calibrated_vitality", "APPEARANCE_VERSION", "RenderUnavailable"]
+
+
+class RenderUnavailable(RuntimeError):
+    """No headless GL context here, so the plants' appearance cannot be measured."""
 
 #: bump when the measurement changes (part of the cache key)
 APPEARANCE_VERSION = "1"
@@ -113,6 +117,12 @@ def _measure(crop: CropParams, levels: int, pixel_size: float, seed: int = 0) ->
     from ..terrain import terrain_mesh
     from .crops import place_plants, plants_to_geodataframe
 
+    from ..render import egl_context
+
+    try:
+        egl_context().release()
+    except Exception as exc:  # moderngl raises plain Exceptions when EGL / Mesa is missing
+        raise RenderUnavailable(f"cannot measure the plant appearance: no headless GL context ({exc})") from None
     px = float(pixel_size)
     bw = max(_BLOCK_PX, int(math.ceil(_MIN_BLOCK_M / px)))
     H, W = bw, bw * levels

@@ -366,19 +366,29 @@ def field_vitality(rgb: np.ndarray, field_ids: np.ndarray, subcategory: dict, cr
     (:func:`farm_pipeline.fields.vitality.vitality_map`).  NaN off fields and where a crop
     has no vitality.
     """
-    from .appearance import calibrated_vitality
+    from .appearance import RenderUnavailable, calibrated_vitality
     from .vitality import vitality_map
 
     p = params or FieldPLMParams()
-    if p.vitality_method == "decolorize":
+
+    def decolorized():
         return vitality_map(rgb, field_ids, subcategory, effect=p.vitality_effect, scale=p.vitality_scale,
                             noise=p.vitality_noise, seed=seed)
+
+    if p.vitality_method == "decolorize":
+        return decolorized()
     if soil_colour is None:
         from ..grass import GrassParams
 
         soil_colour = GrassParams().soil_colour
-    return calibrated_vitality(rgb, field_ids, subcategory, crop_table, pixel_size, soil_colour,
-                               field_soil=field_soil)
+    try:
+        return calibrated_vitality(rgb, field_ids, subcategory, crop_table, pixel_size, soil_colour,
+                                   field_soil=field_soil)
+    except RenderUnavailable as exc:
+        import warnings
+
+        warnings.warn(f"{exc}; using the paper's Decolorize vitality instead", RuntimeWarning, stacklevel=2)
+        return decolorized()
 
 
 def field_crop_instances(layout: FieldLayout, field_ids: np.ndarray, pixel_size: float, subcategory: dict,

@@ -135,6 +135,7 @@ class Template:
     rgb: np.ndarray
     pixel_size: float
     source: str
+    window: tuple[int, int, int] | None = None  # (row, col, size) in the tile, for scene templates
 
 
 def builtin_templates(subset: Iterable[str] | None = None, table: dict[str, CropParams] | None = None) -> list[Template]:
@@ -258,7 +259,8 @@ def grvi(rgb: np.ndarray, mask: np.ndarray | None = None) -> float:
 
 def match_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, templates: list[Template],
                  min_area_px: int = 16, crop_table: dict[str, CropParams] | None = None,
-                 grvi_vegetated: float | None = GRVI_VEGETATED) -> pd.DataFrame:
+                 grvi_vegetated: float | None = GRVI_VEGETATED,
+                 template_features: np.ndarray | None = None) -> pd.DataFrame:
     """Assign every field its most similar template (sec. 5.1, cosine similarity).
 
     With ``crop_table`` a vegetation test guards the texture match: a field whose GRVI
@@ -299,7 +301,7 @@ def match_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, temp
     present, counts = np.unique(ids_img[ids_img > 0], return_counts=True)
     if len(present) == 0:
         return pd.DataFrame(columns=cols)
-    T = _template_features(templates)
+    T = _template_features(templates) if template_features is None else np.asarray(template_features)
     big = present[counts >= min_area_px]
     rows = []
     if len(big):
@@ -410,10 +412,31 @@ def scene_templates(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, m
                 continue
             r, c, n = sq
             patch = np.ascontiguousarray(np.asarray(rgb)[r0 + r:r0 + r + n, c0 + c:c0 + c + n, :3]).astype(np.uint8)
-            new = Template(t.name, t.crop, patch, float(pixel_size), f"scene field {int(fid)}")
+            new = Template(t.name, t.crop, patch, float(pixel_size), f"scene field {int(fid)}",
+                           (int(r0 + r), int(c0 + c), int(n)))
             break
         out.append(new or t)
     return out
+
+
+def _features_in_scene(rgb: np.ndarray, pixel_size: float, templates: list[Template]) -> np.ndarray:
+    """Template features; those cut from the tile are measured in the tile (one batch, the
+    fields' code path), so a scene template sees the same neighbourhood as its field did."""
+    from ..features import batch_region_features
+
+    T = [None] * len(templates)
+    lab = np.zeros(np.asarray(rgb).shape[:2], np.int32)
+    for i, t in enumerate(templates):
+        if t.window is None:
+            T[i] = _template_features([t])[0]
+        else:
+            r, c, n = t.window
+            lab[r:r + n, c:c + n] = i + 1
+    if lab.any():
+        ids, F = batch_region_features(rgb, lab, pixel_size)
+        for j, i in enumerate(ids):
+            T[int(i) - 1] = F[j]
+    return np.stack(T)
 
 
 def classify_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, templates: list[Template],
@@ -431,7 +454,8 @@ def classify_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, t
     if scene_pass and len(match):
         used = scene_templates(rgb, field_ids, pixel_size, match, templates, crop_table=crop_table)
         if any(a is not b for a, b in zip(used, templates)):
-            match = match_fields(rgb, field_ids, pixel_size, used, crop_table=crop_table, **kw)
+            match = match_fields(rgb, field_ids, pixel_size, used, crop_table=crop_table,
+                                 template_features=_features_in_scene(rgb, pixel_size, used), **kw)
     by_name = {t.name: t for t in used}
     match = match.copy()
     set_field_ground(match, crop_table, used, tile_soil_colour(used, soil_colour))
