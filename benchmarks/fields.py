@@ -42,7 +42,10 @@ from shapely.geometry import LineString  # noqa: E402
 
 from farm_pipeline.fields.orientation import angle_difference  # noqa: E402
 from farm_pipeline.fields.pipeline import field_crop_instances, field_vitality, layout_fields  # noqa: E402
-from farm_pipeline.fields.templates import builtin_templates, load_crop_table, match_fields  # noqa: E402
+from farm_pipeline.fields.templates import builtin_templates, classify_fields, load_crop_table  # noqa: E402
+
+#: the field_subcategories asset's two-pass matching (scene templates); --no-scene-pass: library only
+SCENE_PASS = True
 from farm_pipeline.seeding import rng  # noqa: E402
 
 
@@ -50,7 +53,7 @@ def run_plm(rgb, field_ids, px, transform, table, templates, seed=0, key="bench"
     """The whole field PLM on one image; returns (subcats DataFrame, layout, vitality, plants, step seconds)."""
     steps = {}
     t = time.perf_counter()
-    sub_df = match_fields(rgb, field_ids, px, templates, crop_table=table)
+    sub_df, _ = classify_fields(rgb, field_ids, px, templates, table, scene_pass=SCENE_PASS)
     steps["template_match"] = time.perf_counter() - t
     sub = {int(r.field_id): r.subcategory for r in sub_df.itertuples() if r.subcategory is not None}
     layout = layout_fields(rgb, field_ids, px, sub, table)
@@ -248,6 +251,7 @@ def real(args):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3])
+    ap.add_argument("--no-scene-pass", action="store_true", help="match against the template library only")
     ap.add_argument("--size-m", type=float, default=512.0)
     ap.add_argument("--pixel-size", type=float, default=0.5)
     ap.add_argument("--image", help="real image (PNG/JPEG/GeoTIFF RGB)")
@@ -255,6 +259,8 @@ def main(argv=None):
     ap.add_argument("--preview", help="preview PNG path for --image")
     ap.add_argument("--preview-dir", help="write synthetic previews here")
     args = ap.parse_args(argv)
+    global SCENE_PASS
+    SCENE_PASS = not args.no_scene_pass
     if args.image:
         real(args)
     else:
