@@ -375,7 +375,7 @@ def _inscribed_square(mask: np.ndarray, max_size: int) -> tuple[int, int, int] |
 def scene_templates(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, match: pd.DataFrame,
                     templates: list[Template], *, max_size_m: float = 96.0, min_size_m: float = 12.0,
                     replace=None, crop_table: dict[str, CropParams] | None = None,
-                    min_similarity: float = 0.5) -> list[Template]:
+                    min_similarity: float = 0.3) -> list[Template]:
     """Templates cut from the scene itself: the paper's "representative square region" per crop.
 
     Sec. 5.1 has the user pick, for every crop type, a square region of the satellite image
@@ -453,31 +453,15 @@ def classify_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, t
     used = templates
     if scene_pass and len(match):
         used = scene_templates(rgb, field_ids, pixel_size, match, templates, crop_table=crop_table)
-        replaced = [(a, b) for a, b in zip(used, templates) if a is not b]
-        if replaced:
-            # second pass against the scene templates *and* the library patches they replace
-            # (a class's similarity is the better of its two), so a scene's own look is learnt
-            # without forgetting what the library says the crop looks like
-            lib = [Template(b.name + _LIB, b.crop, b.rgb, b.pixel_size, b.source) for _, b in replaced]
-            both = used + lib
-            m2 = match_fields(rgb, field_ids, pixel_size, both, crop_table=crop_table,
-                              template_features=_features_in_scene(rgb, pixel_size, both), **kw)
-            for _, b in replaced:
-                col, alt = f"sim_{b.name}", f"sim_{b.name}{_LIB}"
-                m2[col] = np.fmax(m2[col].astype(float), m2[alt].astype(float))
-                m2 = m2.drop(columns=[alt])
-            m2["subcategory"] = [x[: -len(_LIB)] if isinstance(x, str) and x.endswith(_LIB) else x
-                                 for x in m2["subcategory"]]
-            match = m2
+        if any(a is not b for a, b in zip(used, templates)):
+            match = match_fields(rgb, field_ids, pixel_size, used, crop_table=crop_table,
+                                 template_features=_features_in_scene(rgb, pixel_size, used), **kw)
     by_name = {t.name: t for t in used}
     match = match.copy()
     set_field_ground(match, crop_table, used, tile_soil_colour(used, soil_colour))
     match["template_source"] = [_source_label(by_name[s]) if isinstance(s, str) and s in by_name else None
                                 for s in match["subcategory"]]
     return match, used
-
-
-_LIB = "#library"
 
 
 def _source_label(t: Template) -> str:
