@@ -90,14 +90,13 @@ def test_green_field_is_never_matched_to_a_crop_without_plants():
 
 def test_without_gl_the_vitality_falls_back_to_decolorize(monkeypatch, tmp_path):
     import farm_pipeline.fields.appearance as ap
-    import farm_pipeline.render as render
     from farm_pipeline.fields.pipeline import field_vitality
     from farm_pipeline.fields.vitality import vitality_map
 
-    def no_gl():
-        raise RuntimeError("libEGL missing")
+    def no_gl(*a, **k):
+        raise ap.RenderUnavailable("cannot measure the plant appearance: no headless GL context (libEGL missing)")
 
-    monkeypatch.setattr(render, "egl_context", no_gl)
+    monkeypatch.setattr(ap, "_measure_isolated", no_gl)
     monkeypatch.setattr(ap, "_MEM", {})
     monkeypatch.setenv("FARM_CACHE_DIR", str(tmp_path))
     rng = np.random.default_rng(0)

@@ -17,7 +17,8 @@ that loop with the plant models themselves (analysis by synthesis):
        A(v; S) = F(v) + (1 - c(v)) * S          (F = c * mean plant colour, c = canopy cover)
 
    with ``F = A(v; black)`` and ``1 - c = (A(v; white) - A(v; black)) / 255``.  It is
-   measured at ``K`` vitality levels once per crop and pixel size (the render's sampling
+   measured (in a short-lived child process, so no GL context stays in a pipeline worker)
+   at ``K`` vitality levels once per crop and pixel size (the render's sampling
    changes how much ground small plants hide) and kept in memory and in a small JSON
    cache (``$FARM_CACHE_DIR``, default ``~/.cache/farm-scene``) keyed by everything it
    depends on.
@@ -156,6 +157,58 @@ def _measure(crop: CropParams, levels: int, pixel_size: float, seed: int = 0) ->
     return AppearanceCurve(crop.name, vs, np.array(plant), np.array(bare))
 
 
+def _measure_isolated(crop: CropParams, levels: int, pixel_size: float) -> AppearanceCurve:
+    """:func:`_measure` in a short-lived child process.
+
+    A GL (llvmpipe) context left in a pipeline worker stalls the torch work of later steps
+    in the same process (dask and in-process executors run many steps in one process), so
+    the measurement never opens one here.
+    """
+    import subprocess
+    import sys
+    import tempfile
+
+    with tempfile.TemporaryDirectory(prefix="farm-appearance-") as d:
+        out = Path(d) / "curve.json"
+        cmd = [sys.executable, "-m", "farm_pipeline.fields.appearance", "--crop-json",
+               json.dumps(crop.model_dump(mode="json")), "--levels", str(levels), "--pixel-size", repr(float(pixel_size)),
+               "--out", str(out)]
+        env = dict(os.environ)
+        root = str(Path(__file__).resolve().parents[2])
+        env["PYTHONPATH"] = root + (os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH") else "")
+        p = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=600)
+        if p.returncode == 3:
+            raise RenderUnavailable(p.stderr.strip().splitlines()[-1] if p.stderr.strip() else "no GL context")
+        if p.returncode != 0 or not out.is_file():
+            raise RuntimeError(f"appearance measurement of {crop.name!r} failed (exit {p.returncode}): "
+                               f"{p.stderr[-2000:]}")
+        d_ = json.loads(out.read_text())
+    return AppearanceCurve(d_["crop"], np.asarray(d_["v"], float), np.asarray(d_["plant"], float),
+                           np.asarray(d_["bare"], float))
+
+
+def _main(argv=None) -> int:
+    """Child entry point of :func:`_measure_isolated` (exit 3: no GL context)."""
+    import argparse
+    import sys
+
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--crop-json", required=True)
+    ap.add_argument("--levels", type=int, required=True)
+    ap.add_argument("--pixel-size", type=float, required=True)
+    ap.add_argument("--out", required=True)
+    a = ap.parse_args(argv)
+    crop = CropParams(**json.loads(a.crop_json))
+    try:
+        c = _measure(crop, a.levels, a.pixel_size)
+    except RenderUnavailable as exc:
+        print(str(exc), file=sys.stderr)
+        return 3
+    Path(a.out).write_text(json.dumps({"crop": c.crop, "v": c.v.tolist(), "plant": c.plant.tolist(),
+                                       "bare": c.bare.tolist()}))
+    return 0
+
+
 def appearance_curve(crop: CropParams, pixel_size: float, levels: int = _LEVELS) -> AppearanceCurve | None:
     """The measured :class:`AppearanceCurve` of ``crop`` at ``pixel_size`` (None for crops without plants)."""
     if crop.plant_spacing_m is None or not crop.model or not crop.vitality:
@@ -175,7 +228,7 @@ def appearance_curve(crop: CropParams, pixel_size: float, levels: int = _LEVELS)
         except (OSError, ValueError, KeyError):
             curve = None
     if curve is None:
-        curve = _measure(crop, levels, pixel_size)
+        curve = _measure_isolated(crop, levels, pixel_size)
         try:
             path.parent.mkdir(parents=True, exist_ok=True)
             tmp = path.with_suffix(f".tmp{os.getpid()}")
@@ -256,3 +309,7 @@ def _refine_argmin(err: np.ndarray, v: np.ndarray) -> np.ndarray:
     step = v[1] - v[0] if K > 1 else 1.0
     est = np.where((k == kc), v[kc] + off * step, v[k])
     return np.clip(est, 0.0, 1.0).astype(np.float32)
+
+
+if __name__ == "__main__":
+    raise SystemExit(_main())
