@@ -105,7 +105,12 @@ def test_dask_run_matches_local_run_byte_for_byte(region, tmp_path, dask_cluster
     key = keys[-1]  # an inner corner tile: halo on two sides, clipped on two
     assert len(dask_cluster.scheduler_info["workers"]) == 2
     (tmp_path / "home").mkdir()
-    with instance_for_test(temp_dir=str(tmp_path / "home")) as instance:
+    # no compute-log capture: each captured step would start `tail -F` + a watcher process in the
+    # worker and wait up to 30 s each for them to exit; the test is about where steps run and
+    # what they write, not about their stdout
+    no_logs = {"compute_logs": {"module": "dagster._core.storage.noop_compute_log_manager",
+                                "class": "NoOpComputeLogManager"}}
+    with instance_for_test(temp_dir=str(tmp_path / "home"), overrides=no_logs) as instance:
         instance.add_dynamic_partitions("tiles", keys)
         dist_root, local_root = tmp_path / "dist_art", tmp_path / "local_art"
         cfg = {"resources": _resources_config(region, dist_root),
