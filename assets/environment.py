@@ -22,6 +22,7 @@ from shapely.geometry import LineString
 
 from farm_pipeline import grass, layers, roads, trees
 from farm_pipeline.edits import edits_for_tile
+from farm_pipeline.fields.templates import field_ground_colours
 from farm_pipeline.geo import GeoRaster
 
 from .common import preview_md, tile_metadata, tile_of, timer
@@ -202,7 +203,7 @@ def grass_layer(context: AssetExecutionContext, config: GrassConfig, imagery_til
     p = grass.GrassParams(projection_intensity=k, field_intensity=config.field_intensity, blur_m=config.blur_m)
     with timer() as t:
         road_mask = roads.road_mask_from_edges(road_edges, imagery_tile.transform, cls.shape)
-        base = grass.field_base_colours(layer_masks.band("field_id"), _field_ground_colours(cfg, field_subcategories))
+        base = grass.field_base_colours(layer_masks.band("field_id"), field_ground_colours(field_subcategories))
         ground = grass.ground_colour(rgb, cls, imagery_tile.pixel_size, p, road_mask=road_mask, valid=valid,
                                      field_base=base)
     context.add_output_metadata({
@@ -213,14 +214,6 @@ def grass_layer(context: AssetExecutionContext, config: GrassConfig, imagery_til
     })
     return GeoRaster(np.moveaxis(ground, -1, 0).copy(), imagery_tile.transform, imagery_tile.crs, nodata=None,
                      band_names=("red", "green", "blue"), valid=valid)
-
-
-def _field_ground_colours(cfg, field_subcategories) -> dict:
-    """Ground colour per field from its matched template (``templates.field_ground_colours``)."""
-    from farm_pipeline.fields.templates import field_ground_colours, load_crop_table, region_templates
-
-    table = load_crop_table(overrides=cfg.crops or None)
-    return field_ground_colours(field_subcategories, table, region_templates(cfg, table))
 
 
 ASSETS = [tree_points, road_graph, grass_layer]

@@ -36,9 +36,7 @@ from farm_pipeline.edits import edits_for_tile, load_edits
 from farm_pipeline.errors import ConfigError
 from farm_pipeline.fields import pipeline as plm
 from farm_pipeline.fields.crops import plants_to_geodataframe
-from farm_pipeline.fields.templates import (classify_fields, field_ground_colours, load_crop_table, region_templates, set_field_ground,
-                                            tile_soil_colour)
-from farm_pipeline.grass import GrassParams
+from farm_pipeline.fields.templates import classify_fields, field_ground_colours, load_crop_table, region_templates
 from farm_pipeline.memo import memo_for
 from farm_pipeline.geo import GeoRaster, pixel_to_world, world_to_pixel
 from farm_pipeline.seeding import rng
@@ -121,15 +119,9 @@ def field_subcategories(context: AssetExecutionContext, imagery_tile: GeoRaster,
     rgb = imagery_tile.rgb()
     with timer() as t:
         table = _crop_table(cfg)
+        crop_edits = {fid: e["crop"] for fid, e in _field_edits(cfg, tile, layer_masks).items() if e.get("crop")}
         df, templates = classify_fields(rgb, ids, imagery_tile.pixel_size, region_templates(cfg, table), table,
-                                        soil_colour=GrassParams().soil_colour)
-    edits = _field_edits(cfg, tile, layer_masks)
-    df["edited"] = False
-    for fid, e in edits.items():
-        if e.get("crop") and (df["field_id"] == fid).any():
-            df.loc[df["field_id"] == fid, ["subcategory", "crop", "edited"]] = [e["crop"], e["crop"], True]
-    if df["edited"].any():  # an edited crop brings its own ground (template colour or the tile's soil)
-        set_field_ground(df, table, templates, tile_soil_colour(templates, GrassParams().soil_colour))
+                                        crop_edits=crop_edits)
     geoms = {}
     if field_polygons is not None and len(field_polygons):
         geoms = dict(zip(field_polygons["field_id"].astype(int), field_polygons.geometry))
@@ -141,7 +133,7 @@ def field_subcategories(context: AssetExecutionContext, imagery_tile: GeoRaster,
     context.add_output_metadata({
         **tile_metadata(tile, t()),
         "n_fields": int(len(df)),
-        "templates": MetadataValue.json({tp.name: tp.source for tp in templates}),
+        "templates": MetadataValue.json({tp.name: tp.label for tp in templates}),
         "subcategories": MetadataValue.json({str(k): int(v) for k, v in counts.items()}),
         "edited_fields": int(df["edited"].sum()),
         "notes": MetadataValue.json(notes[:20]),
@@ -251,7 +243,7 @@ def vitality_map(context: AssetExecutionContext, imagery_tile: GeoRaster, layer_
     with timer() as t:
         v = plm.field_vitality(imagery_tile.rgb(), layer_masks.band("field_id").astype(np.int32),
                                _subcats(field_subcategories), _crop_table(cfg), imagery_tile.pixel_size, p,
-                               seed=cfg.seed, field_soil=field_ground_colours(field_subcategories, {}, []))
+                               seed=cfg.seed, field_soil=field_ground_colours(field_subcategories))
     fin = np.isfinite(v)
     context.add_output_metadata({
         **tile_metadata(tile, t()),

@@ -194,10 +194,7 @@ def run_tile(stages: dict, cfg, tile, lpips, lpips_note: str, road_ref_full=None
     lay = timed("segmentation", stages["build_layers"], labels, classes, rgb, px, valid=valid)
     crop_table = stages["load_crop_table"](overrides=cfg.crops or None)
     templates = stages["region_templates"](cfg, crop_table)
-    from farm_pipeline.grass import GrassParams
-
-    match, templates = timed("templates", stages["classify_fields"], rgb, lay.field_ids, px, templates, crop_table,
-                             soil_colour=GrassParams().soil_colour)
+    match, templates = timed("templates", stages["classify_fields"], rgb, lay.field_ids, px, templates, crop_table)
     sub = {int(r.field_id): (r.crop if isinstance(r.crop, str) else r.subcategory)
            for r in match.itertuples() if isinstance(r.subcategory, str)}
     kinds = {int(r.region_id): str(r.kind) for r in lay.tree_regions.itertuples()} if len(lay.tree_regions) else {}
@@ -207,7 +204,7 @@ def run_tile(stages: dict, cfg, tile, lpips, lpips_note: str, road_ref_full=None
     from farm_pipeline.fields.templates import field_ground_colours
     from farm_pipeline.grass import field_base_colours
 
-    field_ground = field_ground_colours(match, crop_table, templates)
+    field_ground = field_ground_colours(match)
     base = field_base_colours(lay.field_ids, field_ground)
     ground_rgb = timed("grass", stages["grass"], rgb, lay.class_map, px, road_pred, valid, base)
     ground = GeoRaster(np.moveaxis(ground_rgb, -1, 0).copy(), tr, crs, band_names=("red", "green", "blue"),

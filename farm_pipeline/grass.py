@@ -196,5 +196,5 @@ def field_base_colours(field_ids: np.ndarray, colour_of_field: dict) -> np.ndarr
 
 
 #: bump when the ground colour model changes (Dagster code_version of grass_layer)
-GRASS_VERSION = "2"
+GRASS_VERSION = "3"  # 3: grass base = the tile's mean grass colour; field ground from field_subcategories
 __all__ += ["GRASS_VERSION", "field_base_colours"]

@@ -22,7 +22,12 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["digest", "DiskMemo", "memo_for"]
+__all__ = ["digest", "DiskMemo", "memo_for", "cache_root"]
+
+
+def cache_root() -> Path:
+    """The project's cache folder: ``$FARM_CACHE_DIR``, else ``~/.cache/farm-scene``."""
+    return Path(os.environ.get("FARM_CACHE_DIR") or Path.home() / ".cache" / "farm-scene")
 
 
 def digest(*parts) -> str:
@@ -95,8 +100,5 @@ def memo_for(stage: str, tile_key: str) -> DiskMemo | None:
     """The memo of one stage and tile at the default location (None when turned off)."""
     if os.environ.get("FARM_MEMO", "1") == "0":
         return None
-    base = os.environ.get("FARM_MEMO_DIR")
-    if not base:
-        cache = os.environ.get("FARM_CACHE_DIR") or str(Path.home() / ".cache" / "farm-scene")
-        base = str(Path(cache) / "memo")
-    return DiskMemo(Path(base) / stage / tile_key)
+    base = Path(os.environ.get("FARM_MEMO_DIR") or cache_root() / "memo")
+    return DiskMemo(base / stage / tile_key)

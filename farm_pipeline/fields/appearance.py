@@ -43,12 +43,14 @@ import json
 import math
 import os
 from dataclasses import dataclass
+from functools import lru_cache
 from pathlib import Path
 
 import cv2
 import numpy as np
 
 from ..errors import InputError
+from ..memo import cache_root
 from .templates import CropParams
 
 __all__ = ["AppearanceCurve", "appearance_curve", "calibrated_vitality", "APPEARANCE_VERSION", "RenderUnavailable"]
@@ -77,6 +79,13 @@ class AppearanceCurve:
     plant: np.ndarray
     bare: np.ndarray
 
+    def to_dict(self) -> dict:
+        return {"crop": self.crop, "v": self.v.tolist(), "plant": self.plant.tolist(), "bare": self.bare.tolist()}
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "AppearanceCurve":
+        return cls(d["crop"], np.asarray(d["v"], float), np.asarray(d["plant"], float), np.asarray(d["bare"], float))
+
     def predict(self, soil) -> np.ndarray:
         """``(K, 3)`` pixel colours over ground of colour ``soil`` (3 values, 0..255)."""
         s = np.asarray(soil, np.float64).reshape(1, 3)
@@ -87,18 +96,18 @@ class AppearanceCurve:
         return 1.0 - self.bare
 
 
-def _cache_dir() -> Path:
-    return Path(os.environ.get("FARM_CACHE_DIR") or Path.home() / ".cache" / "farm-scene") / "appearance"
+@lru_cache(maxsize=1)
+def _plants_source_digest() -> str:
+    """The plant models' source: a change to any model invalidates the measured curves."""
+    from .. import plants
+
+    return hashlib.sha1(Path(plants.__file__).read_bytes()).hexdigest()
 
 
 def _key(crop: CropParams, levels: int, pixel_size: float) -> str:
-    from .. import plants, render
-
     blob = json.dumps({"crop": crop.model_dump(mode="json"), "levels": levels, "block": _BLOCK_PX,
                        "min_block_m": _MIN_BLOCK_M, "px": round(float(pixel_size), 6), "v": APPEARANCE_VERSION,
-                       "plants": getattr(plants, "PLANTS_VERSION", None), "render": getattr(render, "RENDER_VERSION", None),
-                       "plants_src": hashlib.sha1(Path(plants.__file__).read_bytes()).hexdigest()},
-                      sort_keys=True)
+                       "plants_src": _plants_source_digest()}, sort_keys=True)
     return hashlib.sha1(blob.encode()).hexdigest()[:20]
 
 
@@ -109,16 +118,13 @@ def _measure(crop: CropParams, levels: int, pixel_size: float, seed: int = 0) ->
     supersample 2): small plants cover a different share of coarse samples than of fine
     ones, so a curve is only valid at the pixel size it was measured at.
     """
-    import geopandas as gpd
     from affine import Affine
 
     from ..geo import GeoRaster
-    from ..render import render_topdown
+    from ..render import egl_context, render_topdown
     from ..scene import build_tile_scene
     from ..terrain import terrain_mesh
     from .crops import place_plants, plants_to_geodataframe
-
-    from ..render import egl_context
 
     try:
         egl_context().release()
@@ -160,9 +166,11 @@ def _measure(crop: CropParams, levels: int, pixel_size: float, seed: int = 0) ->
 def _measure_isolated(crop: CropParams, levels: int, pixel_size: float) -> AppearanceCurve:
     """:func:`_measure` in a short-lived child process.
 
-    A GL (llvmpipe) context left in a pipeline worker stalls the torch work of later steps
-    in the same process (dask and in-process executors run many steps in one process), so
-    the measurement never opens one here.
+    The vitality step runs before the torch-heavy strand deformation, often in the same
+    process (in-process and dask executors run many steps in one process), and Mesa's
+    llvmpipe must not share a process with a later triton import
+    (:func:`farm_pipeline.render.egl_context`), so the measurement keeps its GL context out
+    of pipeline processes.
     """
     import subprocess
     import sys
@@ -182,9 +190,7 @@ def _measure_isolated(crop: CropParams, levels: int, pixel_size: float) -> Appea
         if p.returncode != 0 or not out.is_file():
             raise RuntimeError(f"appearance measurement of {crop.name!r} failed (exit {p.returncode}): "
                                f"{p.stderr[-2000:]}")
-        d_ = json.loads(out.read_text())
-    return AppearanceCurve(d_["crop"], np.asarray(d_["v"], float), np.asarray(d_["plant"], float),
-                           np.asarray(d_["bare"], float))
+        return AppearanceCurve.from_dict(json.loads(out.read_text()))
 
 
 def _main(argv=None) -> int:
@@ -204,27 +210,24 @@ def _main(argv=None) -> int:
     except RenderUnavailable as exc:
         print(str(exc), file=sys.stderr)
         return 3
-    Path(a.out).write_text(json.dumps({"crop": c.crop, "v": c.v.tolist(), "plant": c.plant.tolist(),
-                                       "bare": c.bare.tolist()}))
+    Path(a.out).write_text(json.dumps(c.to_dict()))
     return 0
 
 
 def appearance_curve(crop: CropParams, pixel_size: float, levels: int = _LEVELS) -> AppearanceCurve | None:
     """The measured :class:`AppearanceCurve` of ``crop`` at ``pixel_size`` (None for crops without plants)."""
-    if crop.plant_spacing_m is None or not crop.model or not crop.vitality:
+    if not crop.has_plants or not crop.vitality:
         return None
     if not pixel_size or pixel_size <= 0:
         raise InputError("pixel_size", f"must be > 0, got {pixel_size!r}")
     key = _key(crop, levels, pixel_size)
     if key in _MEM:
         return _MEM[key]
-    path = _cache_dir() / f"{crop.name}_{key}.json"
+    path = cache_root() / "appearance" / f"{crop.name}_{key}.json"
     curve = None
     if path.is_file():
         try:
-            d = json.loads(path.read_text())
-            curve = AppearanceCurve(d["crop"], np.asarray(d["v"], float), np.asarray(d["plant"], float),
-                                    np.asarray(d["bare"], float))
+            curve = AppearanceCurve.from_dict(json.loads(path.read_text()))
         except (OSError, ValueError, KeyError):
             curve = None
     if curve is None:
@@ -232,8 +235,7 @@ def appearance_curve(crop: CropParams, pixel_size: float, levels: int = _LEVELS)
         try:
             path.parent.mkdir(parents=True, exist_ok=True)
             tmp = path.with_suffix(f".tmp{os.getpid()}")
-            tmp.write_text(json.dumps({"crop": curve.crop, "v": curve.v.tolist(), "plant": curve.plant.tolist(),
-                                       "bare": curve.bare.tolist()}))
+            tmp.write_text(json.dumps(curve.to_dict()))
             os.replace(tmp, path)
         except OSError:
             pass  # a read-only home only costs a re-measurement
@@ -242,7 +244,7 @@ def appearance_curve(crop: CropParams, pixel_size: float, levels: int = _LEVELS)
 
 
 def calibrated_vitality(rgb: np.ndarray, field_ids: np.ndarray, subcategory: dict, crop_table: dict,
-                        pixel_size: float, soil_colour=(122.0, 100.0, 76.0), *,
+                        pixel_size: float, soil_colour=None, *,
                         field_soil: dict | None = None) -> np.ndarray:
     """Vitality map in [0, 1] whose plants best reproduce the field's colour (module docstring).
 
@@ -253,8 +255,8 @@ def calibrated_vitality(rgb: np.ndarray, field_ids: np.ndarray, subcategory: dic
     subcategory : dict field id -> crop name
     crop_table : dict name -> CropParams
     pixel_size : float
-    soil_colour : 3 floats
-        Ground colour under planted fields (the grass layer's soil colour).
+    soil_colour : 3 floats, optional
+        Ground colour under planted fields (default: the grass layer's soil colour).
     field_soil : dict field id -> 3 floats, optional
         The ground colour of individual fields instead (``classify_fields``' ``ground_*``).
 
@@ -271,6 +273,10 @@ def calibrated_vitality(rgb: np.ndarray, field_ids: np.ndarray, subcategory: dic
     out = np.full(ids.shape, np.nan, np.float32)
     img = a[..., :3].astype(np.float32)
     field_soil = field_soil or {}
+    if soil_colour is None:
+        from ..grass import GrassParams
+
+        soil_colour = GrassParams().soil_colour
     flat = ids.ravel()
     order = np.argsort(flat, kind="stable")
     present = np.unique(flat[flat > 0])

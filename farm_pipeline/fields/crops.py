@@ -88,13 +88,12 @@ def _voronoi_keep(pts, tan, own, dist_own, strands, rs_px):
 def place_plants(strands: list[np.ndarray], field_mask: np.ndarray, crop: CropParams, pixel_size: float,
                  k: int, vitality: np.ndarray | None, rng: np.random.Generator, transform,
                  field_id: int, dem: np.ndarray | None = None, keep=None, vitality_offset: float = 0.0,
-                 growth_stage: int | None = None, voronoi: bool = True) -> pd.DataFrame:
+                 growth_stage: int | None = None) -> pd.DataFrame:
     """Plant instances of one field along its dense strands.
 
     Every dense strand stands for ``k`` rows at the crop's row spacing (sec. 5.2.2).  Dense
-    strands are only roughly ``k`` rows apart where they follow the image, so with
-    ``voronoi`` (default) each strand lays rows out to one strand spacing on either side
-    and keeps those in its Voronoi cell (nearer to it than to any other strand): converging
+    strands are only roughly ``k`` rows apart where they follow the image, so each strand
+    lays rows out to one strand spacing on either side and keeps those in its Voronoi cell (nearer to it than to any other strand): converging
     strands do not stack rows on each other and diverging ones leave no bare band (up to
     two spacings wide).
 
@@ -148,7 +147,8 @@ def place_plants(strands: list[np.ndarray], field_mask: np.ndarray, crop: CropPa
     Tn = np.concatenate(Tn)
     S = np.concatenate(S)
     N = np.stack([-Tn[:, 1], Tn[:, 0]], axis=1)
-    if voronoi and len(strands) > 1:
+    voronoi = len(strands) > 1
+    if voronoi:
         # rows out to one strand spacing either side, then each strand keeps the rows of its
         # Voronoi cell: uneven strands neither overlap nor leave gaps (up to twice the spacing)
         offs = (np.arange(2 * _VORONOI_REACH * k + 1) - _VORONOI_REACH * k) * rs_px
@@ -158,7 +158,7 @@ def place_plants(strands: list[np.ndarray], field_mask: np.ndarray, crop: CropPa
     # K offset rows: (K, n, 2) -> (K n, 2)
     pts = (P[None] + offs[:, None, None] * N[None]).reshape(-1, 2)
     tan = np.broadcast_to(Tn[None], (K,) + Tn.shape).reshape(-1, 2)
-    if voronoi and len(strands) > 1:
+    if voronoi:
         own = np.broadcast_to(S[None], (K, len(S))).reshape(-1)
         dist_own = np.broadcast_to(np.abs(offs)[:, None], (K, len(S))).reshape(-1)
         pts, tan = _voronoi_keep(pts, tan, own, dist_own, strands, rs_px)

@@ -291,27 +291,24 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, sub
                            f"({math.degrees(fb):.1f} deg)")
             todo.append((rec, (r0, r1, c0, c1), fb))
             continue
-        key = None
+        key = hit = None
         if memo is not None:
             key = digest("sparse+deformed", FIELD_PLM_VERSION, fm, a, c, (r0, c0, H, W),
                          sp_params.model_dump(mode="json"), df_params.model_dump(mode="json"))
             hit = memo.get(key)
-            if hit is not None:
-                sparse, deformed = hit
-                out_strands += [(fid, "sparse", s + off) for s in sparse]
-                rec["n_sparse"] = len(sparse)
-                memo_deformed[fid] = [s + off for s in deformed]
-                todo.append((rec, (r0, r1, c0, c1), None))
-                continue
-        t = time.perf_counter()
-        sparse = trace_strands(a, c, fm, sp_params)
-        steps["sparse_strands"] += time.perf_counter() - t
+        if hit is not None:
+            sparse, deformed = hit
+            memo_deformed[fid] = [s + off for s in deformed]
+        else:
+            t = time.perf_counter()
+            sparse = trace_strands(a, c, fm, sp_params)
+            steps["sparse_strands"] += time.perf_counter() - t
+            sparse_all += [(fid, s + off) for s in sparse]
+            if key is not None:
+                to_memo[fid] = (key, sparse, off)
         out_strands += [(fid, "sparse", s + off) for s in sparse]
-        sparse_all += [(fid, s + off) for s in sparse]
         rec["n_sparse"] = len(sparse)
         todo.append((rec, (r0, r1, c0, c1), None))
-        if key is not None:
-            to_memo[fid] = (key, sparse, off)
     # strand deformation (eq. 4) of all fields of the tile in one optimisation (each field's
     # result depends on that field only, so memoised fields are simply left out)
     t = time.perf_counter()
@@ -377,10 +374,6 @@ def field_vitality(rgb: np.ndarray, field_ids: np.ndarray, subcategory: dict, cr
 
     if p.vitality_method == "decolorize":
         return decolorized()
-    if soil_colour is None:
-        from ..grass import GrassParams
-
-        soil_colour = GrassParams().soil_colour
     try:
         return calibrated_vitality(rgb, field_ids, subcategory, crop_table, pixel_size, soil_colour,
                                    field_soil=field_soil)

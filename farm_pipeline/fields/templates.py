@@ -31,6 +31,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from ..errors import ConfigError, InputError
 from ..geo import pixel_size_of
+from ..grass import GrassParams
 
 __all__ = [
     "TEMPLATE_DIR",
@@ -48,8 +49,6 @@ __all__ = [
     "GRVI_VEGETATED",
     "scene_templates",
     "classify_fields",
-    "set_field_ground",
-    "tile_soil_colour",
 ]
 
 #: Folder of the built-in templates and crops.yaml.
@@ -71,6 +70,11 @@ class CropParams(BaseModel):
     stage_height_m: dict[int, float] = Field(default_factory=dict)
     model: str | None = None
     vitality: bool = True
+
+    @property
+    def has_plants(self) -> bool:
+        """Whether the crop is drawn with plant instances (harvested land and bare soil are not)."""
+        return self.plant_spacing_m is not None and bool(self.model)
 
     def model_post_init(self, __context) -> None:
         for lo, hi, _ in self.stages:
@@ -136,6 +140,24 @@ class Template:
     pixel_size: float
     source: str
     window: tuple[int, int, int] | None = None  # (row, col, size) in the tile, for scene templates
+
+    @property
+    def builtin(self) -> bool:
+        """A patch of the built-in library (not the region's image)."""
+        return str(self.source).startswith(str(TEMPLATE_DIR))
+
+    @property
+    def mean_colour(self) -> np.ndarray:
+        return self.rgb.reshape(-1, self.rgb.shape[-1])[:, :3].mean(0).astype(np.float64)
+
+    @property
+    def label(self) -> str:
+        """Where the template came from, without machine-specific paths."""
+        if self.builtin:
+            return f"builtin:{Path(self.source).name}"
+        if self.window is None and ("/" in str(self.source) or "\\" in str(self.source)):
+            return f"region window of {Path(self.source).name}"
+        return str(self.source)
 
 
 def builtin_templates(subset: Iterable[str] | None = None, table: dict[str, CropParams] | None = None) -> list[Template]:
@@ -309,8 +331,7 @@ def match_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, temp
         fids, F = batch_region_features(rgb, lab, pixel_size)
         both = np.concatenate([T, F])
         S = cosine_similarity(F, T, center=both.mean(0), scale=both.std(0))
-        planted = np.array([bool(crop_table is not None and t.crop in crop_table
-                                 and crop_table[t.crop].plant_spacing_m is not None and crop_table[t.crop].model)
+        planted = np.array([crop_table is not None and t.crop in crop_table and crop_table[t.crop].has_plants
                             for t in templates])
         gate = crop_table is not None and grvi_vegetated is not None and planted.any()
         if gate:
@@ -334,29 +355,13 @@ def match_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, temp
     return pd.DataFrame(rows, columns=cols).sort_values("field_id").reset_index(drop=True)
 
 
-def field_ground_colours(field_subcategories, crop_table: dict[str, CropParams], templates: list[Template]) -> dict:
-    """Ground colour per field from its matched template (sec. 5.1).
-
-    Crops whose look no plant model carries (harvested land, bare soil: ``vitality`` false)
-    show the mean colour of their matched template patch; planted crops keep the grass
-    layer's soil colour (absent from the result).  A table from :func:`classify_fields`
-    carries the ground of every field (``ground_r/g/b``), which is used as it is.  ``field_subcategories`` is the table of
-    :func:`match_fields` (columns ``field_id``, ``subcategory``, ``crop``).
-    """
-    tmpl = {t.name: t for t in templates}
-    out = {}
-    if field_subcategories is None or len(field_subcategories) == 0:
-        return out
-    if "ground_r" in field_subcategories:  # classify_fields recorded the ground of every field
-        g = field_subcategories[["ground_r", "ground_g", "ground_b"]].to_numpy(np.float64)
-        return {int(f): g[i] for i, f in enumerate(field_subcategories["field_id"]) if np.isfinite(g[i]).all()}
-    for fid, sub, crop in zip(field_subcategories["field_id"], field_subcategories["subcategory"],
-                              field_subcategories["crop"]):
-        p = crop_table.get(crop) if isinstance(crop, str) else None
-        t = tmpl.get(sub) if isinstance(sub, str) else None
-        if p is not None and not p.vitality and t is not None:
-            out[int(fid)] = t.rgb.reshape(-1, 3)[:, :3].mean(0)
-    return out
+def field_ground_colours(field_subcategories) -> dict:
+    """``{field_id: (r, g, b)}``: the ground under each field that :func:`classify_fields`
+    recorded (``ground_r/g/b``); empty for a table without those columns."""
+    if field_subcategories is None or len(field_subcategories) == 0 or "ground_r" not in field_subcategories:
+        return {}
+    g = field_subcategories[["ground_r", "ground_g", "ground_b"]].to_numpy(np.float64)
+    return {int(f): g[i] for i, f in enumerate(field_subcategories["field_id"]) if np.isfinite(g[i]).all()}
 
 
 def _inscribed_square(mask: np.ndarray, max_size: int) -> tuple[int, int, int] | None:
@@ -374,7 +379,7 @@ def _inscribed_square(mask: np.ndarray, max_size: int) -> tuple[int, int, int] |
 
 def scene_templates(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, match: pd.DataFrame,
                     templates: list[Template], *, max_size_m: float = 96.0, min_size_m: float = 12.0,
-                    replace=None, crop_table: dict[str, CropParams] | None = None,
+                    crop_table: dict[str, CropParams] | None = None,
                     min_similarity: float = 0.3) -> list[Template]:
     """Templates cut from the scene itself: the paper's "representative square region" per crop.
 
@@ -382,9 +387,8 @@ def scene_templates(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, m
     that contains it.  Where a region declares no window for a subcategory, this picks it
     automatically: after a first match against the library, the template is replaced by the
     largest square (``min_size_m`` .. ``max_size_m``) inside the field matched to it with the
-    highest similarity.  Only templates named in ``replace`` (default: the built-in library's;
-    a region's own windows are never replaced) are replaced; a template no field matched is
-    kept.  An exemplar must match with similarity >= ``min_similarity`` and, with
+    highest similarity.  Only the built-in library's templates are replaced (a region's own
+    windows never are); a template no field matched is kept.  An exemplar must match with similarity >= ``min_similarity`` and, with
     ``crop_table``, agree with the crop on the GRVI test (green for a planted crop, not green
     for one without plants), so one doubtful field cannot teach a wrong template to the rest.
     """
@@ -392,15 +396,12 @@ def scene_templates(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, m
     out = []
     lo_px, hi_px = max(4, int(round(min_size_m / pixel_size))), max(8, int(round(max_size_m / pixel_size)))
     for t in templates:
-        builtin = str(t.source).startswith(str(TEMPLATE_DIR))
-        if (replace is not None and t.name not in replace) or (replace is None and not builtin):
+        if not t.builtin:
             out.append(t)
             continue
         cand = match[(match["subcategory"] == t.name) & (match["similarity"].astype(float) >= min_similarity)]
         new = None
-        planted = None
-        if crop_table is not None and t.crop in crop_table:
-            planted = crop_table[t.crop].plant_spacing_m is not None and bool(crop_table[t.crop].model)
+        planted = crop_table[t.crop].has_plants if crop_table is not None and t.crop in crop_table else None
         for fid in cand.sort_values("similarity", ascending=False)["field_id"].head(5):
             fm = ids == int(fid)
             if planted is not None and (grvi(rgb, fm) > GRVI_VEGETATED) != planted:
@@ -440,14 +441,16 @@ def _features_in_scene(rgb: np.ndarray, pixel_size: float, templates: list[Templ
 
 
 def classify_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, templates: list[Template],
-                    crop_table: dict[str, CropParams], *, scene_pass: bool = True,
-                    soil_colour=(122.0, 100.0, 76.0), **kw) -> tuple[pd.DataFrame, list[Template]]:
+                    crop_table: dict[str, CropParams], *, scene_pass: bool = True, soil_colour=None,
+                    crop_edits: dict[int, str] | None = None, **kw) -> tuple[pd.DataFrame, list[Template]]:
     """Sec. 5.1 for one tile: match, cut scene templates, match again; ground colour per field.
 
+    ``crop_edits`` (field id -> crop, the user's) override the match (column ``edited``).
     Returns the :func:`match_fields` table with the ground colour under each field
     (``ground_r, ground_g, ground_b``: the mean colour of the matched template for crops
     without plants, else the tile's soil colour: the bare-soil template's mean colour when
-    it was cut from the scene, ``soil_colour`` otherwise), and the templates used.
+    it was cut from the scene or is a region window, ``soil_colour`` (default: the grass
+    layer's) otherwise) and ``template_source``, and the templates used.
     """
     match = match_fields(rgb, field_ids, pixel_size, templates, crop_table=crop_table, **kw)
     used = templates
@@ -456,45 +459,25 @@ def classify_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, t
         if any(a is not b for a, b in zip(used, templates)):
             match = match_fields(rgb, field_ids, pixel_size, used, crop_table=crop_table,
                                  template_features=_features_in_scene(rgb, pixel_size, used), **kw)
-    by_name = {t.name: t for t in used}
     match = match.copy()
-    set_field_ground(match, crop_table, used, tile_soil_colour(used, soil_colour))
-    match["template_source"] = [_source_label(by_name[s]) if isinstance(s, str) and s in by_name else None
-                                for s in match["subcategory"]]
-    return match, used
-
-
-def _source_label(t: Template) -> str:
-    """Where a template came from, without machine-specific paths."""
-    src = str(t.source)
-    if src.startswith(str(TEMPLATE_DIR)):
-        return f"builtin:{Path(src).name}"
-    if t.window is None and ("/" in src or "\\" in src):
-        return f"region window of {Path(src).name}"
-    return src
-
-
-def tile_soil_colour(templates: list[Template], default=(122.0, 100.0, 76.0)) -> np.ndarray:
-    """Soil colour under planted fields: the bare-soil template's mean colour when it was cut
-    from the scene (or is a region window), else ``default``."""
-    for t in templates:
-        if t.crop == "bare_soil" and not str(t.source).startswith(str(TEMPLATE_DIR)):
-            return t.rgb.reshape(-1, 3)[:, :3].mean(0).astype(np.float64)
-    return np.asarray(default, np.float64)
-
-
-def set_field_ground(match: pd.DataFrame, crop_table: dict[str, CropParams], templates: list[Template],
-                     soil) -> pd.DataFrame:
-    """Write ``ground_r/g/b`` in place: template mean colour for crops without plants, else ``soil``."""
-    by_name = {t.name: t for t in templates}
-    by_crop = {t.crop: t for t in templates}
-    ground = np.tile(np.asarray(soil, np.float64), (len(match), 1))
+    match["edited"] = False
+    for fid, crop in (crop_edits or {}).items():
+        sel = match["field_id"] == fid
+        if crop and sel.any():
+            match.loc[sel, ["subcategory", "crop", "edited"]] = [crop, crop, True]
+    by_name = {t.name: t for t in used}
+    by_crop = {t.crop: t for t in used}
+    soil = next((t.mean_colour for t in used if t.crop == "bare_soil" and not t.builtin),
+                np.asarray(GrassParams().soil_colour if soil_colour is None else soil_colour, np.float64))
+    ground = np.tile(soil, (len(match), 1))
     for i, (sub, crop) in enumerate(zip(match["subcategory"], match["crop"])):
         p = crop_table.get(crop) if isinstance(crop, str) else None
-        t = (by_name.get(sub) if isinstance(sub, str) else None) or (by_crop.get(crop) if isinstance(crop, str)
-                                                                      else None)
+        t = by_name.get(sub) if isinstance(sub, str) else None
+        t = t or (by_crop.get(crop) if isinstance(crop, str) else None)
         if p is not None and not p.vitality and t is not None:
-            ground[i] = t.rgb.reshape(-1, 3)[:, :3].mean(0)
+            ground[i] = t.mean_colour
     for j, ch in enumerate("rgb"):
         match[f"ground_{ch}"] = ground[:, j].astype(np.float32) if len(match) else pd.Series(dtype="float32")
-    return match
+    match["template_source"] = [by_name[x].label if isinstance(x, str) and x in by_name else None
+                                for x in match["subcategory"]]
+    return match, used
