@@ -98,10 +98,15 @@ class AppearanceCurve:
 
 @lru_cache(maxsize=1)
 def _plants_source_digest() -> str:
-    """The plant models' source: a change to any model invalidates the measured curves."""
-    from .. import plants
+    """The source of everything a measurement runs (plant models, plant placement, scene
+    building, renderer): a change to any of them invalidates the measured curves."""
+    from .. import plants, render, scene
+    from . import crops
 
-    return hashlib.sha1(Path(plants.__file__).read_bytes()).hexdigest()
+    h = hashlib.sha1()
+    for m in (plants, crops, scene, render):
+        h.update(Path(m.__file__).read_bytes())
+    return h.hexdigest()
 
 
 def _key(crop: CropParams, levels: int, pixel_size: float) -> str:
