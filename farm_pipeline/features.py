@@ -60,7 +60,7 @@ __all__ = [
 ]
 
 #: Bumped whenever the definition of any feature changes (tie Dagster code_version to it).
-FEATURE_VERSION = "1"
+FEATURE_VERSION = "2"
 
 _GLCM_LEVELS = 16
 _GLCM_DIST_M = (1.0, 4.0)
@@ -173,6 +173,21 @@ def _gabor_kernel(wavelength_px: float, theta: float) -> np.ndarray:
     return (re / norm).astype(np.float32), (im / (np.abs(im).sum() + 1e-9)).astype(np.float32)
 
 
+def magnitude(re: np.ndarray, im: np.ndarray) -> np.ndarray:
+    """``sqrt(re² + im²)`` element-wise, bit-exact whatever the thread count or CPU.
+
+    ``cv2.magnitude`` is not: OpenCV splits the array into stripes for its thread pool and
+    each stripe runs a SIMD body plus a scalar tail, whose roundings differ in the last bit,
+    so the result depends on how many threads there are and how the work was split that time
+    (measured: the same input gave different bytes in fresh processes). numpy's multiply, add
+    and sqrt are correctly rounded IEEE operations, element by element, with no contraction
+    into FMA, so these bytes depend on the inputs only.
+    """
+    re = np.asarray(re, np.float32)
+    im = np.asarray(im, np.float32)
+    return np.sqrt(re * re + im * im)
+
+
 def texture_maps(rgb: np.ndarray, pixel_size: float) -> TextureMaps:
     """Compute the per-pixel maps once per image (see module docstring).
 
@@ -248,14 +263,14 @@ def texture_maps(rgb: np.ndarray, pixel_size: float) -> TextureMaps:
             kr, ki = _gabor_kernel(wl_s, theta)
             re = cv2.filter2D(small, cv2.CV_32F, kr, borderType=cv2.BORDER_REFLECT)
             im = cv2.filter2D(small, cv2.CV_32F, ki, borderType=cv2.BORDER_REFLECT)
-            mag = cv2.magnitude(re, im)
+            mag = magnitude(re, im)
             if small.shape != grey.shape:
                 mag = cv2.resize(mag, (w, h), interpolation=cv2.INTER_LINEAR)
             gabor[si, oi] = mag
 
     gx = cv2.Sobel(grey, cv2.CV_32F, 1, 0, ksize=3) / 8.0
     gy = cv2.Sobel(grey, cv2.CV_32F, 0, 1, ksize=3) / 8.0
-    grad = cv2.magnitude(gx, gy) / ps  # per metre
+    grad = magnitude(gx, gy) / ps  # per metre
     return TextureMaps(colour=colour, grey_q=grey_q, lbp=lbps, gabor=gabor, grad=grad, pixel_size=ps)
 
 

@@ -47,7 +47,7 @@ __all__ = [
     "SAM_MODEL_TYPES",
 ]
 
-SEGMENT_VERSION = "1"
+SEGMENT_VERSION = "2"
 
 #: Model types of ``segment_anything.sam_model_registry`` accepted by :func:`sam_regions`.
 SAM_MODEL_TYPES = ("vit_b", "vit_l", "vit_h")
@@ -317,7 +317,7 @@ class _RegionGraph:
 
 def _merge_maps(rgb_s: np.ndarray, pixel_size: float):
     """Per-pixel additive statistics for merging: Lab+ExG colour and two texture energies."""
-    from .features import _gabor_kernel  # one Gabor definition in the code base
+    from .features import _gabor_kernel, magnitude  # one Gabor definition in the code base
 
     lab = cv2.cvtColor(rgb_s, cv2.COLOR_RGB2LAB).astype(np.float32)
     f = rgb_s.astype(np.float32) / 255.0
@@ -332,7 +332,7 @@ def _merge_maps(rgb_s: np.ndarray, pixel_size: float):
         e = np.zeros_like(grey)
         for oi in range(4):
             kr, ki = _gabor_kernel(wl, np.pi * oi / 4)
-            e += cv2.magnitude(cv2.filter2D(grey, cv2.CV_32F, kr), cv2.filter2D(grey, cv2.CV_32F, ki))
+            e += magnitude(cv2.filter2D(grey, cv2.CV_32F, kr), cv2.filter2D(grey, cv2.CV_32F, ki))
         tex.append(e / 4.0)
     return np.stack(col + tex).astype(np.float32)
 
