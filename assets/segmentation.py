@@ -18,7 +18,7 @@ from .common import preview_md, tile_metadata, tile_of, timer
 from .partitions import tiles_partitions
 
 _SEG_VERSION = f"seg{segment.SEGMENT_VERSION}"
-_CLS_VERSION = f"cls{classify.CLASSIFY_VERSION}-feat{features.FEATURE_VERSION}"
+_CLS_VERSION = f"cls{classify.CLASSIFY_VERSION}-feat{features.FEATURE_VERSION}c"  # b: magnitudes in numpy; c: exact MLP forward
 _LAYER_VERSION = f"lay{layers.LAYERS_VERSION}"
 
 _D = segment.SegmentParams()

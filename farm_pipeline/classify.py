@@ -236,15 +236,30 @@ class RegionClassifier(torch.nn.Module):
             return np.zeros((0, len(CLASSES)), np.float32)
         if X.shape[1] != self.in_dim:
             raise InputError("features", f"classifier expects {self.in_dim} features, got {X.shape[1]}")
-        # one intra-op thread: the float sums, and so the stored probabilities, are then the same
-        # bytes whatever the machine's or worker's thread count (the MLP is tiny; no speed lost)
-        n = torch.get_num_threads()
-        torch.set_num_threads(1)
-        try:
-            with torch.no_grad():
-                return torch.softmax(self(torch.from_numpy(np.asarray(X, np.float32))), dim=1).numpy()
-        finally:
-            torch.set_num_threads(n)
+        return _forward_exact(self, np.asarray(X, np.float32))
+
+
+def _forward_exact(model: RegionClassifier, X: np.ndarray) -> np.ndarray:
+    """Softmax of the MLP's logits, in float64 numpy with a fixed order of every sum.
+
+    torch's CPU matmul picks its kernel (MKL / oneDNN, AVX-512 / AVX2 / SSE) and its blocking
+    from the CPU and the thread count, so the float32 probabilities it gave differed in the last
+    bits between machines (measured with the CPU dispatch emulated as AVX2). Here every product
+    is an IEEE multiply and every dot product one numpy reduction over a contiguous axis (a
+    fixed pairwise order, whatever the SIMD width), in float64; only ``exp`` may differ by one
+    float64 ulp between CPUs, which the float32 result cannot show except at a rounding tie.
+    Eval mode: the dropout layer is the identity.
+    """
+    layers = [m for m in model.net if isinstance(m, torch.nn.Linear)]
+    x = (X.astype(np.float64) - model.mu.double().numpy()) / model.sigma.double().numpy()
+    for i, lin in enumerate(layers):
+        W = lin.weight.detach().double().numpy()
+        x = (x[:, None, :] * W[None, :, :]).sum(axis=2) + lin.bias.detach().double().numpy()
+        if i < len(layers) - 1:
+            x = np.maximum(x, 0.0)
+    x = x - x.max(axis=1, keepdims=True)
+    e = np.exp(x)
+    return (e / e.sum(axis=1, keepdims=True)).astype(np.float32)
 
 
 def save_classifier(model: RegionClassifier, path: str | Path) -> Path:

@@ -60,7 +60,7 @@ __all__ = [
 ]
 
 #: Bumped whenever the definition of any feature changes (tie Dagster code_version to it).
-FEATURE_VERSION = "2"
+FEATURE_VERSION = "1"  # what the features mean (the classifier checks it); bit-level fixes bump the asset version
 
 _GLCM_LEVELS = 16
 _GLCM_DIST_M = (1.0, 4.0)
@@ -176,12 +176,13 @@ def _gabor_kernel(wavelength_px: float, theta: float) -> np.ndarray:
 def magnitude(re: np.ndarray, im: np.ndarray) -> np.ndarray:
     """``sqrt(re² + im²)`` element-wise, bit-exact whatever the thread count or CPU.
 
-    ``cv2.magnitude`` is not: OpenCV splits the array into stripes for its thread pool and
-    each stripe runs a SIMD body plus a scalar tail, whose roundings differ in the last bit,
-    so the result depends on how many threads there are and how the work was split that time
-    (measured: the same input gave different bytes in fresh processes). numpy's multiply, add
-    and sqrt are correctly rounded IEEE operations, element by element, with no contraction
-    into FMA, so these bytes depend on the inputs only.
+    ``cv2.magnitude`` is not: its SIMD body and its scalar head round differently, and where
+    one ends and the other begins depends on the address of the output buffer modulo 32 bytes
+    (measured: the same inputs written at 8 successive float offsets gave 4 different results).
+    The address depends on what the allocator handed out before, so the same tile gave other
+    bytes in another process or with another thread count (issue 13). numpy's multiply, add
+    and sqrt are correctly rounded IEEE operations element by element, with no contraction into
+    FMA, so these bytes depend on the inputs only.
     """
     re = np.asarray(re, np.float32)
     im = np.asarray(im, np.float32)

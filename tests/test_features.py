@@ -133,3 +133,46 @@ def test_single_pixel_region_and_flat_image_are_finite():
 def test_bad_inputs(rgb, mask, ps):
     with pytest.raises(InputError):
         F.region_features(rgb, mask, ps)
+
+
+def _maps_digest(maps) -> str:
+    import hashlib
+
+    h = hashlib.sha256()
+    for a in (maps.colour, maps.grey_q, *maps.lbp, maps.gabor, maps.grad):
+        h.update(np.ascontiguousarray(a).tobytes())
+    return h.hexdigest()
+
+
+def test_texture_maps_bytes_do_not_depend_on_memory_layout_or_threads():
+    """Issue 13: cv2.magnitude's roundings depended on the address of the array it writes (its
+    SIMD body and scalar head split where the buffer is 32-byte aligned), so the same image gave
+    other bytes whenever the allocator handed out another address: region_labels changed between
+    processes. The texture maps and the proposer's merge statistics must be the same bytes
+    whatever was allocated before and however many OpenCV threads run."""
+    import cv2
+
+    from farm_pipeline import segment
+
+    rgb = np.concatenate([_stripes(160, 160, 6, 0.4, 1), _noise(160, 160, 2)], axis=1)
+    before = cv2.getNumThreads()
+    digests, merge, keep = set(), set(), []
+    try:
+        for i, n in enumerate((1, 2, 8, 2, 1, 3, 4, 2)):
+            cv2.setNumThreads(n)
+            keep.append(np.empty(i * 3 + 1, np.float32))  # shift the allocator's next addresses
+            digests.add(_maps_digest(F.texture_maps(rgb, 0.5)))
+            merge.add(segment._merge_maps(rgb, 0.5).tobytes())
+    finally:
+        cv2.setNumThreads(before)
+    assert len(digests) == 1 and len(merge) == 1
+
+
+def test_magnitude_is_the_correctly_rounded_hypotenuse():
+    rng = np.random.default_rng(3)
+    a, b = rng.normal(0, 1, (2, 257, 131)).astype(np.float32)
+    ref = np.sqrt(a.astype(np.float64) ** 2 + b.astype(np.float64) ** 2)
+    m = F.magnitude(a, b)
+    assert m.dtype == np.float32 and m.shape == a.shape
+    # float32 squares and sum, then a correctly rounded sqrt: within 2 ulp of the exact value
+    assert np.all(np.abs(m - ref) <= 2 * np.spacing(ref.astype(np.float32)))
