@@ -7,12 +7,18 @@
     python -m assets.edit_cli data_samples/naip_kansas/region.yaml road --points 322000,4301100 322400,4301150
     python -m assets.edit_cli data_samples/naip_kansas/region.yaml rebuild     # after editing the file by hand
 
+The edit is checked first, and refused (exit status 2, nothing written) when it names a crop
+that is not in the region's crop table (``crops.yaml`` plus the config's ``crops:``), a tile
+that is not one of the region's, a field id that is not in the tile's ``field_polygons`` (so
+the tile must have been materialised), a point outside the region, or a non-finite number.
 The edit is written to the region's edits file (``edits:`` in its config; created beside the
 config as ``edits.yaml`` if the config names none and ``--edits`` is not given). Then the
 edit sources (``field_crop_edits``, ``field_layout_edits``, ``tile_edits``: assets/edits.py)
 are observed, and for each touched tile only the assets downstream of the sources whose
 part of the edit changed are re-materialised (a row-spacing edit rebuilds strands, plants,
 scene, render and evaluation of one tile; trees, roads and template matching stay).
+Tiles of other regions in the Dagster instance are left alone.  Dagster's log is shown
+from warnings up; ``-v`` shows its debug log.
 """
 
 import argparse
@@ -28,6 +34,8 @@ def _parser():
     ap.add_argument("config", help="region YAML")
     ap.add_argument("--edits", help="edits file (default: the config's 'edits', else edits.yaml beside it)")
     ap.add_argument("--no-rebuild", action="store_true", help="only write the edit")
+    ap.add_argument("-v", "--verbose", action="store_true", help="show Dagster's debug log of the observation "
+                                                                  "and the rebuild (default: warnings only)")
     ap.add_argument("--scene-only", action="store_true",
                     help="rebuild up to the scene and its render; leave the evaluation group (fidelity_metrics) "
                          "stale for a later 'materialize stale'")
@@ -54,47 +62,98 @@ def _parser():
 
 
 def apply_edit(edits, args):
-    """Return a new Edits with the edit from parsed ``args`` applied (validated)."""
-    from farm_pipeline.edits import Edits, FieldEdit, RegionEdit, RoadHint
+    """Return a new Edits with the edit from parsed ``args`` applied (validated).
 
-    data = edits.model_dump(mode="python")
+    The edit is validated as part of the whole file, so an error names its key there
+    (``fields.3.row_spacing_m: ...``).
+
+    Raises
+    ------
+    pydantic.ValidationError
+        An impossible value (the caller names the edits file).
+    farm_pipeline.errors.ConfigError
+        A field edit that changes nothing, ``--points`` that are not ``x,y`` pairs.
+    """
+    from farm_pipeline.edits import Edits
+    from farm_pipeline.errors import ConfigError
+
+    data = edits.model_dump(mode="python", exclude_none=True)
     if args.what == "field":
-        fe = FieldEdit(tile=args.tile, field_id=args.field_id, at=tuple(args.at) if args.at else None,
-                       crop=args.crop, row_spacing_m=args.row_spacing_m, plant_spacing_m=args.plant_spacing_m,
-                       growth_stage=args.growth_stage, vitality_offset=args.vitality_offset)
-        same = [i for i, f in enumerate(edits.fields) if (f.tile, f.field_id, f.at) == (fe.tile, fe.field_id, fe.at)]
-        fields = list(edits.fields)
+        fe = {k: v for k, v in dict(tile=args.tile, field_id=args.field_id, at=tuple(args.at) if args.at else None,
+                                    crop=args.crop, row_spacing_m=args.row_spacing_m,
+                                    plant_spacing_m=args.plant_spacing_m, growth_stage=args.growth_stage,
+                                    vitality_offset=args.vitality_offset).items() if v is not None}
+        if not set(fe) - {"tile", "field_id", "at"}:
+            raise ConfigError("field", "a field edit must change something (--crop, --row-spacing, "
+                              "--plant-spacing, --growth-stage or --vitality-offset)")
+        same = [i for i, f in enumerate(edits.fields)
+                if (f.tile, f.field_id, f.at) == (fe.get("tile"), fe.get("field_id"), fe.get("at"))]
+        fields = data["fields"] = list(data["fields"])
         if same:  # merge into the existing entry for this field
-            merged = {**fields[same[0]].model_dump(exclude_none=True), **fe.model_dump(exclude_none=True)}
-            if fe.growth_stage is not None:
+            merged = {**fields[same[0]], **fe}
+            if "growth_stage" in fe:
                 merged.pop("vitality_offset", None)
-            if fe.vitality_offset is not None:
+            if "vitality_offset" in fe:
                 merged.pop("growth_stage", None)
-            fields[same[0]] = FieldEdit(**merged)
+            fields[same[0]] = merged
         else:
             fields.append(fe)
-        data["fields"] = fields
     elif args.what == "region":
-        cur = edits.region.model_dump(exclude_none=True)
+        cur = dict(data["region"])
         for k in ("tree_count", "cluster_weights", "tree_spacing_m", "grass_projection"):
             v = getattr(args, k)
             if v is not None:
                 cur[k] = tuple(v) if isinstance(v, list) else v
-        data["region"] = RegionEdit(**cur)
+        data["region"] = cur
     elif args.what == "road":
-        pts = tuple(tuple(float(c) for c in p.split(",")) for p in args.points)
-        data["roads"] = list(edits.roads) + [RoadHint(points=pts, width_m=args.width_m)]
+        try:
+            pts = tuple(tuple(float(c) for c in p.split(",")) for p in args.points)
+        except ValueError:
+            raise ConfigError("--points", f"expected x,y pairs such as 322000,4301100, got {args.points}") from None
+        data["roads"] = list(data["roads"]) + [{"points": pts, "width_m": args.width_m}]
     return Edits.model_validate(data)
+
+
+def _field_ids(io_manager, tiles) -> dict[str, set[int] | None]:
+    """Tile key -> the field ids of its ``field_polygons`` artifact (``None``: not materialised yet)."""
+    from dagster import AssetKey, StaticPartitionsDefinition, build_input_context
+
+    from farm_pipeline.errors import InputError
+
+    out: dict[str, set[int] | None] = {}
+    for k in sorted(tiles):
+        ctx = build_input_context(asset_key=AssetKey("field_polygons"), partition_key=k,
+                                  asset_partitions_def=StaticPartitionsDefinition([k]))
+        try:
+            df = io_manager.load_input(ctx)
+        except InputError:  # the IO manager's "artifact not found; materialise the upstream asset first"
+            out[k] = None
+            continue
+        out[k] = {int(f) for f in df["field_id"]} if df is not None and len(df) else set()
+    return out
+
+
+def _defs(cfg_path):
+    """The code location's Definitions serving only this region (artifacts: $FARM_ARTIFACT_ROOT)."""
+    from assets.definitions import build_defs
+    from resources import FarmArtifactIOManager, RegionCatalog
+
+    return build_defs(regions=RegionCatalog(region_configs=[str(cfg_path)]), io_manager=FarmArtifactIOManager())
 
 
 def main(argv=None) -> int:
     args = _parser().parse_args(argv)
     os.environ.setdefault("DAGSTER_HOME", str(REPO / "dagster_home"))
+    import logging
+
     from farm_pipeline.config import load_region
-    from farm_pipeline.edits import load_edits, save_edits, tile_edits_version
-    from farm_pipeline.errors import FarmSceneError
+    from farm_pipeline.edits import check_edits, check_field_ids, load_edits, save_edits, tile_edits_version
+    from farm_pipeline.errors import ConfigError, FarmSceneError, validation_problems
+    from farm_pipeline.raster_io import region_grid
     from pydantic import ValidationError
 
+    if not args.verbose:  # Dagster's own loggers (observe / execute_in_process) at WARNING
+        logging.getLogger("dagster").setLevel(logging.WARNING)
     cfg_path = Path(args.config).resolve()
     try:
         cfg = load_region(cfg_path)
@@ -103,16 +162,33 @@ def main(argv=None) -> int:
             print(f"note: {cfg_path.name} names no edits file; add 'edits: {edits_path.name}' to it so the "
                   "pipeline reads it", file=sys.stderr)
         old = load_edits(edits_path) if edits_path.exists() else load_edits(None)
-        new = apply_edit(old, args) if args.what != "rebuild" else old
+        try:
+            new = apply_edit(old, args) if args.what != "rebuild" else old
+        except ValidationError as exc:
+            raise ConfigError(edits_path, "invalid edit: " + validation_problems(exc)) from None
+        # refuse, before anything is written, what would be a silent no-op or wrong:
+        # unknown crops, tiles not of this region's grid, points outside it, unknown field ids
+        _, grid = region_grid(cfg)
+        check_edits(new, cfg, edits_path, grid=grid)
+        # field ids against the tiles' field_polygons: the new entry's (its tile must have been
+        # materialised), and after a hand edit ('rebuild') those of every tile that has them
+        by_id = {i for i, f in enumerate(new.fields) if f.tile is not None}
+        changed = {i for i in by_id if new.fields[i] not in old.fields}
+        if changed or (args.what == "rebuild" and by_id):
+            from resources import FarmArtifactIOManager
+
+            check = changed or by_id
+            ids = _field_ids(FarmArtifactIOManager(), {new.fields[i].tile for i in check})
+            if args.what == "rebuild":
+                ids = {k: v for k, v in ids.items() if v is not None}
+            check_field_ids(new, ids, edits_path, only=check)
     except (FarmSceneError, ValidationError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     touched = None
     if args.what != "rebuild":
         from assets.edits import SOURCE_PARTS
-        from farm_pipeline.raster_io import region_grid
 
-        _, grid = region_grid(cfg)
         touched = {}  # tile -> the edit sources whose part changed there
         for t in grid.tiles():
             srcs = [name for name, parts in SOURCE_PARTS.items()
@@ -124,7 +200,8 @@ def main(argv=None) -> int:
     if args.no_rebuild:
         return 0
     os.environ["FARM_REGIONS"] = str(cfg_path)
-    return rebuild(cfg.name, touched, scene_only=args.scene_only)
+    return rebuild(cfg.name, touched, scene_only=args.scene_only, defs=_defs(cfg_path),
+                   verbose=args.verbose)
 
 
 def _downstream(graph, sources, scene_only: bool = False) -> list:
@@ -139,25 +216,30 @@ def _downstream(graph, sources, scene_only: bool = False) -> list:
     return sorted((k for k in keys if k in set(TILE_ASSET_KEYS)), key=lambda k: k.to_user_string())
 
 
-def rebuild(region: str, touched: dict[str, list[str]] | None = None, scene_only: bool = False) -> int:
+def rebuild(region: str, touched: dict[str, list[str]] | None = None, scene_only: bool = False, *,
+            defs=None, instance=None, verbose: bool = False) -> int:
     """Observe the edit sources and re-materialise, per touched tile, what their changes reach.
 
     ``touched`` maps tile key -> the edit sources whose part changed there; by default, the
     tiles where any asset downstream of an edit source is stale (and those stale assets'
-    sources).
+    sources).  ``defs`` (default: the code location's) must serve ``region``; the instance
+    (default: ``DagsterInstance.get()``) may also hold other regions' tiles (left alone).
     """
     from dagster import DagsterInstance
 
-    from assets.definitions import RESOURCES, defs
     from assets.edits import EDIT_SOURCES, SOURCE_PARTS
     from assets.registry import TILE_JOB_NAME, register_tiles
     from dagster._core.definitions.observe import observe
     from dagster._core.definitions.data_version import StaleStatus
 
-    instance = DagsterInstance.get()
-    catalog = RESOURCES["regions"]
+    if defs is None:
+        from assets.definitions import defs
+    instance = instance or DagsterInstance.get()
+    catalog = defs.resources["regions"]
+    level = "DEBUG" if verbose else "WARNING"
     keys = register_tiles(instance, catalog, region)
-    observe(EDIT_SOURCES, instance=instance, resources={"regions": catalog})
+    observe(EDIT_SOURCES, instance=instance, resources={"regions": catalog},
+            run_config={"loggers": {"console": {"config": {"log_level": level}}}})
     graph = defs.resolve_asset_graph()
     if not _downstream(graph, SOURCE_PARTS):
         print("no asset depends on the edit sources yet; nothing to rebuild")
@@ -180,7 +262,7 @@ def rebuild(region: str, touched: dict[str, list[str]] | None = None, scene_only
         sel = _downstream(graph, srcs, scene_only)
         res = job.execute_in_process(partition_key=k, instance=instance, raise_on_error=False,
                                      asset_selection=sel,
-                                     run_config={"loggers": {"console": {"config": {"log_level": "WARNING"}}}})
+                                     run_config={"loggers": {"console": {"config": {"log_level": level}}}})
         print(f"  {k}: {'ok' if res.success else 'FAILED'} ({len(sel)} assets from {', '.join(srcs)})")
         failed += not res.success
     return 1 if failed else 0

@@ -16,25 +16,48 @@ Dagster marks stale only the touched tiles' assets downstream of the changed par
 
 from dagster import DataVersion, DataVersionsByPartition, observable_source_asset
 
-from farm_pipeline.edits import Edits, load_edits, tile_edits_version
+from farm_pipeline.edits import Edits, load_region_edits, tile_edits_version
+from farm_pipeline.errors import InputError
+from farm_pipeline.tiles import parse_tile_key
 from resources.regions import RegionCatalog
 
 from .partitions import TILES, tiles_partitions
 
 
 def region_edits(cfg) -> Edits:
-    return load_edits(cfg.edits_path)
+    """The region's edits, validated (schema, and crops against its crop table)."""
+    return load_region_edits(cfg)
 
 
 def _versions(context, regions: RegionCatalog, parts) -> DataVersionsByPartition:
+    """Data versions of the tiles of this catalog's regions.
+
+    The instance may hold partitions of regions this code location does not serve (the edit
+    CLI serves one region; ``run_sample.sh`` registers both samples) or keys that are no
+    longer tiles of their region's grid: those are skipped, their data version left as it
+    was, never an error.
+    """
     keys = context.instance.get_dynamic_partitions(TILES)
+    known = regions.regions()
     cache: dict[str, Edits] = {}
     versions = {}
+    skipped: dict[str, int] = {}
     for key in keys:
-        cfg, tile = regions.tile(key)
+        try:
+            name = parse_tile_key(key)[0]
+            if name not in known:
+                raise InputError(key, "region not in this catalog")
+            cfg, tile = regions.tile(key)
+        except InputError:
+            region = key.split("__")[0]
+            skipped[region] = skipped.get(region, 0) + 1
+            continue
         if cfg.name not in cache:
             cache[cfg.name] = region_edits(cfg)
         versions[key] = DataVersion(tile_edits_version(cache[cfg.name], tile, parts))
+    if skipped:
+        context.log.info(f"not observed (region not served here, or not a tile of its grid): "
+                         f"{', '.join(f'{r}: {n}' for r, n in sorted(skipped.items()))} partition(s)")
     return DataVersionsByPartition(versions)
 
 

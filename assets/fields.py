@@ -32,7 +32,7 @@ from shapely import box as shp_box
 from shapely.geometry import LineString
 
 from farm_pipeline import preview
-from farm_pipeline.edits import edits_for_tile, load_edits
+from farm_pipeline.edits import edits_for_tile
 from farm_pipeline.errors import ConfigError
 from farm_pipeline.fields import pipeline as plm
 from farm_pipeline.fields.crops import plants_to_geodataframe
@@ -43,7 +43,7 @@ from farm_pipeline.seeding import rng
 from resources.regions import RegionCatalog
 
 from .common import preview_md, tile_metadata, tile_of, timer
-from .edits import field_crop_edits, field_layout_edits
+from .edits import field_crop_edits, field_layout_edits, region_edits
 from .partitions import tiles_partitions
 
 _V = f"fields{plm.FIELD_PLM_VERSION}"
@@ -83,7 +83,7 @@ def _params(cfg, config: FieldLayoutConfig | None) -> plm.FieldPLMParams:
 
 
 def _field_edits(cfg, tile, layer_masks: GeoRaster) -> dict[int, dict]:
-    ed = edits_for_tile(load_edits(cfg.edits_path), tile)
+    ed = edits_for_tile(region_edits(cfg), tile)
     return plm.resolve_field_edits(ed, layer_masks.band("field_id"), layer_masks.transform)
 
 

@@ -41,15 +41,18 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from .config import read_yaml
-from .errors import ConfigError, validation_problems
+from .errors import ConfigError, format_problems, validation_problems
 from .tiles import KEY_RE, Tile
 
-__all__ = ["FieldEdit", "RegionEdit", "RoadHint", "Edits", "load_edits", "edits_for_tile",
-           "tile_edits_version", "save_edits", "EMPTY_EDITS", "EDIT_PARTS"]
+__all__ = ["FieldEdit", "RegionEdit", "RoadHint", "Edits", "load_edits", "load_region_edits", "check_edits",
+           "check_field_ids", "edits_for_tile", "tile_edits_version", "save_edits", "EMPTY_EDITS", "EDIT_PARTS"]
 
 
 class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    # allow_inf_nan=False: NaN / inf anywhere (``at``, road points, spacings, offsets, weights)
+    # is refused at validation, with the key named, instead of passing every ``<`` / ``>`` test
+    # and touching nothing (or failing deep inside a later stage).
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
 
 
 class FieldEdit(_Strict):
@@ -67,7 +70,7 @@ class FieldEdit(_Strict):
     @field_validator("tile")
     @classmethod
     def _tile_key(cls, v):
-        if v is not None and not KEY_RE.match(v):
+        if v is not None and not KEY_RE.fullmatch(v):  # fullmatch: no trailing newline
             raise ValueError("not a tile key '<region>__c<col>_r<row>'")
         return v
 
@@ -154,6 +157,100 @@ def load_edits(path: str | Path | None) -> Edits:
         return Edits.model_validate(data)
     except ValidationError as exc:
         raise ConfigError(p, "invalid edits: " + validation_problems(exc)) from None
+
+
+def _known_crops(cfg, crop_table=None) -> dict:
+    if crop_table is None:
+        from .fields.templates import load_crop_table
+
+        crop_table = load_crop_table(overrides=getattr(cfg, "crops", None) or None)
+    return crop_table
+
+
+def _region_extent(grid) -> tuple[float, float, float, float]:
+    t = grid.transform
+    return (t.c, t.f + grid.height * t.e, t.c + grid.width * t.a, t.f)
+
+
+def check_edits(edits: Edits, cfg, path: str | Path | None = None, *, grid=None, crop_table=None) -> Edits:
+    """Check ``edits`` against the region ``cfg`` they belong to; returns ``edits``.
+
+    * every ``crop`` must be a crop of the region's crop table (the built-in ``crops.yaml``
+      plus the config's ``crops:``): a crop without parameters gives a field no plants;
+    * with ``grid`` (:func:`farm_pipeline.raster_io.region_grid`): every ``tile`` must be a
+      tile of this region's grid, and every ``at`` point must lie inside the region's extent
+      (else the entry touches no tile and is a silent no-op).
+
+    Raises
+    ------
+    ConfigError
+        Naming ``path`` (default: the config's edits file) and every bad key
+        (``fields.<i>.<key>: problem; ...``).
+    """
+    src = path if path is not None else (cfg.edits_path or "edits")
+    table = _known_crops(cfg, crop_table)
+    problems: list[tuple[str, str]] = []
+    keys = set(grid.keys()) if grid is not None else None
+    ext = _region_extent(grid) if grid is not None else None
+    for i, f in enumerate(edits.fields):
+        if f.crop is not None and f.crop not in table:
+            problems.append((f"fields.{i}.crop", f"unknown crop {f.crop!r}; known crops (crops.yaml and the "
+                             f"region's 'crops:'): {', '.join(sorted(table))}"))
+        if f.tile is not None and keys is not None and f.tile not in keys:
+            region = KEY_RE.fullmatch(f.tile)["region"]
+            if region != cfg.name:
+                problems.append((f"fields.{i}.tile", f"{f.tile!r} is a tile of region {region!r}, not of "
+                                 f"{cfg.name!r}"))
+            else:
+                problems.append((f"fields.{i}.tile", f"{f.tile!r} lies outside the region grid "
+                                 f"({grid.n_cols} x {grid.n_rows} tiles, {_keys_range(grid)})"))
+        if f.at is not None and ext is not None and not _in_bounds(f.at[0], f.at[1], ext):
+            problems.append((f"fields.{i}.at", f"point ({f.at[0]:g}, {f.at[1]:g}) lies outside the region's "
+                             f"extent x {ext[0]:g}..{ext[2]:g}, y {ext[1]:g}..{ext[3]:g}"))
+    if problems:
+        raise ConfigError(src, "invalid edits: " + format_problems(problems))
+    return edits
+
+
+def _keys_range(grid) -> str:
+    ks = grid.keys()
+    return ks[0] if len(ks) == 1 else f"{ks[0]} .. {ks[-1]}"
+
+
+def check_field_ids(edits: Edits, field_ids: dict[str, set[int] | None], path: str | Path,
+                    only: set[int] | None = None) -> None:
+    """Check that every edit by ``tile`` + ``field_id`` names a field of that tile.
+
+    ``field_ids`` maps tile key -> the ids of its ``field_polygons`` artifact, or ``None``
+    when the tile has none yet (not materialised); ``only``: check those entry indexes.
+
+    Raises
+    ------
+    ConfigError
+        Naming ``path`` and the entry: an unknown id, or a tile without field polygons yet.
+    """
+    problems: list[tuple[str, str]] = []
+    for i, f in enumerate(edits.fields):
+        if f.tile is None or (only is not None and i not in only) or f.tile not in field_ids:
+            continue
+        ids = field_ids[f.tile]
+        if ids is None:
+            problems.append((f"fields.{i}.field_id", f"tile {f.tile} has no field polygons yet, so field "
+                             f"{f.field_id} cannot be checked; materialise the tile first (python -m "
+                             f"assets.run_region <region.yaml> --tiles {f.tile}), then edit it"))
+        elif f.field_id not in ids:
+            shown = sorted(ids)
+            listed = ", ".join(map(str, shown[:40])) + (f", ... ({len(shown)} fields)" if len(shown) > 40 else "")
+            problems.append((f"fields.{i}.field_id", f"tile {f.tile} has no field {f.field_id}; its fields "
+                             f"(field_polygons): {listed or 'none'}"))
+    if problems:
+        raise ConfigError(path, "invalid edits: " + format_problems(problems))
+
+
+def load_region_edits(cfg, crop_table=None) -> Edits:
+    """:func:`load_edits` of a region's edits file, checked against its crop table
+    (:func:`check_edits` without the grid): what the pipeline reads."""
+    return check_edits(load_edits(cfg.edits_path), cfg, crop_table=crop_table)
 
 
 def save_edits(edits: Edits, path: str | Path) -> None:

@@ -6,7 +6,7 @@ so a user reading the Dagster run log knows what to fix without a stack trace.
 
 from __future__ import annotations
 
-__all__ = ["FarmSceneError", "InputError", "ConfigError", "validation_problems"]
+__all__ = ["FarmSceneError", "InputError", "ConfigError", "validation_problems", "format_problems"]
 
 
 class FarmSceneError(Exception):
@@ -36,8 +36,11 @@ class ConfigError(InputError):
 
 def validation_problems(exc) -> str:
     """One line naming each bad key of a pydantic ``ValidationError`` ("key.sub: problem; ...")."""
-    out = []
-    for e in exc.errors():
-        loc = ".".join(str(x) for x in e["loc"]) or "(config)"
-        out.append(f"{loc}: {'unknown key' if e['type'] == 'extra_forbidden' else e['msg']}")
-    return "; ".join(out)
+    return format_problems((".".join(str(x) for x in e["loc"]) or "(config)",
+                            "unknown key" if e["type"] == "extra_forbidden" else e["msg"]) for e in exc.errors())
+
+
+def format_problems(problems) -> str:
+    """``[(key, problem), ...]`` as one line "key: problem; key: problem" (the format of
+    :func:`validation_problems`, for checks made outside pydantic)."""
+    return "; ".join(f"{k}: {m}" for k, m in problems)

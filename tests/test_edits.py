@@ -140,8 +140,21 @@ def test_edit_one_field_marks_only_that_tile_stale(region, tmp_path):
     assert set(status().values()) == {StaleStatus.FRESH}
 
 
-def test_edit_cli_writes_file_and_reports_touched_tiles(region, tmp_path, capsys):
+def _field_polygons(tmp_path, key, ids, monkeypatch):
+    """A tile's field_polygons artifact (what the edit CLI checks field ids against)."""
+    import geopandas as gpd
+    from shapely.geometry import box
+
+    monkeypatch.setenv("FARM_ARTIFACT_ROOT", str(tmp_path / "art"))
+    (tmp_path / "art" / "field_polygons").mkdir(parents=True, exist_ok=True)
+    gpd.GeoDataFrame({"field_id": list(ids), "area_m2": [1.0] * len(ids)}, geometry=[box(0, 0, 1, 1)] * len(ids),
+                     crs="EPSG:32615").to_parquet(tmp_path / "art" / "field_polygons" / f"{key}.parquet")
+
+
+def test_edit_cli_writes_file_and_reports_touched_tiles(region, tmp_path, capsys, monkeypatch):
     from assets.edit_cli import main
+
+    _field_polygons(tmp_path, "alpha__c000_r001", [1, 2], monkeypatch)
 
     rc = main([str(region), "--no-rebuild", "field", "--tile", "alpha__c000_r001", "--field-id", "2",
                "--crop", "soybean", "--row-spacing", "0.5"])
@@ -156,3 +169,248 @@ def test_edit_cli_writes_file_and_reports_touched_tiles(region, tmp_path, capsys
     assert len(e.fields) == 1 and e.fields[0].growth_stage == 2 and e.fields[0].crop == "soybean"
     assert main([str(region), "--no-rebuild", "field", "--tile", "alpha__c000_r001", "--field-id", "2"]) == 2
     assert "must change something" in capsys.readouterr().err
+
+
+# ---------------------------------------------------------------- issue 13: the edit flow's defects
+
+def _other_region(tmp_path):
+    """A second region (not served by the catalog under test) whose tiles the instance holds."""
+    d = tmp_path / "other"
+    d.mkdir()
+    write_tif(d / "image.tif", np.full((3, 60, 60), 120, np.uint8))
+    return write_region(d, name="other", tile_size_m=30, halo_m=2)
+
+
+def test_observation_skips_partitions_of_regions_not_served(region, tmp_path):
+    """An instance that also holds another region's tiles (as after run_sample.sh registers both
+    samples) and a stale key outside the grid: observing the edit sources of one region must
+    not fail on them, and versions only that region's tiles."""
+    cat = RegionCatalog(region_configs=[str(region)])
+    keys = cat.tile_keys()
+    other = RegionCatalog(region_configs=[str(_other_region(tmp_path))]).tile_keys()
+    inst = DagsterInstance.ephemeral()
+    inst.add_dynamic_partitions(TILES, [*keys, *other, "alpha__c009_r009"])
+    (tmp_path / "edits.yaml").write_text(yaml.safe_dump(
+        {"fields": [{"tile": "alpha__c001_r000", "field_id": 3, "row_spacing_m": 0.9}]}))
+    res = observe(EDIT_SOURCES, instance=inst, resources={"regions": cat})
+    assert res.success
+    seen = {e.partition for e in inst.fetch_observations(AssetKey("field_layout_edits"), limit=100).records
+            for e in [e.asset_observation]}
+    assert seen == set(keys)
+
+
+def _edits_bytes(tmp_path):
+    return (tmp_path / "edits.yaml").read_bytes()
+
+
+@pytest.mark.parametrize("argv, key, msg", [
+    (["--tile", "alpha__c000_r001", "--field-id", "2", "--crop", "pineapple"], "fields.0.crop",
+     "unknown crop 'pineapple'; known crops"),
+    (["--at", "500020", "4599980", "--crop", "cron"], "fields.0.crop", "unknown crop 'cron'"),
+    (["--tile", "alpha__c009_r009", "--field-id", "1", "--crop", "corn"], "fields.0.tile",
+     "outside the region grid (2 x 2 tiles"),
+    (["--tile", "other__c000_r000", "--field-id", "1", "--crop", "corn"], "fields.0.tile",
+     "tile of region 'other', not of 'alpha'"),
+    (["--at", "0", "0", "--vitality-offset", "-0.2"], "fields.0.at", "outside the region's extent"),
+    (["--at", "nan", "4599980", "--vitality-offset", "-0.2"], "fields.0.at.0", "finite number"),
+    (["--tile", "alpha__c000_r001", "--field-id", "2", "--row-spacing", "inf"], "fields.0.row_spacing_m",
+     "finite number"),
+    (["--tile", "alpha__c000_r001", "--field-id", "2", "--row-spacing", "-0.5"], "fields.0.row_spacing_m",
+     "greater than 0"),
+])
+def test_edit_cli_refuses_bad_edits_before_writing(region, tmp_path, capsys, monkeypatch, argv, key, msg):
+    from assets.edit_cli import main
+
+    _field_polygons(tmp_path, "alpha__c000_r001", [1, 2], monkeypatch)
+
+    before = _edits_bytes(tmp_path)
+    assert main([str(region), "--no-rebuild", "field", *argv]) == 2
+    err = capsys.readouterr().err
+    assert str(tmp_path / "edits.yaml") in err and key in err and msg in err, err
+    assert "Traceback" not in err and len(err.splitlines()) == 1
+    assert _edits_bytes(tmp_path) == before  # nothing written
+
+
+def test_edit_cli_lists_known_crops_and_accepts_region_crops(region, tmp_path, capsys):
+    from assets.edit_cli import main
+
+    assert main([str(region), "--no-rebuild", "field", "--at", "500020", "4599980", "--crop", "cotton"]) == 2
+    err = capsys.readouterr().err
+    for c in ("bare_soil", "corn", "harvested", "soybean", "sugarcane", "wheat"):
+        assert c in err
+    # a crop declared in the region config (crops:) is known
+    cfg = yaml.safe_load(region.read_text())
+    cfg["crops"] = {"cotton": {"row_spacing_m": 0.96, "plant_spacing_m": 0.1, "model": "cotton_v1"}}
+    region.write_text(yaml.safe_dump(cfg))
+    assert main([str(region), "--no-rebuild", "field", "--at", "500020", "4599980", "--crop", "cotton"]) == 0
+    assert load_edits(tmp_path / "edits.yaml").fields[0].crop == "cotton"
+
+
+def test_edit_cli_by_field_id_needs_the_tiles_field_polygons(region, tmp_path, capsys, monkeypatch):
+    from assets.edit_cli import main
+
+    monkeypatch.setenv("FARM_ARTIFACT_ROOT", str(tmp_path / "art"))
+    before = _edits_bytes(tmp_path)
+    assert main([str(region), "--no-rebuild", "field", "--tile", "alpha__c000_r001", "--field-id", "2",
+                 "--crop", "corn"]) == 2
+    err = capsys.readouterr().err
+    assert "fields.0.field_id" in err and "no field polygons yet" in err and "materialise the tile first" in err
+    assert _edits_bytes(tmp_path) == before
+
+
+def test_edit_cli_field_id_checked_against_field_polygons(region, tmp_path, capsys, monkeypatch):
+    """With the tile's field_polygons artifact present, an id that is not one of its fields is refused."""
+    from assets.edit_cli import main
+
+    _field_polygons(tmp_path, "alpha__c000_r001", [2, 5], monkeypatch)
+    before = _edits_bytes(tmp_path)
+    assert main([str(region), "--no-rebuild", "field", "--tile", "alpha__c000_r001", "--field-id", "9999",
+                 "--crop", "corn"]) == 2
+    err = capsys.readouterr().err
+    assert "fields.0.field_id" in err and "has no field 9999" in err and "2, 5" in err
+    assert _edits_bytes(tmp_path) == before
+    assert main([str(region), "--no-rebuild", "field", "--tile", "alpha__c000_r001", "--field-id", "5",
+                 "--crop", "corn"]) == 0
+    assert load_edits(tmp_path / "edits.yaml").fields[0].field_id == 5
+
+
+@pytest.mark.parametrize("doc, key", [
+    ({"region": {"cluster_weights": [float("nan"), 1.0]}}, "region.cluster_weights.0"),
+    ({"region": {"tree_spacing_m": float("inf")}}, "region.tree_spacing_m"),
+    ({"fields": [{"at": [float("nan"), 4599980.0], "growth_stage": 2}]}, "fields.0.at.0"),
+    ({"fields": [{"at": [500020.0, float("-inf")], "growth_stage": 2}]}, "fields.0.at.1"),
+    ({"fields": [{"tile": "alpha__c000_r000", "field_id": 2, "plant_spacing_m": float("nan")}]},
+     "fields.0.plant_spacing_m"),
+    ({"fields": [{"tile": "alpha__c000_r000", "field_id": 2, "vitality_offset": float("nan")}]},
+     "fields.0.vitality_offset"),
+    ({"roads": [{"points": [[500010, 4599990], [float("nan"), 4599960]]}]}, "roads.0.points.1.0"),
+    ({"roads": [{"points": [[500010, 4599990], [500040, 4599960]], "width_m": float("nan")}]}, "roads.0.width_m"),
+])
+def test_non_finite_numbers_refused_with_file_and_key(tmp_path, doc, key):
+    p = tmp_path / "edits.yaml"
+    p.write_text(yaml.safe_dump(doc))
+    with pytest.raises(ConfigError) as ei:
+        load_edits(p)
+    assert str(p) in str(ei.value) and key in str(ei.value) and "finite number" in str(ei.value)
+
+
+def test_tile_key_with_trailing_newline_refused(tmp_path):
+    p = tmp_path / "edits.yaml"
+    p.write_text(yaml.safe_dump({"fields": [{"tile": "alpha__c000_r000\n", "field_id": 2, "crop": "corn"}]}))
+    with pytest.raises(ConfigError, match="fields.0.tile: .*not a tile key"):
+        load_edits(p)
+
+
+def test_pipeline_refuses_hand_edited_unknown_crop_naming_the_file(region, tmp_path):
+    """What the assets read (assets.edits.region_edits) is checked against the crop table, so a
+    hand-written ``crop: pineapple`` is a ConfigError naming the file, not a field without plants;
+    a NaN is a ConfigError naming the file at load, not a trace in tree_points."""
+    from assets.edits import region_edits
+
+    cfg = load_region(region)
+    (tmp_path / "edits.yaml").write_text(yaml.safe_dump(
+        {"fields": [{"tile": "alpha__c000_r000", "field_id": 3, "crop": "pineapple"}]}))
+    with pytest.raises(ConfigError, match=r"edits\.yaml: invalid edits: fields\.0\.crop: unknown crop 'pineapple'"):
+        region_edits(cfg)
+    (tmp_path / "edits.yaml").write_text("region: {cluster_weights: [.nan, 1.0]}\n")
+    with pytest.raises(ConfigError, match=r"edits\.yaml: invalid edits: region\.cluster_weights\.0"):
+        region_edits(cfg)
+    # observing the edit sources stops with that one-line error too
+    cat = RegionCatalog(region_configs=[str(region)])
+    inst = DagsterInstance.ephemeral()
+    inst.add_dynamic_partitions(TILES, cat.tile_keys())
+    with pytest.raises(ConfigError, match=r"edits\.yaml: invalid edits"):
+        observe(EDIT_SOURCES, instance=inst, resources={"regions": cat})
+
+
+def test_edit_cli_observation_is_quiet_unless_verbose(region, tmp_path, capfd, monkeypatch):
+    from assets.edit_cli import main
+
+    monkeypatch.setenv("DAGSTER_HOME", str(tmp_path / "dagster_home"))
+    monkeypatch.setenv("FARM_ARTIFACT_ROOT", str(tmp_path / "art"))
+    (tmp_path / "dagster_home").mkdir()
+    assert main([str(region), "rebuild"]) == 0
+    out, err = capfd.readouterr()
+    assert "nothing to rebuild" in out
+    assert " - DEBUG - " not in err and " - INFO - " not in err, err
+    assert main([str(region), "-v", "rebuild"]) == 0
+    assert " - DEBUG - " in capfd.readouterr().err
+
+
+@pytest.fixture(scope="module")
+def built_tile(tmp_path_factory):
+    """A one-tile synthetic region materialised in a persistent DAGSTER_HOME that also holds the
+    tiles of another region (as after run_sample.sh registered both bundled samples)."""
+    import os
+
+    from assets.definitions import TILE_JOB_NAME, build_defs
+    from assets.registry import register_tiles
+    from farm_pipeline.synth import write_synthetic_region
+
+    d = tmp_path_factory.mktemp("built")
+    write_synthetic_region(d, name="tiny", seed=11, size_m=128, pixel_size=1.0, tile_size_m=128, halo_m=12)
+    cfg_path = d / "region.yaml"
+    cfg = yaml.safe_load(cfg_path.read_text())
+    cfg["edits"] = "edits.yaml"
+    cfg_path.write_text(yaml.safe_dump(cfg))
+    (d / "edits.yaml").write_text("version: 1\n")
+    other = _other_region(d)
+    home, root = d / "dagster_home", d / "art"
+    home.mkdir()
+    old = os.environ.get("DAGSTER_HOME")
+    os.environ["DAGSTER_HOME"] = str(home)
+    try:
+        with DagsterInstance.get() as inst:
+            both = RegionCatalog(region_configs=[str(cfg_path), str(other)])
+            register_tiles(inst, both, "tiny")
+            register_tiles(inst, both, "other")
+            defs = build_defs(regions=RegionCatalog(region_configs=[str(cfg_path)]),
+                              io_manager=FarmArtifactIOManager(root=str(root)))
+            res = defs.resolve_job_def(TILE_JOB_NAME).execute_in_process(
+                partition_key="tiny__c000_r000", instance=inst, raise_on_error=False,
+                run_config={"loggers": {"console": {"config": {"log_level": "ERROR"}}}})
+            assert res.success
+    finally:
+        if old is None:
+            os.environ.pop("DAGSTER_HOME", None)
+        else:
+            os.environ["DAGSTER_HOME"] = old
+    return {"cfg": cfg_path, "home": home, "root": root, "key": "tiny__c000_r000"}
+
+
+def test_readme_edit_flow_with_another_regions_tiles_rebuilds_the_tile(built_tile, capfd, monkeypatch):
+    """The README's edit command, on an instance that also holds another region's tiles: rc 0,
+    the edited tile's layout assets re-materialised (and only those), quietly."""
+    import geopandas as gpd
+
+    from assets.edit_cli import main
+
+    monkeypatch.setenv("DAGSTER_HOME", str(built_tile["home"]))
+    monkeypatch.setenv("FARM_ARTIFACT_ROOT", str(built_tile["root"]))
+    key, root, cfg = built_tile["key"], built_tile["root"], str(built_tile["cfg"])
+    plants = gpd.read_parquet(root / "crop_instances" / f"{key}.parquet")
+    fid = int(plants["field_id"].value_counts().idxmax())
+    ids = sorted(int(f) for f in gpd.read_parquet(root / "field_polygons" / f"{key}.parquet")["field_id"])
+
+    def last_run(asset):
+        with DagsterInstance.get() as inst:
+            return inst.get_latest_materialization_event(AssetKey(asset)).run_id
+
+    before = {a: last_run(a) for a in ("crop_instances", "strands", "field_subcategories", "tree_points")}
+    # the field id is checked against the tile's field_polygons, the crop against the crop table
+    assert main([cfg, "field", "--tile", key, "--field-id", "9999", "--crop", "corn"]) == 2
+    assert f"has no field 9999; its fields (field_polygons): {', '.join(map(str, ids))}" in capfd.readouterr().err
+    assert main([cfg, "field", "--tile", key, "--field-id", str(fid), "--crop", "pineapple"]) == 2
+    assert "unknown crop 'pineapple'" in capfd.readouterr().err
+    assert load_edits(built_tile["cfg"].parent / "edits.yaml").fields == ()
+
+    assert main([cfg, "field", "--tile", key, "--field-id", str(fid), "--row-spacing", "0.9"]) == 0
+    out, err = capfd.readouterr()
+    assert f"  {key}: ok" in out, out + err
+    assert " - DEBUG - " not in err and "Traceback" not in err, err
+    after = {a: last_run(a) for a in before}
+    assert after["crop_instances"] != before["crop_instances"] and after["strands"] != before["strands"]
+    assert after["field_subcategories"] == before["field_subcategories"]  # a layout edit: no re-matching
+    assert after["tree_points"] == before["tree_points"]
+    edited = gpd.read_parquet(root / "crop_instances" / f"{key}.parquet")
+    assert (edited["field_id"] == fid).sum() != (plants["field_id"] == fid).sum()
