@@ -144,16 +144,12 @@ def _defs(cfg_path):
 def main(argv=None) -> int:
     args = _parser().parse_args(argv)
     os.environ.setdefault("DAGSTER_HOME", str(REPO / "dagster_home"))
-    import logging
-
     from farm_pipeline.config import load_region
     from farm_pipeline.edits import check_edits, check_field_ids, load_edits, save_edits, tile_edits_version
     from farm_pipeline.errors import ConfigError, FarmSceneError, validation_problems
     from farm_pipeline.raster_io import region_grid
     from pydantic import ValidationError
 
-    if not args.verbose:  # Dagster's own loggers (observe / execute_in_process) at WARNING
-        logging.getLogger("dagster").setLevel(logging.WARNING)
     cfg_path = Path(args.config).resolve()
     try:
         cfg = load_region(cfg_path)

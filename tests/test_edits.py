@@ -414,3 +414,23 @@ def test_readme_edit_flow_with_another_regions_tiles_rebuilds_the_tile(built_til
     assert after["tree_points"] == before["tree_points"]
     edited = gpd.read_parquet(root / "crop_instances" / f"{key}.parquet")
     assert (edited["field_id"] == fid).sum() != (plants["field_id"] == fid).sum()
+
+
+def test_edit_cli_rebuild_refuses_a_bad_hand_edit(region, tmp_path, capsys, monkeypatch):
+    """After a hand edit, 'rebuild' checks the whole file (crops, tiles, points; field ids of the
+    tiles that have field polygons) before observing anything."""
+    from assets.edit_cli import main
+
+    _field_polygons(tmp_path, "alpha__c000_r001", [1, 2], monkeypatch)
+    monkeypatch.setenv("DAGSTER_HOME", str(tmp_path / "dagster_home"))
+    (tmp_path / "dagster_home").mkdir()
+    for entry, msg in [({"tile": "alpha__c000_r001", "field_id": 7, "crop": "corn"}, "fields.1.field_id: tile "
+                        "alpha__c000_r001 has no field 7"),
+                       ({"tile": "alpha__c000_r000", "field_id": 7, "crop": "pineapple"}, "fields.1.crop"),
+                       ({"tile": "alpha__c005_r000", "field_id": 7, "crop": "corn"}, "fields.1.tile")]:
+        # entry 0: a tile not materialised yet: its field id cannot be checked, and is not refused here
+        (tmp_path / "edits.yaml").write_text(yaml.safe_dump(
+            {"fields": [{"tile": "alpha__c001_r001", "field_id": 4, "row_spacing_m": 0.9}, entry]}))
+        assert main([str(region), "rebuild"]) == 2
+        err = capsys.readouterr().err
+        assert msg in err and "edits.yaml" in err, err
