@@ -1,9 +1,11 @@
 """Registering tiles as dynamic partitions: a job and a sensor that read the region configs."""
 
 
+import contextlib
 import hashlib
 import json
 import os
+import time
 
 from dagster import (
     DefaultSensorStatus,
@@ -20,18 +22,96 @@ from resources.regions import RegionCatalog
 
 from .partitions import TILES, tiles_partitions
 
-__all__ = ["register_tiles", "register_tiles_job", "region_tiles_sensor", "region_fingerprints", "TILE_JOB_NAME"]
+__all__ = ["register_tiles", "register_keys", "open_instance", "instance_lock", "register_tiles_job",
+           "region_tiles_sensor", "region_fingerprints", "TILE_JOB_NAME", "REGISTER_CHUNK"]
 
 TILE_JOB_NAME = "farm_tile_job"
 
+#: keys added per ``add_dynamic_partitions`` call: Dagster's sqlite storage binds every key
+#: of a call as one SQL variable (``WHERE partition IN (?, ...)``), and sqlite allows 250,000
+REGISTER_CHUNK = 1000
+
+
+@contextlib.contextmanager
+def instance_lock(dagster_home: str | os.PathLike | None = None):
+    """An exclusive ``flock`` on ``$DAGSTER_HOME/.farm-instance.lock`` (no-op without a DAGSTER_HOME).
+
+    Serialises the first use of a brand-new instance: Dagster creates the sqlite schemas on
+    first open and two processes doing that at once fail (``table ... already exists``).
+    """
+    home = dagster_home or os.environ.get("DAGSTER_HOME")
+    if not home:
+        yield
+        return
+    import fcntl
+
+    os.makedirs(home, exist_ok=True)
+    with open(os.path.join(home, ".farm-instance.lock"), "a+") as fh:
+        fcntl.flock(fh, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(fh, fcntl.LOCK_UN)
+
+
+def open_instance():
+    """``DagsterInstance.get()`` with its storages created under :func:`instance_lock`.
+
+    Every storage (runs, event log, schedules) is touched once inside the lock, so the
+    schema of a brand-new ``DAGSTER_HOME`` is created by one process while the others wait.
+    """
+    from dagster import DagsterInstance
+
+    with instance_lock():
+        instance = DagsterInstance.get()
+        instance.get_runs(limit=1)
+        instance.get_dynamic_partitions(TILES)
+        instance.all_instigator_state()
+    return instance
+
+
+def _is_duplicate_error(exc: BaseException) -> bool:
+    msg = str(exc).lower()
+    return (type(exc).__name__ == "IntegrityError" or "unique constraint" in msg or "already exists" in msg
+            or "duplicate key" in msg)
+
+
+def register_keys(instance, keys: list[str], chunk: int = REGISTER_CHUNK, attempts: int = 5) -> int:
+    """Add the keys that are not partitions of ``tiles`` yet, ``chunk`` at a time; return how many were added.
+
+    Idempotent under concurrency: when another process adds some of the same keys between
+    our read and our insert, the insert fails on the unique constraint; the keys still
+    missing are read again and retried.
+    """
+    existing = set(instance.get_dynamic_partitions(TILES))
+    todo = list(dict.fromkeys(k for k in keys if k not in existing))
+    added = 0
+    for i in range(0, len(todo), chunk):
+        part = todo[i:i + chunk]
+        for attempt in range(attempts):
+            try:
+                instance.add_dynamic_partitions(TILES, part)
+                added += len(part)
+                break
+            except Exception as exc:  # sqlalchemy IntegrityError / psycopg2 UniqueViolation
+                if not _is_duplicate_error(exc) or attempt == attempts - 1:
+                    raise
+                time.sleep(0.05 * (attempt + 1))
+                have = set(instance.get_dynamic_partitions(TILES))
+                part = [k for k in part if k not in have]
+                if not part:
+                    break
+    return added
+
 
 def register_tiles(instance, catalog: RegionCatalog, region: str | None = None) -> list[str]:
-    """Add every tile key of the catalog's regions (or one region) as a partition; return the keys."""
+    """Add every tile key of the catalog's regions (or one region) as a partition; return the keys.
+
+    Only keys that are not partitions yet are added, in chunks, and two processes doing
+    this at once both succeed (see :func:`register_keys`).
+    """
     keys = catalog.tile_keys(region)
-    existing = set(instance.get_dynamic_partitions(TILES))
-    new = [k for k in keys if k not in existing]
-    if new:
-        instance.add_dynamic_partitions(TILES, new)
+    register_keys(instance, keys)
     return keys
 
 
@@ -83,7 +163,8 @@ def region_tiles_sensor(context: SensorEvaluationContext, regions: RegionCatalog
     runs = [RunRequest(run_key=f"{k}:{now[k.split('__')[0]]}", partition_key=k) for k in keys]
     return SensorResult(
         run_requests=runs,
-        dynamic_partitions_requests=[tiles_partitions.build_add_request(new)] if new else [],
+        dynamic_partitions_requests=[tiles_partitions.build_add_request(new[i:i + REGISTER_CHUNK])
+                                     for i in range(0, len(new), REGISTER_CHUNK)],
         cursor=json.dumps(now, sort_keys=True),
     )
 

@@ -29,6 +29,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from .errors import ConfigError, validation_problems
+from .tiles import MIN_TILE_PX
 
 __all__ = ["RegionConfig", "TemplateWindow", "load_region", "region_from_dict", "read_yaml", "NAME_RE"]
 
@@ -63,8 +64,10 @@ class RegionConfig(BaseModel):
     origin: tuple[float, float] | None = None
     crs: str | None = None
     elevation: str | None = None
-    tile_size_m: float = Field(default=512.0, gt=0)
-    halo_m: float = Field(default=32.0, ge=0)
+    tile_size_m: float = Field(default=512.0, gt=0, allow_inf_nan=False)
+    halo_m: float = Field(default=32.0, ge=0, allow_inf_nan=False)
+    #: most tiles this region may have (default: $FARM_MAX_TILES or 100,000; see farm_pipeline.tiles)
+    max_tiles: int | None = Field(default=None, gt=0)
     seed: int = 0
     edits: str | None = None
     templates: tuple[TemplateWindow, ...] = ()
@@ -87,9 +90,9 @@ class RegionConfig(BaseModel):
     def _halo_lt_tile(self) -> "RegionConfig":
         if self.halo_m >= self.tile_size_m:
             raise ValueError(f"halo_m ({self.halo_m}) must be smaller than tile_size_m ({self.tile_size_m})")
-        if self.pixel_size is not None and self.tile_size_m < 4 * self.pixel_size:
+        if self.pixel_size is not None and self.tile_size_m < MIN_TILE_PX * self.pixel_size:
             raise ValueError(
-                f"tile_size_m ({self.tile_size_m}) must span at least 4 pixels of {self.pixel_size} m"
+                f"tile_size_m ({self.tile_size_m}) must span at least {MIN_TILE_PX} pixels of {self.pixel_size} m"
             )
         return self
 

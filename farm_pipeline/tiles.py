@@ -13,6 +13,7 @@ to three digits), e.g. ``naip_kansas__c001_r000``.
 from __future__ import annotations
 
 import math
+import os
 import re
 from dataclasses import dataclass
 
@@ -23,9 +24,33 @@ from rasterio.windows import transform as window_transform
 
 from .errors import ConfigError, InputError
 
-__all__ = ["Tile", "TileGrid", "tile_key", "parse_tile_key", "KEY_RE"]
+__all__ = ["Tile", "TileGrid", "tile_key", "parse_tile_key", "KEY_RE", "MIN_TILE_PX", "DEFAULT_MAX_TILES",
+           "max_tiles_limit"]
+
+#: a tile's side must span at least this many pixels (segmentation and terrain need room)
+MIN_TILE_PX = 16
+#: most tiles a region may have unless its config (``max_tiles``) or ``$FARM_MAX_TILES`` says otherwise:
+#: every tile becomes a Dagster partition, and a raster header claiming a huge size must
+#: not register millions of them
+DEFAULT_MAX_TILES = 100_000
 
 KEY_RE = re.compile(r"^(?P<region>[a-z0-9](?:[a-z0-9-]|_(?!_))*)__c(?P<col>\d{3,})_r(?P<row>\d{3,})$")
+
+
+def max_tiles_limit(configured: int | None = None) -> int:
+    """The tile-count bound of a region: its config's ``max_tiles``, else ``$FARM_MAX_TILES``, else 100,000."""
+    if configured is not None:
+        return int(configured)
+    env = os.environ.get("FARM_MAX_TILES", "").strip()
+    if env:
+        try:
+            val = int(env)
+        except ValueError:
+            val = 0
+        if val <= 0:
+            raise ConfigError("FARM_MAX_TILES", f"must be a positive integer, got {env!r}")
+        return val
+    return DEFAULT_MAX_TILES
 
 
 def tile_key(region: str, col: int, row: int) -> str:
@@ -164,8 +189,27 @@ class TileGrid:
             raise InputError(self.region, f"pixels must be square, got {abs(t.a)} x {abs(t.e)}")
         if self.width < 1 or self.height < 1:
             raise InputError(self.region, f"raster has no pixels ({self.width} x {self.height})")
+        if not (math.isfinite(self.tile_size_m) and math.isfinite(self.halo_m)):
+            raise ConfigError(self.region, f"tile_size_m and halo_m must be finite numbers, got {self.tile_size_m} and {self.halo_m}")
         if self.tile_size_m <= 0 or not (0 <= self.halo_m < self.tile_size_m):
             raise ConfigError(self.region, "need tile_size_m > 0 and 0 <= halo_m < tile_size_m")
+        if self.tile_size_m < MIN_TILE_PX * abs(t.a) * (1 - 1e-9):
+            raise ConfigError(self.region, f"tile_size_m {self.tile_size_m:g} m is {self.tile_size_m / abs(t.a):.3g} px of the "
+                                           f"imagery's {abs(t.a):g} m pixels; a tile must span at least {MIN_TILE_PX} px "
+                                           f"(tile_size_m >= {MIN_TILE_PX * abs(t.a):g})")
+
+    def check_size(self, max_tiles: int, source: str, config: str | None = None) -> None:
+        """Raise :class:`ConfigError` naming ``config`` (or ``source``) when the grid has more than ``max_tiles`` tiles.
+
+        Counted from the header's size only: nothing is decoded and no key is listed.
+        """
+        n = len(self)
+        if n > max_tiles:
+            where = config or source
+            raise ConfigError(where, f"imagery {source} ({self.width} x {self.height} px of {self.pixel_size:g} m) "
+                                     f"gives {n:,} tiles of {self.tile_size_m:g} m ({self.n_cols} x {self.n_rows}), "
+                                     f"more than max_tiles = {max_tiles:,}; use a larger tile_size_m, or raise the "
+                                     f"limit with `max_tiles: {n}` in the region config or FARM_MAX_TILES={n}")
 
     @property
     def pixel_size(self) -> float:

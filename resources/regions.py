@@ -12,7 +12,7 @@ from pydantic import Field
 from farm_pipeline.config import RegionConfig, load_region
 from farm_pipeline.errors import ConfigError, InputError
 from farm_pipeline.raster_io import ImageryInfo, region_grid
-from farm_pipeline.tiles import Tile, TileGrid, parse_tile_key
+from farm_pipeline.tiles import Tile, TileGrid, max_tiles_limit, parse_tile_key
 
 __all__ = ["RegionCatalog", "default_region_configs", "REPO_ROOT"]
 
@@ -57,14 +57,36 @@ class RegionCatalog(ConfigurableResource):
             raise InputError(name, f"unknown region; known: {sorted(regs)}")
         return regs[name]
 
+    def config_path(self, name: str) -> str | None:
+        """The YAML file that declares region ``name``."""
+        for p in self.region_configs:
+            try:
+                if _load(str(Path(p).resolve()), os.stat(p).st_mtime).name == name:
+                    return p
+            except (OSError, ConfigError):
+                continue
+        return None
+
+    def _grid_of(self, cfg: RegionConfig) -> tuple[ImageryInfo, TileGrid]:
+        """The region's grid, bounded: at least MIN_TILE_PX px per tile, at most ``max_tiles`` tiles."""
+        where = self.config_path(cfg.name) or cfg.name
+        try:
+            info, grid = region_grid(cfg)
+        except ConfigError as exc:
+            if exc.path != cfg.name:  # already names a file
+                raise
+            raise ConfigError(where, f"imagery {cfg.imagery_path}: {exc.problem}") from None
+        grid.check_size(max_tiles_limit(cfg.max_tiles), cfg.imagery_path, where)
+        return info, grid
+
     def grid(self, name: str) -> tuple[ImageryInfo, TileGrid]:
-        return region_grid(self.region(name))
+        return self._grid_of(self.region(name))
 
     def tile(self, key: str) -> tuple[RegionConfig, Tile]:
         """The region config and tile of a partition key."""
         name, _, _ = parse_tile_key(key)
         cfg = self.region(name)
-        _, grid = region_grid(cfg)
+        _, grid = self._grid_of(cfg)
         return cfg, grid.tile_for_key(key)
 
     def tile_keys(self, name: str | None = None) -> list[str]:

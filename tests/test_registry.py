@@ -72,3 +72,64 @@ def test_all_nodata_tile_writes_no_artifact(tmp_path):
     ok = materialize([imagery_tile], partition_key="holes__c002_r000", instance=instance,
                      resources={"regions": cat, "io_manager": FarmArtifactIOManager(root=str(root))})
     assert ok.success
+
+
+_RACE = r"""
+import sys, time
+from assets.registry import open_instance, register_keys
+from assets.partitions import TILES
+n, start_at, mode = int(sys.argv[1]), float(sys.argv[2]), sys.argv[3]
+keys = [f"race__c{c:03d}_r{r:03d}" for r in range(100) for c in range(n // 100)]
+while time.time() < start_at:
+    time.sleep(0.005)
+if mode == "plain":  # what run_region did before: DagsterInstance.get() and one add of every new key
+    from dagster import DagsterInstance
+    inst = DagsterInstance.get()
+    have = set(inst.get_dynamic_partitions(TILES))
+    inst.add_dynamic_partitions(TILES, [k for k in keys if k not in have])
+else:
+    register_keys(open_instance(), keys)
+"""
+
+
+def _race(tmp_path, mode, n=5000):
+    import os
+    import subprocess
+    import sys
+    import time
+    from pathlib import Path
+
+    repo = Path(__file__).resolve().parents[1]
+    home = tmp_path / f"home_{mode}"
+    home.mkdir()  # brand new, empty DAGSTER_HOME: both processes create the schema
+    env = {**os.environ, "DAGSTER_HOME": str(home), "PYTHONPATH": str(repo)}
+    start_at = time.time() + 12  # both have imported dagster by then
+    procs = [subprocess.Popen([sys.executable, "-c", _RACE, str(n), str(start_at), mode], cwd=repo, env=env,
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) for _ in range(2)]
+    outs = [p.communicate(timeout=300) for p in procs]
+    return [p.returncode for p in procs], outs, home
+
+
+def test_two_processes_register_the_same_new_keys_on_a_new_instance(tmp_path):
+    rcs, outs, home = _race(tmp_path, "farm")
+    assert rcs == [0, 0], [o[1][-2000:] for o in outs]
+    import sqlite3
+
+    con = sqlite3.connect(home / "history" / "runs" / "index.db")
+    rows = con.execute("select partition from dynamic_partitions where partitions_def_name = ?", (TILES,)).fetchall()
+    assert len(rows) == 5000 and len({r[0] for r in rows}) == 5000
+
+
+def test_register_in_chunks_only_adds_missing_keys():
+    from assets.registry import register_keys
+
+    calls = []
+    instance = DagsterInstance.ephemeral()
+    orig = instance.add_dynamic_partitions
+    instance.add_dynamic_partitions = lambda name, keys: (calls.append(len(keys)), orig(name, keys))
+    keys = [f"big__c{c:03d}_r000" for c in range(2500)]
+    assert register_keys(instance, keys[:10]) == 10
+    assert register_keys(instance, keys) == 2490
+    assert calls == [10, 1000, 1000, 490]
+    assert register_keys(instance, keys) == 0 and calls == [10, 1000, 1000, 490]
+    assert sorted(instance.get_dynamic_partitions(TILES)) == sorted(keys)
