@@ -29,6 +29,7 @@ _MODULES = [
     "assets.edits",
     "assets.registry",
     "assets.schedules",
+    "assets.run_monitor",
 ]
 
 ASSETS, CHECKS, JOBS, SENSORS, SCHEDULES = [], [], [], [], []

@@ -25,14 +25,16 @@ def main(argv=None) -> int:
     if args.configs:
         os.environ["FARM_REGIONS"] = os.pathsep.join(str(Path(c).resolve()) for c in args.configs)
 
-    from dagster import DagsterInstance
-
     from assets.definitions import RESOURCES, TILE_ASSET_KEYS, defs
-    from assets.registry import TILE_JOB_NAME, register_tiles
+    from assets.registry import TILE_JOB_NAME, open_instance, register_tiles
+    from assets.run_monitor import fail_dead_runs, run_tags
     from farm_pipeline.errors import FarmSceneError
 
     catalog = RESOURCES["regions"]
-    instance = DagsterInstance.get()
+    instance = open_instance()  # a new DAGSTER_HOME's schema is created by one process at a time
+    stale = fail_dead_runs(instance)  # runs left STARTED by a killed process would block the run queue
+    if stale:
+        print(f"marked {len(stale)} run(s) failed whose process is gone: {', '.join(stale)}", flush=True)
     try:
         keys = register_tiles(instance, catalog)
     except FarmSceneError as exc:
@@ -52,7 +54,7 @@ def main(argv=None) -> int:
     for i, key in enumerate(keys, 1):
         t0 = time.perf_counter()
         print(f"[{i}/{len(keys)}] {key} ...", end=" ", flush=True)
-        res = job.execute_in_process(partition_key=key, instance=instance, raise_on_error=False,
+        res = job.execute_in_process(partition_key=key, instance=instance, raise_on_error=False, tags=run_tags(),
                                      run_config={"loggers": {"console": {"config": {"log_level": "WARNING"}}}})
         dt = time.perf_counter() - t0
         if res.success:

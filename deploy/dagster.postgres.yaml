@@ -25,5 +25,22 @@ run_queue:
       value: tile
       limit: 1
 
+# Run monitoring (run by dagster-daemon): a run stuck in STARTING or CANCELING for 3 minutes, or
+# running for more than 6 hours, is marked failed, so a dead run cannot hold the one farm/kind=tile
+# slot above for ever. The default run launcher can neither check a STARTED run's worker nor
+# resume a run (hence max_resume_run_attempts: 0). For a worker killed mid-run (kill -9, OOM),
+# the code location's stale_runs_sensor and `python -m assets.run_region` (assets/run_monitor.py)
+# mark failed every STARTED run_region run whose process is dead on its host (tags farm/pid and
+# farm/host); a default-launcher run on this shared instance is failed after max_runtime_seconds.
+# With a launcher that checks its workers (K8sRunLauncher, the Helm chart's runMonitoring),
+# a dead worker is detected within poll_interval_seconds.
+run_monitoring:
+  enabled: true
+  start_timeout_seconds: 180
+  cancel_timeout_seconds: 180
+  max_runtime_seconds: 21600
+  max_resume_run_attempts: 0
+  poll_interval_seconds: 60
+
 telemetry:
   enabled: false
