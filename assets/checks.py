@@ -12,6 +12,7 @@ from farm_pipeline.geo import GeoRaster
 from resources.regions import RegionCatalog
 
 from .fields import crop_instances, strands
+from .common import fail_fast
 from .partitions import tiles_partitions
 from .scene import tile_scene
 from .segmentation import layer_masks
@@ -24,6 +25,7 @@ def _result(passed, msg, stats, severity=AssetCheckSeverity.ERROR):
 
 @asset_check(asset=layer_masks, partitions_def=tiles_partitions, blocking=True,
              description="fields, trees and background partition the tile; ids sit exactly on their class")
+@fail_fast
 def layer_masks_partition_tile(layer_masks: GeoRaster):
     return _result(*checks.check_layer_partition(layer_masks.band("class"), layer_masks.band("field_id"),
                                                  layer_masks.band("tree_region_id"), layer_masks.valid))
@@ -31,6 +33,7 @@ def layer_masks_partition_tile(layer_masks: GeoRaster):
 
 @asset_check(asset=strands, partitions_def=tiles_partitions, blocking=True, additional_ins={"field_polygons": AssetIn("field_polygons")},
              description="dense strands lie inside their field (1.5 m tolerance)")
+@fail_fast
 def strands_inside_fields(strands, field_polygons):
     dense = strands[strands["kind"] == "dense"] if len(strands) else strands
     return _result(*checks.check_strands_in_fields(dense, field_polygons))
@@ -39,6 +42,7 @@ def strands_inside_fields(strands, field_polygons):
 @asset_check(asset=crop_instances, partitions_def=tiles_partitions, additional_ins={"layer_masks": AssetIn("layer_masks"),
                                                    "field_subcategories": AssetIn("field_subcategories")},
              description="plants per m² of each crop within [0.25, 4] x 1 / (row spacing x plant spacing)")
+@fail_fast
 def crop_density_in_bounds(context, crop_instances, layer_masks: GeoRaster, field_subcategories,
                            regions: RegionCatalog):
     cfg, tile = regions.tile(context.partition_key)
@@ -61,6 +65,7 @@ def crop_density_in_bounds(context, crop_instances, layer_masks: GeoRaster, fiel
 
 @asset_check(asset=tile_scene, partitions_def=tiles_partitions, blocking=True,
              description="the tile glb is structurally valid glTF 2.0 with consistent EXT_mesh_gpu_instancing")
+@fail_fast
 def tile_scene_glb_valid(context, tile_scene: bytes, regions: RegionCatalog):
     _, tile = regions.tile(context.partition_key)
     x0, y0, x1, y1 = tile.core_bounds

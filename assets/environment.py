@@ -25,7 +25,7 @@ from farm_pipeline.edits import edits_for_tile
 from farm_pipeline.fields.templates import field_ground_colours
 from farm_pipeline.geo import GeoRaster
 
-from .common import preview_md, tile_metadata, tile_of, timer
+from .common import fail_fast, preview_md, tile_metadata, tile_of, timer
 from .edits import region_edits, tile_edits
 from .partitions import tiles_partitions
 from resources.regions import RegionCatalog
@@ -95,6 +95,7 @@ def _region_kinds(layer_masks: GeoRaster, tree_regions) -> dict[int, str]:
        deps=[tile_edits],
        description="Tree instances (sec. 6.1): K-means colour clusters + Multinomial(S) with bounding-box rejection "
                    "in clustered regions, spacing-h rule along linear ones; points anchored in the tile core.")
+@fail_fast
 def tree_points(context: AssetExecutionContext, config: TreeConfig, imagery_tile: GeoRaster,
                 elevation_tile: GeoRaster, layer_masks: GeoRaster, tree_regions, regions: RegionCatalog):
     cfg, tile = tile_of(context, regions)
@@ -156,6 +157,7 @@ def _has_tabulate() -> bool:
     partitions_def=tiles_partitions, deps=[tile_edits], name="road_graph",
     description="Algorithm 1: strands in the background -> clustering + PCA -> hints -> ray-cast merging.",
 )
+@fail_fast
 def road_graph(context: AssetExecutionContext, config: RoadConfig, imagery_tile: GeoRaster, layer_masks: GeoRaster,
                regions: RegionCatalog):
     cfg, tile = tile_of(context, regions)
@@ -193,6 +195,7 @@ def road_graph(context: AssetExecutionContext, config: RoadConfig, imagery_tile:
        deps=[tile_edits],
        description="Ground colour (RGB) over tile+halo: base grass / soil / forest-floor colours plus the projection "
                    "intensity share of the satellite colour offsets (sec. 3); road surfaces painted.")
+@fail_fast
 def grass_layer(context: AssetExecutionContext, config: GrassConfig, imagery_tile: GeoRaster,
                 layer_masks: GeoRaster, road_edges, field_subcategories, regions: RegionCatalog) -> GeoRaster:
     cfg, tile = tile_of(context, regions)

@@ -22,7 +22,7 @@ from farm_pipeline.errors import InputError
 from farm_pipeline.geo import GeoRaster
 from resources.regions import RegionCatalog
 
-from .common import preview_md, tile_metadata, tile_of, timer
+from .common import fail_fast, preview_md, tile_metadata, tile_of, timer
 from .partitions import TILES, tiles_partitions
 
 _VERSION = f"eval{evaluate.EVALUATE_VERSION}"
@@ -62,6 +62,7 @@ def _core(raster: GeoRaster, bounds, name: str) -> np.ndarray:
 @asset(partitions_def=tiles_partitions, group_name="evaluation", code_version=_VERSION,
        description="PSNR / SSIM / MS-SSIM / LPIPS (or None) and structural measures (row-direction agreement, "
                    "tree cover) of the top-down render against the imagery, over the tile core (sec. 8.1).")
+@fail_fast
 def fidelity_metrics(context: AssetExecutionContext, config: FidelityConfig, regions: RegionCatalog,
                      topdown_render: GeoRaster, imagery_tile: GeoRaster, layer_masks: GeoRaster) -> dict:
     _, tile = tile_of(context, regions)
@@ -107,6 +108,7 @@ def fidelity_metrics(context: AssetExecutionContext, config: FidelityConfig, reg
        required_resource_keys={"io_manager"},
        description="Region-level summary of fidelity_metrics (mean/min/max per metric) from the per-tile JSON "
                    "files; reads no raster.")
+@fail_fast
 def fidelity_summary(context: AssetExecutionContext) -> dict:
     root = getattr(context.resources.io_manager, "root", None)
     if root is None:

@@ -42,7 +42,7 @@ from farm_pipeline.geo import GeoRaster, pixel_to_world, world_to_pixel
 from farm_pipeline.seeding import rng
 from resources.regions import RegionCatalog
 
-from .common import preview_md, tile_metadata, tile_of, timer
+from .common import fail_fast, preview_md, tile_metadata, tile_of, timer
 from .edits import field_crop_edits, field_layout_edits
 from .partitions import tiles_partitions
 
@@ -112,6 +112,7 @@ def _overrides(table, subcats, edits):
 @asset(partitions_def=tiles_partitions, group_name="fields", code_version=_V, deps=[field_crop_edits],
        description="Sec. 5.1 texture matching: each field's best template (cosine similarity of the shared "
                    "texture features) and its similarity to every template; user crop edits override.")
+@fail_fast
 def field_subcategories(context: AssetExecutionContext, imagery_tile: GeoRaster, layer_masks: GeoRaster,
                         field_polygons, regions: RegionCatalog):
     cfg, tile = tile_of(context, regions)
@@ -144,6 +145,7 @@ def field_subcategories(context: AssetExecutionContext, imagery_tile: GeoRaster,
 @asset(partitions_def=tiles_partitions, group_name="fields", code_version=_V,
        description="Sec. 5.2.1 orientation map (Chai et al. 2012 filter bank, >= 32 orientations, iterative "
                    "refinement) over the fields that can hold rows: bands angle (rad mod pi), confidence.")
+@fail_fast
 def orientation_map(context: AssetExecutionContext, config: FieldLayoutConfig, imagery_tile: GeoRaster,
                     layer_masks: GeoRaster, field_subcategories, regions: RegionCatalog) -> GeoRaster:
     cfg, tile = tile_of(context, regions)
@@ -176,6 +178,7 @@ def _to_world(transform, pts):
 @asset(partitions_def=tiles_partitions, group_name="fields", code_version=_V, deps=[field_layout_edits],
        description="Sec. 5.2 strands: sparse (arc sampling, eq. 3), deformed (eq. 4, Adam) and dense (iterative "
                    "rule-based sampling at the crop's row spacing) LineStrings, clipped to the tile core.")
+@fail_fast
 def strands(context: AssetExecutionContext, config: FieldLayoutConfig, imagery_tile: GeoRaster,
             layer_masks: GeoRaster, orientation_map: GeoRaster, field_subcategories, regions: RegionCatalog):
     cfg, tile = tile_of(context, regions)
@@ -236,6 +239,7 @@ def strands(context: AssetExecutionContext, config: FieldLayoutConfig, imagery_t
        description="Sec. 5.3 vitality map in [0, 1]: by default the vitality whose plant models best reproduce "
                    "the field's colour (appearance-calibrated); params.fields.vitality_method: decolorize gives the "
                    "paper's per-field Grundland & Dodgson tone. NaN off fields and on harvested land / bare soil.")
+@fail_fast
 def vitality_map(context: AssetExecutionContext, imagery_tile: GeoRaster, layer_masks: GeoRaster,
                  field_subcategories, regions: RegionCatalog) -> GeoRaster:
     cfg, tile = tile_of(context, regions)
@@ -259,6 +263,7 @@ def vitality_map(context: AssetExecutionContext, imagery_tile: GeoRaster, layer_
 @asset(partitions_def=tiles_partitions, group_name="fields", code_version=_V, deps=[field_layout_edits],
        description="Crop instances along the dense strands at the crop's row and plant spacing: crop, model, "
                    "growth stage (vitality intervals), vitality (mean over the coverage area), yaw, scale, z.")
+@fail_fast
 def crop_instances(context: AssetExecutionContext, strands, vitality_map: GeoRaster, layer_masks: GeoRaster,
                    field_subcategories, elevation_tile: GeoRaster, regions: RegionCatalog):
     cfg, tile = tile_of(context, regions)

@@ -8,12 +8,13 @@ from farm_pipeline import preview
 from farm_pipeline.raster_io import open_imagery, read_tile_elevation, read_tile_imagery
 from resources.regions import RegionCatalog
 
-from .common import preview_md, tile_metadata, tile_of, timer
+from .common import fail_fast, preview_md, tile_metadata, tile_of, timer
 from .partitions import tiles_partitions
 
 
 @asset(partitions_def=tiles_partitions, group_name="ingest", code_version="1",
        description="RGB (+ extra bands such as NIR) uint8 over tile+halo, windowed read; nodata masked.")
+@fail_fast
 def imagery_tile(context: AssetExecutionContext, regions: RegionCatalog):
     cfg, tile = tile_of(context, regions)
     with timer() as t:
@@ -34,6 +35,7 @@ def imagery_tile(context: AssetExecutionContext, regions: RegionCatalog):
 @asset(partitions_def=tiles_partitions, group_name="ingest", code_version="1",
        description="DEM resampled onto the tile+halo grid (metres, nodata filled, reprojected to the imagery CRS); "
                    "flat when the region has no DEM.")
+@fail_fast
 def elevation_tile(context: AssetExecutionContext, regions: RegionCatalog):
     cfg, tile = tile_of(context, regions)
     info = open_imagery(cfg)

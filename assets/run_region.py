@@ -16,6 +16,30 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 
 
+def failure_summary(result) -> str:
+    """One line per failed step of an in-process run: ``step: message`` (the InputError's own line when it is one)."""
+    out = []
+    for e in result.all_events:
+        if not e.is_step_failure:
+            continue
+        data = e.step_failure_data
+        ufd = getattr(data, "user_failure_data", None)
+        if ufd is not None and ufd.description:
+            msg = ufd.description
+        elif data.error is not None:
+            err = data.error
+            while err.cause is not None and err.cls_name == "DagsterExecutionStepExecutionError":
+                err = err.cause  # the user code's exception, not Dagster's wrapper
+            msg = err.message
+        else:
+            msg = e.message or "step failed"
+        out.append(f"{e.step_key}: {msg.strip().splitlines()[0] if msg.strip() else msg}")
+    if not out:
+        msgs = [e.message for e in result.all_events if e.is_failure]
+        return msgs[-1] if msgs else "see the run log"
+    return "; ".join(out)
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("configs", nargs="*", help="region YAML files (default: every data_samples/*/region.yaml)")
@@ -61,8 +85,7 @@ def main(argv=None) -> int:
             print(f"ok ({dt:.1f} s)", flush=True)
         else:
             failed.append(key)
-            msgs = [e.message for e in res.all_events if e.is_failure]
-            print(f"FAILED ({dt:.1f} s): {msgs[-1] if msgs else 'see the run log'}", flush=True)
+            print(f"FAILED ({dt:.1f} s): {failure_summary(res)}", flush=True)
     root = RESOURCES["io_manager"].root
     print(f"\ndone: {len(keys) - len(failed)}/{len(keys)} tiles in {time.perf_counter() - t_all:.1f} s")
     print(f"artifacts: {root}/<asset>/<tile>.<ext>")

@@ -29,7 +29,7 @@ from farm_pipeline import render, scene, terrain
 from farm_pipeline.geo import GeoRaster
 from resources.regions import RegionCatalog
 
-from .common import preview_md, tile_metadata, tile_of, timer
+from .common import fail_fast, preview_md, tile_metadata, tile_of, timer
 from .partitions import tiles_partitions
 
 #: optional upstream assets of tile_scene (produced by the fields / environment stages)
@@ -85,6 +85,7 @@ class TilesetConfig(Config):
        metadata={"format": "bin"},
        description="Simplified heightfield (RTIN) of the tile core within a vertical tolerance; border "
                    "vertices at full lattice resolution, identical to the neighbours' (no cracks).")
+@fail_fast
 def terrain_mesh(context: AssetExecutionContext, config: TerrainConfig, elevation_tile: GeoRaster,
                  regions: RegionCatalog) -> bytes:
     cfg, tile = tile_of(context, regions)
@@ -141,12 +142,13 @@ tile_scene = asset(
     ins={"terrain_mesh": AssetIn("terrain_mesh"), **{k: AssetIn(k) for k in AVAILABLE_INPUTS}},
     description="Binary glTF 2.0 of the tile: terrain with the ground colour texture, draped road ribbons, "
                 "crops and trees as EXT_mesh_gpu_instancing instances of shared procedural models.",
-)(_tile_scene)
+)(fail_fast(_tile_scene))
 
 
 @asset(partitions_def=tiles_partitions, group_name="scene", code_version=f"render{scene.SCENE_VERSION}",
        description="Orthographic top-down render of tile_scene over the extent and pixel grid of imagery_tile "
                    "(moderngl/EGL on CPU); valid = the tile core.")
+@fail_fast
 def topdown_render(context: AssetExecutionContext, config: RenderConfig, tile_scene: bytes, imagery_tile: GeoRaster,
                    regions: RegionCatalog) -> GeoRaster:
     _, tile = tile_of(context, regions)
@@ -170,6 +172,7 @@ def topdown_render(context: AssetExecutionContext, config: RenderConfig, tile_sc
        description="OGC 3D Tiles 1.1 tileset.json of every region (quadtree of the tile grid, box volumes, "
                    "geometric error decreasing with depth, globe placement from the imagery CRS). Reads tile "
                    "keys and bounds only; content URIs are ../tile_scene/<key>.glb.")
+@fail_fast
 def region_tileset(context: AssetExecutionContext, config: TilesetConfig, regions: RegionCatalog) -> dict:
     out = {}
     with timer() as t:

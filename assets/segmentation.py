@@ -14,7 +14,7 @@ from farm_pipeline.geo import GeoRaster
 from resources.models import ModelWeights
 from resources.regions import RegionCatalog
 
-from .common import preview_md, tile_metadata, tile_of, timer
+from .common import fail_fast, preview_md, tile_metadata, tile_of, timer
 from .partitions import tiles_partitions
 
 _SEG_VERSION = f"seg{segment.SEGMENT_VERSION}"
@@ -65,6 +65,7 @@ def _layers_of(raster: GeoRaster, cfg: LayerConfig | None = None) -> layers.Laye
 @asset(partitions_def=tiles_partitions, group_name="segmentation", code_version=_SEG_VERSION,
        description="Non-overlapping region masks over tile+halo (sec. 4 stage 1): SAM automatic masks when a "
                    "checkpoint is configured, else SLIC superpixels + boundary-aware RAG merging.")
+@fail_fast
 def region_masks(context: AssetExecutionContext, config: RegionMaskConfig, imagery_tile: GeoRaster,
                  models: ModelWeights) -> GeoRaster:
     rgb, valid = _rgb_valid(imagery_tile)
@@ -91,6 +92,7 @@ def region_masks(context: AssetExecutionContext, config: RegionMaskConfig, image
 
 @asset(partitions_def=tiles_partitions, group_name="segmentation", code_version=_CLS_VERSION,
        description="Eq. (1) Y = c(f(I ⊙ M)): field / tree / background per region, with class probabilities.")
+@fail_fast
 def region_labels(context: AssetExecutionContext, imagery_tile: GeoRaster, region_masks: GeoRaster,
                   models: ModelWeights):
     rgb, _ = _rgb_valid(imagery_tile)
@@ -112,6 +114,7 @@ def region_labels(context: AssetExecutionContext, imagery_tile: GeoRaster, regio
 
 @asset(partitions_def=tiles_partitions, group_name="segmentation", code_version=_LAYER_VERSION,
        description="Layer rasters over tile+halo: class (0 background, 1 field, 2 tree), field_id, tree_region_id.")
+@fail_fast
 def layer_masks(context: AssetExecutionContext, config: LayerConfig, imagery_tile: GeoRaster,
                 region_masks: GeoRaster, region_labels) -> GeoRaster:
     rgb, _ = _rgb_valid(imagery_tile)
@@ -139,6 +142,7 @@ def layer_masks(context: AssetExecutionContext, config: LayerConfig, imagery_til
 
 @asset(partitions_def=tiles_partitions, group_name="segmentation", code_version=_LAYER_VERSION,
        description="Field polygons (field_id, area_m2) whose representative point lies in the tile core.")
+@fail_fast
 def field_polygons(context: AssetExecutionContext, layer_masks: GeoRaster, regions: RegionCatalog):
     _, tile = tile_of(context, regions)
     with timer() as t:
@@ -155,6 +159,7 @@ def field_polygons(context: AssetExecutionContext, layer_masks: GeoRaster, regio
 
 @asset(partitions_def=tiles_partitions, group_name="segmentation", code_version=_LAYER_VERSION,
        description="Tree regions classified clustered (woodlot) or linear (tree line) by shape, anchored in the core.")
+@fail_fast
 def tree_regions(context: AssetExecutionContext, layer_masks: GeoRaster, regions: RegionCatalog):
     _, tile = tile_of(context, regions)
     with timer() as t:

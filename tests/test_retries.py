@@ -90,3 +90,56 @@ def test_permanent_failure_fails_only_its_tile(tmp_path, flaky_root):
     assert fs.exists("/artifacts/imagery_tile/alpha__c000_r001.tif")
     # 1 try + 2 retries for each failing step
     assert max(FlakyFS.attempts[p] for p in FlakyFS.attempts if "alpha__c001_r000" in p) == 3
+
+
+def _nodata_region(tmp_path):
+    d = np.full((3, 100, 100), 80, np.uint8)
+    d[:, :, :60] = 0  # tile c000_r000 (50 m of 1 m pixels) holds only nodata
+    write_tif(tmp_path / "image.tif", d, nodata=0)
+    return write_region(tmp_path, name="holes", tile_size_m=50, halo_m=5)
+
+
+def test_input_error_is_not_retried_and_summarised_in_one_line(tmp_path):
+    from assets.run_region import failure_summary
+
+    cat = RegionCatalog(region_configs=[str(_nodata_region(tmp_path))])
+    job = define_asset_job("tile_job", selection=AssetSelection.assets(imagery_tile, elevation_tile),
+                           partitions_def=tiles_partitions, op_retry_policy=TILE_RETRY_POLICY)
+    defs = Definitions(assets=[imagery_tile, elevation_tile], jobs=[job],
+                       resources={"regions": cat, "io_manager": FarmArtifactIOManager(root=str(tmp_path / "art"))})
+    inst = DagsterInstance.ephemeral()
+    inst.add_dynamic_partitions(TILES, cat.tile_keys())
+    res = defs.resolve_job_def("tile_job").execute_in_process(partition_key="holes__c000_r000", instance=inst,
+                                                              raise_on_error=False)
+    assert not res.success
+    assert not [e for e in res.all_events if e.event_type_value == "STEP_UP_FOR_RETRY"]
+    (fail,) = [e for e in res.all_events if e.is_step_failure]
+    assert fail.step_key == "imagery_tile"
+    summary = failure_summary(res)
+    assert "\n" not in summary and summary.startswith("imagery_tile: InputError: ")
+    assert str(tmp_path / "image.tif") in summary and "holds no valid pixels" in summary
+    assert res.is_node_success("elevation_tile")
+
+
+def test_run_region_prints_the_input_error_without_retries(tmp_path):
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    repo = Path(__file__).resolve().parents[1]
+    cfg = _nodata_region(tmp_path)
+    home = tmp_path / "dh"
+    env = {**os.environ, "DAGSTER_HOME": str(home), "FARM_ARTIFACT_ROOT": str(tmp_path / "art"),
+           "PYTHONPATH": str(repo)}
+    r = subprocess.run([sys.executable, "-m", "assets.run_region", str(cfg), "--tiles", "holes__c000_r000"],
+                       cwd=repo, env=env, capture_output=True, text=True, timeout=600)
+    assert r.returncode == 1, r.stderr[-3000:]
+    (line,) = [ln for ln in r.stdout.splitlines() if "FAILED" in ln]
+    assert "imagery_tile: InputError: " in line and str(tmp_path / "image.tif") in line
+    assert "holds no valid pixels" in line
+    from dagster import DagsterEventType, EventRecordsFilter
+
+    with DagsterInstance.from_config(str(home)) as inst:
+        assert not inst.get_event_records(EventRecordsFilter(event_type=DagsterEventType.STEP_UP_FOR_RETRY))
+        assert inst.get_event_records(EventRecordsFilter(event_type=DagsterEventType.STEP_FAILURE))
