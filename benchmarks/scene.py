@@ -53,7 +53,9 @@ STAGES = ["grass", "placement", "terrain", "scene", "render", "tileset"]
 
 
 def _crop_spacing():
-    p = REPO / "data_samples" / "templates" / "crops.yaml"
+    from farm_pipeline.data import data_path
+
+    p = data_path("templates", "crops.yaml")
     t = yaml.safe_load(p.read_text())["crops"]
     rows = {k: float(v["row_spacing_m"]) for k, v in t.items()}
     plants = {k: float(v["plant_spacing_m"]) for k, v in t.items() if v.get("plant_spacing_m")}

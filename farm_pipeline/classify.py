@@ -15,7 +15,7 @@ the masked image and ``c`` labels it *field*, *tree* or *background*.
 ``c``
     a small torch MLP (:class:`RegionClassifier`) with the input standardisation baked in.
 
-Training: ``python -m farm_pipeline.classify train --out data_samples/models/region_classifier.pt``
+Training: ``python -m farm_pipeline.classify train`` (writes the package's ``farm_pipeline/data/models/region_classifier.pt``)
 builds labelled regions from synthetic farms (:mod:`.synth`, exact truth) and the shared
 NAIP scenes (their VGG field polygons, plus the tree / background polygons of
 ``data_samples/labels/``), trains with a fixed seed, reports leave-one-scene-out accuracy
@@ -38,6 +38,7 @@ import torch
 from scipy import ndimage as ndi
 
 from . import features as feat
+from .data import data_path
 from .errors import ConfigError, InputError
 
 __all__ = [
@@ -59,7 +60,7 @@ CLASSIFY_VERSION = "1"
 #: Class names, in the order of the classifier's outputs.
 CLASSES = ("background", "field", "tree")
 #: Committed default weights.
-DEFAULT_MODEL_PATH = Path(__file__).resolve().parents[1] / "data_samples" / "models" / "region_classifier.pt"
+DEFAULT_MODEL_PATH = data_path("models", "region_classifier.pt")
 SHAPE_NAMES = ("shape_log_area_m2", "shape_log_width_m", "shape_log_elongation", "shape_compactness")
 
 
@@ -311,7 +312,7 @@ def load_classifier(path: str | Path) -> RegionClassifier:
 
 
 def load_default_classifier() -> RegionClassifier:
-    """The committed texture-feature classifier (``data_samples/models/region_classifier.pt``)."""
+    """The committed texture-feature classifier (``farm_pipeline/data/models/region_classifier.pt``)."""
     return load_classifier(DEFAULT_MODEL_PATH)
 
 

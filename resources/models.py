@@ -9,7 +9,7 @@ sam_model_type          vit_b | vit_l | vit_h (must match the checkpoint)
 resnet_weights          local torchvision resnet34 state dict; needed only by a classifier
                         trained on ResNet34 features (the paper's f)
 classifier_weights      region classifier (farm_pipeline.classify); default: the committed
-                        data_samples/models/region_classifier.pt (texture features)
+                        farm_pipeline/data/models/region_classifier.pt (texture features)
 device                  torch device for SAM / ResNet ("cpu", "cuda")
 =====================  =======================================================================
 """

@@ -6,7 +6,7 @@ and compute the cosine similarity between these features and the template featur
 allows us to assign each segmented region to the most matched template."
 
 * Six built-in templates (soybean, wheat, corn, sugarcane, harvested, bare soil) ship in
-  ``data_samples/templates/`` with their crop parameters (``crops.yaml``).
+  the package data ``farm_pipeline/data/templates/`` with their crop parameters (``crops.yaml``).
 * A region config may declare its own templates as square windows of its own image
   (``templates:`` of :class:`farm_pipeline.config.RegionConfig`) and pick the subset a
   scene uses (``template_subset``); ``crops:`` overrides crop parameters.
@@ -29,6 +29,7 @@ import pandas as pd
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
+from ..data import data_path
 from ..errors import ConfigError, InputError
 from ..geo import pixel_size_of
 from ..grass import GrassParams
@@ -52,7 +53,7 @@ __all__ = [
 ]
 
 #: Folder of the built-in templates and crops.yaml.
-TEMPLATE_DIR = Path(__file__).resolve().parents[2] / "data_samples" / "templates"
+TEMPLATE_DIR = data_path("templates")
 BUILTIN_CROPS = ("soybean", "wheat", "corn", "sugarcane", "harvested", "bare_soil")
 
 

@@ -7,7 +7,9 @@ inside the field, at most ``SIZE`` pixels, centred on the point farthest from it
 
 Run from the repository root::
 
-    .venv/bin/python data_samples/templates/make_templates.py
+    .venv/bin/python scripts/make_templates.py
+
+The patches are written to the package data folder ``farm_pipeline/data/templates/``.
 """
 
 from __future__ import annotations
@@ -17,6 +19,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from farm_pipeline.data import data_path
 from farm_pipeline.synth import CROPS, generate_farm
 
 SIZE = 128  # pixels (64 m at 0.5 m)
@@ -24,7 +27,7 @@ PIXEL_SIZE = 0.5
 
 
 def main() -> None:
-    out = Path(__file__).resolve().parent
+    out = data_path("templates")
     todo = set(CROPS)
     seed = 100
     while todo and seed < 120:
