@@ -7,7 +7,7 @@ import numpy as np
 from dagster import AssetCheckResult, AssetCheckSeverity, AssetIn, asset_check
 
 from farm_pipeline import checks
-from farm_pipeline.fields.templates import load_crop_table
+from farm_pipeline.croptable import field_crops, load_crop_table
 from farm_pipeline.geo import GeoRaster
 from resources.regions import RegionCatalog
 
@@ -51,7 +51,7 @@ def crop_density_in_bounds(context, crop_instances, layer_masks: GeoRaster, fiel
     rs, cs = tile.core_in_halo
     core = ids[rs, cs]
     px_area = layer_masks.pixel_size ** 2
-    crop_of = dict(zip(field_subcategories["field_id"].astype(int), field_subcategories["subcategory"]))
+    crop_of = field_crops(field_subcategories)
     fid, n = np.unique(core[core > 0], return_counts=True)
     area: dict[str, float] = {}
     for f, c in zip(fid, n):

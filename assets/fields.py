@@ -36,7 +36,8 @@ from farm_pipeline.edits import edits_for_tile
 from farm_pipeline.errors import ConfigError
 from farm_pipeline.fields import pipeline as plm
 from farm_pipeline.fields.crops import plants_to_geodataframe
-from farm_pipeline.fields.templates import classify_fields, field_ground_colours, load_crop_table, region_templates
+from farm_pipeline.croptable import field_crops, load_crop_table
+from farm_pipeline.fields.templates import classify_fields, field_ground_colours, region_templates
 from farm_pipeline.memo import memo_for
 from farm_pipeline.geo import GeoRaster, pixel_to_world, world_to_pixel
 from farm_pipeline.seeding import rng
@@ -91,20 +92,13 @@ def _crop_table(cfg):
     return load_crop_table(overrides=cfg.crops or None)
 
 
-def _subcats(field_subcategories) -> dict[int, str]:
-    if field_subcategories is None or len(field_subcategories) == 0:
-        return {}
-    return {int(f): s for f, s in zip(field_subcategories["field_id"], field_subcategories["subcategory"])
-            if isinstance(s, str)}
-
-
-def _overrides(table, subcats, edits):
+def _overrides(table, field_crop, edits):
     out = {}
     for fid, e in edits.items():
-        sub = subcats.get(fid)
-        if sub in table:
-            c = plm.edited_crop(table[sub], e)
-            if c is not table[sub]:
+        crop = field_crop.get(fid)
+        if crop in table:
+            c = plm.edited_crop(table[crop], e)
+            if c is not table[crop]:
                 out[fid] = c
     return out
 
@@ -152,10 +146,10 @@ def orientation_map(context: AssetExecutionContext, config: FieldLayoutConfig, i
     p = _params(cfg, config)
     ids = layer_masks.band("field_id").astype(np.int32)
     table = _crop_table(cfg)
-    subcats = _subcats(field_subcategories)
+    field_crop = field_crops(field_subcategories)
     with timer() as t:
-        checks = plm.field_checks(ids, imagery_tile.pixel_size, subcats, table, p,
-                                  _overrides(table, subcats, _field_edits(cfg, tile, layer_masks)))
+        checks = plm.field_checks(ids, imagery_tile.pixel_size, field_crop, table, p,
+                                  _overrides(table, field_crop, _field_edits(cfg, tile, layer_masks)))
         usable = [f for f, c in checks.items() if c[-1]]
         angle, conf = plm.fields_orientation(imagery_tile.rgb(), ids, imagery_tile.pixel_size, usable, p)
     m = np.isin(ids, usable)
@@ -185,11 +179,11 @@ def strands(context: AssetExecutionContext, config: FieldLayoutConfig, imagery_t
     p = _params(cfg, config)
     ids = layer_masks.band("field_id").astype(np.int32)
     table = _crop_table(cfg)
-    subcats = _subcats(field_subcategories)
-    ovr = _overrides(table, subcats, _field_edits(cfg, tile, layer_masks))
+    field_crop = field_crops(field_subcategories)
+    ovr = _overrides(table, field_crop, _field_edits(cfg, tile, layer_masks))
     memo = memo_for("strands", tile.key)  # per-field results: an edit of one field redoes one field
     with timer() as t:
-        lay = plm.layout_fields(imagery_tile.rgb(), ids, imagery_tile.pixel_size, subcats, table, p,
+        lay = plm.layout_fields(imagery_tile.rgb(), ids, imagery_tile.pixel_size, field_crop, table, p,
                                 valid=layer_masks.valid,
                                 orientation=(orientation_map.band("angle"), orientation_map.band("confidence")),
                                 overrides=ovr, memo=memo)
@@ -246,7 +240,7 @@ def vitality_map(context: AssetExecutionContext, imagery_tile: GeoRaster, layer_
     p = _params(cfg, None)
     with timer() as t:
         v = plm.field_vitality(imagery_tile.rgb(), layer_masks.band("field_id").astype(np.int32),
-                               _subcats(field_subcategories), _crop_table(cfg), imagery_tile.pixel_size, p,
+                               field_crops(field_subcategories), _crop_table(cfg), imagery_tile.pixel_size, p,
                                seed=cfg.seed, field_soil=field_ground_colours(field_subcategories))
     fin = np.isfinite(v)
     context.add_output_metadata({
@@ -269,7 +263,7 @@ def crop_instances(context: AssetExecutionContext, strands, vitality_map: GeoRas
     cfg, tile = tile_of(context, regions)
     ids = layer_masks.band("field_id").astype(np.int32)
     table = _crop_table(cfg)
-    subcats = _subcats(field_subcategories)
+    field_crop = field_crops(field_subcategories)
     edits = _field_edits(cfg, tile, layer_masks)
     tr = layer_masks.transform
     dense = strands[strands["kind"] == "dense"] if len(strands) else strands
@@ -284,7 +278,7 @@ def crop_instances(context: AssetExecutionContext, strands, vitality_map: GeoRas
     dem = elevation_tile.data[0] if elevation_tile.data.shape[1:] == ids.shape else None
     x0, y0, x1, y1 = tile.core_bounds
     with timer() as t:
-        df = plm.field_crop_instances(layout, ids, layer_masks.pixel_size, subcats, table, vitality_map.band("vitality"),
+        df = plm.field_crop_instances(layout, ids, layer_masks.pixel_size, field_crop, table, vitality_map.band("vitality"),
                                       tr, lambda f: rng(cfg.seed, tile.key, "plants", f), dem=dem,
                                       keep=tile.core_contains,
                                       rows_per_strand=k_of, field_edits=edits)

@@ -26,6 +26,7 @@ from dagster import AssetExecutionContext, AssetIn, Config, MetadataValue, asset
 from pydantic import Field
 
 from farm_pipeline import render, scene, terrain
+from farm_pipeline.croptable import load_crop_table
 from farm_pipeline.geo import GeoRaster
 from resources.regions import RegionCatalog
 
@@ -108,6 +109,7 @@ def _tile_scene(context: AssetExecutionContext, config: SceneConfig, terrain_mes
                 **upstream) -> bytes:
     cfg, tile = tile_of(context, regions)
     mesh = terrain.TerrainMesh.from_bytes(terrain_mesh)
+    table = load_crop_table(overrides=cfg.crops or None)
     missing = [k for k in OPTIONAL_INPUTS if k not in upstream]
     if missing:
         context.log.warning(f"{tile.key}: upstream assets not defined in this code location, left out: {missing}")
@@ -116,9 +118,9 @@ def _tile_scene(context: AssetExecutionContext, config: SceneConfig, terrain_mes
                                     crop_instances=upstream.get("crop_instances"),
                                     tree_points=upstream.get("tree_points"), road_edges=upstream.get("road_edges"),
                                     tile_key=tile.key, seed=cfg.seed, texture_max_px=config.texture_max_px,
-                                    max_instances_per_node=config.max_instances_per_node)
+                                    max_instances_per_node=config.max_instances_per_node, crops=table)
     with timer() as tr:
-        pv = render.render_topdown(ts, tile.core_bounds, (256, 256), supersample=1)
+        pv = render.render_topdown(ts, tile.core_bounds, (256, 256), supersample=1, crops=table)
     context.add_output_metadata({
         **tile_metadata(tile, t()),
         "origin": MetadataValue.json(list(ts.origin)),
@@ -151,10 +153,11 @@ tile_scene = asset(
 @fail_fast
 def topdown_render(context: AssetExecutionContext, config: RenderConfig, tile_scene: bytes, imagery_tile: GeoRaster,
                    regions: RegionCatalog) -> GeoRaster:
-    _, tile = tile_of(context, regions)
+    cfg, tile = tile_of(context, regions)
     with timer() as t:
         rgb = render.render_topdown(tile_scene, imagery_tile.bounds, (imagery_tile.height, imagery_tile.width),
-                                    supersample=config.supersample, impostors=config.impostors)
+                                    supersample=config.supersample, impostors=config.impostors,
+                                    crops=load_crop_table(overrides=cfg.crops or None))
     valid = np.zeros((imagery_tile.height, imagery_tile.width), bool)
     rs, cs = tile.core_in_halo
     valid[rs, cs] = True

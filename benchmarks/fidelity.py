@@ -195,8 +195,9 @@ def run_tile(stages: dict, cfg, tile, lpips, lpips_note: str, road_ref_full=None
     crop_table = stages["load_crop_table"](overrides=cfg.crops or None)
     templates = stages["region_templates"](cfg, crop_table)
     match, templates = timed("templates", stages["classify_fields"], rgb, lay.field_ids, px, templates, crop_table)
-    sub = {int(r.field_id): (r.crop if isinstance(r.crop, str) else r.subcategory)
-           for r in match.itertuples() if isinstance(r.subcategory, str)}
+    from farm_pipeline.croptable import field_crops
+
+    sub = field_crops(match)
     kinds = {int(r.region_id): str(r.kind) for r in lay.tree_regions.itertuples()} if len(lay.tree_regions) else {}
     roads = timed("roads", stages["extract_road_network"], rgb, lay.background, px, transform=tr, crs=crs,
                   valid=valid)

@@ -39,7 +39,6 @@ sys.path.insert(0, str(REPO))
 
 import geopandas as gpd  # noqa: E402
 import rasterio  # noqa: E402
-import yaml  # noqa: E402
 
 from farm_pipeline import grass, synth  # noqa: E402
 from farm_pipeline.config import load_region  # noqa: E402
@@ -53,12 +52,11 @@ STAGES = ["grass", "placement", "terrain", "scene", "render", "tileset"]
 
 
 def _crop_spacing():
-    from farm_pipeline.data import data_path
+    from farm_pipeline.croptable import builtin_crop_table
 
-    p = data_path("templates", "crops.yaml")
-    t = yaml.safe_load(p.read_text())["crops"]
-    rows = {k: float(v["row_spacing_m"]) for k, v in t.items()}
-    plants = {k: float(v["plant_spacing_m"]) for k, v in t.items() if v.get("plant_spacing_m")}
+    t = builtin_crop_table()
+    rows = {k: float(v.row_spacing_m) for k, v in t.items()}
+    plants = {k: float(v.plant_spacing_m) for k, v in t.items() if v.plant_spacing_m}
     plants.setdefault("harvested", 0.5)  # stubble clumps
     rows["harvested"] = 0.5
     return rows, plants

@@ -77,7 +77,7 @@ def _empty_plants() -> pd.DataFrame:
     return pd.DataFrame({c: pd.Series(dtype="float64") for c in PLANT_COLUMNS})
 
 
-def baseline_crop_instances(field_ids, pixel_size: float, transform, subcategory: Mapping[int, str],
+def baseline_crop_instances(field_ids, pixel_size: float, transform, field_crop: Mapping[int, str],
                             crop_table: Mapping, *, seed: int = 0, tile_key: str = "",
                             params: BaselineParams | None = None, dem=None, keep=None) -> pd.DataFrame:
     """Crop instances scattered uniformly inside each field (the baseline's crops).
@@ -89,7 +89,7 @@ def baseline_crop_instances(field_ids, pixel_size: float, transform, subcategory
     pixel_size : float
     transform : Affine
         Pixel-corner transform of ``field_ids``.
-    subcategory : mapping field id -> crop name
+    field_crop : mapping field id -> crop name
         The crop of each field (fields without a known crop or without plants get none).
     crop_table : mapping name -> CropParams
     seed, tile_key : seed the generators per field.
@@ -117,7 +117,7 @@ def baseline_crop_instances(field_ids, pixel_size: float, transform, subcategory
     sorted_ids = flat[order]
     parts = []
     for fid in [int(f) for f in np.unique(flat) if f > 0]:
-        sub = subcategory.get(fid)
+        sub = field_crop.get(fid)
         crop = crop_table.get(sub) if sub is not None else None
         if crop is None or crop.plant_spacing_m is None:
             continue

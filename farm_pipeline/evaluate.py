@@ -887,7 +887,7 @@ def field_angles_for_ablation(field_ids, switches: PLMSwitches, seed: int = 0,
     return {f: float(_rng(seed, tile_key, "ablation_layout", f).uniform(0.0, math.pi)) for f in ids}
 
 
-def layout_without_image_rows(field_ids, pixel_size: float, subcategory: Mapping, crop_table: Mapping,
+def layout_without_image_rows(field_ids, pixel_size: float, field_crop: Mapping, crop_table: Mapping,
                               angles: Mapping[int, float] | None, params=None, valid=None, overrides=None,
                               rgb=None):
     """Field layout with the image's row directions switched off ("w/o crop layout").
@@ -921,14 +921,14 @@ def layout_without_image_rows(field_ids, pixel_size: float, subcategory: Mapping
         if rgb is None:
             raise InputError("rgb", "the 'boundary' layout ablation runs layout_fields and needs the image")
         zero = np.zeros(ids.shape, np.float32)
-        return layout_fields(rgb, ids, pixel_size, dict(subcategory), dict(crop_table), p, valid=valid,
+        return layout_fields(rgb, ids, pixel_size, dict(field_crop), dict(crop_table), p, valid=valid,
                              orientation=(zero, zero), overrides=overrides)
     px = float(pixel_size)
     H, W = ids.shape
     angle = np.zeros((H, W), np.float32)
     conf = np.zeros((H, W), np.float32)
     strands, rows = [], []
-    checks = field_checks(ids, px, dict(subcategory), dict(crop_table), p, overrides)
+    checks = field_checks(ids, px, dict(field_crop), dict(crop_table), p, overrides)
     for fid in sorted(checks):
         area_m2, sub, spacing_px, k, (r0, r1, c0, c1), width_m, need_w, ok = checks[fid]
         th = float(angles.get(fid, 0.0)) % math.pi

@@ -16,9 +16,11 @@ Model ids
 ---------
 * crops: ``"{crop}_stage{s}_v{b}"`` with ``b`` in ``0..VITALITY_BINS-1`` the vitality bin
   inside the stage's interval (bigger and leafier with ``b``); ``"{crop}_stage{s}"`` is an
-  alias of the middle bin.  Crops: corn (2 stages), wheat (2), soybean (1), sugarcane (1),
-  cotton (stage1 = boll-opening, stage2 = budding), harvested (stubble, 1).
-  ``bare_soil`` has no model.
+  alias of the middle bin.  A crop's stages and model family (:data:`MODEL_FAMILIES`:
+  corn, wheat, soybean, sugarcane, cotton with stage 1 = boll-opening and stage 2 =
+  budding, stubble) come from the crop registry (:mod:`farm_pipeline.croptable`; functions
+  take a ``crops`` table, default the built-in one), so a crop declared in a region config
+  with an existing family gets its own models.  ``bare_soil`` has no model.
 * trees: ``"tree_{shape}_{size}"`` with shape in :data:`TREE_SHAPES` and size in
   ``("small", "large")``; each has a nominal height and crown radius that per-instance
   scales map onto the tree's measured ones.
@@ -42,12 +44,13 @@ from functools import lru_cache
 
 import numpy as np
 
+from .croptable import NOT_CROPS, builtin_crop_table
 from .errors import ConfigError, InputError
 from .seeding import rng
 
 __all__ = [
     "PlantModel",
-    "CROP_STAGES",
+    "MODEL_FAMILIES",
     "TREE_SHAPES",
     "TREE_SIZES",
     "VITALITY_BINS",
@@ -60,21 +63,6 @@ __all__ = [
 
 #: vitality bins inside each growth stage (models per stage)
 VITALITY_BINS = 3
-
-#: crop -> list of (stage number, vitality interval [lo, hi)) in the order stages are tested.
-#: Corn follows Fig. 7 of the paper; cotton's thresholds (sec. 7) put the boll-opening stage
-#: (white, less green canopy) at low vitality.
-CROP_STAGES: dict[str, tuple[tuple[int, float, float], ...]] = {
-    "corn": ((1, 0.0, 0.3), (2, 0.3, 1.0)),
-    "wheat": ((1, 0.0, 0.4), (2, 0.4, 1.0)),
-    "soybean": ((1, 0.0, 0.35), (2, 0.35, 0.7), (3, 0.7, 1.0)),
-    "sugarcane": ((1, 0.0, 0.4), (2, 0.4, 1.0)),
-    "cotton": ((1, 0.0, 0.5), (2, 0.5, 1.0)),
-    "harvested": ((1, 0.0, 1.0),),
-}
-# (the stage intervals match data_samples/templates/crops.yaml of the crop-layout stage)
-#: crops that carry no plant model
-NO_MODEL_CROPS = frozenset({"bare_soil", "background", "none", ""})
 
 TREE_SHAPES = ("round", "oval", "conifer", "spreading")
 TREE_SIZES = {"small": (6.0, 2.0), "large": (14.0, 4.5)}  # nominal (height, crown radius) in m
@@ -303,9 +291,9 @@ _GREEN_LOW = (0.62, 0.66, 0.26)   # weak, yellowish green (low vitality)
 _GREEN_HIGH = (0.16, 0.42, 0.10)  # vigorous dark green (high vitality)
 
 
-def _stage_vitality(crop: str, stage: int, vbin: int) -> tuple[float, float]:
+def _stage_vitality(crop: str, stages, stage: int, vbin: int) -> tuple[float, float]:
     """Representative vitality of a bin and its position ``t`` in the stage interval."""
-    for s, lo, hi in CROP_STAGES[crop]:
+    for s, lo, hi in stages:
         if s == stage:
             t = (vbin + 0.5) / VITALITY_BINS
             return lo + t * (hi - lo), t
@@ -464,13 +452,14 @@ def _build_harvested(stage: int, v: float, t: float, g):
     return soup, n, 0.2, 0.12
 
 
-_CROP_BUILDERS = {
-    "corn": _build_corn,
-    "wheat": _build_wheat,
-    "soybean": _build_soybean,
-    "sugarcane": _build_sugarcane,
-    "cotton": _build_cotton,
-    "harvested": _build_harvested,
+#: procedural crop model families (the ``model:`` of a crop in the registry) -> builder
+MODEL_FAMILIES = {
+    "corn_v1": _build_corn,
+    "wheat_v1": _build_wheat,
+    "soybean_v1": _build_soybean,
+    "sugarcane_v1": _build_sugarcane,
+    "cotton_v1": _build_cotton,
+    "stubble_v1": _build_harvested,
 }
 
 
@@ -527,10 +516,16 @@ def _build_tree(shape: str, size: str, g):
 # ----------------------------------------------------------------------------- registry
 
 
-def _crop_ids() -> list[str]:
+def _modelled(crops=None) -> dict:
+    """``{crop: CropParams}`` of the crops of a table that have a plant model."""
+    table = builtin_crop_table() if crops is None else crops
+    return {c: p for c, p in table.items() if p.model}
+
+
+def _crop_ids(crops=None) -> list[str]:
     out = []
-    for crop, stages in CROP_STAGES.items():
-        for s, _, _ in stages:
+    for crop, p in _modelled(crops).items():
+        for s, _, _ in p.model_stages:
             out += [f"{crop}_stage{s}_v{b}" for b in range(VITALITY_BINS)]
     return out
 
@@ -539,42 +534,57 @@ def _tree_ids() -> list[str]:
     return [f"tree_{shape}_{size}" for shape in TREE_SHAPES for size in TREE_SIZES]
 
 
-def model_ids(kind: str | None = None) -> list[str]:
-    """All model ids (``kind`` ``"crop"``, ``"tree"`` or None for both), without aliases."""
+def model_ids(kind: str | None = None, crops=None) -> list[str]:
+    """All model ids (``kind`` ``"crop"``, ``"tree"`` or None for both) of the crops of a
+    table (default: the built-in one), without aliases."""
     if kind == "crop":
-        return _crop_ids()
+        return _crop_ids(crops)
     if kind == "tree":
         return _tree_ids()
     if kind is None:
-        return _crop_ids() + _tree_ids()
+        return _crop_ids(crops) + _tree_ids()
     raise ConfigError("kind", f"must be 'crop', 'tree' or None, got {kind!r}")
 
 
-def _canonical(model_id: str) -> str:
-    parts = model_id.split("_")
-    if len(parts) == 2 and parts[0] in CROP_STAGES and parts[1].startswith("stage"):
+def _canonical(model_id: str, modelled: dict) -> str:
+    head, _, tail = model_id.rpartition("_")
+    if head in modelled and tail.startswith("stage"):
         return f"{model_id}_v{VITALITY_BINS // 2}"
     return model_id
 
 
-@lru_cache(maxsize=None)
-def get_model(model_id: str) -> PlantModel:
+def get_model(model_id: str, crops=None) -> PlantModel:
     """The shared mesh of a model id (cached; arrays are read-only).
+
+    ``crops`` is the crop table whose crops' stages and model families the crop ids name
+    (default: the built-in one).
 
     Raises
     ------
     ConfigError
         If the id is unknown.
     """
-    mid = _canonical(str(model_id))
+    modelled = _modelled(crops)
+    mid = _canonical(str(model_id), modelled)
+    if mid.startswith("tree_"):
+        return _get_model(mid, None, None)
+    crop = mid.rsplit("_", 2)[0]
+    p = modelled.get(crop)
+    if p is None:
+        raise ConfigError("model_id", f"unknown model id {model_id!r}; known: {model_ids(crops=crops)}")
+    return _get_model(mid, p.model, p.model_stages)
+
+
+@lru_cache(maxsize=None)
+def _get_model(mid: str, family: str | None, stages) -> PlantModel:
     g = rng(0, "plants", mid)
     if mid.startswith("tree_"):
         try:
             _, shape, size = mid.split("_")
         except ValueError:
-            raise ConfigError("model_id", f"unknown tree model {model_id!r}") from None
+            raise ConfigError("model_id", f"unknown tree model {mid!r}") from None
         if shape not in TREE_SHAPES or size not in TREE_SIZES:
-            raise ConfigError("model_id", f"unknown tree model {model_id!r}; shapes {TREE_SHAPES}, sizes {tuple(TREE_SIZES)}")
+            raise ConfigError("model_id", f"unknown tree model {mid!r}; shapes {TREE_SHAPES}, sizes {tuple(TREE_SIZES)}")
         soup, count, h, r = _build_tree(shape, size, g)
         kind, params = "tree", {"shape": shape, "size": size}
     else:
@@ -583,11 +593,11 @@ def get_model(model_id: str) -> PlantModel:
             stage = int(st.removeprefix("stage"))
             vbin = int(vb.removeprefix("v"))
         except ValueError:
-            raise ConfigError("model_id", f"unknown model id {model_id!r}; known: {model_ids()}") from None
-        if crop not in _CROP_BUILDERS or not 0 <= vbin < VITALITY_BINS:
-            raise ConfigError("model_id", f"unknown model id {model_id!r}; known: {model_ids()}")
-        v, t = _stage_vitality(crop, stage, vbin)
-        soup, count, h, r = _CROP_BUILDERS[crop](stage, v, t, g)
+            raise ConfigError("model_id", f"unknown model id {mid!r}; known: {model_ids()}") from None
+        if family not in MODEL_FAMILIES or not 0 <= vbin < VITALITY_BINS:
+            raise ConfigError("model_id", f"unknown model id {mid!r}; known: {model_ids()}")
+        v, t = _stage_vitality(crop, stages, stage, vbin)
+        soup, count, h, r = MODEL_FAMILIES[family](stage, v, t, g)
         kind, params = "crop", {"crop": crop, "stage": stage, "vitality": v}
     pos, nor, col, idx = soup.build()
     for a in (pos, nor, col, idx):
@@ -595,7 +605,10 @@ def get_model(model_id: str) -> PlantModel:
     return PlantModel(mid, kind, pos, nor, col, idx, float(h), float(r), int(count), params)
 
 
-def crop_stage(crop: str, vitality) -> tuple[np.ndarray, np.ndarray]:
+get_model.cache_clear = _get_model.cache_clear  # type: ignore[attr-defined]
+
+
+def crop_stage(crop: str, vitality, crops=None) -> tuple[np.ndarray, np.ndarray]:
     """Growth stage and vitality bin of each vitality value for one crop (sec. 5.3, Fig. 7).
 
     Returns
@@ -603,10 +616,11 @@ def crop_stage(crop: str, vitality) -> tuple[np.ndarray, np.ndarray]:
     stage : ndarray of int
     vbin : ndarray of int in ``[0, VITALITY_BINS)``
     """
-    if crop not in CROP_STAGES:
-        raise InputError("crop_instances", f"unknown crop {crop!r}; known: {sorted(CROP_STAGES)}")
+    modelled = _modelled(crops)
+    if crop not in modelled:
+        raise InputError("crop_instances", f"unknown crop {crop!r}; known: {sorted(modelled)}")
     v = np.clip(np.nan_to_num(np.asarray(vitality, dtype=np.float64), nan=0.5), 0.0, 1.0)
-    stages = CROP_STAGES[crop]
+    stages = modelled[crop].model_stages
     stage = np.full(v.shape, stages[-1][0], dtype=np.int64)
     lo = np.full(v.shape, stages[-1][1])
     hi = np.full(v.shape, stages[-1][2])
@@ -618,7 +632,7 @@ def crop_stage(crop: str, vitality) -> tuple[np.ndarray, np.ndarray]:
     return stage, vbin
 
 
-def assign_crop_models(crop, vitality, stage=None) -> tuple[np.ndarray, list[str]]:
+def assign_crop_models(crop, vitality, stage=None, crops=None) -> tuple[np.ndarray, list[str]]:
     """Model of every crop instance, vectorised.
 
     Parameters
@@ -630,6 +644,8 @@ def assign_crop_models(crop, vitality, stage=None) -> tuple[np.ndarray, list[str
     stage : array_like of int, optional
         Growth stage per instance; where given (>= 1) it overrides the stage implied by
         the vitality, and the bin is then the vitality's position in that stage's interval.
+    crops : dict of CropParams, optional
+        The crop table (default: the built-in one); crops without a model family get none.
 
     Returns
     -------
@@ -649,20 +665,22 @@ def assign_crop_models(crop, vitality, stage=None) -> tuple[np.ndarray, list[str
     st_in = None
     if stage is not None:
         st_in = np.nan_to_num(np.asarray(stage, dtype=np.float64).reshape(-1), nan=0.0).astype(np.int64)
+    table = builtin_crop_table() if crops is None else crops
+    modelled = _modelled(table)
     out = np.full(v.shape, -1, dtype=np.int64)
     labels: list[str] = []
     for ci, c in enumerate(crop_names):
         c = str(c)
-        if c.lower() in NO_MODEL_CROPS:
+        if c.lower() in NOT_CROPS or (c in table and not table[c].model):
             continue
-        if c not in CROP_STAGES:
-            raise InputError("crop_instances", f"unknown crop {c!r}; known: {sorted(CROP_STAGES)}")
+        if c not in modelled:
+            raise InputError("crop_instances", f"unknown crop {c!r}; known: {sorted(table)}")
         m = np.flatnonzero(crop_codes == ci)
         vm = v[m]
-        s, b = crop_stage(c, vm)
+        s, b = crop_stage(c, vm, table)
         if st_in is not None:
             given = st_in[m]
-            for sn, lo, hi in CROP_STAGES[c]:
+            for sn, lo, hi in modelled[c].model_stages:
                 sel = given == sn
                 if sel.any():
                     t = (np.clip(np.nan_to_num(vm[sel], nan=0.5), 0, 1) - lo) / max(hi - lo, 1e-9)

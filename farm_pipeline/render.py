@@ -321,6 +321,7 @@ def render_topdown(
     buffers: SceneBuffers | None = None,
     impostors: bool = True,
     view_mvp: np.ndarray | None = None,
+    crops: dict | None = None,
 ) -> np.ndarray:
     """Render a tile scene from straight above with an orthographic camera.
 
@@ -351,6 +352,8 @@ def render_topdown(
         plant, rendered once per model from the model itself; exact for this straight-down
         orthographic view up to the texture resolution); trees, terrain and roads are
         always drawn as geometry.
+    crops : dict of CropParams, optional
+        The crop table the scene's crop models come from (default: the built-in registry).
 
     Returns
     -------
@@ -424,7 +427,7 @@ def render_topdown(
                 if m["instances"] is None or mid is None or mid in imp or len(m["instances"]["t"]) == 0:
                     continue
                 try:
-                    model = get_model(mid)
+                    model = get_model(mid, crops)
                 except Exception:  # noqa: BLE001 - not one of ours: draw its geometry
                     continue
                 if model.kind == "crop":

@@ -36,6 +36,7 @@ from functools import lru_cache
 import numpy as np
 
 from . import __version__
+from .croptable import builtin_crop_table
 from .errors import ConfigError, InputError
 from .geo import GeoRaster, world_to_pixel
 from .plants import assign_crop_models, assign_tree_models, get_model
@@ -61,13 +62,12 @@ __all__ = [
     "combine_tilesets",
     "enu_to_ecef_matrix",
     "DEFAULT_LONLAT",
-    "PLANT_SPACING_M",
     "MAX_CROWN_RADIUS_M",
     "row_instances_for_fields",
 ]
 
 #: bumped whenever the glb changes for the same inputs (Dagster code_version)
-SCENE_VERSION = "1"
+SCENE_VERSION = "2"
 
 _GLB_MAGIC = 0x46546C67
 _CHUNK_JSON = 0x4E4F534A
@@ -178,7 +178,7 @@ def _groups(codes, ids, x, y, z, origin, rot, scale) -> list[InstanceGroup]:
     return out
 
 
-def crop_instance_groups(crop_instances, terrain: TerrainMesh, origin, bounds=None) -> list[InstanceGroup]:
+def crop_instance_groups(crop_instances, terrain: TerrainMesh, origin, bounds=None, crops=None) -> list[InstanceGroup]:
     """Instance groups of the crop plants of a tile (sec. 5.3).
 
     Parameters
@@ -195,6 +195,8 @@ def crop_instance_groups(crop_instances, terrain: TerrainMesh, origin, bounds=No
         Local frame origin ``(ox, oy, oz)`` in CRS coordinates.
     bounds : tuple, optional
         Keep only anchors in ``[x0, x1) x (y0, y1]`` (default: the terrain bounds).
+    crops : dict of CropParams, optional
+        The crop table (stages and model family per crop; default: the built-in registry).
     """
     if crop_instances is None or len(crop_instances) == 0:
         return []
@@ -207,13 +209,14 @@ def crop_instance_groups(crop_instances, terrain: TerrainMesh, origin, bounds=No
         codes, ids = pd.factorize(crop_instances["model_id"].astype(str), sort=True)
         ids = [str(i) for i in ids]
         for i in ids:
-            get_model(i)  # validates
+            get_model(i, crops)  # validates
         codes = codes.astype(np.int32)
     else:
         if "crop" not in crop_instances.columns:
             raise InputError("crop_instances", "needs a 'crop' column (or 'model_id')")
         stage = crop_instances["stage"].to_numpy(dtype=np.float64, na_value=np.nan) if "stage" in crop_instances.columns else None
-        codes, ids = assign_crop_models(crop_instances["crop"].to_numpy(), _column(crop_instances, "vitality", 0.5, n), stage)
+        codes, ids = assign_crop_models(crop_instances["crop"].to_numpy(), _column(crop_instances, "vitality", 0.5, n), stage,
+                                        crops)
     keep &= codes >= 0
     idx = np.flatnonzero(keep)
     x, y, codes = x[idx], y[idx], codes[idx]
@@ -222,7 +225,7 @@ def crop_instance_groups(crop_instances, terrain: TerrainMesh, origin, bounds=No
     s = _column(crop_instances, "scale", 1.0, n)[idx]
     if "height_m" in crop_instances.columns:
         hm = _column(crop_instances, "height_m", np.nan, n)[idx]
-        nominal = np.array([get_model(i).nominal_height for i in ids]) if ids else np.ones(1)
+        nominal = np.array([get_model(i, crops).nominal_height for i in ids]) if ids else np.ones(1)
         s = np.where(np.isfinite(hm) & (hm > 0), hm / nominal[codes], s)
     s = np.clip(s, 1e-3, 1e3)
     return _groups(codes, ids, x, y, z, origin, rot, np.repeat(s[:, None], 3, axis=1))
@@ -543,6 +546,7 @@ def build_tile_scene(
     seed: int = 0,
     texture_max_px: int = 1024,
     max_instances_per_node: int = 1 << 20,
+    crops=None,
 ) -> TileScene:
     """Assemble one tile's binary glTF 2.0 scene with ``EXT_mesh_gpu_instancing``.
 
@@ -562,6 +566,9 @@ def build_tile_scene(
         Longest side of the ground texture.
     max_instances_per_node : int
         Instances of one model are split into nodes of at most this many.
+    crops : dict of CropParams, optional
+        The region's crop table (:func:`farm_pipeline.croptable.load_crop_table`): stages
+        and model family of every crop (default: the built-in registry).
 
     Returns
     -------
@@ -575,7 +582,7 @@ def build_tile_scene(
         raise ConfigError("max_instances_per_node", "must be >= 1")
     x0, y0, x1, y1 = terrain.bounds
     origin = (float(x0), float(y0), 0.0)
-    crop_groups = crop_instance_groups(crop_instances, terrain, origin)
+    crop_groups = crop_instance_groups(crop_instances, terrain, origin, crops=crops)
     tree_groups = tree_instance_groups(tree_points, terrain, origin, seed=seed, tile_key=tile_key)
     roads = road_ribbons(road_edges, terrain)
 
@@ -613,7 +620,7 @@ def build_tile_scene(
     total_tris = len(terrain.triangles) + len(roads.triangles)
     unique_tris = total_tris
     for grp in crop_groups + tree_groups:
-        model = get_model(grp.model_id)
+        model = get_model(grp.model_id, crops)
         mm = g.mesh(grp.model_id, model.positions, model.normals, model.indices, m_plant, colors=model.colors)
         unique_tris += model.triangle_count
         counts[grp.model_id] = counts.get(grp.model_id, 0) + len(grp)
@@ -941,10 +948,6 @@ def region_tileset(
 
 # ----------------------------------------------------------------------------- reference placement
 
-#: in-row spacing (m) of :func:`row_instances_for_fields` per crop
-PLANT_SPACING_M = {"corn": 0.3, "wheat": 0.25, "soybean": 0.25, "sugarcane": 0.5, "cotton": 0.3, "harvested": 0.3}
-
-
 def row_instances_for_fields(fields, *, vitality: GeoRaster | None = None, bounds=None, seed: int = 0,
                              tile_key: str = "", plant_spacing_m: dict | None = None,
                              row_spacing_m: dict | None = None, default_row_spacing_m: float = 0.75):
@@ -955,7 +958,8 @@ def row_instances_for_fields(fields, *, vitality: GeoRaster | None = None, bound
     on straight rows at each field's ``row_angle`` (radians, image space; the polygon's
     long axis where NaN), the field's ``row_spacing_m`` apart (or ``row_spacing_m[crop]``
     where given), ``plant_spacing_m[crop]`` along the
-    row, with vitality sampled from ``vitality`` (band 0, default 0.6) and a yaw across
+    row (default: the crop registry's ``plant_spacing_m``; crops without one get no
+    instances unless given here), with vitality sampled from ``vitality`` (band 0, default 0.6) and a yaw across
     the row (counter-clockwise from east) with seeded jitter.  Vectorised per field.
 
     Returns
@@ -966,7 +970,8 @@ def row_instances_for_fields(fields, *, vitality: GeoRaster | None = None, bound
     import geopandas as gpd
     import shapely
 
-    spacing = dict(PLANT_SPACING_M, **(plant_spacing_m or {}))
+    spacing = {c: p.plant_spacing_m for c, p in builtin_crop_table().items() if p.plant_spacing_m and p.model}
+    spacing.update(plant_spacing_m or {})
     cols: dict[str, list] = {k: [] for k in ("x", "y", "crop", "vitality", "yaw", "field_id")}
     for i, row in enumerate(fields.itertuples(index=False)):
         poly = row.geometry

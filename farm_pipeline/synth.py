@@ -61,6 +61,7 @@ from shapely import affinity
 from shapely.geometry import LineString, Point, Polygon, box
 from shapely.ops import unary_union
 
+from .croptable import builtin_crop_table
 from .errors import ConfigError, InputError
 from .geo import GeoRaster
 from .seeding import rng
@@ -86,33 +87,20 @@ CLASS_TREE = 2
 CLASS_ROAD = 3
 CLASS_NAMES = {CLASS_GRASS: "grass", CLASS_FIELD: "field", CLASS_TREE: "tree", CLASS_ROAD: "road"}
 
-CROPS = ("soybean", "wheat", "corn", "sugarcane", "harvested", "bare_soil")
+#: crops the generator draws: those of the crop registry with a ``synth:`` style (registry order)
+CROPS = tuple(n for n, p in builtin_crop_table().items() if p.synth)
 ROW_KINDS = ("straight", "contour", "boundary")
 #: crops with living canopy (they get a vitality map, paper Fig. 4)
-LIVING_CROPS = ("soybean", "wheat", "corn", "sugarcane")
+LIVING_CROPS = tuple(n for n in CROPS if builtin_crop_table()[n].has_plants and builtin_crop_table()[n].vitality)
 
 #: Sun position used for shading and shadows (morning, from the south-east).
 SUN_AZIMUTH_DEG = 135.0
 SUN_ELEVATION_DEG = 50.0
 
-# ---------------------------------------------------------------------------------
-# Crop appearance: visible row spacing (m), canopy cover range, colours (RGB), NIR.
-# Row spacings are "visible" spacings: at 0.5 m pixels rows closer than 3 px cannot be
-# resolved, so the generator uses max(spacing, 3 * pixel_size).
-_CROP_STYLE = {
-    "soybean": dict(spacing=(1.5, 2.2), cover=(0.45, 0.65), healthy=(60, 110, 44),
-                    weak=(128, 134, 72), soil=(128, 106, 84), nir=(130, 230), contrast=1.0),
-    "corn": dict(spacing=(2.0, 3.0), cover=(0.5, 0.7), healthy=(42, 80, 34),
-                 weak=(110, 118, 62), soil=(118, 98, 78), nir=(120, 220), contrast=1.0),
-    "sugarcane": dict(spacing=(2.5, 3.5), cover=(0.55, 0.72), healthy=(62, 104, 66),
-                      weak=(132, 134, 88), soil=(116, 100, 84), nir=(125, 225), contrast=0.95),
-    "wheat": dict(spacing=(2.0, 3.0), cover=(0.6, 0.75), healthy=(128, 140, 72),
-                  weak=(184, 166, 104), soil=(112, 98, 78), nir=(100, 170), contrast=0.7),
-    "harvested": dict(spacing=(3.0, 6.0), cover=(0.5, 0.5), healthy=(190, 166, 122),
-                      weak=(170, 150, 110), soil=(140, 120, 96), nir=(115, 135), contrast=0.5),
-    "bare_soil": dict(spacing=(2.0, 3.5), cover=(0.5, 0.5), healthy=(140, 118, 94),
-                      weak=(118, 100, 82), soil=(140, 118, 94), nir=(70, 90), contrast=0.25),
-}
+# Crop appearance (the registry's ``synth:``): visible row spacing (m), canopy cover range,
+# colours (RGB), NIR. Row spacings are "visible" spacings: at 0.5 m pixels rows closer than
+# 3 px cannot be resolved, so the generator uses max(spacing, 3 * pixel_size).
+_CROP_STYLE = {n: builtin_crop_table()[n].synth for n in CROPS}
 
 #: region names as farm_pipeline.config.NAME_RE accepts them (tile keys are built from them)
 _REGION_NAME_RE = re.compile(r"^[a-z0-9](?:[a-z0-9-]|_(?!_))*$")

@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 
 from farm_pipeline import plants
+from farm_pipeline.croptable import builtin_crop_table
 from farm_pipeline.errors import ConfigError, InputError
 from farm_pipeline.plants import (
-    CROP_STAGES,
     TREE_SHAPES,
     assign_crop_models,
     assign_tree_models,
@@ -98,7 +98,7 @@ def test_assign_crop_models_thresholds_and_overrides():
         get_model("corn_stage9_v0")
     with pytest.raises(ConfigError):
         get_model("tree_blob_small")
-    assert set(CROP_STAGES["corn"][0][1:]) == {0.0, 0.3}
+    assert set(builtin_crop_table()["corn"].model_stages[0][1:]) == {0.0, 0.3}
 
 
 def test_assign_tree_models_species_and_size():

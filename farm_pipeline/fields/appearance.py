@@ -51,7 +51,7 @@ import numpy as np
 
 from ..errors import InputError
 from ..memo import cache_root
-from .templates import CropParams
+from ..croptable import CropParams
 
 __all__ = ["AppearanceCurve", "appearance_curve", "calibrated_vitality", "APPEARANCE_VERSION", "RenderUnavailable"]
 
@@ -100,11 +100,11 @@ class AppearanceCurve:
 def _plants_source_digest() -> str:
     """The source of everything a measurement runs (plant models, plant placement, scene
     building, renderer): a change to any of them invalidates the measured curves."""
-    from .. import plants, render, scene
+    from .. import croptable, plants, render, scene
     from . import crops
 
     h = hashlib.sha1()
-    for m in (plants, crops, scene, render):
+    for m in (plants, croptable, crops, scene, render):
         h.update(Path(m.__file__).read_bytes())
     return h.hexdigest()
 
@@ -154,8 +154,10 @@ def _measure(crop: CropParams, levels: int, pixel_size: float, seed: int = 0) ->
     out = []
     for level in (0, 255):
         ground = GeoRaster(np.full((3, H, W), level, np.uint8), tr, crs, band_names=("red", "green", "blue"))
-        scene = build_tile_scene(terrain, ground=ground, crop_instances=gdf, tile_key="appearance", seed=seed)
-        out.append(render_topdown(scene, bounds=bounds, shape=(H, W), supersample=2).astype(np.float64))
+        scene = build_tile_scene(terrain, ground=ground, crop_instances=gdf, tile_key="appearance", seed=seed,
+                                 crops={crop.name: crop})
+        out.append(render_topdown(scene, bounds=bounds, shape=(H, W), supersample=2,
+                                  crops={crop.name: crop}).astype(np.float64))
     black, white = out
     m = max(1, bw // 5)  # skip the block borders (coverage disks straddle them)
     plant, bare = [], []
@@ -248,7 +250,7 @@ def appearance_curve(crop: CropParams, pixel_size: float, levels: int = _LEVELS)
     return curve
 
 
-def calibrated_vitality(rgb: np.ndarray, field_ids: np.ndarray, subcategory: dict, crop_table: dict,
+def calibrated_vitality(rgb: np.ndarray, field_ids: np.ndarray, field_crop: dict, crop_table: dict,
                         pixel_size: float, soil_colour=None, *,
                         field_soil: dict | None = None) -> np.ndarray:
     """Vitality map in [0, 1] whose plants best reproduce the field's colour (module docstring).
@@ -257,7 +259,7 @@ def calibrated_vitality(rgb: np.ndarray, field_ids: np.ndarray, subcategory: dic
     ----------
     rgb : ndarray uint8 (H, W, 3)
     field_ids : ndarray int (H, W)
-    subcategory : dict field id -> crop name
+    field_crop : dict field id -> crop name
     crop_table : dict name -> CropParams
     pixel_size : float
     soil_colour : 3 floats, optional
@@ -288,7 +290,7 @@ def calibrated_vitality(rgb: np.ndarray, field_ids: np.ndarray, subcategory: dic
     bounds = np.searchsorted(flat[order], np.stack([present, present + 1]))
     smoothed: dict[float, np.ndarray] = {}
     for i, fid in enumerate(present):
-        name = subcategory.get(int(fid))
+        name = field_crop.get(int(fid))
         crop = crop_table.get(name) if isinstance(name, str) else None
         curve = appearance_curve(crop, pixel_size) if crop is not None else None
         if curve is None:

@@ -23,8 +23,9 @@ import math
 import numpy as np
 import pandas as pd
 
+from ..croptable import CropParams
 from ..geo import pixel_to_world
-from .templates import CropParams, stage_of
+from .templates import stage_of
 from .vitality import plant_vitality
 
 __all__ = ["PLANT_COLUMNS", "crop_rows", "place_plants", "plants_to_geodataframe"]

@@ -37,14 +37,14 @@ from .deform import DeformParams, deform_strands
 from .dense import DenseParams, dense_strands, strand_spacing
 from .orientation import field_coherence, orientation_field
 from .strands import StrandParams, trace_strands
-from .templates import CropParams
+from ..croptable import CropParams
 
 __all__ = ["OrientationParams", "FieldPLMParams", "FieldLayout", "layout_fields", "longest_boundary_direction",
            "field_checks", "fields_orientation", "resolve_field_edits", "edited_crop",
            "field_crop_instances", "field_vitality", "FIELD_PLM_VERSION"]
 
 #: bump when any step's algorithm changes (Dagster code_version)
-FIELD_PLM_VERSION = "2"
+FIELD_PLM_VERSION = "3"
 
 
 class OrientationParams(BaseModel):
@@ -104,7 +104,7 @@ class FieldLayout:
     strands : list of (field_id, kind, ndarray)
         kind is 'sparse', 'deformed' or 'dense'; points are (col, row) pixel indices.
     summary : DataFrame
-        One row per field: field_id, subcategory, area_m2, orientation_source, coherence,
+        One row per field: field_id, subcategory (the crop), area_m2, orientation_source, coherence,
         mean_angle, spacing_px, rows_per_strand, n_sparse, n_deformed, n_dense, rounds, note.
     step_seconds : dict
         Seconds per step, summed over fields.
@@ -139,11 +139,14 @@ def _bbox(m: np.ndarray, pad: int, shape):
     return max(0, rr.min() - pad), min(H, rr.max() + 1 + pad), max(0, cc.min() - pad), min(W, cc.max() + 1 + pad)
 
 
-def field_checks(field_ids: np.ndarray, pixel_size: float, subcategory: dict, crop_table: dict[str, CropParams],
+def field_checks(field_ids: np.ndarray, pixel_size: float, field_crop: dict, crop_table: dict[str, CropParams],
                  params: FieldPLMParams | None = None, overrides: dict | None = None) -> dict:
-    """Per field: area, subcategory, strand spacing, rows per strand, bbox and whether it can hold rows.
+    """Per field: area, crop name, strand spacing, rows per strand, bbox and whether it can hold rows.
 
-    Returns ``{field_id: (area_m2, subcategory, spacing_px, k, (r0, r1, c0, c1), width_m, needed_width_m, ok)}``.
+    ``field_crop`` maps field id -> crop name (:func:`farm_pipeline.croptable.field_crops`, never
+    a template name).
+
+    Returns ``{field_id: (area_m2, crop, spacing_px, k, (r0, r1, c0, c1), width_m, needed_width_m, ok)}``.
     """
     p = params or FieldPLMParams()
     ids = np.asarray(field_ids)
@@ -161,7 +164,7 @@ def field_checks(field_ids: np.ndarray, pixel_size: float, subcategory: dict, cr
         c0, c1 = max(0, cs.start - 4), min(W, cs.stop + 4)
         fm = ids[r0:r1, c0:c1] == fid
         area_m2 = float(fm.sum()) * px * px
-        sub = subcategory.get(fid)
+        sub = field_crop.get(fid)
         crop = crop_table.get(sub, default_crop) if sub is not None else default_crop
         crop = (overrides or {}).get(fid, crop)
         spacing_px, k = strand_spacing(crop.row_spacing_m, px, p.min_strand_px)
@@ -187,7 +190,7 @@ def fields_orientation(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float
                              max_period_m=p.orientation.max_period_m)
 
 
-def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, subcategory: dict,
+def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, field_crop: dict,
                   crop_table: dict[str, CropParams], params: FieldPLMParams | None = None,
                   valid: np.ndarray | None = None, orientation=None, overrides: dict | None = None,
                   memo=None) -> FieldLayout:
@@ -199,9 +202,10 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, sub
     field_ids : ndarray int (H, W)
         0 = not a field.
     pixel_size : float
-    subcategory : dict
-        field id -> subcategory / crop name (from template matching); unknown ids use the
-        first crop of ``crop_table`` for the row spacing.
+    field_crop : dict
+        field id -> crop name (:func:`farm_pipeline.croptable.field_crops` of the template
+        matching, never a template name); unknown ids use the first crop of ``crop_table``
+        for the row spacing.
     crop_table : dict of CropParams
     params : FieldPLMParams, optional
     valid : ndarray of bool, optional
@@ -252,7 +256,7 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, sub
     memo_deformed: dict[int, list] = {}  # field -> deformed strands from the memo (global px)
     to_memo: dict[int, tuple] = {}  # field -> (key, local sparse strands, offset) computed now
     # pass 1: size checks; the orientation map of all usable fields in one filter-bank run
-    checks = field_checks(ids, px, subcategory, crop_table, p, overrides)
+    checks = field_checks(ids, px, field_crop, crop_table, p, overrides)
     fids = sorted(checks)
     usable = [f for f in fids if checks[f][-1]]
     t = time.perf_counter()
@@ -352,7 +356,7 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, sub
     return FieldLayout(angle, conf, out_strands, summary, steps)
 
 
-def field_vitality(rgb: np.ndarray, field_ids: np.ndarray, subcategory: dict, crop_table: dict[str, CropParams],
+def field_vitality(rgb: np.ndarray, field_ids: np.ndarray, field_crop: dict, crop_table: dict[str, CropParams],
                    pixel_size: float, params: FieldPLMParams | None = None, *, seed: int = 0,
                    soil_colour=None, field_soil: dict | None = None) -> np.ndarray:
     """The tile's vitality map (sec. 5.3) by ``params.vitality_method``.
@@ -369,13 +373,13 @@ def field_vitality(rgb: np.ndarray, field_ids: np.ndarray, subcategory: dict, cr
     p = params or FieldPLMParams()
 
     def decolorized():
-        return vitality_map(rgb, field_ids, subcategory, effect=p.vitality_effect, scale=p.vitality_scale,
-                            noise=p.vitality_noise, seed=seed)
+        return vitality_map(rgb, field_ids, field_crop, effect=p.vitality_effect, scale=p.vitality_scale,
+                            noise=p.vitality_noise, seed=seed, crop_table=crop_table)
 
     if p.vitality_method == "decolorize":
         return decolorized()
     try:
-        return calibrated_vitality(rgb, field_ids, subcategory, crop_table, pixel_size, soil_colour,
+        return calibrated_vitality(rgb, field_ids, field_crop, crop_table, pixel_size, soil_colour,
                                    field_soil=field_soil)
     except RenderUnavailable as exc:
         import warnings
@@ -384,7 +388,7 @@ def field_vitality(rgb: np.ndarray, field_ids: np.ndarray, subcategory: dict, cr
         return decolorized()
 
 
-def field_crop_instances(layout: FieldLayout, field_ids: np.ndarray, pixel_size: float, subcategory: dict,
+def field_crop_instances(layout: FieldLayout, field_ids: np.ndarray, pixel_size: float, field_crop: dict,
                          crop_table: dict[str, CropParams], vitality: np.ndarray | None, transform,
                          rng_for, dem: np.ndarray | None = None, keep=None, rows_per_strand: dict | None = None,
                          field_edits: dict | None = None) -> pd.DataFrame:
@@ -405,7 +409,7 @@ def field_crop_instances(layout: FieldLayout, field_ids: np.ndarray, pixel_size:
     parts = []
     summ = layout.summary.set_index("field_id") if len(layout.summary) else None
     for fid, strands in sorted(by_field.items()):
-        sub = subcategory.get(fid)
+        sub = field_crop.get(fid)
         if sub is None or sub not in crop_table:
             continue
         ed = (field_edits or {}).get(fid, {})

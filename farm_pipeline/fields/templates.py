@@ -26,9 +26,8 @@ from typing import Iterable
 import cv2
 import numpy as np
 import pandas as pd
-import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
+from ..croptable import CropParams, builtin_crop_table, load_crop_table, template_pixel_size_m
 from ..data import data_path
 from ..errors import ConfigError, InputError
 from ..geo import pixel_size_of
@@ -52,35 +51,10 @@ __all__ = [
     "classify_fields",
 ]
 
-#: Folder of the built-in templates and crops.yaml.
+#: Folder of the built-in templates and crops.yaml (package data).
 TEMPLATE_DIR = data_path("templates")
-BUILTIN_CROPS = ("soybean", "wheat", "corn", "sugarcane", "harvested", "bare_soil")
-
-
-class CropParams(BaseModel):
-    """Layout parameters P_l of one crop / subcategory (eq. 2, sec. 5.2-5.3)."""
-
-    model_config = ConfigDict(extra="forbid")
-
-    name: str
-    template: str | None = None
-    row_spacing_m: float = Field(gt=0)
-    plant_spacing_m: float | None = Field(default=None, gt=0)
-    coverage_radius_m: float = Field(0.3, gt=0)
-    stages: list[tuple[float, float, int]] = Field(default_factory=list)
-    stage_height_m: dict[int, float] = Field(default_factory=dict)
-    model: str | None = None
-    vitality: bool = True
-
-    @property
-    def has_plants(self) -> bool:
-        """Whether the crop is drawn with plant instances (harvested land and bare soil are not)."""
-        return self.plant_spacing_m is not None and bool(self.model)
-
-    def model_post_init(self, __context) -> None:
-        for lo, hi, _ in self.stages:
-            if not (0.0 <= lo < hi <= 1.0):
-                raise ValueError(f"stage interval [{lo}, {hi}] must satisfy 0 <= low < high <= 1")
+#: Crops of the registry with a built-in template patch, in registry order.
+BUILTIN_CROPS = tuple(n for n, p in builtin_crop_table().items() if p.template)
 
 
 def stage_of(v: np.ndarray, stages: list[tuple[float, float, int]]) -> np.ndarray:
@@ -92,42 +66,6 @@ def stage_of(v: np.ndarray, stages: list[tuple[float, float, int]]) -> np.ndarra
         sel = ~done & (v >= lo) & (v <= hi)
         out[sel] = st
         done |= sel
-    return out
-
-
-def load_crop_table(path: str | Path | None = None, overrides: dict | None = None) -> dict[str, CropParams]:
-    """Crop parameters from ``crops.yaml`` (default: the built-in one), plus overrides.
-
-    Parameters
-    ----------
-    path : path, optional
-    overrides : dict, optional
-        ``{crop: {key: value}}`` (a region config's ``crops:``); a new crop needs at least
-        ``row_spacing_m``.
-
-    Raises
-    ------
-    ConfigError
-        Missing file, bad YAML or invalid parameters (the message names crop and key).
-    """
-    p = Path(path) if path is not None else TEMPLATE_DIR / "crops.yaml"
-    if not p.is_file():
-        raise ConfigError(p, "crop parameter file does not exist")
-    try:
-        data = yaml.safe_load(p.read_text(encoding="utf-8"))
-    except yaml.YAMLError as exc:
-        raise ConfigError(p, f"not valid YAML: {exc}") from None
-    if not isinstance(data, dict) or not isinstance(data.get("crops"), dict):
-        raise ConfigError(p, "expected a mapping with a 'crops:' mapping")
-    raw = {k: dict(v or {}) for k, v in data["crops"].items()}
-    for k, v in (overrides or {}).items():
-        raw.setdefault(k, {}).update(v or {})
-    out = {}
-    for name, v in raw.items():
-        try:
-            out[name] = CropParams(name=name, **v)
-        except (ValidationError, ValueError, TypeError) as exc:
-            raise ConfigError(p, f"crops.{name}: {exc}") from None
     return out
 
 
@@ -169,9 +107,8 @@ def builtin_templates(subset: Iterable[str] | None = None, table: dict[str, Crop
     ConfigError
         An unknown name in ``subset`` or a missing template image.
     """
-    table = table or load_crop_table()
-    meta = yaml.safe_load((TEMPLATE_DIR / "crops.yaml").read_text(encoding="utf-8"))
-    px = float(meta.get("template_pixel_size_m", 0.5))
+    table = table or builtin_crop_table()
+    px = template_pixel_size_m()
     names = list(subset) if subset is not None else [c for c in BUILTIN_CROPS]
     out = []
     for n in names:

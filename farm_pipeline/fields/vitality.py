@@ -37,12 +37,12 @@ import math
 import cv2
 import numpy as np
 
+from ..croptable import builtin_crop_table
 from ..errors import InputError
 
-__all__ = ["decolorize", "vitality_map", "plant_vitality", "NO_VITALITY_CROPS"]
+__all__ = ["decolorize", "vitality_map", "plant_vitality"]
 
 #: Subcategories without a vitality map (paper fig. 4).
-NO_VITALITY_CROPS = frozenset({"harvested", "bare_soil"})
 
 _TO_YPQ = np.array(
     [
@@ -151,9 +151,9 @@ def decolorize(rgb: np.ndarray, effect: float = 0.5, scale: float | None = None,
     return y.reshape(H, W).astype(np.float32)
 
 
-def vitality_map(rgb: np.ndarray, field_ids: np.ndarray, subcategory: dict | None = None,
+def vitality_map(rgb: np.ndarray, field_ids: np.ndarray, field_crop: dict | None = None,
                  effect: float = 0.5, scale: float | None = None, noise: float = 0.001,
-                 seed: int = 0) -> np.ndarray:
+                 seed: int = 0, crop_table: dict | None = None) -> np.ndarray:
     """Per-field vitality in [0, 1] (sec. 5.3); NaN outside fields and on harvested/bare land.
 
     Parameters
@@ -161,8 +161,9 @@ def vitality_map(rgb: np.ndarray, field_ids: np.ndarray, subcategory: dict | Non
     rgb : ndarray (H, W, 3)
     field_ids : ndarray int (H, W)
         0 = no field; each id is decolorized and normalised on its own.
-    subcategory : dict, optional
-        field id -> subcategory; fields in :data:`NO_VITALITY_CROPS` get NaN.
+    field_crop : dict, optional
+        field id -> crop name; fields whose crop has ``vitality: false`` in ``crop_table``
+        (default: the built-in registry) get NaN.
     effect, scale, noise : float
         Decolorize parameters (``scale`` default: ``sqrt(2 min(h, w))`` of each field's box).
     seed : int
@@ -172,9 +173,11 @@ def vitality_map(rgb: np.ndarray, field_ids: np.ndarray, subcategory: dict | Non
     if ids.shape != np.asarray(rgb).shape[:2]:
         raise InputError("field_ids", f"shape {ids.shape} does not match image {np.asarray(rgb).shape[:2]}")
     out = np.full(ids.shape, np.nan, np.float32)
-    subcategory = subcategory or {}
+    field_crop = field_crop or {}
+    table = builtin_crop_table() if crop_table is None else crop_table
     for fid in np.unique(ids):
-        if fid == 0 or subcategory.get(int(fid)) in NO_VITALITY_CROPS:
+        c = table.get(field_crop.get(int(fid)))
+        if fid == 0 or (c is not None and not c.vitality):
             continue
         fm = ids == fid
         rr, cc = np.nonzero(fm)
