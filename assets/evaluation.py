@@ -8,7 +8,8 @@ region summary.
 * ``fidelity_summary`` (unpartitioned): mean / min / max of every metric over the tiles
   whose ``fidelity_metrics`` JSON exists. It reads only those small JSON files under the
   IO manager's root (never the rasters) and only for registered tile keys, so it stays
-  cheap for regions of thousands of tiles.
+  cheap for regions of thousands of tiles. Partition keys that are not tile keys (``../x``,
+  a final newline) are skipped with a warning, never turned into a path.
 """
 
 import json
@@ -20,6 +21,7 @@ from pydantic import Field
 from farm_pipeline import evaluate
 from farm_pipeline.errors import InputError
 from farm_pipeline.geo import GeoRaster
+from farm_pipeline.tiles import KEY_RE
 from resources.regions import RegionCatalog
 
 from .common import fail_fast, preview_md, tile_metadata, tile_of, timer
@@ -117,8 +119,16 @@ def fidelity_summary(context: AssetExecutionContext) -> dict:
 
     folder = UPath(root) / "fidelity_metrics"
     keys = context.instance.get_dynamic_partitions(TILES)
+    # A partition key becomes a path here: only real tile keys (no "/", "..", newline) are read, so
+    # a key added from the UI or a sensor such as "../../x" can never reach outside the root.
+    bad = [k for k in keys if not KEY_RE.fullmatch(k)]
+    if bad:
+        context.log.warning(f"fidelity_summary: skipped {len(bad)} partition key(s) that are not tile keys "
+                            f"'<region>__c<col>_r<row>': {', '.join(repr(k) for k in bad[:10])}")
     per_tile, missing = {}, 0
     for k in keys:
+        if not KEY_RE.fullmatch(k):
+            continue
         p = folder / f"{k}.json"
         if p.exists():
             per_tile[k] = json.loads(p.read_text())
@@ -133,6 +143,7 @@ def fidelity_summary(context: AssetExecutionContext) -> dict:
     context.add_output_metadata({
         "tiles": len(per_tile),
         "tiles_without_metrics": missing,
+        "invalid_partition_keys_skipped": len(bad),
         **{f"{k}_mean": (MetadataValue.float(float(out[k]["mean"])) if out[k]["mean"] is not None
                          else MetadataValue.text("n/a"))
            for k in ("psnr", "ms_ssim", "lpips", "row_direction_agreement", "tree_cover_iou")},

@@ -38,6 +38,7 @@ import torch
 from scipy import ndimage as ndi
 
 from . import features as feat
+from .atomic import atomic_path
 from .data import data_path
 from .errors import ConfigError, InputError
 
@@ -278,9 +279,8 @@ def save_classifier(model: RegionClassifier, path: str | Path) -> Path:
         "state_dict": {k: v.detach().clone().contiguous() for k, v in model.state_dict().items()},
         "meta": json.dumps(model.meta, sort_keys=True),
     }
-    tmp = path.with_suffix(path.suffix + ".tmp")
-    torch.save(blob, str(tmp))
-    tmp.replace(path)
+    with atomic_path(path) as tmp:
+        torch.save(blob, str(tmp))
     return path
 
 

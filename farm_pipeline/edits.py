@@ -254,12 +254,18 @@ def load_region_edits(cfg, crop_table=None) -> Edits:
 
 
 def save_edits(edits: Edits, path: str | Path) -> None:
-    """Write an edits file (atomic)."""
-    from .raster_io import atomic_path
+    """Write an edits file (atomic).
+
+    A rewrite keeps the existing file's mode (a user's 0644 or 0664 stays so); a new file
+    gets the process umask, as any new file.  A symlinked edits file stays a link: its
+    target is rewritten.
+    """
+    import os
+
+    from .atomic import write_text_atomic
 
     data = edits.model_dump(mode="json", exclude_defaults=True)
-    with atomic_path(Path(path)) as tmp:
-        tmp.write_text(yaml.safe_dump(data, sort_keys=False))
+    write_text_atomic(os.path.realpath(path), yaml.safe_dump(data, sort_keys=False), keep_mode=True)
 
 
 def _in_bounds(x: float, y: float, b) -> bool:

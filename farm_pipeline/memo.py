@@ -22,6 +22,8 @@ from pathlib import Path
 
 import numpy as np
 
+from .atomic import atomic_path
+
 __all__ = ["digest", "DiskMemo", "memo_for", "cache_root"]
 
 
@@ -73,11 +75,8 @@ class DiskMemo:
     def put(self, key: str, value) -> None:
         self.used.add(key)
         try:
-            self.root.mkdir(parents=True, exist_ok=True)
-            tmp = self.root / f".{key}.{os.getpid()}.tmp"
-            with open(tmp, "wb") as f:
+            with atomic_path(self._path(key)) as tmp, open(tmp, "wb") as f:
                 pickle.dump(value, f, protocol=pickle.HIGHEST_PROTOCOL)
-            os.replace(tmp, self._path(key))
         except OSError:
             pass  # a read-only cache only costs a recomputation
 

@@ -8,10 +8,8 @@ crash never leaves a half-written artifact under a final name.
 
 from __future__ import annotations
 
-import contextlib
 import functools
 import os
-import tempfile
 import warnings
 from dataclasses import dataclass
 from pathlib import Path
@@ -25,6 +23,7 @@ from rasterio.errors import NotGeoreferencedWarning, RasterioError
 from rasterio.warp import reproject, transform_bounds
 from rasterio.windows import Window, from_bounds
 
+from .atomic import atomic_path
 from .config import RegionConfig
 from .errors import InputError
 from .geo import LOCAL_METRIC_CRS_WKT, GeoRaster
@@ -286,35 +285,6 @@ def cfg_transform_like(cfg: RegionConfig, src) -> Affine:
     ps = float(cfg.pixel_size)
     ox, oy = cfg.origin if cfg.origin is not None else (0.0, src.height * ps)
     return Affine(ps, 0.0, ox, 0.0, -ps, oy)
-
-
-@contextlib.contextmanager
-def atomic_path(path: str | os.PathLike, suffix: str | None = None):
-    """Yield a temporary path next to ``path``; rename it onto ``path`` on success.
-
-    On any exception the temporary file is removed and nothing appears under ``path``.
-    """
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    for stale in path.parent.glob(f".{glob_escape(path.name)}.*"):
-        # a temp file of an earlier writer of this artifact that was killed before its rename
-        with contextlib.suppress(OSError):
-            stale.unlink()
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=suffix or (path.suffix + ".tmp"), dir=path.parent)
-    os.close(fd)
-    try:
-        yield Path(tmp)
-        os.replace(tmp, path)
-    except BaseException:
-        with contextlib.suppress(FileNotFoundError):
-            os.unlink(tmp)
-        raise
-
-
-def glob_escape(name: str) -> str:
-    import glob
-
-    return glob.escape(name)
 
 
 def write_geotiff(raster: GeoRaster, path: str | os.PathLike) -> Path:

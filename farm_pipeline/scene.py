@@ -656,17 +656,10 @@ def build_tile_scene(
 
 
 def write_glb(path, data: bytes) -> None:
-    """Write glb bytes atomically (temp file + rename)."""
-    import os
-    import tempfile
-    from pathlib import Path
+    """Write glb bytes atomically (temp file + rename, :mod:`farm_pipeline.atomic`)."""
+    from .atomic import write_bytes_atomic
 
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name, suffix=".tmp")
-    with os.fdopen(fd, "wb") as f:
-        f.write(data)
-    os.replace(tmp, path)
+    write_bytes_atomic(path, data)
 
 
 # ----------------------------------------------------------------------------- glb reader

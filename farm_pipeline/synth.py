@@ -41,9 +41,7 @@ from __future__ import annotations
 
 import math
 import numbers
-import os
 import re
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -61,6 +59,7 @@ from shapely import affinity
 from shapely.geometry import LineString, Point, Polygon, box
 from shapely.ops import unary_union
 
+from .atomic import atomic_path, write_text_atomic
 from .croptable import builtin_crop_table
 from .errors import ConfigError, InputError
 from .geo import GeoRaster
@@ -1219,24 +1218,13 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
 # =================================================================================
 
 
-def _atomic_path(final: Path) -> Path:
-    """A fresh temp file beside ``final`` (same filesystem, so os.replace is atomic)."""
-    fd, tmp = tempfile.mkstemp(prefix="." + final.name + ".", suffix=".tmp", dir=final.parent)
-    os.close(fd)
-    umask = os.umask(0)
-    os.umask(umask)
-    os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; published files get normal permissions
-    return Path(tmp)
-
-
 def _write_tif(path: Path, data: np.ndarray, transform: Affine, crs: CRS, nodata=None,
                descriptions: tuple[str, ...] = (), compress: str = "deflate") -> None:
     """Tiled, compressed GeoTIFF written atomically (temp file + os.replace)."""
     if data.ndim == 2:
         data = data[None]
     bands, H, W = data.shape
-    tmp = _atomic_path(path)
-    try:
+    with atomic_path(path) as tmp:
         profile = dict(driver="GTiff", width=W, height=H, count=bands, dtype=data.dtype.name, crs=crs,
                        transform=transform, tiled=True, blockxsize=256, blockysize=256,
                        interleave="pixel" if bands > 1 else "band")
@@ -1250,20 +1238,11 @@ def _write_tif(path: Path, data: np.ndarray, transform: Affine, crs: CRS, nodata
             dst.write(data)
             for i, d in enumerate(descriptions):
                 dst.set_band_description(i + 1, d)
-        os.replace(tmp, path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
 
 
 def _write_parquet(path: Path, gdf: gpd.GeoDataFrame) -> None:
-    tmp = _atomic_path(path)
-    try:
+    with atomic_path(path) as tmp:
         gdf.to_parquet(tmp, index=False)
-        os.replace(tmp, path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
 
 
 def _quantise(a: np.ndarray, step_pow2: int) -> np.ndarray:
@@ -1338,11 +1317,5 @@ def write_synthetic_region(out_dir, name: str, seed: int, size_m: float, pixel_s
         _write_parquet(out / "truth" / f"{nm}.parquet", getattr(scene, nm))
     cfg = dict(name=name, imagery="image.tif", elevation="dem.tif", tile_size_m=float(tile_size_m),
                halo_m=float(halo_m), seed=int(scene.seed))
-    tmp = _atomic_path(out / "region.yaml")
-    try:
-        tmp.write_text(yaml.safe_dump(cfg, sort_keys=False))
-        os.replace(tmp, out / "region.yaml")
-    finally:
-        if tmp.exists():
-            tmp.unlink()
+    write_text_atomic(out / "region.yaml", yaml.safe_dump(cfg, sort_keys=False))
     return scene

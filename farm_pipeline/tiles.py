@@ -34,7 +34,7 @@ MIN_TILE_PX = 16
 #: not register millions of them
 DEFAULT_MAX_TILES = 100_000
 
-KEY_RE = re.compile(r"^(?P<region>[a-z0-9](?:[a-z0-9-]|_(?!_))*)__c(?P<col>\d{3,})_r(?P<row>\d{3,})$")
+KEY_RE = re.compile(r"^(?P<region>[a-z0-9](?:[a-z0-9-]|_(?!_))*)__c(?P<col>\d{3,})_r(?P<row>\d{3,})\Z")
 
 
 def max_tiles_limit(configured: int | None = None) -> int:

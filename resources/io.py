@@ -15,12 +15,16 @@ dict / list             JSON (sorted keys, so equal values give equal bytes)
 bytes                   raw file; extension from the asset's metadata ``format``
 =====================  ==========================================================
 
-Writes are atomic: a temporary file beside the final one, then a rename (remote
-filesystems: upload to a temporary name, then move).
+Writes are atomic (:mod:`farm_pipeline.atomic`): a temporary file beside the final one, unique to
+the writer, then a rename (remote filesystems: upload to a unique temporary name, then move).
+Files get the process umask's permissions (0644 under umask 022), as ordinary files do.
+Asset and partition keys must be plain names (letters, digits, ``.``, ``_``, ``-``; no ``..``,
+no ``/``, no final newline): any other key is refused before it becomes a path.
 """
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import re
@@ -36,11 +40,12 @@ from upath import UPath
 
 from farm_pipeline.errors import InputError
 from farm_pipeline.geo import GeoRaster
-from farm_pipeline.raster_io import atomic_path, read_geoparquet, read_geotiff, write_geoparquet, write_geotiff
+from farm_pipeline.atomic import temp_name, write_bytes_atomic
+from farm_pipeline.raster_io import read_geoparquet, read_geotiff, write_geoparquet, write_geotiff
 
 __all__ = ["FarmArtifactIOManager", "artifact_root_default", "SAFE_NAME_RE"]
 
-SAFE_NAME_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]{0,200}$")
+SAFE_NAME_RE = re.compile(r"\A[A-Za-z0-9][A-Za-z0-9._-]{0,200}\Z")  # \Z, not $: "$" also passes a final newline
 _EXTS = ("tif", "parquet", "json", "glb", "bin", "png")
 
 
@@ -52,8 +57,8 @@ def artifact_root_default() -> str:
 
 
 def _safe(name: str, what: str) -> str:
-    if not SAFE_NAME_RE.match(name) or ".." in name:
-        raise InputError(name, f"unsafe {what}: only letters, digits, '.', '_' and '-' are allowed (no paths or URIs)")
+    if not isinstance(name, str) or not SAFE_NAME_RE.fullmatch(name) or ".." in name:
+        raise InputError(repr(name), f"unsafe {what}: only letters, digits, '.', '_' and '-' are allowed (no paths or URIs)")
     return name
 
 
@@ -90,7 +95,7 @@ class FarmArtifactIOManager(ConfigurableIOManager):
             local = Path(tmpdir) / target.name
             writer(local)
             target.parent.mkdir(parents=True, exist_ok=True)
-            tmp_remote = target.with_name("." + target.name + ".tmp")
+            tmp_remote = target.with_name(temp_name(target.name, ".tmp"))  # unique per writer
             fs = target.fs
             fs.put_file(str(local), tmp_remote.path)
             fs.mv(tmp_remote.path, target.path)
@@ -100,8 +105,7 @@ class FarmArtifactIOManager(ConfigurableIOManager):
     @staticmethod
     def _write_bytes(data: bytes):
         def w(p: Path):
-            with atomic_path(p) as tmp:
-                tmp.write_bytes(data)
+            write_bytes_atomic(p, data)
         return w
 
     def handle_output(self, context: OutputContext, obj) -> None:
@@ -126,7 +130,8 @@ class FarmArtifactIOManager(ConfigurableIOManager):
             if other != ext:
                 stale = self.path_for(context, other)
                 if stale.exists():
-                    stale.unlink()
+                    with contextlib.suppress(FileNotFoundError):  # a concurrent writer removed it first
+                        stale.unlink()
         context.add_output_metadata({"path": str(target)})
 
     # ---------------------------------------------------------------- read

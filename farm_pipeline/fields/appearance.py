@@ -49,6 +49,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from ..atomic import write_text_atomic
 from ..errors import InputError
 from ..memo import cache_root
 from ..croptable import CropParams
@@ -240,10 +241,7 @@ def appearance_curve(crop: CropParams, pixel_size: float, levels: int = _LEVELS)
     if curve is None:
         curve = _measure_isolated(crop, levels, pixel_size)
         try:
-            path.parent.mkdir(parents=True, exist_ok=True)
-            tmp = path.with_suffix(f".tmp{os.getpid()}")
-            tmp.write_text(json.dumps(curve.to_dict()))
-            os.replace(tmp, path)
+            write_text_atomic(path, json.dumps(curve.to_dict()))
         except OSError:
             pass  # a read-only home only costs a re-measurement
     _MEM[key] = curve
