@@ -12,7 +12,7 @@ from .common import fail_fast, preview_md, tile_metadata, tile_of, timer
 from .partitions import tiles_partitions
 
 
-@asset(partitions_def=tiles_partitions, group_name="ingest", code_version="1",
+@asset(partitions_def=tiles_partitions, group_name="ingest", code_version="2",
        description="RGB (+ extra bands such as NIR) uint8 over tile+halo, windowed read; nodata masked.")
 @fail_fast
 def imagery_tile(context: AssetExecutionContext, regions: RegionCatalog):
@@ -27,6 +27,7 @@ def imagery_tile(context: AssetExecutionContext, regions: RegionCatalog):
         "crs": str(info.crs.to_string() if info.georeferenced or cfg.crs else "local metric"),
         "pixel_size_m": float(raster.pixel_size),
         "valid_share": float(raster.valid.mean()),
+        **({"alpha_band": info.alpha_choice} if info.alpha_choice else {}),
         "preview": preview_md(raster.rgb(), "imagery"),
     })
     return raster
@@ -50,7 +51,11 @@ def elevation_tile(context: AssetExecutionContext, regions: RegionCatalog):
         "preview": preview_md(preview.scalar_to_rgb(z), "elevation"),
     }
     if dem.tags.get("flat"):
-        context.log.info(f"{tile.key}: {dem.tags['flat']}")
+        if cfg.elevation_path is not None:  # a DEM is configured but does not cover this tile
+            md["dem_coverage"] = "not covered: flat terrain at 0 m"
+            context.log.warning(f"{tile.key}: {dem.tags['flat']}")
+        else:
+            context.log.info(f"{tile.key}: {dem.tags['flat']}")
     context.add_output_metadata(md)
     return dem
 

@@ -35,6 +35,7 @@ __all__ = [
     "region_grid",
     "read_tile_imagery",
     "read_tile_elevation",
+    "check_elevation",
     "atomic_path",
     "write_geotiff",
     "read_geotiff",
@@ -66,6 +67,8 @@ class ImageryInfo:
     alpha_index: int | None            #: 1-based alpha band used as validity mask
     nodata: float | None
     georeferenced: bool                #: False when transform/CRS came from the config
+    alpha_choice: str = ""             #: how a band flagged alpha was taken (mask or data), "" if none
+    alpha_as_data: bool = False        #: a band flagged alpha is read as data (so GDAL's mask is not used)
 
 
 def _open(path: str):
@@ -82,11 +85,7 @@ def _open(path: str):
 @functools.lru_cache(maxsize=64)
 def _imagery_info_cached(path: str, mtime: float, pixel_size, origin, crs_text) -> ImageryInfo:
     with _open(path) as src:
-        interp = list(src.colorinterp)
-        # A band flagged alpha is a validity mask unless its description names it a data band
-        # (GDAL flags the 4th band of an RGB+NIR GeoTIFF as alpha by default).
-        alpha = [i + 1 for i, ci in enumerate(interp)
-                 if ci == ColorInterp.alpha and (src.descriptions[i] or "alpha").lower() == "alpha"]
+        alpha, alpha_choice = _alpha_bands(src)
         bands = tuple(i for i in range(1, src.count + 1) if i not in alpha)
         if len(bands) < 3:
             raise InputError(path, f"imagery needs at least 3 colour bands (R, G, B), found {len(bands)}")
@@ -121,7 +120,66 @@ def _imagery_info_cached(path: str, mtime: float, pixel_size, origin, crs_text) 
             path=path, width=src.width, height=src.height, transform=t, crs=crs,
             dtype=src.dtypes[bands[0] - 1], band_indexes=bands, band_names=names,
             alpha_index=alpha[0] if alpha else None, nodata=src.nodata, georeferenced=has_geo,
+            alpha_choice=alpha_choice,
+            alpha_as_data=any(ci == ColorInterp.alpha and i + 1 not in alpha for i, ci in enumerate(src.colorinterp)),
         )
+
+
+#: Full-resolution windows sampled (a grid of n x n windows of px x px) to tell a real alpha band from NIR.
+_ALPHA_SAMPLE = (8, 64)
+
+
+def _is_real_alpha(src, band: int) -> bool:
+    """True when ``band`` holds only 0 and the opaque value (255, or the dtype's maximum) with some
+    opaque pixels, on a grid of full-resolution windows (never the overviews, whose averaging
+    would blur a real alpha's edges)."""
+    dtype = np.dtype(src.dtypes[band - 1])
+    opaque = {255} | ({int(np.iinfo(dtype).max)} if dtype.kind in "iu" else set())
+    n, px = _ALPHA_SAMPLE
+    cols = np.unique(np.linspace(0, max(0, src.width - px), n).astype(int))
+    rows = np.unique(np.linspace(0, max(0, src.height - px), n).astype(int))
+    seen: set = set()
+    for r in rows:
+        for c in cols:
+            a = src.read(band, window=Window(int(c), int(r), min(px, src.width), min(px, src.height)))
+            seen.update(np.unique(a).tolist())
+            if not seen <= ({0} | opaque):
+                return False
+    return bool(seen & opaque)
+
+
+def _alpha_bands(src) -> tuple[list[int], str]:
+    """The 1-based bands used as a validity mask, and a sentence saying what was decided.
+
+    A band flagged alpha is a mask if its description says "alpha".  A band flagged alpha
+    with a data description ("nir", ...) is data.  Without a description (GDAL and rasterio
+    flag band 4 of any 4-band Byte GeoTIFF as alpha by default, RGB+NIR included) it is a
+    mask only if it is a real alpha: values 0 and 255 only, checked on a sample of the
+    raster; otherwise it is read as a data band (NIR for band 4).
+    """
+    alpha, notes = [], []
+    for i, ci in enumerate(src.colorinterp):
+        if ci != ColorInterp.alpha:
+            continue
+        desc = (src.descriptions[i] or "").strip().lower()
+        b = i + 1
+        if desc == "alpha":
+            alpha.append(b)
+            notes.append(f"band {b} described 'alpha': used as the validity mask")
+        elif desc:
+            notes.append(f"band {b} flagged alpha but described {desc!r}: read as data")
+        else:
+            try:
+                real = _is_real_alpha(src, b)
+            except RasterioError as exc:
+                raise InputError(src.name, f"failed reading band {b} to tell alpha from NIR (corrupt or truncated?): {exc}") from None
+            if real:
+                alpha.append(b)
+                notes.append(f"band {b} flagged alpha, values only 0/255: used as the validity mask")
+            else:
+                what = "NIR" if b == 4 else "data"
+                notes.append(f"band {b} flagged alpha but holds values other than 0/255: read as {what}, not as a mask")
+    return alpha, "; ".join(notes)
 
 
 def open_imagery(cfg: RegionConfig) -> ImageryInfo:
@@ -142,9 +200,89 @@ def open_imagery(cfg: RegionConfig) -> ImageryInfo:
 
 
 def region_grid(cfg: RegionConfig) -> tuple[ImageryInfo, TileGrid]:
-    """The imagery header and the tile grid of a region."""
+    """The imagery header and the tile grid of a region.
+
+    Also checks the region's DEM, if any, once per file version: it must exist, be readable
+    and overlap the imagery (see :func:`check_elevation`), so a wrong DEM is refused when the
+    tiles are registered, not after most stages of every tile.
+    """
     info = open_imagery(cfg)
+    check_elevation(cfg, info)
     return info, TileGrid(cfg.name, info.width, info.height, info.transform, cfg.tile_size_m, cfg.halo_m)
+
+
+def _dem_frame(cfg: RegionConfig, src, imagery_crs: CRS):
+    """(DEM CRS, target CRS, DEM transform) used to read the DEM onto the imagery grid."""
+    src_crs = src.crs
+    no_geo = src_crs is None or src.transform.is_identity
+    dst_crs = imagery_crs
+    if no_geo or imagery_crs.to_wkt() == local_crs().to_wkt():
+        # Without georeferencing on either side the DEM is taken to share the imagery frame.
+        src_crs = dst_crs = imagery_crs
+        src_transform = src.transform if not no_geo else cfg_transform_like(cfg, src)
+    else:
+        src_transform = src.transform
+    return src_crs, dst_crs, src_transform
+
+
+def _dem_window(path: str, src, src_crs, dst_crs, src_transform, bounds) -> Window | None:
+    """The DEM window (with a 2-pixel pad) covering ``bounds`` of the imagery CRS; None if none."""
+    try:
+        sb = transform_bounds(dst_crs, src_crs, *bounds, densify_pts=21) if src_crs != dst_crs else bounds
+    except Exception as exc:  # pyproj/GDAL errors on impossible CRS pairs
+        raise InputError(path, f"cannot reproject DEM from {src_crs} to the imagery CRS: {exc}") from None
+    if not np.all(np.isfinite(sb)):
+        return None
+    win = from_bounds(*sb, transform=src_transform)
+    win = win.round_offsets(op="floor").round_lengths(op="ceil")
+    pad = 2
+    win = Window(win.col_off - pad, win.row_off - pad, win.width + 2 * pad, win.height + 2 * pad)
+    try:
+        return win.intersection(Window(0, 0, src.width, src.height))
+    except Exception:  # rasterio.errors.WindowError: no overlap
+        return None
+
+
+@functools.lru_cache(maxsize=64)
+def _check_elevation_cached(name: str, imagery: str, pixel_size, origin, path: str, mtime: float, crs_wkt: str,
+                            bounds: tuple) -> None:
+    from types import SimpleNamespace
+
+    cfg = SimpleNamespace(name=name, imagery_path=imagery, pixel_size=pixel_size, origin=origin)
+    with _open(path) as src:
+        src_crs, dst_crs, src_transform = _dem_frame(cfg, src, CRS.from_wkt(crs_wkt))
+        if _dem_window(path, src, src_crs, dst_crs, src_transform, bounds) is None:
+            db = rasterio.transform.array_bounds(src.height, src.width, src_transform)
+            fmt = lambda b: "(" + ", ".join(f"{v:.6g}" for v in b) + ")"  # noqa: E731
+            raise InputError(path, f"the DEM overlaps no tile of region '{cfg.name}': DEM bounds "
+                                   f"{fmt((db[0], db[1], db[2], db[3]))} in {src_crs.to_string() if src_crs else 'no CRS'}, "
+                                   f"imagery {Path(cfg.imagery_path).name} bounds {fmt(bounds)} in "
+                                   f"{CRS.from_wkt(crs_wkt).to_string()}; wrong DEM file or wrong CRS?")
+
+
+def check_elevation(cfg: RegionConfig, info: ImageryInfo | None = None) -> None:
+    """Refuse a configured DEM that is missing, unreadable or overlaps no tile of the region.
+
+    A DEM that covers only part of the region is accepted: the tiles it does not cover get
+    flat terrain, with a warning (:func:`read_tile_elevation`, the ``elevation_tile`` asset).
+
+    Raises
+    ------
+    InputError
+        Naming the DEM file, the region and both extents.
+    """
+    path = cfg.elevation_path
+    if path is None:
+        return
+    info = info or open_imagery(cfg)
+    try:
+        mtime = os.stat(path).st_mtime if "://" not in path else 0.0
+    except OSError:
+        raise InputError(path, f"file does not exist (the DEM of region '{cfg.name}')") from None
+    b = rasterio.transform.array_bounds(info.height, info.width, info.transform)
+    origin = tuple(cfg.origin) if cfg.origin is not None else None
+    _check_elevation_cached(cfg.name, cfg.imagery_path, cfg.pixel_size, origin, path, mtime, info.crs.to_wkt(),
+                            (b[0], b[1], b[2], b[3]))
 
 
 @functools.lru_cache(maxsize=16)
@@ -182,6 +320,11 @@ def read_tile_imagery(cfg: RegionConfig, tile: Tile) -> GeoRaster:
             data = src.read(list(info.band_indexes), window=w)
             if info.alpha_index is not None:
                 valid = src.read(info.alpha_index, window=w) > 0
+            elif info.alpha_as_data:
+                # GDAL's dataset mask would be the alpha-flagged band, which is data (NIR) here
+                valid = np.ones(data.shape[1:], bool)
+                if src.nodata is not None:
+                    valid &= ~(data == src.nodata).all(axis=0)
             else:
                 valid = src.dataset_mask(window=w) > 0
     except RasterioError as exc:
@@ -199,7 +342,8 @@ def read_tile_imagery(cfg: RegionConfig, tile: Tile) -> GeoRaster:
     return GeoRaster(
         data=data, transform=tile.halo_transform, crs=info.crs, nodata=None,
         band_names=info.band_names, valid=valid,
-        tags={"tile_key": tile.key, "source": Path(info.path).name},
+        tags={"tile_key": tile.key, "source": Path(info.path).name,
+              **({"alpha_band": info.alpha_choice} if info.alpha_choice else {})},
     )
 
 
@@ -208,13 +352,15 @@ def read_tile_elevation(cfg: RegionConfig, tile: Tile, imagery_crs: CRS) -> GeoR
 
     The DEM may be in any CRS: only the part covering the tile is read and reprojected
     to the imagery CRS with bilinear resampling.  Holes are filled with the nearest valid
-    height.  Without a DEM (or with a DEM that does not cover the tile) the terrain is
-    flat at 0 m and the raster's ``tags['flat']`` says why.
+    height.  Without a DEM (or with a DEM that does not cover this tile, e.g. a tile at the
+    region's edge) the terrain is flat at 0 m and the raster's ``tags['flat']`` says why
+    (the ``elevation_tile`` asset logs it as a warning).
 
     Raises
     ------
     InputError
-        Missing or unreadable DEM file.
+        Missing or unreadable DEM file, or a DEM that overlaps no tile of the region
+        (:func:`check_elevation`; a wrong file or CRS, never silently flat).
     """
     w = tile.halo_window
     shape = (int(w.height), int(w.width))
@@ -226,29 +372,11 @@ def read_tile_elevation(cfg: RegionConfig, tile: Tile, imagery_crs: CRS) -> GeoR
 
     if path is None:
         return flat("no DEM configured for this region: flat terrain at 0 m")
+    check_elevation(cfg)  # a DEM that overlaps no tile of the region is an error, not flat terrain
     with _open(path) as src:
-        src_crs = src.crs
-        no_geo = src_crs is None or src.transform.is_identity
-        dst_crs = imagery_crs
-        if no_geo or imagery_crs.to_wkt() == local_crs().to_wkt():
-            # Without georeferencing on either side the DEM is taken to share the imagery frame.
-            src_crs = dst_crs = imagery_crs
-            src_transform = src.transform if not no_geo else cfg_transform_like(cfg, src)
-        else:
-            src_transform = src.transform
-        bounds = tile.halo_bounds
-        try:
-            sb = transform_bounds(dst_crs, src_crs, *bounds, densify_pts=21) if src_crs != dst_crs else bounds
-        except Exception as exc:  # pyproj/GDAL errors on impossible CRS pairs
-            raise InputError(path, f"cannot reproject DEM from {src_crs} to the imagery CRS: {exc}") from None
-        win = from_bounds(*sb, transform=src_transform)
-        win = win.round_offsets(op="floor").round_lengths(op="ceil")
-        pad = 2
-        win = Window(win.col_off - pad, win.row_off - pad, win.width + 2 * pad, win.height + 2 * pad)
-        full = Window(0, 0, src.width, src.height)
-        try:
-            win = win.intersection(full)
-        except Exception:
+        src_crs, dst_crs, src_transform = _dem_frame(cfg, src, imagery_crs)
+        win = _dem_window(path, src, src_crs, dst_crs, src_transform, tile.halo_bounds)
+        if win is None:
             return flat(f"DEM {Path(path).name} does not cover this tile: flat terrain at 0 m")
         try:
             arr = src.read(1, window=win, masked=True).astype(np.float32)
