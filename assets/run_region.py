@@ -40,7 +40,7 @@ def failure_summary(result) -> str:
     return "; ".join(out)
 
 
-def main(argv=None) -> int:
+def _main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("configs", nargs="*", help="region YAML files (default: every data_samples/*/region.yaml)")
     ap.add_argument("--tiles", nargs="*", help="only these tile keys")
@@ -92,6 +92,44 @@ def main(argv=None) -> int:
     print(f"dagster instance: {os.environ['DAGSTER_HOME']}")
     print("open the UI:  bash scripts/ui.sh   (then browse http://127.0.0.1:3000)")
     return 1 if failed else 0
+
+
+def _storage_error(exc: BaseException) -> str | None:
+    """The one-line problem of an error of the Dagster instance's storage, else None."""
+    import errno
+
+    try:
+        import sqlalchemy.exc as sa_exc
+    except ImportError:  # pragma: no cover - dagster always brings sqlalchemy
+        sa_exc = None
+    if sa_exc is not None and isinstance(exc, sa_exc.SQLAlchemyError):
+        # never the statement and its parameters (a registration error printed 7.3 MB of them)
+        orig = getattr(exc, "orig", None)
+        return f"{type(orig or exc).__name__}: {str(orig if orig is not None else exc).splitlines()[0][:300]}"
+    if isinstance(exc, OSError) and exc.errno in (errno.ENOSPC, errno.EDQUOT, errno.EROFS, errno.EIO):
+        where = f" ({exc.filename})" if exc.filename else ""
+        return f"{exc.strerror or exc}{where}"
+    import sqlite3
+
+    if isinstance(exc, sqlite3.Error):
+        return f"{type(exc).__name__}: {str(exc).splitlines()[0][:300] if str(exc) else ''}"
+    return None
+
+
+def main(argv=None) -> int:
+    """:func:`_main`, with a full or broken Dagster instance storage reported in one line (rc 2)."""
+    try:
+        return _main(argv)
+    except Exception as exc:
+        problem = _storage_error(exc)
+        if problem is None:
+            raise
+        home = os.environ.get("DAGSTER_HOME", "?")
+        fn = getattr(exc, "filename", None) if isinstance(exc, OSError) else None
+        where = (f"Dagster instance at {home}" if not fn or str(fn).startswith(str(Path(home).resolve()))
+                 or str(fn).startswith(home) else str(fn))
+        print(f"\nerror: {where}: disk full / storage error: {problem}", file=sys.stderr)
+        return 2
 
 
 if __name__ == "__main__":

@@ -269,3 +269,66 @@ def test_fidelity_summary_never_reads_outside_the_root(tmp_path):
     assert list(s["by_region"]) == ["ok"]
     md = res.asset_materializations_for_node("fidelity_summary")[0].metadata
     assert md["invalid_partition_keys_skipped"].value == 2
+
+
+# ------------------------------------------------------------------ a full DAGSTER_HOME
+
+
+def _disk_io_error():
+    import sqlite3
+
+    import sqlalchemy.exc
+
+    return sqlalchemy.exc.OperationalError("INSERT INTO runs (run_body) VALUES (?)", ("x" * 10000,),
+                                           sqlite3.OperationalError("disk I/O error"))
+
+
+@pytest.mark.parametrize("where", ["instance", "registration", "run"])
+@pytest.mark.parametrize("exc", [_disk_io_error, lambda: OSError(28, "No space left on device")])
+def test_run_region_full_dagster_home_is_one_clear_line(tmp_path, monkeypatch, capsys, where, exc):
+    """A full DAGSTER_HOME (sqlite 'disk I/O error' or ENOSPC) gives one line and rc 2, not a trace."""
+    import dagster
+
+    import assets.registry
+    from assets import run_region
+    from farm_pipeline.synth import write_synthetic_region
+
+    write_synthetic_region(tmp_path / "reg", name="full", seed=3, size_m=128, pixel_size=2.0, tile_size_m=64, halo_m=8)
+    home = tmp_path / "dh"
+    home.mkdir()
+    monkeypatch.setenv("DAGSTER_HOME", str(home))
+    monkeypatch.setenv("FARM_ARTIFACT_ROOT", str(tmp_path / "art"))
+    monkeypatch.delenv("FARM_REGIONS", raising=False)
+
+    def boom(*a, **k):
+        raise exc()
+
+    if where == "instance":
+        monkeypatch.setattr(dagster.DagsterInstance, "get", staticmethod(boom))
+    elif where == "registration":
+        monkeypatch.setattr(assets.registry, "register_tiles", boom)
+    else:
+        monkeypatch.setattr(dagster.JobDefinition, "execute_in_process", boom)
+    rc = run_region.main([str(tmp_path / "reg" / "region.yaml"), "--tiles", "full__c000_r000"])
+    err = capsys.readouterr().err
+    assert rc == 2
+    lines = [ln for ln in err.splitlines() if ln.strip()]
+    assert len(lines) == 1, err[-2000:]
+    assert lines[0].startswith(f"error: Dagster instance at {home}: disk full / storage error: ")
+    assert "disk I/O error" in lines[0] or "No space left on device" in lines[0]
+    assert "xxxxxxxx" not in err and "Traceback" not in err
+
+
+def test_run_region_other_errors_still_raise(tmp_path, monkeypatch):
+    import dagster
+
+    from assets import run_region
+
+    monkeypatch.setenv("DAGSTER_HOME", str(tmp_path))
+
+    def boom(*a, **k):
+        raise RuntimeError("a bug")
+
+    monkeypatch.setattr(dagster.DagsterInstance, "get", staticmethod(boom))
+    with pytest.raises(RuntimeError, match="a bug"):
+        run_region.main([])

@@ -136,11 +136,11 @@ def test_dem_with_nans_wrong_crs_and_garbage(tmp_path):
     cfg = load_region(write_region(tmp_path, name="a", elevation="dem_nan.tif", tile_size_m=32, halo_m=4))
     e = read_tile_elevation(cfg, region_grid(cfg)[1].tile(0, 0), open_imagery(cfg).crs)
     assert np.isfinite(e.data).all() and np.allclose(e.data, 200.0)
-    # a DEM in a CRS far away from the imagery: flat terrain, and the metadata says why
+    # a DEM in a CRS far away from the imagery (overlapping no tile): an error naming the DEM, not flat terrain
     write_tif(tmp_path / "dem_far.tif", z, crs="EPSG:32633")
     cfg = load_region(write_region(tmp_path, name="b", elevation="dem_far.tif", tile_size_m=32, halo_m=4))
-    e = read_tile_elevation(cfg, region_grid(cfg)[1].tile(0, 0), open_imagery(cfg).crs)
-    assert "does not cover" in e.tags["flat"] or "nodata" in e.tags["flat"]
+    with pytest.raises(InputError, match=r"dem_far\.tif: the DEM overlaps no tile of region 'b'"):
+        region_grid(cfg)
     (tmp_path / "dem_bad.tif").write_bytes(b"II*\x00garbage" * 10)
     cfg = load_region(write_region(tmp_path, name="c", elevation="dem_bad.tif", tile_size_m=32, halo_m=4))
     with pytest.raises(InputError, match="dem_bad.tif"):
