@@ -36,7 +36,7 @@ STALE_AGE_S = 3600.0
 
 
 def _host_tag() -> str:
-    return re.sub(r"[^A-Za-z0-9-]", "-", socket.gethostname())[:40] or "host"
+    return re.sub(r"[^A-Za-z0-9-]", "-", socket.gethostname())[:24] or "host"
 
 
 def temp_name(final_name: str, suffix: str) -> str:

@@ -99,5 +99,8 @@ def memo_for(stage: str, tile_key: str) -> DiskMemo | None:
     """The memo of one stage and tile at the default location (None when turned off)."""
     if os.environ.get("FARM_MEMO", "1") == "0":
         return None
+    from .tiles import parse_tile_key
+
+    parse_tile_key(tile_key)  # the key becomes a folder: only a real tile key (no "..", "/", newline)
     base = Path(os.environ.get("FARM_MEMO_DIR") or cache_root() / "memo")
     return DiskMemo(base / stage / tile_key)

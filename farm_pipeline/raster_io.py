@@ -18,7 +18,7 @@ import numpy as np
 import rasterio
 from affine import Affine
 from rasterio.crs import CRS
-from rasterio.enums import ColorInterp, Resampling
+from rasterio.enums import ColorInterp, MaskFlags, Resampling
 from rasterio.errors import NotGeoreferencedWarning, RasterioError
 from rasterio.warp import reproject, transform_bounds
 from rasterio.windows import Window, from_bounds
@@ -320,7 +320,7 @@ def read_tile_imagery(cfg: RegionConfig, tile: Tile) -> GeoRaster:
             data = src.read(list(info.band_indexes), window=w)
             if info.alpha_index is not None:
                 valid = src.read(info.alpha_index, window=w) > 0
-            elif info.alpha_as_data:
+            elif info.alpha_as_data and MaskFlags.alpha in src.mask_flag_enums[0]:
                 # GDAL's dataset mask would be the alpha-flagged band, which is data (NIR) here
                 valid = np.ones(data.shape[1:], bool)
                 if src.nodata is not None:

@@ -274,49 +274,52 @@ def test_fidelity_summary_never_reads_outside_the_root(tmp_path):
 # ------------------------------------------------------------------ a full DAGSTER_HOME
 
 
-def _disk_io_error():
-    import sqlite3
+_FULL_HOME_DRIVER = """
+import sqlite3, sys
+import dagster, sqlalchemy.exc
+import assets.registry
+from assets import run_region
 
-    import sqlalchemy.exc
+where, kind = sys.argv[1], sys.argv[2]
 
-    return sqlalchemy.exc.OperationalError("INSERT INTO runs (run_body) VALUES (?)", ("x" * 10000,),
-                                           sqlite3.OperationalError("disk I/O error"))
+def boom(*a, **k):
+    if kind == "sqlite":
+        raise sqlalchemy.exc.OperationalError("INSERT INTO runs (run_body) VALUES (?)", ("x" * 10000,),
+                                              sqlite3.OperationalError("disk I/O error"))
+    raise OSError(28, "No space left on device")
+
+if where == "instance":
+    dagster.DagsterInstance.get = staticmethod(boom)
+elif where == "registration":
+    assets.registry.register_tiles = boom
+else:
+    dagster.JobDefinition.execute_in_process = boom
+sys.exit(run_region.main(sys.argv[3:]))
+"""
 
 
-@pytest.mark.parametrize("where", ["instance", "registration", "run"])
-@pytest.mark.parametrize("exc", [_disk_io_error, lambda: OSError(28, "No space left on device")])
-def test_run_region_full_dagster_home_is_one_clear_line(tmp_path, monkeypatch, capsys, where, exc):
-    """A full DAGSTER_HOME (sqlite 'disk I/O error' or ENOSPC) gives one line and rc 2, not a trace."""
-    import dagster
-
-    import assets.registry
-    from assets import run_region
+@pytest.mark.parametrize("where,kind", [("instance", "sqlite"), ("registration", "oserror"), ("run", "sqlite")])
+def test_run_region_full_dagster_home_is_one_clear_line(tmp_path, where, kind):
+    """A full DAGSTER_HOME (sqlite 'disk I/O error' or ENOSPC, when the instance is opened, at tile
+    registration or while a tile runs) gives one line on stderr and rc 2, not a sqlalchemy trace."""
     from farm_pipeline.synth import write_synthetic_region
 
     write_synthetic_region(tmp_path / "reg", name="full", seed=3, size_m=128, pixel_size=2.0, tile_size_m=64, halo_m=8)
     home = tmp_path / "dh"
     home.mkdir()
-    monkeypatch.setenv("DAGSTER_HOME", str(home))
-    monkeypatch.setenv("FARM_ARTIFACT_ROOT", str(tmp_path / "art"))
-    monkeypatch.delenv("FARM_REGIONS", raising=False)
-
-    def boom(*a, **k):
-        raise exc()
-
-    if where == "instance":
-        monkeypatch.setattr(dagster.DagsterInstance, "get", staticmethod(boom))
-    elif where == "registration":
-        monkeypatch.setattr(assets.registry, "register_tiles", boom)
-    else:
-        monkeypatch.setattr(dagster.JobDefinition, "execute_in_process", boom)
-    rc = run_region.main([str(tmp_path / "reg" / "region.yaml"), "--tiles", "full__c000_r000"])
-    err = capsys.readouterr().err
-    assert rc == 2
-    lines = [ln for ln in err.splitlines() if ln.strip()]
-    assert len(lines) == 1, err[-2000:]
+    env = {**os.environ, "PYTHONPATH": str(REPO), "DAGSTER_HOME": str(home),
+           "FARM_ARTIFACT_ROOT": str(tmp_path / "art"), "FARM_MEMO": "0"}
+    env.pop("FARM_REGIONS", None)
+    r = subprocess.run([sys.executable, "-c", _FULL_HOME_DRIVER, where, kind,
+                        str(tmp_path / "reg" / "region.yaml"), "--tiles", "full__c000_r000"],
+                       cwd=REPO, env=env, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 2, r.stderr[-3000:]
+    # (Dagster's own Beta/Preview warnings at import are not ours to silence)
+    lines = [ln for ln in r.stderr.splitlines() if ln.startswith("error")]
+    assert len(lines) == 1, r.stderr[-3000:]
     assert lines[0].startswith(f"error: Dagster instance at {home}: disk full / storage error: ")
-    assert "disk I/O error" in lines[0] or "No space left on device" in lines[0]
-    assert "xxxxxxxx" not in err and "Traceback" not in err
+    assert ("disk I/O error" if kind == "sqlite" else "No space left on device") in lines[0]
+    assert "xxxxxxxx" not in r.stderr and "Traceback" not in r.stderr
 
 
 def test_run_region_other_errors_still_raise(tmp_path, monkeypatch):

@@ -1,5 +1,7 @@
 """Transient artifact-store failures are retried; permanent ones fail only their tile."""
 
+import re
+
 import numpy as np
 import pytest
 from dagster import AssetSelection, DagsterInstance, Definitions, define_asset_job
@@ -32,8 +34,11 @@ class FlakyFS(MemoryFileSystem):
         return "/" + path.lstrip("/")
 
     def put_file(self, lpath, rpath, *args, **kwargs):
-        n = FlakyFS.attempts.get(rpath, 0)
-        FlakyFS.attempts[rpath] = n + 1
+        # every upload goes to a temporary name unique to the writer (".<name>.<host>.<pid>.<random>.tmp"):
+        # count the attempts per final artifact
+        key = re.sub(r"/\.([^/]+?)\.[A-Za-z0-9-]+\.\d+\.[0-9a-f]{12}\.tmp$", r"/\1", rpath)
+        n = FlakyFS.attempts.get(key, 0)
+        FlakyFS.attempts[key] = n + 1
         if any(p in rpath for p in FlakyFS.permanent):
             raise OSError(f"store unavailable for {rpath}")
         if n == 0:
