@@ -2,12 +2,17 @@
 
 from __future__ import annotations
 
+import collections.abc
 import functools
 import inspect
+import sys
 import time
+import types
+import typing
 from contextlib import contextmanager
 
-from dagster import Failure, MetadataValue
+from dagster import Config, Failure, MetadataValue
+from pydantic import BaseModel, Field, create_model
 
 from farm_pipeline import preview
 from farm_pipeline.config import RegionConfig
@@ -15,7 +20,8 @@ from farm_pipeline.errors import FarmSceneError, InputError
 from farm_pipeline.tiles import Tile
 from resources.regions import RegionCatalog
 
-__all__ = ["tile_of", "timer", "preview_md", "tile_metadata", "fail_fast", "input_failure"]
+__all__ = ["tile_of", "timer", "preview_md", "tile_metadata", "fail_fast", "input_failure", "run_config",
+           "stage_params"]
 
 
 def input_failure(exc: FarmSceneError) -> Failure:
@@ -80,3 +86,80 @@ def tile_metadata(tile: Tile, seconds: float) -> dict:
         "core_bounds": MetadataValue.json(list(tile.core_bounds)),
         "seconds": round(float(seconds), 3),
     }
+
+
+# ----------------------------------------------------------------------------- run config <-> parameters
+
+#: generated Config class -> (parameter model, {config field: dotted path in the model})
+_SOURCES: dict[type, tuple[type[BaseModel], dict[str, str]]] = {}
+
+
+def _config_type(tp):
+    """A Dagster-friendly annotation for a parameter model's field type (tuples and
+    sequences become lists, literals strings; the parameter model validates the values)."""
+    origin = typing.get_origin(tp)
+    if origin in (typing.Union, types.UnionType):
+        args = [_config_type(a) for a in typing.get_args(tp)]
+        out = args[0]
+        for a in args[1:]:
+            out = out | a
+        return out
+    if origin is typing.Literal:
+        return type(typing.get_args(tp)[0])
+    if origin in (tuple, list, collections.abc.Sequence):
+        args = [a for a in typing.get_args(tp) if a is not Ellipsis]
+        return list[_config_type(args[0]) if args else float]
+    if origin is typing.Annotated:
+        return _config_type(typing.get_args(tp)[0])
+    return tp
+
+
+def run_config(name: str, params_cls: type[BaseModel], fields: list[str], *, doc: str | None = None,
+               extra: dict | None = None) -> type[Config]:
+    """A Dagster ``Config`` class exposing ``fields`` of the parameter model ``params_cls``.
+
+    Defaults and descriptions are the model's own (one source); a dotted path
+    (``"strands.lam"``) exposes a nested model's field under its last name. ``extra`` adds
+    asset-level knobs that are not parameters of the model (``name: (type, Field(...))``).
+    Turn a config back into parameters with :func:`stage_params`.
+    """
+    base = params_cls()
+    spec, paths = {}, {}
+    for path in fields:
+        *parents, leaf = path.split(".")
+        obj = base
+        for p in parents:
+            obj = getattr(obj, p)
+        info = type(obj).model_fields[leaf]
+        spec[leaf] = (_config_type(info.annotation), Field(getattr(obj, leaf), description=info.description))
+        paths[leaf] = path
+    spec.update(extra or {})
+    module = sys._getframe(1).f_globals.get("__name__", __name__)
+    cls = create_model(name, __base__=Config, __module__=module, **spec)
+    cls.__doc__ = doc or f"Run-config knobs of {params_cls.__name__} (defaults: the parameter model's)."
+    _SOURCES[cls] = (params_cls, paths)
+    return cls
+
+
+def stage_params(region_section: BaseModel | None, config: Config | None = None, **update):
+    """The parameters an asset runs with: the region's ``params.<stage>`` section, then the
+    run-config values that differ from the defaults, then ``update`` (user edits, values the
+    asset derives). Values are validated by the parameter model (a ``ConfigError`` names
+    the key)."""
+    if config is None:
+        params_cls, paths = type(region_section), {}
+    else:
+        params_cls, paths = _SOURCES[type(config)]
+    data = (region_section if region_section is not None else params_cls()).model_dump()
+    if config is not None:
+        default = type(config)()
+        for leaf, path in paths.items():
+            v = getattr(config, leaf)
+            if v != getattr(default, leaf):
+                *parents, key = path.split(".")
+                d = data
+                for p in parents:
+                    d = d[p]
+                d[key] = v
+    data.update(update)
+    return params_cls(**data)

@@ -16,7 +16,7 @@ Region edits (``tile_edits``) override ``tree_count``, ``cluster_weights``,
 
 
 import numpy as np
-from dagster import AssetExecutionContext, AssetOut, Config, MetadataValue, Output, asset, multi_asset
+from dagster import AssetExecutionContext, AssetOut, MetadataValue, Output, asset, multi_asset
 from pydantic import Field
 from shapely.geometry import LineString
 
@@ -24,46 +24,33 @@ from farm_pipeline import grass, layers, roads, trees
 from farm_pipeline.edits import edits_for_tile
 from farm_pipeline.fields.templates import field_ground_colours
 from farm_pipeline.geo import GeoRaster
+from farm_pipeline.versioning import code_version
 
-from .common import fail_fast, preview_md, tile_metadata, tile_of, timer
+from .common import fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
 from .edits import region_edits, tile_edits
 from .partitions import tiles_partitions
+from .segmentation import layer_params
 from resources.regions import RegionCatalog
 
-_T = trees.TreeParams()
-_R = roads.RoadParams()
-_G = grass.GrassParams()
+TreeConfig = run_config(
+    "TreeConfig", trees.TreeParams, ["k", "shadow_weight", "crown_radius_m", "box_scale", "line_spacing_m"],
+    doc="Tree PLM parameters (section 6.1); edits override tree_count / cluster_weights / spacing.",
+    extra={"cluster_weights": (list[float] | None, Field(None, description="w_i per cluster (darkest first); "
+                                                                           "None = automatic")),
+           "tree_count": (int | None, Field(None, description="trees per tile core in clustered regions; "
+                                                              "None = from canopy"))})
 
+RoadConfig = run_config(
+    "RoadConfig", roads.RoadParams,
+    ["hint_model_path", "hint_model_backbone", "hint_threshold", "cluster_angle_deg", "cluster_distance_m",
+     "merge_angle_deg", "ray_length_m", "default_width_m"],
+    doc="Road PLM parameters (section 6.2, Algorithm 1).")
 
-class TreeConfig(Config):
-    """Tree PLM parameters (section 6.1); edits override tree_count / cluster_weights / spacing."""
+_TREES_VERSION = code_version(trees, params=trees.TreeParams)
+_ROADS_VERSION = code_version(roads, params=roads.RoadParams)
+_GRASS_VERSION = code_version(grass, params=grass.GrassParams)
 
-    k: int = Field(_T.k, description="colour clusters in the forest mask")
-    cluster_weights: list[float] | None = Field(None, description="w_i per cluster (darkest first); None = automatic")
-    shadow_weight: float = Field(_T.shadow_weight, description="automatic weight of the shadow cluster")
-    tree_count: int | None = Field(None, description="trees per tile core in clustered regions; None = from canopy")
-    crown_radius_m: float | None = Field(_T.crown_radius_m, description="mean crown radius; None = from the image")
-    box_scale: float = Field(_T.box_scale, description="rejection box half-size in crown radii")
-    line_spacing_m: float | None = Field(None, description="spacing h of linear regions; None = from the image")
-
-
-class RoadConfig(Config):
-    """Road PLM parameters (section 6.2, Algorithm 1)."""
-
-    hint_model_path: str = Field("", description="local DeepLabV3+ weights (.pt); empty = classical hints")
-    hint_model_backbone: str = Field(_R.hint_model_backbone, description="resnet18 | resnet34 | resnet50 | resnet101")
-    hint_threshold: float = Field(_R.hint_threshold, description="classical hint detector threshold")
-    cluster_angle_deg: float = Field(_R.cluster_angle_deg, description="clustering angle deviation")
-    cluster_distance_m: float = Field(_R.cluster_distance_m, description="clustering projection distance")
-    merge_angle_deg: float = Field(_R.merge_angle_deg, description="PCA (Linear) vs Catmull-Rom (Curvy) threshold")
-    ray_length_m: float = Field(_R.ray_length_m, description="rays cast from segment ends")
-    default_width_m: float = Field(_R.default_width_m, description="road width when not measurable")
-
-
-class GrassConfig(Config):
-    projection_intensity: float = Field(_G.projection_intensity, description="satellite colour offset share, 0..1")
-    field_intensity: float = Field(_G.field_intensity, description="projection under fields (soil)")
-    blur_m: float = Field(_G.blur_m, description="smoothing before projection (m)")
+GrassConfig = run_config("GrassConfig", grass.GrassParams, ["projection_intensity", "field_intensity", "blur_m"])
 
 
 def _rgb_valid(img: GeoRaster):
@@ -76,7 +63,7 @@ def _tile_edits(cfg, tile) -> dict:
     return edits_for_tile(region_edits(cfg), tile)
 
 
-def _region_kinds(layer_masks: GeoRaster, tree_regions) -> dict[int, str]:
+def _region_kinds(layer_masks: GeoRaster, tree_regions, params: layers.LayerParams) -> dict[int, str]:
     """Kind of every tree region id of the tile+halo raster: from ``tree_regions`` where the
     region is anchored in the core, else classified the same way (layers.tree_kind)."""
     ids = layer_masks.band("tree_region_id")
@@ -87,11 +74,11 @@ def _region_kinds(layer_masks: GeoRaster, tree_regions) -> dict[int, str]:
     for k, sl in enumerate(objs, start=1):
         if sl is None or k in kinds:
             continue
-        kinds[k] = layers.tree_kind(ids[sl] == k, layer_masks.pixel_size)[0]
+        kinds[k] = layers.tree_kind(ids[sl] == k, layer_masks.pixel_size, params)[0]
     return kinds
 
 
-@asset(partitions_def=tiles_partitions, group_name="environment", code_version=f"trees{trees.TREES_VERSION}",
+@asset(partitions_def=tiles_partitions, group_name="environment", code_version=_TREES_VERSION,
        deps=[tile_edits],
        description="Tree instances (sec. 6.1): K-means colour clusters + Multinomial(S) with bounding-box rejection "
                    "in clustered regions, spacing-h rule along linear ones; points anchored in the tile core.")
@@ -102,21 +89,23 @@ def tree_points(context: AssetExecutionContext, config: TreeConfig, imagery_tile
     ed = _tile_edits(cfg, tile)["region"]
     rgb, valid = _rgb_valid(imagery_tile)
     ids = layer_masks.band("tree_region_id").astype(np.int32)
-    kinds = _region_kinds(layer_masks, tree_regions)
+    kinds = _region_kinds(layer_masks, tree_regions, layer_params(cfg))
+    base = stage_params(cfg.params.trees, config)
+    update = {}
     weights = ed.get("cluster_weights", config.cluster_weights)
+    if weights is not None:
+        update.update(k=len(weights), weights=tuple(weights))
     count = ed.get("tree_count", config.tree_count)
-    n_trees = None
     if count is not None:  # per core -> per tile+halo, by the forest pixels inside the core
         forest = np.isin(ids, [k for k, v in kinds.items() if v == "clustered"])
         cols, rows = np.meshgrid(np.arange(ids.shape[1]) + 0.5, np.arange(ids.shape[0]) + 0.5)
         xs, ys = layer_masks.transform * (cols, rows)
         core = tile.core_contains(xs, ys)
         n_core = max(int((forest & core).sum()), 1)
-        n_trees = int(round(count * forest.sum() / n_core))
-    params = trees.TreeParams(
-        k=config.k if weights is None else len(weights), weights=None if weights is None else tuple(weights),
-        shadow_weight=config.shadow_weight, n_trees=n_trees, crown_radius_m=config.crown_radius_m,
-        box_scale=config.box_scale, line_spacing_m=ed.get("tree_spacing_m", config.line_spacing_m))
+        update["n_trees"] = int(round(count * forest.sum() / n_core))
+    if "tree_spacing_m" in ed:
+        update["line_spacing_m"] = ed["tree_spacing_m"]
+    params = stage_params(base, **update)
     with timer() as t:
         res = trees.place_trees(rgb, ids, kinds, imagery_tile.pixel_size, transform=imagery_tile.transform,
                                 crs=imagery_tile.crs, params=params, seed=cfg.seed, tile_key=tile.key,
@@ -149,10 +138,10 @@ def _has_tabulate() -> bool:
     outs={
         "road_nodes": AssetOut(description="Road graph nodes (sec. 6.2): node_id, type Linear/Curvy/Junction, "
                                            "tangent_x, tangent_y, Point.", group_name="environment",
-                               code_version=f"roads{roads.ROADS_VERSION}"),
+                               code_version=_ROADS_VERSION),
         "road_edges": AssetOut(description="Road graph edges: edge_id, u, v, road_id, width_m, LineString; edges "
                                            "whose midpoint lies in the tile core.", group_name="environment",
-                               code_version=f"roads{roads.ROADS_VERSION}"),
+                               code_version=_ROADS_VERSION),
     },
     partitions_def=tiles_partitions, deps=[tile_edits], name="road_graph",
     description="Algorithm 1: strands in the background -> clustering + PCA -> hints -> ray-cast merging.",
@@ -165,11 +154,7 @@ def road_graph(context: AssetExecutionContext, config: RoadConfig, imagery_tile:
     hints = [LineString(r["points"]) for r in road_edits]
     rgb, valid = _rgb_valid(imagery_tile)
     background = layer_masks.band("class") == 0
-    params = roads.RoadParams(
-        hint_model_path=config.hint_model_path or None, hint_model_backbone=config.hint_model_backbone,
-        hint_threshold=config.hint_threshold, cluster_angle_deg=config.cluster_angle_deg,
-        cluster_distance_m=config.cluster_distance_m, merge_angle_deg=config.merge_angle_deg,
-        ray_length_m=config.ray_length_m, default_width_m=config.default_width_m)
+    params = stage_params(cfg.params.roads, config)
     with timer() as t:
         net = roads.extract_road_network(rgb, background, imagery_tile.pixel_size, transform=imagery_tile.transform,
                                          crs=imagery_tile.crs, params=params, valid=valid, hint_polylines=hints,
@@ -191,7 +176,7 @@ def road_graph(context: AssetExecutionContext, config: RoadConfig, imagery_tile:
         "user_hints": len(hints), "preview": prev})
 
 
-@asset(partitions_def=tiles_partitions, group_name="environment", code_version=f"grass{grass.GRASS_VERSION}",
+@asset(partitions_def=tiles_partitions, group_name="environment", code_version=_GRASS_VERSION,
        deps=[tile_edits],
        description="Ground colour (RGB) over tile+halo: base grass / soil / forest-floor colours plus the projection "
                    "intensity share of the satellite colour offsets (sec. 3); road surfaces painted.")
@@ -202,8 +187,10 @@ def grass_layer(context: AssetExecutionContext, config: GrassConfig, imagery_til
     ed = _tile_edits(cfg, tile)["region"]
     rgb, valid = _rgb_valid(imagery_tile)
     cls = layer_masks.band("class").astype(np.uint8)
-    k = float(ed.get("grass_projection", config.projection_intensity))
-    p = grass.GrassParams(projection_intensity=k, field_intensity=config.field_intensity, blur_m=config.blur_m)
+    p = stage_params(cfg.params.grass, config)
+    if "grass_projection" in ed:
+        p = stage_params(p, projection_intensity=float(ed["grass_projection"]))
+    k = p.projection_intensity
     with timer() as t:
         road_mask = roads.road_mask_from_edges(road_edges, imagery_tile.transform, cls.shape)
         base = grass.field_base_colours(layer_masks.band("field_id"), field_ground_colours(field_subcategories))

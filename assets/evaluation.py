@@ -14,34 +14,28 @@ region summary.
 import json
 
 import numpy as np
-from dagster import AssetExecutionContext, AssetKey, Config, MetadataValue, asset
-from pydantic import Field
+from dagster import AssetExecutionContext, AssetKey, MetadataValue, asset
 
 from farm_pipeline import evaluate
 from farm_pipeline.errors import InputError
 from farm_pipeline.geo import GeoRaster
+from farm_pipeline.params import FidelityParams
+from farm_pipeline.versioning import code_version
 from resources.regions import RegionCatalog
 
-from .common import fail_fast, preview_md, tile_metadata, tile_of, timer
+from .common import fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
 from .partitions import TILES, tiles_partitions
 
-_VERSION = f"eval{evaluate.EVALUATE_VERSION}"
+_VERSION = code_version(evaluate, params=FidelityParams)
+
+FidelityConfig = run_config(
+    "FidelityConfig", FidelityParams,
+    ["lpips_net", "lpips_backbone_weights", "lpips_linear_weights", "row_tolerance_deg", "row_min_coherence",
+     "row_min_support"],
+    doc="Evaluation settings; LPIPS needs both weight files on local disk (nothing is downloaded).")
 
 
-class FidelityConfig(Config):
-    """Evaluation settings; LPIPS needs both weight files on local disk (nothing is downloaded)."""
-
-    lpips_net: str = Field("alex", description="'alex' or 'vgg'")
-    lpips_backbone_weights: str = Field("", description="torchvision alexnet/vgg16 state dict (.pth); "
-                                                        "empty: $FARM_LPIPS_BACKBONE or LPIPS unavailable")
-    lpips_linear_weights: str = Field("", description="LPIPS v0.1 linear layers (.pth); "
-                                                      "empty: $FARM_LPIPS_LINEAR or LPIPS unavailable")
-    row_tolerance_deg: float = Field(10.0, description="row directions within this agree")
-    row_min_coherence: float = Field(0.1, description="structure-tensor coherence for 'visible rows'")
-    row_min_support: float = Field(0.3, description="share of the field locally oriented along its direction")
-
-
-def _lpips(config: FidelityConfig):
+def _lpips(config: FidelityParams):
     env = evaluate.LPIPSConfig.from_env()
     cfg = evaluate.LPIPSConfig(net=config.lpips_net if config.lpips_net else env.net,
                                backbone_weights=config.lpips_backbone_weights or env.backbone_weights,
@@ -65,7 +59,8 @@ def _core(raster: GeoRaster, bounds, name: str) -> np.ndarray:
 @fail_fast
 def fidelity_metrics(context: AssetExecutionContext, config: FidelityConfig, regions: RegionCatalog,
                      topdown_render: GeoRaster, imagery_tile: GeoRaster, layer_masks: GeoRaster) -> dict:
-    _, tile = tile_of(context, regions)
+    cfg, tile = tile_of(context, regions)
+    p = stage_params(cfg.params.evaluation, config)
     bounds = tile.core_bounds
     with timer() as t:
         img = _core(imagery_tile, bounds, "imagery_tile")
@@ -78,14 +73,14 @@ def fidelity_metrics(context: AssetExecutionContext, config: FidelityConfig, reg
         fids = lm[layer_masks.band_names.index("field_id")]
         trees = (lm[layer_masks.band_names.index("tree_region_id")] if "tree_region_id" in layer_masks.band_names
                  else None)
-        lp, note = _lpips(config)
+        lp, note = _lpips(p)
         rgb_img = np.ascontiguousarray(np.moveaxis(img[:3], 0, -1)).astype(np.uint8)
         rgb_ren = np.ascontiguousarray(np.moveaxis(ren[:3], 0, -1)).astype(np.uint8)
         m = evaluate.fidelity_metrics(rgb_ren, rgb_img, pixel_size=imagery_tile.pixel_size, valid=valid,
                                       field_ids=fids, tree_region_ids=trees, lpips=lp, lpips_note=note,
-                                      row_tolerance_deg=config.row_tolerance_deg,
-                                      row_min_coherence=config.row_min_coherence,
-                                      row_min_support=config.row_min_support)
+                                      row_tolerance_deg=p.row_tolerance_deg,
+                                      row_min_coherence=p.row_min_coherence,
+                                      row_min_support=p.row_min_support)
     m["tile"] = tile.key
     m["psnr"] = None if not np.isfinite(m["psnr"]) else m["psnr"]  # JSON has no inf: identical -> None + note
     if m["psnr"] is None:

@@ -26,61 +26,47 @@ import math
 import geopandas as gpd
 import numpy as np
 import pandas as pd
-from dagster import AssetExecutionContext, Config, MetadataValue, asset
-from pydantic import Field
+from dagster import AssetExecutionContext, MetadataValue, asset
 from shapely import box as shp_box
 from shapely.geometry import LineString
 
-from farm_pipeline import preview
+from farm_pipeline import croptable, preview
 from farm_pipeline.edits import edits_for_tile
-from farm_pipeline.errors import ConfigError
+from farm_pipeline.fields import appearance, crops, deform, dense, orientation, templates, vitality
 from farm_pipeline.fields import pipeline as plm
+from farm_pipeline.fields import strands as fstrands
 from farm_pipeline.fields.crops import plants_to_geodataframe
 from farm_pipeline.croptable import field_crops, load_crop_table
 from farm_pipeline.fields.templates import classify_fields, field_ground_colours, region_templates
 from farm_pipeline.memo import memo_for
 from farm_pipeline.geo import GeoRaster, pixel_to_world, world_to_pixel
 from farm_pipeline.seeding import rng
+from farm_pipeline.versioning import code_version
 from resources.regions import RegionCatalog
 
-from .common import fail_fast, preview_md, tile_metadata, tile_of, timer
+from .common import fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
 from .edits import field_crop_edits, field_layout_edits, region_edits
 from .partitions import tiles_partitions
 
-_V = f"fields{plm.FIELD_PLM_VERSION}"
-_P = plm.FieldPLMParams()
+#: the stage's defaults: the field PLM parameters and the built-in crop table (crops.yaml is data
+#: the field assets read, so a change to it is a change of their defaults)
+_P = {"fields": plm.FieldPLMParams(), "crops": load_crop_table()}
+_V_SUBCATEGORIES = code_version(templates, croptable, params=_P["crops"])
+_V_ORIENTATION = code_version(orientation, plm, croptable, params=_P)
+_V_STRANDS = code_version(fstrands, deform, dense, plm, croptable, params=_P)
+_V_VITALITY = code_version(vitality, appearance, plm, croptable, params=_P)
+_V_CROPS = code_version(crops, plm, croptable, params=_P)
+
+FieldLayoutConfig = run_config(
+    "FieldLayoutConfig", plm.FieldPLMParams,
+    ["strands.lam", "strands.alpha", "strands.epsilon", "deform.omega1", "deform.omega2", "deform.iterations",
+     "boundary_range_m", "seed_spacing_m", "min_confidence"],
+    doc="Run-config knobs of the field PLM; defaults are the paper's values (sec. 5.2).")
 
 
-class FieldLayoutConfig(Config):
-    """Run-config knobs of the field PLM; defaults are the paper's values (sec. 5.2)."""
-
-    lam: float = Field(_P.strands.lam, description="lambda of eq. (3): angular threshold (rad), paper pi/16")
-    alpha: float = Field(_P.strands.alpha, description="half-opening of the sampling arc (rad), paper pi/4")
-    epsilon: float = Field(_P.strands.epsilon, description="curvature-change stop threshold, paper 0.4")
-    omega1: float = Field(_P.deform.omega1, description="eq. (4) smoothness weight, paper 10")
-    omega2: float = Field(_P.deform.omega2, description="eq. (4) constraint weight, paper 50")
-    iterations: int = Field(_P.deform.iterations, description="Adam iterations, paper 50")
-    boundary_range_m: float = Field(_P.boundary_range_m, description="l of beta = max(1 - m/l, 0) (m)")
-    seed_spacing_m: float = Field(_P.seed_spacing_m, description="spacing of sparse strands (m)")
-    min_confidence: float = Field(_P.min_confidence, description="below: no orientation signal, boundary fallback")
-
-
-def _params(cfg, config: FieldLayoutConfig | None) -> plm.FieldPLMParams:
+def _params(cfg, config=None) -> plm.FieldPLMParams:
     """Region ``params.fields`` first; run-config values that differ from the defaults win."""
-    raw = dict((cfg.params or {}).get("fields", {}) or {})
-    try:
-        p = plm.FieldPLMParams(**raw)
-    except Exception as exc:  # pydantic ValidationError -> a config error naming the key
-        raise ConfigError(f"{cfg.name}: params.fields", str(exc)) from None
-    if config is None:
-        return p
-    d = FieldLayoutConfig()
-    changed = {k for k in FieldLayoutConfig.model_fields if getattr(config, k) != getattr(d, k)}
-    st = {k: getattr(config, k) for k in ("lam", "alpha", "epsilon") if k in changed}
-    de = {k: getattr(config, k) for k in ("omega1", "omega2", "iterations") if k in changed}
-    top = {k: getattr(config, k) for k in ("boundary_range_m", "seed_spacing_m", "min_confidence") if k in changed}
-    return p.model_copy(update={"strands": p.strands.model_copy(update=st),
-                                "deform": p.deform.model_copy(update=de), **top})
+    return stage_params(cfg.params.fields, config)
 
 
 def _field_edits(cfg, tile, layer_masks: GeoRaster) -> dict[int, dict]:
@@ -103,7 +89,7 @@ def _overrides(table, field_crop, edits):
     return out
 
 
-@asset(partitions_def=tiles_partitions, group_name="fields", code_version=_V, deps=[field_crop_edits],
+@asset(partitions_def=tiles_partitions, group_name="fields", code_version=_V_SUBCATEGORIES, deps=[field_crop_edits],
        description="Sec. 5.1 texture matching: each field's best template (cosine similarity of the shared "
                    "texture features) and its similarity to every template; user crop edits override.")
 @fail_fast
@@ -136,7 +122,7 @@ def field_subcategories(context: AssetExecutionContext, imagery_tile: GeoRaster,
     return gdf
 
 
-@asset(partitions_def=tiles_partitions, group_name="fields", code_version=_V,
+@asset(partitions_def=tiles_partitions, group_name="fields", code_version=_V_ORIENTATION,
        description="Sec. 5.2.1 orientation map (Chai et al. 2012 filter bank, >= 32 orientations, iterative "
                    "refinement) over the fields that can hold rows: bands angle (rad mod pi), confidence.")
 @fail_fast
@@ -169,7 +155,7 @@ def _to_world(transform, pts):
     return np.stack([x, y], axis=1)
 
 
-@asset(partitions_def=tiles_partitions, group_name="fields", code_version=_V, deps=[field_layout_edits],
+@asset(partitions_def=tiles_partitions, group_name="fields", code_version=_V_STRANDS, deps=[field_layout_edits],
        description="Sec. 5.2 strands: sparse (arc sampling, eq. 3), deformed (eq. 4, Adam) and dense (iterative "
                    "rule-based sampling at the crop's row spacing) LineStrings, clipped to the tile core.")
 @fail_fast
@@ -229,7 +215,7 @@ def strands(context: AssetExecutionContext, config: FieldLayoutConfig, imagery_t
     return gdf
 
 
-@asset(partitions_def=tiles_partitions, group_name="fields", code_version=_V,
+@asset(partitions_def=tiles_partitions, group_name="fields", code_version=_V_VITALITY,
        description="Sec. 5.3 vitality map in [0, 1]: by default the vitality whose plant models best reproduce "
                    "the field's colour (appearance-calibrated); params.fields.vitality_method: decolorize gives the "
                    "paper's per-field Grundland & Dodgson tone. NaN off fields and on harvested land / bare soil.")
@@ -254,7 +240,7 @@ def vitality_map(context: AssetExecutionContext, imagery_tile: GeoRaster, layer_
                      band_names=("vitality",), valid=layer_masks.valid)
 
 
-@asset(partitions_def=tiles_partitions, group_name="fields", code_version=_V, deps=[field_layout_edits],
+@asset(partitions_def=tiles_partitions, group_name="fields", code_version=_V_CROPS, deps=[field_layout_edits],
        description="Crop instances along the dense strands at the crop's row and plant spacing: crop, model, "
                    "growth stage (vitality intervals), vitality (mean over the coverage area), yaw, scale, z.")
 @fail_fast

@@ -5,14 +5,18 @@ import numpy as np
 from dagster import AssetExecutionContext, MetadataValue, asset
 
 from farm_pipeline import preview
+from farm_pipeline import raster_io
 from farm_pipeline.raster_io import open_imagery, read_tile_elevation, read_tile_imagery
+from farm_pipeline.versioning import code_version
 from resources.regions import RegionCatalog
 
 from .common import fail_fast, preview_md, tile_metadata, tile_of, timer
 from .partitions import tiles_partitions
 
+_VERSION = code_version(raster_io)
 
-@asset(partitions_def=tiles_partitions, group_name="ingest", code_version="1",
+
+@asset(partitions_def=tiles_partitions, group_name="ingest", code_version=_VERSION,
        description="RGB (+ extra bands such as NIR) uint8 over tile+halo, windowed read; nodata masked.")
 @fail_fast
 def imagery_tile(context: AssetExecutionContext, regions: RegionCatalog):
@@ -32,7 +36,7 @@ def imagery_tile(context: AssetExecutionContext, regions: RegionCatalog):
     return raster
 
 
-@asset(partitions_def=tiles_partitions, group_name="ingest", code_version="1",
+@asset(partitions_def=tiles_partitions, group_name="ingest", code_version=_VERSION,
        description="DEM resampled onto the tile+halo grid (metres, nodata filled, reprojected to the imagery CRS); "
                    "flat when the region has no DEM.")
 @fail_fast

@@ -22,15 +22,16 @@ import importlib.util
 import sys
 
 import numpy as np
-from dagster import AssetExecutionContext, AssetIn, Config, MetadataValue, asset
-from pydantic import Field
+from dagster import AssetExecutionContext, AssetIn, MetadataValue, asset
 
-from farm_pipeline import render, scene, terrain
+from farm_pipeline import plants, render, scene, terrain
 from farm_pipeline.croptable import load_crop_table
 from farm_pipeline.geo import GeoRaster
+from farm_pipeline.params import RenderParams, SceneParams, TerrainParams, TilesetParams
+from farm_pipeline.versioning import code_version
 from resources.regions import RegionCatalog
 
-from .common import fail_fast, preview_md, tile_metadata, tile_of, timer
+from .common import fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
 from .partitions import tiles_partitions
 
 #: optional upstream assets of tile_scene (produced by the fields / environment stages)
@@ -62,27 +63,18 @@ def _defined_asset_keys() -> set[str]:
 AVAILABLE_INPUTS = tuple(k for k in OPTIONAL_INPUTS if k in _defined_asset_keys())
 
 
-class TerrainConfig(Config):
-    grid_step_m: float = Field(1.0, description="lattice spacing of the terrain heightfield (m, rounded to a power-of-two split of the tile)")
-    max_error_m: float = Field(0.15, description="maximum vertical error of the simplified mesh (m)")
+TerrainConfig = run_config("TerrainConfig", TerrainParams, ["grid_step_m", "max_error_m"])
+SceneConfig = run_config("SceneConfig", SceneParams, ["texture_max_px", "max_instances_per_node"])
+RenderConfig = run_config("RenderConfig", RenderParams, ["supersample", "impostors"])
+TilesetConfig = run_config("TilesetConfig", TilesetParams, ["min_height_m", "max_height_m"])
+
+_TERRAIN_VERSION = code_version(terrain, params=TerrainParams)
+_SCENE_VERSION = code_version(scene, plants, terrain, params={"scene": SceneParams(), "crops": load_crop_table()})
+_RENDER_VERSION = code_version(render, params={"render": RenderParams(), "crops": load_crop_table()})
+_TILESET_VERSION = code_version(scene, params=TilesetParams)
 
 
-class SceneConfig(Config):
-    texture_max_px: int = Field(1024, description="longest side of the ground colour texture")
-    max_instances_per_node: int = Field(1 << 20, description="instances of one model per glTF node")
-
-
-class RenderConfig(Config):
-    supersample: int = Field(2, description="supersampling factor (1-4)")
-    impostors: bool = Field(True, description="draw crops as top-down impostors of their models (fast, exact from above)")
-
-
-class TilesetConfig(Config):
-    min_height_m: float = Field(-500.0, description="lowest elevation in the bounding volumes")
-    max_height_m: float = Field(9000.0, description="highest elevation in the bounding volumes")
-
-
-@asset(partitions_def=tiles_partitions, group_name="scene", code_version=f"terrain{terrain.TERRAIN_VERSION}",
+@asset(partitions_def=tiles_partitions, group_name="scene", code_version=_TERRAIN_VERSION,
        metadata={"format": "bin"},
        description="Simplified heightfield (RTIN) of the tile core within a vertical tolerance; border "
                    "vertices at full lattice resolution, identical to the neighbours' (no cracks).")
@@ -90,10 +82,11 @@ class TilesetConfig(Config):
 def terrain_mesh(context: AssetExecutionContext, config: TerrainConfig, elevation_tile: GeoRaster,
                  regions: RegionCatalog) -> bytes:
     cfg, tile = tile_of(context, regions)
+    p = stage_params(cfg.params.terrain, config)
     # N from the nominal tile size: cropped tiles on the region edge match their neighbours
-    cells = terrain.lattice_cells(cfg.tile_size_m, config.grid_step_m)
+    cells = terrain.lattice_cells(cfg.tile_size_m, p.grid_step_m)
     with timer() as t:
-        mesh = terrain.terrain_mesh(elevation_tile, tile.core_bounds, cells=cells, max_error_m=config.max_error_m)
+        mesh = terrain.terrain_mesh(elevation_tile, tile.core_bounds, cells=cells, max_error_m=p.max_error_m)
     context.add_output_metadata({
         **tile_metadata(tile, t()),
         "triangles": int(len(mesh.triangles)),
@@ -108,6 +101,7 @@ def terrain_mesh(context: AssetExecutionContext, config: TerrainConfig, elevatio
 def _tile_scene(context: AssetExecutionContext, config: SceneConfig, terrain_mesh: bytes, regions: RegionCatalog,
                 **upstream) -> bytes:
     cfg, tile = tile_of(context, regions)
+    p = stage_params(cfg.params.scene, config)
     mesh = terrain.TerrainMesh.from_bytes(terrain_mesh)
     table = load_crop_table(overrides=cfg.crops or None)
     missing = [k for k in OPTIONAL_INPUTS if k not in upstream]
@@ -117,8 +111,8 @@ def _tile_scene(context: AssetExecutionContext, config: SceneConfig, terrain_mes
         ts = scene.build_tile_scene(mesh, ground=upstream.get("grass_layer"),
                                     crop_instances=upstream.get("crop_instances"),
                                     tree_points=upstream.get("tree_points"), road_edges=upstream.get("road_edges"),
-                                    tile_key=tile.key, seed=cfg.seed, texture_max_px=config.texture_max_px,
-                                    max_instances_per_node=config.max_instances_per_node, crops=table)
+                                    tile_key=tile.key, seed=cfg.seed, texture_max_px=p.texture_max_px,
+                                    max_instances_per_node=p.max_instances_per_node, crops=table)
     with timer() as tr:
         pv = render.render_topdown(ts, tile.core_bounds, (256, 256), supersample=1, crops=table)
     context.add_output_metadata({
@@ -140,23 +134,24 @@ def _tile_scene(context: AssetExecutionContext, config: SceneConfig, terrain_mes
 
 tile_scene = asset(
     name="tile_scene", partitions_def=tiles_partitions, group_name="scene",
-    code_version=f"scene{scene.SCENE_VERSION}", metadata={"format": "glb"},
+    code_version=_SCENE_VERSION, metadata={"format": "glb"},
     ins={"terrain_mesh": AssetIn("terrain_mesh"), **{k: AssetIn(k) for k in AVAILABLE_INPUTS}},
     description="Binary glTF 2.0 of the tile: terrain with the ground colour texture, draped road ribbons, "
                 "crops and trees as EXT_mesh_gpu_instancing instances of shared procedural models.",
 )(fail_fast(_tile_scene))
 
 
-@asset(partitions_def=tiles_partitions, group_name="scene", code_version=f"render{scene.SCENE_VERSION}",
+@asset(partitions_def=tiles_partitions, group_name="scene", code_version=_RENDER_VERSION,
        description="Orthographic top-down render of tile_scene over the extent and pixel grid of imagery_tile "
                    "(moderngl/EGL on CPU); valid = the tile core.")
 @fail_fast
 def topdown_render(context: AssetExecutionContext, config: RenderConfig, tile_scene: bytes, imagery_tile: GeoRaster,
                    regions: RegionCatalog) -> GeoRaster:
     cfg, tile = tile_of(context, regions)
+    p = stage_params(cfg.params.render, config)
     with timer() as t:
         rgb = render.render_topdown(tile_scene, imagery_tile.bounds, (imagery_tile.height, imagery_tile.width),
-                                    supersample=config.supersample, impostors=config.impostors,
+                                    supersample=p.supersample, impostors=p.impostors,
                                     crops=load_crop_table(overrides=cfg.crops or None))
     valid = np.zeros((imagery_tile.height, imagery_tile.width), bool)
     rs, cs = tile.core_in_halo
@@ -171,7 +166,7 @@ def topdown_render(context: AssetExecutionContext, config: RenderConfig, tile_sc
                      band_names=("red", "green", "blue"), valid=valid)
 
 
-@asset(group_name="scene", code_version=f"tileset{scene.SCENE_VERSION}", deps=[tile_scene],
+@asset(group_name="scene", code_version=_TILESET_VERSION, deps=[tile_scene],
        description="OGC 3D Tiles 1.1 tileset.json of every region (quadtree of the tile grid, box volumes, "
                    "geometric error decreasing with depth, globe placement from the imagery CRS). Reads tile "
                    "keys and bounds only; content URIs are ../tile_scene/<key>.glb.")

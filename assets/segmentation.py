@@ -6,45 +6,30 @@ Thin wrappers around :mod:`farm_pipeline.segment`, :mod:`farm_pipeline.classify`
 """
 
 import numpy as np
-from dagster import AssetExecutionContext, Config, MetadataValue, asset
-from pydantic import Field
+from dagster import AssetExecutionContext, MetadataValue, asset
 
 from farm_pipeline import classify, features, layers, segment
 from farm_pipeline.geo import GeoRaster
+from farm_pipeline.versioning import code_version
 from resources.models import ModelWeights
 from resources.regions import RegionCatalog
 
-from .common import fail_fast, preview_md, tile_metadata, tile_of, timer
+from .common import fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
 from .partitions import tiles_partitions
 
-_SEG_VERSION = f"seg{segment.SEGMENT_VERSION}"
-_CLS_VERSION = f"cls{classify.CLASSIFY_VERSION}-feat{features.FEATURE_VERSION}c"  # b: magnitudes in numpy; c: exact MLP forward
-_LAYER_VERSION = f"lay{layers.LAYERS_VERSION}"
+_SEG_VERSION = code_version(segment, params=segment.SegmentParams)
+_CLS_VERSION = code_version(classify, features)
+_LAYER_VERSION = code_version(layers, params=layers.LayerParams)
 
-_D = segment.SegmentParams()
-_L = layers.LayerParams()
+RegionMaskConfig = run_config(
+    "RegionMaskConfig", segment.SegmentParams,
+    ["work_pixel_size", "superpixel_m", "smooth_m", "merge_threshold", "edge_weight", "min_area_m2",
+     "small_area_m2", "sam_points_per_side"],
+    doc="Classical proposer parameters (defaults tuned on the shared NAIP scenes); SAM when "
+        "``models.sam_checkpoint`` is set.")
 
-
-class RegionMaskConfig(Config):
-    """Classical proposer parameters (defaults tuned on the shared NAIP scenes); SAM when
-    ``models.sam_checkpoint`` is set."""
-
-    work_pixel_size: float = Field(_D.work_pixel_size, description="proposer working resolution (m)")
-    superpixel_m: float = Field(_D.superpixel_m, description="SLIC superpixel size (m)")
-    smooth_m: float = Field(_D.smooth_m, description="Gaussian pre-smoothing (m)")
-    merge_threshold: float = Field(_D.merge_threshold, description="RAG merging stops above this cost")
-    edge_weight: float = Field(_D.edge_weight, description="weight of boundary gradient in the merge cost")
-    min_area_m2: float = Field(_D.min_area_m2, description="smallest region kept (m²)")
-    small_area_m2: float = Field(_D.small_area_m2, description="regions below this merge more readily; "
-                                 "~400 for small-parcel landscapes (fields < 0.1 ha)")
-    sam_points_per_side: int = Field(32, description="SAM automatic mask generator grid")
-
-
-class LayerConfig(Config):
-    min_field_m2: float = Field(_L.min_field_m2, description="smaller field regions become background")
-    min_tree_m2: float = Field(_L.min_tree_m2, description="smaller tree areas become background")
-    linear_max_width_m: float = Field(_L.linear_max_width_m, description="max width of a linear tree row")
-    linear_min_elongation: float = Field(_L.linear_min_elongation, description="min length/width of a tree row")
+LayerConfig = run_config("LayerConfig", layers.LayerParams,
+                         ["min_field_m2", "min_tree_m2", "linear_max_width_m", "linear_min_elongation"])
 
 
 def _rgb_valid(img: GeoRaster):
@@ -53,13 +38,15 @@ def _rgb_valid(img: GeoRaster):
     return rgb, valid
 
 
-def _layers_of(raster: GeoRaster, cfg: LayerConfig | None = None) -> layers.Layers:
-    p = layers.LayerParams() if cfg is None else layers.LayerParams(
-        min_field_m2=cfg.min_field_m2, min_tree_m2=cfg.min_tree_m2,
-        linear_max_width_m=cfg.linear_max_width_m, linear_min_elongation=cfg.linear_min_elongation)
-    valid = raster.valid if raster.valid is not None else None
+def layer_params(cfg, config=None) -> layers.LayerParams:
+    """Layer parameters of every asset that builds or rebuilds layers: the region's
+    ``params.layers``, then the run config."""
+    return stage_params(cfg.params.layers, config)
+
+
+def _layers_of(raster: GeoRaster, p: layers.LayerParams) -> layers.Layers:
     return layers.layers_from_rasters(raster.band("class"), raster.band("field_id"), raster.band("tree_region_id"),
-                                      raster.pixel_size, p, valid=valid)
+                                      raster.pixel_size, p, valid=raster.valid)
 
 
 @asset(partitions_def=tiles_partitions, group_name="segmentation", code_version=_SEG_VERSION,
@@ -67,17 +54,17 @@ def _layers_of(raster: GeoRaster, cfg: LayerConfig | None = None) -> layers.Laye
                    "checkpoint is configured, else SLIC superpixels + boundary-aware RAG merging.")
 @fail_fast
 def region_masks(context: AssetExecutionContext, config: RegionMaskConfig, imagery_tile: GeoRaster,
-                 models: ModelWeights) -> GeoRaster:
+                 models: ModelWeights, regions: RegionCatalog) -> GeoRaster:
+    cfg, _ = tile_of(context, regions)
+    p = stage_params(cfg.params.segmentation, config)
     rgb, valid = _rgb_valid(imagery_tile)
     with timer() as t:
         if models.uses_sam:
             labels = segment.sam_regions(rgb, models.sam_checkpoint, models.sam_model_type, valid=valid,
                                          pixel_size=imagery_tile.pixel_size,
-                                         points_per_side=config.sam_points_per_side, device=models.device)
+                                         points_per_side=p.sam_points_per_side, device=models.device)
         else:
-            params = {k: getattr(config, k) for k in ("work_pixel_size", "superpixel_m", "smooth_m",
-                                                      "merge_threshold", "edge_weight", "min_area_m2", "small_area_m2")}
-            labels = segment.propose_regions(rgb, valid, imagery_tile.pixel_size, params)
+            labels = segment.propose_regions(rgb, valid, imagery_tile.pixel_size, p)
     out = GeoRaster(labels[None].astype(np.int32), imagery_tile.transform, imagery_tile.crs, nodata=0,
                     band_names=("region_id",), valid=valid)
     context.add_output_metadata({
@@ -116,11 +103,10 @@ def region_labels(context: AssetExecutionContext, imagery_tile: GeoRaster, regio
        description="Layer rasters over tile+halo: class (0 background, 1 field, 2 tree), field_id, tree_region_id.")
 @fail_fast
 def layer_masks(context: AssetExecutionContext, config: LayerConfig, imagery_tile: GeoRaster,
-                region_masks: GeoRaster, region_labels) -> GeoRaster:
+                region_masks: GeoRaster, region_labels, regions: RegionCatalog) -> GeoRaster:
+    cfg, _ = tile_of(context, regions)
     rgb, _ = _rgb_valid(imagery_tile)
-    p = layers.LayerParams(min_field_m2=config.min_field_m2, min_tree_m2=config.min_tree_m2,
-                           linear_max_width_m=config.linear_max_width_m,
-                           linear_min_elongation=config.linear_min_elongation)
+    p = layer_params(cfg, config)
     with timer() as t:
         lay = layers.build_layers(region_masks.band("region_id"), region_labels, rgb, imagery_tile.pixel_size, p)
     data = np.stack([lay.class_map.astype(np.int32), lay.field_ids, lay.tree_region_ids])
@@ -143,10 +129,12 @@ def layer_masks(context: AssetExecutionContext, config: LayerConfig, imagery_til
 @asset(partitions_def=tiles_partitions, group_name="segmentation", code_version=_LAYER_VERSION,
        description="Field polygons (field_id, area_m2) whose representative point lies in the tile core.")
 @fail_fast
-def field_polygons(context: AssetExecutionContext, layer_masks: GeoRaster, regions: RegionCatalog):
-    _, tile = tile_of(context, regions)
+def field_polygons(context: AssetExecutionContext, config: LayerConfig, layer_masks: GeoRaster,
+                   regions: RegionCatalog):
+    cfg, tile = tile_of(context, regions)
     with timer() as t:
-        fields, _ = layers.to_geodataframes(_layers_of(layer_masks), layer_masks.transform, layer_masks.crs,
+        fields, _ = layers.to_geodataframes(_layers_of(layer_masks, layer_params(cfg, config)), layer_masks.transform,
+                                           layer_masks.crs,
                                             keep_in=tile.core_bounds)
     fields["tile"] = tile.key
     context.add_output_metadata({
@@ -160,11 +148,12 @@ def field_polygons(context: AssetExecutionContext, layer_masks: GeoRaster, regio
 @asset(partitions_def=tiles_partitions, group_name="segmentation", code_version=_LAYER_VERSION,
        description="Tree regions classified clustered (woodlot) or linear (tree line) by shape, anchored in the core.")
 @fail_fast
-def tree_regions(context: AssetExecutionContext, layer_masks: GeoRaster, regions: RegionCatalog):
-    _, tile = tile_of(context, regions)
+def tree_regions(context: AssetExecutionContext, config: LayerConfig, layer_masks: GeoRaster,
+                 regions: RegionCatalog):
+    cfg, tile = tile_of(context, regions)
     with timer() as t:
-        _, trees = layers.to_geodataframes(_layers_of(layer_masks), layer_masks.transform, layer_masks.crs,
-                                           keep_in=tile.core_bounds)
+        lay = _layers_of(layer_masks, layer_params(cfg, config))
+        _, trees = layers.to_geodataframes(lay, layer_masks.transform, layer_masks.crs, keep_in=tile.core_bounds)
     trees["tile"] = tile.key
     kinds = trees["kind"].value_counts().to_dict() if len(trees) else {}
     context.add_output_metadata({

@@ -13,6 +13,8 @@ Example
     tile_size_m: 512
     halo_m: 32
     seed: 0
+    params:                      # optional, per stage (see farm_pipeline.params.StageParams)
+      trees: {crown_radius_m: 2.5}
 
 Relative paths are resolved against the folder of the YAML file.  Unknown keys and
 impossible values are rejected with a :class:`~farm_pipeline.errors.ConfigError` that names
@@ -29,6 +31,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from .errors import ConfigError, validation_problems
+from .params import StageParams
 from .tiles import MIN_TILE_PX
 
 __all__ = ["RegionConfig", "TemplateWindow", "load_region", "region_from_dict", "read_yaml", "NAME_RE"]
@@ -73,7 +76,8 @@ class RegionConfig(BaseModel):
     templates: tuple[TemplateWindow, ...] = ()
     template_subset: tuple[str, ...] | None = None
     crops: dict[str, dict[str, Any]] = Field(default_factory=dict)
-    params: dict[str, dict[str, Any]] = Field(default_factory=dict)
+    #: every stage's parameters (typed; unknown sections and keys are refused)
+    params: StageParams = Field(default_factory=StageParams)
     #: folder of the YAML file; relative paths are resolved against it
     base_dir: str = "."
 

@@ -62,7 +62,6 @@ from __future__ import annotations
 
 import math
 import os
-from dataclasses import replace
 from pathlib import Path
 from typing import Literal, Mapping
 
@@ -75,7 +74,6 @@ from .seeding import rng as _rng
 
 __all__ = [
     "MS_SSIM_MIN_SIDE",
-    "EVALUATE_VERSION",
     "core_slices_of",
     "slices_of_bounds",
     "align_to_core",
@@ -104,9 +102,6 @@ __all__ = [
     "switch_tree_params",
     "summarise_metrics",
 ]
-
-#: bump when a metric's definition changes (Dagster code_version of the evaluation assets)
-EVALUATE_VERSION = "1"
 
 #: pytorch-msssim's 5-scale MS-SSIM with an 11 px window needs the smaller side > 160 px
 MS_SSIM_MIN_SIDE = 161
@@ -996,4 +991,4 @@ def switch_tree_params(params, region_kinds: Mapping[int, str], switches: PLMSwi
             upd["n_trees"] = int(full_info["trees"])
         if full_info.get("crown_radius_m") is not None:
             upd["crown_radius_m"] = float(full_info["crown_radius_m"])
-    return replace(p, **upd), {int(k): "clustered" for k in region_kinds}
+    return p.model_copy(update=upd), {int(k): "clustered" for k in region_kinds}

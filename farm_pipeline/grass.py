@@ -30,21 +30,26 @@ True
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Sequence
+from typing import Annotated
 
 import cv2
 import numpy as np
+from pydantic import Field
 
 from .errors import ConfigError, InputError
+from .params_base import ParamsModel
 
 __all__ = ["GrassParams", "ground_colour", "grass_mask", "CLASS_BACKGROUND", "CLASS_FIELD", "CLASS_TREE"]
 
 CLASS_BACKGROUND, CLASS_FIELD, CLASS_TREE = 0, 1, 2
 
+#: an (r, g, b) colour, three values in 0..255
+RGBColour = tuple[Annotated[float, Field(ge=0, le=255, allow_inf_nan=False)],
+                  Annotated[float, Field(ge=0, le=255, allow_inf_nan=False)],
+                  Annotated[float, Field(ge=0, le=255, allow_inf_nan=False)]]
 
-@dataclass(frozen=True)
-class GrassParams:
+
+class GrassParams(ParamsModel):
     """Parameters of the grassland layer.
 
     Attributes
@@ -62,30 +67,16 @@ class GrassParams:
         Gaussian sigma (metres) applied to the satellite image before projection.
     """
 
-    projection_intensity: float = 0.6
-    field_intensity: float = 0.0
-    tree_intensity: float = 0.0
-    grass_colour: Sequence[float] | None = None
-    soil_colour: Sequence[float] = (122.0, 100.0, 76.0)
-    forest_floor_colour: Sequence[float] = (72.0, 84.0, 52.0)
-    road_colour: Sequence[float] = (150.0, 146.0, 138.0)
-    blur_m: float = 1.0
+    section = "grass"
 
-    def validate(self) -> "GrassParams":
-        for name in ("projection_intensity", "field_intensity", "tree_intensity"):
-            v = getattr(self, name)
-            if not (0.0 <= float(v) <= 1.0):
-                raise ConfigError(f"grass.{name}", f"must be in [0, 1], got {v}")
-        for name in ("grass_colour", "soil_colour", "forest_floor_colour", "road_colour"):
-            v = getattr(self, name)
-            if v is None and name == "grass_colour":
-                continue
-            a = np.asarray(v, float)
-            if a.shape != (3,) or not np.isfinite(a).all() or (a < 0).any() or (a > 255).any():
-                raise ConfigError(f"grass.{name}", f"must be three values in 0..255, got {v!r}")
-        if not (0 <= self.blur_m <= 50):
-            raise ConfigError("grass.blur_m", f"must be in [0, 50] m, got {self.blur_m}")
-        return self
+    projection_intensity: float = Field(0.6, ge=0, le=1, description="satellite colour offset share, 0..1")
+    field_intensity: float = Field(0.0, ge=0, le=1, description="projection under fields (soil)")
+    tree_intensity: float = Field(0.0, ge=0, le=1, description="projection under trees (forest floor)")
+    grass_colour: RGBColour | None = None
+    soil_colour: RGBColour = (122.0, 100.0, 76.0)
+    forest_floor_colour: RGBColour = (72.0, 84.0, 52.0)
+    road_colour: RGBColour = (150.0, 146.0, 138.0)
+    blur_m: float = Field(1.0, ge=0, le=50, description="smoothing before projection (m)")
 
 
 def grass_mask(class_map: np.ndarray, road_mask: np.ndarray | None = None) -> np.ndarray:
@@ -127,7 +118,7 @@ def ground_colour(rgb: np.ndarray, class_map: np.ndarray, pixel_size: float,
     InputError
         On mismatched shapes, non-uint8 images or unknown class values.
     """
-    params = (params or GrassParams()).validate()
+    params = params or GrassParams()
     rgb = np.asarray(rgb)
     if rgb.ndim != 3 or rgb.shape[2] < 3 or rgb.dtype != np.uint8:
         raise InputError("rgb", f"expected an (H, W, 3) uint8 image, got {rgb.dtype} {rgb.shape}")
@@ -196,5 +187,4 @@ def field_base_colours(field_ids: np.ndarray, colour_of_field: dict) -> np.ndarr
 
 
 #: bump when the ground colour model changes (Dagster code_version of grass_layer)
-GRASS_VERSION = "3"  # 3: grass base = the tile's mean grass colour; field ground from field_subcategories
-__all__ += ["GRASS_VERSION", "field_base_colours"]
+__all__ += ["field_base_colours"]

@@ -25,8 +25,10 @@ from typing import Mapping
 import numpy as np
 import pandas as pd
 from scipy import ndimage as ndi
+from pydantic import Field
 
 from .errors import InputError
+from .params_base import ParamsModel
 
 __all__ = [
     "CLASS_BACKGROUND",
@@ -43,13 +45,11 @@ __all__ = [
     "CLASS_COLOURS",
 ]
 
-LAYERS_VERSION = "1"
 CLASS_BACKGROUND, CLASS_FIELD, CLASS_TREE = 0, 1, 2
 _NAME_TO_CLASS = {"background": CLASS_BACKGROUND, "field": CLASS_FIELD, "tree": CLASS_TREE}
 
 
-@dataclass(frozen=True)
-class LayerParams:
+class LayerParams(ParamsModel):
     """Thresholds of the layer builder (metres / m²).
 
     Attributes
@@ -73,13 +73,15 @@ class LayerParams:
     trim_z : float
     """
 
-    min_field_m2: float = 200.0
-    min_tree_m2: float = 20.0
-    linear_max_width_m: float = 25.0
-    linear_min_elongation: float = 4.0
-    simplify_m: float = 1.0
-    trim_edge_m: float = 5.0
-    trim_z: float = 2.0
+    section = "layers"
+
+    min_field_m2: float = Field(200.0, ge=0, description="smaller field regions become background")
+    min_tree_m2: float = Field(20.0, ge=0, description="smaller tree areas become background")
+    linear_max_width_m: float = Field(25.0, gt=0, description="max width of a linear tree row")
+    linear_min_elongation: float = Field(4.0, gt=0, description="min length/width of a tree row")
+    simplify_m: float = Field(1.0, ge=0)
+    trim_edge_m: float = Field(5.0, ge=0)
+    trim_z: float = Field(2.0, gt=0)
 
 
 @dataclass

@@ -33,17 +33,19 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, field
-from typing import Sequence
+from typing import Literal, Sequence
 
 import cv2
 import geopandas as gpd
 import numpy as np
 import pandas as pd
 from affine import Affine
+from pydantic import Field
 from shapely.geometry import LineString, Point
 
 from .errors import ConfigError, InputError
 from .geo import pixel_to_world, world_to_pixel
+from .params_base import ParamsModel
 
 __all__ = [
     "RoadParams",
@@ -71,8 +73,7 @@ NODE_TYPES = ("Linear", "Curvy", "Junction")
 LINEAR, CURVY, JUNCTION = NODE_TYPES
 
 
-@dataclass(frozen=True)
-class RoadParams:
+class RoadParams(ParamsModel):
     """Parameters of the road PLM (section 6.2); lengths in metres, angles in degrees.
 
     Attributes
@@ -138,60 +139,47 @@ class RoadParams:
         Guard of the merge loop.
     """
 
-    work_pixel_m: float = 1.0
-    hint_widths_m: Sequence[float] = (6.0,)
-    hint_length_m: float = 50.0
-    hint_orientations: int = 12
-    hint_polarity: str = "auto"
-    hint_threshold: float = 1.0
+    section = "roads"
+
+    work_pixel_m: float = Field(1.0, gt=0, allow_inf_nan=False)
+    hint_widths_m: tuple[float, ...] = Field((6.0,), min_length=1)
+    hint_length_m: float = Field(50.0, gt=0, allow_inf_nan=False)
+    hint_orientations: int = Field(12, ge=4)
+    hint_polarity: Literal["bright", "grey", "auto"] = "auto"
+    hint_threshold: float = Field(1.0, description="classical hint detector threshold")
     hint_low_threshold: float = 0.5
     hint_min_length_m: float = 80.0
-    hint_model_path: str | None = None
-    hint_model_backbone: str = "resnet34"
+    hint_model_path: str | None = Field(None, description="local DeepLabV3+ weights (.pt); None = classical hints")
+    hint_model_backbone: Literal["resnet18", "resnet34", "resnet50", "resnet101"] = Field(
+        "resnet34", description="resnet18 | resnet34 | resnet50 | resnet101")
     hint_model_threshold: float = 0.5
     use_strands: bool = True
-    strand_radius_m: float = 4.0
-    simplify_m: float = 1.5
+    strand_radius_m: float = Field(4.0, gt=0, allow_inf_nan=False)
+    simplify_m: float = Field(1.5, gt=0, allow_inf_nan=False)
     min_segment_m: float = 6.0
-    cluster_angle_deg: float = 5.0
-    cluster_distance_m: float = 5.0
+    cluster_angle_deg: float = Field(5.0, gt=0, lt=90, description="clustering angle deviation")
+    cluster_distance_m: float = Field(5.0, gt=0, allow_inf_nan=False, description="clustering projection distance")
     cluster_gap_m: float = 12.0
-    hint_support: float = 0.6
+    hint_support: float = Field(0.6, ge=0, le=1)
     dedup_m: float = 6.0
     extend_threshold: float | None = 0.35
-    merge_angle_deg: float = 5.0
-    ray_length_m: float = 40.0
+    merge_angle_deg: float = Field(5.0, ge=0, lt=90,
+                                   description="PCA (Linear) vs Catmull-Rom (Curvy) threshold")
+    ray_length_m: float = Field(40.0, gt=0, allow_inf_nan=False, description="rays cast from segment ends")
     ray_cone_deg: float = 35.0
     max_turn_deg: float = 100.0
     junction_end_m: float = 5.0
-    curve_step_m: float = 3.0
+    curve_step_m: float = Field(3.0, gt=0, allow_inf_nan=False)
     min_road_m: float = 30.0
-    default_width_m: float = 5.0
+    default_width_m: float = Field(5.0, gt=0, allow_inf_nan=False, description="road width when not measurable")
     min_width_m: float = 2.5
     max_width_m: float = 15.0
-    hint_polyline_width_m: float = 5.0
+    hint_polyline_width_m: float = Field(5.0, gt=0, allow_inf_nan=False)
     max_iterations: int = 5000
 
-    def validate(self) -> "RoadParams":
-        pos = ["work_pixel_m", "hint_length_m", "strand_radius_m", "simplify_m", "cluster_distance_m",
-               "ray_length_m", "curve_step_m", "default_width_m", "hint_polyline_width_m"]
-        for name in pos:
-            v = getattr(self, name)
-            if not (isinstance(v, (int, float)) and v > 0 and math.isfinite(v)):
-                raise ConfigError(f"roads.{name}", f"must be a positive number, got {v!r}")
-        if not self.hint_widths_m or any(w <= 0 for w in self.hint_widths_m):
-            raise ConfigError("roads.hint_widths_m", "need at least one positive width")
-        if not (0 < self.cluster_angle_deg < 90 and 0 <= self.merge_angle_deg < 90):
-            raise ConfigError("roads.cluster_angle_deg", "angles must be in (0, 90) degrees")
-        if not (0 <= self.hint_support <= 1):
-            raise ConfigError("roads.hint_support", f"must be in [0, 1], got {self.hint_support}")
-        if self.hint_orientations < 4:
-            raise ConfigError("roads.hint_orientations", "need at least 4 orientations")
-        if self.hint_polarity not in ("bright", "grey", "auto"):
-            raise ConfigError("roads.hint_polarity", f"must be 'bright', 'grey' or 'auto', got {self.hint_polarity!r}")
-        if self.hint_model_backbone not in ("resnet18", "resnet34", "resnet50", "resnet101"):
-            raise ConfigError("roads.hint_model_backbone", f"unknown backbone {self.hint_model_backbone!r}")
-        return self
+    def check(self) -> None:
+        if any(w <= 0 for w in self.hint_widths_m):
+            raise ValueError("hint_widths_m: need at least one positive width")
 
 
 @dataclass
@@ -1331,7 +1319,7 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
         Malformed arrays or hint polylines.
     """
     t_start = time.perf_counter()
-    params = (params or RoadParams()).validate()
+    params = params or RoadParams()
     rgb = np.asarray(rgb)
     if rgb.ndim != 3 or rgb.shape[2] < 3 or rgb.dtype != np.uint8:
         raise InputError("rgb", f"expected an (H, W, 3) uint8 image, got {rgb.dtype} {rgb.shape}")
@@ -1496,8 +1484,7 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
 
 
 #: bump when the road algorithm changes (Dagster code_version of road_graph)
-ROADS_VERSION = "1"
-__all__ += ["ROADS_VERSION", "preview_network", "road_mask_from_edges"]
+__all__ += ["preview_network", "road_mask_from_edges"]
 
 _NODE_COLOURS = {LINEAR: (0, 220, 0), CURVY: (255, 0, 255), JUNCTION: (255, 60, 0)}
 

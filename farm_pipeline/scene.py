@@ -44,7 +44,6 @@ from .seeding import rng
 from .terrain import TerrainMesh, terrain_height
 
 __all__ = [
-    "SCENE_VERSION",
     "InstanceGroup",
     "RoadMesh",
     "TileScene",
@@ -65,9 +64,6 @@ __all__ = [
     "MAX_CROWN_RADIUS_M",
     "row_instances_for_fields",
 ]
-
-#: bumped whenever the glb changes for the same inputs (Dagster code_version)
-SCENE_VERSION = "2"
 
 _GLB_MAGIC = 0x46546C67
 _CHUNK_JSON = 0x4E4F534A

@@ -27,15 +27,16 @@ False (CONTRACTS.md).
 from __future__ import annotations
 
 import heapq
-from dataclasses import asdict, dataclass, fields, replace
 from pathlib import Path
 from typing import Any, Iterable, Mapping
 
 import cv2
 import numpy as np
 from scipy import ndimage as ndi
+from pydantic import Field
 
 from .errors import ConfigError, InputError
+from .params_base import ParamsModel
 
 __all__ = [
     "SegmentParams",
@@ -47,14 +48,11 @@ __all__ = [
     "SAM_MODEL_TYPES",
 ]
 
-SEGMENT_VERSION = "2"
-
 #: Model types of ``segment_anything.sam_model_registry`` accepted by :func:`sam_regions`.
 SAM_MODEL_TYPES = ("vit_b", "vit_l", "vit_h")
 
 
-@dataclass(frozen=True)
-class SegmentParams:
+class SegmentParams(ParamsModel):
     """Parameters of the classical proposer (lengths in metres, areas in m²).
 
     Attributes
@@ -82,20 +80,32 @@ class SegmentParams:
         FastLineDetector, Lee et al. 2014) at least ``line_min_m`` long: field edges
         and roads are long and straight, crop striping inside a field is not.
     line_min_m : float
+    sam_points_per_side : int
+        Point grid of the SAM automatic mask generator (:func:`sam_regions`).
     """
 
-    work_pixel_size: float = 1.0
-    superpixel_m: float = 8.0
-    slic_ruler: float = 12.0
-    smooth_m: float = 1.5
-    merge_threshold: float = 1.2
-    colour_weight: float = 1.0
-    texture_weight: float = 0.25
-    edge_weight: float = 5.0
-    small_area_m2: float = 2500.0
-    min_area_m2: float = 150.0
-    line_weight: float = 0.0
-    line_min_m: float = 30.0
+    section = "segmentation"
+
+    work_pixel_size: float = Field(1.0, gt=0, allow_inf_nan=False,
+                                   description="proposer working resolution (m)")
+    superpixel_m: float = Field(8.0, gt=0, allow_inf_nan=False,
+                                description="SLIC superpixel size (m)")
+    slic_ruler: float = Field(12.0, ge=0, allow_inf_nan=False)
+    smooth_m: float = Field(1.5, ge=0, allow_inf_nan=False,
+                            description="Gaussian pre-smoothing (m)")
+    merge_threshold: float = Field(1.2, ge=0, allow_inf_nan=False,
+                                   description="RAG merging stops above this cost")
+    colour_weight: float = Field(1.0, ge=0, allow_inf_nan=False)
+    texture_weight: float = Field(0.25, ge=0, allow_inf_nan=False)
+    edge_weight: float = Field(5.0, ge=0, allow_inf_nan=False,
+                               description="weight of boundary gradient in the merge cost")
+    small_area_m2: float = Field(2500.0, ge=0, allow_inf_nan=False,
+                                 description="regions below this merge more readily; ~400 for small-parcel landscapes (fields < 0.1 ha)")
+    min_area_m2: float = Field(150.0, ge=0, allow_inf_nan=False,
+                               description="smallest region kept (m²)")
+    line_weight: float = Field(0.0, ge=0, allow_inf_nan=False)
+    line_min_m: float = Field(30.0, ge=0, allow_inf_nan=False)
+    sam_points_per_side: int = Field(32, ge=1, description="SAM automatic mask generator grid (sam_regions)")
 
     @classmethod
     def from_any(cls, params: "SegmentParams | Mapping[str, Any] | None") -> "SegmentParams":
@@ -105,19 +115,10 @@ class SegmentParams:
         if isinstance(params, cls):
             return params
         if isinstance(params, Mapping):
-            names = {f.name for f in fields(cls)}
-            bad = sorted(set(params) - names)
-            if bad:
-                raise ConfigError("segment params", f"unknown parameter(s) {bad}; known: {sorted(names)}")
-            p = replace(cls(), **{k: float(v) for k, v in params.items()})
-        elif hasattr(params, "model_dump"):
-            return cls.from_any({k: v for k, v in params.model_dump().items() if k in {f.name for f in fields(cls)}})
-        else:
-            raise ConfigError("segment params", f"expected a mapping or SegmentParams, got {type(params).__name__}")
-        for k, v in asdict(p).items():
-            if not np.isfinite(v) or v < 0 or (k in ("work_pixel_size", "superpixel_m") and v <= 0):
-                raise ConfigError("segment params", f"{k} must be a positive number, got {v}")
-        return p
+            return cls(**params)
+        if hasattr(params, "model_dump"):
+            return cls(**{k: v for k, v in params.model_dump().items() if k in cls.model_fields})
+        raise ConfigError("segment params", f"expected a mapping or SegmentParams, got {type(params).__name__}")
 
 
 # ----------------------------------------------------------------------------- helpers

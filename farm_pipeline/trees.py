@@ -42,8 +42,10 @@ import geopandas as gpd
 import numpy as np
 import pandas as pd
 from shapely import points as _shp_points
+from pydantic import Field
 
 from .errors import ConfigError, InputError
+from .params_base import ParamsModel
 from .geo import pixel_to_world
 from .seeding import rng as _rng
 
@@ -72,8 +74,7 @@ ROLE_SHADOW = "shadow"
 ROLE_CANOPY = "canopy"
 
 
-@dataclass(frozen=True)
-class TreeParams:
+class TreeParams(ParamsModel):
     """Parameters of the tree PLM (section 6.1).
 
     Attributes
@@ -120,48 +121,35 @@ class TreeParams:
         Forest masks with fewer pixels are skipped.
     """
 
-    k: int = 4
-    weights: Sequence[float] | None = None
-    shadow_weight: float = 0.1
-    n_trees: int | None = None
-    crown_radius_m: float | None = 3.0
-    box_scale: float = 0.5
+    section = "trees"
+
+    k: int = Field(4, ge=1, le=16, description="colour clusters in the forest mask")
+    weights: tuple[float, ...] | None = Field(None, description="w_i per cluster (darkest first); None = automatic")
+    shadow_weight: float = Field(0.1, description="automatic weight of the shadow cluster")
+    n_trees: int | None = Field(None, ge=0, description="t, trees of the clustered regions; None = from canopy")
+    crown_radius_m: float | None = Field(3.0, ge=0.2, le=30, description="mean crown radius; None = from the image")
+    box_scale: float = Field(0.5, ge=0.1, le=1.5, description="rejection box half-size in crown radii")
     crown_radius_jitter: float = 0.15
     height_ratio: float = 2.6
     height_jitter: float = 0.15
-    line_spacing_m: float | None = None
-    line_jitter: float = 0.2
+    line_spacing_m: float | None = Field(None, gt=0, description="spacing h of linear regions; None = from the image")
+    line_jitter: float = Field(0.2, ge=0, lt=0.5)
     line_min_length_m: float = 4.0
-    species: Sequence[str] = ("broadleaf_a", "broadleaf_b", "conifer_a")
-    species_weights: Sequence[float] | None = (0.45, 0.35, 0.2)
+    species: tuple[str, ...] = Field(("broadleaf_a", "broadleaf_b", "conifer_a"), min_length=1)
+    species_weights: tuple[float, ...] | None = (0.45, 0.35, 0.2)
     max_attempts: int = 40
     kmeans_sample: int = 20000
     min_region_px: int = 16
 
-    def validate(self) -> "TreeParams":
-        if not (1 <= int(self.k) <= 16):
-            raise ConfigError("trees.k", f"k must be in 1..16, got {self.k}")
+    def check(self) -> None:
         if self.weights is not None:
             w = np.asarray(self.weights, float)
             if w.shape != (int(self.k),):
-                raise ConfigError("trees.weights", f"need {self.k} weights (one per cluster), got {len(w)}")
+                raise ValueError(f"weights: need {self.k} weights (one per cluster), got {len(w)}")
             if (w < 0).any() or not np.isfinite(w).all() or w.sum() <= 0:
-                raise ConfigError("trees.weights", "weights must be finite, >= 0 and not all 0")
-        if self.n_trees is not None and int(self.n_trees) < 0:
-            raise ConfigError("trees.n_trees", f"must be >= 0, got {self.n_trees}")
-        if self.crown_radius_m is not None and not (0.2 <= self.crown_radius_m <= 30):
-            raise ConfigError("trees.crown_radius_m", f"must be in [0.2, 30] m, got {self.crown_radius_m}")
-        if not (0.1 <= self.box_scale <= 1.5):
-            raise ConfigError("trees.box_scale", f"must be in [0.1, 1.5], got {self.box_scale}")
-        if self.line_spacing_m is not None and self.line_spacing_m <= 0:
-            raise ConfigError("trees.line_spacing_m", f"must be > 0, got {self.line_spacing_m}")
-        if not self.species:
-            raise ConfigError("trees.species", "at least one species/model id is needed")
+                raise ValueError("weights: weights must be finite, >= 0 and not all 0")
         if self.species_weights is not None and len(self.species_weights) != len(self.species):
-            raise ConfigError("trees.species_weights", "one weight per species is needed")
-        if not (0 <= self.line_jitter < 0.5):
-            raise ConfigError("trees.line_jitter", f"must be in [0, 0.5), got {self.line_jitter}")
-        return self
+            raise ValueError("species_weights: one weight per species is needed")
 
 
 @dataclass
@@ -784,7 +772,7 @@ def place_trees(rgb: np.ndarray, tree_region_ids: np.ndarray, region_kinds: Mapp
     InputError, ConfigError
         On malformed arrays or parameters.
     """
-    params = (params or TreeParams()).validate()
+    params = params or TreeParams()
     rgb = _check_rgb(rgb)
     if not (pixel_size and pixel_size > 0):
         raise InputError("pixel_size", f"must be > 0, got {pixel_size}")
@@ -908,8 +896,7 @@ def tree_points_table(cols, rows, crown, height, species, source, region_id, *, 
 
 
 #: bump when the placement algorithm changes (Dagster code_version of tree_points)
-TREES_VERSION = "1"
-__all__ += ["TREES_VERSION", "preview_trees", "tree_points_table"]
+__all__ += ["preview_trees", "tree_points_table"]
 
 
 def preview_trees(rgb: np.ndarray, points: gpd.GeoDataFrame, transform) -> np.ndarray:

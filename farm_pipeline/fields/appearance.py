@@ -52,6 +52,7 @@ import numpy as np
 from ..errors import InputError
 from ..memo import cache_root
 from ..croptable import CropParams
+from ..versioning import code_version
 
 __all__ = ["AppearanceCurve", "appearance_curve", "calibrated_vitality", "APPEARANCE_VERSION", "RenderUnavailable"]
 
@@ -103,10 +104,7 @@ def _plants_source_digest() -> str:
     from .. import croptable, plants, render, scene
     from . import crops
 
-    h = hashlib.sha1()
-    for m in (plants, croptable, crops, scene, render):
-        h.update(Path(m.__file__).read_bytes())
-    return h.hexdigest()
+    return code_version(plants, croptable, crops, scene, render)
 
 
 def _key(crop: CropParams, levels: int, pixel_size: float) -> str:

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import math
 import time
+import sys
 from dataclasses import dataclass, field
 from typing import Literal
 
@@ -32,6 +33,7 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from ..errors import InputError
 from ..memo import digest
+from ..versioning import code_version
 from .crops import PLANT_COLUMNS, place_plants
 from .deform import DeformParams, deform_strands
 from .dense import DenseParams, dense_strands, strand_spacing
@@ -41,10 +43,15 @@ from ..croptable import CropParams
 
 __all__ = ["OrientationParams", "FieldPLMParams", "FieldLayout", "layout_fields", "longest_boundary_direction",
            "field_checks", "fields_orientation", "resolve_field_edits", "edited_crop",
-           "field_crop_instances", "field_vitality", "FIELD_PLM_VERSION"]
+           "field_crop_instances", "field_vitality"]
 
-#: bump when any step's algorithm changes (Dagster code_version)
-FIELD_PLM_VERSION = "3"
+
+def _memo_version() -> str:
+    """Version of the memoised per-field steps (tracing, deformation, dense sampling): the
+    source digest of the modules that run them (parameters are part of each key)."""
+    from . import deform, dense, strands
+
+    return code_version(strands, deform, dense, sys.modules[__name__])
 
 
 class OrientationParams(BaseModel):
@@ -297,7 +304,7 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, fie
             continue
         key = hit = None
         if memo is not None:
-            key = digest("sparse+deformed", FIELD_PLM_VERSION, fm, a, c, (r0, c0, H, W),
+            key = digest("sparse+deformed", _memo_version(), fm, a, c, (r0, c0, H, W),
                          sp_params.model_dump(mode="json"), df_params.model_dump(mode="json"))
             hit = memo.get(key)
         if hit is not None:
@@ -339,7 +346,7 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, fie
         fallback = fb if fb is not None else angle[r0:r1, c0:c1]
         key = res = None
         if memo is not None:
-            key = digest("dense", FIELD_PLM_VERSION, fm, deformed, float(rec["spacing_px"]),
+            key = digest("dense", _memo_version(), fm, deformed, float(rec["spacing_px"]),
                          dn_params.model_dump(mode="json"), fallback if fb is None else float(fb))
             res = memo.get(key)
         if res is None:
