@@ -81,5 +81,5 @@ def test_layer_params_from_region_config_and_run_config():
     assert p.deform.omega1 == 10 and p.deform.omega2 == 50 and p.strands.lam == pytest.approx(np.pi / 16)
     p = _params(cfg, FieldLayoutConfig(epsilon=0.5, omega2=20.0))
     assert p.strands.epsilon == 0.5 and p.deform.omega2 == 20.0 and p.boundary_range_m == 9.0
-    with pytest.raises(ConfigError, match="params.fields"):
-        _params(region_from_dict({"name": "r", "imagery": "x.tif", "params": {"fields": {"bogus": 1}}}), None)
+    with pytest.raises(ConfigError, match="params.fields.bogus"):  # refused when the region is loaded
+        region_from_dict({"name": "r", "imagery": "x.tif", "params": {"fields": {"bogus": 1}}})
