@@ -46,6 +46,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from farm_pipeline import evaluate as ev  # noqa: E402
+from farm_pipeline.roads import road_mask_from_edges  # noqa: E402
 from farm_pipeline.baseline import BaselineParams, baseline_crop_instances, baseline_tree_points  # noqa: E402
 from farm_pipeline.errors import InputError  # noqa: E402
 from farm_pipeline.geo import GeoRaster  # noqa: E402
@@ -201,7 +202,7 @@ def run_tile(stages: dict, cfg, tile, lpips, lpips_note: str, road_ref_full=None
     kinds = {int(r.region_id): str(r.kind) for r in lay.tree_regions.itertuples()} if len(lay.tree_regions) else {}
     roads = timed("roads", stages["extract_road_network"], rgb, lay.background, px, transform=tr, crs=crs,
                   valid=valid)
-    road_pred = ev.road_mask_from_edges(roads.edges, tr, rgb.shape[:2])
+    road_pred = road_mask_from_edges(roads.edges, tr, rgb.shape[:2])  # the mask grass_layer paints
     from farm_pipeline.fields.templates import field_ground_colours
     from farm_pipeline.grass import field_base_colours
 

@@ -70,6 +70,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 
 from .errors import ConfigError, InputError
+from .geo import check_rgb
 from .seeding import rng as _rng
 
 __all__ = [
@@ -89,7 +90,6 @@ __all__ = [
     "row_direction_agreement",
     "canopy_mask",
     "tree_cover_agreement",
-    "road_mask_from_edges",
     "road_overlap",
     "fidelity_metrics",
     "PLMSwitches",
@@ -111,19 +111,7 @@ MS_SSIM_MIN_SIDE = 161
 
 
 def _as_rgb(img, name: str) -> np.ndarray:
-    a = np.asarray(img)
-    if a.ndim == 3 and a.shape[0] in (3, 4) and a.shape[2] not in (3, 4):
-        a = np.moveaxis(a[:3], 0, -1)  # (bands, H, W) -> (H, W, 3)
-    if a.ndim == 2:
-        a = np.repeat(a[..., None], 3, axis=2)
-    if a.ndim != 3 or a.shape[2] < 3:
-        raise InputError(name, f"expected an (H, W, 3) image, got shape {a.shape}")
-    a = a[..., :3]
-    if a.dtype != np.uint8:
-        if np.issubdtype(a.dtype, np.floating) and np.nanmax(a) <= 1.0 + 1e-6:
-            a = np.clip(np.nan_to_num(a) * 255.0 + 0.5, 0, 255)
-        a = np.clip(a, 0, 255).astype(np.uint8)
-    return np.ascontiguousarray(a)
+    return check_rgb(img, name, coerce=True, any_layout=True)
 
 
 def _check_pair(a, b, valid=None):
@@ -670,23 +658,6 @@ def tree_cover_agreement(render, image, region=None, *, veg_min: float = 0.02) -
     return {"tree_cover_iou": float((mi & mr).sum() / union) if union else None,
             "tree_cover_image": float(mi.sum() / max(n, 1.0)), "tree_cover_render": float(mr.sum() / max(n, 1.0)),
             "canopy_threshold": float(thr)}
-
-
-def road_mask_from_edges(edges, transform, shape, *, default_width_m: float = 4.0) -> np.ndarray:
-    """Rasterise road centrelines (GeoDataFrame with ``width_m``) buffered by half their width."""
-    from rasterio import features
-
-    h, w = int(shape[0]), int(shape[1])
-    if edges is None or len(edges) == 0:
-        return np.zeros((h, w), bool)
-    widths = (np.asarray(edges["width_m"], float) if "width_m" in edges.columns
-              else np.full(len(edges), default_width_m))
-    widths = np.where(np.isfinite(widths) & (widths > 0), widths, default_width_m)
-    shapes = [(g.buffer(wd / 2.0, cap_style="flat"), 1) for g, wd in zip(edges.geometry, widths)
-              if g is not None and not g.is_empty]
-    if not shapes:
-        return np.zeros((h, w), bool)
-    return features.rasterize(shapes, out_shape=(h, w), transform=transform, fill=0, dtype="uint8").astype(bool)
 
 
 def road_overlap(pred, reference, pixel_size: float, *, tol_m: float = 3.0, region=None) -> dict:

@@ -46,6 +46,7 @@ import numpy as np
 from skimage.feature import graycoprops, local_binary_pattern
 
 from .errors import InputError
+from .geo import check_pixel_size, check_rgb
 
 __all__ = [
     "FEATURE_VERSION",
@@ -110,22 +111,9 @@ def _px(metres: float, pixel_size: float, minimum: float = 1.0) -> float:
 
 
 def _check_rgb(rgb, pixel_size) -> np.ndarray:
-    rgb = np.asarray(rgb)
-    if rgb.ndim != 3 or rgb.shape[2] < 3:
-        raise InputError("rgb", f"expected an (H, W, 3) image, got shape {rgb.shape}")
-    if rgb.shape[0] < 2 or rgb.shape[1] < 2:
-        raise InputError("rgb", f"image too small for texture features: {rgb.shape[:2]}")
-    if rgb.dtype != np.uint8:
-        if np.issubdtype(rgb.dtype, np.floating) and np.nanmax(rgb) <= 1.0 + 1e-6:
-            rgb = np.clip(rgb * 255.0 + 0.5, 0, 255)
-        rgb = np.clip(np.nan_to_num(rgb), 0, 255).astype(np.uint8)
-    try:
-        ps = float(pixel_size)
-    except (TypeError, ValueError):
-        raise InputError("pixel_size", f"must be a number of metres, got {pixel_size!r}") from None
-    if not np.isfinite(ps) or ps <= 0:
-        raise InputError("pixel_size", f"must be a positive number of metres, got {pixel_size!r}")
-    return np.ascontiguousarray(rgb[:, :, :3])
+    rgb = check_rgb(rgb, coerce=True, min_size=2)
+    check_pixel_size(pixel_size)
+    return rgb
 
 
 @dataclass(frozen=True)

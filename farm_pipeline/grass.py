@@ -37,6 +37,7 @@ import numpy as np
 from pydantic import Field
 
 from .errors import ConfigError, InputError
+from .geo import check_rgb
 from .params_base import ParamsModel
 
 __all__ = ["GrassParams", "ground_colour", "grass_mask", "CLASS_BACKGROUND", "CLASS_FIELD", "CLASS_TREE"]
@@ -119,9 +120,7 @@ def ground_colour(rgb: np.ndarray, class_map: np.ndarray, pixel_size: float,
         On mismatched shapes, non-uint8 images or unknown class values.
     """
     params = params or GrassParams()
-    rgb = np.asarray(rgb)
-    if rgb.ndim != 3 or rgb.shape[2] < 3 or rgb.dtype != np.uint8:
-        raise InputError("rgb", f"expected an (H, W, 3) uint8 image, got {rgb.dtype} {rgb.shape}")
+    rgb = check_rgb(rgb)
     cls = np.asarray(class_map)
     if cls.shape != rgb.shape[:2]:
         raise InputError("class_map", f"shape {cls.shape} does not match the image {rgb.shape[:2]}")

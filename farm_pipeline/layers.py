@@ -28,6 +28,7 @@ from scipy import ndimage as ndi
 from pydantic import Field
 
 from .errors import InputError
+from .geo import Bounds
 from .params_base import ParamsModel
 
 __all__ = [
@@ -436,10 +437,8 @@ def to_geodataframes(layers: Layers, transform, crs, keep_in: tuple[float, float
         geoms = [affine_transform(g, mat) if g is not None else None for g in df["geometry"]]
         gdf = gpd.GeoDataFrame(df.drop(columns="geometry"), geometry=gpd.GeoSeries(geoms, crs=crs), crs=crs)
         if keep_in is not None and len(gdf):
-            x0, y0, x1, y1 = keep_in
             rp = shapely.point_on_surface(gdf.geometry.values)
-            xs, ys = shapely.get_x(rp), shapely.get_y(rp)
-            inside = (xs >= x0) & (xs < x1) & (ys >= y0) & (ys < y1)
+            inside = Bounds(*keep_in).contains(shapely.get_x(rp), shapely.get_y(rp))
             gdf = gdf[inside].reset_index(drop=True)
         return gdf
 

@@ -44,7 +44,7 @@ from pydantic import Field
 from shapely.geometry import LineString, Point
 
 from .errors import ConfigError, InputError
-from .geo import pixel_to_world, world_to_pixel
+from .geo import Bounds, check_pixel_size, check_rgb, pixel_to_world, world_to_pixel
 from .params_base import ParamsModel
 
 __all__ = [
@@ -1320,11 +1320,8 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
     """
     t_start = time.perf_counter()
     params = params or RoadParams()
-    rgb = np.asarray(rgb)
-    if rgb.ndim != 3 or rgb.shape[2] < 3 or rgb.dtype != np.uint8:
-        raise InputError("rgb", f"expected an (H, W, 3) uint8 image, got {rgb.dtype} {rgb.shape}")
-    if not (pixel_size and pixel_size > 0):
-        raise InputError("pixel_size", f"must be > 0, got {pixel_size}")
+    rgb = check_rgb(rgb)
+    check_pixel_size(pixel_size)
     bg = np.asarray(background)
     if bg.shape != rgb.shape[:2]:
         raise InputError("background mask", f"shape {bg.shape} does not match the image {rgb.shape[:2]}")
@@ -1504,14 +1501,29 @@ def preview_network(rgb: np.ndarray, nodes: gpd.GeoDataFrame, edges: gpd.GeoData
     return out
 
 
-def road_mask_from_edges(edges: gpd.GeoDataFrame, transform, shape) -> np.ndarray:
-    """Raster ``(H, W)`` bool of the road surfaces: each edge buffered by half its width."""
+def road_mask_from_edges(edges: gpd.GeoDataFrame | None, transform, shape, *,
+                         default_width_m: float | None = None) -> np.ndarray:
+    """Raster ``(H, W)`` bool of the road surfaces: each edge buffered by half its width
+    (round caps, so joined edges leave no notch at a junction).
+
+    The one road mask of the code base: the ground colour (``grass_layer``) paints it and the
+    evaluation (:func:`farm_pipeline.evaluate.road_overlap`) scores it.  Edges without a
+    usable ``width_m`` (column missing, NaN, <= 0) get ``default_width_m`` (default:
+    :attr:`RoadParams.default_width_m`); empty geometries are skipped.
+    """
     import rasterio.features
 
-    if len(edges) == 0:
-        return np.zeros(shape, bool)
-    shapes = [(g.buffer(w / 2.0, cap_style="round"), 1) for g, w in zip(edges.geometry, edges["width_m"])]
-    return rasterio.features.rasterize(shapes, out_shape=shape, transform=transform, fill=0).astype(bool)
+    h, w = int(shape[0]), int(shape[1])
+    if edges is None or len(edges) == 0:
+        return np.zeros((h, w), bool)
+    dw = RoadParams().default_width_m if default_width_m is None else float(default_width_m)
+    widths = (np.asarray(edges["width_m"], float) if "width_m" in edges.columns else np.full(len(edges), dw))
+    widths = np.where(np.isfinite(widths) & (widths > 0), widths, dw)
+    shapes = [(g.buffer(wd / 2.0, cap_style="round"), 1) for g, wd in zip(edges.geometry, widths)
+              if g is not None and not g.is_empty]
+    if not shapes:
+        return np.zeros((h, w), bool)
+    return rasterio.features.rasterize(shapes, out_shape=(h, w), transform=transform, fill=0).astype(bool)
 
 
 def keep_in_bounds(nodes: gpd.GeoDataFrame, edges: gpd.GeoDataFrame, bounds):
@@ -1519,10 +1531,9 @@ def keep_in_bounds(nodes: gpd.GeoDataFrame, edges: gpd.GeoDataFrame, bounds):
     the nodes they use, so neighbouring tiles do not both keep an edge at a seam."""
     if len(edges) == 0:
         return nodes.iloc[0:0].copy(), edges.copy()
-    x0, y0, x1, y1 = bounds
     mid = edges.geometry.interpolate(0.5, normalized=True)
-    keep = (mid.x >= x0) & (mid.x < x1) & (mid.y >= y0) & (mid.y < y1)
-    e = edges[keep.to_numpy()].copy()
+    keep = Bounds(*bounds).contains(mid.x.to_numpy(), mid.y.to_numpy())
+    e = edges[keep].copy()
     used = set(e["u"]).union(e["v"])
     n = nodes[nodes["node_id"].isin(used)].copy()
     return n, e

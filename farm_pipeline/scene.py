@@ -38,7 +38,7 @@ import numpy as np
 from . import __version__
 from .croptable import builtin_crop_table
 from .errors import ConfigError, InputError
-from .geo import GeoRaster, world_to_pixel
+from .geo import Bounds, GeoRaster, world_to_pixel
 from .plants import assign_crop_models, assign_tree_models, get_model
 from .seeding import rng
 from .terrain import TerrainMesh, terrain_height
@@ -148,10 +148,9 @@ def _column(df, name: str, default, n: int) -> np.ndarray:
 
 
 def _in_core(x, y, bounds) -> np.ndarray:
-    """Anchors owned by the tile core, the convention of ``tiles.Tile.core_contains``:
-    ``[x0, x1) x (y0, y1]`` (north-up rasters own their top edge)."""
-    x0, y0, x1, y1 = bounds
-    return (x >= x0) & (x < x1) & (y > y0) & (y <= y1) & np.isfinite(x) & np.isfinite(y)
+    """Anchors owned by the tile core: :meth:`geo.Bounds.contains`, the convention of
+    ``tiles.Tile.core_contains`` and of every stage's core filter."""
+    return Bounds(*bounds).contains(x, y) & np.isfinite(x) & np.isfinite(y)
 
 
 def _groups(codes, ids, x, y, z, origin, rot, scale) -> list[InstanceGroup]:

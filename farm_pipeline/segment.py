@@ -36,6 +36,7 @@ from scipy import ndimage as ndi
 from pydantic import Field
 
 from .errors import ConfigError, InputError
+from .geo import check_pixel_size, check_rgb
 from .params_base import ParamsModel
 
 __all__ = [
@@ -125,26 +126,14 @@ class SegmentParams(ParamsModel):
 
 
 def _check_image(rgb, valid, pixel_size):
-    rgb = np.asarray(rgb)
-    if rgb.ndim != 3 or rgb.shape[2] < 3:
-        raise InputError("rgb", f"expected an (H, W, 3) uint8 image, got shape {rgb.shape}")
-    if rgb.dtype != np.uint8:
-        raise InputError("rgb", f"expected dtype uint8, got {rgb.dtype}")
+    rgb = check_rgb(rgb, min_size=4)
     h, w = rgb.shape[:2]
-    if h < 4 or w < 4:
-        raise InputError("rgb", f"image too small to segment: {h}x{w}")
     if valid is None:
         valid = np.ones((h, w), bool)
     valid = np.asarray(valid).astype(bool)
     if valid.shape != (h, w):
         raise InputError("valid", f"valid mask shape {valid.shape} does not match image {(h, w)}")
-    try:
-        ps = float(pixel_size)
-    except (TypeError, ValueError):
-        raise InputError("pixel_size", f"must be a number of metres, got {pixel_size!r}") from None
-    if not np.isfinite(ps) or ps <= 0:
-        raise InputError("pixel_size", f"must be a positive number of metres, got {pixel_size!r}")
-    return np.ascontiguousarray(rgb[:, :, :3]), valid, ps
+    return rgb, valid, check_pixel_size(pixel_size)
 
 
 def relabel_sequential(labels: np.ndarray) -> np.ndarray:

@@ -23,6 +23,7 @@ from rasterio.windows import Window
 from rasterio.windows import transform as window_transform
 
 from .errors import ConfigError, InputError
+from .geo import Bounds
 
 __all__ = ["Tile", "TileGrid", "tile_key", "parse_tile_key", "KEY_RE", "MIN_TILE_PX", "DEFAULT_MAX_TILES",
            "max_tiles_limit"]
@@ -111,18 +112,18 @@ class Tile:
         return float(abs(self.raster_transform.a))
 
     @staticmethod
-    def _bounds(w: Window, t: Affine) -> tuple[float, float, float, float]:
+    def _bounds(w: Window, t: Affine) -> Bounds:
         x0, y0 = t * (w.col_off, w.row_off)
         x1, y1 = t * (w.col_off + w.width, w.row_off + w.height)
-        return (min(x0, x1), min(y0, y1), max(x0, x1), max(y0, y1))
+        return Bounds(min(x0, x1), min(y0, y1), max(x0, x1), max(y0, y1))
 
     @property
-    def core_bounds(self) -> tuple[float, float, float, float]:
+    def core_bounds(self) -> Bounds:
         """(minx, miny, maxx, maxy) of the core in CRS units."""
         return self._bounds(self.window, self.raster_transform)
 
     @property
-    def halo_bounds(self) -> tuple[float, float, float, float]:
+    def halo_bounds(self) -> Bounds:
         return self._bounds(self.halo_window, self.raster_transform)
 
     @property
@@ -133,12 +134,9 @@ class Tile:
         return slice(r0, r0 + int(self.window.height)), slice(c0, c0 + int(self.window.width))
 
     def core_contains(self, x, y) -> np.ndarray:
-        """Whether CRS points (x, y) anchor in this tile's core (half-open on max sides)."""
-        minx, miny, maxx, maxy = self.core_bounds
-        x = np.asarray(x, dtype=np.float64)
-        y = np.asarray(y, dtype=np.float64)
-        # north-up: the core owns [minx, maxx) x (miny, maxy]
-        return (x >= minx) & (x < maxx) & (y > miny) & (y <= maxy)
+        """Whether CRS points (x, y) anchor in this tile's core: :meth:`geo.Bounds.contains`
+        (``[minx, maxx) x [miny, maxy)``, the one seam convention of every stage)."""
+        return self.core_bounds.contains(x, y)
 
     def as_dict(self) -> dict:
         return {

@@ -46,7 +46,7 @@ from pydantic import Field
 
 from .errors import ConfigError, InputError
 from .params_base import ParamsModel
-from .geo import pixel_to_world
+from .geo import Bounds, check_pixel_size, check_rgb, pixel_to_world
 from .seeding import rng as _rng
 
 __all__ = [
@@ -208,15 +208,6 @@ class TreePlacement:
 # ----------------------------------------------------------------------------- helpers
 
 
-def _check_rgb(rgb: np.ndarray, name: str = "rgb") -> np.ndarray:
-    rgb = np.asarray(rgb)
-    if rgb.ndim != 3 or rgb.shape[2] < 3:
-        raise InputError(name, f"expected an (H, W, 3) image, got shape {rgb.shape}")
-    if rgb.dtype != np.uint8:
-        raise InputError(name, f"expected uint8 colours, got {rgb.dtype}")
-    return rgb[..., :3]
-
-
 def _check_mask(mask: np.ndarray, shape: tuple, name: str) -> np.ndarray:
     mask = np.asarray(mask)
     if mask.shape != shape:
@@ -371,7 +362,7 @@ def cluster_colours(rgb: np.ndarray, mask: np.ndarray, k: int, rng: np.random.Ge
     InputError
         If the mask is empty.
     """
-    rgb = _check_rgb(rgb)
+    rgb = check_rgb(rgb)
     mask = _check_mask(mask, rgb.shape[:2], "forest mask").astype(bool)
     idx = np.flatnonzero(mask.ravel())
     if idx.size == 0:
@@ -482,7 +473,7 @@ def estimate_crown_radius(rgb: np.ndarray, canopy: np.ndarray, pixel_size: float
 
     Returns the radius in metres (``3.0`` if the canopy is too small to measure).
     """
-    rgb = _check_rgb(rgb)
+    rgb = check_rgb(rgb)
     canopy = _check_mask(canopy, rgb.shape[:2], "canopy mask").astype(bool)
     if canopy.sum() < 50:
         return 3.0
@@ -773,9 +764,8 @@ def place_trees(rgb: np.ndarray, tree_region_ids: np.ndarray, region_kinds: Mapp
         On malformed arrays or parameters.
     """
     params = params or TreeParams()
-    rgb = _check_rgb(rgb)
-    if not (pixel_size and pixel_size > 0):
-        raise InputError("pixel_size", f"must be > 0, got {pixel_size}")
+    rgb = check_rgb(rgb)
+    check_pixel_size(pixel_size)
     ids = _check_mask(tree_region_ids, rgb.shape[:2], "tree_region_ids").astype(np.int64)
     if dem is not None:
         dem = _check_mask(dem, rgb.shape[:2], "dem")
@@ -881,8 +871,7 @@ def tree_points_table(cols, rows, crown, height, species, source, region_id, *, 
         z = np.zeros(n)
     keep = np.ones(n, bool)
     if keep_bounds is not None:
-        x0, y0, x1, y1 = keep_bounds
-        keep = (xs >= x0) & (xs < x1) & (ys >= y0) & (ys < y1)
+        keep = Bounds(*keep_bounds).contains(xs, ys)
     src = np.asarray(source, object)
     if src.ndim == 0:
         src = np.full(n, src.item(), object)

@@ -223,12 +223,19 @@ def test_road_overlap_relaxed_measures():
 
 
 def test_road_mask_from_edges_has_the_width():
+    from farm_pipeline.roads import road_mask_from_edges
+
     import geopandas as gpd
     from shapely.geometry import LineString
 
     edges = gpd.GeoDataFrame({"width_m": [4.0]}, geometry=[LineString([(0, 25), (50, 25)])])
-    m = ev.road_mask_from_edges(edges, Affine(1, 0, 0, 0, -1, 50), (50, 50))
+    m = road_mask_from_edges(edges, Affine(1, 0, 0, 0, -1, 50), (50, 50))
     assert m[:, 25].sum() == 4
+    # missing / impossible widths get the road PLM's default width; no edges: an empty mask
+    edges["width_m"] = [np.nan]
+    assert road_mask_from_edges(edges, Affine(1, 0, 0, 0, -1, 50), (50, 50), default_width_m=6.0)[:, 25].sum() == 6
+    assert not road_mask_from_edges(None, Affine(1, 0, 0, 0, -1, 50), (50, 50)).any()
+    assert not hasattr(ev, "road_mask_from_edges")  # one road mask in the code base
 
 
 # ----------------------------------------------------------------------------- ablation switches

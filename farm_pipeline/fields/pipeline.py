@@ -32,6 +32,7 @@ from affine import Affine
 from pydantic import BaseModel, ConfigDict, Field
 
 from ..errors import InputError
+from ..geo import check_pixel_size
 from ..memo import digest
 from ..versioning import code_version
 from .crops import PLANT_COLUMNS, place_plants
@@ -237,8 +238,7 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, fie
     rgb = np.asarray(rgb)
     if ids.shape != rgb.shape[:2]:
         raise InputError("field_ids", f"shape {ids.shape} does not match image {rgb.shape[:2]}")
-    if not pixel_size or pixel_size <= 0:
-        raise InputError("pixel_size", f"must be > 0, got {pixel_size!r}")
+    check_pixel_size(pixel_size)
     if valid is not None:
         ids = np.where(valid, ids, 0)
     H, W = ids.shape
