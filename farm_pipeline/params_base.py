@@ -19,13 +19,17 @@ small models of :mod:`farm_pipeline.params`; the field PLM's models are pydantic
 from __future__ import annotations
 
 import inspect
-from typing import Any, ClassVar
+from typing import Annotated, Any, ClassVar
 
-from pydantic import BaseModel, ConfigDict, ValidationError, model_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from .errors import ConfigError, validation_problems
 
-__all__ = ["ParamsModel", "signature_default"]
+__all__ = ["ParamsModel", "signature_default", "Positive", "NonNegative"]
+
+#: a finite number > 0 / >= 0 (lengths, areas, weights)
+Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
+NonNegative = Annotated[float, Field(ge=0, allow_inf_nan=False)]
 
 
 class ParamsModel(BaseModel):

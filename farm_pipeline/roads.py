@@ -45,7 +45,7 @@ from shapely.geometry import LineString, Point
 
 from .errors import ConfigError, InputError
 from .geo import Bounds, check_pixel_size, check_rgb, pixel_to_world, world_to_pixel
-from .params_base import ParamsModel
+from .params_base import ParamsModel, Positive
 
 __all__ = [
     "RoadParams",
@@ -141,9 +141,9 @@ class RoadParams(ParamsModel):
 
     section = "roads"
 
-    work_pixel_m: float = Field(1.0, gt=0, allow_inf_nan=False)
+    work_pixel_m: Positive = 1.0
     hint_widths_m: tuple[float, ...] = Field((6.0,), min_length=1)
-    hint_length_m: float = Field(50.0, gt=0, allow_inf_nan=False)
+    hint_length_m: Positive = 50.0
     hint_orientations: int = Field(12, ge=4)
     hint_polarity: Literal["bright", "grey", "auto"] = "auto"
     hint_threshold: float = Field(1.0, description="classical hint detector threshold")
@@ -154,27 +154,27 @@ class RoadParams(ParamsModel):
         "resnet34", description="resnet18 | resnet34 | resnet50 | resnet101")
     hint_model_threshold: float = 0.5
     use_strands: bool = True
-    strand_radius_m: float = Field(4.0, gt=0, allow_inf_nan=False)
-    simplify_m: float = Field(1.5, gt=0, allow_inf_nan=False)
+    strand_radius_m: Positive = 4.0
+    simplify_m: Positive = 1.5
     min_segment_m: float = 6.0
     cluster_angle_deg: float = Field(5.0, gt=0, lt=90, description="clustering angle deviation")
-    cluster_distance_m: float = Field(5.0, gt=0, allow_inf_nan=False, description="clustering projection distance")
+    cluster_distance_m: Positive = Field(5.0, description="clustering projection distance")
     cluster_gap_m: float = 12.0
     hint_support: float = Field(0.6, ge=0, le=1)
     dedup_m: float = 6.0
     extend_threshold: float | None = 0.35
     merge_angle_deg: float = Field(5.0, ge=0, lt=90,
                                    description="PCA (Linear) vs Catmull-Rom (Curvy) threshold")
-    ray_length_m: float = Field(40.0, gt=0, allow_inf_nan=False, description="rays cast from segment ends")
+    ray_length_m: Positive = Field(40.0, description="rays cast from segment ends")
     ray_cone_deg: float = 35.0
     max_turn_deg: float = 100.0
     junction_end_m: float = 5.0
-    curve_step_m: float = Field(3.0, gt=0, allow_inf_nan=False)
+    curve_step_m: Positive = 3.0
     min_road_m: float = 30.0
-    default_width_m: float = Field(5.0, gt=0, allow_inf_nan=False, description="road width when not measurable")
+    default_width_m: Positive = Field(5.0, description="road width when not measurable")
     min_width_m: float = 2.5
     max_width_m: float = 15.0
-    hint_polyline_width_m: float = Field(5.0, gt=0, allow_inf_nan=False)
+    hint_polyline_width_m: Positive = 5.0
     max_iterations: int = 5000
 
     def check(self) -> None:

@@ -37,7 +37,7 @@ from pydantic import Field
 
 from .errors import ConfigError, InputError
 from .geo import check_pixel_size, check_rgb
-from .params_base import ParamsModel
+from .params_base import NonNegative, ParamsModel, Positive
 
 __all__ = [
     "SegmentParams",
@@ -87,25 +87,19 @@ class SegmentParams(ParamsModel):
 
     section = "segmentation"
 
-    work_pixel_size: float = Field(1.0, gt=0, allow_inf_nan=False,
-                                   description="proposer working resolution (m)")
-    superpixel_m: float = Field(8.0, gt=0, allow_inf_nan=False,
-                                description="SLIC superpixel size (m)")
-    slic_ruler: float = Field(12.0, ge=0, allow_inf_nan=False)
-    smooth_m: float = Field(1.5, ge=0, allow_inf_nan=False,
-                            description="Gaussian pre-smoothing (m)")
-    merge_threshold: float = Field(1.2, ge=0, allow_inf_nan=False,
-                                   description="RAG merging stops above this cost")
-    colour_weight: float = Field(1.0, ge=0, allow_inf_nan=False)
-    texture_weight: float = Field(0.25, ge=0, allow_inf_nan=False)
-    edge_weight: float = Field(5.0, ge=0, allow_inf_nan=False,
-                               description="weight of boundary gradient in the merge cost")
-    small_area_m2: float = Field(2500.0, ge=0, allow_inf_nan=False,
-                                 description="regions below this merge more readily; ~400 for small-parcel landscapes (fields < 0.1 ha)")
-    min_area_m2: float = Field(150.0, ge=0, allow_inf_nan=False,
-                               description="smallest region kept (m²)")
-    line_weight: float = Field(0.0, ge=0, allow_inf_nan=False)
-    line_min_m: float = Field(30.0, ge=0, allow_inf_nan=False)
+    work_pixel_size: Positive = Field(1.0, description="proposer working resolution (m)")
+    superpixel_m: Positive = Field(8.0, description="SLIC superpixel size (m)")
+    slic_ruler: NonNegative = 12.0
+    smooth_m: NonNegative = Field(1.5, description="Gaussian pre-smoothing (m)")
+    merge_threshold: NonNegative = Field(1.2, description="RAG merging stops above this cost")
+    colour_weight: NonNegative = 1.0
+    texture_weight: NonNegative = 0.25
+    edge_weight: NonNegative = Field(5.0, description="weight of boundary gradient in the merge cost")
+    small_area_m2: NonNegative = Field(2500.0, description="regions below this merge more readily; ~400 for "
+                                                            "small-parcel landscapes (fields < 0.1 ha)")
+    min_area_m2: NonNegative = Field(150.0, description="smallest region kept (m²)")
+    line_weight: NonNegative = 0.0
+    line_min_m: NonNegative = 30.0
     sam_points_per_side: int = Field(32, ge=1, description="SAM automatic mask generator grid (sam_regions)")
 
     @classmethod

@@ -349,11 +349,11 @@ def test_strands_memo_key_follows_the_code(monkeypatch):
 
 
 def test_appearance_key_uses_the_same_helper(monkeypatch):
-    from farm_pipeline import plants, render, scene
+    from farm_pipeline import croptable, plants, render, scene
     from farm_pipeline.fields import appearance, crops
 
     appearance._plants_source_digest.cache_clear()
     try:
-        assert appearance._plants_source_digest() == code_version(plants, crops, scene, render)
+        assert appearance._plants_source_digest() == code_version(plants, croptable, crops, scene, render)
     finally:
         appearance._plants_source_digest.cache_clear()
