@@ -274,6 +274,7 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, fie
         if angle.shape != ids.shape or conf.shape != ids.shape:
             raise InputError("orientation", f"orientation map shape {angle.shape} does not match {ids.shape}")
     steps["orientation"] += time.perf_counter() - t
+    memo_version = _memo_version() if memo is not None else None
     for fid in fids:
         area_m2, sub, spacing_px, k, (r0, r1, c0, c1), width_m, need_w, ok = checks[fid]
         rec = dict(field_id=fid, subcategory=sub, area_m2=area_m2, orientation_source="image", confidence=np.nan,
@@ -304,7 +305,7 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, fie
             continue
         key = hit = None
         if memo is not None:
-            key = digest("sparse+deformed", _memo_version(), fm, a, c, (r0, c0, H, W),
+            key = digest("sparse+deformed", memo_version, fm, a, c, (r0, c0, H, W),
                          sp_params.model_dump(mode="json"), df_params.model_dump(mode="json"))
             hit = memo.get(key)
         if hit is not None:
@@ -346,7 +347,7 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, fie
         fallback = fb if fb is not None else angle[r0:r1, c0:c1]
         key = res = None
         if memo is not None:
-            key = digest("dense", _memo_version(), fm, deformed, float(rec["spacing_px"]),
+            key = digest("dense", memo_version, fm, deformed, float(rec["spacing_px"]),
                          dn_params.model_dump(mode="json"), fallback if fb is None else float(fb))
             res = memo.get(key)
         if res is None:
