@@ -36,7 +36,7 @@ import cv2
 import numpy as np
 from pydantic import Field
 
-from .errors import ConfigError, InputError
+from .errors import InputError
 from .geo import check_rgb
 from .params_base import ParamsModel
 
