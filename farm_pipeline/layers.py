@@ -25,8 +25,11 @@ from typing import Mapping
 import numpy as np
 import pandas as pd
 from scipy import ndimage as ndi
+from pydantic import Field
 
 from .errors import InputError
+from .geo import Bounds
+from .params_base import ParamsModel
 
 __all__ = [
     "CLASS_BACKGROUND",
@@ -43,13 +46,11 @@ __all__ = [
     "CLASS_COLOURS",
 ]
 
-LAYERS_VERSION = "1"
 CLASS_BACKGROUND, CLASS_FIELD, CLASS_TREE = 0, 1, 2
 _NAME_TO_CLASS = {"background": CLASS_BACKGROUND, "field": CLASS_FIELD, "tree": CLASS_TREE}
 
 
-@dataclass(frozen=True)
-class LayerParams:
+class LayerParams(ParamsModel):
     """Thresholds of the layer builder (metres / m²).
 
     Attributes
@@ -73,13 +74,15 @@ class LayerParams:
     trim_z : float
     """
 
-    min_field_m2: float = 200.0
-    min_tree_m2: float = 20.0
-    linear_max_width_m: float = 25.0
-    linear_min_elongation: float = 4.0
-    simplify_m: float = 1.0
-    trim_edge_m: float = 5.0
-    trim_z: float = 2.0
+    section = "layers"
+
+    min_field_m2: float = Field(200.0, ge=0, description="smaller field regions become background")
+    min_tree_m2: float = Field(20.0, ge=0, description="smaller tree areas become background")
+    linear_max_width_m: float = Field(25.0, gt=0, description="max width of a linear tree row")
+    linear_min_elongation: float = Field(4.0, gt=0, description="min length/width of a tree row")
+    simplify_m: float = Field(1.0, ge=0)
+    trim_edge_m: float = Field(5.0, ge=0)
+    trim_z: float = Field(2.0, gt=0)
 
 
 @dataclass
@@ -434,10 +437,8 @@ def to_geodataframes(layers: Layers, transform, crs, keep_in: tuple[float, float
         geoms = [affine_transform(g, mat) if g is not None else None for g in df["geometry"]]
         gdf = gpd.GeoDataFrame(df.drop(columns="geometry"), geometry=gpd.GeoSeries(geoms, crs=crs), crs=crs)
         if keep_in is not None and len(gdf):
-            x0, y0, x1, y1 = keep_in
             rp = shapely.point_on_surface(gdf.geometry.values)
-            xs, ys = shapely.get_x(rp), shapely.get_y(rp)
-            inside = (xs >= x0) & (xs < x1) & (ys >= y0) & (ys < y1)
+            inside = Bounds(*keep_in).contains(shapely.get_x(rp), shapely.get_y(rp))
             gdf = gdf[inside].reset_index(drop=True)
         return gdf
 
