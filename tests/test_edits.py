@@ -234,16 +234,16 @@ def test_edit_cli_refuses_bad_edits_before_writing(region, tmp_path, capsys, mon
 def test_edit_cli_lists_known_crops_and_accepts_region_crops(region, tmp_path, capsys):
     from assets.edit_cli import main
 
-    assert main([str(region), "--no-rebuild", "field", "--at", "500020", "4599980", "--crop", "cotton"]) == 2
+    assert main([str(region), "--no-rebuild", "field", "--at", "500020", "4599980", "--crop", "oats"]) == 2
     err = capsys.readouterr().err
-    for c in ("bare_soil", "corn", "harvested", "soybean", "sugarcane", "wheat"):
+    for c in ("bare_soil", "corn", "cotton", "harvested", "soybean", "sugarcane", "wheat"):
         assert c in err
-    # a crop declared in the region config (crops:) is known
+    # a crop declared in the region config (crops:) is known: oats with the wheat model family
     cfg = yaml.safe_load(region.read_text())
-    cfg["crops"] = {"cotton": {"row_spacing_m": 0.96, "plant_spacing_m": 0.1, "model": "cotton_v1"}}
+    cfg["crops"] = {"oats": {"row_spacing_m": 0.18, "plant_spacing_m": 0.03, "model": "wheat_v1"}}
     region.write_text(yaml.safe_dump(cfg))
-    assert main([str(region), "--no-rebuild", "field", "--at", "500020", "4599980", "--crop", "cotton"]) == 0
-    assert load_edits(tmp_path / "edits.yaml").fields[0].crop == "cotton"
+    assert main([str(region), "--no-rebuild", "field", "--at", "500020", "4599980", "--crop", "oats"]) == 0
+    assert load_edits(tmp_path / "edits.yaml").fields[0].crop == "oats"
 
 
 def test_edit_cli_by_field_id_needs_the_tiles_field_polygons(region, tmp_path, capsys, monkeypatch):
