@@ -7,8 +7,8 @@ import numpy as np
 from dagster import AssetCheckResult, AssetCheckSeverity, AssetIn, asset_check
 
 from farm_pipeline import checks
-from farm_pipeline.croptable import field_crops, load_crop_table
-from farm_pipeline.geo import GeoRaster
+from farm_pipeline.core.croptable import field_crops, load_crop_table
+from farm_pipeline.core.geo import GeoRaster
 from resources.regions import RegionCatalog
 
 from .fields import crop_instances, strands

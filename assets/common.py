@@ -14,10 +14,10 @@ from contextlib import contextmanager
 from dagster import Config, Failure, MetadataValue
 from pydantic import BaseModel, Field, create_model
 
-from farm_pipeline import preview
-from farm_pipeline.config import RegionConfig
-from farm_pipeline.errors import FarmSceneError, InputError
-from farm_pipeline.tiles import Tile
+from farm_pipeline.viz import preview
+from farm_pipeline.core.config import RegionConfig
+from farm_pipeline.core.errors import FarmSceneError, InputError
+from farm_pipeline.core.tiles import Tile
 from resources.regions import RegionCatalog
 
 __all__ = ["tile_of", "timer", "preview_md", "tile_metadata", "fail_fast", "input_failure", "run_config",

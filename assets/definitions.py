@@ -69,7 +69,7 @@ farm_tile_job = define_asset_job(
 #: forked from a server that has already imported the pipeline (torch, OpenCV, rasterio,
 #: geopandas, the asset modules), so a step starts in well under a second instead of paying
 #: a fresh interpreter's imports (several seconds) as the default "spawn" start does.
-FORKSERVER_PRELOAD = ["assets.definitions", "farm_pipeline.preload"]
+FORKSERVER_PRELOAD = ["assets.definitions", "farm_pipeline.tools.preload"]
 TILE_EXECUTOR = multiprocess_executor.configured(
     {"max_concurrent": 2, "start_method": {"forkserver": {"preload_modules": FORKSERVER_PRELOAD}}})
 

@@ -71,11 +71,11 @@ def apply_edit(edits, args):
     ------
     pydantic.ValidationError
         An impossible value (the caller names the edits file).
-    farm_pipeline.errors.ConfigError
+    farm_pipeline.core.errors.ConfigError
         A field edit that changes nothing, ``--points`` that are not ``x,y`` pairs.
     """
-    from farm_pipeline.edits import Edits
-    from farm_pipeline.errors import ConfigError
+    from farm_pipeline.editing import Edits
+    from farm_pipeline.core.errors import ConfigError
 
     data = edits.model_dump(mode="python", exclude_none=True)
     if args.what == "field":
@@ -118,7 +118,7 @@ def _field_ids(io_manager, tiles) -> dict[str, set[int] | None]:
     """Tile key -> the field ids of its ``field_polygons`` artifact (``None``: not materialised yet)."""
     from dagster import AssetKey, StaticPartitionsDefinition, build_input_context
 
-    from farm_pipeline.errors import InputError
+    from farm_pipeline.core.errors import InputError
 
     out: dict[str, set[int] | None] = {}
     for k in sorted(tiles):
@@ -144,10 +144,10 @@ def _defs(cfg_path):
 def main(argv=None) -> int:
     args = _parser().parse_args(argv)
     os.environ.setdefault("DAGSTER_HOME", str(REPO / "dagster_home"))
-    from farm_pipeline.config import load_region
-    from farm_pipeline.edits import check_edits, check_field_ids, load_edits, save_edits, tile_edits_version
-    from farm_pipeline.errors import ConfigError, FarmSceneError, validation_problems
-    from farm_pipeline.raster_io import region_grid
+    from farm_pipeline.core.config import load_region
+    from farm_pipeline.editing import check_edits, check_field_ids, load_edits, save_edits, tile_edits_version
+    from farm_pipeline.core.errors import ConfigError, FarmSceneError, validation_problems
+    from farm_pipeline.io.raster import region_grid
     from pydantic import ValidationError
 
     cfg_path = Path(args.config).resolve()

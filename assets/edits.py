@@ -1,7 +1,7 @@
 """Edits as versioned inputs: observable source assets with one data version per tile.
 
 An edit has parts read by different stages, so each part is its own source and an edit
-re-runs only what reads it (farm_pipeline.edits.EDIT_PARTS):
+re-runs only what reads it (farm_pipeline.editing.EDIT_PARTS):
 
 * ``field_crop_edits``: a field's crop (``field_subcategories`` and what follows it);
 * ``field_layout_edits``: a field's row / plant spacing, growth stage, vitality offset
@@ -10,15 +10,15 @@ re-runs only what reads it (farm_pipeline.edits.EDIT_PARTS):
   ``road_graph``).
 
 A source's data version for a tile is the hash of its part of the edits touching the tile
-(:func:`farm_pipeline.edits.tile_edits_version`).  After an edit and an observation,
+(:func:`farm_pipeline.editing.tile_edits_version`).  After an edit and an observation,
 Dagster marks stale only the touched tiles' assets downstream of the changed part.
 """
 
 from dagster import DataVersion, DataVersionsByPartition, observable_source_asset
 
-from farm_pipeline.edits import Edits, load_region_edits, tile_edits_version
-from farm_pipeline.errors import InputError
-from farm_pipeline.tiles import parse_tile_key
+from farm_pipeline.editing import Edits, load_region_edits, tile_edits_version
+from farm_pipeline.core.errors import InputError
+from farm_pipeline.core.tiles import parse_tile_key
 from resources.regions import RegionCatalog
 
 from .partitions import TILES, tiles_partitions

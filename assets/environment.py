@@ -1,13 +1,13 @@
 """Environmental element assets (paper section 6): tree points, road graph, grass layer.
 
-Thin wrappers around :mod:`farm_pipeline.trees`, :mod:`farm_pipeline.roads` and
-:mod:`farm_pipeline.grass`.  Each runs on the tile+halo arrays of ``imagery_tile`` and
+Thin wrappers around :mod:`farm_pipeline.environment.trees`, :mod:`farm_pipeline.environment.roads` and
+:mod:`farm_pipeline.environment.ground`.  Each runs on the tile+halo arrays of ``imagery_tile`` and
 ``layer_masks`` and keeps the objects anchored in the tile core.
 
 * ``tree_points`` (GeoParquet points): section 6.1.
 * ``road_nodes`` + ``road_edges``: one ``multi_asset`` (``road_graph``) with two outputs,
   the graph's nodes and edges as GeoParquet (load them with
-  :func:`farm_pipeline.roads.to_networkx`): section 6.2, Algorithm 1.
+  :func:`farm_pipeline.environment.roads.to_networkx`): section 6.2, Algorithm 1.
 * ``grass_layer`` (GeoTIFF, RGB ground colour): the projection-intensity rule of section 3.
 
 Region edits (``tile_edits``) override ``tree_count``, ``cluster_weights``,
@@ -20,11 +20,14 @@ from dagster import AssetExecutionContext, AssetOut, MetadataValue, Output, asse
 from pydantic import Field
 from shapely.geometry import LineString
 
-from farm_pipeline import grass, layers, roads, trees
-from farm_pipeline.edits import edits_for_tile
-from farm_pipeline.fields.templates import field_ground_colours
-from farm_pipeline.geo import GeoRaster
-from farm_pipeline.versioning import code_version
+from farm_pipeline.environment import ground as grass
+from farm_pipeline.segmentation import layers
+from farm_pipeline.environment import roads
+from farm_pipeline.environment import trees
+from farm_pipeline.editing import edits_for_tile
+from farm_pipeline.fields.matching import field_ground_colours
+from farm_pipeline.core.geo import GeoRaster
+from farm_pipeline.core.versioning import code_version
 
 from .common import fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
 from .edits import region_edits, tile_edits

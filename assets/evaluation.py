@@ -4,7 +4,7 @@ region summary.
 * ``fidelity_metrics`` (per tile): PSNR, SSIM, MS-SSIM, LPIPS (when local weights are
   configured, else None), row-direction agreement, tree-cover agreement of
   ``topdown_render`` against ``imagery_tile`` over the tile core
-  (:func:`farm_pipeline.evaluate.fidelity_metrics`). Stored as JSON.
+  (:func:`farm_pipeline.evaluation.metrics.fidelity_metrics`). Stored as JSON.
 * ``fidelity_summary`` (unpartitioned): mean / min / max of every metric over the tiles
   whose ``fidelity_metrics`` JSON exists. It reads only those small JSON files under the
   IO manager's root (never the rasters) and only for registered tile keys, so it stays
@@ -17,12 +17,12 @@ import json
 import numpy as np
 from dagster import AssetExecutionContext, AssetKey, MetadataValue, asset
 
-from farm_pipeline import evaluate
-from farm_pipeline.errors import InputError
-from farm_pipeline.geo import GeoRaster
-from farm_pipeline.params import FidelityParams
-from farm_pipeline.tiles import KEY_RE
-from farm_pipeline.versioning import code_version
+from farm_pipeline.evaluation import metrics as evaluate
+from farm_pipeline.core.errors import InputError
+from farm_pipeline.core.geo import GeoRaster
+from farm_pipeline.core.params import FidelityParams
+from farm_pipeline.core.tiles import KEY_RE
+from farm_pipeline.core.versioning import code_version
 from resources.regions import RegionCatalog
 
 from .common import fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer

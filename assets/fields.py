@@ -15,7 +15,7 @@ tile-partitioned asset:
     scale, height_m, z; anchored in the tile core.
 
 Layer parameters come from the region config's ``params: {fields: {...}}``
-(:class:`farm_pipeline.fields.pipeline.FieldPLMParams`) and the Dagster run config below;
+(:class:`farm_pipeline.fields.layout.FieldPLMParams`) and the Dagster run config below;
 per-field user edits (crop, spacings, growth stage, vitality offset) from the region's
 edits file (``field_crop_edits`` for the crop, ``field_layout_edits`` for the rest).
 """
@@ -30,18 +30,21 @@ from dagster import AssetExecutionContext, MetadataValue, asset
 from shapely import box as shp_box
 from shapely.geometry import LineString
 
-from farm_pipeline import croptable, preview
-from farm_pipeline.edits import edits_for_tile
-from farm_pipeline.fields import appearance, crops, deform, dense, orientation, templates, vitality
-from farm_pipeline.fields import pipeline as plm
+from farm_pipeline.core import croptable
+from farm_pipeline.viz import preview
+from farm_pipeline.editing import edits_for_tile
+from farm_pipeline.fields import appearance, deform, dense, orientation, vitality
+from farm_pipeline.fields import placement as crops
+from farm_pipeline.fields import matching as templates
+from farm_pipeline.fields import layout as plm
 from farm_pipeline.fields import strands as fstrands
-from farm_pipeline.fields.crops import plants_to_geodataframe
-from farm_pipeline.croptable import field_crops, load_crop_table
-from farm_pipeline.fields.templates import classify_fields, field_ground_colours, region_templates
-from farm_pipeline.memo import memo_for
-from farm_pipeline.geo import GeoRaster, pixel_to_world, world_to_pixel
-from farm_pipeline.seeding import rng
-from farm_pipeline.versioning import code_version
+from farm_pipeline.fields.placement import plants_to_geodataframe
+from farm_pipeline.core.croptable import field_crops, load_crop_table
+from farm_pipeline.fields.matching import classify_fields, field_ground_colours, region_templates
+from farm_pipeline.core.memo import memo_for
+from farm_pipeline.core.geo import GeoRaster, pixel_to_world, world_to_pixel
+from farm_pipeline.core.seeding import rng
+from farm_pipeline.core.versioning import code_version
 from resources.regions import RegionCatalog
 
 from .common import fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer

@@ -4,10 +4,10 @@
 import numpy as np
 from dagster import AssetExecutionContext, MetadataValue, asset
 
-from farm_pipeline import preview
-from farm_pipeline import raster_io
-from farm_pipeline.raster_io import open_imagery, read_tile_elevation, read_tile_imagery
-from farm_pipeline.versioning import code_version
+from farm_pipeline.viz import preview
+from farm_pipeline.io import raster as raster_io
+from farm_pipeline.io.raster import open_imagery, read_tile_elevation, read_tile_imagery
+from farm_pipeline.core.versioning import code_version
 from resources.regions import RegionCatalog
 
 from .common import fail_fast, preview_md, tile_metadata, tile_of, timer

@@ -141,7 +141,7 @@ def region_fingerprints(catalog: RegionCatalog) -> dict[str, str]:
     """A fingerprint per region of its config file and imagery/elevation files."""
     out = {}
     for p in catalog.region_configs:
-        from farm_pipeline.config import load_region
+        from farm_pipeline.core.config import load_region
 
         cfg = load_region(p)
         sig = "|".join([_file_sig(p), _file_sig(cfg.imagery_path), _file_sig(cfg.elevation_path)])

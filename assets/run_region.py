@@ -52,7 +52,7 @@ def _main(argv=None) -> int:
     from assets.definitions import RESOURCES, TILE_ASSET_KEYS, defs
     from assets.registry import TILE_JOB_NAME, open_instance, register_tiles
     from assets.run_monitor import fail_dead_runs, run_tags
-    from farm_pipeline.errors import FarmSceneError
+    from farm_pipeline.core.errors import FarmSceneError
 
     catalog = RESOURCES["regions"]
     instance = open_instance()  # a new DAGSTER_HOME's schema is created by one process at a time

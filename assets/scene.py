@@ -1,7 +1,7 @@
 """Scene assets (issue 6): terrain mesh, tile glb, top-down render, region 3D Tiles tileset.
 
-Thin wrappers around :mod:`farm_pipeline.terrain`, :mod:`farm_pipeline.scene` and
-:mod:`farm_pipeline.render`.
+Thin wrappers around :mod:`farm_pipeline.scene.terrain`, :mod:`farm_pipeline.scene.build` and
+:mod:`farm_pipeline.scene.render`.
 
 * ``terrain_mesh`` (tiles): RTIN heightfield of the tile core from ``elevation_tile``,
   stored exactly (``.bin`` = ``TerrainMesh.to_bytes()``).
@@ -24,11 +24,14 @@ import sys
 import numpy as np
 from dagster import AssetExecutionContext, AssetIn, MetadataValue, asset
 
-from farm_pipeline import plants, render, scene, terrain
-from farm_pipeline.croptable import load_crop_table
-from farm_pipeline.geo import GeoRaster
-from farm_pipeline.params import RenderParams, SceneParams, TerrainParams, TilesetParams
-from farm_pipeline.versioning import code_version
+from farm_pipeline.scene import plants
+from farm_pipeline.scene import render
+from farm_pipeline.scene import build as scene
+from farm_pipeline.scene import terrain
+from farm_pipeline.core.croptable import load_crop_table
+from farm_pipeline.core.geo import GeoRaster
+from farm_pipeline.core.params import RenderParams, SceneParams, TerrainParams, TilesetParams
+from farm_pipeline.core.versioning import code_version
 from resources.regions import RegionCatalog
 
 from .common import fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer

@@ -19,7 +19,7 @@ from dagster import (
     schedule,
 )
 
-from farm_pipeline.errors import FarmSceneError
+from farm_pipeline.core.errors import FarmSceneError
 from resources.regions import RegionCatalog
 
 from .partitions import TILES

@@ -1,16 +1,19 @@
 """Segmentation assets (paper section 4): region masks -> region labels -> layers.
 
-Thin wrappers around :mod:`farm_pipeline.segment`, :mod:`farm_pipeline.classify` and
-:mod:`farm_pipeline.layers`; the model weights come from the ``models`` resource
+Thin wrappers around :mod:`farm_pipeline.segmentation.proposals`, :mod:`farm_pipeline.segmentation.classifier` and
+:mod:`farm_pipeline.segmentation.layers`; the model weights come from the ``models`` resource
 (:class:`resources.models.ModelWeights`).
 """
 
 import numpy as np
 from dagster import AssetExecutionContext, MetadataValue, asset
 
-from farm_pipeline import classify, features, layers, segment
-from farm_pipeline.geo import GeoRaster
-from farm_pipeline.versioning import code_version
+from farm_pipeline.segmentation import classifier as classify
+from farm_pipeline.segmentation import features
+from farm_pipeline.segmentation import layers
+from farm_pipeline.segmentation import proposals as segment
+from farm_pipeline.core.geo import GeoRaster
+from farm_pipeline.core.versioning import code_version
 from resources.models import ModelWeights
 from resources.regions import RegionCatalog
 

@@ -2,7 +2,7 @@
 
 Usage
 -----
-Synthetic scenes (truth from ``farm_pipeline.synth``; the true layer masks are the input,
+Synthetic scenes (truth from ``farm_pipeline.synth.farm``; the true layer masks are the input,
 so this measures section 6 alone, not the segmentation of section 4)::
 
     .venv/bin/python benchmarks/environment.py --seeds 0 1 2 --size-m 512
@@ -50,8 +50,8 @@ import cv2  # noqa: E402
 from affine import Affine  # noqa: E402
 from scipy.spatial import cKDTree  # noqa: E402
 
-from farm_pipeline import roads as R  # noqa: E402
-from farm_pipeline import trees as T  # noqa: E402
+from farm_pipeline.environment import roads as R  # noqa: E402
+from farm_pipeline.environment import trees as T  # noqa: E402
 
 TOL_M = 3.0
 JUNCTION_TOL_M = 10.0
@@ -112,7 +112,7 @@ def overlap_share(points, scale: float) -> float:
 def run_synthetic(seed: int, size_m: float, pixel_size: float) -> dict:
     import rasterio.features
 
-    from farm_pipeline.synth import CLASS_GRASS, CLASS_ROAD, generate_farm
+    from farm_pipeline.synth.farm import CLASS_GRASS, CLASS_ROAD, generate_farm
 
     s = generate_farm(seed=seed, size_m=size_m, pixel_size=pixel_size)
     ids = rasterio.features.rasterize(

@@ -8,12 +8,12 @@ directly (no Dagster, so it is fast):
 * **Ours**: field PLM (orientation, strands, deformation, dense rows), vitality, crop
   instances, tree PLM, roads, grass, terrain, scene, top-down render;
 * **Ours w/o crop layout / w/o crop vitality / w/o trees**: the same with one PLM switched
-  off through :class:`farm_pipeline.evaluate.PLMSwitches`;
-* **Baseline**: the foliage-tool scatter of :mod:`farm_pipeline.baseline` in the same masks,
+  off through :class:`farm_pipeline.evaluation.metrics.PLMSwitches`;
+* **Baseline**: the foliage-tool scatter of :mod:`farm_pipeline.evaluation.baseline` in the same masks,
   with the same roads, ground and renderer;
 
 and measures each render against the imagery over the tile core with
-:func:`farm_pipeline.evaluate.fidelity_metrics` (PSNR, MS-SSIM, LPIPS when local weights are
+:func:`farm_pipeline.evaluation.metrics.fidelity_metrics` (PSNR, MS-SSIM, LPIPS when local weights are
 configured via FARM_LPIPS_BACKBONE / FARM_LPIPS_LINEAR, row-direction agreement, tree cover,
 road overlap against a DeepGlobe mask when there is one).  Scores are averaged over tiles
 (each tile core counts once), as the paper averages over its scenes.
@@ -45,11 +45,11 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from farm_pipeline import evaluate as ev  # noqa: E402
-from farm_pipeline.roads import road_mask_from_edges  # noqa: E402
-from farm_pipeline.baseline import BaselineParams, baseline_crop_instances, baseline_tree_points  # noqa: E402
-from farm_pipeline.errors import InputError  # noqa: E402
-from farm_pipeline.geo import GeoRaster  # noqa: E402
+from farm_pipeline.evaluation import metrics as ev  # noqa: E402
+from farm_pipeline.environment.roads import road_mask_from_edges  # noqa: E402
+from farm_pipeline.evaluation.baseline import BaselineParams, baseline_crop_instances, baseline_tree_points  # noqa: E402
+from farm_pipeline.core.errors import InputError  # noqa: E402
+from farm_pipeline.core.geo import GeoRaster  # noqa: E402
 
 METHODS = ("baseline", "ours", "no_crop_layout", "no_vitality", "no_trees")
 SHARED = ROOT.parent / "shared" / "data"
@@ -81,7 +81,7 @@ def _grass_function():
     method and scene.  (With the grass stage's own defaults the image's striping shows
     through the soil under sparse crops and the row-direction measure reads it back.)
     """
-    fn, params = _need("farm_pipeline.grass", "ground_colour", "GrassParams")
+    fn, params = _need("farm_pipeline.environment.ground", "ground_colour", "GrassParams")
     p = params(field_intensity=0.0, tree_intensity=0.0)
     return lambda rgb, class_map, px, road_mask, valid, field_base=None: fn(
         rgb, class_map, px, p, road_mask=road_mask, valid=valid, field_base=field_base)
@@ -90,20 +90,20 @@ def _grass_function():
 def check_stages() -> dict:
     """Every stage function the benchmark calls, resolved up front (MissingStage otherwise)."""
     s = {}
-    s["propose_regions"] = _need("farm_pipeline.segment", "propose_regions")
-    s["classify_regions"] = _need("farm_pipeline.classify", "classify_regions")
-    s["build_layers"] = _need("farm_pipeline.layers", "build_layers")
+    s["propose_regions"] = _need("farm_pipeline.segmentation.proposals", "propose_regions")
+    s["classify_regions"] = _need("farm_pipeline.segmentation.classifier", "classify_regions")
+    s["build_layers"] = _need("farm_pipeline.segmentation.layers", "build_layers")
     s["region_templates"], s["classify_fields"], s["load_crop_table"] = _need(
-        "farm_pipeline.fields.templates", "region_templates", "classify_fields", "load_crop_table")
+        "farm_pipeline.fields.matching", "region_templates", "classify_fields", "load_crop_table")
     s["layout_fields"], s["field_crop_instances"], s["FieldPLMParams"] = _need(
-        "farm_pipeline.fields.pipeline", "layout_fields", "field_crop_instances", "FieldPLMParams")
-    s["vitality_map"] = _need("farm_pipeline.fields.pipeline", "field_vitality")
-    s["place_trees"], s["TreeParams"] = _need("farm_pipeline.trees", "place_trees", "TreeParams")
-    s["extract_road_network"] = _need("farm_pipeline.roads", "extract_road_network")
+        "farm_pipeline.fields.layout", "layout_fields", "field_crop_instances", "FieldPLMParams")
+    s["vitality_map"] = _need("farm_pipeline.fields.layout", "field_vitality")
+    s["place_trees"], s["TreeParams"] = _need("farm_pipeline.environment.trees", "place_trees", "TreeParams")
+    s["extract_road_network"] = _need("farm_pipeline.environment.roads", "extract_road_network")
     s["grass"] = _grass_function()
-    s["terrain_mesh"] = _need("farm_pipeline.terrain", "terrain_mesh")
-    s["build_tile_scene"] = _need("farm_pipeline.scene", "build_tile_scene")
-    s["render_topdown"] = _need("farm_pipeline.render", "render_topdown")
+    s["terrain_mesh"] = _need("farm_pipeline.scene.terrain", "terrain_mesh")
+    s["build_tile_scene"] = _need("farm_pipeline.scene.build", "build_tile_scene")
+    s["render_topdown"] = _need("farm_pipeline.scene.render", "render_topdown")
     return s
 
 
@@ -117,7 +117,7 @@ def _slug(stem: str) -> str:
 
 def scene_configs(args) -> list[tuple[object, Path | None]]:
     """(RegionConfig, road reference mask path or None) of every scene asked for."""
-    from farm_pipeline.config import load_region, region_from_dict
+    from farm_pipeline.core.config import load_region, region_from_dict
 
     out = []
     if args.sample:
@@ -168,9 +168,9 @@ def scene_configs(args) -> list[tuple[object, Path | None]]:
 def run_tile(stages: dict, cfg, tile, lpips, lpips_note: str, road_ref_full=None, methods=METHODS,
              save_dir: Path | None = None, supersample: int = 2) -> dict:
     """All methods on one tile: {method: metrics dict} plus 'seconds' per stage."""
-    from farm_pipeline.fields.crops import plants_to_geodataframe
-    from farm_pipeline.raster_io import open_imagery, read_tile_elevation, read_tile_imagery
-    from farm_pipeline.seeding import rng
+    from farm_pipeline.fields.placement import plants_to_geodataframe
+    from farm_pipeline.io.raster import open_imagery, read_tile_elevation, read_tile_imagery
+    from farm_pipeline.core.seeding import rng
 
     secs: dict[str, float] = {}
 
@@ -196,15 +196,15 @@ def run_tile(stages: dict, cfg, tile, lpips, lpips_note: str, road_ref_full=None
     crop_table = stages["load_crop_table"](overrides=cfg.crops or None)
     templates = stages["region_templates"](cfg, crop_table)
     match, templates = timed("templates", stages["classify_fields"], rgb, lay.field_ids, px, templates, crop_table)
-    from farm_pipeline.croptable import field_crops
+    from farm_pipeline.core.croptable import field_crops
 
     sub = field_crops(match)
     kinds = {int(r.region_id): str(r.kind) for r in lay.tree_regions.itertuples()} if len(lay.tree_regions) else {}
     roads = timed("roads", stages["extract_road_network"], rgb, lay.background, px, transform=tr, crs=crs,
                   valid=valid)
     road_pred = road_mask_from_edges(roads.edges, tr, rgb.shape[:2])  # the mask grass_layer paints
-    from farm_pipeline.fields.templates import field_ground_colours
-    from farm_pipeline.grass import field_base_colours
+    from farm_pipeline.fields.matching import field_ground_colours
+    from farm_pipeline.environment.ground import field_base_colours
 
     field_ground = field_ground_colours(match)
     base = field_base_colours(lay.field_ids, field_ground)
@@ -349,7 +349,7 @@ def main(argv=None) -> int:
     print(note)
     per_tile, per_scene = [], {}
     for cfg, mask_path in scene_configs(args):
-        from farm_pipeline.raster_io import region_grid
+        from farm_pipeline.io.raster import region_grid
 
         _, grid = region_grid(cfg)
         ref = None

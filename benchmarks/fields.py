@@ -1,6 +1,6 @@
 """Benchmark of the field PLM (paper sec. 5): texture matching, row directions, coverage.
 
-Synthetic scenes (farm_pipeline.synth, ground truth known)::
+Synthetic scenes (farm_pipeline.synth.farm, ground truth known)::
 
     .venv/bin/python benchmarks/fields.py [--seeds 1 2 3] [--size-m 512] [--pixel-size 0.5]
 
@@ -41,12 +41,12 @@ from shapely import STRtree  # noqa: E402
 from shapely.geometry import LineString  # noqa: E402
 
 from farm_pipeline.fields.orientation import angle_difference  # noqa: E402
-from farm_pipeline.fields.pipeline import field_crop_instances, field_vitality, layout_fields  # noqa: E402
-from farm_pipeline.fields.templates import builtin_templates, classify_fields, load_crop_table  # noqa: E402
+from farm_pipeline.fields.layout import field_crop_instances, field_vitality, layout_fields  # noqa: E402
+from farm_pipeline.fields.matching import builtin_templates, classify_fields, load_crop_table  # noqa: E402
 
 #: the field_subcategories asset's two-pass matching (scene templates); --no-scene-pass: library only
 SCENE_PASS = True
-from farm_pipeline.seeding import rng  # noqa: E402
+from farm_pipeline.core.seeding import rng  # noqa: E402
 
 
 def run_plm(rgb, field_ids, px, transform, table, templates, seed=0, key="bench"):
@@ -129,7 +129,7 @@ def preview(rgb, layout, path, scale=2):
 
 
 def synthetic(args):
-    from farm_pipeline.synth import generate_farm
+    from farm_pipeline.synth.farm import generate_farm
 
     table = load_crop_table()
     templates = builtin_templates()

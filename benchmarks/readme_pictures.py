@@ -28,7 +28,7 @@ def main():
     a = ap.parse_args()
     import cv2
 
-    from farm_pipeline.raster_io import read_geotiff
+    from farm_pipeline.io.raster import read_geotiff
     from resources import RegionCatalog
 
     art, out = Path(a.artifacts), Path(a.out)
@@ -47,7 +47,7 @@ def main():
         cv2.imwrite(str(out / name), cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2BGR))
         print(f"wrote {out / name}")
     # eye-level view: the same renderer with a perspective camera, standing at the south edge
-    from farm_pipeline.render import perspective_view, render_topdown, scene_buffers
+    from farm_pipeline.scene.render import perspective_view, render_topdown, scene_buffers
 
     glb = glb_p.read_bytes()
     sb = scene_buffers(glb)

@@ -1,7 +1,7 @@
 """Table 1 of the paper (sec. 8): computation time per stage, and how it scales with region size.
 
 For each size (default 1, 4 and 16 km²) it writes a synthetic farm region at 0.5 m
-(:func:`farm_pipeline.synth.write_synthetic_region`, 512 m tiles with a 32 m halo), registers
+(:func:`farm_pipeline.synth.farm.write_synthetic_region`, 512 m tiles with a 32 m halo), registers
 its tiles in a fresh Dagster instance and materialises every tile-partitioned asset of the
 code location through the tile job with the **multiprocess executor** (each step in its own
 worker process, at most 2 at once, as the code location is configured), one run per tile.
@@ -60,7 +60,7 @@ def tile_job():
 
 def make_region(workdir: Path, km2: float, seed: int) -> Path:
     """A synthetic region of ``km2`` square kilometres at 0.5 m, with an edits file declared."""
-    from farm_pipeline.synth import write_synthetic_region
+    from farm_pipeline.synth.farm import write_synthetic_region
 
     side = math.sqrt(km2) * 1000.0
     name = f"scale_{str(km2).replace('.', 'p')}km2"
@@ -72,7 +72,7 @@ def make_region(workdir: Path, km2: float, seed: int) -> Path:
     text = cfg.read_text()
     if "edits:" not in text:
         cfg.write_text(text.rstrip("\n") + "\nedits: edits.yaml\n")
-    from farm_pipeline.edits import load_edits, save_edits
+    from farm_pipeline.editing import load_edits, save_edits
 
     save_edits(load_edits(None), d / "edits.yaml")  # start every measurement from no edits
     return cfg

@@ -8,8 +8,8 @@ foundation's ``raster_io``) on
 
 with the region's ground truth standing in for the upstream stages that are measured by
 their own benchmarks (fields: straight-row placement at the crop table's real row and
-plant spacing, :func:`farm_pipeline.scene.row_instances_for_fields`; trees and roads: the
-truth tables; grass: :func:`farm_pipeline.grass.ground_colour` on the truth classes).
+plant spacing, :func:`farm_pipeline.scene.build.row_instances_for_fields`; trees and roads: the
+truth tables; grass: :func:`farm_pipeline.environment.ground.ground_colour` on the truth classes).
 
 Each tile runs in a forked child process, so ``peak_rss_gb`` is the largest per-tile peak.
 Stages timed per tile: ``grass`` (ground colour), ``placement`` (the row stand-in),
@@ -40,19 +40,20 @@ sys.path.insert(0, str(REPO))
 import geopandas as gpd  # noqa: E402
 import rasterio  # noqa: E402
 
-from farm_pipeline import grass, synth  # noqa: E402
-from farm_pipeline.config import load_region  # noqa: E402
-from farm_pipeline.geo import GeoRaster  # noqa: E402
-from farm_pipeline.raster_io import read_tile_elevation, read_tile_imagery, region_grid  # noqa: E402
-from farm_pipeline.render import render_topdown  # noqa: E402
-from farm_pipeline.scene import build_tile_scene, region_tileset, row_instances_for_fields  # noqa: E402
-from farm_pipeline.terrain import border_vertices, terrain_mesh  # noqa: E402
+from farm_pipeline.environment import ground as grass  # noqa: E402
+from farm_pipeline.synth import farm as synth  # noqa: E402
+from farm_pipeline.core.config import load_region  # noqa: E402
+from farm_pipeline.core.geo import GeoRaster  # noqa: E402
+from farm_pipeline.io.raster import read_tile_elevation, read_tile_imagery, region_grid  # noqa: E402
+from farm_pipeline.scene.render import render_topdown  # noqa: E402
+from farm_pipeline.scene.build import build_tile_scene, region_tileset, row_instances_for_fields  # noqa: E402
+from farm_pipeline.scene.terrain import border_vertices, terrain_mesh  # noqa: E402
 
 STAGES = ["grass", "placement", "terrain", "scene", "render", "tileset"]
 
 
 def _crop_spacing():
-    from farm_pipeline.croptable import builtin_crop_table
+    from farm_pipeline.core.croptable import builtin_crop_table
 
     t = builtin_crop_table()
     rows = {k: float(v.row_spacing_m) for k, v in t.items()}
@@ -123,9 +124,9 @@ def run_region(region_dir: Path, out_dir: Path, quick: bool, log) -> dict:
     import multiprocessing as mp
     from concurrent.futures import ProcessPoolExecutor
 
-    from farm_pipeline.terrain import TerrainMesh
+    from farm_pipeline.scene.terrain import TerrainMesh
 
-    from farm_pipeline.plants import get_model, model_ids
+    from farm_pipeline.scene.plants import get_model, model_ids
 
     for mid in model_ids():  # build the shared models once; the forked tile processes inherit the cache
         get_model(mid)

@@ -2,7 +2,7 @@
 
 Evaluates the default path (classical proposer + committed texture classifier) on
 
-(a) synthetic farms with exact truth (:func:`farm_pipeline.synth.generate_farm`, seeds not
+(a) synthetic farms with exact truth (:func:`farm_pipeline.synth.farm.generate_farm`, seeds not
     used in training): per-class IoU of the class map (background = grass + road) and mIoU;
 (b) real scenes given on the command line, in the formats of ../shared/data:
     ``--image PATH --pixel-size M`` plus ``--fields VGG_JSON`` (field polygons, as in
@@ -39,8 +39,10 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from farm_pipeline import classify, layers as L, segment  # noqa: E402
-from farm_pipeline.errors import InputError  # noqa: E402
+from farm_pipeline.segmentation import classifier as classify  # noqa: E402
+from farm_pipeline.segmentation import layers as L  # noqa: E402
+from farm_pipeline.segmentation import proposals as segment  # noqa: E402
+from farm_pipeline.core.errors import InputError  # noqa: E402
 
 CLASS_NAMES = ("background", "field", "tree")
 
@@ -122,7 +124,7 @@ def main(argv=None):
     out: dict = {}
     syn_time, syn_area, syn_cpu = 0.0, 0.0, 0.0
     if args.synthetic > 0:
-        from farm_pipeline import synth
+        from farm_pipeline.synth import farm as synth
 
         inter = np.zeros(3)
         union = np.zeros(3)
@@ -239,7 +241,7 @@ def main(argv=None):
 
 
 def _preview(folder, name, rgb, lay):
-    from farm_pipeline import preview
+    from farm_pipeline.viz import preview
 
     Path(folder).mkdir(parents=True, exist_ok=True)
     colours = np.zeros(rgb.shape, np.uint8)

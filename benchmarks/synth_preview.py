@@ -1,4 +1,4 @@
-"""Preview and time the synthetic farm generator (farm_pipeline.synth).
+"""Preview and time the synthetic farm generator (farm_pipeline.synth.farm).
 
 Writes PNGs of a scene and its truth (image, NIR, class map, field ids, row angle,
 vitality, DEM, truth vectors drawn over the image) to ``--out`` and prints a timing
@@ -20,8 +20,8 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from farm_pipeline import synth  # noqa: E402
-from farm_pipeline.geo import world_to_pixel  # noqa: E402
+from farm_pipeline.synth import farm as synth  # noqa: E402
+from farm_pipeline.core.geo import world_to_pixel  # noqa: E402
 
 
 def _colorize_labels(lab: np.ndarray) -> np.ndarray:

@@ -94,8 +94,8 @@ def check_glb(data: bytes, size_xz: tuple[float, float] | None = None, margin_m:
     """A glb is structurally valid: glTF 2.0 header and chunks, every accessor inside its
     buffer view and buffer, instancing accessors of one count per node, finite translations
     inside the tile's local frame (``size_xz`` = tile width and height in metres)."""
-    from .errors import InputError
-    from .scene import accessor_array, read_glb
+    from farm_pipeline.core.errors import InputError
+    from farm_pipeline.scene.build import accessor_array, read_glb
 
     try:
         doc, binv = read_glb(bytes(data))

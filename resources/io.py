@@ -15,7 +15,7 @@ dict / list             JSON (sorted keys, so equal values give equal bytes)
 bytes                   raw file; extension from the asset's metadata ``format``
 =====================  ==========================================================
 
-Writes are atomic (:mod:`farm_pipeline.atomic`): a temporary file beside the final one, unique to
+Writes are atomic (:mod:`farm_pipeline.core.atomic`): a temporary file beside the final one, unique to
 the writer, then a rename (remote filesystems: upload to a unique temporary name, then move).
 Files get the process umask's permissions (0644 under umask 022), as ordinary files do.
 Asset and partition keys must be plain names (letters, digits, ``.``, ``_``, ``-``; no ``..``,
@@ -38,10 +38,10 @@ from dagster import ConfigurableIOManager, InputContext, OutputContext
 from pydantic import Field
 from upath import UPath
 
-from farm_pipeline.errors import InputError
-from farm_pipeline.geo import GeoRaster
-from farm_pipeline.atomic import temp_name, write_bytes_atomic
-from farm_pipeline.raster_io import read_geoparquet, read_geotiff, write_geoparquet, write_geotiff
+from farm_pipeline.core.errors import InputError
+from farm_pipeline.core.geo import GeoRaster
+from farm_pipeline.core.atomic import temp_name, write_bytes_atomic
+from farm_pipeline.io.raster import read_geoparquet, read_geotiff, write_geoparquet, write_geotiff
 
 __all__ = ["FarmArtifactIOManager", "artifact_root_default", "SAFE_NAME_RE"]
 

@@ -4,11 +4,11 @@
 field                   meaning
 =====================  =======================================================================
 sam_checkpoint          local SAM checkpoint (.pth). Empty: the classical region proposer
-                        (farm_pipeline.segment.propose_regions) is used instead of SAM.
+                        (farm_pipeline.segmentation.proposals.propose_regions) is used instead of SAM.
 sam_model_type          vit_b | vit_l | vit_h (must match the checkpoint)
 resnet_weights          local torchvision resnet34 state dict; needed only by a classifier
                         trained on ResNet34 features (the paper's f)
-classifier_weights      region classifier (farm_pipeline.classify); default: the committed
+classifier_weights      region classifier (farm_pipeline.segmentation.classifier); default: the committed
                         farm_pipeline/data/models/region_classifier.pt (texture features)
 device                  torch device for SAM / ResNet ("cpu", "cuda")
 =====================  =======================================================================
@@ -22,9 +22,9 @@ import os
 from dagster import ConfigurableResource
 from pydantic import Field
 
-from farm_pipeline.classify import DEFAULT_MODEL_PATH, RegionClassifier, ResNetRegionFeatures, load_classifier
-from farm_pipeline.errors import ConfigError
-from farm_pipeline.segment import SAM_MODEL_TYPES
+from farm_pipeline.segmentation.classifier import DEFAULT_MODEL_PATH, RegionClassifier, ResNetRegionFeatures, load_classifier
+from farm_pipeline.core.errors import ConfigError
+from farm_pipeline.segmentation.proposals import SAM_MODEL_TYPES
 
 __all__ = ["ModelWeights"]
 

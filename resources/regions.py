@@ -9,10 +9,10 @@ from pathlib import Path
 from dagster import ConfigurableResource
 from pydantic import Field
 
-from farm_pipeline.config import RegionConfig, load_region
-from farm_pipeline.errors import ConfigError, InputError
-from farm_pipeline.raster_io import ImageryInfo, region_grid
-from farm_pipeline.tiles import Tile, TileGrid, max_tiles_limit, parse_tile_key
+from farm_pipeline.core.config import RegionConfig, load_region
+from farm_pipeline.core.errors import ConfigError, InputError
+from farm_pipeline.io.raster import ImageryInfo, region_grid
+from farm_pipeline.core.tiles import Tile, TileGrid, max_tiles_limit, parse_tile_key
 
 __all__ = ["RegionCatalog", "default_region_configs", "REPO_ROOT"]
 
@@ -33,7 +33,7 @@ def _load(path: str, mtime: float) -> RegionConfig:
 
 
 class RegionCatalog(ConfigurableResource):
-    """The regions this code location serves, each a region YAML (see farm_pipeline.config)."""
+    """The regions this code location serves, each a region YAML (see farm_pipeline.core.config)."""
 
     region_configs: list[str] = Field(default_factory=default_region_configs,
                                       description="paths of region YAML files")

@@ -5,7 +5,7 @@ the sha256 of every artifact (issue 13: byte determinism on any machine).
 
 Without ``--region`` a small synthetic region (96 m tiles at 1 m) is written to the work
 folder and its first tile is used. Each run is a fresh interpreter that materialises every
-asset of the tile's job through Dagster (``tests/crash_runner.py``) with its own thread
+asset of the tile's job through Dagster (``tests/system/crash_runner.py``) with its own thread
 settings for OpenMP, MKL, OpenBLAS, OpenCV, torch and llvmpipe, its own ``PYTHONHASHSEED``
 (so an iteration order of sets or str-keyed dicts that leaks into the bytes shows up too)
 and its own empty cache folder (no strands memo or appearance curve shared between runs).
@@ -76,7 +76,7 @@ def small_region(workdir: Path) -> tuple[Path, str]:
     """A small synthetic region (192 m at 1 m, 96 m tiles, 12 m halo) and its first tile: fields,
     trees, roads and grass. On this tile cv2.magnitude's thread-dependent rounding changed
     ``region_labels`` between fresh processes (the defect of issue 13)."""
-    from farm_pipeline.synth import write_synthetic_region
+    from farm_pipeline.synth.farm import write_synthetic_region
 
     d = workdir / "region"
     if not (d / "region.yaml").exists():
@@ -101,7 +101,7 @@ def run_all(region: Path, key: str, workdir: Path, runs: int = 5, parallel: int 
         while pending and len(procs) < parallel:
             i, (label, threads, seed, disp) = pending.pop(0)
             root = workdir / f"run{i}"
-            cmd = [sys.executable, "-m", "tests.crash_runner", str(region), str(root), key]
+            cmd = [sys.executable, "-m", "tests.system.crash_runner", str(region), str(root), key]
             # a cache folder of its own: a strands memo or appearance curve left by another run
             # would otherwise hide a difference
             env = {**_env(threads, seed, disp), "FARM_CACHE_DIR": str(workdir / f"cache{i}")}

@@ -1,6 +1,6 @@
 """Cut the six built-in crop templates (paper sec. 5.1, fig. 4) from a synthetic farm.
 
-The templates are square patches of the procedural generator (farm_pipeline.synth), so
+The templates are square patches of the procedural generator (farm_pipeline.synth.farm), so
 they are redistributable. They are cut from scenes (seeds 100, 101, ...) that the field
 benchmark does not use, from the interior of a field of each crop (the largest square
 inside the field, at most ``SIZE`` pixels, centred on the point farthest from its edge).
@@ -20,7 +20,7 @@ import cv2
 import numpy as np
 
 from farm_pipeline.data import data_path
-from farm_pipeline.synth import CROPS, generate_farm
+from farm_pipeline.synth.farm import CROPS, generate_farm
 
 SIZE = 128  # pixels (64 m at 0.5 m)
 PIXEL_SIZE = 0.5

@@ -63,3 +63,20 @@ def small_region(tmp_path):
     """A 300 x 200 px, 1 m, 4-band (RGB+NIR) GeoTIFF region with 128 m tiles and 16 m halo."""
     write_tif(tmp_path / "image.tif", random_rgb(200, 300, bands=4), descriptions=["red", "green", "blue", "nir"])
     return write_region(tmp_path, tile_size_m=128, halo_m=16)
+
+
+_LAYER_MARKERS = {"unit": "unit", "dagster": "dagster", "system": "system"}
+
+
+def pytest_collection_modifyitems(config, items):
+    """Mark each test by the folder it lives in (tests/unit, tests/dagster, tests/system), so
+    ``-m unit`` runs the fast library tests alone and ``-m 'not system'`` skips the
+    multi-process / browser / database checks."""
+    root = Path(__file__).resolve().parent
+    for item in items:
+        try:
+            layer = Path(str(item.fspath)).resolve().relative_to(root).parts[0]
+        except ValueError:
+            continue
+        if layer in _LAYER_MARKERS:
+            item.add_marker(getattr(pytest.mark, _LAYER_MARKERS[layer]))

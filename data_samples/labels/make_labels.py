@@ -1,7 +1,7 @@
 """Provenance of the tree / background labels of the shared NAIP scenes.
 
 The agoro NAIP scenes (../shared/data/agoro_naip_fields) label only agricultural field
-parcels. The region classifier (farm_pipeline.classify, paper sec. 4 eq. (1)) also needs
+parcels. The region classifier (farm_pipeline.segmentation.classifier, paper sec. 4 eq. (1)) also needs
 *tree* and *background* examples. This script drafted them and the engineer then
 reviewed the overlays (`--preview DIR`) by eye against the images:
 

@@ -2,10 +2,10 @@
 installed wheel finds it as well as a checkout):
 
 * ``templates/``: the built-in crop templates (square RGB patches, paper sec. 5.1) and the
-  crop registry ``crops.yaml`` (:mod:`farm_pipeline.croptable`); the patches are cut by
+  crop registry ``crops.yaml`` (:mod:`farm_pipeline.core.croptable`); the patches are cut by
   ``scripts/make_templates.py``.
 * ``models/region_classifier.pt``: the committed region classifier c (eq. 1), rebuilt by
-  ``python -m farm_pipeline.classify train``.
+  ``python -m farm_pipeline.segmentation.classifier train``.
 """
 
 from __future__ import annotations

@@ -8,9 +8,9 @@ and the models' colour and cover need not match what the image shows.  This modu
 that loop with the plant models themselves (analysis by synthesis):
 
 1. :func:`appearance_curve` *measures*, for each crop, what the full pipeline draws at a
-   vitality ``v``: plants laid by :func:`farm_pipeline.fields.crops.place_plants` at the
+   vitality ``v``: plants laid by :func:`farm_pipeline.fields.placement.place_plants` at the
    crop's row and plant spacing, with the stage, model, height and scale that vitality
-   implies, rendered top-down by :func:`farm_pipeline.render.render_topdown` over black
+   implies, rendered top-down by :func:`farm_pipeline.scene.render.render_topdown` over black
    and over white ground.  The renderer writes gamma-encoded fragments and averages the
    super-samples, so a pixel is linear in the ground colour ``S``::
 
@@ -49,11 +49,11 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from ..atomic import write_text_atomic
-from ..errors import InputError
-from ..memo import cache_root
-from ..croptable import CropParams
-from ..versioning import code_version
+from farm_pipeline.core.atomic import write_text_atomic
+from farm_pipeline.core.errors import InputError
+from farm_pipeline.core.memo import cache_root
+from farm_pipeline.core.croptable import CropParams
+from farm_pipeline.core.versioning import code_version
 
 __all__ = ["AppearanceCurve", "appearance_curve", "calibrated_vitality", "APPEARANCE_VERSION", "RenderUnavailable"]
 
@@ -102,8 +102,11 @@ class AppearanceCurve:
 def _plants_source_digest() -> str:
     """The source of everything a measurement runs (plant models, plant placement, scene
     building, renderer): a change to any of them invalidates the measured curves."""
-    from .. import croptable, plants, render, scene
-    from . import crops
+    from farm_pipeline.core import croptable
+    from farm_pipeline.scene import plants
+    from farm_pipeline.scene import render
+    from farm_pipeline.scene import build as scene
+    from farm_pipeline.fields import placement as crops
 
     return code_version(plants, croptable, crops, scene, render)
 
@@ -124,11 +127,11 @@ def _measure(crop: CropParams, levels: int, pixel_size: float, seed: int = 0) ->
     """
     from affine import Affine
 
-    from ..geo import GeoRaster
-    from ..render import egl_context, render_topdown
-    from ..scene import build_tile_scene
-    from ..terrain import terrain_mesh
-    from .crops import place_plants, plants_to_geodataframe
+    from farm_pipeline.core.geo import GeoRaster
+    from farm_pipeline.scene.render import egl_context, render_topdown
+    from farm_pipeline.scene.build import build_tile_scene
+    from farm_pipeline.scene.terrain import terrain_mesh
+    from farm_pipeline.fields.placement import place_plants, plants_to_geodataframe
 
     try:
         egl_context().release()
@@ -175,7 +178,7 @@ def _measure_isolated(crop: CropParams, levels: int, pixel_size: float) -> Appea
     The vitality step runs before the torch-heavy strand deformation, often in the same
     process (in-process and dask executors run many steps in one process), and Mesa's
     llvmpipe must not share a process with a later triton import
-    (:func:`farm_pipeline.render.egl_context`), so the measurement keeps its GL context out
+    (:func:`farm_pipeline.scene.render.egl_context`), so the measurement keeps its GL context out
     of pipeline processes.
     """
     import subprocess
@@ -277,7 +280,7 @@ def calibrated_vitality(rgb: np.ndarray, field_ids: np.ndarray, field_crop: dict
     img = a[..., :3].astype(np.float32)
     field_soil = field_soil or {}
     if soil_colour is None:
-        from ..grass import GrassParams
+        from farm_pipeline.environment.ground import GrassParams
 
         soil_colour = GrassParams().soil_colour
     flat = ids.ravel()

@@ -31,8 +31,8 @@ from pydantic import BaseModel, ConfigDict, Field
 from scipy import ndimage
 from scipy.spatial import cKDTree
 
-from ..errors import InputError
-from .strands import resample_polyline
+from farm_pipeline.core.errors import InputError
+from farm_pipeline.fields.strands import resample_polyline
 
 __all__ = ["DeformParams", "BoundaryField", "boundary_field", "boundary_field_labels", "deform_strands", "strand_energy"]
 

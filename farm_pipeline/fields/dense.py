@@ -28,7 +28,7 @@ The deformed sparse strands form the *reference set*; dense strands are added to
 Rounds repeat until every field pixel lies within about half a spacing of a strand (or
 ``max_rounds``).  The spacing is the crop's row spacing in pixels, or a whole multiple of
 it where rows are finer than the imagery (see :func:`strand_spacing`): the crop rows between
-two dense strands are laid by :mod:`farm_pipeline.fields.crops` ("interpolating [the real
+two dense strands are laid by :mod:`farm_pipeline.fields.placement` ("interpolating [the real
 planting spacing] into a high-resolution mask", sec. 5.2.2).
 """
 
@@ -42,7 +42,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 from scipy.spatial import cKDTree
 
-from ..errors import InputError
+from farm_pipeline.core.errors import InputError
 
 __all__ = ["DenseParams", "DenseResult", "dense_strands", "strand_spacing", "reference_direction_field"]
 

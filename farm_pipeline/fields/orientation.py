@@ -40,7 +40,7 @@ import cv2
 import numpy as np
 from scipy import ndimage
 
-from ..errors import InputError
+from farm_pipeline.core.errors import InputError
 
 __all__ = ["orientation_field", "gabor_pair", "to_gray", "field_coherence", "angle_difference"]
 

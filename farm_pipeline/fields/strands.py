@@ -39,7 +39,7 @@ import cv2
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 
-from ..errors import InputError
+from farm_pipeline.core.errors import InputError
 
 __all__ = ["StrandParams", "trace_strands", "find_seeds", "bresenham", "arc_scores", "resample_polyline"]
 

@@ -37,8 +37,8 @@ import math
 import cv2
 import numpy as np
 
-from ..croptable import builtin_crop_table
-from ..errors import InputError
+from farm_pipeline.core.croptable import builtin_crop_table
+from farm_pipeline.core.errors import InputError
 
 __all__ = ["decolorize", "vitality_map", "plant_vitality"]
 

@@ -1,4 +1,4 @@
-# The crop registry (farm_pipeline.croptable): built-in crop templates, crop parameters of
+# The crop registry (farm_pipeline.core.croptable): built-in crop templates, crop parameters of
 # the field PLM (paper sec. 5.1-5.3), plant model families and synthetic-imagery colours.
 # Every stage reads this table (a region config's `crops:` overrides or adds crops).
 #
@@ -15,11 +15,11 @@
 # stages          growth-stage intervals of the vitality v in [0, 1]: [v_low, v_high, stage]
 #                 (sec. 5.3, fig. 7; e.g. corn: v in (0, 0.3) stage 1, (0.3, 1) stage 2).
 # stage_height_m  plant height per stage (the procedural model scales to it).
-# model           procedural plant model family (farm_pipeline.plants.MODEL_FAMILIES), drawn
+# model           procedural plant model family (farm_pipeline.scene.plants.MODEL_FAMILIES), drawn
 #                 at this crop's stages; null: no plant model. A crop without stages gets
 #                 one model stage over all vitalities (stubble).
 # vitality        false for harvested land and bare soil (no vitality map, fig. 4).
-# synth           look of the crop in the synthetic farm generator (farm_pipeline.synth):
+# synth           look of the crop in the synthetic farm generator (farm_pipeline.synth.farm):
 #                 visible row spacing range (m), canopy cover range, healthy / weak canopy
 #                 and soil colours (RGB), NIR range, row contrast. Crops without it are
 #                 not generated.

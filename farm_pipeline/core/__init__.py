@@ -1,0 +1,1 @@
+"""Foundation: errors, geometry, tiles, region config, crop registry, seeding, caches. No algorithms."""

@@ -1,0 +1,1542 @@
+"""Road network generation: the road parametric layout model (paper section 6.2, Algorithm 1).
+
+Inside the background mask (everything that is neither field nor tree, section 4):
+
+1. **Potential road segments** (Alg. 1 line 1): the orientation field of the image
+   (:func:`farm_pipeline.fields.orientation.orientation_field`) is traced with the project's
+   one arc-sampling tracer (:func:`farm_pipeline.fields.strands.trace_strands`, section
+   5.2.1); each strand is simplified (Douglas-Peucker) into straight line segments.  The
+   centre lines of the road hints (step 3) are added as segments too, which is how the
+   search is "extended from hint positions" (line 8).
+2. **Clustering** (lines 2-6): starting with the longest unclustered segment, segments whose
+   direction deviates by at most 5 degrees and whose endpoints lie within a projection
+   (perpendicular) distance of the seed line join its cluster; each cluster becomes one
+   segment along its PCA principal axis.
+3. **Road hints** (line 7): a :class:`DeepLabV3Plus` network when local weights are
+   configured (no download), else the classical default :func:`classical_road_hints`, an
+   oriented strip detector (a homogeneous strip whose colour differs from both flanking
+   strips, max over orientations and widths); plus user-drawn polylines (the paper's
+   interactive hints).  Clusters that the hints do not support are dropped.
+4. **Merging** (lines 9-12): rays are cast from every open segment end.  A ray that hits the
+   middle of another road makes a *Junction* there; a ray that meets another road's end (or
+   its ray) merges the two: angle difference <= threshold -> one straight PCA line (nodes
+   *Linear*); larger -> a centripetal Catmull-Rom transition (nodes *Curvy*, tangents from
+   the spline derivative).  This repeats until nothing merges.
+5. The result (line 13) is a graph: nodes (coordinates, tangent, type) and edges (width).
+
+All image work happens at a working resolution of at most ``work_pixel_m`` metres (default
+1 m: roads are several metres wide) on tile(+halo) arrays; outputs are in CRS coordinates.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from typing import Literal, Sequence
+
+import cv2
+import geopandas as gpd
+import numpy as np
+import pandas as pd
+from affine import Affine
+from pydantic import Field
+from shapely.geometry import LineString, Point
+
+from farm_pipeline.core.errors import ConfigError, InputError
+from farm_pipeline.core.geo import Bounds, check_pixel_size, check_rgb, pixel_to_world, world_to_pixel
+from farm_pipeline.core.params_base import ParamsModel, Positive
+
+__all__ = [
+    "RoadParams",
+    "RoadNetwork",
+    "DeepLabV3Plus",
+    "load_road_model",
+    "predict_road_probability",
+    "classical_road_hints",
+    "hint_mask_from_strength",
+    "potential_segments",
+    "road_orientation_field",
+    "simplify_polyline",
+    "cluster_segments",
+    "suppress_duplicates",
+    "catmull_rom_centripetal",
+    "merge_network",
+    "extract_road_network",
+    "network_to_geodataframes",
+    "profile_road_width",
+    "to_networkx",
+    "NODE_TYPES",
+]
+
+NODE_TYPES = ("Linear", "Curvy", "Junction")
+LINEAR, CURVY, JUNCTION = NODE_TYPES
+
+
+class RoadParams(ParamsModel):
+    """Parameters of the road PLM (section 6.2); lengths in metres, angles in degrees.
+
+    Attributes
+    ----------
+    work_pixel_m : float
+        Images finer than this are downsampled to it for road extraction.
+    hint_widths_m, hint_length_m, hint_orientations
+        Strip widths, strip length and number of orientations of the classical hint detector.
+    hint_polarity : str
+        Cues of the classical detector: ``'bright'`` (roads lighter than both sides),
+        ``'grey'`` (less saturated than both sides) or ``'auto'`` (the larger of the two).
+    hint_threshold, hint_low_threshold : float
+        Hysteresis thresholds on the detector's contrast-to-texture ratio.
+    hint_min_length_m : float
+        Hint components whose centre line is shorter than this are dropped.
+    hint_model_path : str or None
+        Local DeepLabV3+ weights (``.pt`` state dict); ``None``: classical hints.
+    hint_model_backbone : str
+        ``resnet18`` / ``resnet34`` / ``resnet50`` / ``resnet101``.
+    hint_model_threshold : float
+        Probability threshold for the network's road mask.
+    use_strands : bool
+        Trace potential segments with the strand tracer (section 5.2.1).
+    strand_radius_m : float
+        Step length of the tracer.
+    simplify_m : float
+        Douglas-Peucker tolerance turning strands into straight segments.
+    min_segment_m : float
+        Shorter segments are ignored.
+    cluster_angle_deg : float
+        Angle deviation for clustering (Alg. 1 line 4: 5 degrees).
+    cluster_distance_m : float
+        Projection distance threshold for clustering.
+    cluster_gap_m : float
+        Largest gap along the axis between a segment and its cluster.
+    hint_support : float
+        Share of a cluster's length that must lie on the (dilated) hint mask.
+    dedup_m : float
+        Parallel cluster segments closer than this to a longer one are duplicates.
+    extend_threshold : float or None
+        Open road ends are extended by strands seeded at them through pixels whose hint
+        strength stays above this (hysteresis-connected to the hints); ``None``: off.
+    merge_angle_deg : float
+        Angle threshold between PCA merge (Linear) and Catmull-Rom transition (Curvy).
+    ray_length_m : float
+        Length of the rays cast from segment ends.
+    ray_cone_deg : float
+        Largest angle between a ray and the direction to another road's end it may join.
+    max_turn_deg : float
+        Largest change of direction an end-to-end merge may introduce.
+    junction_end_m : float
+        A ray hit closer than this to the hit road's end counts as meeting that end.
+    curve_step_m : float
+        Spacing of the Catmull-Rom samples.
+    min_road_m : float
+        Isolated roads shorter than this are dropped at the end.
+    default_width_m, min_width_m, max_width_m : float
+        Road width when it cannot be measured (roads under 50 m, no cross-section contrast)
+        and its bounds; longer roads are measured by :func:`profile_road_width`.
+    hint_polyline_width_m : float
+        Width drawn into the hint mask for a user polyline.
+    max_iterations : int
+        Guard of the merge loop.
+    """
+
+    section = "roads"
+
+    work_pixel_m: Positive = 1.0
+    hint_widths_m: tuple[float, ...] = Field((6.0,), min_length=1)
+    hint_length_m: Positive = 50.0
+    hint_orientations: int = Field(12, ge=4)
+    hint_polarity: Literal["bright", "grey", "auto"] = "auto"
+    hint_threshold: float = Field(1.0, description="classical hint detector threshold")
+    hint_low_threshold: float = 0.5
+    hint_min_length_m: float = 80.0
+    hint_model_path: str | None = Field(None, description="local DeepLabV3+ weights (.pt); None = classical hints")
+    hint_model_backbone: Literal["resnet18", "resnet34", "resnet50", "resnet101"] = Field(
+        "resnet34", description="resnet18 | resnet34 | resnet50 | resnet101")
+    hint_model_threshold: float = 0.5
+    use_strands: bool = True
+    strand_radius_m: Positive = 4.0
+    simplify_m: Positive = 1.5
+    min_segment_m: float = 6.0
+    cluster_angle_deg: float = Field(5.0, gt=0, lt=90, description="clustering angle deviation")
+    cluster_distance_m: Positive = Field(5.0, description="clustering projection distance")
+    cluster_gap_m: float = 12.0
+    hint_support: float = Field(0.6, ge=0, le=1)
+    dedup_m: float = 6.0
+    extend_threshold: float | None = 0.35
+    merge_angle_deg: float = Field(5.0, ge=0, lt=90,
+                                   description="PCA (Linear) vs Catmull-Rom (Curvy) threshold")
+    ray_length_m: Positive = Field(40.0, description="rays cast from segment ends")
+    ray_cone_deg: float = 35.0
+    max_turn_deg: float = 100.0
+    junction_end_m: float = 5.0
+    curve_step_m: Positive = 3.0
+    min_road_m: float = 30.0
+    default_width_m: Positive = Field(5.0, description="road width when not measurable")
+    min_width_m: float = 2.5
+    max_width_m: float = 15.0
+    hint_polyline_width_m: Positive = 5.0
+    max_iterations: int = 5000
+
+    def check(self) -> None:
+        if any(w <= 0 for w in self.hint_widths_m):
+            raise ValueError("hint_widths_m: need at least one positive width")
+
+
+@dataclass
+class RoadNetwork:
+    """Result of :func:`extract_road_network`.
+
+    Attributes
+    ----------
+    nodes : GeoDataFrame
+        ``node_id, type (Linear|Curvy|Junction), tangent_x, tangent_y, geometry Point``.
+    edges : GeoDataFrame
+        ``edge_id, u, v, road_id, width_m, geometry LineString``.
+    hint_mask : ndarray bool
+        Road hint mask at the working resolution.
+    work_transform : Affine
+        Transform of ``hint_mask``.
+    info : dict
+        Counts, timings and warnings.
+    """
+
+    nodes: gpd.GeoDataFrame
+    edges: gpd.GeoDataFrame
+    hint_mask: np.ndarray
+    work_transform: Affine
+    info: dict = field(default_factory=dict)
+
+
+# ============================================================================ hints: DeepLabV3+
+
+
+def _torch():
+    import torch  # local import: torch is heavy and only the model path needs it
+
+    return torch
+
+
+def _make_deeplab():
+    torch = _torch()
+    nn = torch.nn
+    import torchvision
+    from torchvision.models.segmentation.deeplabv3 import ASPP
+
+    class DeepLabV3Plus(nn.Module):
+        """DeepLabV3+ (Chen et al. 2018) for binary road masks (section 6.2, line 7).
+
+        Encoder: a torchvision ResNet (built with ``weights=None``; no download) at output
+        stride 16 (the last stage dilated), ASPP with rates 6/12/18; decoder: the stride-4
+        low-level features reduced to 48 channels, concatenated with the upsampled ASPP
+        output, two 3x3 convolutions and a 1x1 classifier, upsampled x4.
+
+        Parameters
+        ----------
+        backbone : str
+            ``resnet18``, ``resnet34`` (the usual DeepLabV3+ road backbone), ``resnet50`` or
+            ``resnet101``.
+        num_classes : int
+            1 (sigmoid road probability) or 2 (softmax, class 1 = road).
+        """
+
+        def __init__(self, backbone: str = "resnet34", num_classes: int = 1):
+            super().__init__()
+            if backbone in ("resnet18", "resnet34"):
+                net = getattr(torchvision.models, backbone)(weights=None)
+                # dilate the last stage (BasicBlock has no dilation switch in torchvision)
+                net.layer4[0].conv1.stride = (1, 1)
+                net.layer4[0].downsample[0].stride = (1, 1)
+                for blk in net.layer4:
+                    for conv in (blk.conv1, blk.conv2):
+                        if conv.kernel_size == (3, 3):
+                            conv.dilation, conv.padding = (2, 2), (2, 2)
+                low_ch, high_ch = 64, 512
+            elif backbone in ("resnet50", "resnet101"):
+                net = getattr(torchvision.models, backbone)(weights=None,
+                                                             replace_stride_with_dilation=[False, False, True])
+                low_ch, high_ch = 256, 2048
+            else:
+                raise ConfigError("roads.hint_model_backbone", f"unknown backbone {backbone!r}")
+            self.backbone_name = backbone
+            self.stem = nn.Sequential(net.conv1, net.bn1, net.relu, net.maxpool)
+            self.layer1, self.layer2, self.layer3, self.layer4 = net.layer1, net.layer2, net.layer3, net.layer4
+            self.aspp = ASPP(high_ch, [6, 12, 18], out_channels=256)
+            self.low = nn.Sequential(nn.Conv2d(low_ch, 48, 1, bias=False), nn.BatchNorm2d(48), nn.ReLU(inplace=True))
+            self.decoder = nn.Sequential(
+                nn.Conv2d(256 + 48, 256, 3, padding=1, bias=False), nn.BatchNorm2d(256), nn.ReLU(inplace=True),
+                nn.Conv2d(256, 256, 3, padding=1, bias=False), nn.BatchNorm2d(256), nn.ReLU(inplace=True),
+            )
+            self.classifier = nn.Conv2d(256, num_classes, 1)
+            self.num_classes = num_classes
+
+        def forward(self, x):
+            F = torch.nn.functional
+            size = x.shape[-2:]
+            x = self.stem(x)
+            low = self.layer1(x)
+            x = self.layer4(self.layer3(self.layer2(low)))
+            x = self.aspp(x)
+            x = F.interpolate(x, size=low.shape[-2:], mode="bilinear", align_corners=False)
+            x = self.decoder(torch.cat([x, self.low(low)], dim=1))
+            x = self.classifier(x)
+            return F.interpolate(x, size=size, mode="bilinear", align_corners=False)
+
+    return DeepLabV3Plus
+
+
+def DeepLabV3Plus(backbone: str = "resnet34", num_classes: int = 1):  # noqa: N802 (class factory)
+    """Build a :class:`DeepLabV3Plus` torch module (see the class docstring); no download."""
+    return _make_deeplab()(backbone=backbone, num_classes=num_classes)
+
+
+def load_road_model(path: str, backbone: str = "resnet34"):
+    """Load DeepLabV3+ road weights from a local file (a state dict, or ``{"state_dict": ...}``).
+
+    Raises
+    ------
+    InputError
+        If the file is missing or its tensors do not fit the architecture.
+    """
+    from pathlib import Path
+
+    torch = _torch()
+    p = Path(path)
+    if not p.is_file():
+        raise InputError(path, "road hint model weights not found (set roads.hint_model_path to a local .pt file)")
+    try:
+        sd = torch.load(p, map_location="cpu", weights_only=True)
+    except Exception as e:  # noqa: BLE001
+        raise InputError(path, f"cannot read road model weights: {e}") from e
+    if isinstance(sd, dict) and "state_dict" in sd:
+        sd = sd["state_dict"]
+    if not isinstance(sd, dict) or "classifier.weight" not in sd:
+        raise InputError(path, "not a DeepLabV3Plus state dict (no 'classifier.weight')")
+    model = DeepLabV3Plus(backbone=backbone, num_classes=int(sd["classifier.weight"].shape[0]))
+    try:
+        model.load_state_dict(sd, strict=True)
+    except RuntimeError as e:
+        raise InputError(path, f"weights do not match DeepLabV3Plus({backbone}): {str(e)[:300]}") from e
+    model.eval()
+    return model
+
+
+def predict_road_probability(model, rgb: np.ndarray, tile: int = 512) -> np.ndarray:
+    """Road probability ``(H, W)`` float32 of a :class:`DeepLabV3Plus` on an RGB uint8 image.
+
+    ImageNet normalisation; the image is processed in overlapping ``tile`` windows
+    (padded to a multiple of 16) so memory stays bounded on CPU.
+    """
+    torch = _torch()
+    rgb = np.asarray(rgb)[..., :3]
+    H, W = rgb.shape[:2]
+    mean = np.array([0.485, 0.456, 0.406], np.float32)
+    std = np.array([0.229, 0.224, 0.225], np.float32)
+    x = ((rgb.astype(np.float32) / 255.0 - mean) / std).transpose(2, 0, 1)
+    out = np.zeros((H, W), np.float32)
+    wsum = np.zeros((H, W), np.float32)
+    step = max(16, tile - 64)
+    with torch.no_grad():
+        for r0 in range(0, max(1, H - 64), step) if H > tile else [0]:
+            for c0 in range(0, max(1, W - 64), step) if W > tile else [0]:
+                r1, c1 = min(H, r0 + tile), min(W, c0 + tile)
+                patch = x[:, r0:r1, c0:c1]
+                ph, pw = patch.shape[1:]
+                padh, padw = (-ph) % 16, (-pw) % 16
+                patch = np.pad(patch, ((0, 0), (0, padh), (0, padw)), mode="reflect" if min(ph, pw) > 16 else "edge")
+                logit = model(torch.from_numpy(np.ascontiguousarray(patch))[None])[0]
+                if logit.shape[0] == 1:
+                    prob = torch.sigmoid(logit[0])
+                else:
+                    prob = torch.softmax(logit, dim=0)[1]
+                out[r0:r1, c0:c1] += prob.numpy()[:ph, :pw]
+                wsum[r0:r1, c0:c1] += 1
+    return out / np.maximum(wsum, 1)
+
+
+# ============================================================================ hints: classical
+
+
+def _strip_kernel(theta: float, length: float, width: float, offset: float) -> np.ndarray:
+    """Normalised rectangle kernel along ``theta`` (image space) shifted ``offset`` px sideways."""
+    L = int(math.ceil(0.5 * math.hypot(length, 2 * abs(offset) + width))) + 1
+    ys, xs = np.mgrid[-L:L + 1, -L:L + 1].astype(np.float32)
+    d = (math.cos(theta), math.sin(theta))
+    a = xs * d[0] + ys * d[1]
+    b = -xs * d[1] + ys * d[0] - offset
+    k = np.clip(length / 2 + 0.5 - np.abs(a), 0, 1) * np.clip(width / 2 + 0.5 - np.abs(b), 0, 1)
+    return (k / max(k.sum(), 1e-6)).astype(np.float32)
+
+
+def classical_road_hints(rgb: np.ndarray, mask: np.ndarray, pixel_size: float,
+                         params: RoadParams | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Classical road-hint strength: an oriented homogeneous-strip detector (section 6.2 line 7).
+
+    For each orientation ``theta`` and strip width ``w`` the mean ``C`` of a cue image over
+    a centre strip of length ``hint_length_m`` is compared with the two flanking strips
+    ``F_l, F_r`` of the same size::
+
+        R = min(C - F_l, C - F_r) / (sigma_C + 4)
+
+    where ``sigma_C`` is the cue's standard deviation inside the centre strip: roads are
+    long, homogeneous strips that differ from both sides in the same sense, whereas crop
+    rows, bunds along textured fields and buildings are not homogeneous along a 30-50 m
+    strip.  Cues: CIE L* (paved and gravel roads are lighter than vegetation and soil; on
+    the DeepGlobe road samples mapped roads are 15-40 L* levels above the scene median) and
+    the negated chroma ``-sqrt(a*^2 + b*^2)`` (asphalt is greyer than the grass beside it).
+    ``hint_polarity`` picks one cue or the larger response of both ('auto', the default).  The maximum over
+    orientations, widths and cues is the hint strength; pixels outside ``mask`` get 0.
+
+    Returns
+    -------
+    strength : ndarray float32 (H, W)
+    angle : ndarray float32 (H, W) direction of the best strip, radians mod pi
+    """
+    params = params or RoadParams()
+    rgb = np.asarray(rgb)[..., :3]
+    lab = cv2.cvtColor(np.ascontiguousarray(rgb.astype(np.uint8)), cv2.COLOR_RGB2LAB).astype(np.float32)
+    # cue images: lightness (roads lighter than both sides) and negated chroma (roads greyer
+    # than both sides: asphalt / gravel next to vegetation or soil)
+    L = lab[..., 0]
+    chroma = np.hypot(lab[..., 1] - 128.0, lab[..., 2] - 128.0)
+    if params.hint_polarity == "bright":
+        cues = [L]
+    elif params.hint_polarity == "grey":
+        cues = [-chroma]
+    else:  # 'auto': the larger response of the two cues
+        cues = [L, -chroma]
+    nc = len(cues)
+    stack = np.dstack(cues + [c * c for c in cues]).astype(np.float32)  # cues, then squares
+    first = np.ascontiguousarray(stack[..., :nc])
+    best = np.full(rgb.shape[:2], -np.inf, np.float32)
+    bang = np.zeros(rgb.shape[:2], np.float32)
+    n = int(params.hint_orientations)
+    bt = cv2.BORDER_REFLECT
+    for wm in params.hint_widths_m:
+        w = max(1.5, wm / pixel_size)
+        ln = max(3.0, params.hint_length_m / pixel_size)
+        for k in range(n):
+            th = k * math.pi / n
+            c_all = cv2.filter2D(stack, -1, _strip_kernel(th, ln, w, 0.0), borderType=bt).reshape(*L.shape, 2 * nc)
+            a = cv2.filter2D(first, -1, _strip_kernel(th, ln, w, w), borderType=bt).reshape(*L.shape, nc)
+            b = cv2.filter2D(first, -1, _strip_kernel(th, ln, w, -w), borderType=bt).reshape(*L.shape, nc)
+            for ci in range(nc):
+                c = c_all[..., ci]
+                var = np.maximum(c_all[..., nc + ci] - c * c, 0)
+                r = np.minimum(c - a[..., ci], c - b[..., ci]) / (np.sqrt(var) + 4.0)
+                upd = r > best
+                best[upd] = r[upd]
+                bang[upd] = th
+    best = np.maximum(best, 0)
+    # strips running along the image border are artefacts of the border extension
+    band = int(math.ceil(1.5 * max(params.hint_widths_m) / pixel_size))
+    H, W = best.shape
+    par_h = np.abs(np.sin(bang)) < math.sin(math.radians(20))  # runs along a row
+    par_v = np.abs(np.cos(bang)) < math.sin(math.radians(20))  # runs along a column
+    rows = np.arange(H)[:, None]
+    cols = np.arange(W)[None, :]
+    near_h = (rows < band) | (rows >= H - band)
+    near_v = (cols < band) | (cols >= W - band)
+    best[(near_h & par_h) | (near_v & par_v)] = 0
+    m = np.asarray(mask, bool)
+    best[~m] = 0
+    return best, bang
+
+
+def hint_mask_from_strength(strength: np.ndarray, threshold: float, pixel_size: float,
+                            min_length_m: float, mask: np.ndarray | None = None,
+                            low_threshold: float | None = None) -> np.ndarray:
+    """Binary hint mask from a strength map by hysteresis thresholding, cleaned by length.
+
+    Pixels above ``threshold`` seed the mask, which grows through connected pixels above
+    ``low_threshold`` (Canny-style hysteresis, so a road's weaker stretches stay attached);
+    components whose skeleton is shorter than ``min_length_m`` are removed.
+    """
+    from skimage.filters import apply_hysteresis_threshold
+    from skimage.morphology import skeletonize
+
+    s = cv2.GaussianBlur(np.asarray(strength, np.float32), (0, 0), 1.0)
+    lo = threshold if low_threshold is None else min(low_threshold, threshold)
+    m = apply_hysteresis_threshold(s, lo, threshold)
+    if mask is not None:
+        m &= np.asarray(mask, bool)
+    if not m.any():
+        return m
+    m = cv2.morphologyEx(m.astype(np.uint8), cv2.MORPH_CLOSE, np.ones((3, 3), np.uint8)).astype(bool)
+    sk = skeletonize(m)
+    n, lab = cv2.connectedComponents(m.astype(np.uint8), connectivity=8)
+    if n <= 1:
+        return m
+    sk_len = np.bincount(lab[sk], minlength=n) * pixel_size
+    keep = sk_len >= min_length_m
+    keep[0] = False
+    return keep[lab]
+
+
+def _rasterise_polylines(shape, polylines_px: list[np.ndarray], width_px: float) -> np.ndarray:
+    out = np.zeros(shape, np.uint8)
+    for pl in polylines_px:
+        pts = np.round(np.asarray(pl) * 16).astype(np.int32).reshape(-1, 1, 2)
+        cv2.polylines(out, [pts], False, 1, thickness=max(1, int(round(width_px))), lineType=cv2.LINE_8, shift=4)
+    return out.astype(bool)
+
+
+# ============================================================================ segments
+
+
+def simplify_polyline(pts: np.ndarray, tol: float) -> np.ndarray:
+    """Douglas-Peucker simplification of an ``(N, 2)`` polyline (keeps both ends)."""
+    pts = np.asarray(pts, np.float32)
+    if len(pts) <= 2:
+        return pts.astype(float)
+    out = cv2.approxPolyDP(pts.reshape(-1, 1, 2), float(tol), False).reshape(-1, 2)
+    return out.astype(float)
+
+
+def _segments_from_polylines(polylines: list[np.ndarray], tol: float, min_len: float) -> np.ndarray:
+    segs = []
+    for pl in polylines:
+        pl = np.asarray(pl, float)
+        if len(pl) < 2:
+            continue
+        sp = simplify_polyline(pl, tol)
+        for a, b in zip(sp[:-1], sp[1:]):
+            if np.hypot(*(b - a)) >= min_len:
+                segs.append([a[0], a[1], b[0], b[1]])
+    return np.asarray(segs, float).reshape(-1, 4)
+
+
+def potential_segments(gray_or_rgb: np.ndarray, mask: np.ndarray, pixel_size: float,
+                       params: RoadParams | None = None, extra_polylines: list[np.ndarray] | None = None,
+                       seed_points: np.ndarray | None = None,
+                       field: tuple[np.ndarray, np.ndarray] | None = None):
+    """Potential road line segments (Alg. 1 line 1) inside ``mask``.
+
+    The orientation field (section 5.2.1, Chai et al. 2012) of the image is computed in the
+    mask and traced with :func:`farm_pipeline.fields.strands.trace_strands`; strands and
+    ``extra_polylines`` (the hint centre lines) are simplified into straight segments.
+    With ``seed_points`` (col, row), strands start only within 3 px of those points (used
+    to extend open road ends, Alg. 1 line 8).  ``field`` passes a precomputed
+    ``(angle, confidence)`` orientation field (computed over a superset of ``mask``).
+
+    Returns
+    -------
+    segments : ndarray (M, 4) ``x0, y0, x1, y1`` (col, row pixel indices)
+    n_strands : int
+    """
+    params = params or RoadParams()
+    polys: list[np.ndarray] = []
+    n_strands = 0
+    m = np.asarray(mask, bool)
+    if params.use_strands and m.sum() >= 16:
+        from farm_pipeline.fields.orientation import orientation_field
+        from farm_pipeline.fields.strands import StrandParams, trace_strands
+
+        if field is None:
+            angle, conf = road_orientation_field(gray_or_rgb, m, pixel_size)
+        else:
+            angle, conf = field
+            conf = np.where(m, conf, 0).astype(np.float32)
+        r_px = max(1.5, params.strand_radius_m / pixel_size)
+        sp = StrandParams(radius_px=r_px, seed_spacing_px=max(4.0, 2.0 * r_px), min_points=3,
+                          min_seed_confidence=0.2)
+        if seed_points is not None:
+            near = np.zeros(m.shape, np.uint8)
+            for c, r in np.asarray(seed_points, float).reshape(-1, 2):
+                cv2.circle(near, (int(round(c)), int(round(r))), 3, 1, -1)
+            conf = np.where(near > 0, np.maximum(conf, 0.21), 0).astype(np.float32)
+        strands = trace_strands(angle, conf, m, sp)
+        n_strands = len(strands)
+        polys.extend(strands)
+    if extra_polylines:
+        polys.extend(extra_polylines)
+    segs = _segments_from_polylines(polys, params.simplify_m / pixel_size, params.min_segment_m / pixel_size)
+    return segs, n_strands
+
+
+def road_orientation_field(image: np.ndarray, mask: np.ndarray, pixel_size: float, field_pixel_m: float = 2.0):
+    """The section 5.2.1 orientation field (Chai et al. 2012, the fields module's one
+    implementation) of a road-likeness image, with stripe periods suited to roads.
+
+    The road-likeness map is smooth at the scale of a road's width, so the field is
+    computed at ``field_pixel_m`` (default 2 m) and brought back to the input grid by
+    interpolating the doubled-angle vector ``(cos 2a, sin 2a)`` and the confidence.
+    """
+    from farm_pipeline.fields.orientation import orientation_field
+
+    img = np.asarray(image, np.float32)
+    m = np.asarray(mask, bool)
+    H, W = m.shape
+    f = pixel_size / field_pixel_m
+    if f >= 0.75 or min(H, W) * f < 32:
+        return orientation_field(img, m, pixel_size, n_orient=32, iterations=2,
+                                 min_period_m=max(2.0, 4 * pixel_size), max_period_m=max(8.0, 16 * pixel_size))
+    w, h = max(1, int(round(W * f))), max(1, int(round(H * f)))
+    ps = pixel_size * W / w
+    small = cv2.resize(img, (w, h), interpolation=cv2.INTER_AREA)
+    ms = cv2.resize(m.astype(np.uint8), (w, h), interpolation=cv2.INTER_NEAREST).astype(bool)
+    ms |= cv2.resize(cv2.dilate(m.astype(np.uint8), np.ones((3, 3), np.uint8)), (w, h),
+                     interpolation=cv2.INTER_AREA) > 0
+    a, c = orientation_field(small, ms, ps, n_orient=32, iterations=2, min_period_m=4 * ps, max_period_m=8 * ps)
+    cx = cv2.resize(np.cos(2 * a) * c, (W, H), interpolation=cv2.INTER_LINEAR)
+    cy = cv2.resize(np.sin(2 * a) * c, (W, H), interpolation=cv2.INTER_LINEAR)
+    conf = cv2.resize(c, (W, H), interpolation=cv2.INTER_LINEAR)
+    angle = np.mod(0.5 * np.arctan2(cy, cx), np.pi).astype(np.float32)
+    return np.where(m, angle, 0).astype(np.float32), np.where(m, np.clip(conf, 0, 1), 0).astype(np.float32)
+
+
+def _angle_of(seg: np.ndarray) -> np.ndarray:
+    seg = np.atleast_2d(seg)
+    return np.mod(np.arctan2(seg[:, 3] - seg[:, 1], seg[:, 2] - seg[:, 0]), np.pi)
+
+
+def _ang_diff(a, b):
+    d = np.abs(np.mod(np.asarray(a) - np.asarray(b) + np.pi / 2, np.pi) - np.pi / 2)
+    return d
+
+
+def cluster_segments(segments: np.ndarray, angle_deg: float, distance_px: float, gap_px: float):
+    """Cluster line segments and fit their principal axes (Alg. 1 lines 2-6).
+
+    Starting with the longest unclustered segment as seed, every unclustered segment whose
+    direction deviates by at most ``angle_deg`` from the seed's, whose two endpoints lie
+    within ``distance_px`` of the seed line (projection distance) and whose extent along the
+    seed line comes within ``gap_px`` of the cluster's joins the cluster; this repeats until
+    the cluster stops growing, then with the next longest unclustered segment.  Each
+    cluster's points (sampled along its segments, so long segments weigh more) give its
+    principal axis by PCA; the cluster becomes the segment spanning their projections.
+
+    Parameters
+    ----------
+    segments : ndarray (M, 4)
+
+    Returns
+    -------
+    clusters : ndarray (C, 4) principal segments
+    members : list of ndarray of int (segment indices per cluster)
+
+    Raises
+    ------
+    InputError
+        If ``segments`` is not ``(M, 4)`` or holds non-finite values.
+    """
+    S = np.asarray(segments, float)
+    if S.size == 0:
+        return np.zeros((0, 4)), []
+    if S.ndim != 2 or S.shape[1] != 4 or not np.isfinite(S).all():
+        raise InputError("road segments", f"need a finite (M, 4) array, got shape {S.shape}")
+    L = np.hypot(S[:, 2] - S[:, 0], S[:, 3] - S[:, 1])
+    valid = L > 1e-9  # zero-length segments cannot define a direction
+    ang = _angle_of(S)
+    order = [i for i in np.argsort(-L, kind="stable") if valid[i]]
+    free = np.zeros(len(S), bool)
+    free[order] = True
+    tol = math.radians(angle_deg)
+    out, members = [], []
+    for seed in order:
+        if not free[seed]:
+            continue
+        free[seed] = False
+        d = np.array([math.cos(ang[seed]), math.sin(ang[seed])])
+        nrm = np.array([-d[1], d[0]])
+        o = S[seed, :2]
+        proj = lambda P: (P - o) @ d  # noqa: E731
+        tmin, tmax = sorted([0.0, float(proj(S[seed, 2:]))])
+        mem = [seed]
+        while True:
+            cand = np.flatnonzero(free)
+            if cand.size == 0:
+                break
+            A, B = S[cand, :2], S[cand, 2:]
+            ok = _ang_diff(ang[cand], ang[seed]) <= tol
+            ok &= (np.abs((A - o) @ nrm) <= distance_px) & (np.abs((B - o) @ nrm) <= distance_px)
+            ta, tb = (A - o) @ d, (B - o) @ d
+            lo, hi = np.minimum(ta, tb), np.maximum(ta, tb)
+            ok &= (lo <= tmax + gap_px) & (hi >= tmin - gap_px)
+            add = cand[ok]
+            if add.size == 0:
+                break
+            free[add] = False
+            mem.extend(add.tolist())
+            tmin = min(tmin, float(lo[ok].min()))
+            tmax = max(tmax, float(hi[ok].max()))
+        pts = []
+        for i in mem:
+            n = max(2, int(math.ceil(L[i])) + 1)
+            t = np.linspace(0, 1, n)[:, None]
+            pts.append(S[i, :2] * (1 - t) + S[i, 2:] * t)
+        P = np.concatenate(pts)
+        mu = P.mean(axis=0)
+        if len(mem) == 1:
+            e = d
+        else:
+            _, _, vt = np.linalg.svd(P - mu, full_matrices=False)
+            e = vt[0]
+        s = (P - mu) @ e
+        out.append(np.r_[mu + s.min() * e, mu + s.max() * e])
+        members.append(np.asarray(mem))
+    return np.asarray(out, float).reshape(-1, 4), members
+
+
+def _point_segment_distance(P: np.ndarray, S: np.ndarray) -> np.ndarray:
+    """Distances ``(N, M)`` from points ``P (N, 2)`` to segments ``S (M, 4)``."""
+    a = S[None, :, :2]
+    v = S[None, :, 2:] - S[None, :, :2]
+    w = P[:, None, :] - a
+    t = np.clip((w * v).sum(-1) / np.maximum((v * v).sum(-1), 1e-12), 0, 1)
+    return np.linalg.norm(w - t[..., None] * v, axis=-1)
+
+
+def suppress_duplicates(clusters: np.ndarray, dist_px: float, share: float = 0.7,
+                        angle_deg: float = 20.0, priority: np.ndarray | None = None) -> np.ndarray:
+    """Non-maximum suppression of parallel cluster segments that trace the same road.
+
+    Longest first; a segment is dropped when at least ``share`` of its length lies within
+    ``dist_px`` of an already kept segment of similar direction (strands along both road
+    edges and the hint centre line would otherwise give parallel duplicates).  Segments in
+    ``priority`` (user-drawn hints) count as kept before all others and are not returned.
+    """
+    C0 = np.asarray(clusters, float).reshape(-1, 4)
+    Pr = np.zeros((0, 4)) if priority is None else np.asarray(priority, float).reshape(-1, 4)
+    if len(C0) + len(Pr) < 2 or len(C0) == 0:
+        return C0
+    C = np.concatenate([Pr, C0])
+    L = np.hypot(C[:, 2] - C[:, 0], C[:, 3] - C[:, 1])
+    ang = _angle_of(C)
+    kept: list[int] = list(range(len(Pr)))
+    for i in len(Pr) + np.argsort(-L[len(Pr):], kind="stable"):
+        if kept:
+            K = np.asarray(kept)
+            similar = K[_ang_diff(ang[K], ang[i]) <= math.radians(angle_deg)]
+            if similar.size:
+                n = max(2, int(math.ceil(L[i])) + 1)
+                t = np.linspace(0, 1, n)[:, None]
+                P = C[i, :2] * (1 - t) + C[i, 2:] * t
+                d = _point_segment_distance(P, C[similar]).min(axis=1)
+                if (d <= dist_px).mean() >= share:
+                    continue
+        kept.append(int(i))
+    out = np.sort(np.asarray([k for k in kept if k >= len(Pr)], int))
+    return C[out] if len(out) else np.zeros((0, 4))
+
+
+# ============================================================================ splines
+
+
+def catmull_rom_centripetal(p0, p1, p2, p3, n: int, alpha: float = 0.5):
+    """Centripetal Catmull-Rom curve from ``p1`` to ``p2`` (Catmull & Rom 1974; alpha = 0.5).
+
+    Barry-Goldman pyramidal evaluation with knots ``t_{i+1} = t_i + |P_{i+1} - P_i|^alpha``.
+
+    Parameters
+    ----------
+    p0, p1, p2, p3 : array-like (2,)
+        Control points; the curve runs from ``p1`` to ``p2``.
+    n : int
+        Number of samples (>= 2) including both ends.
+
+    Returns
+    -------
+    points : ndarray (n, 2)
+    tangents : ndarray (n, 2)
+        Unit tangents: the normalised derivative of the spline at each sample.
+    """
+    P = [np.asarray(p, float) for p in (p0, p1, p2, p3)]
+    t = [0.0]
+    for a, b in zip(P[:-1], P[1:]):
+        t.append(t[-1] + max(np.hypot(*(b - a)), 1e-6) ** alpha)
+    t0, t1, t2, t3 = t
+    ts = np.linspace(t1, t2, max(2, int(n)))
+
+    def ev(u):
+        u = np.atleast_1d(u)[:, None]
+        A1 = (t1 - u) / (t1 - t0) * P[0] + (u - t0) / (t1 - t0) * P[1]
+        A2 = (t2 - u) / (t2 - t1) * P[1] + (u - t1) / (t2 - t1) * P[2]
+        A3 = (t3 - u) / (t3 - t2) * P[2] + (u - t2) / (t3 - t2) * P[3]
+        B1 = (t2 - u) / (t2 - t0) * A1 + (u - t0) / (t2 - t0) * A2
+        B2 = (t3 - u) / (t3 - t1) * A2 + (u - t1) / (t3 - t1) * A3
+        return (t2 - u) / (t2 - t1) * B1 + (u - t1) / (t2 - t1) * B2
+
+    pts = ev(ts)
+    h = 1e-4 * (t2 - t1)
+    der = (ev(ts + h) - ev(ts - h)) / (2 * h)  # derivative of the spline function
+    nrm = np.linalg.norm(der, axis=1, keepdims=True)
+    fallback = (P[2] - P[1]) / max(np.hypot(*(P[2] - P[1])), 1e-9)
+    tan = np.where(nrm > 1e-12, der / np.maximum(nrm, 1e-12), fallback)
+    return pts, tan
+
+
+# ============================================================================ merging
+
+
+class _Net:
+    """Mutable road network during merging: nodes with types/tangents, roads = node-id paths."""
+
+    def __init__(self):
+        self.xy: list[np.ndarray] = []
+        self.kind: list[str] = []
+        self.tan: list[np.ndarray | None] = []
+        self.roads: dict[int, list[int]] = {}
+        self.closed: set[tuple[int, int]] = set()  # (road id, end 0/1) no longer open
+        self.user: set[int] = set()
+        self._next_road = 0
+
+    def add_node(self, p, kind=LINEAR, tan=None) -> int:
+        self.xy.append(np.asarray(p, float))
+        self.kind.append(kind)
+        self.tan.append(None if tan is None else np.asarray(tan, float))
+        return len(self.xy) - 1
+
+    def add_road(self, ids: list[int]) -> int:
+        rid = self._next_road
+        self._next_road += 1
+        self.roads[rid] = list(ids)
+        return rid
+
+    def end(self, rid: int, e: int):
+        ids = self.roads[rid]
+        if e == 0:
+            p, q = self.xy[ids[0]], self.xy[ids[1]]
+        else:
+            p, q = self.xy[ids[-1]], self.xy[ids[-2]]
+        d = p - q
+        return p, d / max(np.hypot(*d), 1e-9)
+
+    def length(self, rid: int) -> float:
+        P = np.asarray([self.xy[i] for i in self.roads[rid]])
+        return float(np.hypot(*np.diff(P, axis=0).T).sum())
+
+    def edges_array(self):
+        E, owner, pos = [], [], []
+        for rid, ids in self.roads.items():
+            for k in range(len(ids) - 1):
+                E.append(np.r_[self.xy[ids[k]], self.xy[ids[k + 1]]])
+                owner.append(rid)
+                pos.append(k)
+        return np.asarray(E, float).reshape(-1, 4), np.asarray(owner, int), np.asarray(pos, int)
+
+
+def _ray_hits(p, d, E, R):
+    """Ray p + t d (0 < t <= R) against segments E (K, 4): (t, s) per segment (inf if none)."""
+    a = E[:, :2]
+    v = E[:, 2:] - a
+    den = d[0] * v[:, 1] - d[1] * v[:, 0]
+    w = a - p
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = (w[:, 0] * v[:, 1] - w[:, 1] * v[:, 0]) / den
+        s = (w[:, 0] * d[1] - w[:, 1] * d[0]) / den
+    ok = (np.abs(den) > 1e-9) & (t > 1e-6) & (t <= R) & (s >= 0) & (s <= 1)
+    return np.where(ok, t, np.inf), s
+
+
+def _pca_straighten(net: _Net, ids: list[int]):
+    """Project the Linear nodes ``ids`` onto their PCA principal axis (Linear merge)."""
+    P = np.asarray([net.xy[i] for i in ids])
+    mu = P.mean(axis=0)
+    _, _, vt = np.linalg.svd(P - mu, full_matrices=False)
+    e = vt[0]
+    for i in ids:
+        if net.kind[i] == LINEAR:
+            net.xy[i] = mu + ((net.xy[i] - mu) @ e) * e
+            net.tan[i] = e.copy()
+
+
+def merge_network(segments: np.ndarray, params: RoadParams, pixel_size: float,
+                  user_polylines: list[np.ndarray] | None = None) -> tuple[_Net, dict]:
+    """Merge clustered segments into a road network (Alg. 1 lines 8-12).
+
+    Every open end casts a ray of length ``ray_length_m`` along its outward direction and
+    the nearest of these events is applied, until no end can merge any more:
+
+    * the ray crosses another road away from that road's ends (or the end already lies on
+      it): the end is extended to the crossing, which becomes a **Junction** node shared by
+      both roads;
+    * the ray meets another road's end (their rays cross within the ray length, or the ends
+      face each other within ``ray_cone_deg``): if the two end directions differ by at most
+      ``merge_angle_deg`` the two straight runs are merged into one PCA line (**Linear**
+      nodes); otherwise a centripetal Catmull-Rom transition joins them (**Curvy** nodes,
+      tangents from the spline derivative).
+
+    Returns the network and counts of each event.
+    """
+    R = params.ray_length_m / pixel_size
+    end_tol = params.junction_end_m / pixel_size
+    cone = math.radians(params.ray_cone_deg)
+    merge_tol = math.radians(params.merge_angle_deg)
+    step = params.curve_step_m / pixel_size
+    net = _Net()
+    for s in np.asarray(segments, float).reshape(-1, 4):
+        d = s[2:] - s[:2]
+        if np.hypot(*d) < 1e-6:
+            continue
+        t = d / np.hypot(*d)
+        net.add_road([net.add_node(s[:2], LINEAR, t), net.add_node(s[2:], LINEAR, t)])
+    for pl in user_polylines or []:
+        ids = [net.add_node(p, LINEAR) for p in pl]
+        net.user.add(net.add_road(ids))
+    stats = {"junctions": 0, "linear_merges": 0, "curvy_merges": 0, "iterations": 0}
+    for _it in range(params.max_iterations):
+        stats["iterations"] = _it + 1
+        actions = _candidate_actions(net, R, end_tol, cone, math.radians(params.max_turn_deg))
+        if not actions:
+            break
+        touched: set[int] = set()
+        applied = 0
+        for dist_, act in sorted(actions, key=lambda x: (x[0], x[1][1], x[1][2])):
+            involved = {act[1], act[3]}
+            if involved & touched or any(r not in net.roads for r in involved):
+                continue
+            touched |= involved
+            if act[0] == "junction":
+                _, rid, e, ob, k, hit = act
+                jn = net.add_node(hit, JUNCTION, None)
+                ids_b = net.roads[ob]
+                a_, b_ = net.xy[ids_b[k]], net.xy[ids_b[k + 1]]
+                net.tan[jn] = (b_ - a_) / max(np.hypot(*(b_ - a_)), 1e-9)
+                ids_b.insert(k + 1, jn)
+                ids = net.roads[rid]
+                if e == 0:
+                    ids.insert(0, jn)
+                else:
+                    ids.append(jn)
+                net.closed.add((rid, e))
+                stats["junctions"] += 1
+            else:
+                _, rid, e, rid2, e2 = act
+                new_rid = _join_ends(net, rid, e, rid2, e2, merge_tol, step, stats)
+                touched.add(new_rid)
+            applied += 1
+        if applied == 0:
+            break
+    stats["crossings"] = _split_crossings(net)
+    stats["junctions"] += stats["crossings"]
+    return net, stats
+
+
+def _split_crossings(net: _Net, max_new: int = 10000) -> int:
+    """Insert a shared *Junction* node where edges of two roads cross in their interiors
+    (an X crossing has no segment end near it, so no ray finds it)."""
+    made = 0
+    while made < max_new:
+        E, owner, pos = net.edges_array()
+        if len(E) < 2:
+            return made
+        a, v = E[:, :2], E[:, 2:] - E[:, :2]
+        # pairwise segment intersection parameters
+        den = v[:, None, 0] * v[None, :, 1] - v[:, None, 1] * v[None, :, 0]
+        w = a[None, :, :] - a[:, None, :]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = (w[..., 0] * v[None, :, 1] - w[..., 1] * v[None, :, 0]) / den
+            u = (w[..., 0] * v[:, None, 1] - w[..., 1] * v[:, None, 0]) / den
+        eps = 1e-6
+        ok = (np.abs(den) > 1e-9) & (t > eps) & (t < 1 - eps) & (u > eps) & (u < 1 - eps)
+        ok &= owner[:, None] != owner[None, :]
+        ij = np.argwhere(np.triu(ok, 1))
+        if len(ij) == 0:
+            return made
+        i, j = ij[0]
+        hit = a[i] + t[i, j] * v[i]
+        jn = net.add_node(hit, JUNCTION, v[i] / max(np.hypot(*v[i]), 1e-9))
+        ra, ka, rb, kb = int(owner[i]), int(pos[i]), int(owner[j]), int(pos[j])
+        net.roads[ra].insert(ka + 1, jn)
+        net.roads[rb].insert(kb + 1, jn)
+        made += 1
+    return made
+
+
+def _candidate_actions(net: _Net, R: float, end_tol: float, cone: float, max_turn: float):
+    """For every open end, its nearest merge event (junction or end-to-end), vectorised."""
+    E, owner, pos = net.edges_array()
+    ends = [(rid, e) for rid in sorted(net.roads) for e in (0, 1) if (rid, e) not in net.closed]
+    if not ends or len(E) == 0:
+        return []
+    P = np.zeros((len(ends), 2))
+    D = np.zeros((len(ends), 2))
+    for i, (rid, e) in enumerate(ends):
+        P[i], D[i] = net.end(rid, e)
+    end_rid = np.asarray([r for r, _ in ends])
+    a, v = E[:, :2], E[:, 2:] - E[:, :2]
+    vv = np.maximum((v * v).sum(1), 1e-12)
+    # end node positions of each road, for "hit near an end" tests
+    first = {rid: net.xy[ids[0]] for rid, ids in net.roads.items()}
+    last = {rid: net.xy[ids[-1]] for rid, ids in net.roads.items()}
+    cos_cone = math.cos(cone)
+    actions = []
+    for i, (rid, e) in enumerate(ends):
+        p, d = P[i], D[i]
+        best = None
+        # (a) ray hits another road (or the end lies on it)
+        t, s = _ray_hits(p, d, E, R)
+        ss = np.clip(((p - a) * v).sum(1) / vv, 0, 1)
+        dist = np.hypot(*(a + ss[:, None] * v - p).T)
+        snap = dist <= max(1.0, 0.5 * end_tol)
+        other = owner != rid
+        cost = np.where(other & snap, dist, np.where(other, t, np.inf))
+        k = int(np.argmin(cost)) if len(cost) else -1
+        if k >= 0 and np.isfinite(cost[k]):
+            hit = (a[k] + ss[k] * v[k]) if snap[k] else p + t[k] * d
+            ob = int(owner[k])
+            if np.hypot(*(hit - first[ob])) <= end_tol and (ob, 0) not in net.closed:
+                best = (float(cost[k]), ("end", rid, e, ob, 0))
+            elif np.hypot(*(hit - last[ob])) <= end_tol and (ob, 1) not in net.closed:
+                best = (float(cost[k]), ("end", rid, e, ob, 1))
+            elif (np.hypot(*(hit - first[ob])) > 1e-6 and np.hypot(*(hit - last[ob])) > 1e-6):
+                best = (float(cost[k]), ("junction", rid, e, ob, int(pos[k]), hit))
+        # (b) another road's end in reach whose ray meets this one (or that faces it)
+        G = P - p
+        gd = np.hypot(G[:, 0], G[:, 1])
+        ok = (end_rid != rid) & (gd <= R)
+        if best is not None:
+            ok &= gd < best[0]
+        if ok.any():
+            idx = np.flatnonzero(ok)
+            g = G[idx] / np.maximum(gd[idx, None], 1e-9)
+            facing = ((g @ d) >= cos_cone) & ((-(g * D[idx]).sum(1)) >= cos_cone)
+            den = d[0] * D[idx, 1] - d[1] * D[idx, 0]
+            with np.errstate(divide="ignore", invalid="ignore"):
+                tt = (G[idx, 0] * D[idx, 1] - G[idx, 1] * D[idx, 0]) / den
+                uu = (G[idx, 0] * d[1] - G[idx, 1] * d[0]) / den
+            crossing = (np.abs(den) > 1e-9) & (tt > 0) & (tt <= R) & (uu > 0) & (uu <= R)
+            turn_ok = (-(D[idx] @ d)) >= math.cos(max_turn)
+            good = ((facing | crossing) & turn_ok) | (gd[idx] < 1e-6)
+            if good.any():
+                j = idx[good][np.argmin(gd[idx][good])]
+                best = (float(gd[j]), ("end", rid, e, int(end_rid[j]), ends[j][1]))
+        if best is not None:
+            actions.append(best)
+    return actions
+
+
+def _straight_run(net: _Net, ids: list[int], tol_px: float = 1.5) -> list[int]:
+    """Trailing nodes of ``ids`` (ending at ids[-1]) that lie on the last edge's line."""
+    run = [ids[-1], ids[-2]]
+    a, b = net.xy[ids[-1]], net.xy[ids[-2]]
+    d = (b - a) / max(np.hypot(*(b - a)), 1e-9)
+    n = np.array([-d[1], d[0]])
+    for i in reversed(ids[:-2]):
+        if net.kind[i] == CURVY or abs((net.xy[i] - a) @ n) > tol_px:
+            break
+        run.append(i)
+    return run
+
+
+def _join_ends(net: _Net, rid: int, e: int, rid2: int, e2: int, merge_tol: float, step: float, stats: dict):
+    """Merge road ``rid`` (at end e) with road ``rid2`` (at end e2): PCA line or Catmull-Rom."""
+    A = list(net.roads[rid]) if e == 1 else list(reversed(net.roads[rid]))
+    B = list(net.roads[rid2]) if e2 == 0 else list(reversed(net.roads[rid2]))
+    _, da = net.end(rid, e)
+    _, db = net.end(rid2, e2)
+    # direction difference between the two end segments, as lines
+    diff = math.acos(np.clip(abs(float(da @ (-db))), 0, 1))
+    same_sense = float(da @ (-db)) > 0
+    p, q = net.xy[A[-1]], net.xy[B[0]]
+    gap = float(np.hypot(*(q - p)))
+    if diff <= merge_tol and same_sense:
+        run = _straight_run(net, A) + _straight_run(net, list(reversed(B)))
+        _pca_straighten(net, list(dict.fromkeys(run)))
+        mid = []
+        stats["linear_merges"] += 1
+    else:
+        p0 = net.xy[A[-2]]
+        p3 = net.xy[B[1]]
+        n = max(3, int(math.ceil(gap / step)) + 1)
+        pts, tans = catmull_rom_centripetal(p0, p, q, p3, n)
+        net.kind[A[-1]] = CURVY if net.kind[A[-1]] == LINEAR else net.kind[A[-1]]
+        net.tan[A[-1]] = tans[0]
+        net.kind[B[0]] = CURVY if net.kind[B[0]] == LINEAR else net.kind[B[0]]
+        net.tan[B[0]] = tans[-1]
+        mid = [net.add_node(pt, CURVY, tg) for pt, tg in zip(pts[1:-1], tans[1:-1])]
+        stats["curvy_merges"] += 1
+    if gap < 1e-6:  # coincident ends: drop the duplicate node
+        B = B[1:]
+    new_ids = A + mid + B
+    user = rid in net.user or rid2 in net.user
+    # other-end closure flags carry over
+    a_other_closed = (rid, 1 - e) in net.closed
+    b_other_closed = (rid2, 1 - e2) in net.closed
+    for key in [(rid, 0), (rid, 1), (rid2, 0), (rid2, 1)]:
+        net.closed.discard(key)
+    del net.roads[rid]
+    del net.roads[rid2]
+    net.user.discard(rid)
+    net.user.discard(rid2)
+    nid = net.add_road(new_ids)
+    if user:
+        net.user.add(nid)
+    if a_other_closed:
+        net.closed.add((nid, 0))
+    if b_other_closed:
+        net.closed.add((nid, 1))
+    return nid
+
+
+# ============================================================================ output
+
+
+def _node_tangents(net: _Net) -> dict[int, np.ndarray]:
+    tans: dict[int, np.ndarray] = {}
+    for ids in net.roads.values():
+        P = np.asarray([net.xy[i] for i in ids])
+        for k, i in enumerate(ids):
+            if net.tan[i] is not None and net.kind[i] in (CURVY, JUNCTION):
+                tans.setdefault(i, net.tan[i])
+                continue
+            a = P[max(0, k - 1)]
+            b = P[min(len(P) - 1, k + 1)]
+            d = b - a
+            nn_ = np.hypot(*d)
+            if nn_ > 1e-9:
+                tans.setdefault(i, d / nn_)
+    return tans
+
+
+def profile_road_width(cues: list[np.ndarray], polyline: np.ndarray, lo_px: float, hi_px: float,
+                       flank_px: float, step_px: float = 0.5) -> float | None:
+    """Road width (px) from the cross-section of the image along a road centre line.
+
+    Profiles of each cue image perpendicular to the polyline (every 2 px along it) are
+    median-averaged; for each candidate width ``w`` the contrast of the centre interval
+    ``|o| <= w/2`` against the two flanks ``w/2 < |o| <= w/2 + flank`` is
+    ``min(C - F_l, C - F_r) / (std_C + 2)``, which is largest when ``w`` matches the
+    road's width (narrower: the flanks are still road; wider: the centre mixes in verge).
+    Returns ``None`` when no width gives a positive contrast.
+    """
+    P = np.asarray(polyline, float)
+    seg = np.hypot(*np.diff(P, axis=0).T)
+    if len(P) < 2 or seg.sum() < 2:
+        return None
+    s = np.r_[0, np.cumsum(seg)]
+    t = np.arange(0, s[-1], 2.0)
+    c = np.interp(t, s, P[:, 0])
+    r = np.interp(t, s, P[:, 1])
+    k = np.clip(np.searchsorted(s, t, side="right") - 1, 0, len(seg) - 1)
+    d = (P[k + 1] - P[k]) / np.maximum(seg[k, None], 1e-9)
+    nrm = np.c_[-d[:, 1], d[:, 0]]
+    R_ = hi_px / 2 + flank_px + 1
+    off = np.arange(-R_, R_ + 1e-9, step_px)
+    X = (c[:, None] + off[None, :] * nrm[:, 0:1]).astype(np.float32)
+    Y = (r[:, None] + off[None, :] * nrm[:, 1:2]).astype(np.float32)
+    best_w, best_v = None, 0.0
+    profs = [np.median(cv2.remap(cue, X, Y, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE), axis=0)
+             for cue in cues]
+    for w in np.arange(lo_px, hi_px + 1e-9, step_px):
+        cen = np.abs(off) <= w / 2
+        lft = (off < -w / 2) & (off >= -w / 2 - flank_px)
+        rgt = (off > w / 2) & (off <= w / 2 + flank_px)
+        for prof in profs:
+            v = min(prof[cen].mean() - prof[lft].mean(), prof[cen].mean() - prof[rgt].mean())
+            v /= prof[cen].std() + 2.0  # a homogeneous centre: widths beyond the road mix in verge
+            if v > best_v:
+                best_v, best_w = v, float(w)
+    return best_w
+
+
+def _road_width_px(net: _Net, ids: list[int], dist_hint: np.ndarray | None, default_px: float,
+                   lo: float, hi: float) -> float:
+    if dist_hint is None:
+        return default_px
+    P = np.asarray([net.xy[i] for i in ids])
+    seg = np.hypot(*np.diff(P, axis=0).T)
+    n = max(2, int(seg.sum()) + 1)
+    s = np.r_[0, np.cumsum(seg)]
+    t = np.linspace(0, s[-1], n)
+    c = np.interp(t, s, P[:, 0]).round().astype(int)
+    r = np.interp(t, s, P[:, 1]).round().astype(int)
+    H, W = dist_hint.shape
+    ok = (c >= 0) & (c < W) & (r >= 0) & (r < H)
+    v = dist_hint[r[ok], c[ok]]
+    v = v[v > 0]
+    if v.size < max(3, 0.3 * n):
+        return default_px
+    # the distance transform counts the centre pixel itself: a w px wide strip peaks at (w + 1) / 2
+    return float(np.clip(2.0 * np.median(v) - 1.0, lo, hi))
+
+
+def network_to_geodataframes(net: _Net, transform: Affine, crs, widths_m: dict[int, float]):
+    """Nodes and edges GeoDataFrames (CRS coordinates) of a merged network.
+
+    Nodes: ``node_id, type, tangent_x, tangent_y, geometry`` (tangents are unit vectors in
+    CRS axes).  Edges: one per consecutive node pair of each road: ``edge_id, u, v,
+    road_id, width_m, geometry``.
+    """
+    used = sorted({i for ids in net.roads.values() for i in ids})
+    remap = {old: new for new, old in enumerate(used)}
+    tans = _node_tangents(net)
+    P = np.asarray([net.xy[i] for i in used], float).reshape(-1, 2)
+    xs, ys = pixel_to_world(transform, P[:, 0], P[:, 1], centre=True)
+    tx, ty = [], []
+    for i in used:
+        t = tans.get(i, np.array([1.0, 0.0]))
+        wx = transform.a * t[0] + transform.b * t[1]
+        wy = transform.d * t[0] + transform.e * t[1]
+        nrm = math.hypot(wx, wy) or 1.0
+        tx.append(wx / nrm)
+        ty.append(wy / nrm)
+    nodes = gpd.GeoDataFrame(
+        {"node_id": np.arange(len(used), dtype=np.int64), "type": [net.kind[i] for i in used],
+         "tangent_x": np.asarray(tx, float), "tangent_y": np.asarray(ty, float)},
+        geometry=[Point(x, y) for x, y in zip(xs, ys)], crs=crs)
+    rows = []
+    for road_no, (rid, ids) in enumerate(sorted(net.roads.items())):
+        for u, v in zip(ids[:-1], ids[1:]):
+            if u == v:
+                continue
+            rows.append((remap[u], remap[v], road_no, widths_m.get(rid, 5.0),
+                         LineString([(xs[remap[u]], ys[remap[u]]), (xs[remap[v]], ys[remap[v]])])))
+    edges = gpd.GeoDataFrame(
+        {"edge_id": np.arange(len(rows), dtype=np.int64),
+         "u": np.asarray([r[0] for r in rows], np.int64), "v": np.asarray([r[1] for r in rows], np.int64),
+         "road_id": np.asarray([r[2] for r in rows], np.int64),
+         "width_m": np.asarray([r[3] for r in rows], float)},
+        geometry=gpd.GeoSeries([r[4] for r in rows], crs=crs), crs=crs)
+    return nodes, edges
+
+
+def to_networkx(nodes: gpd.GeoDataFrame, edges: gpd.GeoDataFrame):
+    """Load a road graph (nodes / edges GeoDataFrames) into an undirected ``networkx.Graph``.
+
+    Node attributes: ``type, tangent (tx, ty), x, y``; edge attributes: ``edge_id, road_id,
+    width_m, length`` (CRS units) and ``geometry``.
+
+    Raises
+    ------
+    InputError
+        If an edge refers to a node id that is not in ``nodes``.
+    """
+    import networkx as nx
+
+    for col in ("node_id", "type", "tangent_x", "tangent_y"):
+        if col not in nodes.columns:
+            raise InputError("road_nodes", f"missing column {col!r}")
+    for col in ("u", "v", "width_m"):
+        if col not in edges.columns:
+            raise InputError("road_edges", f"missing column {col!r}")
+    G = nx.Graph()
+    for row in nodes.itertuples(index=False):
+        G.add_node(int(row.node_id), type=row.type, tangent=(float(row.tangent_x), float(row.tangent_y)),
+                   x=float(row.geometry.x), y=float(row.geometry.y))
+    known = set(G.nodes)
+    for row in edges.itertuples(index=False):
+        if int(row.u) not in known or int(row.v) not in known:
+            raise InputError("road_edges", f"edge {getattr(row, 'edge_id', '?')} refers to a missing node")
+        G.add_edge(int(row.u), int(row.v), edge_id=int(getattr(row, "edge_id", -1)),
+                   road_id=int(getattr(row, "road_id", -1)), width_m=float(row.width_m),
+                   length=float(row.geometry.length), geometry=row.geometry)
+    return G
+
+
+# ============================================================================ driver
+
+
+def _empty_network(crs):
+    nodes = gpd.GeoDataFrame({"node_id": pd.Series(dtype="int64"), "type": pd.Series(dtype="object"),
+                              "tangent_x": pd.Series(dtype="float64"), "tangent_y": pd.Series(dtype="float64")},
+                             geometry=gpd.GeoSeries([], crs=crs), crs=crs)
+    edges = gpd.GeoDataFrame({"edge_id": pd.Series(dtype="int64"), "u": pd.Series(dtype="int64"),
+                              "v": pd.Series(dtype="int64"), "road_id": pd.Series(dtype="int64"),
+                              "width_m": pd.Series(dtype="float64")},
+                             geometry=gpd.GeoSeries([], crs=crs), crs=crs)
+    return nodes, edges
+
+
+def _user_polylines_px(hint_polylines, transform: Affine, shape, name="road hints", widths=None):
+    """CRS polylines -> pixel (col, row index) polylines clipped to the image, the width of
+    each part's hint (or None) and warnings."""
+    from shapely.geometry import box as _box
+
+    H, W = shape
+    out, out_w, warnings = [], [], []
+    if hint_polylines is None:
+        return out, out_w, warnings
+    if isinstance(hint_polylines, gpd.GeoDataFrame):
+        geoms = list(hint_polylines.geometry)
+    else:
+        geoms = list(hint_polylines)
+    frame = _box(-0.5, -0.5, W - 0.5, H - 0.5)
+    if widths is not None and len(widths) != len(geoms):
+        raise InputError(name, f"{len(widths)} widths given for {len(geoms)} hint polylines")
+    for k, g in enumerate(geoms):
+        if isinstance(g, (LineString,)):
+            coords = np.asarray(g.coords, float)
+        else:
+            try:
+                coords = np.asarray(getattr(g, "coords", g), float)
+            except (TypeError, ValueError) as e:
+                raise InputError(name, f"hint {k}: not a polyline ({e})") from e
+        if coords.ndim != 2 or coords.shape[1] < 2 or len(coords) < 2:
+            raise InputError(name, f"hint {k}: a polyline needs at least 2 (x, y) points, got shape {coords.shape}")
+        if not np.isfinite(coords[:, :2]).all():
+            raise InputError(name, f"hint {k}: non-finite coordinates")
+        cols, rows = world_to_pixel(transform, coords[:, 0], coords[:, 1])
+        px = np.c_[cols - 0.5, rows - 0.5]
+        if np.hypot(*np.diff(px, axis=0).T).sum() < 1e-6:
+            raise InputError(name, f"hint {k}: zero-length polyline")
+        clipped = LineString(px).intersection(frame)
+        if clipped.is_empty:
+            warnings.append(f"hint {k} lies outside the tile and was ignored")
+            continue
+        parts = list(getattr(clipped, "geoms", [clipped]))
+        for part in parts:
+            if isinstance(part, LineString) and part.length > 1e-6:
+                out.append(np.asarray(part.coords, float))
+                out_w.append(None if widths is None else float(widths[k]))
+    return out, out_w, warnings
+
+
+def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: float, *, transform: Affine,
+                         crs=None, params: RoadParams | None = None, valid: np.ndarray | None = None,
+                         hint_polylines=None, hint_widths: Sequence[float] | None = None,
+                         hint_model=None) -> RoadNetwork:
+    """Road network of one tile (section 6.2, Algorithm 1).
+
+    Parameters
+    ----------
+    rgb : ndarray uint8 (H, W, 3)
+        Tile(+halo) image.
+    background : ndarray bool (H, W)
+        Background mask (neither field nor tree); roads are searched only here.
+    pixel_size : float
+        Metres per pixel of ``rgb``.
+    transform, crs
+        Of ``rgb``; outputs are in CRS coordinates.
+    params : RoadParams
+    valid : ndarray bool (H, W), optional
+    hint_polylines : GeoDataFrame / list of LineString or (N, 2) arrays in CRS coords, optional
+        User-drawn road hints (interactive editing).  Hints outside the tile are ignored with
+        a warning in ``info['warnings']``.
+    hint_widths : sequence of float, optional
+        Road width (m) of each hint polyline (default ``hint_polyline_width_m``).
+    hint_model : torch module, optional
+        A loaded :class:`DeepLabV3Plus`; else ``params.hint_model_path`` is loaded when set;
+        else the classical detector is used.
+
+    Returns
+    -------
+    RoadNetwork
+
+    Raises
+    ------
+    InputError
+        Malformed arrays or hint polylines.
+    """
+    t_start = time.perf_counter()
+    params = params or RoadParams()
+    rgb = check_rgb(rgb)
+    check_pixel_size(pixel_size)
+    bg = np.asarray(background)
+    if bg.shape != rgb.shape[:2]:
+        raise InputError("background mask", f"shape {bg.shape} does not match the image {rgb.shape[:2]}")
+    bg = bg.astype(bool)
+    if valid is not None:
+        v = np.asarray(valid)
+        if v.shape != bg.shape:
+            raise InputError("valid", f"shape {v.shape} does not match the image {rgb.shape[:2]}")
+        bg &= v.astype(bool)
+    info: dict = {"warnings": [], "background_share": float(bg.mean()) if bg.size else 0.0}
+    # working resolution
+    f = min(1.0, pixel_size / params.work_pixel_m)
+    H, W = bg.shape
+    if f < 1.0:
+        w_w, w_h = max(1, int(round(W * f))), max(1, int(round(H * f)))
+        img = cv2.resize(rgb[..., :3], (w_w, w_h), interpolation=cv2.INTER_AREA)
+        bgw = cv2.resize(bg.astype(np.uint8), (w_w, w_h), interpolation=cv2.INTER_NEAREST).astype(bool)
+        wtf = transform * Affine.scale(W / w_w, H / w_h)
+        wpx = pixel_size * W / w_w
+    else:
+        img, bgw, wtf, wpx = rgb[..., :3], bg, transform, pixel_size
+    info["work_pixel_m"] = float(wpx)
+    user_px, user_w, warns = _user_polylines_px(hint_polylines, wtf, bgw.shape, widths=hint_widths)
+    info["warnings"].extend(warns)
+    info["user_hints"] = len(user_px)
+    crs_out = crs
+    if not bgw.any() and not user_px:
+        info["warnings"].append("no background pixels: no roads searched")
+        nodes, edges = _empty_network(crs_out)
+        info.update(seconds=time.perf_counter() - t_start, roads=0)
+        return RoadNetwork(nodes, edges, np.zeros(bgw.shape, bool), wtf, info)
+
+    # ---- line 7: road hints
+    t0 = time.perf_counter()
+    if hint_model is None and params.hint_model_path:
+        hint_model = load_road_model(params.hint_model_path, params.hint_model_backbone)
+    if hint_model is not None:
+        prob = predict_road_probability(hint_model, img)
+        strength = np.where(bgw, prob, 0).astype(np.float32)
+        hint = hint_mask_from_strength(strength, params.hint_model_threshold, wpx, params.hint_min_length_m, bgw)
+        info["hint_source"] = "deeplabv3plus"
+    else:
+        strength, _ = classical_road_hints(img, bgw, wpx, params)
+        hint = hint_mask_from_strength(strength, params.hint_threshold, wpx, params.hint_min_length_m, bgw,
+                                       low_threshold=params.hint_low_threshold)
+        info["hint_source"] = "classical"
+    hint_detected = hint.copy()  # user polylines become roads directly, not via their skeleton
+    for pl, wm in zip(user_px, user_w):
+        hint |= _rasterise_polylines(bgw.shape, [pl], (wm or params.hint_polyline_width_m) / wpx)
+    info["hint_seconds"] = time.perf_counter() - t0
+    info["hint_share"] = float(hint.mean())
+
+    # ---- line 1 + 8: potential segments, near the hints
+    t0 = time.perf_counter()
+    from farm_pipeline.environment.trees import skeleton_polylines
+
+    zone_r = max(1, int(round(1.0 / wpx)))
+    zone = cv2.dilate(hint.astype(np.uint8), cv2.getStructuringElement(cv2.MORPH_ELLIPSE,
+                                                                         (2 * zone_r + 1, 2 * zone_r + 1))).astype(bool)
+    zone &= bgw | hint
+    hint_lines = skeleton_polylines(hint_detected) if hint_detected.any() else []
+    # the strands are traced on the road-likeness image (its ridge is the road centre line)
+    ridge_scale = max(float(np.percentile(strength[zone], 99)) if zone.any() else 0.0,
+                      params.hint_threshold if hint_model is None else params.hint_model_threshold)
+    ridge = np.clip(strength / max(ridge_scale, 1e-6), 0, 1)
+    ridge_img = (ridge * 255).astype(np.float32)
+    relaxed = None
+    field = None
+    if params.extend_threshold is not None:
+        from skimage.filters import apply_hysteresis_threshold
+
+        relaxed = apply_hysteresis_threshold(cv2.GaussianBlur(strength, (0, 0), 1.0),
+                                             min(params.extend_threshold, params.hint_low_threshold),
+                                             params.hint_threshold) & (bgw | hint)
+    if params.use_strands and (zone.any() or (relaxed is not None and relaxed.any())):
+        field = road_orientation_field(ridge_img, zone | relaxed if relaxed is not None else zone, wpx)
+    segs, n_strands = potential_segments(ridge_img, zone, wpx, params, extra_polylines=hint_lines, field=field)
+    info.update(strands=int(n_strands), segments=int(len(segs)), segment_seconds=time.perf_counter() - t0)
+
+    # ---- lines 2-6: clustering + PCA
+    t0 = time.perf_counter()
+    clusters, members = cluster_segments(segs, params.cluster_angle_deg, params.cluster_distance_m / wpx,
+                                         params.cluster_gap_m / wpx)
+    # keep clusters supported by the hints
+    keep = []
+    for cl in clusters:
+        n = max(2, int(math.ceil(np.hypot(cl[2] - cl[0], cl[3] - cl[1]))) + 1)
+        t = np.linspace(0, 1, n)[:, None]
+        P = np.round(cl[:2] * (1 - t) + cl[2:] * t).astype(int)
+        ok = (P[:, 0] >= 0) & (P[:, 0] < zone.shape[1]) & (P[:, 1] >= 0) & (P[:, 1] < zone.shape[0])
+        sup = zone[P[ok, 1], P[ok, 0]].mean() if ok.any() else 0.0
+        keep.append(sup >= params.hint_support and (n - 1) * wpx >= params.min_segment_m)
+    clusters = clusters[np.asarray(keep, bool)] if len(clusters) else clusters
+    n_before = len(clusters)
+    user_segs = np.asarray([np.r_[a, b] for pl in user_px for a, b in zip(pl[:-1], pl[1:])], float).reshape(-1, 4)
+    clusters = suppress_duplicates(clusters, params.dedup_m / wpx, priority=user_segs)
+    info.update(clusters=int(len(clusters)), duplicates_removed=int(n_before - len(clusters)),
+                cluster_seconds=time.perf_counter() - t0)
+
+    # ---- lines 9-12: merging
+    t0 = time.perf_counter()
+    net, stats = merge_network(clusters, params, wpx, user_polylines=user_px)
+    if params.extend_threshold is not None and net.roads:
+        # line 8, "extend search from hint positions": strands seeded at the open road ends
+        # run on through weaker road-likeness (hysteresis down to extend_threshold)
+        ends = np.asarray([net.end(rid, e)[0] for rid in net.roads for e in (0, 1)
+                           if (rid, e) not in net.closed]).reshape(-1, 2)
+        if len(ends) and relaxed is not None and relaxed.any():
+            ext, n_ext = potential_segments(ridge_img, relaxed, wpx, params, seed_points=ends, field=field)
+            prio = np.concatenate([clusters.reshape(-1, 4), user_segs])
+            ext = suppress_duplicates(ext, params.dedup_m / wpx, priority=prio)
+            info["extension_segments"] = int(len(ext))
+            if len(ext):
+                net, stats = merge_network(np.concatenate([clusters.reshape(-1, 4), ext]), params, wpx,
+                                           user_polylines=user_px)
+    # drop isolated short roads (both ends open, not user-drawn)
+    node_roads: dict[int, int] = {}
+    for rid, ids in net.roads.items():
+        for i in set(ids):
+            node_roads[i] = node_roads.get(i, 0) + 1
+    for rid in list(net.roads):
+        ids = net.roads[rid]
+        connected = any(node_roads.get(i, 0) > 1 for i in ids)
+        if not connected and rid not in net.user and net.length(rid) * wpx < params.min_road_m:
+            del net.roads[rid]
+    info.update(stats)
+    info["merge_seconds"] = time.perf_counter() - t0
+    # widths from the hint mask's distance transform
+    width_mask = hint | relaxed if relaxed is not None else hint
+    dist = cv2.distanceTransform(width_mask.astype(np.uint8), cv2.DIST_L2, 3) if width_mask.any() else None
+    lab = cv2.cvtColor(np.ascontiguousarray(img), cv2.COLOR_RGB2LAB).astype(np.float32)
+    cues = [lab[..., 0], -np.hypot(lab[..., 1] - 128.0, lab[..., 2] - 128.0).astype(np.float32)]
+    widths = {}
+    lo, hi = params.min_width_m / wpx, params.max_width_m / wpx
+    for rid, ids in net.roads.items():
+        if rid in net.user:  # user-drawn: the hint's own width, measured back from the hint mask
+            wp = _road_width_px(net, ids, dist, params.default_width_m / wpx, lo, hi)
+        elif net.length(rid) * wpx >= 50.0:  # long enough for a stable cross-section
+            wp = profile_road_width(cues, np.asarray([net.xy[i] for i in ids]), lo, hi, 3.0 / wpx, step_px=0.5)
+        else:
+            wp = None
+        if wp is None:
+            wp = params.default_width_m / wpx
+        widths[rid] = wpx * wp
+    # remap road ids in output order
+    ordered = {rid: widths[rid] for rid in sorted(net.roads)}
+    if not net.roads:
+        nodes, edges = _empty_network(crs_out)
+    else:
+        nodes, edges = network_to_geodataframes(net, wtf, crs_out, ordered)
+    info["roads"] = len(net.roads)
+    info["nodes"] = int(len(nodes))
+    info["edges"] = int(len(edges))
+    info["node_types"] = {k: int((nodes["type"] == k).sum()) for k in NODE_TYPES} if len(nodes) else {}
+    info["seconds"] = time.perf_counter() - t_start
+    return RoadNetwork(nodes, edges, hint, wtf, info)
+
+
+#: bump when the road algorithm changes (Dagster code_version of road_graph)
+__all__ += ["preview_network", "road_mask_from_edges"]
+
+_NODE_COLOURS = {LINEAR: (0, 220, 0), CURVY: (255, 0, 255), JUNCTION: (255, 60, 0)}
+
+
+def preview_network(rgb: np.ndarray, nodes: gpd.GeoDataFrame, edges: gpd.GeoDataFrame, transform) -> np.ndarray:
+    """The image with road edges (cyan) and nodes coloured by type (green Linear, magenta
+    Curvy, orange Junction)."""
+    out = np.ascontiguousarray(np.asarray(rgb)[..., :3].copy())
+    inv = ~transform
+    th = max(1, int(round(out.shape[0] / 300)))
+    for g in edges.geometry:
+        c = np.asarray([inv * xy for xy in g.coords])
+        cv2.polylines(out, [np.round(c).astype(np.int32).reshape(-1, 1, 2)], False, (0, 255, 255), th)
+    for t, g in zip(nodes["type"], nodes.geometry):
+        c, r = inv * (g.x, g.y)
+        cv2.circle(out, (int(c), int(r)), 2 * th, _NODE_COLOURS.get(t, (255, 255, 255)), -1)
+    return out
+
+
+def road_mask_from_edges(edges: gpd.GeoDataFrame | None, transform, shape, *,
+                         default_width_m: float | None = None) -> np.ndarray:
+    """Raster ``(H, W)`` bool of the road surfaces: each edge buffered by half its width
+    (round caps, so joined edges leave no notch at a junction).
+
+    The one road mask of the code base: the ground colour (``grass_layer``) paints it and the
+    evaluation (:func:`farm_pipeline.evaluation.metrics.road_overlap`) scores it.  Edges without a
+    usable ``width_m`` (column missing, NaN, <= 0) get ``default_width_m`` (default:
+    :attr:`RoadParams.default_width_m`); empty geometries are skipped.
+    """
+    import rasterio.features
+
+    h, w = int(shape[0]), int(shape[1])
+    if edges is None or len(edges) == 0:
+        return np.zeros((h, w), bool)
+    dw = RoadParams().default_width_m if default_width_m is None else float(default_width_m)
+    widths = (np.asarray(edges["width_m"], float) if "width_m" in edges.columns else np.full(len(edges), dw))
+    widths = np.where(np.isfinite(widths) & (widths > 0), widths, dw)
+    shapes = [(g.buffer(wd / 2.0, cap_style="round"), 1) for g, wd in zip(edges.geometry, widths)
+              if g is not None and not g.is_empty]
+    if not shapes:
+        return np.zeros((h, w), bool)
+    return rasterio.features.rasterize(shapes, out_shape=(h, w), transform=transform, fill=0).astype(bool)
+
+
+def keep_in_bounds(nodes: gpd.GeoDataFrame, edges: gpd.GeoDataFrame, bounds):
+    """Edges whose midpoint lies in ``bounds`` (x0, y0, x1, y1; the tile core, half-open) and
+    the nodes they use, so neighbouring tiles do not both keep an edge at a seam."""
+    if len(edges) == 0:
+        return nodes.iloc[0:0].copy(), edges.copy()
+    mid = edges.geometry.interpolate(0.5, normalized=True)
+    keep = Bounds(*bounds).contains(mid.x.to_numpy(), mid.y.to_numpy())
+    e = edges[keep].copy()
+    used = set(e["u"]).union(e["v"])
+    n = nodes[nodes["node_id"].isin(used)].copy()
+    return n, e
+
+
+__all__.append("keep_in_bounds")

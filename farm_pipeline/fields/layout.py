@@ -1,0 +1,476 @@
+"""The field PLM of one tile: L = (R_s, P_l, M_n) of eq. (2) applied to every field (sec. 5).
+
+For each field (a mask M_n of the layer masks) with subcategory s (sec. 5.1) and crop
+parameters P_l (``crops.yaml``), following the layout rules R_s:
+
+1. orientation map (sec. 5.2.1, :func:`~farm_pipeline.fields.orientation.orientation_field`);
+2. sparse strands by arc sampling (eq. 3, :func:`~farm_pipeline.fields.strands.trace_strands`);
+3. strand deformation (eq. 4, :func:`~farm_pipeline.fields.deform.deform_strands`);
+4. dense strands by iterative sampling (sec. 5.2.2, :func:`~farm_pipeline.fields.dense.dense_strands`);
+5. vitality map (sec. 5.3, :func:`~farm_pipeline.fields.vitality.vitality_map`);
+6. crop instances (:func:`~farm_pipeline.fields.placement.place_plants`).
+
+Bad inputs are reported per field in the summary's ``note`` instead of failing the tile:
+a field too small or too thin for a row gets no strands; a field whose texture shows no
+row direction (mean confidence below ``min_confidence``) is laid out along its longest boundary
+direction (``orientation_source = 'boundary_fallback'``).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+import sys
+from dataclasses import dataclass, field
+from typing import Literal
+
+import cv2
+import numpy as np
+import pandas as pd
+from scipy import ndimage
+from affine import Affine
+from pydantic import BaseModel, ConfigDict, Field
+
+from farm_pipeline.core.errors import InputError
+from farm_pipeline.core.geo import check_pixel_size
+from farm_pipeline.core.memo import digest
+from farm_pipeline.core.versioning import code_version
+from farm_pipeline.fields.placement import PLANT_COLUMNS, place_plants
+from farm_pipeline.fields.deform import DeformParams, deform_strands
+from farm_pipeline.fields.dense import DenseParams, dense_strands, strand_spacing
+from farm_pipeline.fields.orientation import field_coherence, orientation_field
+from farm_pipeline.fields.strands import StrandParams, trace_strands
+from farm_pipeline.core.croptable import CropParams
+
+__all__ = ["OrientationParams", "FieldPLMParams", "FieldLayout", "layout_fields", "longest_boundary_direction",
+           "field_checks", "fields_orientation", "resolve_field_edits", "edited_crop",
+           "field_crop_instances", "field_vitality"]
+
+
+def _memo_version() -> str:
+    """Version of the memoised per-field steps (tracing, deformation, dense sampling): the
+    source digest of the modules that run them (parameters are part of each key)."""
+    from farm_pipeline.fields import deform, dense, strands
+
+    return code_version(strands, deform, dense, sys.modules[__name__])
+
+
+class OrientationParams(BaseModel):
+    """Parameters of the orientation map (sec. 5.2.1)."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    n_orient: int = Field(32, ge=32)
+    iterations: int = Field(3, ge=1)
+    min_period_m: float = Field(1.5, gt=0)
+    max_period_m: float = Field(16.0, gt=0)
+
+
+class FieldPLMParams(BaseModel):
+    """All parameters of the field PLM; defaults are the paper's values where it gives them.
+
+    Pixel-valued parameters of :class:`StrandParams`, :class:`DeformParams` and
+    :class:`DenseParams` that are tied to ground distances are set from the ``*_m`` values
+    here and the tile's pixel size.
+    """
+
+    model_config = ConfigDict(extra="forbid")
+
+    orientation: OrientationParams = Field(default_factory=OrientationParams)
+    strands: StrandParams = Field(default_factory=StrandParams)
+    deform: DeformParams = Field(default_factory=DeformParams)
+    dense: DenseParams = Field(default_factory=DenseParams)
+    seed_spacing_m: float = Field(8.0, gt=0, description="spacing of sparse strands (m)")
+    arc_radius_m: float = Field(2.0, gt=0, description="arc radius r of the tracer (m), at least 3 px")
+    boundary_range_m: float = Field(6.0, gt=0, description="l of beta = max(1 - m/l, 0) (m)")
+    deform_unit_m: float = Field(1.0, gt=0, description="unit of length of E_R in eq. (4) (m)")
+    min_strand_px: float = Field(4.0, ge=2, description="dense strands at least this many px apart")
+    min_field_area_m2: float = Field(100.0, ge=0)
+    min_width_m: float = Field(3.0, ge=0, description="fields thinner than this hold no row")
+    min_confidence: float = Field(0.1, ge=0, le=1, description="mean confidence below: no orientation signal")
+    min_coherence: float = Field(0.15, ge=0, le=1, description="coherence of the field's directions below this, "
+                                 "with a mean confidence under strong_confidence: no row signal (boundary fallback)")
+    strong_confidence: float = Field(0.35, ge=0, le=1, description="mean confidence from which a field keeps its "
+                                     "image orientation however incoherent (curved, contour rows)")
+    min_seed_confidence: float = Field(0.1, ge=0, le=1)
+    vitality_effect: float = Field(0.5, ge=0, le=1)
+    vitality_noise: float = Field(0.001, ge=0, lt=0.5)
+    vitality_scale: float | None = Field(None, gt=0)
+    vitality_method: Literal["calibrated", "decolorize"] = Field(
+        "calibrated", description="'calibrated': the vitality whose plants best reproduce the field's colour "
+        "(fields.appearance); 'decolorize': the paper's per-field normalised Decolorize tone")
+
+
+@dataclass
+class FieldLayout:
+    """Result of :func:`layout_fields` for one tile.
+
+    Attributes
+    ----------
+    angle, confidence : ndarray float32 (H, W)
+        Orientation map (0 outside fields).
+    strands : list of (field_id, kind, ndarray)
+        kind is 'sparse', 'deformed' or 'dense'; points are (col, row) pixel indices.
+    summary : DataFrame
+        One row per field: field_id, subcategory (the crop), area_m2, orientation_source, coherence,
+        mean_angle, spacing_px, rows_per_strand, n_sparse, n_deformed, n_dense, rounds, note.
+    step_seconds : dict
+        Seconds per step, summed over fields.
+    """
+
+    angle: np.ndarray
+    confidence: np.ndarray
+    strands: list = field(default_factory=list)
+    summary: pd.DataFrame = field(default_factory=pd.DataFrame)
+    step_seconds: dict = field(default_factory=dict)
+
+
+def longest_boundary_direction(mask: np.ndarray) -> float:
+    """Direction (radians mod pi, image space) of the longest edge of a field's outline."""
+    m = np.asarray(mask, np.uint8)
+    cs, _ = cv2.findContours(m, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
+    if not cs:
+        return 0.0
+    c = max(cs, key=cv2.contourArea)
+    eps = max(1.0, 0.01 * cv2.arcLength(c, True))
+    poly = cv2.approxPolyDP(c, eps, True).reshape(-1, 2).astype(float)
+    if len(poly) < 2:
+        return 0.0
+    d = np.roll(poly, -1, axis=0) - poly
+    j = int(np.argmax(np.hypot(d[:, 0], d[:, 1])))
+    return float(math.atan2(d[j, 1], d[j, 0]) % math.pi)
+
+
+def _bbox(m: np.ndarray, pad: int, shape):
+    rr, cc = np.nonzero(m)
+    H, W = shape
+    return max(0, rr.min() - pad), min(H, rr.max() + 1 + pad), max(0, cc.min() - pad), min(W, cc.max() + 1 + pad)
+
+
+def field_checks(field_ids: np.ndarray, pixel_size: float, field_crop: dict, crop_table: dict[str, CropParams],
+                 params: FieldPLMParams | None = None, overrides: dict | None = None) -> dict:
+    """Per field: area, crop name, strand spacing, rows per strand, bbox and whether it can hold rows.
+
+    ``field_crop`` maps field id -> crop name (:func:`farm_pipeline.core.croptable.field_crops`, never
+    a template name).
+
+    Returns ``{field_id: (area_m2, crop, spacing_px, k, (r0, r1, c0, c1), width_m, needed_width_m, ok)}``.
+    """
+    p = params or FieldPLMParams()
+    ids = np.asarray(field_ids)
+    H, W = ids.shape
+    px = float(pixel_size)
+    default_crop = next(iter(crop_table.values()))
+    out = {}
+    objs = ndimage.find_objects(np.where(ids > 0, ids, 0).astype(np.int64))
+    for i, sl in enumerate(objs):
+        if sl is None:
+            continue
+        fid = i + 1
+        rs, cs = sl
+        r0, r1 = max(0, rs.start - 4), min(H, rs.stop + 4)
+        c0, c1 = max(0, cs.start - 4), min(W, cs.stop + 4)
+        fm = ids[r0:r1, c0:c1] == fid
+        area_m2 = float(fm.sum()) * px * px
+        sub = field_crop.get(fid)
+        crop = crop_table.get(sub, default_crop) if sub is not None else default_crop
+        crop = (overrides or {}).get(fid, crop)
+        spacing_px, k = strand_spacing(crop.row_spacing_m, px, p.min_strand_px)
+        inscribed = cv2.distanceTransform(np.pad(fm, 1).astype(np.uint8), cv2.DIST_L2, 5)[1:-1, 1:-1]
+        width_m = 2.0 * float(inscribed.max()) * px
+        need_w = max(p.min_width_m, spacing_px * px)
+        ok = area_m2 >= p.min_field_area_m2 and width_m >= need_w
+        out[fid] = (area_m2, sub, spacing_px, k, (r0, r1, c0, c1), width_m, need_w, ok)
+    return out
+
+
+def fields_orientation(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, usable,
+                       params: FieldPLMParams | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Orientation map (sec. 5.2.1) of the ``usable`` fields in one filter-bank run (0 elsewhere)."""
+    p = params or FieldPLMParams()
+    ids = np.asarray(field_ids)
+    usable = list(usable)
+    if not usable:
+        return np.zeros(ids.shape, np.float32), np.zeros(ids.shape, np.float32)
+    lab_u = np.where(np.isin(ids, usable), ids, 0)
+    return orientation_field(rgb, lab_u > 0, pixel_size, p.orientation.n_orient, p.orientation.iterations,
+                             labels=lab_u, min_period_m=p.orientation.min_period_m,
+                             max_period_m=p.orientation.max_period_m)
+
+
+def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, field_crop: dict,
+                  crop_table: dict[str, CropParams], params: FieldPLMParams | None = None,
+                  valid: np.ndarray | None = None, orientation=None, overrides: dict | None = None,
+                  memo=None) -> FieldLayout:
+    """Orientation map, sparse, deformed and dense strands of every field of a tile.
+
+    Parameters
+    ----------
+    rgb : ndarray (H, W, 3) uint8
+    field_ids : ndarray int (H, W)
+        0 = not a field.
+    pixel_size : float
+    field_crop : dict
+        field id -> crop name (:func:`farm_pipeline.core.croptable.field_crops` of the template
+        matching, never a template name); unknown ids use the first crop of ``crop_table``
+        for the row spacing.
+    crop_table : dict of CropParams
+    params : FieldPLMParams, optional
+    valid : ndarray of bool, optional
+        Pixels with data; fields are clipped to it.
+    orientation : (angle, confidence), optional
+        A precomputed orientation map (e.g. the ``orientation_map`` asset); computed
+        with :func:`fields_orientation` when absent.
+    overrides : dict, optional
+        field id -> :class:`CropParams` replacing the table's (user edits of spacings).
+    memo : :class:`farm_pipeline.core.memo.DiskMemo`, optional
+        Per-field memo of the sparse + deformed strands and of the dense strands, keyed by
+        a digest of everything each depends on (so an edit of one field's row spacing
+        recomputes that field's dense strands only); the result is identical without it.
+
+    Raises
+    ------
+    InputError
+        Mismatched shapes or a non-positive pixel size.
+    """
+    p = params or FieldPLMParams()
+    ids = np.asarray(field_ids)
+    rgb = np.asarray(rgb)
+    if ids.shape != rgb.shape[:2]:
+        raise InputError("field_ids", f"shape {ids.shape} does not match image {rgb.shape[:2]}")
+    check_pixel_size(pixel_size)
+    if valid is not None:
+        ids = np.where(valid, ids, 0)
+    H, W = ids.shape
+    px = float(pixel_size)
+    angle = np.zeros((H, W), np.float32)
+    conf = np.zeros((H, W), np.float32)
+    steps = {"orientation": 0.0, "sparse_strands": 0.0, "deform": 0.0, "dense": 0.0}
+    out_strands = []
+    rows = []
+    r_px = max(3.0, p.arc_radius_m / px)
+    seed_px = max(2 * r_px, p.seed_spacing_m / px)
+    sp_params = p.strands.model_copy(update={"radius_px": r_px, "seed_spacing_px": seed_px,
+                                             "seed_window_px": int(max(3, round(seed_px / 2))) | 1,
+                                             "min_seed_confidence": p.min_seed_confidence})
+    df_params = p.deform.model_copy(update={"boundary_range_px": p.boundary_range_m / px,
+                                            "length_unit_px": p.deform_unit_m / px,
+                                            "point_spacing_px": r_px,
+                                            "neighbour_radius_px": 1.5 * seed_px})
+    dn_params = p.dense.model_copy(update={"reference_radius_px": max(p.dense.reference_radius_px, 3 * seed_px)})
+    todo = []  # (rec, bbox, fallback) of fields that get strands
+    sparse_all: list = []
+    memo_deformed: dict[int, list] = {}  # field -> deformed strands from the memo (global px)
+    to_memo: dict[int, tuple] = {}  # field -> (key, local sparse strands, offset) computed now
+    # pass 1: size checks; the orientation map of all usable fields in one filter-bank run
+    checks = field_checks(ids, px, field_crop, crop_table, p, overrides)
+    fids = sorted(checks)
+    usable = [f for f in fids if checks[f][-1]]
+    t = time.perf_counter()
+    if orientation is None:
+        angle, conf = fields_orientation(rgb, ids, px, usable, p)
+    else:
+        angle, conf = (np.asarray(a, np.float32) for a in orientation)
+        if angle.shape != ids.shape or conf.shape != ids.shape:
+            raise InputError("orientation", f"orientation map shape {angle.shape} does not match {ids.shape}")
+    steps["orientation"] += time.perf_counter() - t
+    memo_version = _memo_version() if memo is not None else None
+    for fid in fids:
+        area_m2, sub, spacing_px, k, (r0, r1, c0, c1), width_m, need_w, ok = checks[fid]
+        rec = dict(field_id=fid, subcategory=sub, area_m2=area_m2, orientation_source="image", confidence=np.nan,
+                   coherence=np.nan, mean_angle=np.nan, spacing_px=spacing_px, rows_per_strand=k, n_sparse=0,
+                   n_deformed=0, n_dense=0, rounds=0, note="")
+        rows.append(rec)
+        fm = ids[r0:r1, c0:c1] == fid
+        if not ok:
+            rec["orientation_source"] = "none"
+            rec["note"] = (f"field too small or too thin for a row (area {area_m2:.0f} m2, width {width_m:.1f} m; "
+                           f"needs >= {p.min_field_area_m2:.0f} m2 and >= {need_w:.1f} m)")
+            continue
+        a, c = angle[r0:r1, c0:c1], conf[r0:r1, c0:c1]
+        mean_a, coh = field_coherence(a, c, fm)
+        mean_c = float(c[fm].mean())
+        rec["coherence"], rec["mean_angle"], rec["confidence"] = coh, mean_a, mean_c
+        off = np.array([c0, r0], float)
+        incoherent = coh < p.min_coherence and mean_c < p.strong_confidence
+        if mean_c < p.min_confidence or incoherent:
+            fb = longest_boundary_direction(fm)
+            rec["orientation_source"] = "boundary_fallback"
+            rec["mean_angle"] = fb
+            why = (f"mean confidence {mean_c:.3f} < {p.min_confidence}" if mean_c < p.min_confidence else
+                   f"directions incoherent: coherence {coh:.3f} < {p.min_coherence} at confidence {mean_c:.3f}")
+            rec["note"] = (f"no orientation signal ({why}): rows follow the longest boundary direction "
+                           f"({math.degrees(fb):.1f} deg)")
+            todo.append((rec, (r0, r1, c0, c1), fb))
+            continue
+        key = hit = None
+        if memo is not None:
+            key = digest("sparse+deformed", memo_version, fm, a, c, (r0, c0, H, W),
+                         sp_params.model_dump(mode="json"), df_params.model_dump(mode="json"))
+            hit = memo.get(key)
+        if hit is not None:
+            sparse, deformed = hit
+            memo_deformed[fid] = [s + off for s in deformed]
+        else:
+            t = time.perf_counter()
+            sparse = trace_strands(a, c, fm, sp_params)
+            steps["sparse_strands"] += time.perf_counter() - t
+            sparse_all += [(fid, s + off) for s in sparse]
+            if key is not None:
+                to_memo[fid] = (key, sparse, off)
+        out_strands += [(fid, "sparse", s + off) for s in sparse]
+        rec["n_sparse"] = len(sparse)
+        todo.append((rec, (r0, r1, c0, c1), None))
+    # strand deformation (eq. 4) of all fields of the tile in one optimisation (each field's
+    # result depends on that field only, so memoised fields are simply left out)
+    t = time.perf_counter()
+    deformed_all = []
+    if sparse_all:
+        lab = np.where(np.isin(ids, [f for f, _ in sparse_all]), ids, 0)
+        deformed_all = deform_strands([s for _, s in sparse_all], lab, df_params, groups=[f for f, _ in sparse_all])
+    steps["deform"] += time.perf_counter() - t
+    by_field: dict[int, list] = {f: list(v) for f, v in memo_deformed.items()}
+    for fid, s in deformed_all:
+        by_field.setdefault(fid, []).append(s)
+    for fid in sorted(by_field):
+        out_strands += [(fid, "deformed", s) for s in by_field[fid]]
+    for fid, (key, sparse, off) in to_memo.items():
+        memo.put(key, (sparse, [s - off for s in by_field.get(fid, [])]))
+    for rec, (r0, r1, c0, c1), fb in todo:
+        fid = rec["field_id"]
+        fm = ids[r0:r1, c0:c1] == fid
+        off = np.array([c0, r0], float)
+        deformed = [s - off for s in by_field.get(fid, [])]
+        rec["n_deformed"] = len(deformed)
+        if fb is None and not deformed:
+            rec["note"] = "no sparse strand could be traced; dense rows follow the orientation map"
+        fallback = fb if fb is not None else angle[r0:r1, c0:c1]
+        key = res = None
+        if memo is not None:
+            key = digest("dense", memo_version, fm, deformed, float(rec["spacing_px"]),
+                         dn_params.model_dump(mode="json"), fallback if fb is None else float(fb))
+            res = memo.get(key)
+        if res is None:
+            t = time.perf_counter()
+            res = dense_strands(fm, deformed, rec["spacing_px"], dn_params, fallback_angle=fallback)
+            steps["dense"] += time.perf_counter() - t
+            if key is not None:
+                memo.put(key, res)
+        out_strands += [(fid, "dense", s + off) for s in res.strands]
+        rec["n_dense"], rec["rounds"] = len(res.strands), res.rounds
+    summary = pd.DataFrame(rows, columns=["field_id", "subcategory", "area_m2", "orientation_source", "confidence", "coherence",
+                                          "mean_angle", "spacing_px", "rows_per_strand", "n_sparse", "n_deformed",
+                                          "n_dense", "rounds", "note"])
+    return FieldLayout(angle, conf, out_strands, summary, steps)
+
+
+def field_vitality(rgb: np.ndarray, field_ids: np.ndarray, field_crop: dict, crop_table: dict[str, CropParams],
+                   pixel_size: float, params: FieldPLMParams | None = None, *, seed: int = 0,
+                   soil_colour=None, field_soil: dict | None = None) -> np.ndarray:
+    """The tile's vitality map (sec. 5.3) by ``params.vitality_method``.
+
+    ``calibrated`` (default): :func:`farm_pipeline.fields.appearance.calibrated_vitality`
+    over the ground colour of each field (``field_soil``, from ``classify_fields``) or the
+    grass layer's soil colour; ``decolorize``: the paper's per-field normalised tone
+    (:func:`farm_pipeline.fields.vitality.vitality_map`).  NaN off fields and where a crop
+    has no vitality.
+    """
+    from farm_pipeline.fields.appearance import RenderUnavailable, calibrated_vitality
+    from farm_pipeline.fields.vitality import vitality_map
+
+    p = params or FieldPLMParams()
+
+    def decolorized():
+        return vitality_map(rgb, field_ids, field_crop, effect=p.vitality_effect, scale=p.vitality_scale,
+                            noise=p.vitality_noise, seed=seed, crop_table=crop_table)
+
+    if p.vitality_method == "decolorize":
+        return decolorized()
+    try:
+        return calibrated_vitality(rgb, field_ids, field_crop, crop_table, pixel_size, soil_colour,
+                                   field_soil=field_soil)
+    except RenderUnavailable as exc:
+        import warnings
+
+        warnings.warn(f"{exc}; using the paper's Decolorize vitality instead", RuntimeWarning, stacklevel=2)
+        return decolorized()
+
+
+def field_crop_instances(layout: FieldLayout, field_ids: np.ndarray, pixel_size: float, field_crop: dict,
+                         crop_table: dict[str, CropParams], vitality: np.ndarray | None, transform,
+                         rng_for, dem: np.ndarray | None = None, keep=None, rows_per_strand: dict | None = None,
+                         field_edits: dict | None = None) -> pd.DataFrame:
+    """Crop instances of every field of a tile along its dense strands (sec. 5.2.2 / 5.3).
+
+    ``rng_for(field_id)`` returns the seeded generator of a field (e.g.
+    ``lambda f: seeding.rng(seed, tile_key, "plants", f)``); ``keep(x, y)`` filters anchors
+    (e.g. to the tile core); ``rows_per_strand`` (field id -> k) replaces the layout
+    summary's; ``field_edits`` (:func:`resolve_field_edits`) applies user edits of spacing,
+    growth stage and vitality offset.  Returns a DataFrame with :data:`PLANT_COLUMNS`.
+    """
+    ids = np.asarray(field_ids)
+    H, W = ids.shape
+    by_field: dict[int, list] = {}
+    for fid, kind, s in layout.strands:
+        if kind == "dense":
+            by_field.setdefault(int(fid), []).append(s)
+    parts = []
+    summ = layout.summary.set_index("field_id") if len(layout.summary) else None
+    for fid, strands in sorted(by_field.items()):
+        sub = field_crop.get(fid)
+        if sub is None or sub not in crop_table:
+            continue
+        ed = (field_edits or {}).get(fid, {})
+        crop = edited_crop(crop_table[sub], ed)
+        if rows_per_strand and fid in rows_per_strand:
+            k = int(rows_per_strand[fid])
+        else:
+            k = int(summ.loc[fid, "rows_per_strand"]) if summ is not None and fid in summ.index else 1
+        fm_full = ids == fid
+        r0, r1, c0, c1 = _bbox(fm_full, 4, (H, W))
+        off = np.array([c0, r0], float)
+        vit = None if vitality is None else vitality[r0:r1, c0:c1]
+        dm = None if dem is None else dem[r0:r1, c0:c1]
+        tr = transform * Affine.translation(c0, r0)
+        df = place_plants([s - off for s in strands], fm_full[r0:r1, c0:c1], crop, pixel_size, k, vit,
+                          rng_for(fid), tr, fid, dm, keep, vitality_offset=float(ed.get("vitality_offset") or 0.0),
+                          growth_stage=ed.get("growth_stage"))
+        if len(df):
+            parts.append(df)
+    if not parts:
+        return pd.DataFrame({c: pd.Series(dtype="float64") for c in PLANT_COLUMNS})
+    return pd.concat(parts, ignore_index=True)
+
+
+def resolve_field_edits(tile_edits: dict, field_ids: np.ndarray, transform) -> dict[int, dict]:
+    """Per-field user edits of one tile: ``{field_id: {crop, row_spacing_m, ...}}``.
+
+    ``tile_edits`` is :func:`farm_pipeline.editing.edits_for_tile` output; entries given by a
+    point ``at`` are resolved to the field under that point (ignored off any field).
+    """
+    from farm_pipeline.core.geo import world_to_pixel
+
+    ids = np.asarray(field_ids)
+    H, W = ids.shape
+    out: dict[int, dict] = {}
+    for e in (tile_edits or {}).get("fields", []):
+        e = dict(e)
+        if "field_id" in e:
+            fid = int(e.pop("field_id"))
+        elif "at" in e:
+            x, y = e.pop("at")
+            c, r = world_to_pixel(transform, [x], [y])
+            c, r = int(np.floor(c[0])), int(np.floor(r[0]))
+            if not (0 <= r < H and 0 <= c < W) or ids[r, c] == 0:
+                continue
+            fid = int(ids[r, c])
+        else:
+            continue
+        out.setdefault(fid, {}).update(e)
+    return out
+
+
+def edited_crop(crop: CropParams, edit: dict) -> CropParams:
+    """Crop parameters with a field edit's spacings applied."""
+    upd = {k: edit[k] for k in ("row_spacing_m", "plant_spacing_m") if edit.get(k) is not None}
+    return crop.model_copy(update=upd) if upd else crop

@@ -1,0 +1,1 @@
+"""Reading and writing: rasters (GeoTIFF), vectors (GeoParquet)."""

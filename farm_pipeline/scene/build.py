@@ -1,0 +1,1048 @@
+"""Tile scenes as binary glTF 2.0 with GPU instancing, and the region as OGC 3D Tiles 1.1.
+
+This assembles the procedural farm scene of the paper (sec. 3 overview, sec. 5.3 crop
+models placed along strands, sec. 6.1 trees, sec. 6.2 roads; the paper builds it in
+Unreal Engine 5, sec. 8) into open formats:
+
+* one **binary glTF 2.0** per tile (:func:`build_tile_scene`): the terrain mesh of
+  :mod:`farm_pipeline.scene.terrain` with a ground colour texture (grass layer; a soil colour
+  under fields), road ribbons draped on the terrain (:func:`road_ribbons`), and every
+  crop and tree as an instance of a shared model of :mod:`farm_pipeline.scene.plants` through
+  ``EXT_mesh_gpu_instancing`` (one mesh per model; per-instance ``TRANSLATION``,
+  ``ROTATION`` (unit quaternion from the yaw, normalised int16), ``SCALE``).  Instance
+  buffers are built vectorised from the instance tables (no Python object per plant) and
+  split into nodes of at most ``max_instances_per_node``.
+* the **local frame** of a tile is glTF's: metres, ``x`` east, ``y`` up, ``z`` south, from
+  the tile origin ``(x0, y0, 0)`` (south-west corner of the core bounds, height 0), so
+  ``y`` is the absolute elevation.  The origin, CRS and bounds are recorded in the root
+  node's ``extras.farm_scene`` and in :class:`TileScene`.
+* one **3D Tiles 1.1** ``tileset.json`` per region (:func:`region_tileset`): a quadtree
+  over the tile grid whose leaves hold the tiles' glb files, box bounding volumes,
+  geometric error decreasing with depth, and transforms placing the region on the globe
+  (root: east-north-up frame at the region origin; leaves: the local linearisation of the
+  imagery CRS at each tile origin, computed with pyproj).
+
+The glb bytes are deterministic: no timestamps, JSON with sorted keys, PNG textures.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import struct
+from dataclasses import dataclass, field
+from functools import lru_cache
+
+import numpy as np
+
+from farm_pipeline import __version__
+from farm_pipeline.core.croptable import builtin_crop_table
+from farm_pipeline.core.errors import ConfigError, InputError
+from farm_pipeline.core.geo import Bounds, GeoRaster, world_to_pixel
+from farm_pipeline.scene.plants import assign_crop_models, assign_tree_models, get_model
+from farm_pipeline.core.seeding import rng
+from farm_pipeline.scene.terrain import TerrainMesh, terrain_height
+
+__all__ = [
+    "InstanceGroup",
+    "RoadMesh",
+    "TileScene",
+    "yaw_to_quaternion",
+    "crop_instance_groups",
+    "tree_instance_groups",
+    "road_ribbons",
+    "ground_texture",
+    "build_tile_scene",
+    "write_glb",
+    "read_glb",
+    "accessor_array",
+    "glb_instance_counts",
+    "region_tileset",
+    "combine_tilesets",
+    "enu_to_ecef_matrix",
+    "DEFAULT_LONLAT",
+    "MAX_CROWN_RADIUS_M",
+    "row_instances_for_fields",
+]
+
+_GLB_MAGIC = 0x46546C67
+_CHUNK_JSON = 0x4E4F534A
+_CHUNK_BIN = 0x004E4942
+_FLOAT, _UBYTE, _SHORT, _USHORT, _UINT = 5126, 5121, 5122, 5123, 5125
+_ARRAY_BUFFER, _ELEMENT_ARRAY_BUFFER = 34962, 34963
+
+#: where a region in a local metric CRS (no geodetic meaning) is put on the globe:
+#: (longitude, latitude) in degrees, height 0 - on the equator at the prime meridian.
+DEFAULT_LONLAT = (0.0, 0.0)
+
+#: trees' crown radii are clipped to this, so contents overhang their tile by less than the
+#: tileset's default horizontal margin
+MAX_CROWN_RADIUS_M = 25.0
+
+_ROAD_ASPHALT = (0.33, 0.33, 0.33)
+_ROAD_GRAVEL = (0.62, 0.57, 0.47)
+_GRASS_DEFAULT = (96, 128, 64)
+_SOIL_DEFAULT = (118, 96, 74)
+
+
+# ----------------------------------------------------------------------------- instances
+
+
+@dataclass(frozen=True)
+class InstanceGroup:
+    """The instances of one model in a tile (local glTF frame).
+
+    Attributes
+    ----------
+    model_id : str
+    translation : ndarray (N, 3) float32
+        Local position (x east, y up, z south), base of the model on the terrain.
+    rotation : ndarray (N, 4) float32
+        Unit quaternions ``(x, y, z, w)``.
+    scale : ndarray (N, 3) float32
+    """
+
+    model_id: str
+    translation: np.ndarray
+    rotation: np.ndarray
+    scale: np.ndarray
+
+    def __len__(self) -> int:
+        return int(len(self.translation))
+
+
+def yaw_to_quaternion(yaw) -> np.ndarray:
+    """Quaternions ``(N, 4)`` (x, y, z, w) turning a model's +x towards ``yaw``.
+
+    ``yaw`` is in radians in map (CRS) space, counter-clockwise from east (+x) towards
+    north (+y), as written by the crop-layout stage (``fields.crops``).  In glTF's frame
+    (x east, y up, z south) that is a rotation of ``yaw`` about +y.
+
+    >>> q = yaw_to_quaternion([np.pi / 2])[0]   # +x turned to the north (-z)
+    >>> bool(np.allclose(q, [0, np.sqrt(0.5), 0, np.sqrt(0.5)]))
+    True
+    """
+    yaw = np.asarray(yaw, dtype=np.float64).reshape(-1)
+    q = np.zeros((len(yaw), 4), dtype=np.float64)
+    q[:, 1] = np.sin(yaw / 2.0)
+    q[:, 3] = np.cos(yaw / 2.0)
+    return q
+
+
+def _points_xy(gdf, name: str) -> tuple[np.ndarray, np.ndarray]:
+    if "geometry" in getattr(gdf, "columns", ()):
+        import shapely
+
+        geom = np.asarray(gdf.geometry.values if hasattr(gdf.geometry, "values") else gdf["geometry"])
+        return shapely.get_x(geom).astype(np.float64), shapely.get_y(geom).astype(np.float64)
+    if {"x", "y"} <= set(getattr(gdf, "columns", ())):
+        return np.asarray(gdf["x"], dtype=np.float64), np.asarray(gdf["y"], dtype=np.float64)
+    raise InputError(name, "needs a point 'geometry' column or 'x' and 'y' columns")
+
+
+def _column(df, name: str, default, n: int) -> np.ndarray:
+    if name in getattr(df, "columns", ()):
+        a = np.asarray(df[name], dtype=np.float64)
+        return np.where(np.isfinite(a), a, default)
+    return np.full(n, default, dtype=np.float64)
+
+
+def _in_core(x, y, bounds) -> np.ndarray:
+    """Anchors owned by the tile core: :meth:`geo.Bounds.contains`, the convention of
+    ``tiles.Tile.core_contains`` and of every stage's core filter."""
+    return Bounds(*bounds).contains(x, y) & np.isfinite(x) & np.isfinite(y)
+
+
+def _groups(codes, ids, x, y, z, origin, rot, scale) -> list[InstanceGroup]:
+    """Split instance arrays by model code (stable order) into InstanceGroups."""
+    ox, oy, oz = origin
+    out = []
+    order = np.argsort(codes, kind="stable")
+    sc = codes[order]
+    starts = np.searchsorted(sc, np.arange(len(ids)), side="left")
+    ends = np.searchsorted(sc, np.arange(len(ids)), side="right")
+    for k, mid in enumerate(ids):
+        sel = order[starts[k] : ends[k]]
+        if len(sel) == 0:
+            continue
+        t = np.empty((len(sel), 3), dtype=np.float32)
+        t[:, 0] = x[sel] - ox
+        t[:, 1] = z[sel] - oz
+        t[:, 2] = -(y[sel] - oy)
+        out.append(InstanceGroup(mid, t, rot[sel].astype(np.float32), scale[sel].astype(np.float32)))
+    return out
+
+
+def crop_instance_groups(crop_instances, terrain: TerrainMesh, origin, bounds=None, crops=None) -> list[InstanceGroup]:
+    """Instance groups of the crop plants of a tile (sec. 5.3).
+
+    Parameters
+    ----------
+    crop_instances : GeoDataFrame or DataFrame
+        Points (``geometry`` or ``x``, ``y`` in the terrain CRS) with columns ``crop``,
+        ``vitality`` (default 0.5), optional ``stage``, ``model_id`` (overrides the model
+        choice of :func:`plants.assign_crop_models`), ``yaw`` (radians, counter-clockwise
+        from east, default 0), ``height_m`` (where finite the model is scaled uniformly
+        to this height) and else ``scale`` (uniform, default 1).
+    terrain : TerrainMesh
+        Gives every plant its height.
+    origin : tuple
+        Local frame origin ``(ox, oy, oz)`` in CRS coordinates.
+    bounds : tuple, optional
+        Keep only anchors in ``[x0, x1) x (y0, y1]`` (default: the terrain bounds).
+    crops : dict of CropParams, optional
+        The crop table (stages and model family per crop; default: the built-in registry).
+    """
+    if crop_instances is None or len(crop_instances) == 0:
+        return []
+    x, y = _points_xy(crop_instances, "crop_instances")
+    keep = _in_core(x, y, bounds or terrain.bounds)
+    n = len(x)
+    if "model_id" in crop_instances.columns and crop_instances["model_id"].notna().all():
+        import pandas as pd
+
+        codes, ids = pd.factorize(crop_instances["model_id"].astype(str), sort=True)
+        ids = [str(i) for i in ids]
+        for i in ids:
+            get_model(i, crops)  # validates
+        codes = codes.astype(np.int32)
+    else:
+        if "crop" not in crop_instances.columns:
+            raise InputError("crop_instances", "needs a 'crop' column (or 'model_id')")
+        stage = crop_instances["stage"].to_numpy(dtype=np.float64, na_value=np.nan) if "stage" in crop_instances.columns else None
+        codes, ids = assign_crop_models(crop_instances["crop"].to_numpy(), _column(crop_instances, "vitality", 0.5, n), stage,
+                                        crops)
+    keep &= codes >= 0
+    idx = np.flatnonzero(keep)
+    x, y, codes = x[idx], y[idx], codes[idx]
+    z = terrain_height(terrain, x, y)
+    rot = yaw_to_quaternion(_column(crop_instances, "yaw", 0.0, n)[idx])
+    s = _column(crop_instances, "scale", 1.0, n)[idx]
+    if "height_m" in crop_instances.columns:
+        hm = _column(crop_instances, "height_m", np.nan, n)[idx]
+        nominal = np.array([get_model(i, crops).nominal_height for i in ids]) if ids else np.ones(1)
+        s = np.where(np.isfinite(hm) & (hm > 0), hm / nominal[codes], s)
+    s = np.clip(s, 1e-3, 1e3)
+    return _groups(codes, ids, x, y, z, origin, rot, np.repeat(s[:, None], 3, axis=1))
+
+
+def tree_instance_groups(tree_points, terrain: TerrainMesh, origin, bounds=None, *, seed: int = 0,
+                         tile_key: str = "") -> list[InstanceGroup]:
+    """Instance groups of the trees of a tile (sec. 6.1).
+
+    Columns: ``crown_radius`` or ``crown_radius_m`` (default 3 m), ``height`` or
+    ``height_m`` (default 8 m), optional ``species`` (mapped to crown shapes) and ``yaw``.
+    The model's nominal size is scaled to the tree's crown radius (x, z) and height (y).
+    Yaw and the shape of trees of unknown species come from
+    ``seeding.rng(seed, tile_key, "trees")`` (deterministic per tile).
+    """
+    if tree_points is None or len(tree_points) == 0:
+        return []
+    x, y = _points_xy(tree_points, "tree_points")
+    n = len(x)
+    cols = tree_points.columns
+    r = _column(tree_points, "crown_radius" if "crown_radius" in cols else "crown_radius_m", 3.0, n)
+    h = _column(tree_points, "height" if "height" in cols else "height_m", 8.0, n)
+    r = np.clip(r, 0.2, MAX_CROWN_RADIUS_M)
+    h = np.clip(h, 0.5, 120.0)
+    g = rng(seed, tile_key, "trees")
+    shape_seed = g.integers(0, 1 << 30, n)
+    yaw = _column(tree_points, "yaw", np.nan, n)
+    rand_yaw = g.uniform(0.0, 2 * np.pi, n)
+    yaw = np.where(np.isfinite(yaw), yaw, rand_yaw)
+    species = tree_points["species"].astype(str).to_numpy() if "species" in cols else None
+    codes, ids = assign_tree_models(h, species, shape_seed)
+    keep = np.flatnonzero(_in_core(x, y, bounds or terrain.bounds))
+    x, y, codes, r, h, yaw = x[keep], y[keep], codes[keep], r[keep], h[keep], yaw[keep]
+    z = terrain_height(terrain, x, y)
+    nom_h = np.array([get_model(i).nominal_height for i in ids]) if ids else np.ones(1)
+    nom_r = np.array([get_model(i).nominal_radius for i in ids]) if ids else np.ones(1)
+    scale = np.column_stack([r / nom_r[codes], h / nom_h[codes], r / nom_r[codes]])
+    return _groups(codes, ids, x, y, z, origin, yaw_to_quaternion(yaw), scale)
+
+
+# ----------------------------------------------------------------------------- roads
+
+
+@dataclass(frozen=True)
+class RoadMesh:
+    """Road ribbons in world coordinates: positions (V, 3) float64, colours (V, 4) uint8 linear, triangles (T, 3)."""
+
+    positions: np.ndarray
+    colors: np.ndarray
+    triangles: np.ndarray
+
+
+def _srgb8_to_linear8(rgb) -> np.ndarray:
+    c = np.asarray(rgb, dtype=np.float64)
+    lin = np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
+    return np.round(lin * 255).astype(np.uint8)
+
+
+def road_ribbons(road_edges, terrain: TerrainMesh, bounds=None, *, step_m: float | None = None,
+                 lift_m: float = 0.06, default_width_m: float = 4.0) -> RoadMesh:
+    """Ribbon meshes along road centrelines, draped on the terrain (sec. 6.2).
+
+    Each LineString (clipped to ``bounds``) is densified every ``step_m`` (default the
+    terrain lattice spacing), offset to both sides by half its ``width_m`` along the
+    normal of the smoothed tangent, with cross-section points every ``step_m`` so the
+    ribbon follows the piecewise-linear ground; every vertex gets the terrain height plus
+    ``lift_m``.  Roads 6 m and wider are asphalt grey, narrower ones gravel.
+    """
+    import shapely
+
+    empty = RoadMesh(np.zeros((0, 3)), np.zeros((0, 4), np.uint8), np.zeros((0, 3), np.uint32))
+    if road_edges is None or len(road_edges) == 0:
+        return empty
+    if "geometry" not in road_edges.columns:
+        raise InputError("road_edges", "needs a LineString 'geometry' column")
+    x0, y0, x1, y1 = bounds or terrain.bounds
+    if step_m is None:
+        step_m = (terrain.bounds[2] - terrain.bounds[0]) / terrain.cells
+    step_m = float(step_m)
+    if not step_m > 0:
+        raise ConfigError("step_m", f"must be > 0, got {step_m}")
+    widths = _column(road_edges, "width_m", default_width_m, len(road_edges))
+    geoms = shapely.clip_by_rect(np.asarray(road_edges.geometry.values), x0, y0, x1, y1)
+    pos, col, tri = [], [], []
+    nv = 0
+    for g, w in zip(geoms, widths):
+        if g is None or g.is_empty:
+            continue
+        for part in shapely.get_parts(g):
+            if part.geom_type != "LineString" or part.length < 1e-6:
+                continue
+            c = shapely.get_coordinates(shapely.segmentize(part, step_m))
+            keep = np.r_[True, np.linalg.norm(np.diff(c, axis=0), axis=1) > 1e-9]
+            c = c[keep]
+            if len(c) < 2:
+                continue
+            tan = np.gradient(c, axis=0)
+            tan /= np.maximum(np.linalg.norm(tan, axis=1, keepdims=True), 1e-12)
+            nrm = np.column_stack([-tan[:, 1], tan[:, 0]])
+            w = float(max(w, 0.5))
+            lat = np.linspace(-w / 2, w / 2, max(2, int(math.ceil(w / step_m)) + 1))
+            p = c[:, None, :] + lat[None, :, None] * nrm[:, None, :]  # (K, L, 2)
+            k, l_ = p.shape[:2]
+            px, py = p[..., 0].ravel(), p[..., 1].ravel()
+            pz = terrain_height(terrain, px, py) + lift_m
+            pos.append(np.column_stack([px, py, pz]))
+            base = np.asarray(_ROAD_ASPHALT if w >= 6.0 else _ROAD_GRAVEL)
+            # lighter shoulders, darker centre line of wear
+            shade = 1.0 + 0.12 * (np.abs(lat) / (w / 2)) ** 2
+            cc = np.clip(base[None, :] * shade[:, None], 0, 1)
+            cc = np.broadcast_to(cc[None], (k, l_, 3)).reshape(-1, 3)
+            col.append(np.column_stack([_srgb8_to_linear8(cc), np.full(len(cc), 255, np.uint8)]))
+            ii, jj = np.meshgrid(np.arange(k - 1), np.arange(l_ - 1), indexing="ij")
+            a = (ii * l_ + jj).ravel()
+            quads = np.stack([a, a + l_, a + l_ + 1, a + 1], axis=1) + nv
+            t = np.concatenate([quads[:, [0, 1, 2]], quads[:, [0, 2, 3]]])
+            tri.append(t)
+            nv += k * l_
+    if not pos:
+        return empty
+    positions = np.concatenate(pos)
+    triangles = np.concatenate(tri).astype(np.uint32)
+    # counter-clockwise seen from above
+    pp = positions[triangles]
+    area = (pp[:, 1, 0] - pp[:, 0, 0]) * (pp[:, 2, 1] - pp[:, 0, 1]) - (pp[:, 2, 0] - pp[:, 0, 0]) * (pp[:, 1, 1] - pp[:, 0, 1])
+    triangles = triangles[np.abs(area) > 1e-9]
+    area = area[np.abs(area) > 1e-9]
+    flip = area < 0
+    triangles[flip] = triangles[flip][:, [0, 2, 1]]
+    return RoadMesh(positions, np.concatenate(col), triangles)
+
+
+# ----------------------------------------------------------------------------- ground texture
+
+
+def ground_texture(ground: GeoRaster | None, bounds, *, max_px: int = 1024, soil_polygons=None,
+                   soil_rgb=_SOIL_DEFAULT, grass_rgb=_GRASS_DEFAULT) -> np.ndarray:
+    """The ground colour of a tile as an ``(H, W, 3)`` uint8 sRGB image covering ``bounds``.
+
+    ``ground`` (the grass layer) is resampled to at most ``max_px`` pixels a side; areas
+    it does not cover get ``grass_rgb``.  ``soil_polygons`` (field polygons) are painted
+    with ``soil_rgb``: under fields only the plant models carry the crop's look.
+    """
+    import cv2
+
+    x0, y0, x1, y1 = bounds
+    if ground is not None:
+        if ground.data.shape[0] < 3:
+            raise InputError("grass_layer", f"needs 3 colour bands, got {ground.data.shape[0]}")
+        px = ground.pixel_size
+    else:
+        px = (x1 - x0) / 256
+    w = int(min(max_px, max(8, round((x1 - x0) / px))))
+    h = int(min(max_px, max(8, round((y1 - y0) / px * w / max((x1 - x0) / px, 1)))))
+    tex = np.empty((h, w, 3), dtype=np.uint8)
+    tex[:] = np.asarray(grass_rgb, dtype=np.uint8)
+    if ground is not None:
+        c0, r0 = world_to_pixel(ground.transform, x0, y1)
+        c1, r1 = world_to_pixel(ground.transform, x1, y0)
+        # source pixel window -> destination texture (inverse map for warpAffine)
+        sx = (float(c1) - float(c0)) / w
+        sy = (float(r1) - float(r0)) / h
+        m = np.array([[sx, 0.0, float(c0) + 0.5 * sx - 0.5], [0.0, sy, float(r0) + 0.5 * sy - 0.5]])
+        src = ground.rgb()
+        if sx > 1.5 or sy > 1.5:  # downscaling: prefilter to avoid aliasing
+            k = int(2 * round(max(sx, sy) / 2) + 1)
+            src = cv2.GaussianBlur(src, (k, k), 0)
+        tex = cv2.warpAffine(src, m, (w, h), flags=cv2.INTER_LINEAR | cv2.WARP_INVERSE_MAP,
+                             borderMode=cv2.BORDER_CONSTANT, borderValue=tuple(int(v) for v in grass_rgb))
+        if ground.valid is not None:
+            vm = cv2.warpAffine(ground.valid.astype(np.uint8), m, (w, h), flags=cv2.INTER_NEAREST | cv2.WARP_INVERSE_MAP,
+                                borderMode=cv2.BORDER_CONSTANT, borderValue=0)
+            tex[vm == 0] = np.asarray(grass_rgb, dtype=np.uint8)
+    if soil_polygons is not None and len(soil_polygons):
+        from affine import Affine
+        from rasterio import features
+
+        t = Affine((x1 - x0) / w, 0, x0, 0, -(y1 - y0) / h, y1)
+        mask = features.rasterize(((g, 1) for g in soil_polygons.geometry if g is not None and not g.is_empty),
+                                  out_shape=(h, w), transform=t, fill=0, dtype="uint8").astype(bool)
+        tex[mask] = np.asarray(soil_rgb, dtype=np.uint8)
+    return tex
+
+
+# ----------------------------------------------------------------------------- glb writer
+
+
+class _Gltf:
+    """Minimal glTF 2.0 document builder with one binary buffer."""
+
+    def __init__(self):
+        self.doc = {"asset": {"version": "2.0", "generator": f"farm-scene {__version__}"},
+                    "buffers": [], "bufferViews": [], "accessors": [], "meshes": [], "materials": [],
+                    "nodes": [], "scenes": [], "scene": 0}
+        self.chunks: list[bytes] = []
+        self.offset = 0
+
+    def view(self, data: bytes, target: int | None = None) -> int:
+        pad = (-self.offset) % 4
+        if pad:
+            self.chunks.append(b"\0" * pad)
+            self.offset += pad
+        v = {"buffer": 0, "byteOffset": self.offset, "byteLength": len(data)}
+        if target is not None:
+            v["target"] = target
+        self.chunks.append(data)
+        self.offset += len(data)
+        self.doc["bufferViews"].append(v)
+        return len(self.doc["bufferViews"]) - 1
+
+    def accessor(self, arr: np.ndarray, type_: str, *, normalized=False, minmax=False, target=None) -> int:
+        comp = {np.dtype(np.float32): _FLOAT, np.dtype(np.uint8): _UBYTE, np.dtype(np.int16): _SHORT,
+                np.dtype(np.uint16): _USHORT, np.dtype(np.uint32): _UINT}[arr.dtype]
+        arr = np.ascontiguousarray(arr)
+        a = {"bufferView": self.view(arr.tobytes(), target), "componentType": comp,
+             "count": int(arr.shape[0]) if type_ != "SCALAR" else int(arr.size), "type": type_}
+        if normalized:
+            a["normalized"] = True
+        if minmax and arr.size:
+            flat = arr.reshape(arr.shape[0], -1) if type_ != "SCALAR" else arr.reshape(-1, 1)
+            a["min"] = [float(v) if comp == _FLOAT else int(v) for v in flat.min(axis=0)]
+            a["max"] = [float(v) if comp == _FLOAT else int(v) for v in flat.max(axis=0)]
+        self.doc["accessors"].append(a)
+        return len(self.doc["accessors"]) - 1
+
+    def add(self, key: str, obj: dict) -> int:
+        self.doc.setdefault(key, []).append(obj)
+        return len(self.doc[key]) - 1
+
+    def mesh(self, name, positions, normals, indices, material, colors=None, uv=None) -> int:
+        attrs = {"POSITION": self.accessor(positions.astype(np.float32), "VEC3", minmax=True, target=_ARRAY_BUFFER),
+                 "NORMAL": self.accessor(normals.astype(np.float32), "VEC3", target=_ARRAY_BUFFER)}
+        if colors is not None:
+            attrs["COLOR_0"] = self.accessor(colors.astype(np.uint8), "VEC4", normalized=True, target=_ARRAY_BUFFER)
+        if uv is not None:
+            attrs["TEXCOORD_0"] = self.accessor(uv.astype(np.float32), "VEC2", target=_ARRAY_BUFFER)
+        idt = np.uint16 if len(positions) < 65535 else np.uint32
+        ind = self.accessor(np.asarray(indices).reshape(-1).astype(idt), "SCALAR", target=_ELEMENT_ARRAY_BUFFER)
+        return self.add("meshes", {"name": name, "primitives": [{"attributes": attrs, "indices": ind,
+                                                                  "material": material, "mode": 4}]})
+
+    def to_bytes(self) -> bytes:
+        doc = self.doc
+        doc["buffers"] = [{"byteLength": self.offset}]
+        for k in [k for k, v in doc.items() if isinstance(v, list) and not v]:
+            del doc[k]
+        js = json.dumps(doc, sort_keys=True, separators=(",", ":"), allow_nan=False).encode()
+        js += b" " * ((-len(js)) % 4)
+        binpad = (-self.offset) % 4
+        total = 12 + 8 + len(js) + 8 + self.offset + binpad
+        head = (struct.pack("<III", _GLB_MAGIC, 2, total) + struct.pack("<II", len(js), _CHUNK_JSON) + js
+                + struct.pack("<II", self.offset + binpad, _CHUNK_BIN))
+        chunks, self.chunks = self.chunks, []
+        return b"".join([head, *chunks, b"\0" * binpad])  # one copy of the buffers
+
+
+def _to_local(p_world: np.ndarray, origin) -> np.ndarray:
+    """World (x, y, z) -> glTF local (x east, y up, z south)."""
+    ox, oy, oz = origin
+    out = np.empty((len(p_world), 3), dtype=np.float32)
+    out[:, 0] = p_world[:, 0] - ox
+    out[:, 1] = p_world[:, 2] - oz
+    out[:, 2] = -(p_world[:, 1] - oy)
+    return out
+
+
+def _smooth_normals(pos: np.ndarray, tri: np.ndarray) -> np.ndarray:
+    fn = np.cross(pos[tri[:, 1]] - pos[tri[:, 0]], pos[tri[:, 2]] - pos[tri[:, 0]])
+    n = np.zeros_like(pos, dtype=np.float64)
+    for k in range(3):
+        np.add.at(n, tri[:, k], fn)
+    n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)
+    return n.astype(np.float32)
+
+
+@dataclass
+class TileScene:
+    """A built tile scene: the glb bytes and what went into it."""
+
+    glb: bytes
+    origin: tuple[float, float, float]
+    bounds: tuple[float, float, float, float]
+    crs: str | None
+    instance_counts: dict[str, int]
+    triangles: int
+    unique_triangles: int
+    terrain_triangles: int
+    road_triangles: int
+    extras: dict = field(default_factory=dict)
+
+    @property
+    def instances(self) -> int:
+        return int(sum(self.instance_counts.values()))
+
+
+def _crs_text(crs) -> str | None:
+    if crs is None:
+        return None
+    try:
+        from pyproj import CRS
+
+        c = CRS.from_user_input(crs if not hasattr(crs, "to_wkt") else crs.to_wkt())
+        epsg = c.to_epsg()
+        return f"EPSG:{epsg}" if epsg else c.to_wkt()
+    except Exception:  # noqa: BLE001 - a CRS pyproj cannot parse is kept as text
+        return str(crs)
+
+
+def build_tile_scene(
+    terrain: TerrainMesh,
+    *,
+    ground: GeoRaster | None = None,
+    crop_instances=None,
+    tree_points=None,
+    road_edges=None,
+    soil_polygons=None,
+    tile_key: str = "",
+    seed: int = 0,
+    texture_max_px: int = 1024,
+    max_instances_per_node: int = 1 << 20,
+    crops=None,
+) -> TileScene:
+    """Assemble one tile's binary glTF 2.0 scene with ``EXT_mesh_gpu_instancing``.
+
+    Parameters
+    ----------
+    terrain : TerrainMesh
+        The tile's terrain (its bounds are the tile core; objects outside are dropped).
+    ground : GeoRaster, optional
+        RGB ground colour (the grass layer), used as the terrain's base colour texture.
+    crop_instances, tree_points, road_edges : GeoDataFrame, optional
+        See :func:`crop_instance_groups`, :func:`tree_instance_groups`, :func:`road_ribbons`.
+    soil_polygons : GeoDataFrame, optional
+        Field polygons; the texture shows soil colour under them.
+    tile_key : str
+        Recorded in the glb and used to seed tree shapes and yaws.
+    texture_max_px : int
+        Longest side of the ground texture.
+    max_instances_per_node : int
+        Instances of one model are split into nodes of at most this many.
+    crops : dict of CropParams, optional
+        The region's crop table (:func:`farm_pipeline.core.croptable.load_crop_table`): stages
+        and model family of every crop (default: the built-in registry).
+
+    Returns
+    -------
+    TileScene
+    """
+    import cv2
+
+    if not isinstance(terrain, TerrainMesh):
+        raise InputError("terrain_mesh", f"expected a TerrainMesh, got {type(terrain).__name__}")
+    if max_instances_per_node < 1:
+        raise ConfigError("max_instances_per_node", "must be >= 1")
+    x0, y0, x1, y1 = terrain.bounds
+    origin = (float(x0), float(y0), 0.0)
+    crop_groups = crop_instance_groups(crop_instances, terrain, origin, crops=crops)
+    tree_groups = tree_instance_groups(tree_points, terrain, origin, seed=seed, tile_key=tile_key)
+    roads = road_ribbons(road_edges, terrain)
+
+    g = _Gltf()
+    doc = g.doc
+    doc["samplers"] = [{"magFilter": 9729, "minFilter": 9987, "wrapS": 33071, "wrapT": 33071}]
+    tex = ground_texture(ground, terrain.bounds, max_px=texture_max_px, soil_polygons=soil_polygons)
+    ok, png = cv2.imencode(".png", cv2.cvtColor(tex, cv2.COLOR_RGB2BGR), [cv2.IMWRITE_PNG_COMPRESSION, 6])
+    if not ok:
+        raise InputError("grass_layer", "could not encode the ground texture as PNG")
+    img = g.add("images", {"bufferView": g.view(png.tobytes()), "mimeType": "image/png", "name": "ground"})
+    texi = g.add("textures", {"sampler": 0, "source": img})
+    m_terrain = g.add("materials", {"name": "ground", "pbrMetallicRoughness": {
+        "baseColorTexture": {"index": texi}, "metallicFactor": 0.0, "roughnessFactor": 1.0}})
+    m_vc = g.add("materials", {"name": "vertex_colour", "pbrMetallicRoughness": {
+        "metallicFactor": 0.0, "roughnessFactor": 0.95}})
+    m_plant = g.add("materials", {"name": "plant", "doubleSided": True, "pbrMetallicRoughness": {
+        "metallicFactor": 0.0, "roughnessFactor": 0.8}})
+
+    children = []
+    # terrain
+    tv = _to_local(terrain.vertices, origin)
+    uv = np.column_stack([(terrain.vertices[:, 0] - x0) / (x1 - x0), (y1 - terrain.vertices[:, 1]) / (y1 - y0)])
+    tn = _smooth_normals(tv.astype(np.float64), terrain.triangles)
+    mt = g.mesh("terrain", tv, tn, terrain.triangles, m_terrain, uv=uv)
+    children.append(g.add("nodes", {"name": "terrain", "mesh": mt}))
+    # roads
+    if len(roads.triangles):
+        rv = _to_local(roads.positions, origin)
+        mr = g.mesh("roads", rv, _smooth_normals(rv.astype(np.float64), roads.triangles), roads.triangles, m_vc,
+                    colors=roads.colors)
+        children.append(g.add("nodes", {"name": "roads", "mesh": mr}))
+    # instanced plants and trees
+    counts: dict[str, int] = {}
+    total_tris = len(terrain.triangles) + len(roads.triangles)
+    unique_tris = total_tris
+    for grp in crop_groups + tree_groups:
+        model = get_model(grp.model_id, crops)
+        mm = g.mesh(grp.model_id, model.positions, model.normals, model.indices, m_plant, colors=model.colors)
+        unique_tris += model.triangle_count
+        counts[grp.model_id] = counts.get(grp.model_id, 0) + len(grp)
+        total_tris += model.triangle_count * len(grp)
+        rot16 = np.round(np.clip(grp.rotation, -1, 1) * 32767).astype(np.int16)
+        for part, s0 in enumerate(range(0, len(grp), max_instances_per_node)):
+            sl = slice(s0, s0 + max_instances_per_node)
+            attrs = {"TRANSLATION": g.accessor(grp.translation[sl], "VEC3", minmax=True),
+                     "ROTATION": g.accessor(rot16[sl], "VEC4", normalized=True),
+                     "SCALE": g.accessor(grp.scale[sl], "VEC3", minmax=True)}
+            n = len(grp.translation[sl])
+            children.append(g.add("nodes", {"name": f"{grp.model_id}#{part}", "mesh": mm,
+                                            "extensions": {"EXT_mesh_gpu_instancing": {"attributes": attrs}},
+                                            "extras": {"model_id": grp.model_id, "instance_count": n}}))
+    if crop_groups or tree_groups:
+        doc["extensionsUsed"] = ["EXT_mesh_gpu_instancing"]
+    extras = {"farm_scene": {
+        "tile_key": tile_key, "crs": _crs_text(terrain.crs), "origin": list(origin),
+        "bounds": [float(v) for v in terrain.bounds],
+        "frame": "metres from origin; x east, y up (absolute elevation), z south",
+        "instance_counts": dict(sorted(counts.items())),
+        "terrain": {"triangles": int(len(terrain.triangles)), "max_error_m": float(terrain.max_error),
+                    "tolerance_m": float(terrain.tolerance), "cells": terrain.cells},
+    }}
+    root = g.add("nodes", {"name": tile_key or "tile", "children": children, "extras": extras})
+    doc["scenes"] = [{"name": tile_key or "tile", "nodes": [root]}]
+    glb = g.to_bytes()
+    return TileScene(glb=glb, origin=origin, bounds=tuple(float(v) for v in terrain.bounds),
+                     crs=_crs_text(terrain.crs), instance_counts=dict(sorted(counts.items())),
+                     triangles=int(total_tris), unique_triangles=int(unique_tris),
+                     terrain_triangles=int(len(terrain.triangles)), road_triangles=int(len(roads.triangles)),
+                     extras=extras["farm_scene"])
+
+
+def write_glb(path, data: bytes) -> None:
+    """Write glb bytes atomically (temp file + rename, :mod:`farm_pipeline.core.atomic`)."""
+    from farm_pipeline.core.atomic import write_bytes_atomic
+
+    write_bytes_atomic(path, data)
+
+
+# ----------------------------------------------------------------------------- glb reader
+
+
+def read_glb(data: bytes) -> tuple[dict, memoryview]:
+    """Split glb bytes into the JSON document and the BIN chunk.
+
+    Raises
+    ------
+    InputError
+        If the bytes are not a glTF 2.0 binary.
+    """
+    if len(data) < 20:
+        raise InputError("glb", "too short for a glTF binary")
+    magic, version, length = struct.unpack_from("<III", data, 0)
+    if magic != _GLB_MAGIC or version != 2 or length != len(data):
+        raise InputError("glb", f"not a glTF 2.0 binary (magic {magic:#x}, version {version}, length {length})")
+    jlen, jtype = struct.unpack_from("<II", data, 12)
+    if jtype != _CHUNK_JSON:
+        raise InputError("glb", "first chunk is not JSON")
+    doc = json.loads(bytes(data[20 : 20 + jlen]))
+    off = 20 + jlen
+    binv = memoryview(b"")
+    if off + 8 <= len(data):
+        blen, btype = struct.unpack_from("<II", data, off)
+        if btype == _CHUNK_BIN:
+            binv = memoryview(data)[off + 8 : off + 8 + blen]
+    return doc, binv
+
+
+_NCOMP = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT4": 16}
+_DT = {_FLOAT: np.float32, _UBYTE: np.uint8, _SHORT: np.int16, _USHORT: np.uint16, _UINT: np.uint32, 5120: np.int8}
+
+
+def accessor_array(doc: dict, binv, index: int, *, denormalize: bool = True) -> np.ndarray:
+    """An accessor's data as a numpy array ``(count, ncomp)`` (normalised ints -> float)."""
+    a = doc["accessors"][index]
+    bv = doc["bufferViews"][a["bufferView"]]
+    dt = np.dtype(_DT[a["componentType"]])
+    nc = _NCOMP[a["type"]]
+    stride = bv.get("byteStride", dt.itemsize * nc)
+    start = bv.get("byteOffset", 0) + a.get("byteOffset", 0)
+    raw = np.frombuffer(binv, dtype=np.uint8, count=bv["byteLength"], offset=bv.get("byteOffset", 0))
+    rel = start - bv.get("byteOffset", 0)
+    arr = np.lib.stride_tricks.as_strided(raw[rel:].view(np.uint8), shape=(a["count"], nc * dt.itemsize),
+                                          strides=(stride, 1)).copy().view(dt).reshape(a["count"], nc)
+    if denormalize and a.get("normalized"):
+        info = np.iinfo(dt)
+        arr = np.maximum(arr.astype(np.float32) / info.max, -1.0)
+    return arr
+
+
+def glb_instance_counts(data: bytes) -> dict[str, int]:
+    """Instances per mesh name in a glb, counted from the EXT_mesh_gpu_instancing accessors."""
+    doc, _ = read_glb(data)
+    out: dict[str, int] = {}
+    for n in doc.get("nodes", []):
+        ext = n.get("extensions", {}).get("EXT_mesh_gpu_instancing")
+        if ext is None:
+            continue
+        cnt = doc["accessors"][ext["attributes"]["TRANSLATION"]]["count"]
+        name = doc["meshes"][n["mesh"]]["name"]
+        out[name] = out.get(name, 0) + int(cnt)
+    return dict(sorted(out.items()))
+
+
+# ----------------------------------------------------------------------------- 3D Tiles
+
+
+def enu_to_ecef_matrix(lon_deg: float, lat_deg: float, height: float = 0.0) -> np.ndarray:
+    """4x4 matrix mapping east-north-up metres at a geodetic point to ECEF (WGS84) metres."""
+    from pyproj import Transformer
+
+    tr = Transformer.from_crs("EPSG:4979", "EPSG:4978", always_xy=True)
+    x, y, z = tr.transform(lon_deg, lat_deg, height)
+    lam, phi = math.radians(lon_deg), math.radians(lat_deg)
+    e = [-math.sin(lam), math.cos(lam), 0.0]
+    n = [-math.sin(phi) * math.cos(lam), -math.sin(phi) * math.sin(lam), math.cos(phi)]
+    u = [math.cos(phi) * math.cos(lam), math.cos(phi) * math.sin(lam), math.sin(phi)]
+    m = np.eye(4)
+    m[:3, 0], m[:3, 1], m[:3, 2], m[:3, 3] = e, n, u, (x, y, z)
+    return m
+
+
+def _geodetic(crs):
+    """pyproj CRS of ``crs`` if it is projected (geodetic meaning), None for local / missing."""
+    if crs is None:
+        return None
+    from pyproj import CRS
+
+    try:
+        c = CRS.from_user_input(crs.to_wkt() if hasattr(crs, "to_wkt") else crs)
+    except Exception:  # noqa: BLE001 - unparseable: treat as local metric
+        return None
+    if c.is_geographic:
+        raise InputError("crs", "tiles must be in a projected (metric) CRS, got a geographic one")
+    if not c.is_projected:
+        return None
+    return c
+
+
+@lru_cache(maxsize=8)
+def _transformers(crs_wkt: str):
+    from pyproj import CRS, Transformer
+
+    c = CRS.from_wkt(crs_wkt)
+    return (Transformer.from_crs(c, "EPSG:4979", always_xy=True),
+            Transformer.from_crs("EPSG:4979", "EPSG:4978", always_xy=True))
+
+
+def _tile_frame_matrix(crs, x: float, y: float, delta: float = 50.0) -> np.ndarray:
+    """Linearisation of ``(dx, dy, h)`` in a projected CRS at ``(x, y)`` -> ECEF (4x4)."""
+    to_ll, to_ecef = _transformers(crs.to_wkt())
+    xs = np.array([x, x + delta, x - delta, x, x])
+    ys = np.array([y, y, y, y + delta, y - delta])
+    lon, lat = to_ll.transform(xs, ys)
+    ex, ey, ez = to_ecef.transform(lon, lat, np.zeros(5))
+    p = np.column_stack([ex, ey, ez])
+    m = np.eye(4)
+    m[:3, 0] = (p[1] - p[2]) / (2 * delta)
+    m[:3, 1] = (p[3] - p[4]) / (2 * delta)
+    up = np.array(to_ecef.transform(lon[0], lat[0], 1.0)) - p[0]
+    m[:3, 2] = up / np.linalg.norm(up)
+    m[:3, 3] = p[0]
+    return m
+
+
+def _tile_records(tiles) -> list[tuple[str, tuple[float, float, float, float]]]:
+    out = []
+    for t in tiles:
+        if isinstance(t, dict):
+            key, b = t.get("key"), t.get("core_bounds", t.get("bounds"))
+        elif isinstance(t, (tuple, list)) and len(t) == 2:
+            key, b = t
+        else:
+            key, b = getattr(t, "key", None), getattr(t, "core_bounds", None)
+        if key is None or b is None or len(b) != 4:
+            raise InputError("tiles", f"each tile needs a key and (x0, y0, x1, y1) core bounds, got {t!r}")
+        b = tuple(float(v) for v in b)
+        if not (b[2] > b[0] and b[3] > b[1]):
+            raise InputError("tiles", f"tile {key}: empty bounds {b}")
+        out.append((str(key), b))
+    if not out:
+        raise InputError("tiles", "no tiles")
+    keys = [k for k, _ in out]
+    if len(set(keys)) != len(keys):
+        raise InputError("tiles", "duplicate tile keys")
+    return sorted(out)
+
+
+def _box(cx, cy, cz, hx, hy, hz) -> list[float]:
+    return [float(v) for v in (cx, cy, cz, hx, 0.0, 0.0, 0.0, hy, 0.0, 0.0, 0.0, hz)]
+
+
+def region_tileset(
+    tiles,
+    crs,
+    *,
+    content_uri: str = "{key}.glb",
+    height_range: tuple[float, float] = (-500.0, 9000.0),
+    default_lonlat: tuple[float, float] = DEFAULT_LONLAT,
+    leaf_geometric_error: float = 0.0,
+    margin_m: float = 32.0,
+) -> dict:
+    """OGC 3D Tiles 1.1 ``tileset.json`` of a region from its tile keys and core bounds only.
+
+    Parameters
+    ----------
+    tiles : iterable
+        ``tiles.Tile`` objects (``key``, ``core_bounds``), dicts with ``key`` and
+        ``core_bounds``/``bounds``, or ``(key, bounds)`` pairs.
+    crs : object
+        The imagery CRS.  Projected CRSs are placed on the globe with pyproj; a local
+        metric CRS (no geodetic meaning) or None is placed at ``default_lonlat``.
+    content_uri : str
+        Format of a tile's content URI relative to the tileset.json (``{key}``).
+    height_range : tuple
+        Elevation range (m) of the bounding boxes; tile contents are never read, so the
+        default covers every terrain on Earth.
+    leaf_geometric_error : float
+        Geometric error of the leaves (full detail).
+    margin_m : float
+        Horizontal margin of the boxes around the core bounds: plants and tree crowns
+        anchored in the core overhang it (crown radii are clipped to
+        ``MAX_CROWN_RADIUS_M`` < the default margin).
+
+    Returns
+    -------
+    dict
+        The tileset JSON object.  The root's ``transform`` is the east-north-up frame at
+        the region origin (south-west corner of the union of the tile bounds, height 0);
+        each leaf's transform maps its glb frame (after the y-up to z-up rotation of
+        3D Tiles: x east, y north, z up from the tile origin) into the root frame.
+    """
+    recs = _tile_records(tiles)
+    if not margin_m >= 0:
+        raise ConfigError("margin_m", f"must be >= 0, got {margin_m}")
+    zmin, zmax = (float(v) for v in height_range)
+    if not zmax > zmin:
+        raise ConfigError("height_range", f"needs max > min, got {height_range}")
+    geo = _geodetic(crs)
+    rx0 = min(b[0] for _, b in recs)
+    ry0 = min(b[1] for _, b in recs)
+    rx1 = max(b[2] for _, b in recs)
+    ry1 = max(b[3] for _, b in recs)
+    if geo is not None:
+        from pyproj import Transformer
+
+        lon, lat = Transformer.from_crs(geo, "EPSG:4979", always_xy=True).transform(rx0, ry0)
+        root_m = enu_to_ecef_matrix(lon, lat, 0.0)
+        placement = {"crs": _crs_text(crs), "method": "pyproj local linearisation per tile"}
+    else:
+        lon, lat = default_lonlat
+        root_m = enu_to_ecef_matrix(lon, lat, 0.0)
+        placement = {"crs": _crs_text(crs), "method": f"local metric CRS placed at default lon/lat {list(default_lonlat)}"}
+    root_inv = np.linalg.inv(root_m)
+
+    # tile grid indices
+    tw = float(np.median([b[2] - b[0] for _, b in recs]))
+    th = float(np.median([b[3] - b[1] for _, b in recs]))
+    grid = {}
+    for key, b in recs:
+        c = int(round((b[0] - rx0) / tw))
+        r = int(round((ry1 - b[3]) / th))
+        grid[(c, r)] = (key, b)
+    ncol = max(c for c, _ in grid) + 1
+    nrow = max(r for _, r in grid) + 1
+    span0 = 1 << int(math.ceil(math.log2(max(ncol, nrow, 1))))
+
+    def leaf(key, b):
+        w, h = b[2] - b[0], b[3] - b[1]
+        if geo is not None:
+            m = root_inv @ _tile_frame_matrix(geo, b[0], b[1])
+        else:
+            m = np.eye(4)
+            m[0, 3], m[1, 3] = b[0] - rx0, b[1] - ry0
+        box = _box(w / 2, h / 2, (zmin + zmax) / 2, w / 2 + margin_m, h / 2 + margin_m, (zmax - zmin) / 2)
+        corners = np.array([[x, y, z, 1.0] for x in (-margin_m, w + margin_m) for y in (-margin_m, h + margin_m)
+                            for z in (zmin, zmax)])
+        cr = (m @ corners.T).T[:, :3]
+        node = {"boundingVolume": {"box": box}, "geometricError": float(leaf_geometric_error),
+                "content": {"uri": content_uri.format(key=key)},
+                "transform": [float(v) for v in m.T.reshape(-1)]}
+        return node, cr.min(axis=0), cr.max(axis=0)
+
+    def build(c0, r0, span, depth):
+        if span == 1:
+            t = grid.get((c0, r0))
+            return leaf(*t) if t is not None else None
+        half = span // 2
+        kids = [build(c0 + dc, r0 + dr, half, depth + 1) for dr in (0, half) for dc in (0, half)]
+        kids = [k for k in kids if k is not None]
+        if not kids:
+            return None
+        lo = np.min([k[1] for k in kids], axis=0)
+        hi = np.max([k[2] for k in kids], axis=0)
+        ctr, hlf = (lo + hi) / 2, (hi - lo) / 2 + 1e-3
+        ge = float(leaf_geometric_error + span * max(tw, th) / 8.0)
+        node = {"boundingVolume": {"box": _box(*ctr, *hlf)}, "geometricError": ge, "children": [k[0] for k in kids]}
+        return node, lo, hi
+
+    root, lo, hi = build(0, 0, span0, 0)
+    if "children" not in root:  # a single tile: wrap it so the root transform is the ENU frame
+        ctr, hlf = (lo + hi) / 2, (hi - lo) / 2 + 1e-3
+        root = {"boundingVolume": {"box": _box(*ctr, *hlf)}, "geometricError": float(leaf_geometric_error + max(tw, th) / 8.0),
+                "children": [root]}
+    root["refine"] = "ADD"
+    root["transform"] = [float(v) for v in root_m.T.reshape(-1)]
+    return {
+        "asset": {"version": "1.1", "generator": f"farm-scene {__version__}"},
+        "geometricError": float(root["geometricError"] * 2.0),
+        "root": root,
+        "extras": {"farm_scene": {"placement": placement, "origin": [rx0, ry0, 0.0],
+                                   "origin_lonlat": [float(lon), float(lat)], "tiles": len(recs),
+                                   "height_range": [zmin, zmax]}},
+    }
+
+
+# ----------------------------------------------------------------------------- reference placement
+
+def row_instances_for_fields(fields, *, vitality: GeoRaster | None = None, bounds=None, seed: int = 0,
+                             tile_key: str = "", plant_spacing_m: dict | None = None,
+                             row_spacing_m: dict | None = None, default_row_spacing_m: float = 0.75):
+    """Straight-row crop instances inside field polygons (a stand-in for the strand stage).
+
+    The crop-layout stage (paper sec. 5.2) places plants along deformed strands; this
+    reference placement (for demos, tests and benchmarks that run without it) puts them
+    on straight rows at each field's ``row_angle`` (radians, image space; the polygon's
+    long axis where NaN), the field's ``row_spacing_m`` apart (or ``row_spacing_m[crop]``
+    where given), ``plant_spacing_m[crop]`` along the
+    row (default: the crop registry's ``plant_spacing_m``; crops without one get no
+    instances unless given here), with vitality sampled from ``vitality`` (band 0, default 0.6) and a yaw across
+    the row (counter-clockwise from east) with seeded jitter.  Vectorised per field.
+
+    Returns
+    -------
+    geopandas.GeoDataFrame
+        Points with ``crop, stage, vitality, yaw, scale, field_id``.
+    """
+    import geopandas as gpd
+    import shapely
+
+    spacing = {c: p.plant_spacing_m for c, p in builtin_crop_table().items() if p.plant_spacing_m and p.model}
+    spacing.update(plant_spacing_m or {})
+    cols: dict[str, list] = {k: [] for k in ("x", "y", "crop", "vitality", "yaw", "field_id")}
+    for i, row in enumerate(fields.itertuples(index=False)):
+        poly = row.geometry
+        crop = str(getattr(row, "crop", "corn"))
+        if poly is None or poly.is_empty or crop not in spacing:
+            continue
+        if bounds is not None:
+            poly = shapely.clip_by_rect(poly, *bounds)
+            if poly.is_empty:
+                continue
+        th = float(getattr(row, "row_angle", np.nan))
+        if not np.isfinite(th):
+            rect = np.asarray(poly.minimum_rotated_rectangle.exterior.coords)[:3]
+            e1, e2 = rect[1] - rect[0], rect[2] - rect[1]
+            e = e1 if np.hypot(*e1) >= np.hypot(*e2) else e2
+            th = float(np.arctan2(-e[1], e[0]))  # world (x, north) -> image-space angle
+        if row_spacing_m and crop in row_spacing_m:
+            rs = float(row_spacing_m[crop])
+        else:
+            rs = float(getattr(row, "row_spacing_m", default_row_spacing_m) or default_row_spacing_m)
+        ps = float(spacing[crop])
+        d = np.array([np.cos(th), -np.sin(th)])
+        n = np.array([np.sin(th), np.cos(th)])
+        c = np.asarray(poly.centroid.coords[0])
+        pts = np.asarray(poly.exterior.coords) - c if poly.geom_type == "Polygon" else shapely.get_coordinates(poly) - c
+        u, v = pts @ d, pts @ n
+        uu = np.arange(np.floor(u.min() / ps), np.ceil(u.max() / ps) + 1) * ps
+        vv = (np.arange(np.floor(v.min() / rs), np.ceil(v.max() / rs) + 1) + 0.5) * rs
+        U, V = np.meshgrid(uu, vv)
+        x = c[0] + U.ravel() * d[0] + V.ravel() * n[0]
+        y = c[1] + U.ravel() * d[1] + V.ravel() * n[1]
+        inside = shapely.contains_xy(poly, x, y)
+        x, y = x[inside], y[inside]
+        g = rng(seed, tile_key, "rows", int(getattr(row, "field_id", i)))
+        x = x + g.normal(0, 0.03, len(x))
+        y = y + g.normal(0, 0.03, len(y))
+        cols["x"].append(x)
+        cols["y"].append(y)
+        cols["crop"].append(np.full(len(x), crop, dtype=object))
+        cols["yaw"].append(-th + np.pi / 2 + g.normal(0, 0.35, len(x)))  # across the row, CCW from east
+        cols["field_id"].append(np.full(len(x), int(getattr(row, "field_id", i))))
+        if vitality is not None:
+            from farm_pipeline.scene.terrain import sample_dem
+
+            vv_ = np.clip(sample_dem(vitality, x, y), 0, 1)
+        else:
+            vv_ = np.full(len(x), 0.6)
+        cols["vitality"].append(vv_)
+    if not cols["x"]:
+        return gpd.GeoDataFrame({"crop": [], "stage": [], "vitality": [], "yaw": [], "scale": [], "field_id": []},
+                                geometry=gpd.points_from_xy([], []), crs=fields.crs)
+    data = {k: np.concatenate(v) for k, v in cols.items()}
+    x, y = data.pop("x"), data.pop("y")
+    data["stage"] = np.zeros(len(x), dtype=np.int64)  # 0: from vitality
+    data["scale"] = np.ones(len(x))
+    return gpd.GeoDataFrame(data, geometry=gpd.points_from_xy(x, y), crs=fields.crs)
+
+
+def combine_tilesets(tilesets: dict) -> dict:
+    """One tileset.json for several regions: each region's root becomes a child of a root in ECEF.
+
+    A single region is returned unchanged.  The combined root's box is the ECEF
+    axis-aligned box of the regions' root boxes (after their transforms).
+    """
+    if not tilesets:
+        raise InputError("tilesets", "nothing to combine")
+    if len(tilesets) == 1:
+        return next(iter(tilesets.values()))
+    kids, los, his, ges = [], [], [], []
+    for name in sorted(tilesets):
+        r = dict(tilesets[name]["root"])
+        m = np.array(r["transform"]).reshape(4, 4).T
+        b = r["boundingVolume"]["box"]
+        c, ax = np.array(b[:3]), np.array(b[3:]).reshape(3, 3)
+        corners = np.array([c + sx * ax[0] + sy * ax[1] + sz * ax[2] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
+        pc = (m @ np.column_stack([corners, np.ones(8)]).T).T[:, :3]
+        los.append(pc.min(0))
+        his.append(pc.max(0))
+        ges.append(float(tilesets[name]["geometricError"]))
+        r["extras"] = {"region": name}
+        kids.append(r)
+    lo, hi = np.min(los, axis=0), np.max(his, axis=0)
+    ctr, hlf = (lo + hi) / 2, (hi - lo) / 2 + 1e-3
+    root = {"boundingVolume": {"box": _box(*ctr, *hlf)}, "geometricError": max(ges), "refine": "ADD", "children": kids}
+    return {"asset": {"version": "1.1", "generator": f"farm-scene {__version__}"}, "geometricError": 2 * max(ges),
+            "root": root, "extras": {"farm_scene": {"regions": sorted(tilesets)}}}

@@ -1,0 +1,1 @@
+"""Synthetic farms with ground truth (tests, benchmarks, training)."""

@@ -1,0 +1,1 @@
+"""Command-line tools and process helpers: the viewer server, the forkserver preload."""

@@ -1,0 +1,1 @@
+"""Preview images (PNG) of every stage for the Dagster UI."""

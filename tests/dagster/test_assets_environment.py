@@ -1,0 +1,79 @@
+"""materialize() of the environment assets (paper sec. 6) on one tile of a synthetic region."""
+
+import numpy as np
+import pytest
+import yaml
+from dagster import DagsterInstance, materialize
+
+from assets.environment import grass_layer, road_graph, tree_points
+from assets.fields import field_subcategories
+from assets.ingest import elevation_tile, imagery_tile
+from assets.partitions import TILES
+from assets.segmentation import field_polygons, layer_masks, region_labels, region_masks, tree_regions
+from farm_pipeline.environment import roads
+from farm_pipeline.environment import trees
+from farm_pipeline.io.raster import read_geoparquet, read_geotiff
+from resources import FarmArtifactIOManager, RegionCatalog
+from resources.models import ModelWeights
+
+HINT = [[500010.0, 4599990.0], [500120.0, 4599990.0]]  # along the top of tile c000_r000
+
+
+@pytest.fixture(scope="module")
+def synth_region(tmp_path_factory):
+    from farm_pipeline.synth.farm import write_synthetic_region
+
+    d = tmp_path_factory.mktemp("synth_env")
+    write_synthetic_region(d, name="synth_e", seed=5, size_m=256, pixel_size=1.0, tile_size_m=128, halo_m=16)
+    (d / "edits.yaml").write_text(yaml.safe_dump({
+        "version": 1, "region": {"grass_projection": 0.3},
+        "roads": [{"points": HINT, "width_m": 5.0}]}))
+    cfg = yaml.safe_load((d / "region.yaml").read_text())
+    cfg["edits"] = "edits.yaml"
+    (d / "region.yaml").write_text(yaml.safe_dump(cfg))
+    return d / "region.yaml"
+
+
+def test_materialize_environment_assets(synth_region, tmp_path):
+    catalog = RegionCatalog(region_configs=[str(synth_region)])
+    key = catalog.tile_keys()[0]
+    _, tile = catalog.tile(key)
+    instance = DagsterInstance.ephemeral()
+    instance.add_dynamic_partitions(TILES, catalog.tile_keys())
+    io = FarmArtifactIOManager(root=str(tmp_path / "art"))
+    res = materialize(
+        [imagery_tile, elevation_tile, region_masks, region_labels, layer_masks, tree_regions, field_polygons,
+         field_subcategories, tree_points, road_graph, grass_layer],
+        partition_key=key, instance=instance,
+        resources={"regions": catalog, "io_manager": io, "models": ModelWeights()},
+    )
+    assert res.success
+    for node in ("tree_points", "road_graph", "grass_layer"):
+        mats = res.asset_materializations_for_node(node)
+        assert mats and all("data:image/png;base64" in m.metadata["preview"].value for m in mats), node
+
+    art = tmp_path / "art"
+    pts = read_geoparquet(art / "tree_points" / f"{key}.parquet")
+    assert set(trees.TREE_COLUMNS) <= set(pts.columns) and pts.crs.to_epsg() == 32615
+    x0, y0, x1, y1 = tile.core_bounds
+    assert ((pts.x >= x0) & (pts.x < x1) & (pts.y >= y0) & (pts.y < y1)).all()
+    assert set(pts["source"]) <= {"cluster", "line"}
+    assert (pts.crown_radius > 0).all() and np.isfinite(pts.z).all()
+
+    nodes = read_geoparquet(art / "road_nodes" / f"{key}.parquet")
+    edges = read_geoparquet(art / "road_edges" / f"{key}.parquet")
+    assert nodes.crs.to_epsg() == 32615 and len(edges) > 0
+    assert set(nodes["type"]) <= set(roads.NODE_TYPES)
+    G = roads.to_networkx(nodes, edges)
+    assert G.number_of_nodes() == len(nodes)
+    # the user-drawn hint from the edits file is part of the network
+    on_hint = edges.geometry.interpolate(0.5, normalized=True)
+    along = np.abs(on_hint.y - HINT[0][1]) < 2.0
+    assert edges.geometry.length[along.to_numpy()].sum() >= 100.0
+
+    ground = read_geotiff(art / "grass_layer" / f"{key}.tif")
+    img = read_geotiff(art / "imagery_tile" / f"{key}.tif")
+    assert ground.data.shape == (3,) + img.data.shape[1:] and ground.transform == img.transform
+    assert ground.band_names == ("red", "green", "blue") and ground.data.dtype == np.uint8
+    md = res.asset_materializations_for_node("grass_layer")[0].metadata
+    assert md["projection_intensity"].value == pytest.approx(0.3)  # from the edits file

@@ -1,0 +1,97 @@
+"""materialize() of the segmentation assets (paper sec. 4) on one tile of a synthetic region."""
+
+import numpy as np
+import pytest
+from dagster import DagsterInstance, materialize
+
+from assets.ingest import imagery_tile
+from assets.partitions import TILES
+from assets.segmentation import field_polygons, layer_masks, region_labels, region_masks, tree_regions
+from farm_pipeline.io.raster import read_geoparquet, read_geotiff
+from resources import FarmArtifactIOManager, RegionCatalog
+from resources.models import ModelWeights
+
+
+@pytest.fixture(scope="module")
+def synth_region(tmp_path_factory):
+    from farm_pipeline.synth.farm import write_synthetic_region
+
+    d = tmp_path_factory.mktemp("synth_seg")
+    write_synthetic_region(d, name="synth_s", seed=5, size_m=256, pixel_size=1.0, tile_size_m=128, halo_m=16)
+    return d / "region.yaml"
+
+
+def test_materialize_segmentation_assets(synth_region, tmp_path):
+    catalog = RegionCatalog(region_configs=[str(synth_region)])
+    keys = catalog.tile_keys()
+    key = keys[0]
+    instance = DagsterInstance.ephemeral()
+    instance.add_dynamic_partitions(TILES, keys)
+    io = FarmArtifactIOManager(root=str(tmp_path / "art"))
+    res = materialize(
+        [imagery_tile, region_masks, region_labels, layer_masks, field_polygons, tree_regions],
+        partition_key=key, instance=instance,
+        resources={"regions": catalog, "io_manager": io, "models": ModelWeights()},
+    )
+    assert res.success
+    for node in ("region_masks", "region_labels", "layer_masks"):
+        md = res.asset_materializations_for_node(node)[0].metadata
+        assert "data:image/png;base64" in md["preview"].value, node
+    md = res.asset_materializations_for_node("region_masks")[0].metadata
+    assert md["proposer"].value == "classical" and md["n_regions"].value > 3
+
+    masks = read_geotiff(tmp_path / "art" / "region_masks" / f"{key}.tif")
+    lay = read_geotiff(tmp_path / "art" / "layer_masks" / f"{key}.tif")
+    img = read_geotiff(tmp_path / "art" / "imagery_tile" / f"{key}.tif")
+    assert masks.transform == img.transform == lay.transform and lay.crs.to_epsg() == 32615
+    assert lay.band_names == ("class", "field_id", "tree_region_id")
+    labels = masks.band("region_id")
+    assert labels.min() >= 1  # whole tile valid -> every pixel in a region
+    cls = lay.band("class")
+    assert set(np.unique(cls)) <= {0, 1, 2}
+    assert ((lay.band("field_id") > 0) == (cls == 1)).all()
+    assert ((lay.band("tree_region_id") > 0) == (cls == 2)).all()
+
+    # against the synthetic truth: most field pixels are found
+    from farm_pipeline.synth import farm as synth
+    import rasterio
+
+    with rasterio.open(synth_region.parent / "truth" / "class_map.tif") as src:
+        win = rasterio.windows.from_bounds(*masks.bounds, transform=src.transform)
+        truth = src.read(1, window=win.round_offsets().round_lengths())
+    truth = truth[: cls.shape[0], : cls.shape[1]]
+    f_t, f_p = truth == synth.CLASS_FIELD, cls == 1
+    iou = (f_t & f_p).sum() / max((f_t | f_p).sum(), 1)
+    assert iou > max(0.7, f_t.mean())  # better than calling everything field
+
+    fields = read_geoparquet(tmp_path / "art" / "field_polygons" / f"{key}.parquet")
+    trees = read_geoparquet(tmp_path / "art" / "tree_regions" / f"{key}.parquet")
+    assert fields.crs.to_epsg() == 32615 and len(fields) > 0
+    assert {"field_id", "area_m2", "geometry"} <= set(fields.columns)
+    x0, y0, x1, y1 = catalog.tile(key)[1].core_bounds
+    rp = fields.geometry.representative_point()
+    assert ((rp.x >= x0) & (rp.x < x1) & (rp.y >= y0) & (rp.y < y1)).all()
+    assert set(trees["kind"]) <= {"clustered", "linear"}
+    labels_df = read_geoparquet(tmp_path / "art" / "region_labels" / f"{key}.parquet")
+    assert set(labels_df["region_id"]) == set(np.unique(labels).tolist())
+
+
+def test_missing_sam_checkpoint_fails_with_clear_message(synth_region, tmp_path):
+    catalog = RegionCatalog(region_configs=[str(synth_region)])
+    key = catalog.tile_keys()[0]
+    instance = DagsterInstance.ephemeral()
+    instance.add_dynamic_partitions(TILES, [key])
+    io = FarmArtifactIOManager(root=str(tmp_path / "art"))
+    res = materialize(
+        [imagery_tile, region_masks], partition_key=key, instance=instance, raise_on_error=False,
+        resources={"regions": catalog, "io_manager": io,
+                   "models": ModelWeights(sam_checkpoint=str(tmp_path / "nope.pth"))},
+    )
+    assert not res.success
+    failures = [e for e in res.all_events if e.is_step_failure]
+    err = failures[0].step_failure_data.error
+    msg = ""
+    while err is not None:
+        msg += err.message
+        err = err.cause
+    assert "nope.pth" in msg and "does not exist" in msg

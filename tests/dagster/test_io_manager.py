@@ -1,0 +1,96 @@
+"""The artifact IO manager: format by type, CRS kept, atomic writes, local and fsspec roots."""
+
+import geopandas as gpd
+import numpy as np
+import pandas as pd
+import pytest
+from affine import Affine
+from dagster import AssetIn, StaticPartitionsDefinition, asset, materialize
+from rasterio.crs import CRS
+from shapely.geometry import Point
+
+from farm_pipeline.core.geo import GeoRaster
+from resources.io import FarmArtifactIOManager
+
+parts = StaticPartitionsDefinition(["reg__c000_r000", "reg__c001_r000"])
+
+
+@asset(partitions_def=parts)
+def raster_a(context):
+    v = np.zeros((40, 50), bool)
+    v[5:, :] = True
+    return GeoRaster(np.full((2, 40, 50), int(context.partition_key[-6]), np.uint8),
+                     Affine(0.5, 0, 1000, 0, -0.5, 2000), CRS.from_epsg(32615),
+                     band_names=("a", "b"), valid=v)
+
+
+@asset(partitions_def=parts)
+def points_b(context, raster_a):
+    assert isinstance(raster_a, GeoRaster) and raster_a.crs.to_epsg() == 32615
+    assert raster_a.band_names == ("a", "b") and raster_a.valid[:5].sum() == 0 and raster_a.valid[5:].all()
+    return gpd.GeoDataFrame({"v": [int(raster_a.data[0, 0, 0])]}, geometry=[Point(1, 2)], crs=raster_a.crs)
+
+
+@asset(partitions_def=parts, metadata={"format": "glb"})
+def blob_c(points_b):
+    assert points_b.crs.to_epsg() == 32615
+    return b"glTF" + bytes([int(points_b.v.iloc[0])])
+
+
+@asset(partitions_def=parts)
+def table_d(points_b):
+    return pd.DataFrame({"x": [1.5]})
+
+
+@asset
+def summary(context):
+    return {"b": [1, 2], "a": np.float32(0.5)}
+
+
+@pytest.mark.parametrize("scheme", ["local", "memory"])
+def test_round_trip_all_types(tmp_path, scheme):
+    root = str(tmp_path / "art") if scheme == "local" else f"memory://farm-test-{tmp_path.name}"
+    io = FarmArtifactIOManager(root=root)
+    for key in parts.get_partition_keys():
+        res = materialize([raster_a, points_b, blob_c, table_d], partition_key=key, resources={"io_manager": io})
+        assert res.success
+    assert materialize([summary], resources={"io_manager": io}).success
+    from upath import UPath
+
+    r = UPath(root)
+    names = sorted(p.name for p in (r / "raster_a").iterdir())
+    assert names == ["reg__c000_r000.tif", "reg__c001_r000.tif"]
+    assert (r / "blob_c" / "reg__c001_r000.glb").read_bytes() == b"glTF\x01"
+    assert (r / "points_b" / "reg__c000_r000.parquet").exists()
+    assert (r / "summary" / "summary.json").read_text().index('"a"') < (r / "summary" / "summary.json").read_text().index('"b"')
+    # no temp files left behind
+    assert not [p for p in (r / "raster_a").iterdir() if p.name.startswith(".")]
+
+
+def test_unsafe_partition_key_rejected(tmp_path):
+    bad = StaticPartitionsDefinition(["..", "ok"])
+
+    @asset(partitions_def=bad)
+    def thing():
+        return {"x": 1}
+
+    root = tmp_path / "a" / "root"
+    res = materialize([thing], partition_key="..", resources={"io_manager": FarmArtifactIOManager(root=str(root))},
+                      raise_on_error=False)
+    assert not res.success
+    msgs = " ".join(str(e.event_specific_data) for e in res.all_events if e.is_failure)
+    assert "unsafe partition key" in msgs
+    assert [p for p in tmp_path.rglob("*") if p.is_file()] == []
+
+
+def test_failed_write_leaves_no_artifact(tmp_path, monkeypatch):
+    import farm_pipeline.io.raster as rio
+
+    def boom(*a, **k):
+        raise OSError("disk full")
+
+    monkeypatch.setattr(rio.rasterio, "open", boom)
+    res = materialize([raster_a], partition_key="reg__c000_r000",
+                      resources={"io_manager": FarmArtifactIOManager(root=str(tmp_path))}, raise_on_error=False)
+    assert not res.success
+    assert list((tmp_path / "raster_a").iterdir()) == []

@@ -1,0 +1,57 @@
+"""Run farm_tile_job for tiles in a subprocess, optionally SIGKILLing it at an artifact rename.
+
+    python -m tests.system.crash_runner REGION_YAML ROOT KEY[,KEY...] [--kill-suffix .tif --kill-nth 1]
+
+With ``--kill-suffix`` the process kills itself (SIGKILL, no cleanup) at the moment the
+n-th artifact with that suffix would be renamed into place: its temp file is written but
+the final name never appears.  Used by tests/test_reliability.py.
+"""
+
+import argparse
+import os
+import signal
+import sys
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("region")
+    ap.add_argument("root")
+    ap.add_argument("keys")
+    ap.add_argument("--kill-suffix")
+    ap.add_argument("--kill-nth", type=int, default=1)
+    a = ap.parse_args()
+    os.environ["FARM_REGIONS"] = a.region
+    os.environ["FARM_ARTIFACT_ROOT"] = a.root
+    if a.kill_suffix:
+        real = os.replace
+        seen = {"n": 0}
+
+        def replace(src, dst, *args, **kw):
+            if str(dst).endswith(a.kill_suffix) and not os.path.basename(str(dst)).startswith("."):
+                seen["n"] += 1
+                if seen["n"] >= a.kill_nth:
+                    os.kill(os.getpid(), signal.SIGKILL)
+            return real(src, dst, *args, **kw)
+
+        os.replace = replace
+    from dagster import DagsterInstance
+
+    from assets.definitions import TILE_JOB_NAME, build_defs
+    from resources import FarmArtifactIOManager, RegionCatalog
+
+    defs = build_defs(regions=RegionCatalog(region_configs=[a.region]), io_manager=FarmArtifactIOManager(root=a.root))
+    inst = DagsterInstance.ephemeral()
+    keys = a.keys.split(",")
+    inst.add_dynamic_partitions("tiles", keys)
+    job = defs.resolve_job_def(TILE_JOB_NAME)
+    ok = True
+    for k in keys:
+        res = job.execute_in_process(partition_key=k, instance=inst, raise_on_error=False,
+                                     run_config={"loggers": {"console": {"config": {"log_level": "ERROR"}}}})
+        ok &= res.success
+    sys.exit(0 if ok else 1)
+
+
+if __name__ == "__main__":
+    main()

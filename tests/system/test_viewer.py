@@ -1,0 +1,228 @@
+"""The bundled three.js viewer, loaded in headless chromium: a tile glb and a region tileset are drawn."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+import tempfile
+from pathlib import Path
+
+import geopandas as gpd
+import numpy as np
+import pytest
+import shapely
+from affine import Affine
+
+from farm_pipeline.core.geo import GeoRaster
+from farm_pipeline.scene.build import build_tile_scene, region_tileset
+from farm_pipeline.scene.terrain import terrain_mesh
+
+REPO = Path(__file__).resolve().parents[2]
+VIEWER = REPO / "viewer"
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+SKY = np.array([174, 205, 232])
+CRS = "EPSG:32615"
+X0, Y0 = 500000.0, 4600000.0
+
+_BROWSER = [
+    pytest.mark.skipif(CHROMIUM is None, reason="chromium not installed (apt-get install chromium)"),
+    pytest.mark.skipif(not (VIEWER / "dist" / "viewer.js").exists() and not (VIEWER / "node_modules" / ".bin" / "esbuild").exists(),
+                       reason="viewer bundle missing and cannot be built (run `npm ci` in viewer/)"),
+]
+
+
+def browser(fn):
+    """Tests that draw in headless chromium (the server tests at the end need neither)."""
+    for m in _BROWSER:
+        fn = m(fn)
+    return fn
+
+
+def _tile(c, r, n_plants=1500, seed=0):
+    b = (X0 + 64 * c, Y0 + 64 * r, X0 + 64 * (c + 1), Y0 + 64 * (r + 1))
+    z = np.fromfunction(lambda rr, cc: 200 + 3 * np.sin((cc + 64 * c) / 20.0) + 2 * np.cos((rr - 64 * r) / 15.0), (80, 80))
+    dem = GeoRaster(z[None].astype(np.float32), Affine(1, 0, b[0] - 8, 0, -1, b[3] + 8), CRS)
+    mesh = terrain_mesh(dem, b, grid_step_m=1.0)
+    g = np.random.default_rng(seed)
+    xs, ys = np.meshgrid(np.arange(b[0] + 5, b[0] + 35, 0.4), np.arange(b[1] + 5, b[1] + 35, 0.8))
+    crops = gpd.GeoDataFrame({"crop": "corn", "vitality": 0.8, "yaw": g.uniform(0, 3, xs.size)},
+                             geometry=gpd.points_from_xy(xs.ravel(), ys.ravel()), crs=CRS).iloc[:n_plants]
+    trees = gpd.GeoDataFrame({"crown_radius": g.uniform(2, 4, 10), "height": g.uniform(6, 15, 10)},
+                             geometry=gpd.points_from_xy(g.uniform(b[0] + 40, b[2] - 3, 10), g.uniform(b[1] + 3, b[3] - 3, 10)), crs=CRS)
+    roads = gpd.GeoDataFrame({"width_m": [5.0]}, geometry=[shapely.LineString([(b[0], b[1] + 50), (b[2], b[1] + 52)])], crs=CRS)
+    ground = GeoRaster(np.stack([np.full((64, 64), v, np.uint8) for v in (95, 130, 60)]), Affine(1, 0, b[0], 0, -1, b[3]), CRS)
+    return b, build_tile_scene(mesh, ground=ground, crop_instances=crops, tree_points=trees, road_edges=roads,
+                               tile_key=f"v__c{c:03d}_r{r:03d}")
+
+
+def _shot(base_url: str, query: str, out: Path) -> np.ndarray:
+    import cv2
+
+    with tempfile.TemporaryDirectory() as prof:
+        cmd = [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--use-angle=swiftshader",
+               "--enable-unsafe-swiftshader", "--disable-background-networking", "--disable-component-update",
+               "--disable-sync", "--no-first-run", f"--user-data-dir={prof}", "--window-size=800,600",
+               "--virtual-time-budget=20000", f"--screenshot={out}", base_url + query]
+        subprocess.run(cmd, capture_output=True, timeout=180)
+    assert out.exists(), "chromium wrote no screenshot"
+    img = cv2.imread(str(out))[:, :, ::-1]
+    return img
+
+
+def _drawn_share(img: np.ndarray) -> float:
+    body = img[60:].astype(int)  # skip the info line at the top
+    return float((np.abs(body - SKY).sum(axis=2) > 40).mean())
+
+
+@pytest.fixture(scope="module")
+def served(tmp_path_factory):
+    from farm_pipeline.tools.serve_viewer import serve_in_thread
+
+    d = tmp_path_factory.mktemp("viewer_data")
+    recs = []
+    for c in range(2):
+        for r in range(2):
+            b, ts = _tile(c, r, seed=c + 2 * r)
+            (d / f"v__c{c:03d}_r{r:03d}.glb").write_bytes(ts.glb)
+            recs.append((f"v__c{c:03d}_r{r:03d}", b))
+    (d / "tileset.json").write_text(json.dumps(region_tileset(recs, CRS, height_range=(150, 300))))
+    srv, base = serve_in_thread(d)
+    yield base, d
+    srv.shutdown()
+    srv.server_close()
+
+
+@browser
+def test_viewer_draws_a_tile_glb(served, tmp_path):
+    base, d = served
+    img = _shot(base, "?glb=data/v__c000_r000.glb", tmp_path / "tile.png")
+    shutil.copy(tmp_path / "tile.png", d / "tile_screenshot.png")
+    assert _drawn_share(img) > 0.2
+    body = img[60:].astype(int)
+    green = (body[..., 1] > body[..., 0] + 10) & (body[..., 1] > body[..., 2] + 10)
+    assert green.mean() > 0.05  # terrain grass, crops and trees
+
+
+@browser
+@pytest.mark.slow
+def test_viewer_draws_the_region_tileset(served, tmp_path):
+    base, _ = served
+    img = _shot(base, "?tileset=data/tileset.json&view=top", tmp_path / "tileset.png")
+    assert _drawn_share(img) > 0.2
+
+
+@browser
+def test_viewer_check_fails_when_nothing_is_drawn(served, tmp_path):
+    base, _ = served
+    img = _shot(base, "?glb=data/does_not_exist.glb", tmp_path / "none.png")
+    assert _drawn_share(img) < 0.02
+
+
+# --- the server itself (no browser, no bundle needed) ---------------------------------------
+
+@pytest.fixture
+def plain_server(tmp_path, monkeypatch):
+    from farm_pipeline.tools import serve_viewer
+
+    monkeypatch.setattr(serve_viewer, "ensure_bundle", lambda *a, **k: None)
+    d = tmp_path / "data"
+    (d / "sub").mkdir(parents=True)
+    (d / "tile.glb").write_bytes(b"glTF0000")
+    (d / "sub" / "a.txt").write_text("a")
+    srv, base = serve_viewer.serve_in_thread(d, idle_timeout=1.0)
+    yield srv, srv.server_address[1]
+    srv.shutdown()
+    srv.server_close()
+
+
+def _raw(port: int, target: str, host: str | None = "127.0.0.1:{port}", version: str = "HTTP/1.1") -> int:
+    """Status code of a raw GET (so odd paths and Host headers reach the server unchanged)."""
+    import socket
+
+    req = f"GET {target} {version}\r\n"
+    if host is not None:
+        req += f"Host: {host.format(port=port)}\r\n"
+    req += "Connection: close\r\n\r\n"
+    with socket.create_connection(("127.0.0.1", port), timeout=10) as s:
+        s.sendall(req.encode("latin-1"))
+        data = b""
+        while b"\r\n" not in data:
+            chunk = s.recv(4096)
+            if not chunk:
+                break
+            data += chunk
+    assert data, f"no response to {target!r}"
+    return int(data.split(b" ", 2)[1])
+
+
+def test_server_serves_files_but_never_lists_folders(plain_server):
+    _, port = plain_server
+    assert _raw(port, "/data/tile.glb") == 200
+    assert _raw(port, "/data/sub/a.txt") == 200
+    for folder in ["/data/", "/data/sub/", "/data/sub/../"]:
+        assert _raw(port, folder) == 404, folder
+    assert _raw(port, "/data") in (301, 404)  # a redirect to /data/, which is 404
+
+
+def test_server_refuses_nul_bytes_with_400(plain_server):
+    _, port = plain_server
+    assert _raw(port, "/data/%00") == 400
+    assert _raw(port, "/data/tile.glb%00.txt") == 400
+    assert _raw(port, "/data/tile.glb") == 200  # the server lives on
+
+
+def test_server_checks_the_host_header(plain_server):
+    _, port = plain_server
+    for ok in ["127.0.0.1:{port}", "localhost:{port}", "[::1]:{port}", "LOCALHOST:{port}"]:
+        assert _raw(port, "/data/tile.glb", host=ok) == 200, ok
+    for bad in ["evil.example:{port}", "evil.example", "127.0.0.1", "127.0.0.1:1", "localhost.evil.example:{port}", ""]:
+        assert _raw(port, "/data/tile.glb", host=bad) == 400, bad
+    assert _raw(port, "/data/tile.glb", host=None, version="HTTP/1.0") == 400
+
+
+def test_server_closes_idle_connections(plain_server):
+    import socket
+    import threading
+    import time
+
+    _, port = plain_server
+    base = threading.active_count()
+    socks = [socket.create_connection(("127.0.0.1", port), timeout=10) for _ in range(5)]
+    time.sleep(0.3)
+    assert threading.active_count() >= base + 5
+    t0 = time.monotonic()
+    for s in socks:
+        assert s.recv(1024) == b""  # closed by the server (idle timeout 1 s here, 30 s by default)
+        s.close()
+    assert time.monotonic() - t0 < 8
+    for _ in range(50):
+        if threading.active_count() <= base:
+            break
+        time.sleep(0.1)
+    assert threading.active_count() <= base
+
+
+def test_cli_one_line_errors(tmp_path, monkeypatch, capsys):
+    import os
+    import socket
+    import subprocess
+    import sys
+
+    from farm_pipeline.tools import serve_viewer
+
+    r = subprocess.run([sys.executable, "-m", "farm_pipeline.tools.serve_viewer", "--data", str(tmp_path / "nope")],
+                       cwd=REPO, capture_output=True, text=True, timeout=120,
+                       env={**os.environ, "PYTHONPATH": str(REPO)})
+    assert r.returncode == 2 and "Traceback" not in r.stderr
+    assert r.stderr.strip().count("\n") == 0 and "nope" in r.stderr and "does not exist" in r.stderr
+
+    monkeypatch.setattr(serve_viewer, "ensure_bundle", lambda *a, **k: None)
+    (tmp_path / "d").mkdir()
+    with socket.socket() as busy:
+        busy.bind(("127.0.0.1", 0))
+        busy.listen(1)
+        port = busy.getsockname()[1]
+        assert serve_viewer.main(["--data", str(tmp_path / "d"), "--port", str(port)]) == 2
+    err = capsys.readouterr().err
+    assert err.strip().count("\n") == 0 and f"127.0.0.1:{port}" in err and "in use" in err

@@ -1,0 +1,133 @@
+"""The field PLM of a tile end to end, and its handling of bad fields (paper sec. 5)."""
+
+import math
+
+import numpy as np
+import pytest
+from affine import Affine
+from shapely import STRtree
+from shapely.geometry import LineString
+
+from farm_pipeline.core.errors import InputError
+from farm_pipeline.fields.orientation import angle_difference
+from farm_pipeline.fields.layout import (field_crop_instances, layout_fields, longest_boundary_direction,
+                                           resolve_field_edits)
+from farm_pipeline.fields.matching import load_crop_table
+
+
+def scene(seed=0):
+    """A 0.5 m scene: a striped field (rows at 30 deg), a uniform field, a tiny and a thin field."""
+    H, W = 200, 320
+    yy, xx = np.mgrid[0:H, 0:W].astype(np.float32)
+    rs = np.random.default_rng(seed)
+    th = math.radians(30)
+    u = -xx * math.sin(th) + yy * math.cos(th)
+    img = np.empty((H, W, 3), np.float32)
+    img[:] = [95, 115, 70]
+    stripes = 0.5 + 0.5 * np.sin(2 * np.pi * u / 6.0)
+    ids = np.zeros((H, W), np.int32)
+    ids[10:190, 10:150] = 1
+    ids[20:120, 165:310] = 2  # 72.5 x 50 m, no rows visible
+    ids[150:154, 170:174] = 3  # 2 m x 2 m
+    ids[135:137, 165:315] = 4  # 1 m wide strip
+    f1 = ids == 1
+    img[f1] = np.array([60, 110, 45]) * stripes[f1, None] + np.array([130, 105, 80]) * (1 - stripes[f1, None])
+    img[ids == 2] = [140, 115, 90]
+    img += rs.normal(0, 4, img.shape)
+    return np.clip(img, 0, 255).astype(np.uint8), ids, th
+
+
+def test_layout_striped_uniform_tiny_and_thin_fields():
+    rgb, ids, th = scene()
+    tab = load_crop_table()
+    lay = layout_fields(rgb, ids, 0.5, {1: "corn", 2: "corn", 3: "corn", 4: "wheat"}, tab)
+    s = lay.summary.set_index("field_id")
+    assert s.loc[1, "orientation_source"] == "image"
+    assert s.loc[2, "orientation_source"] == "boundary_fallback" and "no orientation signal" in s.loc[2, "note"]
+    assert s.loc[3, "orientation_source"] == "none" and "too small" in s.loc[3, "note"]
+    assert s.loc[4, "orientation_source"] == "none" and "thin" in s.loc[4, "note"]
+    dense = {f: [p for fid, k, p in lay.strands if fid == f and k == "dense"] for f in (1, 2, 3, 4)}
+    assert not dense[3] and not dense[4]
+    # striped field: dense rows follow the image's row direction
+    e = np.degrees(np.concatenate([angle_difference(np.arctan2(*np.diff(p, axis=0).T[::-1]), th)
+                                   for p in dense[1]]))
+    assert np.median(e) < 4.0
+    # uniform field: rows along its longest boundary (the 72.5 m side, along +col)
+    e2 = np.degrees(np.concatenate([angle_difference(np.arctan2(*np.diff(p, axis=0).T[::-1]), 0.0)
+                                    for p in dense[2]]))
+    assert np.percentile(e2, 90) < 3.0
+    for f in (1, 2):
+        lines = [LineString(p) for p in dense[f]]
+        a, b = STRtree(lines).query(lines, predicate="crosses")
+        assert (a != b).sum() == 0
+        c = np.concatenate([np.round(p).astype(int) for p in dense[f]])
+        assert (ids[c[:, 1], c[:, 0]] == f).mean() > 0.98
+    assert lay.confidence[ids == 1].mean() > 3 * lay.confidence[ids == 2].mean()
+    # crop instances on the two fields with rows
+    tr = Affine(0.5, 0, 0, 0, -0.5, 0)
+    plants = field_crop_instances(lay, ids, 0.5, {1: "corn", 2: "corn"}, tab,
+                                  np.where(ids > 0, 0.5, np.nan).astype(np.float32), tr,
+                                  lambda f: np.random.default_rng(f))
+    assert set(plants.field_id) == {1, 2} and len(plants) > 5000
+
+
+def test_longest_boundary_direction():
+    m = np.zeros((100, 100), np.uint8)
+    m[40:60, 10:90] = 1
+    assert abs(longest_boundary_direction(m)) < 0.05 or abs(longest_boundary_direction(m) - math.pi) < 0.05
+    m = m.T.copy()
+    assert abs(longest_boundary_direction(m) - math.pi / 2) < 0.05
+
+
+def test_field_edits_resolve_by_id_and_point():
+    ids = np.zeros((50, 50), np.int32)
+    ids[:25] = 1
+    ids[25:] = 2
+    tr = Affine(1, 0, 1000, 0, -1, 2000)
+    ed = {"fields": [{"field_id": 1, "crop": "wheat"}, {"at": [1010.5, 1960.5], "growth_stage": 2},
+                     {"at": [5000, 5000], "crop": "corn"}]}
+    out = resolve_field_edits(ed, ids, tr)
+    assert out == {1: {"crop": "wheat"}, 2: {"growth_stage": 2}}
+
+
+def test_bad_inputs():
+    rgb, ids, _ = scene()
+    with pytest.raises(InputError):
+        layout_fields(rgb, ids[:-1], 0.5, {}, load_crop_table())
+    with pytest.raises(InputError):
+        layout_fields(rgb, ids, 0.0, {}, load_crop_table())
+
+
+def _dense_of(lay, f):
+    return [p for fid, k, p in lay.strands if fid == f and k == "dense"]
+
+
+def test_memoised_layout_is_identical_and_incremental(tmp_path):
+    from farm_pipeline.fields.layout import edited_crop
+    from farm_pipeline.core.memo import DiskMemo
+
+    rgb, ids, th = scene(1)
+    tab = load_crop_table()
+    sub = {1: "corn", 2: "corn"}
+    plain = layout_fields(rgb, ids, 0.5, sub, tab)
+    m1 = DiskMemo(tmp_path / "memo")
+    first = layout_fields(rgb, ids, 0.5, sub, tab, memo=m1)
+    assert m1.hits == 0 and m1.misses > 0
+    m2 = DiskMemo(tmp_path / "memo")
+    again = layout_fields(rgb, ids, 0.5, sub, tab, memo=m2)
+    assert m2.misses == 0 and m2.hits == m1.misses
+    for lay in (first, again):
+        assert len(lay.strands) == len(plain.strands)
+        for (f, k, p), (f0, k0, p0) in zip(lay.strands, plain.strands):
+            assert (f, k) == (f0, k0) and np.array_equal(p, p0)
+    # a row-spacing edit of field 1: its sparse/deformed strands are reused, its dense ones are not
+    ovr = {1: edited_crop(tab["corn"], {"row_spacing_m": 1.6})}
+    m3 = DiskMemo(tmp_path / "memo")
+    edited = layout_fields(rgb, ids, 0.5, sub, tab, overrides=ovr, memo=m3)
+    assert m3.misses == 1 and m3.hits == m2.hits - 1
+    fresh = layout_fields(rgb, ids, 0.5, sub, tab, overrides=ovr)
+    for f in (1, 2):
+        a, b = _dense_of(edited, f), _dense_of(fresh, f)
+        assert len(a) == len(b) and all(np.array_equal(x, y) for x, y in zip(a, b))
+    assert len(_dense_of(edited, 1)) < len(_dense_of(plain, 1))  # wider rows: fewer strands
+    assert m3.prune() == 1  # the old dense entry of field 1
