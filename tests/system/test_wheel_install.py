@@ -26,7 +26,6 @@ def _run(cmd, **kw):
     return p
 
 
-@pytest.mark.slow
 def test_wheel_runs_one_tile_outside_the_repository(tmp_path):
     src = tmp_path / "src"  # a copy: setuptools writes build/ and *.egg-info next to the sources
     for f in ("pyproject.toml", "README.md"):
