@@ -11,8 +11,9 @@ The edit is checked first, and refused (exit status 2, nothing written) when it 
 that is not in the region's crop table (``crops.yaml`` plus the config's ``crops:``), a tile
 that is not one of the region's, a field id that is not in the tile's ``field_polygons`` (so
 the tile must have been materialised), a point outside the region, or a non-finite number.
-The edit is written to the region's edits file (``edits:`` in its config; created beside the
-config as ``edits.yaml`` if the config names none and ``--edits`` is not given). Then the
+The edit is written to the region's edits file (``edits:`` in its config; created when it does
+not exist yet). A config that names no edits file is refused (the pipeline would never read
+the edit) unless ``--edits`` is given. Then the
 edit sources (``field_crop_edits``, ``field_layout_edits``, ``tile_edits``: assets/edits.py)
 are observed, and for each touched tile only the assets downstream of the sources whose
 part of the edit changed are re-materialised (a row-spacing edit rebuilds strands, plants,
@@ -154,7 +155,14 @@ def main(argv=None) -> int:
     try:
         cfg = load_region(cfg_path)
         edits_path = Path(args.edits) if args.edits else Path(cfg.edits_path or cfg_path.parent / "edits.yaml")
-        if cfg.edits_path is None and not args.edits and args.what != "rebuild":
+        if cfg.edits_path is None and args.what != "rebuild":
+            if not args.edits:
+                # the pipeline reads only the file the config names: writing one it never reads
+                # and rebuilding would report success for an edit that changes nothing
+                print(f"error: {cfg_path}: names no edits file, so the pipeline would not read this edit; "
+                      f"add 'edits: {edits_path.name}' to it (or pass --edits FILE and name it there)",
+                      file=sys.stderr)
+                return 2
             print(f"note: {cfg_path.name} names no edits file; add 'edits: {edits_path.name}' to it so the "
                   "pipeline reads it", file=sys.stderr)
         old = load_edits(edits_path) if edits_path.exists() else load_edits(None)

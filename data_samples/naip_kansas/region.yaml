@@ -19,3 +19,7 @@ templates:
   - {name: harvested, col: 560, row: 140, size: 96}  # straw with swaths
   - {name: bare_soil, col: 4, row: 440, size: 40}    # tilled soil
 template_subset: [soybean, corn, wheat, harvested, bare_soil]
+
+# user edits of this region (paper sec. 7; schema: farm_pipeline/editing.py), written by
+# `python -m assets.edit_cli` or by hand
+edits: edits.yaml

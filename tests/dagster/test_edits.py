@@ -1,5 +1,7 @@
 """Edits: schema validation, which tiles an edit touches, and Dagster staleness per tile."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 import yaml
@@ -434,3 +436,26 @@ def test_edit_cli_rebuild_refuses_a_bad_hand_edit(region, tmp_path, capsys, monk
         assert main([str(region), "rebuild"]) == 2
         err = capsys.readouterr().err
         assert msg in err and "edits.yaml" in err, err
+
+
+def test_edit_cli_refuses_a_config_that_names_no_edits_file(tmp_path, capsys):
+    """The pipeline reads only the edits file its config names: an edit written elsewhere and
+    'rebuilt' would change nothing while reporting success (seen with the README's command on
+    a bundled sample whose config named no edits file)."""
+    from assets.edit_cli import main
+
+    write_tif(tmp_path / "image.tif", np.full((3, 100, 100), 90, np.uint8))
+    region = write_region(tmp_path, name="alpha", tile_size_m=50, halo_m=5)
+    assert main([str(region), "--no-rebuild", "region", "--tree-count", "9"]) == 2
+    err = capsys.readouterr().err
+    assert str(region) in err and "names no edits file" in err and "edits: edits.yaml" in err
+    assert not (tmp_path / "edits.yaml").exists()
+
+
+@pytest.mark.parametrize("sample", ["naip_kansas", "synth_farm"])
+def test_bundled_samples_name_their_edits_file(sample):
+    from farm_pipeline.core.config import load_region
+
+    cfg = load_region(Path(__file__).resolve().parents[2] / "data_samples" / sample / "region.yaml")
+    assert cfg.edits_path and Path(cfg.edits_path).is_file()
+    assert load_edits(cfg.edits_path).fields == ()
