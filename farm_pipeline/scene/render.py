@@ -370,33 +370,12 @@ def render_topdown(
     import moderngl
 
     sb = buffers if buffers is not None else scene_buffers(scene)
-    if bounds is None:
-        bounds = sb.bounds
-    x0, y0, x1, y1 = (float(v) for v in bounds)
-    if not (x1 > x0 and y1 > y0):
-        raise ConfigError("bounds", f"empty bounds {bounds}")
-    if shape is None:
-        px = 0.5 if pixel_size is None else float(pixel_size)
-        shape = (int(round((y1 - y0) / px)), int(round((x1 - x0) / px)))
-    h, w = int(shape[0]), int(shape[1])
-    ss = int(supersample)
-    if not (1 <= ss <= 4) or h < 1 or w < 1 or h * ss > 16384 or w * ss > 16384:
-        raise ConfigError("shape", f"invalid render size {shape} x{supersample}")
+    (x0, y0, x1, y1), h, w, ss = _render_size(sb, bounds, shape, pixel_size, supersample)
     lt = np.asarray(light, dtype=np.float64)
     lt = lt / np.linalg.norm(lt)
     if lt[1] <= 0:
         raise ConfigError("light", "the sun must be above the horizon (light[1] > 0)")
-
-    # vertical range of everything drawn (for the depth mapping)
-    ys = [0.0]
-    for m in sb.meshes:
-        if m["instances"] is None:
-            ys += [float(m["positions"][:, 1].min()), float(m["positions"][:, 1].max())]
-        elif len(m["instances"]["t"]):
-            top = float(np.abs(m["positions"]).max()) * float(np.abs(m["instances"]["s"]).max())
-            ys += [float(m["instances"]["t"][:, 1].min()) - top, float(m["instances"]["t"][:, 1].max()) + top]
-    y_range = (min(ys) - 1.0, max(ys) + 1.0)
-    mvp = _ortho((x0, y0, x1, y1), sb.origin, y_range)
+    mvp = _ortho((x0, y0, x1, y1), sb.origin, _depth_range(sb))
     if view_mvp is not None:
         mvp = np.asarray(view_mvp, dtype=np.float64)
         impostors = False
@@ -418,22 +397,9 @@ def render_topdown(
             p["ambient"].value = float(ambient)
             if "tex" in p:
                 p["tex"].value = 0
-        imp = {}
-        if impostors:
-            from farm_pipeline.scene.plants import get_model
-
-            for m in sb.meshes:
-                mid = m.get("model_id")
-                if m["instances"] is None or mid is None or mid in imp or len(m["instances"]["t"]) == 0:
-                    continue
-                try:
-                    model = get_model(mid, crops)
-                except Exception:  # noqa: BLE001 - not one of ours: draw its geometry
-                    continue
-                if model.kind == "crop":
-                    imp[mid] = _impostor(ctx, prog_m, model, lt, ambient)
-            fbo.use()
-            ctx.viewport = (0, 0, w * ss, h * ss)
+        imp = _crop_impostors(ctx, prog_m, sb, lt, ambient, crops) if impostors else {}
+        fbo.use()
+        ctx.viewport = (0, 0, w * ss, h * ss)
         for p in (prog_m, prog_i, prog_q):
             p["mvp"].write(mvp.T.astype("f4").tobytes())
         prog_q["tex"].value = 0
@@ -443,57 +409,11 @@ def render_topdown(
             vbo = ctx.buffer(vdata.tobytes())
             ibo = ctx.buffer(m["indices"].astype("u4").tobytes())
             if m["instances"] is None:
-                prog = prog_m
-                tex = m["texture"]
-                if tex is not None:
-                    key = id(tex)
-                    if key not in textures:
-                        t = ctx.texture((tex.shape[1], tex.shape[0]), 3, np.ascontiguousarray(tex).tobytes())
-                        t.build_mipmaps()
-                        t.filter = (moderngl.LINEAR_MIPMAP_LINEAR, moderngl.LINEAR)
-                        t.repeat_x = t.repeat_y = False
-                        textures[key] = t
-                    textures[key].use(0)
-                prog["use_tex"].value = 1 if tex is not None else 0
-                vao = ctx.vertex_array(prog, [(vbo, "3f 3f 4f 2f", "in_pos", "in_nrm", "in_col", "in_uv")], ibo)
-                vao.render(moderngl.TRIANGLES)
+                _draw_mesh(ctx, prog_m, m, vbo, ibo, textures)
             elif m.get("model_id") in imp:
-                tex, quad = imp[m["model_id"]]
-                tex.use(0)
-                inst = m["instances"]
-                n = len(inst["t"])
-                qbo = ctx.buffer(quad.astype("f4").tobytes())
-                qib = ctx.buffer(np.array([0, 1, 2, 0, 2, 3], "u4").tobytes())
-                idata = np.hstack([inst["t"], inst["q"], inst["s"]]).astype("f4")
-                step = 1 << 20
-                for s0 in range(0, n, step):
-                    chunk = idata[s0 : s0 + step]
-                    ib = ctx.buffer(chunk.tobytes())
-                    vao = ctx.vertex_array(prog_q, [(qbo, "3f 2f", "in_pos", "in_uv"),
-                                                    (ib, "3f 4f 3f/i", "i_t", "i_q", "i_s")], qib)
-                    vao.render(moderngl.TRIANGLES, instances=len(chunk))
-                    vao.release()
-                    ib.release()
-                qbo.release()
-                qib.release()
-            else:
-                inst = m["instances"]
-                n = len(inst["t"])
-                if n == 0:
-                    continue
-                prog = prog_i
-                prog["use_tex"].value = 0
-                idata = np.hstack([inst["t"], inst["q"], inst["s"]]).astype("f4")
-                # draw in chunks to bound the driver's memory
-                step = 1 << 18
-                for s0 in range(0, n, step):
-                    chunk = idata[s0 : s0 + step]
-                    ib = ctx.buffer(chunk.tobytes())
-                    vao = ctx.vertex_array(prog, [(vbo, "3f 3f 4f 8x", "in_pos", "in_nrm", "in_col"),
-                                                  (ib, "3f 4f 3f/i", "i_t", "i_q", "i_s")], ibo)
-                    vao.render(moderngl.TRIANGLES, instances=len(chunk))
-                    vao.release()
-                    ib.release()
+                _draw_impostors(ctx, prog_q, m, imp[m["model_id"]])
+            elif len(m["instances"]["t"]):
+                _draw_instances(ctx, prog_i, m, vbo, ibo)
             vbo.release()
             ibo.release()
         raw = fbo.read(components=3, alignment=1)
@@ -503,3 +423,112 @@ def render_topdown(
     if ss > 1:
         img = cv2.resize(img, (w, h), interpolation=cv2.INTER_AREA)
     return np.ascontiguousarray(img)
+
+
+def _render_size(sb: SceneBuffers, bounds, shape, pixel_size, supersample):
+    """Checked image extent, output size and supersampling factor of a render."""
+    if bounds is None:
+        bounds = sb.bounds
+    x0, y0, x1, y1 = (float(v) for v in bounds)
+    if not (x1 > x0 and y1 > y0):
+        raise ConfigError("bounds", f"empty bounds {bounds}")
+    if shape is None:
+        px = 0.5 if pixel_size is None else float(pixel_size)
+        shape = (int(round((y1 - y0) / px)), int(round((x1 - x0) / px)))
+    h, w = int(shape[0]), int(shape[1])
+    ss = int(supersample)
+    if not (1 <= ss <= 4) or h < 1 or w < 1 or h * ss > 16384 or w * ss > 16384:
+        raise ConfigError("shape", f"invalid render size {shape} x{supersample}")
+    return (x0, y0, x1, y1), h, w, ss
+
+
+def _depth_range(sb: SceneBuffers) -> tuple[float, float]:
+    """Vertical range of everything drawn (for the depth mapping), with 1 m of margin."""
+    ys = [0.0]
+    for m in sb.meshes:
+        if m["instances"] is None:
+            ys += [float(m["positions"][:, 1].min()), float(m["positions"][:, 1].max())]
+        elif len(m["instances"]["t"]):
+            top = float(np.abs(m["positions"]).max()) * float(np.abs(m["instances"]["s"]).max())
+            ys += [float(m["instances"]["t"][:, 1].min()) - top, float(m["instances"]["t"][:, 1].max()) + top]
+    return (min(ys) - 1.0, max(ys) + 1.0)
+
+
+def _crop_impostors(ctx, prog_m, sb: SceneBuffers, light, ambient, crops) -> dict:
+    """model id -> (texture, quad) of the top-down impostor of each crop model drawn."""
+    from farm_pipeline.scene.plants import get_model
+
+    imp = {}
+    for m in sb.meshes:
+        mid = m.get("model_id")
+        if m["instances"] is None or mid is None or mid in imp or len(m["instances"]["t"]) == 0:
+            continue
+        try:
+            model = get_model(mid, crops)
+        except Exception:  # noqa: BLE001 - not one of ours: draw its geometry
+            continue
+        if model.kind == "crop":
+            imp[mid] = _impostor(ctx, prog_m, model, light, ambient)
+    return imp
+
+
+def _draw_mesh(ctx, prog, m: dict, vbo, ibo, textures: dict) -> None:
+    """One plain (non-instanced) mesh: terrain, road ribbons, ground; textured when it has one."""
+    import moderngl
+
+    tex = m["texture"]
+    if tex is not None:
+        key = id(tex)
+        if key not in textures:
+            t = ctx.texture((tex.shape[1], tex.shape[0]), 3, np.ascontiguousarray(tex).tobytes())
+            t.build_mipmaps()
+            t.filter = (moderngl.LINEAR_MIPMAP_LINEAR, moderngl.LINEAR)
+            t.repeat_x = t.repeat_y = False
+            textures[key] = t
+        textures[key].use(0)
+    prog["use_tex"].value = 1 if tex is not None else 0
+    vao = ctx.vertex_array(prog, [(vbo, "3f 3f 4f 2f", "in_pos", "in_nrm", "in_col", "in_uv")], ibo)
+    vao.render(moderngl.TRIANGLES)
+
+
+def _draw_impostors(ctx, prog_q, m: dict, impostor) -> None:
+    """Crop instances as one textured quad each (in chunks of 2^20 instances)."""
+    import moderngl
+
+    tex, quad = impostor
+    tex.use(0)
+    inst = m["instances"]
+    n = len(inst["t"])
+    qbo = ctx.buffer(quad.astype("f4").tobytes())
+    qib = ctx.buffer(np.array([0, 1, 2, 0, 2, 3], "u4").tobytes())
+    idata = np.hstack([inst["t"], inst["q"], inst["s"]]).astype("f4")
+    step = 1 << 20
+    for s0 in range(0, n, step):
+        chunk = idata[s0 : s0 + step]
+        ib = ctx.buffer(chunk.tobytes())
+        vao = ctx.vertex_array(prog_q, [(qbo, "3f 2f", "in_pos", "in_uv"),
+                                        (ib, "3f 4f 3f/i", "i_t", "i_q", "i_s")], qib)
+        vao.render(moderngl.TRIANGLES, instances=len(chunk))
+        vao.release()
+        ib.release()
+    qbo.release()
+    qib.release()
+
+
+def _draw_instances(ctx, prog, m: dict, vbo, ibo) -> None:
+    """Instanced geometry (trees, crops without impostors), in chunks to bound driver memory."""
+    import moderngl
+
+    inst = m["instances"]
+    n = len(inst["t"])
+    prog["use_tex"].value = 0
+    idata = np.hstack([inst["t"], inst["q"], inst["s"]]).astype("f4")
+    step = 1 << 18
+    for s0 in range(0, n, step):
+        chunk = idata[s0 : s0 + step]
+        ib = ctx.buffer(chunk.tobytes())
+        vao = ctx.vertex_array(prog, [(vbo, "3f 3f 4f 8x", "in_pos", "in_nrm", "in_col"),
+                                      (ib, "3f 4f 3f/i", "i_t", "i_q", "i_s")], ibo)
+        vao.render(moderngl.TRIANGLES, instances=len(chunk))
+        vao.release()
+        ib.release()
