@@ -28,6 +28,7 @@ from farm_pipeline.editing import edits_for_tile
 from farm_pipeline.fields.matching import field_ground_colours
 from farm_pipeline.core.geo import GeoRaster
 from farm_pipeline.core.versioning import code_version
+from farm_pipeline.io import vectors as road_vectors
 
 from .common import fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
 from .edits import region_edits, tile_edits
@@ -50,7 +51,7 @@ RoadConfig = run_config(
     doc="Road PLM parameters (section 6.2, Algorithm 1).")
 
 _TREES_VERSION = code_version(trees, params=trees.TreeParams)
-_ROADS_VERSION = code_version(roads, params=roads.RoadParams)
+_ROADS_VERSION = code_version(roads, road_vectors, params=roads.RoadParams)
 _GRASS_VERSION = code_version(grass, params=grass.GrassParams)
 
 GrassConfig = run_config("GrassConfig", grass.GrassParams, ["projection_intensity", "field_intensity", "blur_m"])
@@ -142,8 +143,9 @@ def _has_tabulate() -> bool:
         "road_nodes": AssetOut(description="Road graph nodes (sec. 6.2): node_id, type Linear/Curvy/Junction, "
                                            "tangent_x, tangent_y, Point.", group_name="environment",
                                code_version=_ROADS_VERSION),
-        "road_edges": AssetOut(description="Road graph edges: edge_id, u, v, road_id, width_m, LineString; edges "
-                                           "whose midpoint lies in the tile core.", group_name="environment",
+        "road_edges": AssetOut(description="Road graph edges: edge_id, u, v, road_id, width_m, source "
+                                           "(vector/detected/user), surface (paved/gravel/earth), surface_source "
+                                           "(tag/image), LineString; edges whose midpoint lies in the tile core.", group_name="environment",
                                code_version=_ROADS_VERSION),
     },
     partitions_def=tiles_partitions, deps=[tile_edits], name="road_graph",
@@ -159,13 +161,20 @@ def road_graph(context: AssetExecutionContext, config: RoadConfig, imagery_tile:
     background = layer_masks.band("class") == 0
     params = stage_params(cfg.params.roads, config)
     with timer() as t:
+        vec, vec_warnings = None, []
+        if cfg.road_vectors is not None:  # trusted road vectors (issue 21), clipped to tile + halo
+            vec, vec_warnings = road_vectors.read_road_vectors(
+                cfg.road_vectors_path, crs=imagery_tile.crs, bounds=tuple(tile.halo_bounds),
+                declared_crs=cfg.road_vectors.crs, layer=cfg.road_vectors.layer,
+                default_width_m=params.default_width_m)
         net = roads.extract_road_network(rgb, background, imagery_tile.pixel_size, transform=imagery_tile.transform,
                                          crs=imagery_tile.crs, params=params, valid=valid, hint_polylines=hints,
-                                         hint_widths=[float(r.get("width_m", 6.0)) for r in road_edits])
+                                         hint_widths=[float(r.get("width_m", 6.0)) for r in road_edits],
+                                         vector_roads=vec)
     nodes, edges = roads.keep_in_bounds(net.nodes, net.edges, tile.core_bounds)
     nodes["tile"] = tile.key
     edges["tile"] = tile.key
-    for w in net.info.get("warnings", []):
+    for w in vec_warnings + net.info.get("warnings", []):
         context.log.warning(f"{tile.key}: {w}")
     info = {k: v for k, v in net.info.items() if isinstance(v, (int, float, str))}
     prev = preview_md(roads.preview_network(rgb, nodes, edges, imagery_tile.transform), "roads")
@@ -176,7 +185,12 @@ def road_graph(context: AssetExecutionContext, config: RoadConfig, imagery_tile:
     yield Output(edges, output_name="road_edges", metadata={
         **tile_metadata(tile, t()), "n_edges": len(edges),
         "length_m": float(edges.geometry.length.sum()) if len(edges) else 0.0,
-        "user_hints": len(hints), "preview": prev})
+        "user_hints": len(hints), "vector_roads": 0 if vec is None else len(vec),
+        "by_source": MetadataValue.json({k: int(v) for k, v in edges["source"].value_counts().items()}
+                                        if "source" in edges.columns else {}),
+        "by_surface": MetadataValue.json({k: int(v) for k, v in edges["surface"].value_counts().items()}
+                                         if "surface" in edges.columns else {}),
+        "preview": prev})
 
 
 @asset(partitions_def=tiles_partitions, group_name="environment", code_version=_GRASS_VERSION,

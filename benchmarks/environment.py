@@ -27,6 +27,14 @@ Metrics
   scenes the true centre line is the skeleton of the road mask (binarised at 128).
 * ``junction_recall``: share of true junctions with a predicted *Junction* node within 10 m
   (synthetic only).
+* ``road_surface_accuracy``: share of true roads (synthetic: asphalt, gravel, earth) whose
+  surface class (paved / gravel / earth) is that of the predicted edges along it (the
+  length-weighted majority of the predicted edges within 3 m of its centre line; a road
+  with no predicted edge near it counts as wrong).
+* ``osm_merge_f1``: the synthetic roads 1 and 2 (the main road and the crossing road) are
+  given as an OpenStreetMap extract (written in WGS 84, tagged ``highway``/``surface``),
+  roads 3 and 4 only in the image; centre-line F1 at 3 m of the merged network against all
+  truth (``osm_merge_precision`` / ``osm_merge_recall`` too).
 * ``seconds_per_km2``: wall time of tree placement plus road extraction per km^2
   (``cpu_seconds_per_km2``: the process CPU time, less sensitive to other load).
 
@@ -109,6 +117,65 @@ def overlap_share(points, scale: float) -> float:
     return float(len(involved)) / len(x)
 
 
+def surface_accuracy(edges, truth_roads, x0, y0, size_m) -> float:
+    """Share of true roads whose surface is the length-weighted majority surface of the
+    predicted edges within ``TOL_M`` of their centre line (inside the scene)."""
+    from shapely.geometry import box
+
+    from farm_pipeline.synth.farm import SURFACE_CLASS
+
+    frame = box(x0, y0, x0 + size_m, y0 + size_m)
+    ok = []
+    for g, sf in zip(truth_roads.geometry, truth_roads.surface):
+        near = g.intersection(frame).buffer(TOL_M)
+        votes: dict[str, float] = {}
+        for eg, es in zip(edges.geometry, edges["surface"] if "surface" in edges.columns else []):
+            ln = eg.intersection(near).length
+            if ln > 0:
+                votes[es] = votes.get(es, 0.0) + ln
+        ok.append(bool(votes) and max(votes, key=votes.get) == SURFACE_CLASS[sf])
+    return float(np.mean(ok)) if ok else float("nan")
+
+
+def write_osm(path: Path, lines, crs, tags) -> None:
+    """A small OpenStreetMap XML extract of ``lines`` (in ``crs``) with the given way tags."""
+    from pyproj import Transformer
+
+    tr = Transformer.from_crs(crs, "EPSG:4326", always_xy=True)
+    nodes, ways, nid = [], [], 1
+    for k, (g, tg) in enumerate(zip(lines, tags)):
+        refs = []
+        for x, y in g.coords:
+            lon, lat = tr.transform(x, y)
+            nodes.append(f'  <node id="{nid}" lat="{lat:.8f}" lon="{lon:.8f}"/>')
+            refs.append(nid)
+            nid += 1
+        t = "".join(f'<tag k="{a}" v="{b}"/>' for a, b in tg.items())
+        ways.append(f'  <way id="{100 + k}">' + "".join(f'<nd ref="{r}"/>' for r in refs) + t + "</way>")
+    path.write_text('<?xml version="1.0" encoding="UTF-8"?>\n<osm version="0.6" generator="farm-scene">\n'
+                    + "\n".join(nodes + ways) + "\n</osm>\n", encoding="utf-8")
+
+
+def osm_merge(s, background, truth, seed: int):
+    """Roads 1-2 as an OSM extract, 3-4 only in the image: centreline P/R/F1 of the merge."""
+    import tempfile
+
+    from farm_pipeline.io.vectors import read_road_vectors
+
+    given = s.roads[s.roads.road_id.isin([1, 2])]
+    tags = [{"highway": "secondary" if rid == 1 else "unclassified",
+             "surface": "asphalt" if sf == "asphalt" else sf} for rid, sf in zip(given.road_id, given.surface)]
+    with tempfile.TemporaryDirectory() as td:
+        path = Path(td) / f"synth{seed}.osm"
+        write_osm(path, list(given.geometry), s.crs, tags)
+        H, W = s.shape
+        x0, y1 = s.transform.c, s.transform.f
+        bounds = (x0, y1 + s.transform.e * H, x0 + s.transform.a * W, y1)
+        vec, _ = read_road_vectors(str(path), crs=s.crs, bounds=bounds)
+    net = R.extract_road_network(s.rgb, background, s.pixel_size, transform=s.transform, crs=s.crs, vector_roads=vec)
+    return centreline_prf(sample_lines(net.edges.geometry), truth)
+
+
 def run_synthetic(seed: int, size_m: float, pixel_size: float) -> dict:
     import rasterio.features
 
@@ -140,6 +207,8 @@ def run_synthetic(seed: int, size_m: float, pixel_size: float) -> dict:
     truth = truth[inside]
     p, r, f = centreline_prf(sample_lines(net.edges.geometry), truth)
     J = np.array([(g.x, g.y) for g in s.junctions.geometry]).reshape(-1, 2)
+    surf_acc = surface_accuracy(net.edges, s.roads, x0, y0, size_m)
+    mp, mr, mf = osm_merge(s, background, truth, seed)
     jn = net.nodes[net.nodes["type"] == "Junction"]
     if len(J) and len(jn):
         jr = float((cKDTree(np.array([(g.x, g.y) for g in jn.geometry])).query(J)[0] <= JUNCTION_TOL_M).mean())
@@ -154,6 +223,7 @@ def run_synthetic(seed: int, size_m: float, pixel_size: float) -> dict:
         "tree_overlap_share": overlap_share(pts, tp.info.get("box_scale", 1.0)),
         "crown_box_overlap_share": overlap_share(pts, 1.0),
         "road_precision": p, "road_recall": r, "road_f1": f, "junction_recall": jr,
+        "road_surface_accuracy": surf_acc, "osm_merge_f1": mf, "osm_merge_precision": mp, "osm_merge_recall": mr,
         "seconds_trees": t_trees, "seconds_roads": t_roads,
         "seconds_per_km2": (t_trees + t_roads) / area_km2,
         "cpu_seconds_per_km2": cpu / area_km2,
@@ -239,7 +309,8 @@ def main(argv=None):
         extra = {k: v for k, v in row.items() if k not in keys and k != "scene"}
         print("    " + json.dumps(extra, default=float))
     summary = {}
-    for k in keys + ["crown_box_overlap_share", "cpu_seconds_per_km2"]:
+    for k in keys + ["crown_box_overlap_share", "cpu_seconds_per_km2", "road_surface_accuracy", "osm_merge_f1",
+                     "osm_merge_precision", "osm_merge_recall"]:
         vals = [row.get(k) for row in rows if row.get(k) is not None]
         summary[k] = float(np.mean(vals)) if vals else None
     summary["scenes"] = [row["scene"] for row in rows]

@@ -13,6 +13,8 @@ Example
     tile_size_m: 512
     halo_m: 32
     seed: 0
+    road_vectors: roads.osm.pbf  # optional road vectors (GeoJSON, GeoPackage, GeoParquet, .osm, .osm.pbf)
+    #   or: road_vectors: {path: roads.geojson, crs: EPSG:32615, layer: null}
     params:                      # optional, per stage (see farm_pipeline.core.params.StageParams)
       trees: {crown_radius_m: 2.5}
 
@@ -34,7 +36,7 @@ from farm_pipeline.core.errors import ConfigError, validation_problems
 from farm_pipeline.core.params import StageParams
 from farm_pipeline.core.tiles import MIN_TILE_PX
 
-__all__ = ["RegionConfig", "TemplateWindow", "load_region", "region_from_dict", "read_yaml", "NAME_RE"]
+__all__ = ["RegionConfig", "RoadVectorsConfig", "TemplateWindow", "load_region", "region_from_dict", "read_yaml", "NAME_RE"]
 
 #: Allowed region names (they become part of partition keys and file names).
 NAME_RE = re.compile(r"^[a-z0-9](?:[a-z0-9-]|_(?!_))*$")
@@ -56,6 +58,36 @@ class TemplateWindow(BaseModel):
     crop: str | None = Field(default=None, description="crop whose parameters the template uses (default: name)")
 
 
+class RoadVectorsConfig(BaseModel):
+    """Road vectors of a region (issue 21; read by :func:`farm_pipeline.io.vectors.read_road_vectors`):
+    trusted roads merged with the roads detected in the image.  A plain string is the path."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    path: str = Field(min_length=1, description="GeoJSON / GeoPackage / GeoParquet / .osm / .osm.pbf file")
+    crs: str | None = Field(default=None, description="CRS of a file that has none (a file's own CRS wins)")
+    layer: str | None = Field(default=None, description="layer of a multi-layer file (OSM default: lines)")
+
+    @model_validator(mode="before")
+    @classmethod
+    def _from_path(cls, v):
+        return {"path": v} if isinstance(v, str) else v
+
+    @field_validator("crs")
+    @classmethod
+    def _crs_ok(cls, v):
+        if v is None:
+            return v
+        from pyproj import CRS
+        from pyproj.exceptions import CRSError
+
+        try:
+            CRS.from_user_input(v)
+        except CRSError as exc:
+            raise ValueError(f"not a CRS: {v!r} ({exc})") from None
+        return v
+
+
 class RegionConfig(BaseModel):
     """A region: imagery, optional elevation, tiling and the global seed."""
 
@@ -73,6 +105,8 @@ class RegionConfig(BaseModel):
     max_tiles: int | None = Field(default=None, gt=0)
     seed: int = 0
     edits: str | None = None
+    #: optional road vectors (trusted roads; detected roads fill what they lack)
+    road_vectors: RoadVectorsConfig | None = None
     templates: tuple[TemplateWindow, ...] = ()
     template_subset: tuple[str, ...] | None = None
     crops: dict[str, dict[str, Any]] = Field(default_factory=dict)
@@ -115,6 +149,10 @@ class RegionConfig(BaseModel):
     @property
     def elevation_path(self) -> str | None:
         return self.resolve(self.elevation)
+
+    @property
+    def road_vectors_path(self) -> str | None:
+        return self.resolve(self.road_vectors.path) if self.road_vectors is not None else None
 
     @property
     def edits_path(self) -> str | None:

@@ -67,6 +67,10 @@ __all__ = [
     "profile_road_width",
     "to_networkx",
     "NODE_TYPES",
+    "SURFACES",
+    "surface_features",
+    "classify_surface",
+    "trim_near",
 ]
 
 NODE_TYPES = ("Linear", "Curvy", "Junction")
@@ -137,6 +141,12 @@ class RoadParams(ParamsModel):
         Width drawn into the hint mask for a user polyline.
     max_iterations : int
         Guard of the merge loop.
+    vector_dedup_m : float
+        Detected road parts within this distance of a trusted vector road are dropped as
+        duplicates of it (road vectors, issue 21).
+    surface_* : float
+        Thresholds of :func:`classify_surface` (paved / gravel / earth from CIELAB lightness,
+        chroma and texture along the road).
     """
 
     section = "roads"
@@ -176,6 +186,13 @@ class RoadParams(ParamsModel):
     max_width_m: float = 15.0
     hint_polyline_width_m: Positive = 5.0
     max_iterations: int = 5000
+    vector_dedup_m: Positive = Field(8.0, description="detected road parts closer than this to a vector road "
+                                                      "are duplicates of it")
+    surface_paved_max_chroma: float = Field(5.5, description="paved: CIELAB chroma at most this ...")
+    surface_paved_max_lightness: float = Field(58.0, description="... and L* at most this ...")
+    surface_paved_max_texture: float = Field(8.0, description="... and L* std at most this")
+    surface_earth_min_chroma: float = Field(14.0, description="earth: chroma at least this (brown) ...")
+    surface_earth_min_texture: float = Field(9.0, description="... or L* std at least this (ruts, grass)")
 
     def check(self) -> None:
         if any(w <= 0 for w in self.hint_widths_m):
@@ -778,6 +795,9 @@ class _Net:
         self.roads: dict[int, list[int]] = {}
         self.closed: set[tuple[int, int]] = set()  # (road id, end 0/1) no longer open
         self.user: set[int] = set()
+        self.vector: set[int] = set()  # roads holding trusted vector lines (issue 21)
+        self.attrs: dict[int, int] = {}  # road id -> row of the vector table it came from
+        self.fixed: set[int] = set()  # nodes of vector lines: never moved by a PCA merge
         self._next_road = 0
 
     def add_node(self, p, kind=LINEAR, tan=None) -> int:
@@ -830,18 +850,98 @@ def _ray_hits(p, d, E, R):
 
 def _pca_straighten(net: _Net, ids: list[int]):
     """Project the Linear nodes ``ids`` onto their PCA principal axis (Linear merge)."""
-    P = np.asarray([net.xy[i] for i in ids])
+    fixed = [i for i in ids if i in net.fixed]
+    if len(fixed) == len(ids):
+        return
+    # a run holding vector nodes keeps them: the detected nodes go onto the vector line
+    base = fixed if len(fixed) >= 2 else ids
+    P = np.asarray([net.xy[i] for i in base])
     mu = P.mean(axis=0)
     _, _, vt = np.linalg.svd(P - mu, full_matrices=False)
     e = vt[0]
     for i in ids:
-        if net.kind[i] == LINEAR:
+        if net.kind[i] == LINEAR and i not in net.fixed:
             net.xy[i] = mu + ((net.xy[i] - mu) @ e) * e
             net.tan[i] = e.copy()
 
 
+def _add_vector_roads(net: _Net, polylines: list[np.ndarray], attr_rows: list[int], merge_tol: float):
+    """Trusted vector lines into the network: a node shared by several lines (same
+    coordinates, as OSM ways share nodes) is one node, a *Junction* where three or more
+    road arms meet; an interior vertex that turns by more than ``merge_tol`` is *Curvy*
+    (tangent: the bisector of its two edges).  Every end is closed: a detected road's ray
+    may still reach it (a Junction), but the vector line is never extended or bent."""
+    key_of: dict[tuple[int, int], int] = {}
+    degree: dict[int, int] = {}
+    ends: list[tuple[int, int, int]] = []
+    for pl, row in zip(polylines, attr_rows):
+        ids: list[int] = []
+        for k, p in enumerate(pl):
+            key = (int(round(p[0] * 1000)), int(round(p[1] * 1000)))
+            nid = key_of.get(key)
+            if nid is None:
+                nid = key_of[key] = net.add_node(p, LINEAR)
+                net.fixed.add(nid)
+            if ids and ids[-1] == nid:
+                continue
+            ids.append(nid)
+        if len(ids) < 2:
+            continue
+        for k, nid in enumerate(ids):
+            degree[nid] = degree.get(nid, 0) + (1 if k in (0, len(ids) - 1) else 2)
+        P = np.asarray([net.xy[i] for i in ids])
+        for k in range(1, len(ids) - 1):
+            a, b = P[k] - P[k - 1], P[k + 1] - P[k]
+            na, nb = np.hypot(*a), np.hypot(*b)
+            if na < 1e-9 or nb < 1e-9:
+                continue
+            turn = math.acos(float(np.clip((a @ b) / (na * nb), -1, 1)))
+            if turn > merge_tol and net.kind[ids[k]] == LINEAR:
+                t = a / na + b / nb
+                net.kind[ids[k]] = CURVY
+                net.tan[ids[k]] = t / max(np.hypot(*t), 1e-9)
+        rid = net.add_road(ids)
+        net.vector.add(rid)
+        net.attrs[rid] = int(row)
+        ends += [(rid, 0, ids[0]), (rid, 1, ids[-1])]
+    for nid, d in degree.items():
+        if d >= 3:
+            net.kind[nid] = JUNCTION
+            net.tan[nid] = None
+    for rid, e, _nid in ends:  # trusted: a vector line is never extended or bent at its ends
+        net.closed.add((rid, e))
+
+
+def trim_near(segments: np.ndarray, priority: np.ndarray, dist_px: float, min_len_px: float) -> np.ndarray:
+    """Parts of ``segments (N, 4)`` farther than ``dist_px`` from every ``priority`` segment
+    (the trusted vector roads), each at least ``min_len_px`` long: a detected road running
+    along a vector road is a duplicate, and only what the vectors lack is kept."""
+    S = np.asarray(segments, float).reshape(-1, 4)
+    Pr = np.asarray(priority, float).reshape(-1, 4)
+    if len(S) == 0 or len(Pr) == 0:
+        return S
+    out = []
+    for s in S:
+        L = float(np.hypot(s[2] - s[0], s[3] - s[1]))
+        n = max(2, int(math.ceil(L)) + 1)
+        t = np.linspace(0, 1, n)
+        P = s[:2] * (1 - t[:, None]) + s[2:] * t[:, None]
+        far = _point_segment_distance(P, Pr).min(axis=1) > dist_px
+        if far.all():
+            out.append(s)
+            continue
+        # runs of far samples
+        d = np.diff(np.r_[0, far.astype(np.int8), 0])
+        for a, b in zip(np.flatnonzero(d == 1), np.flatnonzero(d == -1) - 1):
+            if (t[b] - t[a]) * L >= min_len_px:
+                out.append(np.r_[P[a], P[b]])
+    return np.asarray(out, float).reshape(-1, 4)
+
+
 def merge_network(segments: np.ndarray, params: RoadParams, pixel_size: float,
-                  user_polylines: list[np.ndarray] | None = None) -> tuple[_Net, dict]:
+                  user_polylines: list[np.ndarray] | None = None,
+                  vector_polylines: list[np.ndarray] | None = None,
+                  vector_rows: list[int] | None = None) -> tuple[_Net, dict]:
     """Merge clustered segments into a road network (Alg. 1 lines 8-12).
 
     Every open end casts a ray of length ``ray_length_m`` along its outward direction and
@@ -855,6 +955,10 @@ def merge_network(segments: np.ndarray, params: RoadParams, pixel_size: float,
       ``merge_angle_deg`` the two straight runs are merged into one PCA line (**Linear**
       nodes); otherwise a centripetal Catmull-Rom transition joins them (**Curvy** nodes,
       tangents from the spline derivative).
+
+    ``vector_polylines`` (trusted road vectors, issue 21) enter as fixed roads
+    (:func:`_add_vector_roads`): detected roads join them by the same junction and merge
+    events, and a Linear merge with a vector road moves only the detected nodes.
 
     Returns the network and counts of each event.
     """
@@ -873,6 +977,10 @@ def merge_network(segments: np.ndarray, params: RoadParams, pixel_size: float,
     for pl in user_polylines or []:
         ids = [net.add_node(p, LINEAR) for p in pl]
         net.user.add(net.add_road(ids))
+    if vector_polylines:
+        _add_vector_roads(net, vector_polylines, list(vector_rows if vector_rows is not None
+                                                      else range(len(vector_polylines))),
+                          math.radians(params.merge_angle_deg))
     stats = {"junctions": 0, "linear_merges": 0, "curvy_merges": 0, "iterations": 0}
     for _it in range(params.max_iterations):
         stats["iterations"] = _it + 1
@@ -1050,6 +1158,8 @@ def _join_ends(net: _Net, rid: int, e: int, rid2: int, e2: int, merge_tol: float
         B = B[1:]
     new_ids = A + mid + B
     user = rid in net.user or rid2 in net.user
+    vec = rid in net.vector or rid2 in net.vector
+    attr = net.attrs.get(rid, net.attrs.get(rid2))
     # other-end closure flags carry over
     a_other_closed = (rid, 1 - e) in net.closed
     b_other_closed = (rid2, 1 - e2) in net.closed
@@ -1059,9 +1169,17 @@ def _join_ends(net: _Net, rid: int, e: int, rid2: int, e2: int, merge_tol: float
     del net.roads[rid2]
     net.user.discard(rid)
     net.user.discard(rid2)
+    net.vector.discard(rid)
+    net.vector.discard(rid2)
+    net.attrs.pop(rid, None)
+    net.attrs.pop(rid2, None)
     nid = net.add_road(new_ids)
     if user:
         net.user.add(nid)
+    if vec:
+        net.vector.add(nid)
+    if attr is not None:
+        net.attrs[nid] = attr
     if a_other_closed:
         net.closed.add((nid, 0))
     if b_other_closed:
@@ -1151,13 +1269,16 @@ def _road_width_px(net: _Net, ids: list[int], dist_hint: np.ndarray | None, defa
     return float(np.clip(2.0 * np.median(v) - 1.0, lo, hi))
 
 
-def network_to_geodataframes(net: _Net, transform: Affine, crs, widths_m: dict[int, float]):
+def network_to_geodataframes(net: _Net, transform: Affine, crs, widths_m: dict[int, float],
+                             road_attrs: dict[int, dict] | None = None):
     """Nodes and edges GeoDataFrames (CRS coordinates) of a merged network.
 
     Nodes: ``node_id, type, tangent_x, tangent_y, geometry`` (tangents are unit vectors in
     CRS axes).  Edges: one per consecutive node pair of each road: ``edge_id, u, v,
-    road_id, width_m, geometry``.
+    road_id, width_m, source (vector | detected | user), surface (paved | gravel | earth),
+    surface_source (tag | image), geometry``.
     """
+    road_attrs = road_attrs or {}
     used = sorted({i for ids in net.roads.values() for i in ids})
     remap = {old: new for new, old in enumerate(used)}
     tans = _node_tangents(net)
@@ -1180,13 +1301,18 @@ def network_to_geodataframes(net: _Net, transform: Affine, crs, widths_m: dict[i
         for u, v in zip(ids[:-1], ids[1:]):
             if u == v:
                 continue
+            at = road_attrs.get(rid, {})
             rows.append((remap[u], remap[v], road_no, widths_m.get(rid, 5.0),
-                         LineString([(xs[remap[u]], ys[remap[u]]), (xs[remap[v]], ys[remap[v]])])))
+                         LineString([(xs[remap[u]], ys[remap[u]]), (xs[remap[v]], ys[remap[v]])]),
+                         at.get("source", "detected"), at.get("surface", "gravel"), at.get("surface_source", "image")))
     edges = gpd.GeoDataFrame(
         {"edge_id": np.arange(len(rows), dtype=np.int64),
          "u": np.asarray([r[0] for r in rows], np.int64), "v": np.asarray([r[1] for r in rows], np.int64),
          "road_id": np.asarray([r[2] for r in rows], np.int64),
-         "width_m": np.asarray([r[3] for r in rows], float)},
+         "width_m": np.asarray([r[3] for r in rows], float),
+         "source": pd.Series([r[5] for r in rows], dtype="object"),
+         "surface": pd.Series([r[6] for r in rows], dtype="object"),
+         "surface_source": pd.Series([r[7] for r in rows], dtype="object")},
         geometry=gpd.GeoSeries([r[4] for r in rows], crs=crs), crs=crs)
     return nodes, edges
 
@@ -1233,7 +1359,8 @@ def _empty_network(crs):
                              geometry=gpd.GeoSeries([], crs=crs), crs=crs)
     edges = gpd.GeoDataFrame({"edge_id": pd.Series(dtype="int64"), "u": pd.Series(dtype="int64"),
                               "v": pd.Series(dtype="int64"), "road_id": pd.Series(dtype="int64"),
-                              "width_m": pd.Series(dtype="float64")},
+                              "width_m": pd.Series(dtype="float64"), "source": pd.Series(dtype="object"),
+                              "surface": pd.Series(dtype="object"), "surface_source": pd.Series(dtype="object")},
                              geometry=gpd.GeoSeries([], crs=crs), crs=crs)
     return nodes, edges
 
@@ -1282,10 +1409,108 @@ def _user_polylines_px(hint_polylines, transform: Affine, shape, name="road hint
     return out, out_w, warnings
 
 
+def _vector_polylines_px(vectors, transform: Affine, shape):
+    """Vector road lines (CRS) -> pixel polylines clipped to the image and their table rows."""
+    from shapely.geometry import box as _box
+
+    H, W = shape
+    frame = _box(-0.5, -0.5, W - 0.5, H - 0.5)
+    out, rows = [], []
+    if vectors is None or len(vectors) == 0:
+        return out, rows
+    for k, g in enumerate(vectors.geometry):
+        if g is None or g.is_empty or g.geom_type != "LineString":
+            continue
+        c = np.asarray(g.coords, float)[:, :2]
+        if len(c) < 2 or not np.isfinite(c).all():
+            continue
+        cols, rws = world_to_pixel(transform, c[:, 0], c[:, 1])
+        px = np.c_[cols - 0.5, rws - 0.5]
+        clipped = LineString(px).intersection(frame) if len(px) >= 2 else None
+        if clipped is None or clipped.is_empty:
+            continue
+        for part in getattr(clipped, "geoms", [clipped]):
+            if isinstance(part, LineString) and part.length > 0.5:
+                out.append(np.asarray(part.coords, float))
+                rows.append(k)
+    return out, rows
+
+
+# ============================================================================ surface (issue 21)
+
+SURFACES = ("paved", "gravel", "earth")
+
+
+def surface_features(lab: np.ndarray, polyline_px: np.ndarray, width_px: float) -> dict | None:
+    """Colour and texture of the road surface along a centre line.
+
+    ``lab`` is the OpenCV CIELAB image (uint8 scaling: L*255/100, a+128, b+128); samples every
+    pixel along the line over the central 60 % of the road width (at least the centre
+    line).  Returns ``lightness`` (mean L*, 0-100), ``chroma`` (CIELAB chroma of the median
+    a*, b*), ``redness`` (median a*), ``yellowness`` (median b*), ``texture`` (robust std,
+    1.4826 x MAD, of L* after removing the cross-road median profile: potholes, mottling,
+    loose surface; tree shadows and crossing roads are a minority of samples) and ``n``;
+    ``None`` when fewer than 8 samples lie in the image.
+    """
+    P = np.asarray(polyline_px, float)
+    seg = np.hypot(*np.diff(P, axis=0).T)
+    if len(P) < 2 or seg.sum() < 2:
+        return None
+    s = np.r_[0, np.cumsum(seg)]
+    t = np.arange(0.0, s[-1], 1.0)
+    c = np.interp(t, s, P[:, 0])
+    r = np.interp(t, s, P[:, 1])
+    k = np.clip(np.searchsorted(s, t, side="right") - 1, 0, len(seg) - 1)
+    d = (P[k + 1] - P[k]) / np.maximum(seg[k, None], 1e-9)
+    nrm = np.c_[-d[:, 1], d[:, 0]]
+    half = max(0.0, 0.3 * float(width_px))
+    off = np.arange(-half, half + 1e-9, 1.0) if half >= 1.0 else np.zeros(1)
+    X = c[:, None] + off[None, :] * nrm[:, 0:1]
+    Y = r[:, None] + off[None, :] * nrm[:, 1:2]
+    H, W = lab.shape[:2]
+    ok = ((X >= 0) & (X <= W - 1) & (Y >= 0) & (Y <= H - 1)).all(axis=1)
+    if ok.sum() < 8:
+        return None
+    X, Y = X[ok].astype(np.float32), Y[ok].astype(np.float32)
+    ch = [cv2.remap(np.ascontiguousarray(lab[..., i]).astype(np.float32), X, Y, cv2.INTER_LINEAR) for i in range(3)]
+    L = ch[0] * (100.0 / 255.0)
+    a = float(np.median(ch[1])) - 128.0
+    b = float(np.median(ch[2])) - 128.0
+    res = L - np.median(L, axis=0, keepdims=True)
+    tex = float(1.4826 * np.median(np.abs(res - np.median(res))))  # robust: tree shadows, crossings
+    return {"lightness": float(L.mean()), "chroma": float(math.hypot(a, b)), "redness": a, "yellowness": b,
+            "texture": tex, "n": int(L.size)}
+
+
+def classify_surface(f: dict | None, params: RoadParams | None = None) -> str:
+    """Surface class of a road from :func:`surface_features` (simple, documented rules).
+
+    * **paved** (asphalt, concrete seal): grey and smooth: chroma <= ``surface_paved_max_chroma``,
+      L* <= ``surface_paved_max_lightness`` and texture <= ``surface_paved_max_texture``;
+    * **earth** (dirt / farm tracks): brown: chroma >= ``surface_earth_min_chroma``, or rough
+      and brownish: texture >= ``surface_earth_min_texture`` with chroma >= 0.7 x that;
+    * **gravel**: the rest (light, slightly warm grey-beige, fairly even).
+
+    Tuned on the synthetic farms' truth (``benchmarks/environment.py``:
+    ``road_surface_accuracy``) and checked by eye on the shared DeepGlobe / NAIP scenes; no
+    features means ``gravel`` (the commonest rural surface).
+    """
+    p = params or RoadParams()
+    if f is None:
+        return "gravel"
+    if (f["chroma"] <= p.surface_paved_max_chroma and f["lightness"] <= p.surface_paved_max_lightness
+            and f["texture"] <= p.surface_paved_max_texture):
+        return "paved"
+    if f["chroma"] >= p.surface_earth_min_chroma or (f["texture"] >= p.surface_earth_min_texture
+                                                     and f["chroma"] >= 0.7 * p.surface_earth_min_chroma):
+        return "earth"
+    return "gravel"
+
+
 def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: float, *, transform: Affine,
                          crs=None, params: RoadParams | None = None, valid: np.ndarray | None = None,
                          hint_polylines=None, hint_widths: Sequence[float] | None = None,
-                         hint_model=None) -> RoadNetwork:
+                         hint_model=None, vector_roads: gpd.GeoDataFrame | None = None) -> RoadNetwork:
     """Road network of one tile (section 6.2, Algorithm 1).
 
     Parameters
@@ -1308,6 +1533,11 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
     hint_model : torch module, optional
         A loaded :class:`DeepLabV3Plus`; else ``params.hint_model_path`` is loaded when set;
         else the classical detector is used.
+    vector_roads : GeoDataFrame, optional
+        Trusted road centre lines in ``crs`` (:func:`farm_pipeline.io.vectors.read_road_vectors`:
+        ``width_m``, ``surface``, ``highway``).  They enter the merge as fixed roads; detected
+        roads fill only what they lack (parts within ``vector_dedup_m`` of a vector road are
+        duplicates and dropped) and join them by Algorithm 1's junction and merge events.
 
     Returns
     -------
@@ -1347,8 +1577,11 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
     user_px, user_w, warns = _user_polylines_px(hint_polylines, wtf, bgw.shape, widths=hint_widths)
     info["warnings"].extend(warns)
     info["user_hints"] = len(user_px)
+    vec_px, vec_rows = _vector_polylines_px(vector_roads, wtf, bgw.shape)
+    vec_segs = np.asarray([np.r_[a, b] for pl in vec_px for a, b in zip(pl[:-1], pl[1:])], float).reshape(-1, 4)
+    info["vector_roads"] = len(vec_px)
     crs_out = crs
-    if not bgw.any() and not user_px:
+    if not bgw.any() and not user_px and not vec_px:
         info["warnings"].append("no background pixels: no roads searched")
         nodes, edges = _empty_network(crs_out)
         info.update(seconds=time.perf_counter() - t_start, roads=0)
@@ -1418,12 +1651,15 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
     n_before = len(clusters)
     user_segs = np.asarray([np.r_[a, b] for pl in user_px for a, b in zip(pl[:-1], pl[1:])], float).reshape(-1, 4)
     clusters = suppress_duplicates(clusters, params.dedup_m / wpx, priority=user_segs)
+    if len(vec_segs):  # vector roads are trusted: detected parts along them are duplicates
+        clusters = trim_near(clusters, vec_segs, params.vector_dedup_m / wpx, params.min_segment_m / wpx)
     info.update(clusters=int(len(clusters)), duplicates_removed=int(n_before - len(clusters)),
                 cluster_seconds=time.perf_counter() - t0)
 
     # ---- lines 9-12: merging
     t0 = time.perf_counter()
-    net, stats = merge_network(clusters, params, wpx, user_polylines=user_px)
+    net, stats = merge_network(clusters, params, wpx, user_polylines=user_px, vector_polylines=vec_px,
+                               vector_rows=vec_rows)
     if params.extend_threshold is not None and net.roads:
         # line 8, "extend search from hint positions": strands seeded at the open road ends
         # run on through weaker road-likeness (hysteresis down to extend_threshold)
@@ -1433,10 +1669,12 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
             ext, n_ext = potential_segments(ridge_img, relaxed, wpx, params, seed_points=ends, field=field)
             prio = np.concatenate([clusters.reshape(-1, 4), user_segs])
             ext = suppress_duplicates(ext, params.dedup_m / wpx, priority=prio)
+            if len(vec_segs):
+                ext = trim_near(ext, vec_segs, params.vector_dedup_m / wpx, params.min_segment_m / wpx)
             info["extension_segments"] = int(len(ext))
             if len(ext):
                 net, stats = merge_network(np.concatenate([clusters.reshape(-1, 4), ext]), params, wpx,
-                                           user_polylines=user_px)
+                                           user_polylines=user_px, vector_polylines=vec_px, vector_rows=vec_rows)
     # drop isolated short roads (both ends open, not user-drawn)
     node_roads: dict[int, int] = {}
     for rid, ids in net.roads.items():
@@ -1445,7 +1683,8 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
     for rid in list(net.roads):
         ids = net.roads[rid]
         connected = any(node_roads.get(i, 0) > 1 for i in ids)
-        if not connected and rid not in net.user and net.length(rid) * wpx < params.min_road_m:
+        if (not connected and rid not in net.user and rid not in net.vector
+                and net.length(rid) * wpx < params.min_road_m):
             del net.roads[rid]
     info.update(stats)
     info["merge_seconds"] = time.perf_counter() - t0
@@ -1456,7 +1695,12 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
     cues = [lab[..., 0], -np.hypot(lab[..., 1] - 128.0, lab[..., 2] - 128.0).astype(np.float32)]
     widths = {}
     lo, hi = params.min_width_m / wpx, params.max_width_m / wpx
+    vec_width = (np.asarray(vector_roads["width_m"], float) if vector_roads is not None and len(vector_roads)
+                 and "width_m" in vector_roads.columns else None)
     for rid, ids in net.roads.items():
+        if rid in net.vector and vec_width is not None and np.isfinite(vec_width[net.attrs[rid]]):
+            widths[rid] = float(vec_width[net.attrs[rid]])  # from the tags (or the class)
+            continue
         if rid in net.user:  # user-drawn: the hint's own width, measured back from the hint mask
             wp = _road_width_px(net, ids, dist, params.default_width_m / wpx, lo, hi)
         elif net.length(rid) * wpx >= 50.0:  # long enough for a stable cross-section
@@ -1466,12 +1710,25 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
         if wp is None:
             wp = params.default_width_m / wpx
         widths[rid] = wpx * wp
+    # surface: a vector tag where present, else the image along the road
+    vec_surf = (list(vector_roads["surface"]) if vector_roads is not None and len(vector_roads)
+                and "surface" in vector_roads.columns else None)
+    road_attrs = {}
+    for rid, ids in net.roads.items():
+        tag = vec_surf[net.attrs[rid]] if (vec_surf is not None and rid in net.attrs) else None
+        if isinstance(tag, str) and tag in SURFACES:
+            surf, ssrc = tag, "tag"
+        else:
+            feats = surface_features(lab, np.asarray([net.xy[i] for i in ids]), widths[rid] / wpx)
+            surf, ssrc = classify_surface(feats, params), "image"
+        src = "vector" if rid in net.vector else ("user" if rid in net.user else "detected")
+        road_attrs[rid] = {"source": src, "surface": surf, "surface_source": ssrc}
     # remap road ids in output order
     ordered = {rid: widths[rid] for rid in sorted(net.roads)}
     if not net.roads:
         nodes, edges = _empty_network(crs_out)
     else:
-        nodes, edges = network_to_geodataframes(net, wtf, crs_out, ordered)
+        nodes, edges = network_to_geodataframes(net, wtf, crs_out, ordered, road_attrs)
     info["roads"] = len(net.roads)
     info["nodes"] = int(len(nodes))
     info["edges"] = int(len(edges))

@@ -81,6 +81,9 @@ MAX_CROWN_RADIUS_M = 25.0
 
 _ROAD_ASPHALT = (0.33, 0.33, 0.33)
 _ROAD_GRAVEL = (0.62, 0.57, 0.47)
+_ROAD_EARTH = (0.55, 0.42, 0.29)
+#: ribbon colour (sRGB 0-1) of each road surface class (road_edges ``surface``)
+ROAD_SURFACE_COLOURS = {"paved": _ROAD_ASPHALT, "gravel": _ROAD_GRAVEL, "earth": _ROAD_EARTH}
 _GRASS_DEFAULT = (96, 128, 64)
 _SOIL_DEFAULT = (118, 96, 74)
 
@@ -287,7 +290,9 @@ def road_ribbons(road_edges, terrain: TerrainMesh, bounds=None, *, step_m: float
     terrain lattice spacing), offset to both sides by half its ``width_m`` along the
     normal of the smoothed tangent, with cross-section points every ``step_m`` so the
     ribbon follows the piecewise-linear ground; every vertex gets the terrain height plus
-    ``lift_m``.  Roads 6 m and wider are asphalt grey, narrower ones gravel.
+    ``lift_m``.  The colour follows the edge's ``surface`` (:data:`ROAD_SURFACE_COLOURS`:
+    paved asphalt grey, gravel light grey-beige, earth brown); an edge without one (older
+    artifacts) is asphalt when 6 m or wider, else gravel.
     """
     import shapely
 
@@ -303,10 +308,11 @@ def road_ribbons(road_edges, terrain: TerrainMesh, bounds=None, *, step_m: float
     if not step_m > 0:
         raise ConfigError("step_m", f"must be > 0, got {step_m}")
     widths = _column(road_edges, "width_m", default_width_m, len(road_edges))
+    surfaces = (list(road_edges["surface"]) if "surface" in road_edges.columns else [None] * len(road_edges))
     geoms = shapely.clip_by_rect(np.asarray(road_edges.geometry.values), x0, y0, x1, y1)
     pos, col, tri = [], [], []
     nv = 0
-    for g, w in zip(geoms, widths):
+    for g, w, sf in zip(geoms, widths, surfaces):
         if g is None or g.is_empty:
             continue
         for part in shapely.get_parts(g):
@@ -327,7 +333,8 @@ def road_ribbons(road_edges, terrain: TerrainMesh, bounds=None, *, step_m: float
             px, py = p[..., 0].ravel(), p[..., 1].ravel()
             pz = terrain_height(terrain, px, py) + lift_m
             pos.append(np.column_stack([px, py, pz]))
-            base = np.asarray(_ROAD_ASPHALT if w >= 6.0 else _ROAD_GRAVEL)
+            base = np.asarray(ROAD_SURFACE_COLOURS.get(sf) if isinstance(sf, str) and sf in ROAD_SURFACE_COLOURS
+                              else (_ROAD_ASPHALT if w >= 6.0 else _ROAD_GRAVEL))
             # lighter shoulders, darker centre line of wear
             shade = 1.0 + 0.12 * (np.abs(lat) / (w / 2)) ** 2
             cc = np.clip(base[None, :] * shade[:, None], 0, 1)

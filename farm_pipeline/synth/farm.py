@@ -28,8 +28,8 @@ north-west corner of the scene):
    ``grad phi`` (radians, image space, from +col towards +row, mod pi);
 5. rendering: crop rows as a smooth stripe profile of canopy over soil with the
    crop's palette and the field's vitality (smooth noise: healthier / weaker
-   patches), tree crowns as shaded domes with cast shadows, gravel/asphalt roads with
-   soft edges and wheel tracks, mottled grass, and DEM hill shading.
+   patches), tree crowns as shaded domes with cast shadows, asphalt and gravel roads and
+   earth tracks (brown, rutted, a grass strip between the ruts) with soft edges and wheel tracks, mottled grass, and DEM hill shading.
 
 Every random draw comes from :func:`farm_pipeline.core.seeding.rng` keyed by
 ``(seed, "synth", <part>, <object id>)``, so a scene is a pure function of its
@@ -109,6 +109,9 @@ _GRASS_DRY_RGB = np.array([146, 142, 94], np.float32)
 _WOOD_GROUND_RGB = np.array([70, 86, 52], np.float32)
 _GRAVEL_RGB = np.array([172, 164, 150], np.float32)
 _ASPHALT_RGB = np.array([98, 98, 102], np.float32)
+_EARTH_RGB = np.array([150, 118, 84], np.float32)
+#: truth ``surface`` of the synthetic roads -> the pipeline's classes (farm_pipeline.environment.roads.SURFACES)
+SURFACE_CLASS = {"asphalt": "paved", "gravel": "gravel", "earth": "earth"}
 
 
 @dataclass
@@ -391,8 +394,11 @@ def _make_roads(seed: int, S: float):
         dict(road_id=1, width_m=float(r.uniform(6.0, 8.0)), surface="asphalt", kind="straight", line=A),
         dict(road_id=2, width_m=float(r.uniform(5.0, 7.0)), surface="gravel", kind="straight", line=B),
         dict(road_id=3, width_m=float(r.uniform(4.0, 6.0)), surface="gravel", kind="straight", line=C),
-        dict(road_id=4, width_m=float(r.uniform(4.0, 5.5)), surface="gravel", kind="curved", line=D),
+        dict(road_id=4, width_m=float(r.uniform(4.0, 5.5)), surface="earth", kind="curved", line=D),
     ]
+    # the eastern road is a gravel road or an earth track (own stream: the geometry draws stay)
+    if rng(seed, "synth", "road_surface").uniform() < 0.5:
+        roads[2]["surface"] = "earth"
     pab = A.intersection(B)
     junctions = [("X", Point(pab.x, pab.y)), ("T", Point(pc.x, pc.y)), ("T", Point(pa.x, pa.y))]
     return roads, junctions
@@ -1133,18 +1139,24 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
                             row_spacing_m=spacing, geometry=affinity.affine_transform(g, local_to_crs)))
 
     # ---------------------------------------------------------------- roads
-    surf = np.array([1.0 if rd["surface"] == "gravel" else 0.0 for rd in roads], np.float32)
+    surf = np.array([1.0 if rd["surface"] != "asphalt" else 0.0 for rd in roads], np.float32)
+    earth = np.array([1.0 if rd["surface"] == "earth" else 0.0 for rd in roads], np.float32)
     widths = np.array([rd["width_m"] for rd in roads], np.float32)
     near = road_dist < 1.5
     if near.any():
         idx = road_idx[near].astype(np.int64)
         g = surf[idx][:, None]
-        base = _GRAVEL_RGB * g + _ASPHALT_RGB * (1 - g)
+        e = earth[idx][:, None]
+        base = (_GRAVEL_RGB * g + _ASPHALT_RGB * (1 - g)) * (1 - e) + _EARTH_RGB * e
         dcent = road_dist[near] + 0.5 * widths[idx]  # distance to centreline (m)
-        # wheel tracks on gravel, darker shoulders on both
-        track = g[:, 0] * 0.10 * _exp(-((dcent - 0.24 * widths[idx]) / 0.5) ** 2)
+        # wheel tracks on gravel (deeper ruts on earth), darker shoulders on all
+        track = g[:, 0] * (0.10 + 0.12 * e[:, 0]) * _exp(-((dcent - 0.24 * widths[idx]) / 0.5) ** 2)
         shoulder = 0.10 * _smoothstep(-1.2, 0.0, road_dist[near])
-        col = base * (1.0 - track - shoulder + 0.05 * gn2[near] + 0.04 * grain[near])[:, None]
+        col = base * (1.0 - track - shoulder + (0.05 + 0.06 * e[:, 0]) * gn2[near]
+                      + (0.04 + 0.05 * e[:, 0]) * grain[near])[:, None]
+        # earth tracks: a grass strip between the wheel ruts
+        strip = (e[:, 0] * 0.55 * _exp(-(dcent / (0.09 * widths[idx])) ** 2))[:, None]
+        col = col * (1 - strip) + _GRASS_RGB * strip
         alpha = np.clip(0.5 - road_dist[near] / px, 0.0, 1.0)[:, None]
         rgb[near] = rgb[near] * (1 - alpha) + col * alpha
         nir[near] = nir[near] * (1 - alpha[:, 0]) + (70.0 + 30.0 * g[:, 0]) * alpha[:, 0]
