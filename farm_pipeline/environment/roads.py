@@ -904,6 +904,21 @@ def _add_vector_roads(net: _Net, polylines: list[np.ndarray], attr_rows: list[in
         net.vector.add(rid)
         net.attrs[rid] = int(row)
         ends += [(rid, 0, ids[0]), (rid, 1, ids[-1])]
+    # an end on another line's edge (a T whose shared vertex was not kept) becomes a vertex of it
+    for rid, e, nid in ends:
+        p = net.xy[nid]
+        for rid2 in sorted(net.vector):
+            if rid2 == rid or nid in net.roads[rid2]:
+                continue
+            ids2 = net.roads[rid2]
+            P2 = np.asarray([net.xy[i] for i in ids2])
+            S2 = np.c_[P2[:-1], P2[1:]]
+            dd = _point_segment_distance(p[None], S2)[0]
+            k = int(np.argmin(dd))
+            if dd[k] <= 0.5:
+                ids2.insert(k + 1, nid)
+                degree[nid] = degree.get(nid, 0) + 2
+                break
     for nid, d in degree.items():
         if d >= 3:
             net.kind[nid] = JUNCTION
@@ -1426,7 +1441,8 @@ def _vector_polylines_px(vectors, transform: Affine, shape):
             continue
         cols, rws = world_to_pixel(transform, c[:, 0], c[:, 1])
         px = np.c_[cols - 0.5, rws - 0.5]
-        clipped = LineString(px).intersection(frame) if len(px) >= 2 else None
+        line = LineString(px)
+        clipped = line if frame.contains(line) else line.intersection(frame)
         if clipped is None or clipped.is_empty:
             continue
         for part in getattr(clipped, "geoms", [clipped]):
