@@ -70,6 +70,7 @@ __all__ = [
     "SURFACES",
     "surface_features",
     "classify_surface",
+    "colour_cast",
     "trim_near",
 ]
 
@@ -188,8 +189,8 @@ class RoadParams(ParamsModel):
     max_iterations: int = 5000
     vector_dedup_m: Positive = Field(8.0, description="detected road parts closer than this to a vector road "
                                                       "are duplicates of it")
-    surface_paved_max_chroma: float = Field(5.5, description="paved: CIELAB chroma at most this ...")
-    surface_paved_max_lightness: float = Field(58.0, description="... and L* at most this ...")
+    surface_paved_max_chroma: float = Field(12.0, description="paved: CIELAB chroma at most this ...")
+    surface_paved_max_lightness: float = Field(52.0, description="... and L* at most this ...")
     surface_paved_max_texture: float = Field(8.0, description="... and L* std at most this")
     surface_earth_min_chroma: float = Field(14.0, description="earth: chroma at least this (brown) ...")
     surface_earth_min_texture: float = Field(9.0, description="... or L* std at least this (ruts, grass)")
@@ -1457,13 +1458,32 @@ def _vector_polylines_px(vectors, transform: Affine, shape):
 SURFACES = ("paved", "gravel", "earth")
 
 
-def surface_features(lab: np.ndarray, polyline_px: np.ndarray, width_px: float) -> dict | None:
+def colour_cast(lab: np.ndarray, valid: np.ndarray | None = None, share: float = 0.05) -> tuple[float, float]:
+    """The scene's colour cast as CIELAB (a*, b*): the median of its ``share`` least saturated
+    pixels (roads, roofs, concrete and shadows are near-neutral; a hazy or warm-balanced
+    image shifts them all).  :func:`surface_features` measures chroma relative to it."""
+    a = lab[..., 1].astype(np.float32) - 128.0
+    b = lab[..., 2].astype(np.float32) - 128.0
+    if valid is not None and valid.any():
+        a, b = a[valid], b[valid]
+    a, b = a.ravel(), b.ravel()
+    if a.size == 0:
+        return 0.0, 0.0
+    c = np.hypot(a, b)
+    k = max(1, int(share * c.size))
+    idx = np.argpartition(c, k - 1)[:k]
+    return float(np.median(a[idx])), float(np.median(b[idx]))
+
+
+def surface_features(lab: np.ndarray, polyline_px: np.ndarray, width_px: float,
+                     cast: tuple[float, float] = (0.0, 0.0)) -> dict | None:
     """Colour and texture of the road surface along a centre line.
 
     ``lab`` is the OpenCV CIELAB image (uint8 scaling: L*255/100, a+128, b+128); samples every
     pixel along the line over the central 60 % of the road width (at least the centre
     line).  Returns ``lightness`` (mean L*, 0-100), ``chroma`` (CIELAB chroma of the median
-    a*, b*), ``redness`` (median a*), ``yellowness`` (median b*), ``texture`` (robust std,
+    a*, b*, relative to the scene's ``cast``: :func:`colour_cast`), ``redness`` (median a*),
+    ``yellowness`` (median b*, both relative to the cast), ``texture`` (robust std,
     1.4826 x MAD, of L* after removing the cross-road median profile: potholes, mottling,
     loose surface; tree shadows and crossing roads are a minority of samples) and ``n``;
     ``None`` when fewer than 8 samples lie in the image.
@@ -1490,8 +1510,8 @@ def surface_features(lab: np.ndarray, polyline_px: np.ndarray, width_px: float) 
     X, Y = X[ok].astype(np.float32), Y[ok].astype(np.float32)
     ch = [cv2.remap(np.ascontiguousarray(lab[..., i]).astype(np.float32), X, Y, cv2.INTER_LINEAR) for i in range(3)]
     L = ch[0] * (100.0 / 255.0)
-    a = float(np.median(ch[1])) - 128.0
-    b = float(np.median(ch[2])) - 128.0
+    a = float(np.median(ch[1])) - 128.0 - float(cast[0])
+    b = float(np.median(ch[2])) - 128.0 - float(cast[1])
     res = L - np.median(L, axis=0, keepdims=True)
     tex = float(1.4826 * np.median(np.abs(res - np.median(res))))  # robust: tree shadows, crossings
     return {"lightness": float(L.mean()), "chroma": float(math.hypot(a, b)), "redness": a, "yellowness": b,
@@ -1730,12 +1750,17 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
     vec_surf = (list(vector_roads["surface"]) if vector_roads is not None and len(vector_roads)
                 and "surface" in vector_roads.columns else None)
     road_attrs = {}
+    lab_u8 = cv2.cvtColor(np.ascontiguousarray(img), cv2.COLOR_RGB2LAB)
+    valid_w = (cv2.resize(valid.astype(np.uint8), (bgw.shape[1], bgw.shape[0]), interpolation=cv2.INTER_NEAREST)
+               .astype(bool) if valid is not None else None)
+    cast = colour_cast(lab_u8, valid_w) if net.roads else (0.0, 0.0)
+    info["colour_cast_ab"] = [round(cast[0], 3), round(cast[1], 3)]
     for rid, ids in net.roads.items():
         tag = vec_surf[net.attrs[rid]] if (vec_surf is not None and rid in net.attrs) else None
         if isinstance(tag, str) and tag in SURFACES:
             surf, ssrc = tag, "tag"
         else:
-            feats = surface_features(lab, np.asarray([net.xy[i] for i in ids]), widths[rid] / wpx)
+            feats = surface_features(lab, np.asarray([net.xy[i] for i in ids]), widths[rid] / wpx, cast)
             surf, ssrc = classify_surface(feats, params), "image"
         src = "vector" if rid in net.vector else ("user" if rid in net.user else "detected")
         road_attrs[rid] = {"source": src, "surface": surf, "surface_source": ssrc}

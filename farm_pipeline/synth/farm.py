@@ -109,7 +109,7 @@ _GRASS_DRY_RGB = np.array([146, 142, 94], np.float32)
 _WOOD_GROUND_RGB = np.array([70, 86, 52], np.float32)
 _GRAVEL_RGB = np.array([172, 164, 150], np.float32)
 _ASPHALT_RGB = np.array([98, 98, 102], np.float32)
-_EARTH_RGB = np.array([150, 118, 84], np.float32)
+_EARTH_RGB = np.array([190, 160, 122], np.float32)
 #: truth ``surface`` of the synthetic roads -> the pipeline's classes (farm_pipeline.environment.roads.SURFACES)
 SURFACE_CLASS = {"asphalt": "paved", "gravel": "gravel", "earth": "earth"}
 
@@ -1150,12 +1150,12 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
         base = (_GRAVEL_RGB * g + _ASPHALT_RGB * (1 - g)) * (1 - e) + _EARTH_RGB * e
         dcent = road_dist[near] + 0.5 * widths[idx]  # distance to centreline (m)
         # wheel tracks on gravel (deeper ruts on earth), darker shoulders on all
-        track = g[:, 0] * (0.10 + 0.12 * e[:, 0]) * _exp(-((dcent - 0.24 * widths[idx]) / 0.5) ** 2)
+        track = g[:, 0] * (0.10 + 0.05 * e[:, 0]) * _exp(-((dcent - 0.24 * widths[idx]) / 0.5) ** 2)
         shoulder = 0.10 * _smoothstep(-1.2, 0.0, road_dist[near])
-        col = base * (1.0 - track - shoulder + (0.05 + 0.06 * e[:, 0]) * gn2[near]
-                      + (0.04 + 0.05 * e[:, 0]) * grain[near])[:, None]
+        col = base * (1.0 - track - shoulder + (0.05 + 0.03 * e[:, 0]) * gn2[near]
+                      + (0.04 + 0.02 * e[:, 0]) * grain[near])[:, None]
         # earth tracks: a grass strip between the wheel ruts
-        strip = (e[:, 0] * 0.55 * _exp(-(dcent / (0.09 * widths[idx])) ** 2))[:, None]
+        strip = (e[:, 0] * 0.25 * _exp(-(dcent / (0.09 * widths[idx])) ** 2))[:, None]
         col = col * (1 - strip) + _GRASS_RGB * strip
         alpha = np.clip(0.5 - road_dist[near] / px, 0.0, 1.0)[:, None]
         rgb[near] = rgb[near] * (1 - alpha) + col * alpha
