@@ -77,3 +77,40 @@ def test_materialize_environment_assets(synth_region, tmp_path):
     assert ground.band_names == ("red", "green", "blue") and ground.data.dtype == np.uint8
     md = res.asset_materializations_for_node("grass_layer")[0].metadata
     assert md["projection_intensity"].value == pytest.approx(0.3)  # from the edits file
+
+
+def test_road_graph_merges_region_road_vectors(synth_region, tmp_path):
+    """A region naming an OSM extract (issue 21): its ways are trusted roads of road_edges."""
+    import geopandas as gpd
+    from pyproj import Transformer
+
+    d = synth_region.parent
+    truth = gpd.read_parquet(d / "truth" / "roads.parquet")
+    road = truth[truth.road_id == 2].geometry.iloc[0]  # the north-south road
+    tr = Transformer.from_crs(truth.crs, "EPSG:4326", always_xy=True)
+    pts = [tr.transform(x, y) for x, y in road.coords]
+    nodes = "".join(f'<node id="{i + 1}" lat="{lat:.9f}" lon="{lon:.9f}"/>' for i, (lon, lat) in enumerate(pts))
+    refs = "".join(f'<nd ref="{i + 1}"/>' for i in range(len(pts)))
+    (d / "roads.osm").write_text(f'<?xml version="1.0"?><osm version="0.6">{nodes}<way id="7">{refs}'
+                                 '<tag k="highway" v="tertiary"/><tag k="surface" v="compacted"/></way></osm>')
+    cfg = yaml.safe_load(synth_region.read_text())
+    cfg.update(name="synth_v", road_vectors="roads.osm")
+    cfg.pop("edits", None)
+    (d / "region_v.yaml").write_text(yaml.safe_dump(cfg))
+    catalog = RegionCatalog(region_configs=[str(d / "region_v.yaml")])
+    keys = [k for k in catalog.tile_keys()
+            if catalog.tile(k)[1].core_bounds[0] <= road.centroid.x < catalog.tile(k)[1].core_bounds[2]]
+    key = keys[0]
+    instance = DagsterInstance.ephemeral()
+    instance.add_dynamic_partitions(TILES, catalog.tile_keys())
+    io = FarmArtifactIOManager(root=str(tmp_path / "art"))
+    res = materialize([imagery_tile, region_masks, region_labels, layer_masks, road_graph], partition_key=key,
+                      instance=instance, resources={"regions": catalog, "io_manager": io, "models": ModelWeights()})
+    assert res.success
+    edges = read_geoparquet(tmp_path / "art" / "road_edges" / f"{key}.parquet")
+    vec = edges[edges["source"] == "vector"]
+    assert len(vec) and set(vec["surface"]) == {"gravel"} and set(vec["surface_source"]) == {"tag"}
+    assert (vec.width_m == 6.5).all()
+    assert max(road.distance(g) for g in vec.geometry) < 0.5
+    md = [m for m in res.asset_materializations_for_node("road_graph") if m.asset_key.path[-1] == "road_edges"][0]
+    assert md.metadata["vector_roads"].value >= 1
