@@ -1434,23 +1434,30 @@ def _vector_polylines_px(vectors, transform: Affine, shape):
     out, rows = [], []
     if vectors is None or len(vectors) == 0:
         return out, rows
-    for k, g in enumerate(vectors.geometry):
-        if g is None or g.is_empty or g.geom_type != "LineString":
-            continue
-        c = np.asarray(g.coords, float)[:, :2]
-        if len(c) < 2 or not np.isfinite(c).all():
-            continue
-        cols, rws = world_to_pixel(transform, c[:, 0], c[:, 1])
-        px = np.c_[cols - 0.5, rws - 0.5]
-        line = LineString(px)
-        clipped = line if frame.contains(line) else line.intersection(frame)
-        if clipped is None or clipped.is_empty:
-            continue
-        for part in getattr(clipped, "geoms", [clipped]):
-            if isinstance(part, LineString) and part.length > 0.5:
-                out.append(np.asarray(part.coords, float))
-                rows.append(k)
+    import shapely
+
+    for k, g0 in enumerate(vectors.geometry):
+        for g in ([] if g0 is None or g0.is_empty else shapely.get_parts(g0)):
+            if g.geom_type != "LineString":
+                continue
+            c = np.asarray(g.coords, float)[:, :2]
+            if len(c) < 2 or not np.isfinite(c).all():
+                continue
+            _vector_part_px(c, k, transform, frame, out, rows)
     return out, rows
+
+
+def _vector_part_px(c, k, transform, frame, out, rows):
+    """One CRS line part ``c (N, 2)`` of table row ``k`` -> pixel polylines inside ``frame``."""
+    cols, rws = world_to_pixel(transform, c[:, 0], c[:, 1])
+    line = LineString(np.c_[cols - 0.5, rws - 0.5])
+    clipped = line if frame.contains(line) else line.intersection(frame)
+    if clipped.is_empty:
+        return
+    for part in getattr(clipped, "geoms", [clipped]):
+        if isinstance(part, LineString) and part.length > 0.5:
+            out.append(np.asarray(part.coords, float))
+            rows.append(k)
 
 
 # ============================================================================ surface (issue 21)
@@ -1613,6 +1620,9 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
     user_px, user_w, warns = _user_polylines_px(hint_polylines, wtf, bgw.shape, widths=hint_widths)
     info["warnings"].extend(warns)
     info["user_hints"] = len(user_px)
+    if (vector_roads is not None and len(vector_roads) and crs is not None
+            and getattr(vector_roads, "crs", None) is not None and vector_roads.crs != crs):
+        vector_roads = vector_roads.to_crs(crs)  # read_road_vectors already did; a caller's own table
     vec_px, vec_rows = _vector_polylines_px(vector_roads, wtf, bgw.shape)
     vec_segs = np.asarray([np.r_[a, b] for pl in vec_px for a, b in zip(pl[:-1], pl[1:])], float).reshape(-1, 4)
     info["vector_roads"] = len(vec_px)

@@ -231,3 +231,24 @@ def test_ribbon_colour_follows_surface():
     brown = _srgb8_to_linear8(ROAD_SURFACE_COLOURS["earth"])
     assert np.abs(rm.colors[:, :3].astype(int) - brown).max() <= 25
     assert rm.colors[:, 0].mean() > rm.colors[:, 2].mean() + 10  # brown, not grey
+
+
+def test_hostile_vector_tables_never_crash_the_merge():
+    """A caller's own table: another CRS, multi-lines, a closed loop (roundabout), a duplicated
+    vertex, a line crossing another without a shared node, NaN widths, a point."""
+    from shapely.geometry import MultiLineString, Point
+
+    loop = LineString([(X0 + 100, Y0 - 100), (X0 + 120, Y0 - 100), (X0 + 120, Y0 - 120), (X0 + 100, Y0 - 100)])
+    multi = MultiLineString([[(X0 + 10, Y0 - 200), (X0 + 90, Y0 - 200)], [(X0 + 150, Y0 - 10), (X0 + 150, Y0 - 290)]])
+    dup = LineString([(X0 + 10, Y0 - 250), (X0 + 10, Y0 - 250), (X0 + 290, Y0 - 250)])
+    vec = gpd.GeoDataFrame({"width_m": [5.0, np.nan, 4.0, 3.0], "surface": ["earth", None, "weird", None]},
+                           geometry=[loop, multi, dup, Point(X0 + 5, Y0 - 5)], crs=CRS).to_crs("EPSG:4326")
+    img = _scene()
+    net = R.extract_road_network(img, np.ones((300, 300), bool), 1.0, transform=TF, crs=CRS, vector_roads=vec)
+    e = net.edges
+    assert (e.source == "vector").sum() >= 4 and np.isfinite(e.width_m).all()
+    assert set(e.surface) <= set(R.SURFACES)
+    # the multi-line's vertical part crosses the duplicated-vertex line: a Junction there
+    jn = net.nodes[net.nodes["type"] == "Junction"]
+    assert any(g.distance(Point(X0 + 150, Y0 - 250)) < 1.0 for g in jn.geometry)
+    assert R.to_networkx(net.nodes, e).number_of_edges() > 0
