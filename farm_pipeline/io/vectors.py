@@ -35,6 +35,7 @@ Every problem of the file is a clear outcome, never a crash later in the merge:
 
 from __future__ import annotations
 
+import json
 import math
 import re
 from pathlib import Path
@@ -144,15 +145,40 @@ def _is_osm(path: str) -> bool:
     return p.endswith(".osm") or p.endswith(".osm.pbf") or p.endswith(".pbf")
 
 
-def _read_any(path: str, layer: str | None):
+def _is_parquet(path: str) -> bool:
+    return path.lower().endswith((".parquet", ".geoparquet"))
+
+
+def _file_crs(path: str, layer: str | None):
+    """CRS of the file (None when it has none); OSM is WGS 84."""
+    import pyogrio
+
+    if _is_osm(path):
+        return "EPSG:4326"
+    try:
+        if _is_parquet(path):
+            import pyarrow.parquet as pq
+
+            meta = json.loads((pq.read_schema(path).metadata or {}).get(b"geo", b"{}"))
+            col = meta.get("columns", {}).get(meta.get("primary_column", "geometry"), {})
+            if "crs" not in col:  # GeoParquet: an absent crs means OGC:CRS84
+                return "OGC:CRS84" if meta else None
+            return None if col["crs"] is None else json.dumps(col["crs"])
+        return pyogrio.read_info(path, layer=layer).get("crs")
+    except Exception as exc:  # noqa: BLE001 - any reader failure is a bad input file
+        raise InputError(path, f"cannot read the road vectors ({exc.__class__.__name__}: {exc})") from None
+
+
+def _read_any(path: str, layer: str | None, bbox=None):
+    """Read the file (only features meeting ``bbox``, in the file's CRS, where the format can
+    filter: GDAL formats; a GeoParquet file is read whole)."""
     import pyogrio
 
     try:
-        if path.lower().endswith((".parquet", ".geoparquet")):
+        if _is_parquet(path):
             return gpd.read_parquet(path)
-        if _is_osm(path):
-            return pyogrio.read_dataframe(path, layer=layer or "lines")
-        return pyogrio.read_dataframe(path, layer=layer)
+        lyr = layer or ("lines" if _is_osm(path) else None)
+        return pyogrio.read_dataframe(path, layer=lyr, bbox=bbox, fid_as_index=True)
     except Exception as exc:  # noqa: BLE001 - any reader failure is a bad input file
         raise InputError(path, f"cannot read the road vectors ({exc.__class__.__name__}: {exc})") from None
 
@@ -199,7 +225,7 @@ def read_road_vectors(path: str, *, crs, bounds=None, declared_crs=None, layer: 
     Returns
     -------
     (GeoDataFrame, warnings)
-        Columns ``vector_id`` (row of the file), ``highway``, ``width_m``, ``surface`` (one of
+        Columns ``vector_id`` (the feature id of the file: GDAL FID, OSM way id, GeoParquet row), ``highway``, ``width_m``, ``surface`` (one of
         :data:`SURFACES` or None when the file does not say), ``width_source``, geometry
         LineString; in file order, so the result is deterministic.
 
@@ -213,19 +239,25 @@ def read_road_vectors(path: str, *, crs, bounds=None, declared_crs=None, layer: 
     if "://" not in path and not Path(path).is_file():
         raise InputError(path, "road vector file does not exist")
     warnings: list[str] = []
-    df = _read_any(path, layer)
-    if not isinstance(df, gpd.GeoDataFrame) or df.geometry is None:
-        raise InputError(path, "has no geometry column")
-    if _is_osm(path):
-        src_crs = "EPSG:4326"  # OSM is WGS 84 by definition
-    elif df.crs is not None:
-        src_crs = df.crs
-    elif declared_crs is not None:
+    src_crs = _file_crs(path, layer)
+    if src_crs is None:
         src_crs = declared_crs
-    else:
+    if src_crs is None:
         raise InputError(path, "road vectors have no CRS: write one into the file or declare it in the region "
                                "config (road_vectors: {path: ..., crs: EPSG:...})")
+    bbox = None
+    if bounds is not None and crs is not None:  # read only what can reach the tile (spatial filter)
+        from pyproj import CRS, Transformer
+
+        tr = Transformer.from_crs(CRS.from_user_input(crs), CRS.from_user_input(src_crs), always_xy=True)
+        x0, y0, x1, y1 = tr.transform_bounds(*bounds, densify_pts=21)
+        pad = 0.01 * max(abs(x1 - x0), abs(y1 - y0))
+        bbox = (x0 - pad, y0 - pad, x1 + pad, y1 + pad)
+    df = _read_any(path, layer, bbox)
+    if not isinstance(df, gpd.GeoDataFrame) or df.geometry is None:
+        raise InputError(path, "has no geometry column")
     df = df.set_crs(src_crs, allow_override=True)
+    fids = np.asarray(df.index, dtype=np.int64) if pd.api.types.is_integer_dtype(df.index) else np.arange(len(df))
     cols = {c.lower(): c for c in df.columns}
     tags = [parse_osm_tags(v) for v in df[cols["other_tags"]]] if "other_tags" in cols else [{}] * len(df)
 
@@ -241,8 +273,9 @@ def read_road_vectors(path: str, *, crs, bounds=None, declared_crs=None, layer: 
         keep = np.array([isinstance(h, str) and h.strip().lower() in ROAD_HIGHWAYS
                          or (not _is_osm(path) and not isinstance(h, str)) for h in highway], bool)
         if _is_osm(path) and not keep.any():
-            warnings.append(f"{name}: no roads in the OSM extract (no way with a road 'highway' tag); "
-                            f"only the roads detected in the image are used")
+            warnings.append(f"{name}: no roads in the OSM extract (no way with a road 'highway' tag"
+                            f"{' near the tile' if bbox is not None else ''}); only the roads detected in the "
+                            f"image are used")
     geoms = np.asarray(df.geometry.values, dtype=object)
     invalid = np.array([g is not None and not g.is_empty and not g.is_valid for g in geoms], bool)
     if invalid.any():
@@ -262,9 +295,12 @@ def read_road_vectors(path: str, *, crs, bounds=None, declared_crs=None, layer: 
             continue
         w, s, wsrc = road_attributes(highway[i], surface[i], width[i], lanes[i], tracktype[i], default_width_m)
         for p in parts:
-            rows.append((int(i), highway[i] if isinstance(highway[i], str) else None, w, s, wsrc, p))
+            rows.append((int(fids[i]), highway[i] if isinstance(highway[i], str) else None, w, s, wsrc, p))
     if n_dropped:
         warnings.append(f"{name}: {n_dropped} empty, non-line or non-finite geometries dropped")
+    if bbox is not None and len(df) == 0:
+        warnings.append(f"{name}: every road line lies outside the tile and its halo "
+                        f"({', '.join(f'{v:.0f}' for v in bounds)}); none used here")
     n_before = len(rows)
     if bounds is not None and rows:
         frame = box(*bounds)
@@ -274,7 +310,7 @@ def read_road_vectors(path: str, *, crs, bounds=None, declared_crs=None, layer: 
             for p in _line_parts(c):
                 if p.length > 1e-6:
                     clipped.append(r[:-1] + (p,))
-        if not clipped:
+        if not clipped and n_before:
             warnings.append(f"{name}: all {n_before} road lines lie outside the tile and its halo "
                             f"({', '.join(f'{v:.0f}' for v in bounds)}); clipped away")
         rows = clipped

@@ -111,7 +111,7 @@ def test_broken_far_and_missing_geometries_warn_never_crash(tmp_path):
     gdf, warns = V.read_road_vectors(str(p), crs=CRS, bounds=BOUNDS)
     assert any("repaired" in w for w in warns)
     assert any("dropped" in w for w in warns)  # the repaired bow-tie is an area, not a line
-    assert list(gdf.vector_id) == [2]  # the far line is clipped away
+    assert list(gdf.vector_id) == [3]  # the far line is clipped away (GeoPackage FIDs count from 1)
     only_far = tmp_path / "far.geojson"
     gpd.GeoDataFrame(geometry=[far], crs=CRS).to_file(only_far, driver="GeoJSON")
     gdf2, warns2 = V.read_road_vectors(str(only_far), crs=CRS, bounds=BOUNDS)
