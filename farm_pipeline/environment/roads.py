@@ -1223,6 +1223,22 @@ def _node_tangents(net: _Net) -> dict[int, np.ndarray]:
     return tans
 
 
+def _polyline_frames(polyline: np.ndarray, step_px: float):
+    """Samples every ``step_px`` along a pixel polyline: columns, rows and unit normals
+    ``(c, r, nrm)``; ``None`` for a polyline shorter than 2 px."""
+    P = np.asarray(polyline, float)
+    seg = np.hypot(*np.diff(P, axis=0).T)
+    if len(P) < 2 or seg.sum() < 2:
+        return None
+    s = np.r_[0, np.cumsum(seg)]
+    t = np.arange(0.0, s[-1], step_px)
+    c = np.interp(t, s, P[:, 0])
+    r = np.interp(t, s, P[:, 1])
+    k = np.clip(np.searchsorted(s, t, side="right") - 1, 0, len(seg) - 1)
+    d = (P[k + 1] - P[k]) / np.maximum(seg[k, None], 1e-9)
+    return c, r, np.c_[-d[:, 1], d[:, 0]]
+
+
 def profile_road_width(cues: list[np.ndarray], polyline: np.ndarray, lo_px: float, hi_px: float,
                        flank_px: float, step_px: float = 0.5) -> float | None:
     """Road width (px) from the cross-section of the image along a road centre line.
@@ -1234,17 +1250,10 @@ def profile_road_width(cues: list[np.ndarray], polyline: np.ndarray, lo_px: floa
     road's width (narrower: the flanks are still road; wider: the centre mixes in verge).
     Returns ``None`` when no width gives a positive contrast.
     """
-    P = np.asarray(polyline, float)
-    seg = np.hypot(*np.diff(P, axis=0).T)
-    if len(P) < 2 or seg.sum() < 2:
+    frames = _polyline_frames(polyline, 2.0)
+    if frames is None:
         return None
-    s = np.r_[0, np.cumsum(seg)]
-    t = np.arange(0, s[-1], 2.0)
-    c = np.interp(t, s, P[:, 0])
-    r = np.interp(t, s, P[:, 1])
-    k = np.clip(np.searchsorted(s, t, side="right") - 1, 0, len(seg) - 1)
-    d = (P[k + 1] - P[k]) / np.maximum(seg[k, None], 1e-9)
-    nrm = np.c_[-d[:, 1], d[:, 0]]
+    c, r, nrm = frames
     R_ = hi_px / 2 + flank_px + 1
     off = np.arange(-R_, R_ + 1e-9, step_px)
     X = (c[:, None] + off[None, :] * nrm[:, 0:1]).astype(np.float32)
@@ -1495,17 +1504,10 @@ def surface_features(lab: np.ndarray, polyline_px: np.ndarray, width_px: float,
     loose surface; tree shadows and crossing roads are a minority of samples) and ``n``;
     ``None`` when fewer than 8 samples lie in the image.
     """
-    P = np.asarray(polyline_px, float)
-    seg = np.hypot(*np.diff(P, axis=0).T)
-    if len(P) < 2 or seg.sum() < 2:
+    frames = _polyline_frames(polyline_px, 1.0)
+    if frames is None:
         return None
-    s = np.r_[0, np.cumsum(seg)]
-    t = np.arange(0.0, s[-1], 1.0)
-    c = np.interp(t, s, P[:, 0])
-    r = np.interp(t, s, P[:, 1])
-    k = np.clip(np.searchsorted(s, t, side="right") - 1, 0, len(seg) - 1)
-    d = (P[k + 1] - P[k]) / np.maximum(seg[k, None], 1e-9)
-    nrm = np.c_[-d[:, 1], d[:, 0]]
+    c, r, nrm = frames
     half = max(0.0, 0.3 * float(width_px))
     off = np.arange(-half, half + 1e-9, 1.0) if half >= 1.0 else np.zeros(1)
     X = c[:, None] + off[None, :] * nrm[:, 0:1]

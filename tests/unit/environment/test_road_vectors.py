@@ -27,13 +27,14 @@ BOUNDS = (X0, Y0 - 300, X0 + 300, Y0)
 TO_WGS = Transformer.from_crs(CRS, "EPSG:4326", always_xy=True)
 
 
-def _osm(path, ways, extra_nodes=()):
-    """Write an OSM XML extract: ``ways`` = [(list of (x, y) in CRS, {tag: value})]."""
+def _osm(path, ways, extra_nodes=(), crs=CRS):
+    """Write an OSM XML extract: ``ways`` = [(list of (x, y) in ``crs``, {tag: value})]."""
+    to_wgs = TO_WGS if crs == CRS else Transformer.from_crs(crs, "EPSG:4326", always_xy=True)
     nodes, out, nid = [], [], 1
     for k, (pts, tags) in enumerate(ways):
         refs = []
         for x, y in pts:
-            lon, lat = TO_WGS.transform(x, y)
+            lon, lat = to_wgs.transform(x, y)
             nodes.append(f'<node id="{nid}" lat="{lat:.9f}" lon="{lon:.9f}"/>')
             refs.append(nid)
             nid += 1
@@ -136,20 +137,8 @@ def test_vector_roads_are_trusted_and_detected_roads_fill_the_rest(tmp_path):
 
     s = generate_farm(seed=0, size_m=512, pixel_size=1.0)
     given = s.roads[s.roads.road_id.isin([1, 2])]
-    tr = Transformer.from_crs(s.crs, "EPSG:4326", always_xy=True)
     ways = [([tuple(c) for c in g.coords], {"highway": "secondary", "surface": "asphalt"}) for g in given.geometry]
-    nodes, out, nid = [], [], 1
-    for k, (pts, tags) in enumerate(ways):
-        refs = []
-        for x, y in pts:
-            lon, lat = tr.transform(x, y)
-            nodes.append(f'<node id="{nid}" lat="{lat:.9f}" lon="{lon:.9f}"/>')
-            refs.append(nid)
-            nid += 1
-        out.append(f'<way id="{100 + k}">' + "".join(f'<nd ref="{r}"/>' for r in refs)
-                   + "".join(f'<tag k="{a}" v="{b}"/>' for a, b in tags.items()) + "</way>")
-    p = tmp_path / "farm.osm"
-    p.write_text('<?xml version="1.0"?>\n<osm version="0.6">\n' + "\n".join(nodes + out) + "\n</osm>\n")
+    p = _osm(tmp_path / "farm.osm", ways, crs=s.crs)
     H, W = s.shape
     bounds = (s.transform.c, s.transform.f - H, s.transform.c + W, s.transform.f)
     vec, warns = V.read_road_vectors(str(p), crs=s.crs, bounds=bounds)
