@@ -1607,17 +1607,7 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
             raise InputError("valid", f"shape {v.shape} does not match the image {rgb.shape[:2]}")
         bg &= v.astype(bool)
     info: dict = {"warnings": [], "background_share": float(bg.mean()) if bg.size else 0.0}
-    # working resolution
-    f = min(1.0, pixel_size / params.work_pixel_m)
-    H, W = bg.shape
-    if f < 1.0:
-        w_w, w_h = max(1, int(round(W * f))), max(1, int(round(H * f)))
-        img = cv2.resize(rgb[..., :3], (w_w, w_h), interpolation=cv2.INTER_AREA)
-        bgw = cv2.resize(bg.astype(np.uint8), (w_w, w_h), interpolation=cv2.INTER_NEAREST).astype(bool)
-        wtf = transform * Affine.scale(W / w_w, H / w_h)
-        wpx = pixel_size * W / w_w
-    else:
-        img, bgw, wtf, wpx = rgb[..., :3], bg, transform, pixel_size
+    img, bgw, wtf, wpx = _working_image(rgb, bg, pixel_size, transform, params)
     info["work_pixel_m"] = float(wpx)
     user_px, user_w, warns = _user_polylines_px(hint_polylines, wtf, bgw.shape, widths=hint_widths)
     info["warnings"].extend(warns)
@@ -1635,8 +1625,63 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
         info.update(seconds=time.perf_counter() - t_start, roads=0)
         return RoadNetwork(nodes, edges, np.zeros(bgw.shape, bool), wtf, info)
 
-    # ---- line 7: road hints
     t0 = time.perf_counter()
+    hint, hint_detected, strength = _road_hints(img, bgw, wpx, params, hint_model, user_px, user_w, info)
+    info["hint_seconds"] = time.perf_counter() - t0
+    info["hint_share"] = float(hint.mean())
+
+    t0 = time.perf_counter()
+    segs, n_strands, zone, ridge_img, relaxed, field = _segments_near_hints(
+        hint, hint_detected, strength, bgw, wpx, params, learned=info["hint_source"] == "deeplabv3plus")
+    info.update(strands=int(n_strands), segments=int(len(segs)), segment_seconds=time.perf_counter() - t0)
+
+    t0 = time.perf_counter()
+    user_segs = np.asarray([np.r_[a, b] for pl in user_px for a, b in zip(pl[:-1], pl[1:])], float).reshape(-1, 4)
+    clusters, n_before = _supported_clusters(segs, zone, wpx, params, user_segs, vec_segs)
+    info.update(clusters=int(len(clusters)), duplicates_removed=int(n_before - len(clusters)),
+                cluster_seconds=time.perf_counter() - t0)
+
+    t0 = time.perf_counter()
+    net, stats = _merge_roads(clusters, params, wpx, user_px, user_segs, vec_px, vec_rows, vec_segs,
+                              ridge_img, relaxed, field, info)
+    info.update(stats)
+    info["merge_seconds"] = time.perf_counter() - t0
+
+    lab = cv2.cvtColor(np.ascontiguousarray(img), cv2.COLOR_RGB2LAB).astype(np.float32)
+    widths = _road_widths(net, hint if relaxed is None else hint | relaxed, lab, wpx, params, vector_roads)
+    road_attrs = _road_attributes(net, img, lab, bgw, valid, widths, wpx, params, vector_roads, info)
+    # remap road ids in output order
+    ordered = {rid: widths[rid] for rid in sorted(net.roads)}
+    if not net.roads:
+        nodes, edges = _empty_network(crs_out)
+    else:
+        nodes, edges = network_to_geodataframes(net, wtf, crs_out, ordered, road_attrs)
+    info["roads"] = len(net.roads)
+    info["nodes"] = int(len(nodes))
+    info["edges"] = int(len(edges))
+    info["node_types"] = {k: int((nodes["type"] == k).sum()) for k in NODE_TYPES} if len(nodes) else {}
+    info["seconds"] = time.perf_counter() - t_start
+    return RoadNetwork(nodes, edges, hint, wtf, info)
+
+
+def _working_image(rgb, bg, pixel_size, transform, params: RoadParams):
+    """The image and background mask at the road stage's working resolution (and its transform
+    and pixel size): roads are searched at ``params.work_pixel_m`` or the native pixel, if coarser."""
+    f = min(1.0, pixel_size / params.work_pixel_m)
+    H, W = bg.shape
+    if f >= 1.0:
+        return rgb[..., :3], bg, transform, pixel_size
+    w_w, w_h = max(1, int(round(W * f))), max(1, int(round(H * f)))
+    img = cv2.resize(rgb[..., :3], (w_w, w_h), interpolation=cv2.INTER_AREA)
+    bgw = cv2.resize(bg.astype(np.uint8), (w_w, w_h), interpolation=cv2.INTER_NEAREST).astype(bool)
+    return img, bgw, transform * Affine.scale(W / w_w, H / w_h), pixel_size * W / w_w
+
+
+def _road_hints(img, bgw, wpx, params: RoadParams, hint_model, user_px, user_w, info: dict):
+    """Algorithm 1 line 7: the road hint mask (learned or classical), plus the user's polylines.
+
+    Returns the hint mask, the detected part of it alone (user polylines become roads directly,
+    not via their skeleton) and the road-likeness image the hints were thresholded from."""
     if hint_model is None and params.hint_model_path:
         hint_model = load_road_model(params.hint_model_path, params.hint_model_backbone)
     if hint_model is not None:
@@ -1649,14 +1694,18 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
         hint = hint_mask_from_strength(strength, params.hint_threshold, wpx, params.hint_min_length_m, bgw,
                                        low_threshold=params.hint_low_threshold)
         info["hint_source"] = "classical"
-    hint_detected = hint.copy()  # user polylines become roads directly, not via their skeleton
+    hint_detected = hint.copy()
     for pl, wm in zip(user_px, user_w):
         hint |= _rasterise_polylines(bgw.shape, [pl], (wm or params.hint_polyline_width_m) / wpx)
-    info["hint_seconds"] = time.perf_counter() - t0
-    info["hint_share"] = float(hint.mean())
+    return hint, hint_detected, strength
 
-    # ---- line 1 + 8: potential segments, near the hints
-    t0 = time.perf_counter()
+
+def _segments_near_hints(hint, hint_detected, strength, bgw, wpx, params: RoadParams, learned: bool):
+    """Algorithm 1 lines 1 and 8: potential segments, traced as strands near the hints.
+
+    The strands run on the road-likeness image (its ridge is the road centre line). Returns the
+    segments, the strand count, the search zone, the ridge image, the relaxed (hysteresis) mask
+    for extensions and the orientation field, which the extension step reuses."""
     from farm_pipeline.environment.trees import skeleton_polylines
 
     zone_r = max(1, int(round(1.0 / wpx)))
@@ -1664,9 +1713,8 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
                                                                          (2 * zone_r + 1, 2 * zone_r + 1))).astype(bool)
     zone &= bgw | hint
     hint_lines = skeleton_polylines(hint_detected) if hint_detected.any() else []
-    # the strands are traced on the road-likeness image (its ridge is the road centre line)
     ridge_scale = max(float(np.percentile(strength[zone], 99)) if zone.any() else 0.0,
-                      params.hint_threshold if hint_model is None else params.hint_model_threshold)
+                      params.hint_model_threshold if learned else params.hint_threshold)
     ridge = np.clip(strength / max(ridge_scale, 1e-6), 0, 1)
     ridge_img = (ridge * 255).astype(np.float32)
     relaxed = None
@@ -1680,13 +1728,15 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
     if params.use_strands and (zone.any() or (relaxed is not None and relaxed.any())):
         field = road_orientation_field(ridge_img, zone | relaxed if relaxed is not None else zone, wpx)
     segs, n_strands = potential_segments(ridge_img, zone, wpx, params, extra_polylines=hint_lines, field=field)
-    info.update(strands=int(n_strands), segments=int(len(segs)), segment_seconds=time.perf_counter() - t0)
+    return segs, n_strands, zone, ridge_img, relaxed, field
 
-    # ---- lines 2-6: clustering + PCA
-    t0 = time.perf_counter()
+
+def _supported_clusters(segs, zone, wpx, params: RoadParams, user_segs, vec_segs):
+    """Algorithm 1 lines 2-6: cluster the segments (PCA per cluster), keep clusters the hints
+    support, drop duplicates (user segments first; detected parts along trusted vector roads).
+    Returns the clusters and their count before the duplicate removal."""
     clusters, members = cluster_segments(segs, params.cluster_angle_deg, params.cluster_distance_m / wpx,
                                          params.cluster_gap_m / wpx)
-    # keep clusters supported by the hints
     keep = []
     for cl in clusters:
         n = max(2, int(math.ceil(np.hypot(cl[2] - cl[0], cl[3] - cl[1]))) + 1)
@@ -1697,20 +1747,20 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
         keep.append(sup >= params.hint_support and (n - 1) * wpx >= params.min_segment_m)
     clusters = clusters[np.asarray(keep, bool)] if len(clusters) else clusters
     n_before = len(clusters)
-    user_segs = np.asarray([np.r_[a, b] for pl in user_px for a, b in zip(pl[:-1], pl[1:])], float).reshape(-1, 4)
     clusters = suppress_duplicates(clusters, params.dedup_m / wpx, priority=user_segs)
     if len(vec_segs):  # vector roads are trusted: detected parts along them are duplicates
         clusters = trim_near(clusters, vec_segs, params.vector_dedup_m / wpx, params.min_segment_m / wpx)
-    info.update(clusters=int(len(clusters)), duplicates_removed=int(n_before - len(clusters)),
-                cluster_seconds=time.perf_counter() - t0)
+    return clusters, n_before
 
-    # ---- lines 9-12: merging
-    t0 = time.perf_counter()
+
+def _merge_roads(clusters, params: RoadParams, wpx, user_px, user_segs, vec_px, vec_rows, vec_segs,
+                 ridge_img, relaxed, field, info: dict):
+    """Algorithm 1 lines 9-12: merge the clusters into roads (with the user's and the vector
+    roads), extend open road ends through weaker road-likeness (line 8, "extend search from
+    hint positions"), and drop isolated short roads (both ends open, not user-drawn or vector)."""
     net, stats = merge_network(clusters, params, wpx, user_polylines=user_px, vector_polylines=vec_px,
                                vector_rows=vec_rows)
     if params.extend_threshold is not None and net.roads:
-        # line 8, "extend search from hint positions": strands seeded at the open road ends
-        # run on through weaker road-likeness (hysteresis down to extend_threshold)
         ends = np.asarray([net.end(rid, e)[0] for rid in net.roads for e in (0, 1)
                            if (rid, e) not in net.closed]).reshape(-1, 2)
         if len(ends) and relaxed is not None and relaxed.any():
@@ -1723,7 +1773,6 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
             if len(ext):
                 net, stats = merge_network(np.concatenate([clusters.reshape(-1, 4), ext]), params, wpx,
                                            user_polylines=user_px, vector_polylines=vec_px, vector_rows=vec_rows)
-    # drop isolated short roads (both ends open, not user-drawn)
     node_roads: dict[int, int] = {}
     for rid, ids in net.roads.items():
         for i in set(ids):
@@ -1734,12 +1783,14 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
         if (not connected and rid not in net.user and rid not in net.vector
                 and net.length(rid) * wpx < params.min_road_m):
             del net.roads[rid]
-    info.update(stats)
-    info["merge_seconds"] = time.perf_counter() - t0
-    # widths from the hint mask's distance transform
-    width_mask = hint | relaxed if relaxed is not None else hint
+    return net, stats
+
+
+def _road_widths(net, width_mask, lab, wpx, params: RoadParams, vector_roads) -> dict:
+    """Width (m) of every road: a vector road's tag (or class); a user road's hint width,
+    measured back from the hint mask's distance transform; a long detected road's colour
+    cross-section profile; else the default width."""
     dist = cv2.distanceTransform(width_mask.astype(np.uint8), cv2.DIST_L2, 3) if width_mask.any() else None
-    lab = cv2.cvtColor(np.ascontiguousarray(img), cv2.COLOR_RGB2LAB).astype(np.float32)
     cues = [lab[..., 0], -np.hypot(lab[..., 1] - 128.0, lab[..., 2] - 128.0).astype(np.float32)]
     widths = {}
     lo, hi = params.min_width_m / wpx, params.max_width_m / wpx
@@ -1749,7 +1800,7 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
         if rid in net.vector and vec_width is not None and np.isfinite(vec_width[net.attrs[rid]]):
             widths[rid] = float(vec_width[net.attrs[rid]])  # from the tags (or the class)
             continue
-        if rid in net.user:  # user-drawn: the hint's own width, measured back from the hint mask
+        if rid in net.user:
             wp = _road_width_px(net, ids, dist, params.default_width_m / wpx, lo, hi)
         elif net.length(rid) * wpx >= 50.0:  # long enough for a stable cross-section
             wp = profile_road_width(cues, np.asarray([net.xy[i] for i in ids]), lo, hi, 3.0 / wpx, step_px=0.5)
@@ -1758,7 +1809,12 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
         if wp is None:
             wp = params.default_width_m / wpx
         widths[rid] = wpx * wp
-    # surface: a vector tag where present, else the image along the road
+    return widths
+
+
+def _road_attributes(net, img, lab, bgw, valid, widths, wpx, params: RoadParams, vector_roads, info: dict) -> dict:
+    """Source (vector / user / detected) and surface of every road: a vector tag where present,
+    else classified from the image along the road, relative to the scene's colour cast."""
     vec_surf = (list(vector_roads["surface"]) if vector_roads is not None and len(vector_roads)
                 and "surface" in vector_roads.columns else None)
     road_attrs = {}
@@ -1776,18 +1832,7 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
             surf, ssrc = classify_surface(feats, params), "image"
         src = "vector" if rid in net.vector else ("user" if rid in net.user else "detected")
         road_attrs[rid] = {"source": src, "surface": surf, "surface_source": ssrc}
-    # remap road ids in output order
-    ordered = {rid: widths[rid] for rid in sorted(net.roads)}
-    if not net.roads:
-        nodes, edges = _empty_network(crs_out)
-    else:
-        nodes, edges = network_to_geodataframes(net, wtf, crs_out, ordered, road_attrs)
-    info["roads"] = len(net.roads)
-    info["nodes"] = int(len(nodes))
-    info["edges"] = int(len(edges))
-    info["node_types"] = {k: int((nodes["type"] == k).sum()) for k in NODE_TYPES} if len(nodes) else {}
-    info["seconds"] = time.perf_counter() - t_start
-    return RoadNetwork(nodes, edges, hint, wtf, info)
+    return road_attrs
 
 
 #: bump when the road algorithm changes (Dagster code_version of road_graph)
