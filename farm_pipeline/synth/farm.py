@@ -794,48 +794,9 @@ def _validate(seed, size_m, pixel_size, crs, origin):
     return seed, float(size_m), float(pixel_size), crs_obj, (ox, oy), n
 
 
-def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5, crs="EPSG:32615",
-                  origin=(500000.0, 4600000.0)) -> SynthScene:
-    """Generate a procedural farm scene with ground truth.
-
-    Parameters
-    ----------
-    seed : int
-        Global seed; the scene is a deterministic function of all arguments.
-    size_m : float
-        Side of the square scene in metres (>= 128).
-    pixel_size : float
-        Ground sampling distance in metres (0.1-2.0).
-    crs : str or CRS
-        Projected metric CRS of the output.
-    origin : (float, float)
-        CRS coordinates of the north-west (upper-left) corner.
-
-    Returns
-    -------
-    SynthScene
-
-    Raises
-    ------
-    ConfigError
-        On invalid arguments.
-    """
-    seed, S, px, crs_obj, (ox, oy), N = _validate(seed, size_m, pixel_size, crs, origin)
-    H = W = N
-    S = N * px
-    scene_box = box(0.0, 0.0, S, S)
-    local_to_crs = [1.0, 0.0, 0.0, -1.0, ox, oy]
-    to_px = Affine(px, 0.0, 0.0, 0.0, px, 0.0)  # pixel -> local metres (y down)
-
-    dem = _make_dem(seed, H, W, px)
-    dgr, dgc = np.gradient(dem.astype(np.float32), px)
-
-    # ---------------------------------------------------------------- roads
-    roads, junctions = _make_roads(seed, S)
-    rr = rng(seed, "synth", "road_side")
-    verges = {rd["road_id"]: float(rr.uniform(2.0, 3.5)) for rd in roads}
-    corridors = unary_union([rd["line"].buffer(rd["width_m"] / 2 + verges[rd["road_id"]], cap_style="flat")
-                             for rd in roads])
+def _road_distance(roads, H: int, W: int, px: float, to_px: Affine):
+    """Signed distance (m) of every pixel to the nearest road edge (negative on the road) and
+    the index of that road; a pixel on two roads stays with the earlier (more important) one."""
     road_dist = np.full((H, W), np.inf, np.float32)
     road_idx = np.full((H, W), -1, np.int16)
     for i, rd in enumerate(roads):
@@ -852,11 +813,12 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
         better = (d < road_dist) & ~((road_dist <= 0.0) & (d <= 0.0))
         road_dist[better] = d[better]
         road_idx[better] = i
-    road_mask = road_dist <= 0.0
+    return road_dist, road_idx
 
-    # ---------------------------------------------------------------- parcels
-    # natural features cutting the blocks: a stream with a riparian tree belt (a long
-    # clustered tree region) and a grassed waterway (a winding grass strip)
+
+def _parcels(seed: int, S: float, roads, corridors, scene_box):
+    """The blocks between roads, a riparian tree belt and a grassed waterway, split into parcels
+    (sorted north to south, west to east). Returns the belts, the waterway and the parcels."""
     belt, waterway = _natural_strips(seed, S, roads)
     belts = [g for g in _polys(belt.difference(corridors.buffer(1.0)))] if belt is not None else []
     belts = [g for g in belts if g.area > 500.0]
@@ -871,9 +833,16 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
     parcels = [p for p in parcels if p.area > 200.0]
     parcels.sort(key=lambda p: (round(p.centroid.y, 3), round(p.centroid.x, 3)))
 
+    return belts, waterway, parcels
+
+
+def _land_use(seed: int, parcels, belts):
+    """Parcel use (woodlot, pasture, field), the woodlot polygons (with one blob biting a field)
+    and the field polygons (parcel minus margins and woodlots). Also returns the fields'
+    generator ``rf``, which the field painting continues (so the scene stays the same bytes)."""
+    n = len(parcels)
     # parcel use: woodlots (largest share of compact parcels), pasture, fields
     ru = rng(seed, "synth", "landuse")
-    n = len(parcels)
     order = ru.permutation(n)
     n_wood = max(1, int(round(0.12 * n)))
     n_grass = max(1, int(round(0.12 * n)))
@@ -925,7 +894,12 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
         if g is not None and g.area > 300.0:
             field_polys.append((k, g))
 
-    # ---------------------------------------------------------------- tree lines
+    return use, woods, wood_union, field_polys, rf
+
+
+def _tree_lines(seed: int, roads, scene_box, corridors, parcels, field_polys, wood_union):
+    """Tree lines along some roads and the longest edge of a few fields: the line trees, the
+    linear tree regions (crowns joined by a strip) and the fields minus the strips under them."""
     rt = rng(seed, "synth", "tree_lines")
     tree_line_runs: list[list[tuple]] = []
     lined = set(int(v) for v in rt.choice(len(roads), size=2, replace=False))
@@ -1004,6 +978,66 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
                 new.append((k, g2))
         field_polys = new
     field_polys = [(k, g.simplify(0.1)) for k, g in field_polys]
+
+    return line_trees, linear_regions, field_polys
+
+
+def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5, crs="EPSG:32615",
+                  origin=(500000.0, 4600000.0)) -> SynthScene:
+    """Generate a procedural farm scene with ground truth.
+
+    Parameters
+    ----------
+    seed : int
+        Global seed; the scene is a deterministic function of all arguments.
+    size_m : float
+        Side of the square scene in metres (>= 128).
+    pixel_size : float
+        Ground sampling distance in metres (0.1-2.0).
+    crs : str or CRS
+        Projected metric CRS of the output.
+    origin : (float, float)
+        CRS coordinates of the north-west (upper-left) corner.
+
+    Returns
+    -------
+    SynthScene
+
+    Raises
+    ------
+    ConfigError
+        On invalid arguments.
+    """
+    seed, S, px, crs_obj, (ox, oy), N = _validate(seed, size_m, pixel_size, crs, origin)
+    H = W = N
+    S = N * px
+    scene_box = box(0.0, 0.0, S, S)
+    local_to_crs = [1.0, 0.0, 0.0, -1.0, ox, oy]
+    to_px = Affine(px, 0.0, 0.0, 0.0, px, 0.0)  # pixel -> local metres (y down)
+
+    dem = _make_dem(seed, H, W, px)
+    dgr, dgc = np.gradient(dem.astype(np.float32), px)
+
+    # ---------------------------------------------------------------- roads
+    roads, junctions = _make_roads(seed, S)
+    rr = rng(seed, "synth", "road_side")
+    verges = {rd["road_id"]: float(rr.uniform(2.0, 3.5)) for rd in roads}
+    corridors = unary_union([rd["line"].buffer(rd["width_m"] / 2 + verges[rd["road_id"]], cap_style="flat")
+                             for rd in roads])
+    road_dist, road_idx = _road_distance(roads, H, W, px, to_px)
+    road_mask = road_dist <= 0.0
+
+    # ---------------------------------------------------------------- parcels
+    # natural features cutting the blocks: a stream with a riparian tree belt (a long
+    # clustered tree region) and a grassed waterway (a winding grass strip)
+    belts, waterway, parcels = _parcels(seed, S, roads, corridors, scene_box)
+
+    n = len(parcels)
+    use, woods, wood_union, field_polys, rf = _land_use(seed, parcels, belts)
+
+    # ---------------------------------------------------------------- tree lines
+    line_trees, linear_regions, field_polys = _tree_lines(seed, roads, scene_box, corridors, parcels,
+                                                          field_polys, wood_union)
 
     cluster_trees: list[tuple] = []
     for wi, wpoly in enumerate(woods):
