@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import math
+import posixpath
+from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
@@ -101,17 +103,48 @@ def _box(cx, cy, cz, hx, hy, hz) -> list[float]:
     return [float(v) for v in (cx, cy, cz, hx, 0.0, 0.0, 0.0, hy, 0.0, 0.0, 0.0, hz)]
 
 
-def region_tileset(
+def region_tileset(tiles, crs, **kw) -> dict:
+    """The region's root ``tileset.json`` alone (:func:`region_tileset_files` with no external
+    block tilesets unless ``block_tiles`` is given)."""
+    kw.setdefault("block_tiles", None)
+    return region_tileset_files(tiles, crs, **kw)[ROOT_FILE]
+
+
+#: name of the root tileset in the mapping returned by :func:`region_tileset_files`
+ROOT_FILE = "tileset.json"
+
+
+def _rel(uri: str, from_file: str) -> str:
+    """``uri`` (relative to the root tileset's folder) relative to the file ``from_file``."""
+    d = posixpath.dirname(from_file)
+    return posixpath.relpath(posixpath.normpath(uri), d or ".") if d else uri
+
+
+def _half_diagonal(lo, hi) -> float:
+    return float(np.linalg.norm((np.asarray(hi) - np.asarray(lo))[:2]) / 2.0)
+
+
+def region_tileset_files(
     tiles,
     crs,
     *,
     content_uri: str = "{key}.glb",
+    lod_uri: str | None = None,
+    tile_info: dict | None = None,
     height_range: tuple[float, float] = (-500.0, 9000.0),
+    height_offset=None,
+    vertical_datum: str = "ellipsoid (not stated)",
     default_lonlat: tuple[float, float] = DEFAULT_LONLAT,
-    leaf_geometric_error: float = 0.0,
     margin_m: float = 32.0,
-) -> dict:
-    """OGC 3D Tiles 1.1 ``tileset.json`` of a region from its tile keys and core bounds only.
+    block_tiles: int | None = 16,
+    block_file: str = "blocks/c{col:04d}_r{row:04d}.json",
+) -> dict[str, dict]:
+    """OGC 3D Tiles 1.1 tileset of a region: a root ``tileset.json`` plus one external tileset per block.
+
+    The tile grid is a quadtree.  Every subtree of ``block_tiles`` x ``block_tiles`` tiles
+    (a power of two) is written as its own small tileset (``block_file``) that its parent
+    references as content, so the root holds only the block level (under 1 MB at 40,000
+    tiles) and adding a tile rewrites the root and one block, never a 40,000-tile JSON.
 
     Parameters
     ----------
@@ -121,13 +154,18 @@ def region_tileset(
     crs : object
         The imagery CRS.  Projected CRSs are placed on the globe with pyproj; a local
         metric CRS (no geodetic meaning) or None is placed at ``default_lonlat``.
-    content_uri : str
-        Format of a tile's content URI relative to the tileset.json (``{key}``).
-    height_range : tuple
-        Elevation range (m) of the bounding boxes; tile contents are never read, so the
-        default covers every terrain on Earth.
-    leaf_geometric_error : float
-        Geometric error of the leaves (full detail).
+    content_uri, lod_uri : str
+        Formats (``{key}``) of a tile's full content and of its coarse (HLOD) content,
+        relative to the root tileset's folder (rewritten relative to each block file).
+    tile_info : dict, optional
+        Per tile key, what :func:`tile_lod` measured: ``height_range`` (min, max elevation
+        of the tile's content, m) and ``geometric_error`` (m, what the coarse content leaves
+        out).  A tile with info gets the coarse content refined by REPLACE into the full
+        one; a tile without (its scene not built, or failed) gets ``height_range`` and
+        only its full content, and is listed in ``extras.farm_scene.tiles_without_lod``.
+    height_offset : callable, optional
+        ``(lon, lat) -> metres`` added to every height of a tile (geoid undulation: DEM
+        heights to ellipsoidal heights), evaluated at the tile centre.
     margin_m : float
         Horizontal margin of the boxes around the core bounds: plants and tree crowns
         anchored in the core overhang it (crown radii are clipped to
@@ -136,17 +174,24 @@ def region_tileset(
     Returns
     -------
     dict
-        The tileset JSON object.  The root's ``transform`` is the east-north-up frame at
-        the region origin (south-west corner of the union of the tile bounds, height 0);
-        each leaf's transform maps its glb frame (after the y-up to z-up rotation of
-        3D Tiles: x east, y north, z up from the tile origin) into the root frame.
+        File name (relative to the root's folder) -> tileset JSON object; the root is
+        ``ROOT_FILE``.  The root's ``transform`` is the east-north-up frame at the region
+        origin (south-west corner of the union of the tile bounds, ellipsoid height 0); each
+        tile's transform maps its glb frame (after the y-up to z-up rotation of 3D Tiles:
+        x east, y north, z up from the tile origin) into the root frame.  Bounding volumes
+        are the boxes of the content they hold; an empty node's geometric error is the
+        half diagonal of what it leaves out (its box), a tile's coarse content's the
+        measured error, the full content's 0.
     """
     recs = _tile_records(tiles)
+    info = dict(tile_info or {})
     if not margin_m >= 0:
         raise ConfigError("margin_m", f"must be >= 0, got {margin_m}")
     zmin, zmax = (float(v) for v in height_range)
     if not zmax > zmin:
         raise ConfigError("height_range", f"needs max > min, got {height_range}")
+    if block_tiles is not None and (block_tiles < 1 or block_tiles & (block_tiles - 1)):
+        raise ConfigError("block_tiles", f"must be a power of two, got {block_tiles}")
     geo = _geodetic(crs)
     rx0 = min(b[0] for _, b in recs)
     ry0 = min(b[1] for _, b in recs)
@@ -155,10 +200,12 @@ def region_tileset(
     if geo is not None:
         from pyproj import Transformer
 
-        lon, lat = Transformer.from_crs(geo, "EPSG:4979", always_xy=True).transform(rx0, ry0)
+        to_ll = Transformer.from_crs(geo, "EPSG:4979", always_xy=True)
+        lon, lat = to_ll.transform(rx0, ry0)
         root_m = enu_to_ecef_matrix(lon, lat, 0.0)
         placement = {"crs": _crs_text(crs), "method": "pyproj local linearisation per tile"}
     else:
+        to_ll = None
         lon, lat = default_lonlat
         root_m = enu_to_ecef_matrix(lon, lat, 0.0)
         placement = {"crs": _crs_text(crs), "method": f"local metric CRS placed at default lon/lat {list(default_lonlat)}"}
@@ -175,55 +222,89 @@ def region_tileset(
     ncol = max(c for c, _ in grid) + 1
     nrow = max(r for _, r in grid) + 1
     span0 = 1 << int(math.ceil(math.log2(max(ncol, nrow, 1))))
+    files: dict[str, dict] = {}
+    without_lod: list[str] = []
+    offsets = []
 
-    def leaf(key, b):
+    def leaf(key, b, fname):
         w, h = b[2] - b[0], b[3] - b[1]
+        ti = info.get(key)
+        z0, z1 = (float(v) for v in ti["height_range"]) if ti else (zmin, zmax)
+        if height_offset is not None:
+            clon, clat = (to_ll.transform((b[0] + b[2]) / 2, (b[1] + b[3]) / 2) if to_ll is not None
+                          else default_lonlat)
+            dz = float(height_offset(clon, clat))
+            offsets.append(dz)
+        else:
+            dz = 0.0
         if geo is not None:
             m = root_inv @ _tile_frame_matrix(geo, b[0], b[1])
         else:
             m = np.eye(4)
             m[0, 3], m[1, 3] = b[0] - rx0, b[1] - ry0
-        box = _box(w / 2, h / 2, (zmin + zmax) / 2, w / 2 + margin_m, h / 2 + margin_m, (zmax - zmin) / 2)
+        m = m @ np.array([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, dz], [0, 0, 0, 1.0]])
+        box = _box(w / 2, h / 2, (z0 + z1) / 2, w / 2 + margin_m, h / 2 + margin_m, (z1 - z0) / 2 + 1e-3)
         corners = np.array([[x, y, z, 1.0] for x in (-margin_m, w + margin_m) for y in (-margin_m, h + margin_m)
-                            for z in (zmin, zmax)])
+                            for z in (z0, z1)])
         cr = (m @ corners.T).T[:, :3]
-        node = {"boundingVolume": {"box": box}, "geometricError": float(leaf_geometric_error),
-                "content": {"uri": content_uri.format(key=key)},
-                "transform": [float(v) for v in m.T.reshape(-1)]}
+        full = {"content": {"uri": _rel(content_uri.format(key=key), fname)}}
+        if ti is not None and lod_uri is not None:
+            node = {"boundingVolume": {"box": box}, "geometricError": float(ti["geometric_error"]),
+                    "content": {"uri": _rel(lod_uri.format(key=key), fname)}, "refine": "REPLACE",
+                    "children": [{"boundingVolume": {"box": box}, "geometricError": 0.0, **full}]}
+        else:
+            without_lod.append(key)
+            node = {"boundingVolume": {"box": box}, "geometricError": 0.0, **full}
+        node["transform"] = [float(v) for v in m.T.reshape(-1)]
         return node, cr.min(axis=0), cr.max(axis=0)
 
-    def build(c0, r0, span, depth):
+    def build(c0, r0, span, fname):
         if span == 1:
             t = grid.get((c0, r0))
-            return leaf(*t) if t is not None else None
+            return leaf(*t, fname) if t is not None else None
+        external = block_tiles is not None and span == block_tiles and span < span0
+        own = block_file.format(col=c0, row=r0) if external else fname
         half = span // 2
-        kids = [build(c0 + dc, r0 + dr, half, depth + 1) for dr in (0, half) for dc in (0, half)]
+        kids = [build(c0 + dc, r0 + dr, half, own) for dr in (0, half) for dc in (0, half)]
         kids = [k for k in kids if k is not None]
         if not kids:
             return None
         lo = np.min([k[1] for k in kids], axis=0)
         hi = np.max([k[2] for k in kids], axis=0)
         ctr, hlf = (lo + hi) / 2, (hi - lo) / 2 + 1e-3
-        ge = float(leaf_geometric_error + span * max(tw, th) / 8.0)
-        node = {"boundingVolume": {"box": _box(*ctr, *hlf)}, "geometricError": ge, "children": [k[0] for k in kids]}
+        # an empty node shows nothing: what it leaves out is everything in its box
+        ge = max(_half_diagonal(lo, hi), max(k[0]["geometricError"] for k in kids) + 1e-3)
+        node = {"boundingVolume": {"box": _box(*ctr, *hlf)}, "geometricError": float(ge),
+                "children": [k[0] for k in kids]}
+        if external:
+            node["refine"] = "ADD"
+            files[own] = {"asset": {"version": "1.1", "generator": f"farm-scene {__version__}"},
+                          "geometricError": float(ge), "root": node}
+            node = {"boundingVolume": node["boundingVolume"], "geometricError": float(ge),
+                    "content": {"uri": _rel(own, fname)}}
         return node, lo, hi
 
-    root, lo, hi = build(0, 0, span0, 0)
+    root, lo, hi = build(0, 0, span0, ROOT_FILE)
     if "children" not in root:  # a single tile: wrap it so the root transform is the ENU frame
         ctr, hlf = (lo + hi) / 2, (hi - lo) / 2 + 1e-3
-        root = {"boundingVolume": {"box": _box(*ctr, *hlf)}, "geometricError": float(leaf_geometric_error + max(tw, th) / 8.0),
-                "children": [root]}
+        root = {"boundingVolume": {"box": _box(*ctr, *hlf)},
+                "geometricError": max(_half_diagonal(lo, hi), root["geometricError"] + 1e-3), "children": [root]}
     root["refine"] = "ADD"
     root["transform"] = [float(v) for v in root_m.T.reshape(-1)]
-    return {
+    vd = {"datum": vertical_datum}
+    if offsets:
+        vd["offset_m_min_max"] = [round(min(offsets), 3), round(max(offsets), 3)]
+    files[ROOT_FILE] = {
         "asset": {"version": "1.1", "generator": f"farm-scene {__version__}"},
         "geometricError": float(root["geometricError"] * 2.0),
         "root": root,
         "extras": {"farm_scene": {"placement": placement, "origin": [rx0, ry0, 0.0],
                                    "origin_lonlat": [float(lon), float(lat)], "tiles": len(recs),
-                                   "height_range": [zmin, zmax]}},
+                                   "height_range": [zmin, zmax], "vertical_datum": vd,
+                                   "blocks": len(files), "tiles_without_lod": len(without_lod),
+                                   "tiles_without_lod_first": sorted(without_lod)[:20]}},
     }
-
+    return dict(sorted(files.items()))
 
 
 def combine_tilesets(tilesets: dict) -> dict:
@@ -254,3 +335,248 @@ def combine_tilesets(tilesets: dict) -> dict:
     root = {"boundingVolume": {"box": _box(*ctr, *hlf)}, "geometricError": max(ges), "refine": "ADD", "children": kids}
     return {"asset": {"version": "1.1", "generator": f"farm-scene {__version__}"}, "geometricError": 2 * max(ges),
             "root": root, "extras": {"farm_scene": {"regions": sorted(tilesets)}}}
+
+
+# ----------------------------------------------------------------------------- content bounds and HLOD
+
+
+def glb_content_box(glb: bytes) -> tuple[np.ndarray, np.ndarray]:
+    """Axis-aligned box ``(lo, hi)`` of everything a glb draws, in the 3D Tiles tile frame
+    (x east, y north, z up: glTF ``(x, -z, y)``), instances included.
+
+    Plain meshes use their ``POSITION`` min/max; an ``EXT_mesh_gpu_instancing`` node uses
+    its translations and scales with the model's extent (instances turn about the vertical
+    only, so the vertical extent is exact and the horizontal one the model's radius).
+    """
+    from farm_pipeline.io.gltf import accessor_array, read_glb
+
+    doc, binv = read_glb(glb)
+    los, his = [], []
+    for n in doc.get("nodes", []):
+        if "mesh" not in n:
+            continue
+        prim = doc["meshes"][n["mesh"]]["primitives"][0]
+        acc = doc["accessors"][prim["attributes"]["POSITION"]]
+        pmin, pmax = np.array(acc["min"], float), np.array(acc["max"], float)
+        ext = n.get("extensions", {}).get("EXT_mesh_gpu_instancing")
+        if ext is None:
+            los.append(pmin)
+            his.append(pmax)
+            continue
+        a = ext["attributes"]
+        t = accessor_array(doc, binv, a["TRANSLATION"]).astype(np.float64)
+        sc = accessor_array(doc, binv, a["SCALE"]).astype(np.float64) if "SCALE" in a else np.ones_like(t)
+        pos = accessor_array(doc, binv, prim["attributes"]["POSITION"]).astype(np.float64)
+        rad = float(np.sqrt(pos[:, 0] ** 2 + pos[:, 2] ** 2).max())
+        rh = rad * np.maximum(sc[:, 0], sc[:, 2])
+        ylo, yhi = t[:, 1] + np.minimum(sc[:, 1] * pmin[1], sc[:, 1] * pmax[1]), t[:, 1] + np.maximum(
+            sc[:, 1] * pmin[1], sc[:, 1] * pmax[1])
+        los.append(np.array([(t[:, 0] - rh).min(), ylo.min(), (t[:, 2] - rh).min()]))
+        his.append(np.array([(t[:, 0] + rh).max(), yhi.max(), (t[:, 2] + rh).max()]))
+    if not los:
+        raise InputError("glb", "draws nothing")
+    lo, hi = np.min(los, axis=0), np.max(his, axis=0)
+    return np.array([lo[0], -hi[2], lo[1]]), np.array([hi[0], -lo[2], hi[1]])
+
+
+def tallest_instance_m(glb: bytes) -> float:
+    """Largest height of an instanced model above its anchor (m): what a ground-only level leaves out."""
+    from farm_pipeline.io.gltf import accessor_array, read_glb
+
+    doc, binv = read_glb(glb)
+    best = 0.0
+    for n in doc.get("nodes", []):
+        ext = n.get("extensions", {}).get("EXT_mesh_gpu_instancing")
+        if ext is None:
+            continue
+        prim = doc["meshes"][n["mesh"]]["primitives"][0]
+        ymax = float(doc["accessors"][prim["attributes"]["POSITION"]]["max"][1])
+        a = ext["attributes"]
+        sy = accessor_array(doc, binv, a["SCALE"])[:, 1].max() if "SCALE" in a else 1.0
+        best = max(best, ymax * float(sy))
+    return best
+
+
+@dataclass
+class TileLod:
+    """The coarse (HLOD) content of one tile and what it leaves out."""
+
+    glb: bytes
+    geometric_error: float
+    terrain_error_m: float
+    tallest_instance_m: float
+    height_range: tuple[float, float]
+
+
+def _coarse_grid(surface: np.ndarray, step: int) -> tuple[np.ndarray, float]:
+    """Every ``step``-th lattice height and the largest vertical error of its bilinear surface (m)."""
+    n = surface.shape[0] - 1
+    idx = np.arange(0, n + 1, step)
+    if idx[-1] != n:
+        idx = np.append(idx, n)
+    g = surface[np.ix_(idx, idx)]
+    k = np.arange(n + 1, dtype=np.float64)
+    pos = np.interp(k, idx, np.arange(len(idx)))
+    i0 = np.minimum(np.floor(pos).astype(int), len(idx) - 2)
+    f = pos - i0
+    # rows (j) and columns (i) interpolate the same way (square lattice)
+    top = g[i0][:, i0] * (1 - f)[None, :] + g[i0][:, i0 + 1] * f[None, :]
+    bot = g[i0 + 1][:, i0] * (1 - f)[None, :] + g[i0 + 1][:, i0 + 1] * f[None, :]
+    approx = top * (1 - f)[:, None] + bot * f[:, None]
+    return g, float(np.abs(approx - surface).max())
+
+
+def tile_lod(terrain, scene_glb: bytes, texture_rgb: np.ndarray, *, grid_cells: int = 32,
+             texture_px: int = 256, tile_key: str = "") -> TileLod:
+    """Coarse content of a tile: its terrain on a ``grid_cells``-square grid draped with the
+    top-down render (``texture_rgb``, the tile core, north up) at ``texture_px``, no instances.
+
+    The geometric error is measured: the larger of the grid's largest vertical deviation
+    from the full terrain surface and the tallest instanced model it leaves out.  The
+    height range is the full content's (:func:`glb_content_box`) and the coarse one's.
+    """
+    import cv2
+
+    from farm_pipeline.io.gltf import Gltf, crs_text
+
+    if grid_cells < 1:
+        raise ConfigError("grid_cells", "must be >= 1")
+    n = terrain.cells
+    step = max(1, n // grid_cells)
+    g, terr_err = _coarse_grid(np.asarray(terrain.surface, np.float64), step)
+    m = g.shape[0]
+    x0, y0, x1, y1 = (float(v) for v in terrain.bounds)
+    u = np.linspace(0.0, 1.0, m)
+    uu, vv = np.meshgrid(u, u)  # vv: row (north to south)
+    # glTF frame: x east, y up, z south from the south-west corner (row 0 is the north edge)
+    pos = np.column_stack([(uu * (x1 - x0)).ravel(), g.ravel(), ((vv - 1.0) * (y1 - y0)).ravel()]).astype(np.float32)
+    ii = np.arange(m * m).reshape(m, m)
+    a, b, c, d = ii[:-1, :-1].ravel(), ii[:-1, 1:].ravel(), ii[1:, :-1].ravel(), ii[1:, 1:].ravel()
+    tri = np.concatenate([np.column_stack([a, c, b]), np.column_stack([b, c, d])]).astype(np.uint32)
+    fn = np.cross(pos[tri[:, 1]].astype(np.float64) - pos[tri[:, 0]], pos[tri[:, 2]].astype(np.float64) - pos[tri[:, 0]])
+    nrm = np.zeros((len(pos), 3))
+    for k in range(3):
+        np.add.at(nrm, tri[:, k], fn)
+    nrm /= np.maximum(np.linalg.norm(nrm, axis=1, keepdims=True), 1e-12)
+    uv = np.column_stack([uu.ravel(), vv.ravel()]).astype(np.float32)
+
+    rgb = np.ascontiguousarray(np.asarray(texture_rgb)[..., :3].astype(np.uint8))
+    hgt, wid = rgb.shape[:2]
+    sc = min(1.0, texture_px / max(hgt, wid))
+    if sc < 1.0:
+        rgb = cv2.resize(rgb, (max(1, round(wid * sc)), max(1, round(hgt * sc))), interpolation=cv2.INTER_AREA)
+    ok, png = cv2.imencode(".png", cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR), [cv2.IMWRITE_PNG_COMPRESSION, 9])
+    if not ok:
+        raise InputError("topdown_render", "could not encode the LOD texture as PNG")
+
+    tallest = tallest_instance_m(scene_glb)
+    lo, hi = glb_content_box(scene_glb)
+    # outward to the centimetre: the stored range always contains the content
+    zr = (math.floor(min(lo[2], g.min()) * 100) / 100, math.ceil(max(hi[2], g.max()) * 100) / 100)
+    err = float(max(terr_err, tallest))
+    gl = Gltf()
+    gl.doc["samplers"] = [{"magFilter": 9729, "minFilter": 9987, "wrapS": 33071, "wrapT": 33071}]
+    img = gl.add("images", {"bufferView": gl.view(png.tobytes()), "mimeType": "image/png", "name": "topdown"})
+    tex = gl.add("textures", {"sampler": 0, "source": img})
+    mat = gl.add("materials", {"name": "topdown", "pbrMetallicRoughness": {
+        "baseColorTexture": {"index": tex}, "metallicFactor": 0.0, "roughnessFactor": 1.0}})
+    mesh = gl.mesh("terrain_lod", pos, nrm.astype(np.float32), tri, mat, uv=uv)
+    extras = {"farm_scene": {"tile_key": tile_key, "crs": crs_text(terrain.crs), "origin": [x0, y0, 0.0],
+                             "bounds": [x0, y0, x1, y1], "lod": {
+                                 "geometric_error_m": round(err, 4), "terrain_error_m": round(terr_err, 4),
+                                 "tallest_instance_m": round(tallest, 4), "grid_cells": m - 1,
+                                 "height_range": [zr[0], zr[1]]}}}
+    node = gl.add("nodes", {"name": tile_key or "tile", "mesh": mesh, "extras": extras})
+    gl.doc["scenes"] = [{"name": tile_key or "tile", "nodes": [node]}]
+    return TileLod(glb=gl.to_bytes(), geometric_error=err, terrain_error_m=terr_err, tallest_instance_m=tallest,
+                   height_range=zr)
+
+
+def lod_info(glb_head: bytes) -> dict:
+    """``{"height_range", "geometric_error"}`` of a :func:`tile_lod` glb from its JSON chunk
+    (``glb_head`` may be only the first bytes of the file, as far as the JSON chunk ends)."""
+    import json
+    import struct
+
+    jlen = struct.unpack_from("<I", glb_head, 12)[0]
+    doc = json.loads(bytes(glb_head[20:20 + jlen]))
+    lod = doc["nodes"][doc["scenes"][0]["nodes"][0]]["extras"]["farm_scene"]["lod"]
+    return {"height_range": tuple(lod["height_range"]), "geometric_error": float(lod["geometric_error_m"])}
+
+
+# ----------------------------------------------------------------------------- vertical datum
+
+#: geoid grids looked up offline (PROJ-data name, Debian proj-data name), per datum
+_GEOID_GRIDS = {"egm96": ("us_nga_egm96_15.tif", "egm96_15.gtx")}
+_DATUM_ALIASES = {"egm96": "egm96", "epsg:5773": "egm96", "ellipsoid": "ellipsoid", "wgs84": "ellipsoid",
+                  "epsg:4979": "ellipsoid"}
+_GRID_DIRS = ("/usr/share/proj", "/usr/local/share/proj")
+
+
+def _find_grid(names) -> str | None:
+    import os
+
+    import pyproj
+
+    dirs = [pyproj.datadir.get_data_dir(), *(os.environ.get("PROJ_DATA", "").split(os.pathsep)), *_GRID_DIRS]
+    for d in dirs:
+        for nm in names:
+            p = os.path.join(d, nm) if d else ""
+            if p and os.path.isfile(p):
+                return p
+    return None
+
+
+def vertical_datum_of_crs(crs) -> str | None:
+    """Name of the vertical datum of a compound CRS (e.g. a DEM's ``EPSG:32615+5773``), None if it has none."""
+    if crs is None:
+        return None
+    from pyproj import CRS
+
+    try:
+        c = CRS.from_user_input(crs.to_wkt() if hasattr(crs, "to_wkt") else crs)
+    except Exception:  # noqa: BLE001 - unparseable: no datum stated
+        return None
+    for sub in c.sub_crs_list or []:
+        if sub.is_vertical:
+            epsg = sub.to_epsg()
+            return f"EPSG:{epsg}" if epsg else sub.name
+    return None
+
+
+def height_offset(vertical_datum: str | None, geoid_offset_m: float | None = None):
+    """``(fn(lon, lat) -> m, description)`` turning heights in ``vertical_datum`` into ellipsoidal heights.
+
+    ``geoid_offset_m`` (the region's documented constant undulation) wins when given.  A datum
+    with an offline grid (EGM96: ``egm96_15.gtx`` from PROJ-data or Debian's ``proj-data``)
+    uses PROJ's ``vgridshift``; no datum stated means the heights are taken as ellipsoidal.
+    Any other datum (NAVD88, EGM2008, ...) needs ``geoid_offset_m`` (no grid ships offline).
+    """
+    if geoid_offset_m is not None:
+        off = float(geoid_offset_m)
+        return (lambda lon, lat: off), f"{vertical_datum or 'unnamed'} + geoid_offset_m {off:g} m"
+    if vertical_datum is None:
+        return None, "ellipsoid (not stated)"
+    key = _DATUM_ALIASES.get(str(vertical_datum).strip().lower())
+    if key == "ellipsoid":
+        return None, "ellipsoid"
+    if key is None:
+        raise ConfigError("vertical_datum", f"{vertical_datum!r}: no offline geoid grid for it; set geoid_offset_m "
+                                            f"(ellipsoidal minus {vertical_datum} height, m) in the region config")
+    grid = _find_grid(_GEOID_GRIDS[key])
+    if grid is None:
+        raise ConfigError("vertical_datum", f"{vertical_datum!r}: geoid grid {_GEOID_GRIDS[key]} not found (install "
+                                            "Debian proj-data or PROJ-data) - or set geoid_offset_m")
+    tr = _geoid_transformer(grid)
+
+    def fn(lon, lat):
+        return float(tr.transform(lon, lat, 0.0)[2])
+
+    return fn, f"{key.upper()} via {grid.rsplit('/', 1)[-1]}"
+
+
+@lru_cache(maxsize=4)
+def _geoid_transformer(grid: str):
+    from pyproj import Transformer
+
+    return Transformer.from_pipeline(f"+proj=vgridshift +grids={grid} +multiplier=1")
