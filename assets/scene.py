@@ -28,6 +28,7 @@ from farm_pipeline.scene import plants
 from farm_pipeline.scene import render
 from farm_pipeline.scene import build as scene
 from farm_pipeline.scene import terrain
+from farm_pipeline.io import gltf, tiles3d
 from farm_pipeline.core.croptable import load_crop_table
 from farm_pipeline.core.geo import GeoRaster
 from farm_pipeline.core.params import RenderParams, SceneParams, TerrainParams, TilesetParams
@@ -72,9 +73,10 @@ RenderConfig = run_config("RenderConfig", RenderParams, ["supersample", "imposto
 TilesetConfig = run_config("TilesetConfig", TilesetParams, ["min_height_m", "max_height_m"])
 
 _TERRAIN_VERSION = code_version(terrain, params=TerrainParams)
-_SCENE_VERSION = code_version(scene, plants, terrain, params={"scene": SceneParams(), "crops": load_crop_table()})
+_SCENE_VERSION = code_version(scene, gltf, plants, terrain, params={"scene": SceneParams(), "crops": load_crop_table()})
 _RENDER_VERSION = code_version(render, params={"render": RenderParams(), "crops": load_crop_table()})
-_TILESET_VERSION = code_version(scene, params=TilesetParams)
+_LOD_VERSION = code_version(tiles3d, gltf)
+_TILESET_VERSION = code_version(tiles3d, params=TilesetParams)
 
 
 @asset(partitions_def=tiles_partitions, group_name="scene", code_version=_TERRAIN_VERSION,
@@ -169,28 +171,117 @@ def topdown_render(context: AssetExecutionContext, config: RenderConfig, tile_sc
                      band_names=("red", "green", "blue"), valid=valid)
 
 
-@asset(group_name="scene", code_version=_TILESET_VERSION, deps=[tile_scene],
-       description="OGC 3D Tiles 1.1 tileset.json of every region (quadtree of the tile grid, box volumes, "
-                   "geometric error decreasing with depth, globe placement from the imagery CRS). Reads tile "
-                   "keys and bounds only; content URIs are ../tile_scene/<key>.glb.")
+@asset(partitions_def=tiles_partitions, group_name="scene", code_version=_LOD_VERSION, metadata={"format": "glb"},
+       description="Coarse (HLOD) content of the tile for the region tileset: the terrain on a 32-cell grid draped "
+                   "with the core of topdown_render (256 px), no instances; its geometric error (what it leaves "
+                   "out: the grid's vertical error and the tallest instance) and the tile content's height range "
+                   "are measured and stored in the glb's extras.")
 @fail_fast
-def region_tileset(context: AssetExecutionContext, config: TilesetConfig, regions: RegionCatalog) -> dict:
+def tile_lod(context: AssetExecutionContext, terrain_mesh: bytes, tile_scene: bytes, topdown_render: GeoRaster,
+             regions: RegionCatalog) -> bytes:
+    _, tile = tile_of(context, regions)
+    mesh = terrain.TerrainMesh.from_bytes(terrain_mesh)
+    rs, cs = tile.core_in_halo
+    rgb = np.moveaxis(np.asarray(topdown_render.data), 0, -1)[rs, cs]
+    with timer() as t:
+        lod = tiles3d.tile_lod(mesh, tile_scene, rgb, tile_key=tile.key)
+    context.add_output_metadata({
+        **tile_metadata(tile, t()),
+        "geometric_error_m": round(lod.geometric_error, 3),
+        "terrain_error_m": round(lod.terrain_error_m, 3),
+        "tallest_instance_m": round(lod.tallest_instance_m, 3),
+        "height_range": MetadataValue.json(list(lod.height_range)),
+        "glb_kb": round(len(lod.glb) / 1e3, 1),
+    })
+    return lod.glb
+
+
+def _vertical(cfg):
+    """(height offset function, description) of a region: its config keys, else its DEM's compound CRS."""
+    datum = cfg.vertical_datum
+    if datum is None and cfg.geoid_offset_m is None and cfg.elevation_path:
+        import rasterio
+
+        with rasterio.open(cfg.elevation_path) as src:
+            datum = tiles3d.vertical_datum_of_crs(src.crs.to_wkt() if src.crs else None)
+    return tiles3d.height_offset(datum, cfg.geoid_offset_m)
+
+
+def _lod_infos(folder, keys) -> dict:
+    """Height range and geometric error of every tile whose tile_lod exists (JSON chunk only)."""
     out = {}
+    for k in keys:
+        p = folder / f"{k}.glb"
+        if not p.exists():
+            continue
+        with p.open("rb") as f:
+            head = f.read(20)
+            jlen = int.from_bytes(head[12:16], "little")
+            out[k] = tiles3d.lod_info(head + f.read(jlen))
+    return out
+
+
+def _write_if_changed(path, obj) -> bool:
+    import json
+
+    from farm_pipeline.core.atomic import write_bytes_atomic
+
+    data = json.dumps(obj, sort_keys=True, separators=(",", ":")).encode()
+    if path.exists() and path.read_bytes() == data:
+        return False
+    path.parent.mkdir(parents=True, exist_ok=True)
+    write_bytes_atomic(path, data)
+    return True
+
+
+@asset(group_name="scene", code_version=_TILESET_VERSION, deps=[tile_lod], required_resource_keys={"io_manager", "regions"},
+       description="OGC 3D Tiles 1.1 tileset of every region: the root tileset.json (block level only, < 1 MB at "
+                   "40,000 tiles) and one external tileset per 16 x 16-tile block (region_tileset/blocks/<region>/, "
+                   "rewritten only when it changes). Each tile: tile_lod content refined by REPLACE into tile_scene; "
+                   "boxes from the measured height ranges, heights converted to the ellipsoid (vertical_datum).")
+@fail_fast
+def region_tileset(context: AssetExecutionContext, config: TilesetConfig) -> dict:
+    from upath import UPath
+
+    regions: RegionCatalog = context.resources.regions
+
+    root = getattr(context.resources.io_manager, "root", None)
+    if root is None:
+        raise ValueError("region_tileset needs the FarmArtifactIOManager (with a root folder) as io_manager")
+    art = UPath(root)
+    out, blocks, written, datums, without = {}, {}, 0, {}, {}
     with timer() as t:
         for name in sorted(regions.regions()):
+            cfg = regions.region(name)
             info, grid = regions.grid(name)
-            out[name] = scene.region_tileset(list(grid.tiles()), info.crs, content_uri="../tile_scene/{key}.glb",
-                                             height_range=(config.min_height_m, config.max_height_m))
-    if not out:
-        raise ValueError("no regions configured")
+            tiles = list(grid.tiles())
+            fn, desc = _vertical(cfg)
+            files = tiles3d.region_tileset_files(
+                tiles, info.crs, content_uri="../tile_scene/{key}.glb", lod_uri="../tile_lod/{key}.glb",
+                tile_info=_lod_infos(art / "tile_lod", [tl.key for tl in tiles]),
+                height_range=(config.min_height_m, config.max_height_m), height_offset=fn, vertical_datum=desc,
+                block_file=f"blocks/{name}/c{{col:04d}}_r{{row:04d}}.json")
+            out[name] = files.pop(tiles3d.ROOT_FILE)
+            blocks.update(files)
+            datums[name] = desc
+            without[name] = out[name]["extras"]["farm_scene"]["tiles_without_lod"]
+        if not out:
+            raise ValueError("no regions configured")
+        base = art / "region_tileset"
+        for rel, obj in sorted(blocks.items()):
+            written += _write_if_changed(base / rel, obj)
     ts = scene.combine_tilesets(out)
     context.add_output_metadata({
         "seconds": round(t(), 3),
         "regions": MetadataValue.json(sorted(out)),
         "tiles": int(sum(v["extras"]["farm_scene"]["tiles"] for v in out.values())),
+        "blocks": len(blocks),
+        "blocks_rewritten": written,
+        "tiles_without_lod": MetadataValue.json(without),
+        "vertical_datum": MetadataValue.json(datums),
         "origin_lonlat": MetadataValue.json({k: v["extras"]["farm_scene"]["origin_lonlat"] for k, v in out.items()}),
     })
     return ts
 
 
-ASSETS = [terrain_mesh, tile_scene, topdown_render, region_tileset]
+ASSETS = [terrain_mesh, tile_scene, topdown_render, tile_lod, region_tileset]

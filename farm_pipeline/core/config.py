@@ -99,6 +99,11 @@ class RegionConfig(BaseModel):
     origin: tuple[float, float] | None = None
     crs: str | None = None
     elevation: str | None = None
+    #: vertical datum of the DEM heights ("EGM96" / "EPSG:5773" use the offline geoid grid, "ellipsoid";
+    #: any other, e.g. "NAVD88", needs geoid_offset_m). Unset: the DEM's compound CRS, else ellipsoid.
+    vertical_datum: str | None = None
+    #: ellipsoidal minus DEM height (m), one documented constant for the region; wins over the grid
+    geoid_offset_m: float | None = Field(default=None, allow_inf_nan=False, ge=-120, le=100)
     tile_size_m: float = Field(default=512.0, gt=0, allow_inf_nan=False)
     halo_m: float = Field(default=32.0, ge=0, allow_inf_nan=False)
     #: most tiles this region may have (default: $FARM_MAX_TILES or 100,000; see farm_pipeline.core.tiles)

@@ -38,7 +38,8 @@ from farm_pipeline.segmentation.layers import LayerParams
 from farm_pipeline.core.params_base import ParamsModel, signature_default
 from farm_pipeline.scene.render import render_topdown
 from farm_pipeline.environment.roads import RoadParams
-from farm_pipeline.scene.build import build_tile_scene, region_tileset
+from farm_pipeline.io.tiles3d import region_tileset_files
+from farm_pipeline.scene.build import build_tile_scene
 from farm_pipeline.segmentation.proposals import SegmentParams
 from farm_pipeline.scene.terrain import terrain_mesh
 from farm_pipeline.environment.trees import TreeParams
@@ -79,11 +80,11 @@ class RenderParams(ParamsModel):
                             description="draw crops as top-down impostors of their models (fast, exact from above)")
 
 
-_HEIGHTS = signature_default(region_tileset, "height_range")
+_HEIGHTS = signature_default(region_tileset_files, "height_range")
 
 
 class TilesetParams(ParamsModel):
-    """Region 3D Tiles tileset (:func:`farm_pipeline.scene.build.region_tileset`); run config only (the
+    """Region 3D Tiles tileset (:func:`farm_pipeline.io.tiles3d.region_tileset_files`; heights of tiles without a measured range); run config only (the
     asset spans every region)."""
 
     section = "tileset"

@@ -427,7 +427,7 @@ def test_scene_assets_materialize_for_two_neighbouring_tiles(tmp_path):
             write_geoparquet(ci, (art / "crop_instances").mkdir(parents=True, exist_ok=True) or art / "crop_instances" / f"{key}.parquet")
         sources = [SourceAsset(k, partitions_def=tiles_partitions) for k in scene_assets.AVAILABLE_INPUTS]
         res = materialize([imagery_tile, elevation_tile, scene_assets.terrain_mesh, scene_assets.tile_scene,
-                           scene_assets.topdown_render, *sources], partition_key=key, instance=instance,
+                           scene_assets.topdown_render, scene_assets.tile_lod, *sources], partition_key=key, instance=instance,
                           resources={"regions": catalog, "io_manager": io})
         assert res.success
         md = res.asset_materializations_for_node("tile_scene")[0].metadata
@@ -447,9 +447,13 @@ def test_scene_assets_materialize_for_two_neighbouring_tiles(tmp_path):
     assert res.success
     ts = json.loads((art / "region_tileset" / "region_tileset.json").read_text())
     uris = [n["content"]["uri"] for n, _, _ in _walk(ts["root"], np.eye(4)) if "content" in n]
-    assert len(uris) == 4
+    assert len(uris) == 6  # two tiles with coarse + full content, two (not built) with the full URI only
     base = art / "region_tileset"
-    assert sum((base / u).resolve().exists() for u in uris) == 2  # the two materialised tiles resolve
+    assert sum((base / u).resolve().exists() for u in uris) == 4  # the two materialised tiles resolve
+    assert ts["extras"]["farm_scene"]["tiles_without_lod"] == 2
+    lods = [n for n, _, _ in _walk(ts["root"], np.eye(4)) if "tile_lod" in n.get("content", {}).get("uri", "")]
+    assert len(lods) == 2 and all(n["refine"] == "REPLACE" and n["geometricError"] > 0 for n in lods)
+    assert all(n["boundingVolume"]["box"][11] < 200 for n in lods)  # tight, not -500..9000 m
 
 
 def test_combined_tileset_of_two_regions_contains_both(tmp_path):
