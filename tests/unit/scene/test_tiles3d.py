@@ -159,3 +159,22 @@ def test_tileset_heights_follow_the_geoid():
     # UTM 15N at 500 km E, 4600 km N ~ 41.5N 93W: EGM96 about -30 m, straight down in the ENU root
     assert -40 < dz[2] < -20 and np.hypot(dz[0], dz[1]) < 0.5
     assert geo["extras"]["farm_scene"]["vertical_datum"]["datum"].startswith("EGM96")
+
+
+def test_khronos_gltf_validator_accepts_the_lod_glb(tmp_path, tile):
+    import shutil
+    import subprocess
+
+    from tests.unit.scene.test_scene import VIEWER, _node_ok
+
+    if not _node_ok():
+        pytest.skip("node or viewer/node_modules/gltf-validator missing (run `npm ci` in viewer/)")
+    mesh, _, _, _, ts = tile
+    g = np.random.default_rng(0).integers(0, 255, (64, 64, 3)).astype(np.uint8)
+    p = tmp_path / "lod.glb"
+    p.write_bytes(tile_lod(mesh, ts.glb, g, grid_cells=8, tile_key="t__c000_r001").glb)
+    res = subprocess.run([shutil.which("node"), str(VIEWER / "validate.mjs"), str(p)], capture_output=True, text=True,
+                         timeout=120)
+    reports = [json.loads(line) for line in res.stdout.splitlines() if line.startswith("{")]
+    assert len(reports) == 1, res.stderr
+    assert reports[0]["errors"] == 0 and reports[0]["warnings"] == 0, reports[0]
