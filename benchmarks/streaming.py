@@ -1,0 +1,138 @@
+"""Streaming size of the region 3D Tiles (issue 17) on a synthetic region through the Dagster assets.
+
+Upstream stages (crops, trees) are the synthetic truth written where their assets would be (as in
+tests/unit/scene/test_scene.py), so this measures the scene -> tileset part only.  Last line: JSON.
+
+    PYTHONPATH=$PWD EGL_PLATFORM=surfaceless .venv/bin/python benchmarks/streaming.py [--size-m 1024] [--tile-m 256]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--size-m", type=float, default=1024.0)
+    ap.add_argument("--tile-m", type=float, default=256.0)
+    a = ap.parse_args()
+    from dagster import DagsterInstance, SourceAsset, materialize
+
+    from assets import scene as sa
+    from assets.ingest import elevation_tile, imagery_tile
+    from assets.partitions import TILES, tiles_partitions
+    from farm_pipeline.io import tiles3d
+    from farm_pipeline.io.raster import write_geoparquet
+    from farm_pipeline.scene.build import glb_instance_counts, row_instances_for_fields
+    from farm_pipeline.synth.farm import write_synthetic_region
+    from resources import FarmArtifactIOManager, RegionCatalog
+
+    tmp = Path(tempfile.mkdtemp(prefix="streaming-"))
+    sc = write_synthetic_region(tmp / "reg", name="strm", seed=3, size_m=a.size_m, pixel_size=1.0,
+                                tile_size_m=a.tile_m, halo_m=16)
+    cat = RegionCatalog(region_configs=[str(tmp / "reg" / "region.yaml")])
+    keys = cat.tile_keys()
+    art = tmp / "art"
+    inst = DagsterInstance.ephemeral()
+    inst.add_dynamic_partitions(TILES, keys)
+    io = FarmArtifactIOManager(root=str(art))
+    enc = 0.0
+    for key in keys:
+        _, tile = cat.tile(key)
+        if "tree_points" in sa.AVAILABLE_INPUTS:
+            t = sc.trees.rename(columns={"crown_radius_m": "crown_radius", "height_m": "height"})
+            (art / "tree_points").mkdir(parents=True, exist_ok=True)
+            write_geoparquet(t[tile.core_contains(t.geometry.x, t.geometry.y)], art / "tree_points" / f"{key}.parquet")
+        if "crop_instances" in sa.AVAILABLE_INPUTS:
+            (art / "crop_instances").mkdir(parents=True, exist_ok=True)
+            write_geoparquet(row_instances_for_fields(sc.fields, bounds=tile.core_bounds),
+                             art / "crop_instances" / f"{key}.parquet")
+        if "road_edges" in sa.AVAILABLE_INPUTS:
+            (art / "road_edges").mkdir(parents=True, exist_ok=True)
+            write_geoparquet(sc.roads, art / "road_edges" / f"{key}.parquet")
+        if "grass_layer" in sa.AVAILABLE_INPUTS:
+            import numpy as np
+
+            from farm_pipeline.core.geo import GeoRaster
+            from farm_pipeline.io.raster import write_geotiff
+
+            n = int(round(a.tile_m + 32))
+            (art / "grass_layer").mkdir(parents=True, exist_ok=True)
+            write_geotiff(GeoRaster(np.stack([np.full((n, n), v, np.uint8) for v in (90, 130, 60)]),
+                                    tile.halo_transform, sc.crs if hasattr(sc, "crs") else None),
+                          art / "grass_layer" / f"{key}.tif")
+        src = [SourceAsset(k, partitions_def=tiles_partitions) for k in sa.AVAILABLE_INPUTS]
+        res = materialize([imagery_tile, elevation_tile, sa.terrain_mesh, sa.tile_scene, sa.topdown_render,
+                           sa.tile_lod, *src], partition_key=key, instance=inst,
+                          resources={"regions": cat, "io_manager": io}, raise_on_error=False)
+        if not res.success:
+            print(f"{key}: failed", file=sys.stderr)
+            continue
+        for node in ("tile_scene", "tile_lod"):
+            enc += float(res.asset_materializations_for_node(node)[0].metadata["seconds"].value)
+    t0 = time.perf_counter()
+    res = materialize([sa.region_tileset], instance=inst, resources={"regions": cat, "io_manager": io})
+    tileset_s = time.perf_counter() - t0
+    km2 = a.size_m ** 2 / 1e6
+    leaves = sorted((art / "tile_scene").glob("*.glb"))
+    lods = sorted((art / "tile_lod").glob("*.glb"))
+    leaf_b = sum(p.stat().st_size for p in leaves)
+    lod_b = sum(p.stat().st_size for p in lods)
+    root = art / "region_tileset" / "region_tileset.json"
+    blocks = list((art / "region_tileset").rglob("blocks/**/*.json"))
+    inst_n = sum(sum(glb_instance_counts(p.read_bytes()).values()) for p in leaves)
+    # root size at 40,000 tiles: the same structure for a 200 x 200 key grid (no scenes)
+    x0, y0 = 500000.0, 4600000.0
+    grid = [(f"g__c{c:03d}_r{r:03d}", (x0 + c * 512, y0 - (r + 1) * 512, x0 + (c + 1) * 512, y0 - r * 512))
+            for r in range(200) for c in range(200)]
+    files = tiles3d.region_tileset_files(grid, "EPSG:32615", content_uri="../tile_scene/{key}.glb",
+                                         lod_uri="../tile_lod/{key}.glb",
+                                         tile_info={k: {"height_range": (250.0, 280.0), "geometric_error": 15.0}
+                                                    for k, _ in grid})
+    enc_b = lambda o: len(json.dumps(o, sort_keys=True, separators=(",", ":")).encode())  # noqa: E731
+    ts = json.loads(root.read_text())
+
+    def depth(n, d=1):
+        return max([d] + [depth(c, d + 1) for c in n.get("children", [])])
+
+    out = {
+        "region_km2": round(km2, 4), "tiles": len(keys), "tiles_built": len(leaves),
+        "leaf_mb_per_km2": round(leaf_b / 1e6 / km2, 3),
+        "all_levels_mb_per_km2": round((leaf_b + lod_b) / 1e6 / km2, 3),
+        "lod_mb_per_km2": round(lod_b / 1e6 / km2, 3),
+        "max_content_mb": round(max(p.stat().st_size for p in leaves + lods) / 1e6, 3),
+        "root_tileset_bytes": root.stat().st_size, "block_files": len(blocks),
+        "root_tileset_bytes_at_40000_tiles": enc_b(files[tiles3d.ROOT_FILE]),
+        "max_block_tileset_bytes_at_40000_tiles": max(enc_b(v) for k, v in files.items() if k != tiles3d.ROOT_FILE),
+        "levels": depth(ts["root"]) + (1 if blocks else 0),
+        "instances_per_km2": round(inst_n / km2),
+        "validator_errors": None,
+        "encode_seconds_per_km2": round(enc / km2, 2),
+        "region_tileset_seconds": round(tileset_s, 2),
+        "vertical_datum": ts["extras"]["farm_scene"]["vertical_datum"],
+    }
+    try:
+        import shutil
+        import subprocess
+
+        v = Path(__file__).resolve().parents[1] / "viewer"
+        if shutil.which("node") and (v / "node_modules" / "gltf-validator").exists():
+            r = subprocess.run(["node", str(v / "validate.mjs"), *map(str, leaves + lods)], capture_output=True,
+                               text=True, timeout=600)
+            out["validator_errors"] = sum(json.loads(x)["errors"] for x in r.stdout.splitlines() if x.startswith("{"))
+    except Exception as e:  # noqa: BLE001 - reported, not fatal
+        out["validator_note"] = str(e)
+    for k, v in out.items():
+        print(f"{k:40s} {v}")
+    print(json.dumps(out, sort_keys=True))
+
+
+if __name__ == "__main__":
+    main()
