@@ -221,12 +221,29 @@ def _lod_infos(folder, keys) -> dict:
     return out
 
 
+def _node_lod(lod_folder, prefix: str, sink: dict):
+    """region_tileset_files' ``node_lod``: merge the tiles' tile_lod glbs into ``sink[<prefix>/<id>.glb]``."""
+    from functools import lru_cache
+
+    @lru_cache(maxsize=512)  # depth-first quadtree: the tiles of the current subtree
+    def grid(key):
+        return tiles3d.lod_grid((lod_folder / f"{key}.glb").read_bytes())
+
+    def make(node_id, cr, span, members):
+        data, ge = tiles3d.merge_lods([(m, *grid(key), c) for key, m, c in members], cr, span, name=node_id)
+        uri = f"{prefix}/{node_id}.glb"
+        sink[uri] = data
+        return uri, ge
+
+    return make
+
+
 def _write_if_changed(path, obj) -> bool:
     import json
 
     from farm_pipeline.core.atomic import write_bytes_atomic
 
-    data = json.dumps(obj, sort_keys=True, separators=(",", ":")).encode()
+    data = obj if isinstance(obj, bytes) else json.dumps(obj, sort_keys=True, separators=(",", ":")).encode()
     if path.exists() and path.read_bytes() == data:
         return False
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -238,7 +255,9 @@ def _write_if_changed(path, obj) -> bool:
        description="OGC 3D Tiles 1.1 tileset of every region: the root tileset.json (block level only, < 1 MB at "
                    "40,000 tiles) and one external tileset per 16 x 16-tile block (region_tileset/blocks/<region>/, "
                    "rewritten only when it changes). Each tile: tile_lod content refined by REPLACE into tile_scene; "
-                   "boxes from the measured height ranges, heights converted to the ellipsoid (vertical_datum).")
+                   "each quadtree node above: its tiles' LODs merged, thinned and in one mosaic texture "
+                   "(region_tileset/nodes/<region>/), REPLACE; boxes from the measured height ranges, heights "
+                   "converted to the ellipsoid (vertical_datum).")
 @fail_fast
 def region_tileset(context: AssetExecutionContext, config: TilesetConfig) -> dict:
     from upath import UPath
@@ -256,13 +275,16 @@ def region_tileset(context: AssetExecutionContext, config: TilesetConfig) -> dic
             info, grid = regions.grid(name)
             tiles = list(grid.tiles())
             fn, desc = _vertical(cfg)
+            node_files: dict = {}
             files = tiles3d.region_tileset_files(
                 tiles, info.crs, content_uri="../tile_scene/{key}.glb", lod_uri="../tile_lod/{key}.glb",
                 tile_info=_lod_infos(art / "tile_lod", [tl.key for tl in tiles]),
                 height_range=(config.min_height_m, config.max_height_m), height_offset=fn, vertical_datum=desc,
-                block_file=f"blocks/{name}/c{{col:04d}}_r{{row:04d}}.json")
+                block_file=f"blocks/{name}/c{{col:04d}}_r{{row:04d}}.json",
+                node_lod=_node_lod(art / "tile_lod", f"nodes/{name}", node_files))
             out[name] = files.pop(tiles3d.ROOT_FILE)
             blocks.update(files)
+            blocks.update(node_files)
             datums[name] = desc
             without[name] = out[name]["extras"]["farm_scene"]["tiles_without_lod"]
         if not out:
@@ -275,7 +297,7 @@ def region_tileset(context: AssetExecutionContext, config: TilesetConfig) -> dic
         "seconds": round(t(), 3),
         "regions": MetadataValue.json(sorted(out)),
         "tiles": int(sum(v["extras"]["farm_scene"]["tiles"] for v in out.values())),
-        "blocks": len(blocks),
+        "files": len(blocks),
         "blocks_rewritten": written,
         "tiles_without_lod": MetadataValue.json(without),
         "vertical_datum": MetadataValue.json(datums),

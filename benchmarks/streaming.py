@@ -82,7 +82,7 @@ def main() -> None:
     tileset_s = time.perf_counter() - t0
     km2 = a.size_m ** 2 / 1e6
     leaves = sorted((art / "tile_scene").glob("*.glb"))
-    lods = sorted((art / "tile_lod").glob("*.glb"))
+    lods = sorted((art / "tile_lod").glob("*.glb")) + sorted((art / "region_tileset").rglob("nodes/**/*.glb"))
     leaf_b = sum(p.stat().st_size for p in leaves)
     lod_b = sum(p.stat().st_size for p in lods)
     root = art / "region_tileset" / "region_tileset.json"

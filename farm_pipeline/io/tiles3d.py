@@ -138,6 +138,7 @@ def region_tileset_files(
     margin_m: float = 32.0,
     block_tiles: int | None = 16,
     block_file: str = "blocks/c{col:04d}_r{row:04d}.json",
+    node_lod=None,
 ) -> dict[str, dict]:
     """OGC 3D Tiles 1.1 tileset of a region: a root ``tileset.json`` plus one external tileset per block.
 
@@ -170,6 +171,12 @@ def region_tileset_files(
         Horizontal margin of the boxes around the core bounds: plants and tree crowns
         anchored in the core overhang it (crown radii are clipped to
         ``MAX_CROWN_RADIUS_M`` < the default margin).
+    node_lod : callable, optional
+        ``(node_id, (col, row), span, members) -> (uri, geometric_error) | None`` makes the
+        coarse content of a quadtree node above the tiles from its tiles with a LOD
+        (``members``: ``(key, tile-to-root matrix, (col, row))``), e.g. with
+        :func:`merge_lods`; the URI is relative to the root tileset's folder.  Such a node
+        refines by REPLACE; a node without content by ADD.
 
     Returns
     -------
@@ -224,6 +231,8 @@ def region_tileset_files(
     span0 = 1 << int(math.ceil(math.log2(max(ncol, nrow, 1))))
     files: dict[str, dict] = {}
     without_lod: list[str] = []
+    lod_nodes: list[str] = []
+    c0_r0 = {key: cr for cr, (key, _) in grid.items()}
     offsets = []
 
     def leaf(key, b, fname):
@@ -256,7 +265,7 @@ def region_tileset_files(
             without_lod.append(key)
             node = {"boundingVolume": {"box": box}, "geometricError": 0.0, **full}
         node["transform"] = [float(v) for v in m.T.reshape(-1)]
-        return node, cr.min(axis=0), cr.max(axis=0)
+        return node, cr.min(axis=0), cr.max(axis=0), ([(key, m, c0_r0[key])] if ti is not None else [])
 
     def build(c0, r0, span, fname):
         if span == 1:
@@ -271,25 +280,36 @@ def region_tileset_files(
             return None
         lo = np.min([k[1] for k in kids], axis=0)
         hi = np.max([k[2] for k in kids], axis=0)
+        members = [mb for k in kids for mb in k[3]]
         ctr, hlf = (lo + hi) / 2, (hi - lo) / 2 + 1e-3
-        # an empty node shows nothing: what it leaves out is everything in its box
-        ge = max(_half_diagonal(lo, hi), max(k[0]["geometricError"] for k in kids) + 1e-3)
-        node = {"boundingVolume": {"box": _box(*ctr, *hlf)}, "geometricError": float(ge),
-                "children": [k[0] for k in kids]}
+        child_ge = max(k[0]["geometricError"] for k in kids)
+        node_id = f"L{int(math.log2(span))}_c{c0:04d}_r{r0:04d}"
+        made = node_lod(node_id, (c0, r0), span, members) if node_lod is not None and members else None
+        node = {"boundingVolume": {"box": _box(*ctr, *hlf)}}
+        if made is not None:
+            # coarse content of its tiles: the error it adds to theirs was measured by node_lod
+            uri, ge = made
+            node.update(geometricError=float(max(ge, child_ge + 1e-3)), refine="REPLACE",
+                        content={"uri": _rel(uri, own)})
+            lod_nodes.append(node_id)
+        else:
+            # an empty node shows nothing: what it leaves out is everything in its box
+            node.update(geometricError=float(max(_half_diagonal(lo, hi), child_ge + 1e-3)), refine="ADD")
+        node["children"] = [k[0] for k in kids]
+        ge = node["geometricError"]
         if external:
-            node["refine"] = "ADD"
             files[own] = {"asset": {"version": "1.1", "generator": f"farm-scene {__version__}"},
                           "geometricError": float(ge), "root": node}
             node = {"boundingVolume": node["boundingVolume"], "geometricError": float(ge),
                     "content": {"uri": _rel(own, fname)}}
-        return node, lo, hi
+        return node, lo, hi, members
 
-    root, lo, hi = build(0, 0, span0, ROOT_FILE)
-    if "children" not in root:  # a single tile: wrap it so the root transform is the ENU frame
+    root, lo, hi, _ = build(0, 0, span0, ROOT_FILE)
+    if "children" not in root or "transform" in root:  # one tile: wrap it so the root transform is the ENU frame
         ctr, hlf = (lo + hi) / 2, (hi - lo) / 2 + 1e-3
         root = {"boundingVolume": {"box": _box(*ctr, *hlf)},
                 "geometricError": max(_half_diagonal(lo, hi), root["geometricError"] + 1e-3), "children": [root]}
-    root["refine"] = "ADD"
+    root.setdefault("refine", "ADD")
     root["transform"] = [float(v) for v in root_m.T.reshape(-1)]
     vd = {"datum": vertical_datum}
     if offsets:
@@ -302,6 +322,7 @@ def region_tileset_files(
                                    "origin_lonlat": [float(lon), float(lat)], "tiles": len(recs),
                                    "height_range": [zmin, zmax], "vertical_datum": vd,
                                    "blocks": len(files), "tiles_without_lod": len(without_lod),
+                                   "nodes_with_lod": len(lod_nodes),
                                    "tiles_without_lod_first": sorted(without_lod)[:20]}},
     }
     return dict(sorted(files.items()))
@@ -342,7 +363,8 @@ def combine_tilesets(tilesets: dict) -> dict:
 
 def glb_content_box(glb: bytes) -> tuple[np.ndarray, np.ndarray]:
     """Axis-aligned box ``(lo, hi)`` of everything a glb draws, in the 3D Tiles tile frame
-    (x east, y north, z up: glTF ``(x, -z, y)``), instances included.
+    (x east, y north, z up: glTF ``(x, -z, y)``), instances included (nodes of one level, which
+    only translate).
 
     Plain meshes use their ``POSITION`` min/max; an ``EXT_mesh_gpu_instancing`` node uses
     its translations and scales with the model's extent (instances turn about the vertical
@@ -360,8 +382,9 @@ def glb_content_box(glb: bytes) -> tuple[np.ndarray, np.ndarray]:
         pmin, pmax = np.array(acc["min"], float), np.array(acc["max"], float)
         ext = n.get("extensions", {}).get("EXT_mesh_gpu_instancing")
         if ext is None:
-            los.append(pmin)
-            his.append(pmax)
+            off = np.array(n.get("translation", (0.0, 0.0, 0.0)), float)  # nodes here never rotate or scale
+            los.append(pmin + off)
+            his.append(pmax + off)
             continue
         a = ext["attributes"]
         t = accessor_array(doc, binv, a["TRANSLATION"]).astype(np.float64)
@@ -580,3 +603,101 @@ def _geoid_transformer(grid: str):
     from pyproj import Transformer
 
     return Transformer.from_pipeline(f"+proj=vgridshift +grids={grid} +multiplier=1")
+
+
+# ----------------------------------------------------------------------------- HLOD above the tiles
+
+
+def lod_grid(glb: bytes) -> tuple[np.ndarray, np.ndarray, float]:
+    """The terrain grid ``(m, m, 3)`` (tile frame, z up) and texture ``(H, W, 3)`` of a :func:`tile_lod`
+    glb, and its geometric error."""
+    import cv2
+
+    from farm_pipeline.io.gltf import accessor_array, read_glb
+
+    doc, binv = read_glb(glb)
+    node = doc["nodes"][doc["scenes"][0]["nodes"][0]]
+    prim = doc["meshes"][node["mesh"]]["primitives"][0]
+    p = accessor_array(doc, binv, prim["attributes"]["POSITION"]).astype(np.float64)
+    m = int(round(math.sqrt(len(p))))
+    zup = np.column_stack([p[:, 0], -p[:, 2], p[:, 1]]).reshape(m, m, 3)
+    bv = doc["bufferViews"][doc["images"][0]["bufferView"]]
+    png = np.frombuffer(binv, np.uint8, count=bv["byteLength"], offset=bv.get("byteOffset", 0))
+    rgb = cv2.cvtColor(cv2.imdecode(png, cv2.IMREAD_COLOR), cv2.COLOR_BGR2RGB)
+    return zup, rgb, float(node["extras"]["farm_scene"]["lod"]["geometric_error_m"])
+
+
+def merge_lods(members, origin_cr: tuple[int, int], span: int, *, tile_px: int = 256, min_px: int = 8,
+               name: str = "") -> tuple[bytes, float]:
+    """Coarse content of a quadtree node covering ``span`` x ``span`` tiles from its tiles' LODs.
+
+    ``members``: ``(tile-to-root matrix, grid, rgb, geometric_error, (col, row))`` per tile with
+    a LOD (:func:`lod_grid`).  Every tile's grid is thinned by ``span`` and its texture
+    shrunk to ``max(min_px, tile_px // span)`` in one mosaic texture; positions are in the
+    root frame around the node's centre (glTF node translation).  The geometric error is
+    measured: the largest child error plus the largest vertical error of the thinned grids
+    against the tiles' grids, and at least the texel size on the ground (detail the
+    mosaic leaves out).
+
+    Returns ``(glb bytes, geometric error)``.
+    """
+    import cv2
+
+    from farm_pipeline.io.gltf import Gltf
+
+    tpx = max(int(min_px), int(tile_px) // int(span))
+    c0, r0 = origin_cr
+    mosaic = np.zeros((span * tpx, span * tpx, 3), np.uint8)
+    pos_l, uv_l, tri_l, errs, texel = [], [], [], [], 0.0
+    nv = 0
+    for m, grid, rgb, ge, (c, r) in members:
+        g = grid.shape[0]
+        step = min(int(span), g - 1)
+        sub, err = _coarse_grid(grid[:, :, 2], step)
+        idx = np.arange(0, g, step)
+        if idx[-1] != g - 1:
+            idx = np.append(idx, g - 1)
+        xy = grid[np.ix_(idx, idx)][:, :, :2]
+        k = len(idx)
+        local = np.column_stack([xy.reshape(-1, 2), sub.reshape(-1), np.ones(k * k)])
+        w = (m @ local.T).T[:, :3]
+        pos_l.append(w)
+        u = idx / (g - 1)
+        uu, vv = np.meshgrid(u, u)
+        ox, oy = (c - c0) * tpx, (r - r0) * tpx
+        uv_l.append(np.column_stack([(ox + uu.ravel() * tpx) / mosaic.shape[1], (oy + vv.ravel() * tpx) / mosaic.shape[0]]))
+        ii = np.arange(k * k).reshape(k, k) + nv
+        a, b, cc, d = ii[:-1, :-1].ravel(), ii[:-1, 1:].ravel(), ii[1:, :-1].ravel(), ii[1:, 1:].ravel()
+        tri_l.append(np.concatenate([np.column_stack([a, cc, b]), np.column_stack([b, cc, d])]))
+        nv += k * k
+        mosaic[oy:oy + tpx, ox:ox + tpx] = cv2.resize(np.ascontiguousarray(rgb), (tpx, tpx), interpolation=cv2.INTER_AREA)
+        width = float(np.linalg.norm(grid[0, -1, :2] - grid[0, 0, :2]))
+        texel = max(texel, width / tpx)
+        errs.append(ge + err)
+    w = np.concatenate(pos_l)
+    ctr = (w.min(0) + w.max(0)) / 2
+    rel = w - ctr
+    pos = np.column_stack([rel[:, 0], rel[:, 2], -rel[:, 1]]).astype(np.float32)
+    tri = np.concatenate(tri_l).astype(np.uint32)
+    fn = np.cross(pos[tri[:, 1]].astype(np.float64) - pos[tri[:, 0]], pos[tri[:, 2]].astype(np.float64) - pos[tri[:, 0]])
+    nrm = np.zeros((len(pos), 3))
+    for j in range(3):
+        np.add.at(nrm, tri[:, j], fn)
+    nrm /= np.maximum(np.linalg.norm(nrm, axis=1, keepdims=True), 1e-12)
+    ok, png = cv2.imencode(".png", cv2.cvtColor(mosaic, cv2.COLOR_RGB2BGR), [cv2.IMWRITE_PNG_COMPRESSION, 9])
+    if not ok:
+        raise InputError("tile_lod", "could not encode the node texture as PNG")
+    ge = float(max(max(errs), texel))
+    gl = Gltf()
+    gl.doc["samplers"] = [{"magFilter": 9729, "minFilter": 9987, "wrapS": 33071, "wrapT": 33071}]
+    img = gl.add("images", {"bufferView": gl.view(png.tobytes()), "mimeType": "image/png", "name": "topdown"})
+    tex = gl.add("textures", {"sampler": 0, "source": img})
+    mat = gl.add("materials", {"name": "topdown", "pbrMetallicRoughness": {
+        "baseColorTexture": {"index": tex}, "metallicFactor": 0.0, "roughnessFactor": 1.0}})
+    mesh = gl.mesh("terrain_lod", pos, nrm.astype(np.float32), tri, mat, uv=np.concatenate(uv_l).astype(np.float32))
+    node = gl.add("nodes", {"name": name or "node", "mesh": mesh,
+                            "translation": [float(ctr[0]), float(ctr[2]), float(-ctr[1])],
+                            "extras": {"farm_scene": {"lod": {"geometric_error_m": round(ge, 4), "span_tiles": span,
+                                                              "tiles": len(members), "texel_m": round(texel, 4)}}}})
+    gl.doc["scenes"] = [{"name": name or "node", "nodes": [node]}]
+    return gl.to_bytes(), ge

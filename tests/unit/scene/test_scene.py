@@ -447,9 +447,11 @@ def test_scene_assets_materialize_for_two_neighbouring_tiles(tmp_path):
     assert res.success
     ts = json.loads((art / "region_tileset" / "region_tileset.json").read_text())
     uris = [n["content"]["uri"] for n, _, _ in _walk(ts["root"], np.eye(4)) if "content" in n]
-    assert len(uris) == 6  # two tiles with coarse + full content, two (not built) with the full URI only
+    # the root's coarse content, two tiles with coarse + full content, two (not built) with the full URI only
+    assert len(uris) == 7
     base = art / "region_tileset"
-    assert sum((base / u).resolve().exists() for u in uris) == 4  # the two materialised tiles resolve
+    assert sum((base / u).resolve().exists() for u in uris) == 5  # the root's and the two materialised tiles' resolve
+    assert ts["root"]["refine"] == "REPLACE" and ts["root"]["content"]["uri"].startswith("nodes/scn/")
     assert ts["extras"]["farm_scene"]["tiles_without_lod"] == 2
     lods = [n for n, _, _ in _walk(ts["root"], np.eye(4)) if "tile_lod" in n.get("content", {}).get("uri", "")]
     assert len(lods) == 2 and all(n["refine"] == "REPLACE" and n["geometricError"] > 0 for n in lods)

@@ -13,7 +13,9 @@ from farm_pipeline.io.tiles3d import (
     ROOT_FILE,
     glb_content_box,
     height_offset,
+    lod_grid,
     lod_info,
+    merge_lods,
     region_tileset_files,
     tile_lod,
     vertical_datum_of_crs,
@@ -100,7 +102,23 @@ def test_tight_volumes_hlod_and_measured_errors(tmp_path, tile):
                                  block_tiles=2)
     assert len(files) == 5  # root + 4 blocks
     assert files[ROOT_FILE]["extras"]["farm_scene"]["tiles_without_lod"] == 15
-    seen = {"lod": 0, "full": 0}
+    # every tile with a LOD (the same coarse glb for all 16 here) and every node above them with content
+    grid, rgb_l, ge_l = lod_grid(lod.glb)
+    (tmp_path / "nodes").mkdir()
+
+    def node_lod(node_id, cr, span, members):
+        data, ge = merge_lods([(m, grid, rgb_l, ge_l, c) for _, m, c in members], cr, span, name=node_id)
+        (tmp_path / "nodes" / f"{node_id}.glb").write_bytes(data)
+        return f"../nodes/{node_id}.glb", ge
+
+    keys = [key] + [k for k, _ in others]
+    for k in keys[1:]:
+        (tmp_path / "lod" / f"{k}.glb").write_bytes(lod.glb)
+    files = region_tileset_files([(key, b)] + others, CRS, content_uri="../scene/{key}.glb",
+                                 lod_uri="../lod/{key}.glb", tile_info={k: info for k in keys}, height_range=(0, 600),
+                                 block_tiles=2, node_lod=node_lod)
+    assert files[ROOT_FILE]["extras"]["farm_scene"]["nodes_with_lod"] == 5  # 4 blocks and the root
+    seen = {"lod": 0, "full": 0, "node": 0}
     for node, parent, m, depth, fname in _nodes(files):
         if parent is not None:
             pm = m @ np.linalg.inv(np.array(node["transform"]).reshape(4, 4).T) if "transform" in node else m
@@ -125,11 +143,13 @@ def test_tight_volumes_hlod_and_measured_errors(tmp_path, tile):
                 data = path.resolve().read_bytes()
                 clo, chi = glb_content_box(data)
                 assert _box_contains(node["boundingVolume"]["box"], clo, chi, tol=1e-2)
-                seen["lod" if "/lod/" in uri else "full"] += 1
+                seen["lod" if "/lod/" in uri else "node" if "/nodes/" in uri else "full"] += 1
                 if "/lod/" in uri:
                     assert node["refine"] == "REPLACE" and node["geometricError"] == info["geometric_error"]
                     assert node["children"][0]["geometricError"] == 0
-    assert seen == {"lod": 1, "full": 1}
+    assert seen == {"lod": 16, "full": 1, "node": 5}
+    # every level has content; errors grow with the span (texel size of the coarser mosaics)
+    assert all("content" in n for n, _, _, _, _ in _nodes(files))
 
 
 def test_vertical_datum_egm96_at_a_known_point_and_offsets():
@@ -172,9 +192,15 @@ def test_khronos_gltf_validator_accepts_the_lod_glb(tmp_path, tile):
     mesh, _, _, _, ts = tile
     g = np.random.default_rng(0).integers(0, 255, (64, 64, 3)).astype(np.uint8)
     p = tmp_path / "lod.glb"
-    p.write_bytes(tile_lod(mesh, ts.glb, g, grid_cells=8, tile_key="t__c000_r001").glb)
-    res = subprocess.run([shutil.which("node"), str(VIEWER / "validate.mjs"), str(p)], capture_output=True, text=True,
-                         timeout=120)
+    lod = tile_lod(mesh, ts.glb, g, grid_cells=8, tile_key="t__c000_r001").glb
+    p.write_bytes(lod)
+    grid, rgb, ge = lod_grid(lod)
+    q = tmp_path / "node.glb"
+    q.write_bytes(merge_lods([(np.eye(4), grid, rgb, ge, (0, 0)), (np.eye(4), grid + [64, 0, 0], rgb, ge, (1, 0))],
+                             (0, 0), 2)[0])
+    res = subprocess.run([shutil.which("node"), str(VIEWER / "validate.mjs"), str(p), str(q)], capture_output=True,
+                         text=True, timeout=120)
     reports = [json.loads(line) for line in res.stdout.splitlines() if line.startswith("{")]
-    assert len(reports) == 1, res.stderr
-    assert reports[0]["errors"] == 0 and reports[0]["warnings"] == 0, reports[0]
+    assert len(reports) == 2, res.stderr
+    for r in reports:
+        assert r["errors"] == 0 and r["warnings"] == 0, r
