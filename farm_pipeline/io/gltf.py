@@ -36,8 +36,8 @@ class Gltf:
         self.chunks: list[bytes] = []
         self.offset = 0
 
-    def view(self, data: bytes, target: int | None = None) -> int:
-        pad = (-self.offset) % 4
+    def view(self, data: bytes, target: int | None = None, align: int = 4) -> int:
+        pad = (-self.offset) % align
         if pad:
             self.chunks.append(b"\0" * pad)
             self.offset += pad

@@ -97,12 +97,16 @@ class InstanceGroup:
     rotation : ndarray (N, 4) float32
         Unit quaternions ``(x, y, z, w)``.
     scale : ndarray (N, 3) float32
+    features : dict, optional
+        Per-instance properties (name -> array of N) written as ``EXT_instance_features`` +
+        ``EXT_structural_metadata`` (:data:`FEATURE_CLASSES`).
     """
 
     model_id: str
     translation: np.ndarray
     rotation: np.ndarray
     scale: np.ndarray
+    features: dict | None = None
 
     def __len__(self) -> int:
         return int(len(self.translation))
@@ -150,7 +154,7 @@ def _in_core(x, y, bounds) -> np.ndarray:
     return Bounds(*bounds).contains(x, y) & np.isfinite(x) & np.isfinite(y)
 
 
-def _groups(codes, ids, x, y, z, origin, rot, scale) -> list[InstanceGroup]:
+def _groups(codes, ids, x, y, z, origin, rot, scale, features=None) -> list[InstanceGroup]:
     """Split instance arrays by model code (stable order) into InstanceGroups."""
     ox, oy, oz = origin
     out = []
@@ -166,7 +170,8 @@ def _groups(codes, ids, x, y, z, origin, rot, scale) -> list[InstanceGroup]:
         t[:, 0] = x[sel] - ox
         t[:, 1] = z[sel] - oz
         t[:, 2] = -(y[sel] - oy)
-        out.append(InstanceGroup(mid, t, rot[sel].astype(np.float32), scale[sel].astype(np.float32)))
+        feats = {k: np.asarray(v)[sel] for k, v in features.items()} if features else None
+        out.append(InstanceGroup(mid, t, rot[sel].astype(np.float32), scale[sel].astype(np.float32), feats))
     return out
 
 
@@ -220,7 +225,15 @@ def crop_instance_groups(crop_instances, terrain: TerrainMesh, origin, bounds=No
         nominal = np.array([get_model(i, crops).nominal_height for i in ids]) if ids else np.ones(1)
         s = np.where(np.isfinite(hm) & (hm > 0), hm / nominal[codes], s)
     s = np.clip(s, 1e-3, 1e3)
-    return _groups(codes, ids, x, y, z, origin, rot, np.repeat(s[:, None], 3, axis=1))
+    stage_v = (crop_instances["stage"].to_numpy(dtype=np.float64, na_value=np.nan)[idx]
+               if "stage" in crop_instances.columns else np.full(len(idx), np.nan))
+    crop_v = (crop_instances["crop"].astype(str).to_numpy()[idx] if "crop" in crop_instances.columns
+              else np.asarray(ids, dtype=object)[codes])
+    feats = {"field_id": _column(crop_instances, "field_id", -1, n)[idx].astype(np.int32),
+             "crop": crop_v,
+             "growth_stage": np.where(np.isfinite(stage_v), stage_v, -1.0).astype(np.float32),
+             "vitality": _column(crop_instances, "vitality", 0.5, n)[idx].astype(np.float32)}
+    return _groups(codes, ids, x, y, z, origin, rot, np.repeat(s[:, None], 3, axis=1), feats)
 
 
 def tree_instance_groups(tree_points, terrain: TerrainMesh, origin, bounds=None, *, seed: int = 0,
@@ -255,7 +268,10 @@ def tree_instance_groups(tree_points, terrain: TerrainMesh, origin, bounds=None,
     nom_h = np.array([get_model(i).nominal_height for i in ids]) if ids else np.ones(1)
     nom_r = np.array([get_model(i).nominal_radius for i in ids]) if ids else np.ones(1)
     scale = np.column_stack([r / nom_r[codes], h / nom_h[codes], r / nom_r[codes]])
-    return _groups(codes, ids, x, y, z, origin, yaw_to_quaternion(yaw), scale)
+    sp = (species[keep] if species is not None else np.full(len(keep), "unknown", dtype=object))
+    feats = {"species": np.array([str(v) if v not in ("", "nan", "None") else "unknown" for v in sp], dtype=object),
+             "height_m": h.astype(np.float32)}
+    return _groups(codes, ids, x, y, z, origin, yaw_to_quaternion(yaw), scale, feats)
 
 
 # ----------------------------------------------------------------------------- roads
@@ -448,6 +464,72 @@ class TileScene:
 
 
 
+#: per-instance properties of the instanced nodes (EXT_instance_features + EXT_structural_metadata):
+#: class -> property -> (metadata type, component type or enum name)
+FEATURE_CLASSES = {
+    "crop": {"field_id": ("SCALAR", "INT32"), "crop": ("ENUM", "crop"), "growth_stage": ("SCALAR", "FLOAT32"),
+             "vitality": ("SCALAR", "FLOAT32")},
+    "tree": {"species": ("ENUM", "species"), "height_m": ("SCALAR", "FLOAT32")},
+}
+_FEATURE_DESCRIPTIONS = {
+    "field_id": "field polygon id (-1: none)", "crop": "crop type", "growth_stage": "growth stage (-1: from vitality)",
+    "vitality": "vitality 0..1", "species": "tree species", "height_m": "tree height (m)",
+}
+
+
+class _FeatureTables:
+    """EXT_structural_metadata schema (classes of :data:`FEATURE_CLASSES`, enums from the tile's values)
+    and one property table per instanced node, its instances' implicit feature ids indexing it."""
+
+    def __init__(self, groups):
+        self.enums: dict[str, list[str]] = {}
+        for cls, props in FEATURE_CLASSES.items():
+            for name, (typ, enum) in props.items():
+                if typ == "ENUM":
+                    vals = set(self.enums.get(enum, []))
+                    for grp in groups:
+                        if grp.features and name in grp.features:
+                            vals.update(str(v) for v in grp.features[name])
+                    self.enums[enum] = sorted(vals)
+        self.tables: list[dict] = []
+
+    @staticmethod
+    def class_of(grp) -> str | None:
+        if not grp.features:
+            return None
+        return next((c for c, props in FEATURE_CLASSES.items() if set(props) <= set(grp.features)), None)
+
+    def add(self, g, grp, sl) -> dict | None:
+        cls = self.class_of(grp)
+        if cls is None:
+            return None
+        props = {}
+        for name, (typ, ct) in FEATURE_CLASSES[cls].items():
+            v = np.asarray(grp.features[name])[sl]
+            if typ == "ENUM":
+                lut = {k: i for i, k in enumerate(self.enums[ct])}
+                arr = np.array([lut[str(x)] for x in v], dtype=np.uint16)
+            else:
+                arr = v.astype(np.int32 if ct == "INT32" else np.float32)
+            props[name] = {"values": g.view(np.ascontiguousarray(arr).tobytes(), align=8)}
+        self.tables.append({"class": cls, "count": int(len(v)), "properties": props})
+        return {"featureIds": [{"featureCount": int(len(v)), "propertyTable": len(self.tables) - 1}]}
+
+    def extension(self) -> dict:
+        classes = {c: {"properties": {n: ({"type": "ENUM", "enumType": ct} if t == "ENUM"
+                                          else {"type": t, "componentType": ct})
+                                      | {"description": _FEATURE_DESCRIPTIONS[n]}
+                                      for n, (t, ct) in props.items()}}
+                   for c, props in FEATURE_CLASSES.items() if any(tb["class"] == c for tb in self.tables)}
+        enums = {e: {"values": [{"name": v, "value": i} for i, v in enumerate(vals)]}
+                 for e, vals in self.enums.items() if vals and any(
+                     p == ("ENUM", e) for c in classes for p in FEATURE_CLASSES[c].values())}
+        schema = {"id": "farm_scene", "classes": classes}
+        if enums:
+            schema["enums"] = enums
+        return {"schema": schema, "propertyTables": self.tables}
+
+
 def build_tile_scene(
     terrain: TerrainMesh,
     *,
@@ -531,6 +613,7 @@ def build_tile_scene(
         children.append(g.add("nodes", {"name": "roads", "mesh": mr}))
     # instanced plants and trees
     counts: dict[str, int] = {}
+    ftab = _FeatureTables(crop_groups + tree_groups)
     total_tris = len(terrain.triangles) + len(roads.triangles)
     unique_tris = total_tris
     for grp in crop_groups + tree_groups:
@@ -546,11 +629,17 @@ def build_tile_scene(
                      "ROTATION": g.accessor(rot16[sl], "VEC4", normalized=True),
                      "SCALE": g.accessor(grp.scale[sl], "VEC3", minmax=True)}
             n = len(grp.translation[sl])
-            children.append(g.add("nodes", {"name": f"{grp.model_id}#{part}", "mesh": mm,
-                                            "extensions": {"EXT_mesh_gpu_instancing": {"attributes": attrs}},
+            exts = {"EXT_mesh_gpu_instancing": {"attributes": attrs}}
+            feat = ftab.add(g, grp, sl)
+            if feat is not None:
+                exts["EXT_instance_features"] = feat
+            children.append(g.add("nodes", {"name": f"{grp.model_id}#{part}", "mesh": mm, "extensions": exts,
                                             "extras": {"model_id": grp.model_id, "instance_count": n}}))
     if crop_groups or tree_groups:
         doc["extensionsUsed"] = ["EXT_mesh_gpu_instancing"]
+    if ftab.tables:
+        doc["extensionsUsed"] += ["EXT_instance_features", "EXT_structural_metadata"]
+        doc.setdefault("extensions", {})["EXT_structural_metadata"] = ftab.extension()
     extras = {"farm_scene": {
         "tile_key": tile_key, "crs": _crs_text(terrain.crs), "origin": list(origin),
         "bounds": [float(v) for v in terrain.bounds],

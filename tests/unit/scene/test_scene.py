@@ -98,7 +98,7 @@ def test_instance_counts_match_inputs_in_the_core(tile):
     assert sum(v for k, v in counts.items() if k.startswith("tree_")) == int(_in(mesh.bounds, trees).sum()) == 12
     assert counts == ts.instance_counts
     doc, _ = read_glb(ts.glb)
-    assert doc["extensionsUsed"] == ["EXT_mesh_gpu_instancing"]
+    assert doc["extensionsUsed"] == ["EXT_mesh_gpu_instancing", "EXT_instance_features", "EXT_structural_metadata"]
     # one mesh per model, several nodes (chunks of 10) may share it
     names = [m["name"] for m in doc["meshes"]]
     assert len(names) == len(set(names))

@@ -204,3 +204,51 @@ def test_khronos_gltf_validator_accepts_the_lod_glb(tmp_path, tile):
     assert len(reports) == 2, res.stderr
     for r in reports:
         assert r["errors"] == 0 and r["warnings"] == 0, r
+
+
+def test_instanced_nodes_carry_per_instance_metadata(tile):
+    """EXT_instance_features + EXT_structural_metadata: one property table per instanced node (implicit
+    feature ids = instance index); decoded values are the inputs'. (The Khronos validator does not check
+    these extensions, so they are checked here.)"""
+    from farm_pipeline.io.gltf import read_glb
+
+    mesh, crops, trees, _, ts = tile
+    doc, binv = read_glb(ts.glb)
+    assert {"EXT_instance_features", "EXT_structural_metadata"} <= set(doc["extensionsUsed"])
+    meta = doc["extensions"]["EXT_structural_metadata"]
+    enums = {k: [v["name"] for v in e["values"]] for k, e in meta["schema"]["enums"].items()}
+    tables = meta["propertyTables"]
+    seen_heights, n_total, crops_seen = [], 0, set()
+    for n in doc["nodes"]:
+        ext = n.get("extensions", {})
+        if "EXT_mesh_gpu_instancing" not in ext:
+            continue
+        count = doc["accessors"][ext["EXT_mesh_gpu_instancing"]["attributes"]["TRANSLATION"]]["count"]
+        fid = ext["EXT_instance_features"]["featureIds"][0]
+        assert "attribute" not in fid and fid["featureCount"] == count
+        tb = tables[fid["propertyTable"]]
+        assert tb["count"] == count
+        cls = meta["schema"]["classes"][tb["class"]]["properties"]
+
+        def values(name):
+            bv = doc["bufferViews"][tb["properties"][name]["values"]]
+            assert bv["byteOffset"] % 8 == 0
+            p = cls[name]
+            dt = np.uint16 if p["type"] == "ENUM" else {"INT32": np.int32, "FLOAT32": np.float32}[p["componentType"]]
+            return np.frombuffer(binv, dt, count=count, offset=bv["byteOffset"])
+
+        n_total += count
+        if tb["class"] == "tree":
+            assert n["extras"]["model_id"].startswith("tree")
+            seen_heights += list(values("height_m"))
+            assert set(enums["species"][i] for i in values("species")) <= {"pine", "oak", "unknown"}
+        else:
+            crops_seen |= {enums["crop"][i] for i in values("crop")}
+            v = values("vitality")
+            assert ((v >= 0) & (v <= 1)).all() and (values("field_id") == -1).all()
+    assert n_total == ts.instances
+    x, y = trees.geometry.x.to_numpy(), trees.geometry.y.to_numpy()
+    b = mesh.bounds
+    core = (x >= b[0]) & (x < b[2]) & (y >= b[1]) & (y < b[3])
+    assert np.allclose(sorted(seen_heights), sorted(np.clip(trees["height"].to_numpy()[core], 0.5, 120)), atol=1e-4)
+    assert crops_seen <= set(crops["crop"]) and crops_seen
