@@ -76,7 +76,7 @@ _TERRAIN_VERSION = code_version(terrain, params=TerrainParams)
 _SCENE_VERSION = code_version(scene, gltf, plants, terrain, params={"scene": SceneParams(), "crops": load_crop_table()})
 _RENDER_VERSION = code_version(render, params={"render": RenderParams(), "crops": load_crop_table()})
 _LOD_VERSION = code_version(tiles3d, gltf)
-_TILESET_VERSION = code_version(tiles3d, params=TilesetParams)
+_TILESET_VERSION = code_version(tiles3d, gltf, params=TilesetParams)
 
 
 @asset(partitions_def=tiles_partitions, group_name="scene", code_version=_TERRAIN_VERSION,

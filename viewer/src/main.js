@@ -75,15 +75,24 @@ async function loadTileset(url, maxTiles) {
   const res = await fetch(url);
   if (!res.ok) throw new Error(`${url}: HTTP ${res.status}`);
   const ts = await res.json();
-  const base = new URL(url, window.location.href);
   const leaves = [];
-  const walk = (node, m, isRoot) => {
+  // the finest content of every branch (HLOD parents refine by REPLACE); external tilesets
+  // (content *.json, e.g. the region's blocks) are fetched and walked in the referencing frame
+  const walk = async (node, m, isRoot, base) => {
     const local = isRoot ? new THREE.Matrix4() : mat4(node.transform);
     const mm = m.clone().multiply(local);
-    if (node.content && node.content.uri) leaves.push({ uri: new URL(node.content.uri, base).href, m: mm });
-    for (const ch of node.children || []) walk(ch, mm, false);
+    const uri = node.content && node.content.uri ? new URL(node.content.uri, base).href : null;
+    if (uri && uri.split("?")[0].endsWith(".json")) {
+      const sub = await fetch(uri);
+      if (!sub.ok) throw new Error(`${uri}: HTTP ${sub.status}`);
+      await walk((await sub.json()).root, mm, false, new URL(uri));
+      return;
+    }
+    const kids = node.children || [];
+    if (uri && (kids.length === 0 || node.refine === "ADD")) leaves.push({ uri, m: mm });
+    for (const ch of kids) await walk(ch, mm, false, base);
   };
-  walk(ts.root, new THREE.Matrix4(), true);
+  await walk(ts.root, new THREE.Matrix4(), true, new URL(url, window.location.href));
   // nearest to the region centre first
   const c = new THREE.Vector3();
   leaves.forEach((l) => (l.p = new THREE.Vector3().setFromMatrixPosition(l.m)));
