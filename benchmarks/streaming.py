@@ -1,6 +1,7 @@
 """Streaming size of the region 3D Tiles (issue 17) on a synthetic region through the Dagster assets.
 
-Upstream stages (crops, trees) are the synthetic truth written where their assets would be (as in
+``encode_seconds_per_km2`` is the build time of ``tile_scene`` + ``tile_lod`` (asset metadata
+``seconds``); the region_tileset step is reported apart.  Upstream stages (crops, trees) are the synthetic truth written where their assets would be (as in
 tests/unit/scene/test_scene.py), so this measures the scene -> tileset part only.  Last line: JSON.
 
     PYTHONPATH=$PWD EGL_PLATFORM=surfaceless .venv/bin/python benchmarks/streaming.py [--size-m 1024] [--tile-m 256]
@@ -22,6 +23,7 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--size-m", type=float, default=1024.0)
     ap.add_argument("--tile-m", type=float, default=256.0)
+    ap.add_argument("--keep", action="store_true", help="keep the temporary artifact folder (printed)")
     a = ap.parse_args()
     from dagster import DagsterInstance, SourceAsset, materialize
 
@@ -129,6 +131,12 @@ def main() -> None:
             out["validator_errors"] = sum(json.loads(x)["errors"] for x in r.stdout.splitlines() if x.startswith("{"))
     except Exception as e:  # noqa: BLE001 - reported, not fatal
         out["validator_note"] = str(e)
+    if a.keep:
+        out["artifacts"] = str(art)
+    else:
+        import shutil
+
+        shutil.rmtree(tmp, ignore_errors=True)
     for k, v in out.items():
         print(f"{k:40s} {v}")
     print(json.dumps(out, sort_keys=True))
