@@ -252,3 +252,19 @@ def test_instanced_nodes_carry_per_instance_metadata(tile):
     core = (x >= b[0]) & (x < b[2]) & (y >= b[1]) & (y < b[3])
     assert np.allclose(sorted(seen_heights), sorted(np.clip(trees["height"].to_numpy()[core], 0.5, 120)), atol=1e-4)
     assert crops_seen <= set(crops["crop"]) and crops_seen
+
+
+def test_region_config_states_the_vertical_datum(tmp_path):
+    from assets.scene import _vertical
+    from farm_pipeline.core.config import region_from_dict
+
+    base = {"name": "vd", "imagery": "x.png", "pixel_size": 1.0}
+    assert _vertical(region_from_dict(base))[1] == "ellipsoid (not stated)"
+    fn, desc = _vertical(region_from_dict({**base, "vertical_datum": "EGM96"}))
+    assert fn(-98.0, 39.0) == pytest.approx(-27.79, abs=0.05)
+    fn, desc = _vertical(region_from_dict({**base, "vertical_datum": "NAVD88", "geoid_offset_m": -28.0}))
+    assert fn(0, 0) == -28.0 and desc.startswith("NAVD88")
+    with pytest.raises(ConfigError, match="geoid_offset_m"):
+        _vertical(region_from_dict({**base, "vertical_datum": "NAVD88"}))
+    with pytest.raises(Exception, match="geoid_offset_m"):
+        region_from_dict({**base, "geoid_offset_m": float("nan")})
