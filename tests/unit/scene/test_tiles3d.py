@@ -152,7 +152,19 @@ def test_tight_volumes_hlod_and_measured_errors(tmp_path, tile):
     assert all("content" in n for n, _, _, _, _ in _nodes(files))
 
 
+def _need_egm96():
+    """The EGM96 grid ships with Debian's proj-data (.ci/run installs it); a user's machine
+    without it skips these two checks with the reason, the rest of the datum logic still runs."""
+    try:
+        height_offset("EGM96")
+    except ConfigError as exc:
+        if "not found" in str(exc):
+            pytest.skip(f"EGM96 grid not installed ({exc}); apt-get install proj-data")
+        raise
+
+
 def test_vertical_datum_egm96_at_a_known_point_and_offsets():
+    _need_egm96()
     fn, desc = height_offset("EGM96")
     # EGM96 undulation near 39N 98W (Kansas) is about -28 m (NGA EGM96 15' grid)
     assert fn(-98.0, 39.0) == pytest.approx(-27.79, abs=0.05)
@@ -168,6 +180,7 @@ def test_vertical_datum_egm96_at_a_known_point_and_offsets():
 
 
 def test_tileset_heights_follow_the_geoid():
+    _need_egm96()
     recs = _grid(2)
     flat = region_tileset_files(recs, CRS, height_range=(0, 100), block_tiles=None)[ROOT_FILE]
     fn, desc = height_offset("EGM96")
