@@ -2,7 +2,10 @@
 
 Each stage module under ``assets/`` exports ``ASSETS`` (and optionally ``CHECKS``, ``JOBS``,
 ``SENSORS``, ``SCHEDULES``); this module assembles them.  ``farm_tile_job`` materialises
-every tile-partitioned asset of one tile.
+every tile-partitioned asset of the product path of one tile; ``farm_eval_job`` the evaluation
+group of one tile (``fidelity_metrics``: baseline and ablation renders scored against the imagery,
+paper sec. 8), which a production tile run does not pay for unless asked (``python -m
+assets.run_region --evaluate`` / ``--evaluate-every N``, ``assets.edit_cli --evaluate``).
 """
 
 from __future__ import annotations
@@ -15,7 +18,7 @@ from resources import FarmArtifactIOManager, RegionCatalog
 from resources.models import ModelWeights
 
 from .partitions import tiles_partitions
-from .registry import TILE_JOB_NAME
+from .registry import EVAL_JOB_NAME, TILE_JOB_NAME
 
 #: stage modules, in data-flow order
 _MODULES = [
@@ -42,15 +45,23 @@ for _name in _MODULES:
     SCHEDULES += getattr(_m, "SCHEDULES", [])
 
 
-def _tile_asset_keys():
+#: the asset group that is evaluation, not product (paper sec. 8)
+EVAL_GROUP = "evaluation"
+
+
+def _tile_asset_keys(evaluation: bool):
+    """Tile-partitioned materialisable asset keys of the product path (or of the evaluation group)."""
     keys = []
     for a in ASSETS:
         if getattr(a, "partitions_def", None) == tiles_partitions and getattr(a, "is_materializable", False):
-            keys.extend(a.keys)
+            keys.extend(k for k in a.keys if (a.group_names_by_key.get(k) == EVAL_GROUP) == evaluation)
     return keys
 
 
-TILE_ASSET_KEYS = _tile_asset_keys()
+#: what ``farm_tile_job`` materialises: every tile asset of the product path
+TILE_ASSET_KEYS = _tile_asset_keys(evaluation=False)
+#: what ``farm_eval_job`` materialises (its upstream product assets must exist)
+EVAL_ASSET_KEYS = _tile_asset_keys(evaluation=True)
 
 #: transient storage errors (network filesystems, object stores) are retried; a permanent
 #: failure fails this tile's run only: every tile is its own run, so neighbours go on.
@@ -62,6 +73,16 @@ farm_tile_job = define_asset_job(
     partitions_def=tiles_partitions,
     description="Materialise every stage of one tile (select the tile as the partition).",
     tags={"farm/kind": "tile"},
+    op_retry_policy=TILE_RETRY_POLICY,
+)
+
+farm_eval_job = define_asset_job(
+    EVAL_JOB_NAME,
+    selection=AssetSelection.assets(*EVAL_ASSET_KEYS),
+    partitions_def=tiles_partitions,
+    description="Evaluate one tile (fidelity_metrics of its top-down render, sec. 8); its product assets must "
+                "exist (farm_tile_job). Not part of a production tile run.",
+    tags={"farm/kind": "tile", "farm/stage": "evaluation"},  # the same run queue limit
     op_retry_policy=TILE_RETRY_POLICY,
 )
 
@@ -85,7 +106,7 @@ def build_defs(**resources) -> Definitions:
     return Definitions(
         assets=ASSETS,
         asset_checks=CHECKS,
-        jobs=[farm_tile_job, *JOBS],
+        jobs=[farm_tile_job, farm_eval_job, *JOBS],
         sensors=SENSORS,
         schedules=SCHEDULES,
         resources={**RESOURCES, **resources},

@@ -38,8 +38,10 @@ def _parser():
     ap.add_argument("-v", "--verbose", action="store_true", help="show Dagster's debug log of the observation "
                                                                   "and the rebuild (default: warnings only)")
     ap.add_argument("--scene-only", action="store_true",
-                    help="rebuild up to the scene and its render; leave the evaluation group (fidelity_metrics) "
-                         "stale for a later 'materialize stale'")
+                    help="rebuild up to the scene and its render, leaving the evaluation group (fidelity_metrics) "
+                         "stale (the default now: evaluation is off the production path; kept for old scripts)")
+    ap.add_argument("--evaluate", action="store_true",
+                    help="also re-run the evaluation (fidelity_metrics, farm_eval_job) of the touched tiles")
     sub = ap.add_subparsers(dest="what", required=True)
     f = sub.add_parser("field", help="edit one field")
     f.add_argument("--tile")
@@ -204,7 +206,7 @@ def main(argv=None) -> int:
     if args.no_rebuild:
         return 0
     os.environ["FARM_REGIONS"] = str(cfg_path)
-    return rebuild(cfg.name, touched, scene_only=args.scene_only, defs=_defs(cfg_path),
+    return rebuild(cfg.name, touched, scene_only=not args.evaluate, defs=_defs(cfg_path),
                    verbose=args.verbose)
 
 
@@ -220,19 +222,20 @@ def _downstream(graph, sources, scene_only: bool = False) -> list:
     return sorted((k for k in keys if k in set(TILE_ASSET_KEYS)), key=lambda k: k.to_user_string())
 
 
-def rebuild(region: str, touched: dict[str, list[str]] | None = None, scene_only: bool = False, *,
+def rebuild(region: str, touched: dict[str, list[str]] | None = None, scene_only: bool = True, *,
             defs=None, instance=None, verbose: bool = False) -> int:
     """Observe the edit sources and re-materialise, per touched tile, what their changes reach.
 
     ``touched`` maps tile key -> the edit sources whose part changed there; by default, the
     tiles where any asset downstream of an edit source is stale (and those stale assets'
-    sources).  ``defs`` (default: the code location's) must serve ``region``; the instance
+    sources).  With ``scene_only=False`` the touched tiles' evaluation (``farm_eval_job``) is re-run
+    after their product assets.  ``defs`` (default: the code location's) must serve ``region``; the instance
     (default: ``DagsterInstance.get()``) may also hold other regions' tiles (left alone).
     """
     from dagster import DagsterInstance
 
     from assets.edits import EDIT_SOURCES, SOURCE_PARTS
-    from assets.registry import TILE_JOB_NAME, register_tiles
+    from assets.registry import EVAL_JOB_NAME, TILE_JOB_NAME, register_tiles
     from dagster._core.definitions.observe import observe
     from dagster._core.definitions.data_version import StaleStatus
 
@@ -269,6 +272,12 @@ def rebuild(region: str, touched: dict[str, list[str]] | None = None, scene_only
                                      run_config={"loggers": {"console": {"config": {"log_level": level}}}})
         print(f"  {k}: {'ok' if res.success else 'FAILED'} ({len(sel)} assets from {', '.join(srcs)})")
         failed += not res.success
+        if res.success and not scene_only:
+            res = defs.resolve_job_def(EVAL_JOB_NAME).execute_in_process(
+                partition_key=k, instance=instance, raise_on_error=False,
+                run_config={"loggers": {"console": {"config": {"log_level": level}}}})
+            print(f"  {k}: evaluation {'ok' if res.success else 'FAILED'}")
+            failed += not res.success
     return 1 if failed else 0
 
 

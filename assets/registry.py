@@ -23,9 +23,11 @@ from resources.regions import RegionCatalog
 from .partitions import TILES, tiles_partitions
 
 __all__ = ["register_tiles", "register_keys", "open_instance", "instance_lock", "register_tiles_job",
-           "region_tiles_sensor", "region_fingerprints", "TILE_JOB_NAME", "REGISTER_CHUNK"]
+           "region_tiles_sensor", "region_fingerprints", "TILE_JOB_NAME", "EVAL_JOB_NAME", "REGISTER_CHUNK"]
 
 TILE_JOB_NAME = "farm_tile_job"
+#: the evaluation job of one tile (fidelity_metrics), off the production path
+EVAL_JOB_NAME = "farm_eval_job"
 
 #: keys added per ``add_dynamic_partitions`` call: Dagster's sqlite storage binds every key
 #: of a call as one SQL variable (``WHERE partition IN (?, ...)``), and sqlite allows 250,000

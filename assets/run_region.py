@@ -2,6 +2,12 @@
 
     python -m assets.run_region                  # every bundled sample region
     python -m assets.run_region data_samples/naip_kansas/region.yaml --tiles naip_kansas__c000_r000
+    python -m assets.run_region --evaluate          # and score every tile (fidelity_metrics, sec. 8)
+    python -m assets.run_region --evaluate-every 10 # score every 10th tile only
+
+Evaluation (``farm_eval_job``: ``fidelity_metrics``) is not part of a production tile run; with
+``--evaluate`` / ``--evaluate-every`` it runs after the tile's product assets, and
+``fidelity_summary`` is then rebuilt over the tiles that have metrics.
 
 Runs are recorded in the Dagster instance of ``$DAGSTER_HOME`` (the project-local
 ``dagster_home/`` by default), so ``dagster dev`` shows them afterwards.
@@ -40,17 +46,24 @@ def failure_summary(result) -> str:
     return "; ".join(out)
 
 
+_QUIET = {"loggers": {"console": {"config": {"log_level": "WARNING"}}}}
+
+
 def _main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("configs", nargs="*", help="region YAML files (default: every data_samples/*/region.yaml)")
     ap.add_argument("--tiles", nargs="*", help="only these tile keys")
+    ap.add_argument("--evaluate", action="store_true",
+                    help="also run the evaluation (fidelity_metrics) of every tile, then fidelity_summary")
+    ap.add_argument("--evaluate-every", type=int, metavar="N",
+                    help="evaluate every N-th tile only (1 = every tile, as --evaluate)")
     args = ap.parse_args(argv)
     os.environ.setdefault("DAGSTER_HOME", str(REPO / "dagster_home"))
     if args.configs:
         os.environ["FARM_REGIONS"] = os.pathsep.join(str(Path(c).resolve()) for c in args.configs)
 
     from assets.definitions import RESOURCES, TILE_ASSET_KEYS, defs
-    from assets.registry import TILE_JOB_NAME, open_instance, register_tiles
+    from assets.registry import EVAL_JOB_NAME, TILE_JOB_NAME, open_instance, register_tiles
     from assets.run_monitor import fail_dead_runs, run_tags
     from farm_pipeline.core.errors import FarmSceneError
 
@@ -70,7 +83,13 @@ def _main(argv=None) -> int:
             print(f"error: unknown tile keys {unknown}", file=sys.stderr)
             return 2
         keys = [k for k in keys if k in set(args.tiles)]
+    if args.evaluate_every is not None and args.evaluate_every < 1:
+        print("error: --evaluate-every must be >= 1", file=sys.stderr)
+        return 2
+    every = args.evaluate_every or (1 if args.evaluate else 0)
     job = defs.resolve_job_def(TILE_JOB_NAME)
+    eval_job = defs.resolve_job_def(EVAL_JOB_NAME) if every else None
+    evaluated = 0
     print(f"{len(keys)} tiles, {len(TILE_ASSET_KEYS)} assets per tile "
           f"({', '.join(k.to_user_string() for k in TILE_ASSET_KEYS)})", flush=True)
     failed = []
@@ -79,13 +98,34 @@ def _main(argv=None) -> int:
         t0 = time.perf_counter()
         print(f"[{i}/{len(keys)}] {key} ...", end=" ", flush=True)
         res = job.execute_in_process(partition_key=key, instance=instance, raise_on_error=False, tags=run_tags(),
-                                     run_config={"loggers": {"console": {"config": {"log_level": "WARNING"}}}})
+                                     run_config=_QUIET)
         dt = time.perf_counter() - t0
-        if res.success:
+        if res.success and eval_job is not None and (i - 1) % every == 0:
+            t1 = time.perf_counter()
+            res = eval_job.execute_in_process(partition_key=key, instance=instance, raise_on_error=False,
+                                              tags=run_tags(), run_config=_QUIET)
+            evaluated += res.success
+            dt_e = time.perf_counter() - t1
+            if res.success:
+                print(f"ok ({dt:.1f} s, evaluated in {dt_e:.1f} s)", flush=True)
+            else:
+                failed.append(key)
+                print(f"evaluation FAILED ({dt_e:.1f} s): {failure_summary(res)}", flush=True)
+        elif res.success:
             print(f"ok ({dt:.1f} s)", flush=True)
         else:
             failed.append(key)
             print(f"FAILED ({dt:.1f} s): {failure_summary(res)}", flush=True)
+    if evaluated:
+        from dagster import materialize
+
+        from assets.evaluation import fidelity_summary
+
+        res = materialize([fidelity_summary], instance=instance, raise_on_error=False, run_config=_QUIET,
+                          resources={"io_manager": RESOURCES["io_manager"]})
+        print(f"fidelity_summary over the evaluated tiles: {'ok' if res.success else 'FAILED'}")
+        if not res.success:
+            return 1
     root = RESOURCES["io_manager"].root
     print(f"\ndone: {len(keys) - len(failed)}/{len(keys)} tiles in {time.perf_counter() - t_all:.1f} s")
     print(f"artifacts: {root}/<asset>/<tile>.<ext>")

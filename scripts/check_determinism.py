@@ -5,7 +5,8 @@ the sha256 of every artifact (issue 13: byte determinism on any machine).
 
 Without ``--region`` a small synthetic region (96 m tiles at 1 m) is written to the work
 folder and its first tile is used. Each run is a fresh interpreter that materialises every
-asset of the tile's job through Dagster (``tests/system/crash_runner.py``) with its own thread
+asset of the tile's job and of its evaluation job through Dagster (``tests/system/crash_runner.py``
+``--evaluate``) with its own thread
 settings for OpenMP, MKL, OpenBLAS, OpenCV, torch and llvmpipe, its own ``PYTHONHASHSEED``
 (so an iteration order of sets or str-keyed dicts that leaks into the bytes shows up too)
 and its own empty cache folder (no strands memo or appearance curve shared between runs).
@@ -101,7 +102,8 @@ def run_all(region: Path, key: str, workdir: Path, runs: int = 5, parallel: int 
         while pending and len(procs) < parallel:
             i, (label, threads, seed, disp) = pending.pop(0)
             root = workdir / f"run{i}"
-            cmd = [sys.executable, "-m", "tests.system.crash_runner", str(region), str(root), key]
+            # --evaluate: the evaluation assets (off the production tile job) are covered too
+            cmd = [sys.executable, "-m", "tests.system.crash_runner", str(region), str(root), key, "--evaluate"]
             # a cache folder of its own: a strands memo or appearance curve left by another run
             # would otherwise hide a difference
             env = {**_env(threads, seed, disp), "FARM_CACHE_DIR": str(workdir / f"cache{i}")}
@@ -130,7 +132,7 @@ def run_all(region: Path, key: str, workdir: Path, runs: int = 5, parallel: int 
     for r in failed:
         print(f"run {r['run']} failed:\n{r['stderr']}", file=sys.stderr)
     summary = {"identical": not failed and not differing and bool(names), "runs": len(results),
-               "artifacts": len(names), "differing": differing, "failed_runs": [r["run"] for r in failed],
+               "artifacts": len(names), "names": names, "differing": differing, "failed_runs": [r["run"] for r in failed],
                "wall_seconds": round(time.time() - t0, 1)}
     return summary
 

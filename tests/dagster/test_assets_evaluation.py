@@ -7,6 +7,10 @@ synthetic truth), so the test checks the evaluation wiring and numbers, not othe
 
 import json
 import math
+import os
+import subprocess
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -94,3 +98,50 @@ def test_fidelity_metrics_and_summary(synth_region, tmp_path, monkeypatch):
     assert s["tiles"] == 1 and s["tiles_without_metrics"] == len(keys) - 1
     assert s["psnr"]["mean"] == pytest.approx(expect, abs=1e-6)
     assert s["by_region"]["synth_e"]["tiles"] == 1
+
+
+def test_evaluation_is_off_the_tile_job_and_has_its_own_job():
+    """A production tile run (farm_tile_job) does not render or score anything for evaluation;
+    farm_eval_job materialises the tile-partitioned evaluation assets (fidelity_metrics)."""
+    from dagster import AssetKey
+
+    from assets.definitions import EVAL_ASSET_KEYS, TILE_ASSET_KEYS, defs
+    from assets.registry import EVAL_JOB_NAME, TILE_JOB_NAME
+
+    tile = defs.resolve_job_def(TILE_JOB_NAME)
+    ev = defs.resolve_job_def(EVAL_JOB_NAME)
+    tile_nodes = {n.name for n in tile.graph.node_defs}
+    eval_nodes = {n.name for n in ev.graph.node_defs}
+    assert AssetKey("fidelity_metrics") not in set(TILE_ASSET_KEYS)
+    assert "fidelity_metrics" not in tile_nodes and "topdown_render" in tile_nodes
+    assert EVAL_ASSET_KEYS == [AssetKey("fidelity_metrics")]
+    assert eval_nodes == {"fidelity_metrics"}
+    assert ev.partitions_def is not None and ev.partitions_def.name == TILES
+
+
+def test_run_region_evaluates_only_when_asked(tmp_path, monkeypatch, capsys):
+    """``python -m assets.run_region`` leaves fidelity_metrics out; ``--evaluate-every 2`` scores
+    every second tile and rebuilds fidelity_summary over those."""
+    from farm_pipeline.synth.farm import write_synthetic_region
+
+    d = tmp_path / "r"
+    write_synthetic_region(d, name="evr", seed=3, size_m=192, pixel_size=1.0, tile_size_m=96, halo_m=12)
+    monkeypatch.setenv("DAGSTER_HOME", str(tmp_path / "home"))
+    monkeypatch.setenv("FARM_ARTIFACT_ROOT", str(tmp_path / "art"))
+    monkeypatch.setenv("FARM_CACHE_DIR", str(tmp_path / "cache"))
+    (tmp_path / "home").mkdir()
+    repo = Path(__file__).resolve().parents[2]
+    env = {**os.environ, "PYTHONPATH": str(repo)}
+    r = subprocess.run([sys.executable, "-m", "assets.run_region", str(d / "region.yaml"), "--tiles",
+                        "evr__c000_r000"], cwd=repo, env=env, capture_output=True, text=True, timeout=900)
+    assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
+    assert (tmp_path / "art" / "tile_scene" / "evr__c000_r000.glb").is_file()
+    assert not (tmp_path / "art" / "fidelity_metrics").exists()
+    r = subprocess.run([sys.executable, "-m", "assets.run_region", str(d / "region.yaml"), "--tiles",
+                        "evr__c000_r000", "evr__c001_r000", "--evaluate-every", "2"],
+                       cwd=repo, env=env, capture_output=True, text=True, timeout=900)
+    assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
+    got = sorted(p.name for p in (tmp_path / "art" / "fidelity_metrics").iterdir())
+    assert got == ["evr__c000_r000.json"]
+    s = json.loads((tmp_path / "art" / "fidelity_summary" / "fidelity_summary.json").read_text())
+    assert s["tiles_without_metrics"] == 3  # the region registers 4 tiles; only the first was scored

@@ -1,10 +1,11 @@
 """Run farm_tile_job for tiles in a subprocess, optionally SIGKILLing it at an artifact rename.
 
-    python -m tests.system.crash_runner REGION_YAML ROOT KEY[,KEY...] [--kill-suffix .tif --kill-nth 1]
+    python -m tests.system.crash_runner REGION_YAML ROOT KEY[,KEY...] [--kill-suffix .tif --kill-nth 1] [--evaluate]
 
 With ``--kill-suffix`` the process kills itself (SIGKILL, no cleanup) at the moment the
 n-th artifact with that suffix would be renamed into place: its temp file is written but
-the final name never appears.  Used by tests/test_reliability.py.
+the final name never appears.  With ``--evaluate`` each tile's evaluation job (fidelity_metrics)
+runs after its tile job.  Used by tests/system/test_reliability.py and scripts/check_determinism.py.
 """
 
 import argparse
@@ -20,6 +21,7 @@ def main():
     ap.add_argument("keys")
     ap.add_argument("--kill-suffix")
     ap.add_argument("--kill-nth", type=int, default=1)
+    ap.add_argument("--evaluate", action="store_true", help="also materialise the evaluation assets of each tile")
     a = ap.parse_args()
     os.environ["FARM_REGIONS"] = a.region
     os.environ["FARM_ARTIFACT_ROOT"] = a.root
@@ -37,19 +39,20 @@ def main():
         os.replace = replace
     from dagster import DagsterInstance
 
-    from assets.definitions import TILE_JOB_NAME, build_defs
+    from assets.definitions import EVAL_JOB_NAME, TILE_JOB_NAME, build_defs
     from resources import FarmArtifactIOManager, RegionCatalog
 
     defs = build_defs(regions=RegionCatalog(region_configs=[a.region]), io_manager=FarmArtifactIOManager(root=a.root))
     inst = DagsterInstance.ephemeral()
     keys = a.keys.split(",")
     inst.add_dynamic_partitions("tiles", keys)
-    job = defs.resolve_job_def(TILE_JOB_NAME)
+    jobs = [defs.resolve_job_def(TILE_JOB_NAME)] + ([defs.resolve_job_def(EVAL_JOB_NAME)] if a.evaluate else [])
     ok = True
     for k in keys:
-        res = job.execute_in_process(partition_key=k, instance=inst, raise_on_error=False,
-                                     run_config={"loggers": {"console": {"config": {"log_level": "ERROR"}}}})
-        ok &= res.success
+        for job in jobs:
+            res = job.execute_in_process(partition_key=k, instance=inst, raise_on_error=False,
+                                         run_config={"loggers": {"console": {"config": {"log_level": "ERROR"}}}})
+            ok &= res.success
     sys.exit(0 if ok else 1)
 
 

@@ -21,7 +21,9 @@ def test_one_tile_in_five_fresh_processes_with_different_thread_settings_gives_i
     region, key = check_determinism.small_region(tmp_path)
     summary = check_determinism.run_all(region, key, tmp_path, runs=5, parallel=2)
     assert summary["failed_runs"] == [], summary
-    # every asset of the tile job wrote its artifact (20 today), so no stage escaped the check
+    # every asset of the tile job and of the evaluation job wrote its artifact (20 today), so no
+    # stage escaped the check; fidelity_metrics is off the tile job, materialised explicitly
     assert summary["artifacts"] >= 20, summary
+    assert any(n.startswith("fidelity_metrics/") for n in summary["names"]), summary
     assert summary["differing"] == [], f"artifact bytes differ between processes: {summary['differing']}"
     assert summary["identical"]
