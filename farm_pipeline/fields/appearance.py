@@ -173,54 +173,109 @@ def _measure(crop: CropParams, levels: int, pixel_size: float, seed: int = 0) ->
 
 
 def _measure_isolated(crop: CropParams, levels: int, pixel_size: float) -> AppearanceCurve:
-    """:func:`_measure` in a short-lived child process.
+    """:func:`_measure` of one crop in a short-lived child process (see :func:`_measure_many_isolated`)."""
+    return _measure_many_isolated([crop], levels, pixel_size)[0]
+
+
+def _measure_many_isolated(crops: list[CropParams], levels: int, pixel_size: float) -> list[AppearanceCurve]:
+    """:func:`_measure` of every crop of ``crops``, all in ONE short-lived child process.
 
     The vitality step runs before the torch-heavy strand deformation, often in the same
     process (in-process and dask executors run many steps in one process), and Mesa's
     llvmpipe must not share a process with a later triton import
     (:func:`farm_pipeline.scene.render.egl_context`), so the measurement keeps its GL context out
-    of pipeline processes.
+    of pipeline processes.  One child for all the crops of a tile pays the interpreter start,
+    the imports and the GL context once (a child per crop cost ~3 s each, issue 19); each
+    curve is the same as a child of its own would measure (every measurement seeds its own
+    generator and builds its own scene).
     """
     import subprocess
     import sys
     import tempfile
 
+    if not crops:
+        return []
     with tempfile.TemporaryDirectory(prefix="farm-appearance-") as d:
-        out = Path(d) / "curve.json"
-        cmd = [sys.executable, "-m", "farm_pipeline.fields.appearance", "--crop-json",
-               json.dumps(crop.model_dump(mode="json")), "--levels", str(levels), "--pixel-size", repr(float(pixel_size)),
-               "--out", str(out)]
+        outs = [Path(d) / f"curve{i}.json" for i in range(len(crops))]
+        cmd = [sys.executable, "-m", "farm_pipeline.fields.appearance", "--levels", str(levels),
+               "--pixel-size", repr(float(pixel_size))]
+        for crop, out in zip(crops, outs):
+            cmd += ["--crop-json", json.dumps(crop.model_dump(mode="json")), "--out", str(out)]
         env = dict(os.environ)
         root = str(Path(__file__).resolve().parents[2])
         env["PYTHONPATH"] = root + (os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH") else "")
         p = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=600)
         if p.returncode == 3:
             raise RenderUnavailable(p.stderr.strip().splitlines()[-1] if p.stderr.strip() else "no GL context")
-        if p.returncode != 0 or not out.is_file():
-            raise RuntimeError(f"appearance measurement of {crop.name!r} failed (exit {p.returncode}): "
+        if p.returncode != 0 or not all(o.is_file() for o in outs):
+            raise RuntimeError(f"appearance measurement of {[c.name for c in crops]!r} failed (exit {p.returncode}): "
                                f"{p.stderr[-2000:]}")
-        return AppearanceCurve.from_dict(json.loads(out.read_text()))
+        return [AppearanceCurve.from_dict(json.loads(o.read_text())) for o in outs]
 
 
 def _main(argv=None) -> int:
-    """Child entry point of :func:`_measure_isolated` (exit 3: no GL context)."""
+    """Child entry point of :func:`_measure_many_isolated` (exit 3: no GL context).
+
+    ``--crop-json`` and ``--out`` are given once per crop, in pairs."""
     import argparse
     import sys
 
     ap = argparse.ArgumentParser()
-    ap.add_argument("--crop-json", required=True)
+    ap.add_argument("--crop-json", required=True, action="append")
     ap.add_argument("--levels", type=int, required=True)
     ap.add_argument("--pixel-size", type=float, required=True)
-    ap.add_argument("--out", required=True)
+    ap.add_argument("--out", required=True, action="append")
     a = ap.parse_args(argv)
-    crop = CropParams(**json.loads(a.crop_json))
-    try:
-        c = _measure(crop, a.levels, a.pixel_size)
-    except RenderUnavailable as exc:
-        print(str(exc), file=sys.stderr)
-        return 3
-    Path(a.out).write_text(json.dumps(c.to_dict()))
+    if len(a.crop_json) != len(a.out):
+        ap.error("give one --out per --crop-json")
+    for cj, out in zip(a.crop_json, a.out):
+        crop = CropParams(**json.loads(cj))
+        try:
+            c = _measure(crop, a.levels, a.pixel_size)
+        except RenderUnavailable as exc:
+            print(str(exc), file=sys.stderr)
+            return 3
+        Path(out).write_text(json.dumps(c.to_dict()))
     return 0
+
+
+def _cached_curve(crop: CropParams, levels: int, pixel_size: float):
+    """(key, cache path, the curve from memory or the cache folder, else None)."""
+    key = _key(crop, levels, pixel_size)
+    if key in _MEM:
+        return key, None, _MEM[key]
+    path = cache_root() / "appearance" / f"{crop.name}_{key}.json"
+    curve = None
+    if path.is_file():
+        try:
+            curve = AppearanceCurve.from_dict(json.loads(path.read_text()))
+        except (OSError, ValueError, KeyError):
+            curve = None
+    if curve is not None:
+        _MEM[key] = curve
+    return key, path, curve
+
+
+def prefetch_curves(crops, pixel_size: float, levels: int = _LEVELS) -> None:
+    """Measure the appearance curves of ``crops`` that are not cached yet, in one child process."""
+    if not pixel_size or pixel_size <= 0:
+        raise InputError("pixel_size", f"must be > 0, got {pixel_size!r}")
+    todo, seen = [], set()
+    for crop in crops:
+        if crop is None or not crop.has_plants or not crop.vitality:
+            continue
+        key, path, curve = _cached_curve(crop, levels, pixel_size)
+        if curve is None and key not in seen:
+            seen.add(key)
+            todo.append((key, path, crop))
+    if not todo:
+        return
+    for (key, path, _), curve in zip(todo, _measure_many_isolated([c for _, _, c in todo], levels, pixel_size)):
+        try:
+            write_text_atomic(path, json.dumps(curve.to_dict()))
+        except OSError:
+            pass  # a read-only home only costs a re-measurement
+        _MEM[key] = curve
 
 
 def appearance_curve(crop: CropParams, pixel_size: float, levels: int = _LEVELS) -> AppearanceCurve | None:
@@ -229,16 +284,7 @@ def appearance_curve(crop: CropParams, pixel_size: float, levels: int = _LEVELS)
         return None
     if not pixel_size or pixel_size <= 0:
         raise InputError("pixel_size", f"must be > 0, got {pixel_size!r}")
-    key = _key(crop, levels, pixel_size)
-    if key in _MEM:
-        return _MEM[key]
-    path = cache_root() / "appearance" / f"{crop.name}_{key}.json"
-    curve = None
-    if path.is_file():
-        try:
-            curve = AppearanceCurve.from_dict(json.loads(path.read_text()))
-        except (OSError, ValueError, KeyError):
-            curve = None
+    key, path, curve = _cached_curve(crop, levels, pixel_size)
     if curve is None:
         curve = _measure_isolated(crop, levels, pixel_size)
         try:
@@ -288,6 +334,8 @@ def calibrated_vitality(rgb: np.ndarray, field_ids: np.ndarray, field_crop: dict
     present = np.unique(flat[flat > 0])
     bounds = np.searchsorted(flat[order], np.stack([present, present + 1]))
     smoothed: dict[float, np.ndarray] = {}
+    names = {field_crop.get(int(f)) for f in present}
+    prefetch_curves([crop_table.get(n) for n in sorted(n for n in names if isinstance(n, str))], pixel_size)
     for i, fid in enumerate(present):
         name = field_crop.get(int(fid))
         crop = crop_table.get(name) if isinstance(name, str) else None

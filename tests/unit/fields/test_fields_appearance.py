@@ -96,7 +96,7 @@ def test_without_gl_the_vitality_falls_back_to_decolorize(monkeypatch, tmp_path)
     def no_gl(*a, **k):
         raise ap.RenderUnavailable("cannot measure the plant appearance: no headless GL context (libEGL missing)")
 
-    monkeypatch.setattr(ap, "_measure_isolated", no_gl)
+    monkeypatch.setattr(ap, "_measure_many_isolated", no_gl)  # every measurement goes through it
     monkeypatch.setattr(ap, "_MEM", {})
     monkeypatch.setenv("FARM_CACHE_DIR", str(tmp_path))
     rng = np.random.default_rng(0)
@@ -107,3 +107,32 @@ def test_without_gl_the_vitality_falls_back_to_decolorize(monkeypatch, tmp_path)
     with pytest.warns(RuntimeWarning, match="no headless GL context"):
         v = field_vitality(rgb, ids, {1: "corn"}, table, 0.5)
     np.testing.assert_array_equal(v, vitality_map(rgb, ids, {1: "corn"}))
+
+
+@needs_gl
+def test_curves_of_several_crops_are_measured_in_one_child_like_one_each(monkeypatch, tmp_path):
+    """prefetch_curves measures every missing crop in one child process (issue 19), and each
+    curve equals the one a child of its own measures."""
+    import farm_pipeline.fields.appearance as ap
+
+    table = load_crop_table()
+    crops = [c for c in table.values() if c.has_plants and c.vitality][:2]
+    assert len(crops) == 2
+    monkeypatch.setattr(ap, "_MEM", {})
+    monkeypatch.setenv("FARM_CACHE_DIR", str(tmp_path))
+    calls = []
+    real = ap._measure_many_isolated
+
+    def spy(cs, *a, **k):
+        calls.append([c.name for c in cs])
+        return real(cs, *a, **k)
+
+    monkeypatch.setattr(ap, "_measure_many_isolated", spy)
+    ap.prefetch_curves(crops + [crops[0]], 2.0, levels=5)
+    assert calls == [[c.name for c in crops]]
+    ap.prefetch_curves(crops, 2.0, levels=5)  # cached: no child
+    assert len(calls) == 1
+    one = real([crops[1]], 5, 2.0)[0]
+    got = ap.appearance_curve(crops[1], 2.0, levels=5)
+    np.testing.assert_array_equal(got.plant, one.plant)
+    np.testing.assert_array_equal(got.bare, one.bare)
