@@ -41,11 +41,11 @@ def strands_inside_fields(strands, field_polygons):
 
 @asset_check(asset=crop_instances, partitions_def=tiles_partitions, additional_ins={"layer_masks": AssetIn("layer_masks"),
                                                    "field_subcategories": AssetIn("field_subcategories")},
+             required_resource_keys={"io_manager", "regions"},
              description="plants per m² of each crop within [0.25, 4] x 1 / (row spacing x plant spacing)")
 @fail_fast
-def crop_density_in_bounds(context, crop_instances, layer_masks: GeoRaster, field_subcategories,
-                           regions: RegionCatalog):
-    cfg, tile = regions.tile(context.partition_key)
+def crop_density_in_bounds(context, layer_masks: GeoRaster, field_subcategories):
+    cfg, tile = context.resources.regions.tile(context.partition_key)
     table = load_crop_table(overrides=cfg.crops or None)
     ids = layer_masks.band("field_id")
     rs, cs = tile.core_in_halo
@@ -59,7 +59,9 @@ def crop_density_in_bounds(context, crop_instances, layer_masks: GeoRaster, fiel
         if crop is not None:
             area[crop] = area.get(crop, 0.0) + float(c) * px_area
     expected = {k: 1.0 / (p.row_spacing_m * p.plant_spacing_m) for k, p in table.items() if p.plant_spacing_m}
-    counts = crop_instances["crop"].value_counts().to_dict() if len(crop_instances) else {}
+    # only the crop column of the plants (~1M rows): not the GeoDataFrame with a point per plant
+    plant_crops = context.resources.io_manager.read_columns("crop_instances", context.partition_key, ["crop"])
+    counts = plant_crops["crop"].value_counts().to_dict() if len(plant_crops) else {}
     return _result(*checks.check_instance_density(counts, area, expected), severity=AssetCheckSeverity.WARN)
 
 

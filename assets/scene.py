@@ -138,7 +138,9 @@ def _tile_scene(context: AssetExecutionContext, config: SceneConfig, terrain_mes
 tile_scene = asset(
     name="tile_scene", partitions_def=tiles_partitions, group_name="scene",
     code_version=_SCENE_VERSION, metadata={"format": "glb"},
-    ins={"terrain_mesh": AssetIn("terrain_mesh"), **{k: AssetIn(k) for k in AVAILABLE_INPUTS}},
+    # the plants are read without their point geometry: the scene takes them from the x / y columns
+    ins={"terrain_mesh": AssetIn("terrain_mesh"),
+         **{k: AssetIn(k, metadata={"points_xy": True} if k == "crop_instances" else None) for k in AVAILABLE_INPUTS}},
     description="Binary glTF 2.0 of the tile: terrain with the ground colour texture, draped road ribbons, "
                 "crops and trees as EXT_mesh_gpu_instancing instances of shared procedural models.",
 )(fail_fast(_tile_scene))

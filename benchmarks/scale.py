@@ -49,6 +49,22 @@ STAGE_OF_GROUP = {"ingest": "Ingest", "segmentation": "Seg.", "fields": "Field",
                   "scene": "Scene", "evaluation": "Eval"}
 STAGES = ["Ingest", "Seg.", "Field", "Tree", "Road", "Scene", "Rendering", "Eval", "Other"]
 
+#: the paper's Table 1 (sec. 8): average seconds per stage, i7-11700 + RTX 3080, by scene class
+PAPER_STAGES = ["Seg.", "Field", "Tree", "Road", "Rendering"]
+PAPER_TABLE1 = {
+    "small": {"Seg.": 58.78, "Field": 305.65, "Tree": 156.98, "Road": 242.53, "Rendering": 4.38},  # < 1 km²
+    "medium": {"Seg.": 86.20, "Field": 1315.02, "Tree": 162.88, "Road": 329.21, "Rendering": 14.84},  # 1-10 km²
+    "large": {"Seg.": 134.58, "Field": 2201.46, "Tree": 167.79, "Road": 447.78, "Rendering": 96.34},  # > 10 km²
+}
+#: our stage columns that make up each of the paper's (its "Rendering" is the scene and its render)
+OURS_OF_PAPER = {"Seg.": ["Ingest", "Seg."], "Field": ["Field"], "Tree": ["Tree"], "Road": ["Road"],
+                 "Rendering": ["Scene", "Rendering"]}
+
+
+def paper_class(km2: float) -> str:
+    """The paper's scene class of a region size (small < 1 km² <= medium <= 10 km² < large)."""
+    return "small" if km2 < 1.0 else ("medium" if km2 <= 10.0 else "large")
+
 
 def tile_job():
     """The tile job of the code location (module-level, so the multiprocess executor can rebuild it)."""
@@ -56,6 +72,14 @@ def tile_job():
     from assets.registry import TILE_JOB_NAME
 
     return defs.resolve_job_def(TILE_JOB_NAME)
+
+
+def eval_job():
+    """The evaluation job of the code location (``--evaluate``: fidelity_metrics after each tile)."""
+    from assets.definitions import defs
+    from assets.registry import EVAL_JOB_NAME
+
+    return defs.resolve_job_def(EVAL_JOB_NAME)
 
 
 def make_region(workdir: Path, km2: float, seed: int) -> Path:
@@ -84,21 +108,27 @@ def _stage(asset_name: str, groups: dict) -> str:
     return STAGE_OF_GROUP.get(groups.get(asset_name, ""), "Other")
 
 
-def step_seconds(instance, run_id: str) -> dict[str, float]:
-    """Seconds of each step of a run (start -> success) from its event log."""
+def step_windows(instance, run_id: str) -> dict[str, tuple[float, float, int | None]]:
+    """(start, end, pid) of each step of a run (start -> success) from its event log."""
     from dagster import DagsterEventType
 
     start, out = {}, {}
     for rec in instance.all_logs(run_id, of_type={DagsterEventType.STEP_START, DagsterEventType.STEP_SUCCESS}):
         ev = rec.dagster_event
         if ev.event_type == DagsterEventType.STEP_START:
-            start[ev.step_key] = rec.timestamp
+            start[ev.step_key] = (rec.timestamp, ev.pid)
         elif ev.step_key in start:
-            out[ev.step_key] = rec.timestamp - start[ev.step_key]
+            t0, pid = start[ev.step_key]
+            out[ev.step_key] = (t0, rec.timestamp, pid)
     return out
 
 
-def run_size(cfg_path: Path, km2: float, workdir: Path, edit: bool) -> dict:
+def step_seconds(instance, run_id: str) -> dict[str, float]:
+    """Seconds of each step of a run (start -> success) from its event log."""
+    return {k: t1 - t0 for k, (t0, t1, _) in step_windows(instance, run_id).items()}
+
+
+def run_size(cfg_path: Path, km2: float, workdir: Path, edit: bool, evaluate: bool = False) -> dict:
     """Materialise a region through Dagster in a child process (fresh imports, its own env)."""
     env = dict(os.environ)
     home = workdir / f"dagster_home_{cfg_path.parent.name}"
@@ -109,6 +139,8 @@ def run_size(cfg_path: Path, km2: float, workdir: Path, edit: bool) -> dict:
     cmd = [sys.executable, str(Path(__file__).resolve()), "--child", str(cfg_path), "--km2", str(km2)]
     if not edit:
         cmd.append("--no-edit")
+    if evaluate:
+        cmd.append("--evaluate")
     p = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, text=True)  # progress goes to stderr as it runs
     lines = [ln for ln in p.stdout.splitlines() if ln.startswith("{")]
     if p.returncode != 0 or not lines:
@@ -130,6 +162,8 @@ class ProcessSampler:
         import threading
 
         self.interval, self.cpu, self.rss = interval, {}, {}
+        self.series: dict[tuple, list[tuple[float, float]]] = {}  # (pid, create time) -> [(time, cpu s)]
+        self.loads: list[float] = []  # 1-minute load average, every sample
         self._stop = threading.Event()
         self._t = threading.Thread(target=self._run, daemon=True)
 
@@ -145,8 +179,10 @@ class ProcessSampler:
                         key = (p.pid, p.create_time())
                         self.cpu[key] = c.user + c.system
                         self.rss[key] = max(self.rss.get(key, 0), p.memory_info().rss)
+                        self.series.setdefault(key, []).append((time.time(), c.user + c.system))
                 except (psutil.NoSuchProcess, psutil.AccessDenied, psutil.ZombieProcess):
                     pass
+            self.loads.append(os.getloadavg()[0])
             self._stop.wait(self.interval)
 
     def __enter__(self):
@@ -157,6 +193,18 @@ class ProcessSampler:
         self._stop.set()
         self._t.join()
 
+    def cpu_between(self, pid: int, t0: float, t1: float) -> float | None:
+        """CPU seconds process ``pid`` spent between wall times ``t0`` and ``t1`` (interpolated samples)."""
+        import numpy as np
+
+        for key, ser in self.series.items():
+            if key[0] != pid or not ser or ser[0][0] > t1 + 1.0 or ser[-1][0] < t0 - 1.0:
+                continue
+            ts, cs = np.array([t for t, _ in ser]), np.array([c for _, c in ser])
+            # before the first sample the process had used ~its first sample's CPU (forked late)
+            return float(np.interp(t1, ts, cs) - np.interp(t0, ts, cs, left=0.0 if t0 < ts[0] - 1.0 else cs[0]))
+        return None
+
     @property
     def cpu_seconds(self) -> float:
         return float(sum(self.cpu.values()))
@@ -166,7 +214,7 @@ class ProcessSampler:
         return max(self.rss.values(), default=0) / 1024 ** 3
 
 
-def child(cfg_path: Path, km2: float, edit: bool) -> int:
+def child(cfg_path: Path, km2: float, edit: bool, evaluate: bool = False) -> int:
     """Inside the child: register tiles, run every tile with the multiprocess executor, then edit."""
     from dagster import DagsterInstance, execute_job, reconstructable
 
@@ -182,19 +230,25 @@ def child(cfg_path: Path, km2: float, edit: bool) -> int:
                 groups[k.path[-1]] = a.group_names_by_key[k]
             except (AttributeError, KeyError):
                 pass
-    job = reconstructable(tile_job)
+    jobs = [reconstructable(tile_job)] + ([reconstructable(eval_job)] if evaluate else [])
     stages = {s: 0.0 for s in STAGES}
+    windows = []  # (stage, start, end, pid) of every step
     failed = []
     t0 = time.perf_counter()
     cpu0 = resource.getrusage(resource.RUSAGE_SELF)
     sampler = ProcessSampler().__enter__()
     for i, key in enumerate(keys, 1):
         t1 = time.perf_counter()
-        with execute_job(job, instance=instance, tags={"dagster/partition": key}, raise_on_error=False) as res:
-            ok = res.success
-            run_id = res.run_id
-        for step, s in step_seconds(instance, run_id).items():
-            stages[_stage(step, groups)] += s
+        ok = True
+        for job in jobs:
+            with execute_job(job, instance=instance, tags={"dagster/partition": key}, raise_on_error=False) as res:
+                ok &= res.success
+                run_id = res.run_id
+            for step, (s0, s1, pid) in step_windows(instance, run_id).items():
+                stages[_stage(step, groups)] += s1 - s0
+                windows.append((_stage(step, groups), s0, s1, pid))
+            if not ok:
+                break
         print(f"[{i}/{len(keys)}] {key}: {'ok' if ok else 'FAILED'} {time.perf_counter() - t1:.1f} s",
               file=sys.stderr, flush=True)
         if not ok:
@@ -205,9 +259,20 @@ def child(cfg_path: Path, km2: float, edit: bool) -> int:
     cpu_parent = (cpu1.ru_utime - cpu0.ru_utime) + (cpu1.ru_stime - cpu0.ru_stime)
     rss_workers = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024 ** 2  # KiB -> GiB
     rss_self = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024 ** 2
+    # CPU inside each step (its process, between its start and success events), by stage;
+    # the rest of the CPU (coordinator, forkserver, step process start-up and event handling)
+    # is orchestration
+    stage_cpu = {s: 0.0 for s in STAGES}
+    for stage, s0, s1, pid in windows:
+        c = sampler.cpu_between(pid, s0, s1) if pid is not None else None
+        stage_cpu[stage] += max(0.0, c or 0.0)
+    total_cpu = sampler.cpu_seconds + cpu_parent
     out = {"km2": km2, "tiles": len(keys), "failed": failed, "wall_seconds": wall, "stage_seconds": stages,
+           "stage_cpu_seconds": stage_cpu, "orchestration_cpu_seconds": total_cpu - sum(stage_cpu.values()),
            "peak_rss_worker_gb": max(sampler.peak_rss_gb, rss_workers), "peak_rss_parent_gb": rss_self,
-           "cpu_seconds": sampler.cpu_seconds + cpu_parent, "edit_seconds": None}
+           "cpu_seconds": total_cpu, "edit_seconds": None,
+           "load_average": {"mean_1min": sum(sampler.loads) / max(1, len(sampler.loads)),
+                            "max_1min": max(sampler.loads, default=0.0), "end": list(os.getloadavg())}}
     if edit and not failed:
         out["edit_seconds"], out["edit_output"] = edit_one_field(cfg_path, keys, 0.9)
         out["edit_seconds_again"], _ = edit_one_field(cfg_path, keys, 0.8)
@@ -250,16 +315,19 @@ def main(argv=None) -> int:
     ap.add_argument("--child", type=Path, help=argparse.SUPPRESS)
     ap.add_argument("--km2", type=float, help=argparse.SUPPRESS)
     ap.add_argument("--no-edit", action="store_true", help="skip the one-field edit measurement")
+    ap.add_argument("--evaluate", action="store_true",
+                    help="also run the evaluation job (fidelity_metrics) of every tile (column Eval; not product)")
     args = ap.parse_args(argv)
     if args.child:
-        return child(args.child, args.km2, not args.no_edit)
+        return child(args.child, args.km2, not args.no_edit, args.evaluate)
     args.workdir.mkdir(parents=True, exist_ok=True)
     results = {}
     for km2 in args.sizes:
         t0 = time.perf_counter()
         cfg = make_region(args.workdir, km2, args.seed)
         print(f"{km2:g} km²: region written in {time.perf_counter() - t0:.1f} s", flush=True)
-        results[km2] = run_size(cfg, km2, args.workdir, edit=not args.no_edit and km2 == min(args.sizes))
+        results[km2] = run_size(cfg, km2, args.workdir, edit=not args.no_edit and km2 == min(args.sizes),
+                                evaluate=args.evaluate)
     print(f"\n{'km²':>6}{'tiles':>7}" + "".join(f"{s:>10}" for s in STAGES) + f"{'steps s':>9}{'wall s':>9}"
           f"{'s/km²':>9}{'CPU s/km²':>10}{'RSS GB':>8}")
     for km2, r in results.items():
@@ -278,10 +346,30 @@ def main(argv=None) -> int:
     if len(spk) > 1:
         print(f"cost per km² varies by {100 * (max(spk) / min(spk) - 1):.1f}% (wall) and "
               f"{100 * (max(cpk) / min(cpk) - 1):.1f}% (CPU) across sizes")
+    print(f"\n{'km²':>6}{'class':>8}" + "".join(f"{s:>10}" for s in PAPER_STAGES) + f"{'total':>9}"
+          "   (paper Table 1 seconds / ours, wall; > 1: we are faster)")
+    ratios = {}
+    for km2, r in results.items():
+        cls = paper_class(km2)
+        paper = PAPER_TABLE1[cls]
+        ours = {s: sum(r["stage_seconds"][x] for x in OURS_OF_PAPER[s]) for s in PAPER_STAGES}
+        ratio = {s: (paper[s] / ours[s] if ours[s] > 0 else None) for s in PAPER_STAGES}
+        ratio["total"] = sum(paper.values()) / r["wall_seconds"]
+        ratios[f"{km2:g}"] = {"paper_class": cls, "paper_seconds": paper, "ratio": ratio}
+        print(f"{km2:>6g}{cls:>8}" + "".join(f"{ratio[s]:>10.2f}" if ratio[s] else f"{'-':>10}"
+                                              for s in PAPER_STAGES) + f"{ratio['total']:>9.2f}")
     print(json.dumps({
-        "seconds_per_km2": {f"{k:g}": r["wall_seconds"] / k for k, r in results.items()},
         "cpu_seconds_per_km2": {f"{k:g}": r["cpu_seconds"] / k for k, r in results.items()},
+        "wall_seconds_per_km2": {f"{k:g}": r["wall_seconds"] / k for k, r in results.items()},
+        "seconds_per_km2": {f"{k:g}": r["wall_seconds"] / k for k, r in results.items()},
+        "stage_cpu_seconds_per_km2": {f"{k:g}": {s: v / k for s, v in r["stage_cpu_seconds"].items()}
+                                      for k, r in results.items()},
+        "orchestration_seconds_per_tile": {f"{k:g}": r["orchestration_cpu_seconds"] / max(1, r["tiles"])
+                                           for k, r in results.items()},
         "peak_rss_gb": max(r["peak_rss_worker_gb"] for r in results.values()),
+        "load_average": {f"{k:g}": r["load_average"] for k, r in results.items()},
+        "evaluation_included": bool(args.evaluate),
+        "paper_table1_ratio": ratios,
         "edit_rematerialize_seconds": edit,
         "edit_rematerialize_seconds_second_edit": next((r.get("edit_seconds_again") for r in results.values()
                                                         if r.get("edit_seconds_again") is not None), None),
@@ -290,6 +378,7 @@ def main(argv=None) -> int:
         "stage_seconds": {f"{k:g}": r["stage_seconds"] for k, r in results.items()},
         "wall_seconds": {f"{k:g}": r["wall_seconds"] for k, r in results.items()},
         "step_seconds_per_km2": {f"{k:g}": sum(r["stage_seconds"].values()) / k for k, r in results.items()},
+        "tiles": {f"{k:g}": r["tiles"] for k, r in results.items()},
         "failed_tiles": {f"{k:g}": r["failed"] for k, r in results.items()},
     }))
     return 0

@@ -15,6 +15,12 @@ dict / list             JSON (sorted keys, so equal values give equal bytes)
 bytes                   raw file; extension from the asset's metadata ``format``
 =====================  ==========================================================
 
+An input may read less of a Parquet artifact (issue 19: building ~1M shapely points per tile was
+most of reading the plants): ``AssetIn(metadata={"columns": [...]})`` reads only those columns (as
+a plain DataFrame, no geometry unless listed), ``AssetIn(metadata={"points_xy": True})`` reads every
+column but the geometry when the file has ``x`` and ``y`` columns (the consumer takes the points
+from them; ``x``/``y`` are the point coordinates themselves, so the values are identical).
+
 Writes are atomic (:mod:`farm_pipeline.core.atomic`): a temporary file beside the final one, unique to
 the writer, then a rename (remote filesystems: upload to a unique temporary name, then move).
 Files get the process umask's permissions (0644 under umask 022), as ordinary files do.
@@ -142,24 +148,68 @@ class FarmArtifactIOManager(ConfigurableIOManager):
                 return p
         raise InputError(str(self._stem(context)), "artifact not found; materialise the upstream asset first")
 
+    def read_columns(self, asset: str, partition_key: str, columns: list[str]):
+        """Only ``columns`` of the Parquet artifact of ``asset`` / ``partition_key`` (a DataFrame).
+
+        For a consumer that needs a few columns of a large artifact (an asset check counting the
+        plants of each crop reads one column of ~1M rows, not the points)."""
+        target = UPath(self.root) / _safe(asset, "asset key") / (_safe(partition_key, "partition key") + ".parquet")
+        if not target.exists():
+            raise InputError(str(target), "artifact not found; materialise the upstream asset first")
+        if _is_local(target):
+            return _read_local(Path(target.path), "parquet", columns=list(columns))
+        tmpdir = tempfile.mkdtemp(prefix="farm-io-")
+        try:
+            local = Path(tmpdir) / target.name
+            target.fs.get_file(target.path, str(local))
+            return _read_local(local, "parquet", columns=list(columns))
+        finally:
+            shutil.rmtree(tmpdir, ignore_errors=True)
+
     def load_input(self, context: InputContext):
         p = self._find(context)
         ext = p.suffix.lstrip(".")
+        md = getattr(context, "definition_metadata", None) or {}
+        sel = {k: md[k] for k in ("columns", "points_xy") if k in md}
         if _is_local(p):
-            return _read_local(Path(p.path), ext)
+            return _read_local(Path(p.path), ext, **sel)
         tmpdir = tempfile.mkdtemp(prefix="farm-io-")
         try:
             local = Path(tmpdir) / p.name
             p.fs.get_file(p.path, str(local))
-            return _read_local(local, ext)
+            return _read_local(local, ext, **sel)
         finally:
             shutil.rmtree(tmpdir, ignore_errors=True)
 
 
-def _read_local(path: Path, ext: str):
+def _read_parquet_part(path: Path, columns=None, points_xy: bool = False):
+    """A Parquet artifact with only ``columns``, or without its geometry (``points_xy``); None: read it all."""
+    import json as _json
+
+    import pyarrow.parquet as pq
+
+    schema = pq.read_schema(path)
+    names = list(schema.names)
+    geo = _json.loads((schema.metadata or {}).get(b"geo", b"{}") or b"{}")
+    geom_cols = set((geo.get("columns") or {}).keys())
+    if columns is not None:
+        want = [c for c in columns if c in names]
+        if geom_cols & set(want):
+            return None  # a geometry asked for: the whole GeoDataFrame
+        return pd.read_parquet(path, columns=want)
+    if points_xy and {"x", "y"} <= set(names) and geom_cols:
+        return pd.read_parquet(path, columns=[c for c in names if c not in geom_cols])
+    return None
+
+
+def _read_local(path: Path, ext: str, columns=None, points_xy: bool = False):
     if ext == "tif":
         return read_geotiff(path)
     if ext == "parquet":
+        if columns is not None or points_xy:
+            part = _read_parquet_part(path, columns, points_xy)
+            if part is not None:
+                return part
         return read_geoparquet(path)
     if ext == "json":
         return json.loads(path.read_text())

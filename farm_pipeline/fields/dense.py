@@ -411,27 +411,31 @@ def dense_strands(mask: np.ndarray, reference: list[np.ndarray], spacing_px: flo
                 res.notes.append(f"round {rnd}: no strand near start, used fallback direction")
             # ---- step 3: initial points along both normals (walking the local normal) --
             seeds.append(start.copy())
+            # one point at a time: plain floats (the same IEEE arithmetic as the array
+            # helpers, without numpy's per-call overhead on 1-element arrays; issue 19)
             for sgn in (1.0, -1.0):
-                pt = start.copy()
+                px_, py_ = float(start[0]), float(start[1])
                 ang = float(a0[0])
-                nrm = np.array([-math.sin(ang), math.cos(ang)]) * sgn
+                nx_, ny_ = -math.sin(ang) * sgn, math.cos(ang) * sgn
                 travelled = 0.0
                 for _ in range(max_steps):
-                    a, _ = direction_at(pt[None])
-                    n_loc = np.array([-math.sin(a[0]), math.cos(a[0])])
-                    if n_loc @ nrm < 0:
-                        n_loc = -n_loc
-                    nrm = n_loc
+                    c1 = min(max(math.floor(px_ + 0.5), 0), W - 1)
+                    r1 = min(max(math.floor(py_ + 0.5), 0), H - 1)
+                    a = float(dir_img[r1, c1])
+                    lx, ly = -math.sin(a), math.cos(a)
+                    if lx * nx_ + ly * ny_ < 0:
+                        lx, ly = -lx, -ly
+                    nx_, ny_ = lx, ly
                     sub = min(step, sp - travelled)
-                    pt = pt + sub * nrm
+                    px_, py_ = px_ + sub * nx_, py_ + sub * ny_
                     travelled += sub
-                    ok, c, r = inside(pt[None])
-                    if not ok[0]:
+                    c1, r1 = math.floor(px_ + 0.5), math.floor(py_ + 0.5)
+                    if not (0 <= c1 < W and 0 <= r1 < H and m[r1, c1]):
                         break
                     if travelled + 1e-9 >= sp:
-                        if not conflict_free(c, r)[0]:
+                        if owner[r1, c1] != 0:
                             break
-                        seeds.append(pt.copy())
+                        seeds.append(np.array([px_, py_]))
                         travelled = 0.0
         seeds = np.asarray(seeds)
         ok, c, r = inside(seeds)

@@ -220,7 +220,7 @@ def grvi(rgb: np.ndarray, mask: np.ndarray | None = None) -> float:
 def match_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, templates: list[Template],
                  min_area_px: int = 16, crop_table: dict[str, CropParams] | None = None,
                  grvi_vegetated: float | None = GRVI_VEGETATED,
-                 template_features: np.ndarray | None = None) -> pd.DataFrame:
+                 template_features: np.ndarray | None = None, maps=None) -> pd.DataFrame:
     """Assign every field its most similar template (sec. 5.1, cosine similarity).
 
     With ``crop_table`` a vegetation test guards the texture match: a field whose GRVI
@@ -239,6 +239,9 @@ def match_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, temp
     templates : list of Template
     min_area_px : int
         Smaller fields are reported with subcategory ``None`` and a note.
+    maps : TextureMaps, optional
+        :func:`farm_pipeline.segmentation.features.texture_maps` of ``rgb``, when the caller
+        has it already (the per-pixel maps are most of the feature cost).
 
     Returns
     -------
@@ -266,7 +269,7 @@ def match_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, temp
     rows = []
     if len(big):
         lab = np.where(np.isin(ids_img, big), ids_img, 0).astype(np.int32)
-        fids, F = batch_region_features(rgb, lab, pixel_size)
+        fids, F = batch_region_features(rgb, lab, pixel_size, maps=maps)
         both = np.concatenate([T, F])
         S = cosine_similarity(F, T, center=both.mean(0), scale=both.std(0))
         planted = np.array([crop_table is not None and t.crop in crop_table and crop_table[t.crop].has_plants
@@ -358,7 +361,7 @@ def scene_templates(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, m
     return out
 
 
-def _features_in_scene(rgb: np.ndarray, pixel_size: float, templates: list[Template]) -> np.ndarray:
+def _features_in_scene(rgb: np.ndarray, pixel_size: float, templates: list[Template], maps=None) -> np.ndarray:
     """Template features; those cut from the tile are measured in the tile (one batch, the
     fields' code path), so a scene template sees the same neighbourhood as its field did."""
     from farm_pipeline.segmentation.features import batch_region_features
@@ -372,7 +375,7 @@ def _features_in_scene(rgb: np.ndarray, pixel_size: float, templates: list[Templ
             r, c, n = t.window
             lab[r:r + n, c:c + n] = i + 1
     if lab.any():
-        ids, F = batch_region_features(rgb, lab, pixel_size)
+        ids, F = batch_region_features(rgb, lab, pixel_size, maps=maps)
         for j, i in enumerate(ids):
             T[int(i) - 1] = F[j]
     return np.stack(T)
@@ -390,13 +393,18 @@ def classify_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, t
     it was cut from the scene or is a region window, ``soil_colour`` (default: the grass
     layer's) otherwise) and ``template_source``, and the templates used.
     """
-    match = match_fields(rgb, field_ids, pixel_size, templates, crop_table=crop_table, **kw)
+    from farm_pipeline.segmentation.features import texture_maps
+
+    # the per-pixel texture maps of the tile, once for the three feature batches below
+    maps = kw.pop("maps", None) or (texture_maps(rgb, pixel_size) if np.asarray(field_ids).any() else None)
+    match = match_fields(rgb, field_ids, pixel_size, templates, crop_table=crop_table, maps=maps, **kw)
     used = templates
     if scene_pass and len(match):
         used = scene_templates(rgb, field_ids, pixel_size, match, templates, crop_table=crop_table)
         if any(a is not b for a, b in zip(used, templates)):
             match = match_fields(rgb, field_ids, pixel_size, used, crop_table=crop_table,
-                                 template_features=_features_in_scene(rgb, pixel_size, used), **kw)
+                                 template_features=_features_in_scene(rgb, pixel_size, used, maps=maps),
+                                 maps=maps, **kw)
     match = match.copy()
     match["edited"] = False
     for fid, crop in (crop_edits or {}).items():

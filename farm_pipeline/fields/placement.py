@@ -81,8 +81,22 @@ def _voronoi_keep(pts, tan, own, dist_own, strands, rs_px):
         sid.append(np.full(len(q), j))
     tree = cKDTree(np.concatenate(samples))
     sid = np.concatenate(sid)
-    d, i = tree.query(pts, k=1)
-    ok = (sid[i] == own) | (d >= dist_own - 0.25 * rs_px)
+    # A point is dropped only when its nearest sample is another strand's and nearer than
+    # ``dist_own - rs/4``.  Points of one row offset share that threshold, so each offset is one
+    # query bounded by it: the tree search stops at the threshold (issue 19, the query was 2/3
+    # of the placement), and when a sample lies within it the nearest one is found as before.
+    # Points on the strand itself (offset 0) are always kept.
+    ok = np.ones(len(pts), bool)
+    thr = dist_own - 0.25 * rs_px
+    for t in np.unique(thr):
+        if t <= 0:
+            continue
+        sel = np.flatnonzero(thr == t)
+        d, i = tree.query(pts[sel], k=1, distance_upper_bound=float(t))
+        hit = np.isfinite(d)
+        drop = np.zeros(len(sel), bool)
+        drop[hit] = (sid[i[hit]] != own[sel[hit]]) & (d[hit] < t)
+        ok[sel[drop]] = False
     return pts[ok], tan[ok]
 
 

@@ -467,6 +467,10 @@ def write_geoparquet(gdf, path: str | os.PathLike, row_group_size: int | None = 
     with atomic_path(path) as tmp:
         kw = {"row_group_size": row_group_size} if row_group_size else {}
         if isinstance(gdf, gpd.GeoDataFrame):
+            if len(gdf) and gdf.geometry.name in gdf and bool((gdf.geom_type == "Point").all()):
+                # point layers (plants: ~1M per tile) in the native GeoArrow encoding: reading
+                # them back skips the WKB parse of every point (issue 19); GeoParquet 1.1
+                kw["geometry_encoding"] = "geoarrow"
             gdf.to_parquet(tmp, index=False, **kw)
         else:
             gdf.to_parquet(tmp, index=False, **kw)
