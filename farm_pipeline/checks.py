@@ -47,6 +47,7 @@ def check_strands_in_fields(strands, field_polygons, tolerance_m: float = 1.5, m
     if strands is None or len(strands) == 0:
         return True, "no strands", {"vertices": 0}
     polys = {int(i): g for i, g in zip(field_polygons["field_id"], field_polygons.geometry)}
+    grown_of: dict = {}  # field id -> its grown, prepared polygon (once per field, not per strand)
     inside = total = 0
     worst = None
     for fid, geom in zip(strands["field_id"], strands.geometry):
@@ -54,7 +55,10 @@ def check_strands_in_fields(strands, field_polygons, tolerance_m: float = 1.5, m
         if poly is None or geom is None or geom.is_empty:
             continue
         pts = shapely.get_coordinates(geom)
-        grown = poly.buffer(tolerance_m)
+        grown = grown_of.get(int(fid))
+        if grown is None:
+            grown = grown_of[int(fid)] = poly.buffer(tolerance_m)
+            shapely.prepare(grown)
         ok = shapely.contains_xy(grown, pts[:, 0], pts[:, 1])
         inside += int(ok.sum())
         total += len(pts)

@@ -94,3 +94,51 @@ def test_failed_write_leaves_no_artifact(tmp_path, monkeypatch):
                       resources={"io_manager": FarmArtifactIOManager(root=str(tmp_path))}, raise_on_error=False)
     assert not res.success
     assert list((tmp_path / "raster_a").iterdir()) == []
+
+
+@asset(partitions_def=parts)
+def plants_p(context):
+    x = np.array([1000.5, 1001.25, 1002.0])
+    return gpd.GeoDataFrame({"crop": ["corn", "corn", "wheat"], "x": x, "y": x + 1.0},
+                            geometry=gpd.points_from_xy(x, x + 1.0), crs="EPSG:32615")
+
+
+@asset(partitions_def=parts, ins={"plants_p": AssetIn("plants_p", metadata={"points_xy": True})})
+def uses_xy(plants_p):
+    assert type(plants_p) is pd.DataFrame and "geometry" not in plants_p.columns  # no points built
+    return {"x": plants_p["x"].tolist(), "crop": plants_p["crop"].tolist()}
+
+
+@asset(partitions_def=parts, ins={"plants_p": AssetIn("plants_p", metadata={"columns": ["crop"]})})
+def uses_crop(plants_p):
+    assert list(plants_p.columns) == ["crop"]
+    return {"n": int(len(plants_p))}
+
+
+@asset(partitions_def=parts)
+def uses_all(plants_p):
+    assert isinstance(plants_p, gpd.GeoDataFrame) and plants_p.crs.to_epsg() == 32615
+    assert plants_p.geometry.x.tolist() == plants_p["x"].tolist()
+    return {"n": int(len(plants_p))}
+
+
+def test_inputs_can_read_part_of_a_point_layer(tmp_path):
+    """Point layers are stored as GeoArrow points; an input may skip the geometry (points_xy) or
+    read a few columns; read_columns reads columns of an artifact directly (asset checks)."""
+    import json
+
+    import pyarrow.parquet as pq
+
+    io = FarmArtifactIOManager(root=str(tmp_path))
+    res = materialize([plants_p, uses_xy, uses_crop, uses_all], partition_key="reg__c000_r000",
+                      resources={"io_manager": io})
+    assert res.success
+    p = tmp_path / "plants_p" / "reg__c000_r000.parquet"
+    geo = json.loads(pq.read_schema(p).metadata[b"geo"])
+    assert geo["columns"]["geometry"]["encoding"] == "point"
+    assert json.loads((tmp_path / "uses_xy" / "reg__c000_r000.json").read_text())["x"] == [1000.5, 1001.25, 1002.0]
+    assert json.loads((tmp_path / "uses_crop" / "reg__c000_r000.json").read_text()) == {"n": 3}
+    got = io.read_columns("plants_p", "reg__c000_r000", ["crop"])
+    assert got["crop"].tolist() == ["corn", "corn", "wheat"]
+    with pytest.raises(Exception, match="not found"):
+        io.read_columns("plants_p", "reg__c001_r000", ["crop"])
