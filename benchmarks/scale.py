@@ -21,8 +21,17 @@ Reported:
   memo recomputes only that field), measured as the wall time of that command, for a first
   and a second edit, and with ``--scene-only`` (evaluation left stale).
 
-Last line: one JSON object with ``seconds_per_km2`` (keyed by size in km²), ``peak_rss_gb``,
-``edit_rematerialize_seconds``, ``stage_seconds`` and ``wall_seconds`` (keyed by size).
+Evaluation (``fidelity_metrics``) is off the production tile job; ``--evaluate`` runs
+``farm_eval_job`` after each tile as well (column Eval).
+
+Last line: one JSON object with ``cpu_seconds_per_km2`` and ``wall_seconds_per_km2`` (keyed by
+size in km²), ``stage_cpu_seconds_per_km2`` (CPU of each step's process between its start and
+success events, interpolated from the sampler, by Table-1 stage), ``orchestration_seconds_per_tile``
+(all other CPU: the run coordinator, the forkserver, step start-up and event handling, per tile),
+``peak_rss_gb``, ``load_average`` (1-minute load sampled during the run: mean, max, at the end),
+``paper_table1_ratio`` (the paper's Table 1 seconds of the region's scene class / ours, per stage
+and in total: > 1 means faster than the paper's i7 + RTX 3080), ``edit_rematerialize_seconds``,
+``stage_seconds`` and ``wall_seconds`` (keyed by size).
 
     .venv/bin/python benchmarks/scale.py --sizes 1            # ~ one 1 km² region
     .venv/bin/python benchmarks/scale.py --sizes 1 4 16
