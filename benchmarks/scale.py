@@ -137,7 +137,8 @@ def step_seconds(instance, run_id: str) -> dict[str, float]:
     return {k: t1 - t0 for k, (t0, t1, _) in step_windows(instance, run_id).items()}
 
 
-def run_size(cfg_path: Path, km2: float, workdir: Path, edit: bool, evaluate: bool = False) -> dict:
+def run_size(cfg_path: Path, km2: float, workdir: Path, edit: bool, evaluate: bool = False,
+             in_process: bool = False) -> dict:
     """Materialise a region through Dagster in a child process (fresh imports, its own env)."""
     env = dict(os.environ)
     home = workdir / f"dagster_home_{cfg_path.parent.name}"
@@ -150,6 +151,8 @@ def run_size(cfg_path: Path, km2: float, workdir: Path, edit: bool, evaluate: bo
         cmd.append("--no-edit")
     if evaluate:
         cmd.append("--evaluate")
+    if in_process:
+        cmd.append("--in-process")
     p = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, text=True)  # progress goes to stderr as it runs
     lines = [ln for ln in p.stdout.splitlines() if ln.startswith("{")]
     if p.returncode != 0 or not lines:
@@ -167,9 +170,10 @@ class ProcessSampler:
     step's last < ``interval`` s is missed).
     """
 
-    def __init__(self, interval: float = 0.25):
+    def __init__(self, interval: float = 0.25, include_self: bool = False):
         import threading
 
+        self.include_self = include_self  # sample this process too (in-process steps: cpu_between)
         self.interval, self.cpu, self.rss = interval, {}, {}
         self.series: dict[tuple, list[tuple[float, float]]] = {}  # (pid, create time) -> [(time, cpu s)]
         self.loads: list[float] = []  # 1-minute load average, every sample
@@ -181,7 +185,7 @@ class ProcessSampler:
 
         me = psutil.Process()
         while not self._stop.is_set():
-            for p in me.children(recursive=True):
+            for p in ([me] if self.include_self else []) + me.children(recursive=True):
                 try:
                     with p.oneshot():
                         c = p.cpu_times()
@@ -223,8 +227,9 @@ class ProcessSampler:
         return max(self.rss.values(), default=0) / 1024 ** 3
 
 
-def child(cfg_path: Path, km2: float, edit: bool, evaluate: bool = False) -> int:
-    """Inside the child: register tiles, run every tile with the multiprocess executor, then edit."""
+def child(cfg_path: Path, km2: float, edit: bool, evaluate: bool = False, in_process: bool = False) -> int:
+    """Inside the child: register tiles, run every tile with the multiprocess executor (or, with
+    ``in_process``, every step of a tile in this process, as ``python -m assets.run_region`` does), then edit."""
     from dagster import DagsterInstance, execute_job, reconstructable
 
     from assets.definitions import RESOURCES, defs
@@ -240,19 +245,28 @@ def child(cfg_path: Path, km2: float, edit: bool, evaluate: bool = False) -> int
             except (AttributeError, KeyError):
                 pass
     jobs = [reconstructable(tile_job)] + ([reconstructable(eval_job)] if evaluate else [])
+    if in_process:
+        jobs = [tile_job()] + ([eval_job()] if evaluate else [])
     stages = {s: 0.0 for s in STAGES}
     windows = []  # (stage, start, end, pid) of every step
     failed = []
     t0 = time.perf_counter()
     cpu0 = resource.getrusage(resource.RUSAGE_SELF)
-    sampler = ProcessSampler().__enter__()
+    sampler = ProcessSampler(include_self=in_process).__enter__()
     for i, key in enumerate(keys, 1):
         t1 = time.perf_counter()
         ok = True
         for job in jobs:
-            with execute_job(job, instance=instance, tags={"dagster/partition": key}, raise_on_error=False) as res:
+            if in_process:
+                res = job.execute_in_process(partition_key=key, instance=instance, raise_on_error=False,
+                                             run_config={"loggers": {"console": {"config": {"log_level": "WARNING"}}}})
                 ok &= res.success
                 run_id = res.run_id
+            else:
+                with execute_job(job, instance=instance, tags={"dagster/partition": key},
+                                 raise_on_error=False) as res:
+                    ok &= res.success
+                    run_id = res.run_id
             for step, (s0, s1, pid) in step_windows(instance, run_id).items():
                 stages[_stage(step, groups)] += s1 - s0
                 windows.append((_stage(step, groups), s0, s1, pid))
@@ -275,7 +289,9 @@ def child(cfg_path: Path, km2: float, edit: bool, evaluate: bool = False) -> int
     for stage, s0, s1, pid in windows:
         c = sampler.cpu_between(pid, s0, s1) if pid is not None else None
         stage_cpu[stage] += max(0.0, c or 0.0)
-    total_cpu = sampler.cpu_seconds + cpu_parent
+    # in process, the sampler's series of this process is only used for the step windows
+    me = os.getpid()
+    total_cpu = sum(v for k, v in sampler.cpu.items() if k[0] != me) + cpu_parent
     out = {"km2": km2, "tiles": len(keys), "failed": failed, "wall_seconds": wall, "stage_seconds": stages,
            "stage_cpu_seconds": stage_cpu, "orchestration_cpu_seconds": total_cpu - sum(stage_cpu.values()),
            "peak_rss_worker_gb": max(sampler.peak_rss_gb, rss_workers), "peak_rss_parent_gb": rss_self,
@@ -326,9 +342,12 @@ def main(argv=None) -> int:
     ap.add_argument("--no-edit", action="store_true", help="skip the one-field edit measurement")
     ap.add_argument("--evaluate", action="store_true",
                     help="also run the evaluation job (fidelity_metrics) of every tile (column Eval; not product)")
+    ap.add_argument("--in-process", action="store_true",
+                    help="run every step of a tile in one process (the in-process executor, as "
+                         "python -m assets.run_region does) instead of the multiprocess executor")
     args = ap.parse_args(argv)
     if args.child:
-        return child(args.child, args.km2, not args.no_edit, args.evaluate)
+        return child(args.child, args.km2, not args.no_edit, args.evaluate, args.in_process)
     args.workdir.mkdir(parents=True, exist_ok=True)
     results = {}
     for km2 in args.sizes:
@@ -336,7 +355,7 @@ def main(argv=None) -> int:
         cfg = make_region(args.workdir, km2, args.seed)
         print(f"{km2:g} km²: region written in {time.perf_counter() - t0:.1f} s", flush=True)
         results[km2] = run_size(cfg, km2, args.workdir, edit=not args.no_edit and km2 == min(args.sizes),
-                                evaluate=args.evaluate)
+                                evaluate=args.evaluate, in_process=args.in_process)
     print(f"\n{'km²':>6}{'tiles':>7}" + "".join(f"{s:>10}" for s in STAGES) + f"{'steps s':>9}{'wall s':>9}"
           f"{'s/km²':>9}{'CPU s/km²':>10}{'RSS GB':>8}")
     for km2, r in results.items():
@@ -378,6 +397,7 @@ def main(argv=None) -> int:
         "peak_rss_gb": max(r["peak_rss_worker_gb"] for r in results.values()),
         "load_average": {f"{k:g}": r["load_average"] for k, r in results.items()},
         "evaluation_included": bool(args.evaluate),
+        "executor": "in_process" if args.in_process else "multiprocess",
         "paper_table1_ratio": ratios,
         "edit_rematerialize_seconds": edit,
         "edit_rematerialize_seconds_second_edit": next((r.get("edit_seconds_again") for r in results.values()
