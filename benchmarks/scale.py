@@ -177,6 +177,7 @@ class ProcessSampler:
         self.interval, self.cpu, self.rss = interval, {}, {}
         self.series: dict[tuple, list[tuple[float, float]]] = {}  # (pid, create time) -> [(time, cpu s)]
         self.loads: list[float] = []  # 1-minute load average, every sample
+        self.ppid: dict[tuple, int] = {}  # (pid, create time) -> parent pid
         self._stop = threading.Event()
         self._t = threading.Thread(target=self._run, daemon=True)
 
@@ -193,6 +194,7 @@ class ProcessSampler:
                         self.cpu[key] = c.user + c.system
                         self.rss[key] = max(self.rss.get(key, 0), p.memory_info().rss)
                         self.series.setdefault(key, []).append((time.time(), c.user + c.system))
+                        self.ppid.setdefault(key, p.ppid())
                 except (psutil.NoSuchProcess, psutil.AccessDenied, psutil.ZombieProcess):
                     pass
             self.loads.append(os.getloadavg()[0])
@@ -289,6 +291,13 @@ def child(cfg_path: Path, km2: float, edit: bool, evaluate: bool = False, in_pro
     for stage, s0, s1, pid in windows:
         c = sampler.cpu_between(pid, s0, s1) if pid is not None else None
         stage_cpu[stage] += max(0.0, c or 0.0)
+    # a child process of a step (the appearance-curve measurement of vitality_map) is that step's
+    for key, ser in sampler.series.items():
+        parent = sampler.ppid.get(key)
+        for stage, s0, s1, pid in windows:
+            if pid is not None and parent == pid and key[0] != pid and s0 - 1.0 <= ser[0][0] <= s1 + 1.0:
+                stage_cpu[stage] += sampler.cpu.get(key, 0.0)
+                break
     # in process, the sampler's series of this process is only used for the step windows
     me = os.getpid()
     total_cpu = sum(v for k, v in sampler.cpu.items() if k[0] != me) + cpu_parent
