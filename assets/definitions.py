@@ -25,6 +25,7 @@ _MODULES = [
     "assets.environment",
     "assets.scene",
     "assets.evaluation",
+    "assets.region",
     "assets.checks",
     "assets.edits",
     "assets.registry",

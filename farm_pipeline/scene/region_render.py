@@ -27,7 +27,7 @@ from affine import Affine
 
 from farm_pipeline.core.errors import InputError
 
-__all__ = ["RenderTile", "vrt_xml", "seam_step"]
+__all__ = ["RenderTile", "vrt_xml", "seam_step", "seams_px"]
 
 
 @dataclass(frozen=True)
@@ -163,3 +163,23 @@ def seam_step(vrt_path, seams_px: list[tuple[str, int, int, int]], away_px: int)
             "render_away_step": None if away is None else round(away, 4),
             "render_seam_ratio": (round(seam / away, 4) if seam is not None and away else None),
             "seam_pairs": int(s_n)}
+
+
+def seams_px(core_bounds: list, grid: dict) -> list[tuple[str, int, int, int]]:
+    """The interior seams of the tile cores (:func:`farm_pipeline.core.seams.seam_segments`) in
+    pixels of the VRT grid ``grid`` (from :func:`vrt_xml`), for :func:`seam_step`."""
+    from farm_pipeline.core.seams import seam_segments
+
+    gt = Affine(*grid["transform"])
+    inv = ~gt
+    out = []
+    for kind, at, lo, hi in seam_segments(core_bounds):
+        if kind == "v":
+            c, r_a = inv * (at, hi)
+            _, r_b = inv * (at, lo)
+            out.append(("v", round(c), round(min(r_a, r_b)), round(max(r_a, r_b))))
+        else:
+            c_a, r = inv * (lo, at)
+            c_b, _ = inv * (hi, at)
+            out.append(("h", round(r), round(min(c_a, c_b)), round(max(c_a, c_b))))
+    return out

@@ -1,0 +1,163 @@
+"""Region-level assets (issue 16; design: docs/REGION.md): objects larger than a tile made one.
+
+Both assets are unpartitioned and read the per-tile artifacts straight from the IO manager's
+root by tile key, one tile at a time (as ``fidelity_summary`` does), never by loading every
+partition as a Dagster input, so they stay cheap for regions of tens of thousands of tiles.
+Each writes one file set per region next to its own JSON manifest:
+
+* ``region_road_graph``: the per-tile ``road_nodes`` / ``road_edges`` stitched across seams
+  (:func:`farm_pipeline.environment.road_region.stitch_road_graphs`):
+  ``<root>/region_road_graph/<region>.nodes.parquet`` and ``.edges.parquet`` (GeoParquet,
+  the region's CRS, stable ids), manifest ``region_road_graph.json`` with counts and
+  ``road_seam_breaks`` per region.
+* ``region_render``: ``topdown_render`` of every tile mosaicked as a GDAL VRT over the
+  per-tile GeoTIFFs (:mod:`farm_pipeline.scene.region_render`):
+  ``<root>/region_render/<region>.vrt`` (paths relative to it: ``../topdown_render/<key>.tif``),
+  manifest ``region_render.json`` with ``render_seam_step`` / ``render_away_step`` per region.
+
+A tile whose artifact is missing is left out (counted in the manifest), so the assets can be
+run while the tiles are still being materialised.
+"""
+
+import json
+
+from dagster import AssetExecutionContext, AssetKey, MetadataValue, asset
+
+from farm_pipeline.core import seams as seam_geo
+from farm_pipeline.core.atomic import write_bytes_atomic
+from farm_pipeline.core.tiles import KEY_RE
+from farm_pipeline.core.versioning import code_version
+from farm_pipeline.environment import road_region
+from farm_pipeline.io.raster import read_geoparquet, write_geoparquet
+from farm_pipeline.scene import region_render
+from resources.regions import RegionCatalog
+
+from .common import fail_fast, timer
+from .partitions import TILES
+
+_ROADS_VERSION = code_version(road_region, seam_geo)
+_RENDER_VERSION = code_version(region_render, seam_geo)
+
+#: the seam-join and snap distances of the road stitch (metres)
+SNAP_M, JOIN_M = 3.0, 12.0
+#: the "away from seams" offset of render_seam_step (metres)
+AWAY_M = 20.0
+
+
+def _root(context):
+    root = getattr(context.resources.io_manager, "root", None)
+    if root is None:
+        raise ValueError(f"{context.asset_key.to_user_string()} needs the FarmArtifactIOManager (with a root folder)")
+    from upath import UPath
+
+    return UPath(root)
+
+
+def _region_tiles(context, regions: RegionCatalog):
+    """``{region: [Tile, ...]}`` of the registered tile keys (plain tile keys only, sorted)."""
+    registered = set(context.instance.get_dynamic_partitions(TILES))
+    out = {}
+    for name in sorted(regions.regions()):
+        _, grid = regions.grid(name)
+        tiles = [t for t in grid.tiles() if t.key in registered and KEY_RE.fullmatch(t.key)]
+        out[name] = tiles
+    return out
+
+
+def _local(p) -> str:
+    if getattr(p, "protocol", "") not in ("", "file", "local"):
+        raise ValueError(f"{p}: region assets read and write a local artifact root only")
+    return p.path
+
+
+@asset(group_name="region", code_version=_ROADS_VERSION, deps=[AssetKey("road_nodes"), AssetKey("road_edges")],
+       required_resource_keys={"io_manager", "regions"},
+       description="One road graph per region: the per-tile road graphs clipped to their cores, joined across "
+                   "seams (snap, gap join, dedupe), stable region-wide ids; GeoParquet per region.")
+@fail_fast
+def region_road_graph(context: AssetExecutionContext) -> dict:
+    regions: RegionCatalog = context.resources.regions
+    root = _root(context)
+    out_dir = root / "region_road_graph"
+    out = {}
+    with timer() as t:
+        for name, tiles in _region_tiles(context, regions).items():
+            info, _ = regions.grid(name)
+            missing = []
+
+            def read():
+                for tile in tiles:
+                    pn = root / "road_nodes" / f"{tile.key}.parquet"
+                    pe = root / "road_edges" / f"{tile.key}.parquet"
+                    if not (pn.exists() and pe.exists()):
+                        missing.append(tile.key)
+                        continue
+                    yield road_region.TileRoads(tile.key, tuple(tile.core_bounds), read_geoparquet(_local(pn)),
+                                                read_geoparquet(_local(pe)))
+
+            nodes, edges, st = road_region.stitch_road_graphs(read(), crs=info.crs, snap_m=SNAP_M, join_m=JOIN_M)
+            present = [tl for tl in tiles if tl.key not in set(missing)]
+            seams = seam_geo.interior_seams([tl.core_bounds for tl in present])
+            out_dir.mkdir(parents=True, exist_ok=True)
+            write_geoparquet(nodes, _local(out_dir / f"{name}.nodes.parquet"))
+            write_geoparquet(edges, _local(out_dir / f"{name}.edges.parquet"))
+            out[name] = {**st, "tiles_missing": len(missing), "nodes_file": f"{name}.nodes.parquet",
+                         "edges_file": f"{name}.edges.parquet",
+                         "road_seam_breaks": road_region.seam_breaks(nodes, edges, seams, tol_m=SNAP_M),
+                         "length_m": round(float(edges.geometry.length.sum()), 3) if len(edges) else 0.0}
+    context.add_output_metadata({
+        "seconds": round(t(), 3),
+        "regions": MetadataValue.json(sorted(out)),
+        "edges": int(sum(v["edges"] for v in out.values())),
+        "road_seam_breaks": int(sum(v["road_seam_breaks"] for v in out.values())),
+    })
+    return out
+
+
+@asset(group_name="region", code_version=_RENDER_VERSION, deps=[AssetKey("topdown_render")],
+       required_resource_keys={"io_manager", "regions"},
+       description="topdown_render of every tile of a region as one GDAL VRT (tile cores only, mask = rendered "
+                   "tiles), and the mean colour step across seams against 20 m away (render_seam_step).")
+@fail_fast
+def region_render(context: AssetExecutionContext) -> dict:
+    regions: RegionCatalog = context.resources.regions
+    import rasterio
+
+    root = _root(context)
+    out_dir = root / "region_render"
+    out = {}
+    with timer() as t:
+        for name, tiles in _region_tiles(context, regions).items():
+            info, grid = regions.grid(name)
+            items, missing = [], 0
+            for tile in tiles:
+                p = root / "topdown_render" / f"{tile.key}.tif"
+                if not p.exists():
+                    missing += 1
+                    continue
+                with rasterio.open(_local(p)) as ds:  # header only
+                    items.append(region_render.RenderTile(f"../topdown_render/{tile.key}.tif",
+                                                          tuple(tile.core_bounds), ds.transform, ds.width, ds.height))
+            if not items:
+                out[name] = {"tiles": 0, "tiles_missing": missing, "vrt": None}
+                continue
+            crs_wkt = rasterio.crs.CRS.from_user_input(info.crs).to_wkt()
+            xml, g = region_render.vrt_xml(items, crs_wkt)
+            out_dir.mkdir(parents=True, exist_ok=True)
+            vrt = out_dir / f"{name}.vrt"
+            write_bytes_atomic(_local(vrt), xml.encode())
+            away = max(1, round(AWAY_M / grid.pixel_size))
+            st = region_render.seam_step(_local(vrt), region_render.seams_px([i.core_bounds for i in items], g), away)
+            out[name] = {"tiles": len(items), "tiles_missing": missing, "vrt": f"{name}.vrt",
+                         "width": g["width"], "height": g["height"], "transform": list(g["transform"]),
+                         "away_m": AWAY_M, **st}
+    context.add_output_metadata({
+        "seconds": round(t(), 3),
+        "regions": MetadataValue.json(sorted(out)),
+        "render_seam_step": MetadataValue.json({k: v.get("render_seam_step") for k, v in out.items()}),
+        "render_away_step": MetadataValue.json({k: v.get("render_away_step") for k, v in out.items()}),
+    })
+    return json.loads(json.dumps(out))
+
+
+ASSETS = [region_road_graph, region_render]
