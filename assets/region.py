@@ -29,14 +29,14 @@ from farm_pipeline.core.tiles import KEY_RE
 from farm_pipeline.core.versioning import code_version
 from farm_pipeline.environment import road_region
 from farm_pipeline.io.raster import read_geoparquet, write_geoparquet
-from farm_pipeline.scene import region_render
+from farm_pipeline.scene import region_render as mosaic
 from resources.regions import RegionCatalog
 
 from .common import fail_fast, timer
 from .partitions import TILES
 
 _ROADS_VERSION = code_version(road_region, seam_geo)
-_RENDER_VERSION = code_version(region_render, seam_geo)
+_RENDER_VERSION = code_version(mosaic, seam_geo)
 
 #: the seam-join and snap distances of the road stitch (metres)
 SNAP_M, JOIN_M = 3.0, 12.0
@@ -136,18 +136,18 @@ def region_render(context: AssetExecutionContext) -> dict:
                     missing += 1
                     continue
                 with rasterio.open(_local(p)) as ds:  # header only
-                    items.append(region_render.RenderTile(f"../topdown_render/{tile.key}.tif",
+                    items.append(mosaic.RenderTile(f"../topdown_render/{tile.key}.tif",
                                                           tuple(tile.core_bounds), ds.transform, ds.width, ds.height))
             if not items:
                 out[name] = {"tiles": 0, "tiles_missing": missing, "vrt": None}
                 continue
             crs_wkt = rasterio.crs.CRS.from_user_input(info.crs).to_wkt()
-            xml, g = region_render.vrt_xml(items, crs_wkt)
+            xml, g = mosaic.vrt_xml(items, crs_wkt)
             out_dir.mkdir(parents=True, exist_ok=True)
             vrt = out_dir / f"{name}.vrt"
             write_bytes_atomic(_local(vrt), xml.encode())
             away = max(1, round(AWAY_M / grid.pixel_size))
-            st = region_render.seam_step(_local(vrt), region_render.seams_px([i.core_bounds for i in items], g), away)
+            st = mosaic.seam_step(_local(vrt), mosaic.seams_px([i.core_bounds for i in items], g), away)
             out[name] = {"tiles": len(items), "tiles_missing": missing, "vrt": f"{name}.vrt",
                          "width": g["width"], "height": g["height"], "transform": list(g["transform"]),
                          "away_m": AWAY_M, **st}

@@ -1,0 +1,103 @@
+"""Region-level assets (issue 16) through Dagster on a synthetic 2 x 1-tile region whose road
+crosses the seam: every tile materialised, then region_road_graph and region_render."""
+
+import json
+
+import numpy as np
+import pytest
+import rasterio
+from dagster import DagsterInstance, materialize
+from rasterio.windows import Window
+
+from assets import region as region_assets
+from assets.definitions import ASSETS
+from assets.partitions import TILES, tiles_partitions
+from farm_pipeline.core.seams import interior_seams
+from farm_pipeline.environment import road_region, roads
+from farm_pipeline.io.raster import read_geoparquet
+from resources import FarmArtifactIOManager, RegionCatalog
+from resources.models import ModelWeights
+
+pytestmark = pytest.mark.slow
+
+
+def _crop_rows(path, rows):
+    """Keep the top ``rows`` rows of a GeoTIFF (same transform, bands and descriptions)."""
+    with rasterio.open(path) as src:
+        prof = src.profile
+        data = src.read(window=Window(0, 0, src.width, rows))
+        desc = src.descriptions
+    prof.update(height=rows)
+    with rasterio.open(path, "w", **prof) as dst:
+        dst.write(data)
+        for i, d in enumerate(desc, start=1):
+            if d:
+                dst.set_band_description(i, d)
+
+
+@pytest.fixture(scope="module")
+def region_2x1(tmp_path_factory):
+    from farm_pipeline.synth.farm import write_synthetic_region
+
+    d = tmp_path_factory.mktemp("region2x1")
+    sc = write_synthetic_region(d, name="seam2", seed=5, size_m=256, pixel_size=1.0, tile_size_m=128, halo_m=16)
+    for f in ("image.tif", "dem.tif"):  # keep the top row of tiles: road 1 crosses the seam x = +128 m there
+        _crop_rows(d / f, 128)
+    return d / "region.yaml", sc
+
+
+@pytest.fixture(scope="module")
+def materialised(region_2x1, tmp_path_factory):
+    cfg, sc = region_2x1
+    catalog = RegionCatalog(region_configs=[str(cfg)])
+    keys = catalog.tile_keys()
+    assert keys == ["seam2__c000_r000", "seam2__c001_r000"]
+    art = tmp_path_factory.mktemp("art")
+    instance = DagsterInstance.ephemeral()
+    instance.add_dynamic_partitions(TILES, keys)
+    io = FarmArtifactIOManager(root=str(art))
+    res_ = {"regions": catalog, "io_manager": io, "models": ModelWeights()}
+    tile_assets = [a for a in ASSETS if getattr(a, "partitions_def", None) == tiles_partitions
+                   or not getattr(a, "is_materializable", True)]
+    for key in keys:
+        assert materialize(tile_assets, partition_key=key, instance=instance, resources=res_).success
+    res = materialize([region_assets.region_road_graph, region_assets.region_render], instance=instance,
+                      resources=res_)
+    assert res.success
+    return art, catalog, sc, res
+
+
+def test_region_road_graph_has_no_break_at_the_seam(materialised):
+    art, catalog, sc, res = materialised
+    man = json.loads((art / "region_road_graph" / "region_road_graph.json").read_text())["seam2"]
+    nodes = read_geoparquet(art / "region_road_graph" / man["nodes_file"])
+    edges = read_geoparquet(art / "region_road_graph" / man["edges_file"])
+    assert nodes.crs.to_epsg() == 32615 and len(edges) > 0
+    assert nodes["node_id"].is_unique and edges["edge_id"].is_unique
+    roads.to_networkx(nodes, edges)  # every edge refers to a node
+    tiles = [catalog.tile(k)[1] for k in catalog.tile_keys()]
+    seams = interior_seams([t.core_bounds for t in tiles])
+    truth = list(sc.roads.geometry)
+    assert road_region.seam_breaks(nodes, edges, seams, truth=truth) == 0
+    assert man["road_seam_breaks"] == road_region.seam_breaks(nodes, edges, seams)
+    # the road that crosses the seam is drawn on both sides and one road there
+    crossing = [g for g in truth if g.intersects(seams)]
+    assert crossing
+    near = edges[edges.geometry.distance(seams) < 20.0]
+    assert set(near["tile"]) == {t.key for t in tiles}
+
+
+def test_region_render_vrt_and_seam_step(materialised):
+    art, catalog, sc, res = materialised
+    man = json.loads((art / "region_render" / "region_render.json").read_text())["seam2"]
+    with rasterio.open(art / "region_render" / man["vrt"]) as ds:
+        assert (ds.width, ds.height) == (256, 128) and ds.count == 3
+        mos = ds.read()
+        assert (ds.read_masks(1) == 255).all()
+    for k, col in (("seam2__c000_r000", 0), ("seam2__c001_r000", 1)):
+        rs, cs = catalog.tile(k)[1].core_in_halo  # the halo is clipped at the region's edge
+        with rasterio.open(art / "topdown_render" / f"{k}.tif") as t:
+            core = t.read()[:, rs, cs]
+        assert np.array_equal(mos[:, :, col * 128:(col + 1) * 128], core)
+    assert man["render_seam_step"] is not None and man["render_away_step"] > 0
+    print("render_seam_step", man["render_seam_step"], "away", man["render_away_step"])
