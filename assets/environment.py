@@ -21,6 +21,7 @@ from pydantic import Field
 from shapely.geometry import LineString
 
 from farm_pipeline.environment import ground as grass
+from farm_pipeline.environment import ground_region
 from farm_pipeline.segmentation import layers
 from farm_pipeline.environment import roads
 from farm_pipeline.environment import trees
@@ -52,7 +53,7 @@ RoadConfig = run_config(
 
 _TREES_VERSION = code_version(trees, params=trees.TreeParams)
 _ROADS_VERSION = code_version(roads, road_vectors, params=roads.RoadParams)
-_GRASS_VERSION = code_version(grass, params=grass.GrassParams)
+_GRASS_VERSION = code_version(grass, ground_region, params=grass.GrassParams)
 
 GrassConfig = run_config("GrassConfig", grass.GrassParams, ["projection_intensity", "field_intensity", "blur_m"])
 
@@ -211,11 +212,14 @@ def grass_layer(context: AssetExecutionContext, config: GrassConfig, imagery_til
     with timer() as t:
         road_mask = roads.road_mask_from_edges(road_edges, imagery_tile.transform, cls.shape)
         base = grass.field_base_colours(layer_masks.band("field_id"), field_ground_colours(field_subcategories))
+        # one grass reference colour per region (not per tile): no colour step at tile seams
+        reference = ground_region.region_grass_colour(cfg, regions.grid(cfg.name)[1])
         ground = grass.ground_colour(rgb, cls, imagery_tile.pixel_size, p, road_mask=road_mask, valid=valid,
-                                     field_base=base)
+                                     field_base=base, grass_reference=reference)
     context.add_output_metadata({
         **tile_metadata(tile, t()),
         "projection_intensity": k,
+        "grass_reference": MetadataValue.json(list(reference)),
         "grass_share": float(grass.grass_mask(cls, road_mask).mean()),
         "preview": preview_md(ground, "ground colour"),
     })

@@ -90,7 +90,8 @@ def grass_mask(class_map: np.ndarray, road_mask: np.ndarray | None = None) -> np
 
 def ground_colour(rgb: np.ndarray, class_map: np.ndarray, pixel_size: float,
                   params: GrassParams | None = None, road_mask: np.ndarray | None = None,
-                  valid: np.ndarray | None = None, field_base: np.ndarray | None = None) -> np.ndarray:
+                  valid: np.ndarray | None = None, field_base: np.ndarray | None = None,
+                  grass_reference=None) -> np.ndarray:
     """Ground colour raster ``(H, W, 3)`` uint8 of a tile (projection intensity, section 3).
 
     Parameters
@@ -109,6 +110,12 @@ def ground_colour(rgb: np.ndarray, class_map: np.ndarray, pixel_size: float,
     field_base : ndarray float (H, W, 3), optional
         Per-pixel base colour under fields (a parameter of each field's crop, e.g. straw for
         harvested land: :func:`field_base_colours`); NaN pixels use ``soil_colour``.
+    grass_reference : (r, g, b), optional
+        The colour the grass offsets are taken against (``mean_c`` of the module docstring)
+        and, when ``params.grass_colour`` is None, the base grass colour: a *region*
+        statistic (:func:`farm_pipeline.environment.ground_region.region_grass_colour`) makes
+        the grass colour of a pixel the same in every tile that sees it, so the ground does
+        not step at tile seams. ``None``: the tile's own grass mean (as before).
 
     Returns
     -------
@@ -141,7 +148,9 @@ def ground_colour(rgb: np.ndarray, class_map: np.ndarray, pixel_size: float,
     if roads.shape != cls.shape:
         raise InputError("road_mask", f"shape {roads.shape} does not match the image {cls.shape}")
     grass = (cls == CLASS_BACKGROUND) & ~roads & ok
+    ref = None if grass_reference is None else np.asarray(grass_reference, np.float32).reshape(3)
     grass_base = (np.asarray(params.grass_colour, np.float32) if params.grass_colour is not None
+                  else ref if ref is not None
                   else (img[grass].mean(0) if grass.any() else np.array([96.0, 118.0, 68.0], np.float32)))
     out = np.empty_like(img)
     out[:] = grass_base
@@ -150,11 +159,11 @@ def ground_colour(rgb: np.ndarray, class_map: np.ndarray, pixel_size: float,
         (cls == CLASS_FIELD, np.asarray(params.soil_colour, np.float32), params.field_intensity),
         (cls == CLASS_TREE, np.asarray(params.forest_floor_colour, np.float32), params.tree_intensity),
     ]
-    for m, base, k in layers:
+    for i, (m, base, k) in enumerate(layers):
         sel = m & ok
         if not sel.any():
             continue
-        mean = img[sel].mean(0)
+        mean = ref if (i == 0 and ref is not None) else img[sel].mean(0)
         out[sel] = base + k * (img[sel] - mean)
     if field_base is not None:
         fb = np.asarray(field_base, np.float32)
