@@ -107,6 +107,9 @@ def _clip_tile(t: TileRoads, nodes: dict, edges: list) -> None:
     for col in ("edge_id", "u", "v"):
         if col not in t.edges.columns:
             raise InputError(f"road_edges/{t.key}", f"missing column {col!r}")
+    if len(t.nodes) and int(t.nodes["node_id"].max()) >= _SEAM_NODE or int(t.edges["edge_id"].max()) >= 1 << _PIECE_SHIFT:
+        raise InputError(f"road_edges/{t.key}", f"node ids must be < {_SEAM_NODE} and edge ids < {1 << _PIECE_SHIFT} "
+                                                "to get region-wide ids")
     pos = {int(i): (float(g.x), float(g.y)) for i, g in zip(t.nodes["node_id"], t.nodes.geometry)}
     info = {int(i): (str(k), float(tx), float(ty)) for i, k, tx, ty in
             zip(t.nodes["node_id"], t.nodes["type"],
