@@ -23,7 +23,9 @@ Ids are stable: a tile's node / edge ``i`` becomes ``tile_code << 32 | i`` (``ti
 row << 16 | col``), seam nodes and clipped pieces use the high bits of the low word, merged
 nodes take the smallest member id, so re-running one tile changes the ids of that tile's
 objects only. Road ids are unified across seams (a road continuing through a seam gets the
-smallest of its per-tile road ids).
+smallest of its per-tile road ids). The per-tile edge attributes other than the ids
+(``source``, ``surface`` ...) are carried; a ``seam_join`` edge takes those of the edge it
+continues. Column ``stitch`` says ``tile`` or ``seam_join``.
 
 Everything here is plain geometry on GeoDataFrames (no Dagster): the region-level asset
 (:mod:`assets.region`) reads the per-tile GeoParquet files one tile at a time and calls
@@ -49,7 +51,9 @@ __all__ = ["TileRoads", "stitch_road_graphs", "interior_seams", "seam_breaks", "
            "REGION_NODE_COLUMNS", "REGION_EDGE_COLUMNS"]
 
 REGION_NODE_COLUMNS = ("node_id", "type", "tangent_x", "tangent_y", "seam", "tile")
-REGION_EDGE_COLUMNS = ("edge_id", "u", "v", "road_id", "width_m", "source", "tile")
+REGION_EDGE_COLUMNS = ("edge_id", "u", "v", "road_id", "width_m", "stitch", "tile")
+#: per-tile edge columns that are rewritten here; every other column (``source``, ``surface`` ...) is carried
+_OWN_EDGE_COLUMNS = {"edge_id", "u", "v", "road_id", "width_m", "tile", "stitch"}
 
 _SEAM_NODE = 1 << 30   # low-word flag of a node created where an edge is cut at the tile core
 _PIECE_SHIFT = 24      # low word of a clipped edge: piece << 24 | edge id
@@ -120,6 +124,7 @@ def _clip_tile(t: TileRoads, nodes: dict, edges: list) -> None:
               else np.full(len(t.edges), np.nan))
     road_ids = (np.asarray(t.edges["road_id"], np.int64) if "road_id" in t.edges.columns
                 else np.asarray(t.edges["edge_id"], np.int64))
+    extra = [c for c in t.edges.columns if c not in _OWN_EDGE_COLUMNS and c != t.edges.geometry.name]
     n_seam = 0
     order = np.argsort(np.asarray(t.edges["edge_id"], np.int64), kind="stable")
     for k in order:
@@ -152,7 +157,7 @@ def _clip_tile(t: TileRoads, nodes: dict, edges: list) -> None:
                     nodes[hit] = [pos[nid][0], pos[nid][1], kind, tx, ty, False, t.key]
                 ends.append(hit)
             edges.append([code | (pi << _PIECE_SHIFT) | eid, ends[0], ends[1], code | int(road_ids[k]),
-                          float(widths[k]), "tile", t.key, cs])
+                          float(widths[k]), "tile", t.key, cs, {c: t.edges[c].iat[k] for c in extra}])
 
 
 def _lines(g):
@@ -249,7 +254,7 @@ def stitch_road_graphs(tiles, crs=None, *, snap_m: float = 3.0, join_m: float = 
         cs = list(e[7])
         cs[0] = tuple(out_nodes[u][:2])
         cs[-1] = tuple(out_nodes[v][:2])
-        kept.append([e[0], u, v, e[3], e[4], e[5], e[6], cs])
+        kept.append([e[0], u, v, e[3], e[4], e[5], e[6], cs, e[8]])
     # join dangling ends across seams
     deg: dict[int, int] = {}
     for e in kept:
@@ -289,7 +294,8 @@ def stitch_road_graphs(tiles, crs=None, *, snap_m: float = 3.0, join_m: float = 
             ea, eb = edge_of[na], edge_of[nb]
             w = np.nanmean([ea[4], eb[4]]) if np.isfinite([ea[4], eb[4]]).any() else float("nan")
             kept.append([(na & ~0xFFFFFFFF) | _JOIN_EDGE | (na & 0x3FFFFFFF), na, nb, min(ea[3], eb[3]), float(w),
-                         "seam_join", out_nodes[na][6], [tuple(out_nodes[na][:2]), tuple(out_nodes[nb][:2])]])
+                         "seam_join", out_nodes[na][6], [tuple(out_nodes[na][:2]), tuple(out_nodes[nb][:2])],
+                         dict(ea[8])])
             info["joined"] += 1
     # road ids unified across seams: roads meeting at a merged degree-2 node or a join are one road
     ruf = _UF()
@@ -320,7 +326,8 @@ def stitch_road_graphs(tiles, crs=None, *, snap_m: float = 3.0, join_m: float = 
          "u": np.asarray([e[1] for e in kept], np.int64), "v": np.asarray([e[2] for e in kept], np.int64),
          "road_id": np.asarray([ruf.find(e[3]) for e in kept], np.int64),
          "width_m": np.asarray([e[4] for e in kept], float),
-         "source": [e[5] for e in kept], "tile": [e[6] for e in kept]},
+         "stitch": [e[5] for e in kept], "tile": [e[6] for e in kept],
+         **{c: [e[8].get(c) for e in kept] for c in sorted({c for e in kept for c in e[8]})}},
         geometry=gpd.GeoSeries([LineString(e[7]) for e in kept], crs=crs), crs=crs)
     info["nodes"], info["edges"] = len(nd), len(ed)
     return nd.reset_index(drop=True), ed.reset_index(drop=True), info

@@ -56,7 +56,8 @@ def _tile_graph(key, step, phase, jitter, rng):
     nodes = gpd.GeoDataFrame({"node_id": np.arange(len(pts)), "type": kinds, "tangent_x": 1.0, "tangent_y": 0.0},
                              geometry=[Point(p) for p in pts], crs="EPSG:32615")
     edges = gpd.GeoDataFrame({"edge_id": np.arange(len(rows)), "u": [r[0] for r in rows], "v": [r[1] for r in rows],
-                              "road_id": [r[2] for r in rows], "width_m": 5.0},
+                              "road_id": [r[2] for r in rows], "width_m": 5.0, "source": "detected",
+                              "surface": ["paved" if r[2] == 2 else "earth" for r in rows]},
                              geometry=[LineString([pts[r[0]], pts[r[1]]]) for r in rows], crs="EPSG:32615")
     n, e = roads.keep_in_bounds(nodes, edges, CORES[key])
     return rr.TileRoads(key, CORES[key], n, e)
@@ -86,6 +87,9 @@ def test_stitched_graph_is_connected_without_seam_breaks(step, jitter):
     # a road crossing the seam (away from a junction) is one road id on both sides
     on = edges[edges.geometry.distance(TRUTH[2]) < 1.5]
     assert on["road_id"].nunique() == 1 and set(on["tile"]) == set(CORES)
+    # per-tile attributes are carried (a seam join takes those of the edge it continues)
+    assert (on["surface"] == "paved").all() and (edges["source"] == "detected").all()
+    assert set(edges["stitch"]) <= {"tile", "seam_join"}
     assert set(nodes.columns) >= set(rr.REGION_NODE_COLUMNS) and set(edges.columns) >= set(rr.REGION_EDGE_COLUMNS)
     assert nodes["node_id"].is_unique and edges["edge_id"].is_unique
     assert set(edges["u"]).union(edges["v"]) <= set(nodes["node_id"])
