@@ -21,11 +21,14 @@ Metrics (the issue's keys that are measured so far)
 * ``grass_same_pixel_diff``: mean absolute difference of the grass colour of the same pixel
   as coloured by the two tiles that see it (the halo overlap), grass pixels only: 0 when the
   ground colour cannot step at a seam.
+* ``fields_split_share``: of the truth fields whose parts lie in two or more tile cores, the
+  share that got more than one crop or ground colour (target 0; ``fields_crossing`` counts them).
 * ``region_step_seconds_per_km2``: wall time of the region-level assets per km²;
   ``tile_seconds_per_km2``: of all per-tile assets (the issue's target: region <= 10 % of it).
 
 Not measured yet (need the region-level fields of docs/REGION.md §5): ``row_seam_gap_p95_m``,
-``row_seam_angle_p95_deg``, ``fields_split_share``; nor ``tree_seam_density_ratio``.
+``row_seam_angle_p95_deg``; nor ``tree_seam_density_ratio``. ``fields_split_share`` is
+measured but not fixed yet.
 """
 
 from __future__ import annotations
@@ -74,6 +77,45 @@ def _grass_same_pixel(art: Path, catalog, keys) -> float | None:
             if ok.any():
                 diffs.append(np.abs(ga - gb)[:, ok].ravel())
     return round(float(np.concatenate(diffs).mean()), 4) if diffs else None
+
+
+def fields_split(art: Path, region_dir: Path, catalog, keys, min_px: int = 200) -> dict:
+    """Truth fields whose core parts lie in two or more tiles, and how many of them got more
+    than one crop or ground colour (the tiles' ``field_subcategories`` of the predicted field
+    that covers most of the truth field's part in each tile)."""
+    import rasterio
+
+    from farm_pipeline.io.raster import read_geoparquet, read_geotiff
+
+    with rasterio.open(region_dir / "truth" / "field_id.tif") as src:
+        truth = src.read(1)
+        tt = src.transform
+    per_field: dict[int, list] = {}
+    for k in keys:
+        tile = catalog.tile(k)[1]
+        lm = read_geotiff(art / "layer_masks" / f"{k}.tif")
+        pred = lm.band("field_id")
+        rs, cs = tile.core_in_halo
+        pred = pred[rs, cs]
+        inv = ~tt
+        c0, r0 = inv * (tile.core_bounds[0], tile.core_bounds[3])
+        tr = truth[round(r0):round(r0) + pred.shape[0], round(c0):round(c0) + pred.shape[1]]
+        sub = read_geoparquet(art / "field_subcategories" / f"{k}.parquet")
+        info = {int(r.field_id): (str(r.crop), tuple(round(float(v), 1) for v in (r.ground_r, r.ground_g, r.ground_b)))
+                for r in sub.itertuples()}
+        for f in np.unique(tr[tr > 0]):
+            m = (tr == f) & (pred > 0)
+            if m.sum() < min_px:
+                continue
+            ids, n = np.unique(pred[m], return_counts=True)
+            best = int(ids[np.argmax(n)])
+            if best in info:
+                per_field.setdefault(int(f), []).append(info[best])
+    crossing = {f: v for f, v in per_field.items() if len(v) >= 2}
+    split = [f for f, v in crossing.items()
+             if len({c for c, _ in v}) > 1 or max(np.ptp([g[i] for _, g in v]) for i in range(3)) > 1.0]
+    return {"fields_crossing": len(crossing), "fields_split": len(split),
+            "fields_split_share": round(len(split) / len(crossing), 4) if crossing else None}
 
 
 def main(argv=None) -> dict:
@@ -151,6 +193,7 @@ def main(argv=None) -> dict:
         "render_away_step": rman["render_away_step"],
         "render_seam_ratio": rman["render_seam_ratio"],
         "grass_same_pixel_diff": _grass_same_pixel(art, catalog, keys),
+        **fields_split(art, work / "region", catalog, keys),
         "region_step_seconds_per_km2": round(t_region / km2, 3),
         "tile_seconds_per_km2": round(t_tiles / km2, 3),
     }
