@@ -236,8 +236,29 @@ def orientation_field(
     else:
         lab0 = msub.astype(np.int32)
     mf = msub.astype(np.float32)
-    h, w = g.shape
 
+    vx, vy, tot = _filter_bank(g, lab0, mf, lam0, n_levels, n_orient, contrast_floor)
+    # Peakedness of the response over orientations (1 = one sharp peak, 0 = flat).
+    peak = np.sqrt(vx * vx + vy * vy) / np.maximum(tot, 1e-12)
+    ang = 0.5 * np.arctan2(vy, vx)
+    c = np.clip(peak, 0.0, 1.0) * mf
+    ang, c = _smooth_orientation(ang, c, lab0, max(1.0, smooth_periods * lam0), iterations)
+    # gabor_pair(theta) is tuned to stripes running along theta: `ang` is the row direction.
+    row_dir = np.mod(ang, np.pi).astype(np.float32)
+    row_dir[row_dir >= np.float32(np.pi)] = 0.0  # float32 rounding of mod can give pi
+    angle[r0:r1, c0:c1] = np.where(msub, row_dir, 0)
+    conf[r0:r1, c0:c1] = np.where(msub, c, 0)
+    return angle, conf
+
+
+def _filter_bank(g, lab0, mf, lam0: float, n_levels: int, n_orient: int, contrast_floor: float):
+    """Sum over pyramid levels of the doubled-angle vector of the squared Gabor energies
+    ``(sum F_k^2 cos 2θ_k, sum F_k^2 sin 2θ_k)`` and of ``sum F_k^2`` (Chai et al. 2012).
+
+    Each level halves the image through a masked pyramid (pixels outside the fields must
+    not bleed into field edges) and keeps the filter wavelength, so the bank covers periods
+    ``lam0 * 2**level``; coarser levels are resized back to the base grid."""
+    h, w = g.shape
     thetas = np.arange(n_orient, dtype=np.float64) * np.pi / n_orient
     cos2, sin2 = np.cos(2 * thetas), np.sin(2 * thetas)
     vx = np.zeros((h, w), np.float32)
@@ -247,38 +268,11 @@ def orientation_field(
     wgt = mf
     for lev in range(n_levels):
         if lev > 0:
-            # masked pyramid: outside pixels (roads, grass) must not bleed into field edges
             num = cv2.pyrDown(img * wgt)
             wgt = cv2.pyrDown(wgt)
             img = num / np.maximum(wgt, 1e-3)
         lab_l = lab0 if lev == 0 else cv2.resize(lab0, (img.shape[1], img.shape[0]), interpolation=cv2.INTER_NEAREST)
-        lam = lam0
-        norm = _normalise_groups(img, lab_l, 1.5 * lam, contrast_floor)
-        mk = (lab_l > 0).astype(np.float32)
-        # the kernel energy inside the mask is smooth: compute it at half resolution
-        half = min(mk.shape) >= 64
-        mk_h = cv2.resize(mk, ((mk.shape[1] + 1) // 2, (mk.shape[0] + 1) // 2), interpolation=cv2.INTER_AREA) \
-            if half else mk
-        lx = np.zeros(img.shape, np.float32)
-        ly = np.zeros(img.shape, np.float32)
-        lt = np.zeros(img.shape, np.float32)
-        for k, th in enumerate(thetas):
-            ke, ko = gabor_pair(lam, float(th))
-            re = cv2.filter2D(norm, cv2.CV_32F, ke, borderType=cv2.BORDER_CONSTANT)
-            ro = cv2.filter2D(norm, cv2.CV_32F, ko, borderType=cv2.BORDER_CONSTANT)
-            e2 = re * re + ro * ro  # squared quadrature energy F_k^2
-            # normalised convolution: divide by the kernel energy inside the mask, so that a
-            # field edge (texture on one side, nothing on the other) does not look oriented
-            if half:
-                inside = cv2.filter2D(mk_h, cv2.CV_32F, _kernel_energy(lam / 2, float(th)),
-                                      borderType=cv2.BORDER_CONSTANT)
-                inside = cv2.resize(inside, (mk.shape[1], mk.shape[0]), interpolation=cv2.INTER_LINEAR)
-            else:
-                inside = cv2.filter2D(mk, cv2.CV_32F, _kernel_energy(lam, float(th)), borderType=cv2.BORDER_CONSTANT)
-            e2 = e2 * (2.0 / np.maximum(inside, 0.5))
-            lx += e2 * np.float32(cos2[k])
-            ly += e2 * np.float32(sin2[k])
-            lt += e2
+        lx, ly, lt = _level_energies(img, lab_l, lam0, thetas, cos2, sin2, contrast_floor)
         if lev > 0:
             lx = cv2.resize(lx, (w, h), interpolation=cv2.INTER_LINEAR)
             ly = cv2.resize(ly, (w, h), interpolation=cv2.INTER_LINEAR)
@@ -286,12 +280,44 @@ def orientation_field(
         vx += lx
         vy += ly
         tot += lt
+    return vx, vy, tot
 
-    # Peakedness of the response over orientations (1 = one sharp peak, 0 = flat).
-    peak = np.sqrt(vx * vx + vy * vy) / np.maximum(tot, 1e-12)
-    ang = 0.5 * np.arctan2(vy, vx)
-    c = np.clip(peak, 0.0, 1.0) * mf
-    sig = max(1.0, smooth_periods * lam0)
+
+def _level_energies(img, lab_l, lam: float, thetas, cos2, sin2, contrast_floor: float):
+    """One pyramid level of the filter bank: quadrature Gabor energies at every orientation,
+    each divided by the kernel energy inside the mask (normalised convolution: a field edge,
+    texture on one side and nothing on the other, must not look oriented)."""
+    norm = _normalise_groups(img, lab_l, 1.5 * lam, contrast_floor)
+    mk = (lab_l > 0).astype(np.float32)
+    # the kernel energy inside the mask is smooth: compute it at half resolution
+    half = min(mk.shape) >= 64
+    mk_h = cv2.resize(mk, ((mk.shape[1] + 1) // 2, (mk.shape[0] + 1) // 2), interpolation=cv2.INTER_AREA) \
+        if half else mk
+    lx = np.zeros(img.shape, np.float32)
+    ly = np.zeros(img.shape, np.float32)
+    lt = np.zeros(img.shape, np.float32)
+    for k, th in enumerate(thetas):
+        ke, ko = gabor_pair(lam, float(th))
+        re = cv2.filter2D(norm, cv2.CV_32F, ke, borderType=cv2.BORDER_CONSTANT)
+        ro = cv2.filter2D(norm, cv2.CV_32F, ko, borderType=cv2.BORDER_CONSTANT)
+        e2 = re * re + ro * ro  # squared quadrature energy F_k^2
+        if half:
+            inside = cv2.filter2D(mk_h, cv2.CV_32F, _kernel_energy(lam / 2, float(th)),
+                                  borderType=cv2.BORDER_CONSTANT)
+            inside = cv2.resize(inside, (mk.shape[1], mk.shape[0]), interpolation=cv2.INTER_LINEAR)
+        else:
+            inside = cv2.filter2D(mk, cv2.CV_32F, _kernel_energy(lam, float(th)), borderType=cv2.BORDER_CONSTANT)
+        e2 = e2 * (2.0 / np.maximum(inside, 0.5))
+        lx += e2 * np.float32(cos2[k])
+        ly += e2 * np.float32(sin2[k])
+        lt += e2
+    return lx, ly, lt
+
+
+def _smooth_orientation(ang, c, lab0, sig: float, iterations: int):
+    """``iterations - 1`` rounds of confidence-weighted smoothing of the doubled angle inside
+    each field (never across fields); the confidence becomes the smoothed resultant times the
+    square root of the local coherence."""
     groups = _groups(lab0, int(math.ceil(3 * sig)))
     for _ in range(iterations - 1):
         new_a = np.zeros_like(ang)
@@ -308,12 +334,7 @@ def orientation_field(
             new_a[rs, cs][sel] = (0.5 * np.arctan2(wy, wx))[sel]
             new_c[rs, cs][sel] = np.clip(res * np.sqrt(np.clip(coh, 0, 1)), 0, 1)[sel]
         ang, c = new_a, new_c
-    # gabor_pair(theta) is tuned to stripes running along theta: `ang` is the row direction.
-    row_dir = np.mod(ang, np.pi).astype(np.float32)
-    row_dir[row_dir >= np.float32(np.pi)] = 0.0  # float32 rounding of mod can give pi
-    angle[r0:r1, c0:c1] = np.where(msub, row_dir, 0)
-    conf[r0:r1, c0:c1] = np.where(msub, c, 0)
-    return angle, conf
+    return ang, c
 
 
 def field_coherence(angle: np.ndarray, confidence: np.ndarray, mask: np.ndarray) -> tuple[float, float]:
