@@ -15,6 +15,8 @@ Region edits (``tile_edits``) override ``tree_count``, ``cluster_weights``,
 """
 
 
+from typing import Literal
+
 import numpy as np
 from dagster import AssetExecutionContext, AssetOut, MetadataValue, Output, asset, multi_asset
 from pydantic import Field
@@ -26,6 +28,7 @@ from farm_pipeline.segmentation import layers
 from farm_pipeline.environment import roads
 from farm_pipeline.environment import trees
 from farm_pipeline.editing import edits_for_tile
+from farm_pipeline.evaluation import variants
 from farm_pipeline.fields.matching import field_ground_colours
 from farm_pipeline.core.geo import GeoRaster
 from farm_pipeline.core.versioning import code_version
@@ -43,7 +46,10 @@ TreeConfig = run_config(
     extra={"cluster_weights": (list[float] | None, Field(None, description="w_i per cluster (darkest first); "
                                                                            "None = automatic")),
            "tree_count": (int | None, Field(None, description="trees per tile core in clustered regions; "
-                                                              "None = from canopy"))})
+                                                              "None = from canopy")),
+           "placement": (Literal["plm", "uniform", "scatter"],
+                         Field("plm", description="plm: sec. 6.1; uniform: same trees uniform over the masks "
+                                                  "(Table 2 w/o tree PLM); scatter: the foliage-tool baseline"))})
 
 RoadConfig = run_config(
     "RoadConfig", roads.RoadParams,
@@ -115,10 +121,17 @@ def tree_points(context: AssetExecutionContext, config: TreeConfig, imagery_tile
         res = trees.place_trees(rgb, ids, kinds, imagery_tile.pixel_size, transform=imagery_tile.transform,
                                 crs=imagery_tile.crs, params=params, seed=cfg.seed, tile_key=tile.key,
                                 dem=elevation_tile.data[0], valid=valid, keep_bounds=tile.core_bounds)
+        if config.placement != "plm":  # a Table 2 baseline / ablation row
+            res = variants.variant_tree_points(
+                config.placement, res, rgb=rgb, tree_region_ids=ids, region_kinds=kinds,
+                pixel_size=imagery_tile.pixel_size, transform=imagery_tile.transform, crs=imagery_tile.crs,
+                params=params, seed=cfg.seed, tile_key=tile.key, dem=elevation_tile.data[0], valid=valid,
+                keep_bounds=tile.core_bounds)
     pts = res.points
     pts["tile"] = tile.key
     md = {
         **tile_metadata(tile, t()),
+        "placement": config.placement,
         "n_trees": len(pts),
         "by_source": MetadataValue.json({k: int(v) for k, v in pts["source"].value_counts().items()}),
         "info": MetadataValue.json({k: v for k, v in res.info.items() if isinstance(v, (int, float, str, type(None)))}),

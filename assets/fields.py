@@ -22,11 +22,13 @@ edits file (``field_crop_edits`` for the crop, ``field_layout_edits`` for the re
 
 
 import math
+from typing import Literal
 
 import geopandas as gpd
 import numpy as np
 import pandas as pd
-from dagster import AssetExecutionContext, MetadataValue, asset
+from dagster import AssetExecutionContext, Config, MetadataValue, asset
+from pydantic import Field, create_model
 from shapely import box as shp_box
 from shapely.geometry import LineString
 
@@ -42,6 +44,7 @@ from farm_pipeline.fields.placement import plants_to_geodataframe
 from farm_pipeline.core.croptable import field_crops, load_crop_table
 from farm_pipeline.fields.matching import classify_fields, field_ground_colours, region_templates
 from farm_pipeline.core.memo import memo_for
+from farm_pipeline.evaluation import variants
 from farm_pipeline.core.geo import GeoRaster, pixel_to_world, world_to_pixel
 from farm_pipeline.core.seeding import rng
 from farm_pipeline.core.versioning import code_version
@@ -60,11 +63,30 @@ _V_STRANDS = code_version(fstrands, deform, dense, plm, croptable, params=_P)
 _V_VITALITY = code_version(vitality, appearance, plm, croptable, params=_P)
 _V_CROPS = code_version(crops, plm, croptable, params=_P)
 
+_LAYOUT_FIELDS = ["strands.lam", "strands.alpha", "strands.epsilon", "deform.omega1", "deform.omega2",
+                  "deform.iterations", "boundary_range_m", "seed_spacing_m", "min_confidence"]
 FieldLayoutConfig = run_config(
-    "FieldLayoutConfig", plm.FieldPLMParams,
-    ["strands.lam", "strands.alpha", "strands.epsilon", "deform.omega1", "deform.omega2", "deform.iterations",
-     "boundary_range_m", "seed_spacing_m", "min_confidence"],
+    "FieldLayoutConfig", plm.FieldPLMParams, _LAYOUT_FIELDS,
     doc="Run-config knobs of the field PLM; defaults are the paper's values (sec. 5.2).")
+StrandsConfig = run_config(
+    "StrandsConfig", plm.FieldPLMParams, _LAYOUT_FIELDS,
+    doc="Run-config knobs of the field PLM's strands; defaults are the paper's values (sec. 5.2). "
+        "layout: random is Table 2's 'w/o crop layout' (farm_pipeline.evaluation.variants).",
+    extra={"layout": (Literal["image", "random"], Field("image", description="image: rows from the image "
+                      "(sec. 5.2); random: one seeded random direction per field (Table 2 ablation)"))})
+
+VitalityConfig = run_config(
+    "VitalityConfig", plm.FieldPLMParams, ["vitality_method"],
+    doc="vitality_method: calibrated (product default) or decolorize (the paper's sec. 5.3).")
+
+CropInstancesConfig = create_model(
+    "CropInstancesConfig", __base__=Config, __module__=__name__,
+    placement=(Literal["rows", "scatter"], Field("rows", description="rows: along the dense strands; scatter: "
+                                                 "the foliage-tool baseline of Table 2")),
+    vitality=(Literal["map", "constant", "field_mean", "random"],
+              Field("map", description="map: the vitality map; constant: its tile mean (w/o vitality); "
+                                       "field_mean: each field's mean (fair baseline); random: per plant")))
+CropInstancesConfig.__doc__ = "Crop placement and vitality source (Table 2 rows; defaults: the product)."
 
 
 def _params(cfg, config=None) -> plm.FieldPLMParams:
@@ -162,7 +184,7 @@ def _to_world(transform, pts):
        description="Sec. 5.2 strands: sparse (arc sampling, eq. 3), deformed (eq. 4, Adam) and dense (iterative "
                    "rule-based sampling at the crop's row spacing) LineStrings, clipped to the tile core.")
 @fail_fast
-def strands(context: AssetExecutionContext, config: FieldLayoutConfig, imagery_tile: GeoRaster,
+def strands(context: AssetExecutionContext, config: StrandsConfig, imagery_tile: GeoRaster,
             layer_masks: GeoRaster, orientation_map: GeoRaster, field_subcategories, regions: RegionCatalog):
     cfg, tile = tile_of(context, regions)
     p = _params(cfg, config)
@@ -172,10 +194,16 @@ def strands(context: AssetExecutionContext, config: FieldLayoutConfig, imagery_t
     ovr = _overrides(table, field_crop, _field_edits(cfg, tile, layer_masks))
     memo = memo_for("strands", tile.key)  # per-field results: an edit of one field redoes one field
     with timer() as t:
-        lay = plm.layout_fields(imagery_tile.rgb(), ids, imagery_tile.pixel_size, field_crop, table, p,
-                                valid=layer_masks.valid,
-                                orientation=(orientation_map.band("angle"), orientation_map.band("confidence")),
-                                overrides=ovr, memo=memo)
+        if config.layout == "random":  # Table 2 "w/o crop layout"
+            memo = None
+            lay = variants.random_row_layout(imagery_tile.rgb(), ids, imagery_tile.pixel_size, field_crop, table, p,
+                                             valid=layer_masks.valid, overrides=ovr, seed=cfg.seed,
+                                             tile_key=tile.key)
+        else:
+            lay = plm.layout_fields(imagery_tile.rgb(), ids, imagery_tile.pixel_size, field_crop, table, p,
+                                    valid=layer_masks.valid,
+                                    orientation=(orientation_map.band("angle"), orientation_map.band("confidence")),
+                                    overrides=ovr, memo=memo)
     if memo is not None:
         memo.prune()
     px = imagery_tile.pixel_size
@@ -223,10 +251,10 @@ def strands(context: AssetExecutionContext, config: FieldLayoutConfig, imagery_t
                    "the field's colour (appearance-calibrated); params.fields.vitality_method: decolorize gives the "
                    "paper's per-field Grundland & Dodgson tone. NaN off fields and on harvested land / bare soil.")
 @fail_fast
-def vitality_map(context: AssetExecutionContext, imagery_tile: GeoRaster, layer_masks: GeoRaster,
-                 field_subcategories, regions: RegionCatalog) -> GeoRaster:
+def vitality_map(context: AssetExecutionContext, config: VitalityConfig, imagery_tile: GeoRaster,
+                 layer_masks: GeoRaster, field_subcategories, regions: RegionCatalog) -> GeoRaster:
     cfg, tile = tile_of(context, regions)
-    p = _params(cfg, None)
+    p = _params(cfg, config)
     with timer() as t:
         v = plm.field_vitality(imagery_tile.rgb(), layer_masks.band("field_id").astype(np.int32),
                                field_crops(field_subcategories), _crop_table(cfg), imagery_tile.pixel_size, p,
@@ -247,8 +275,8 @@ def vitality_map(context: AssetExecutionContext, imagery_tile: GeoRaster, layer_
        description="Crop instances along the dense strands at the crop's row and plant spacing: crop, model, "
                    "growth stage (vitality intervals), vitality (mean over the coverage area), yaw, scale, z.")
 @fail_fast
-def crop_instances(context: AssetExecutionContext, strands, vitality_map: GeoRaster, layer_masks: GeoRaster,
-                   field_subcategories, elevation_tile: GeoRaster, regions: RegionCatalog):
+def crop_instances(context: AssetExecutionContext, config: CropInstancesConfig, strands, vitality_map: GeoRaster,
+                   layer_masks: GeoRaster, field_subcategories, elevation_tile: GeoRaster, regions: RegionCatalog):
     cfg, tile = tile_of(context, regions)
     ids = layer_masks.band("field_id").astype(np.int32)
     table = _crop_table(cfg)
@@ -267,15 +295,24 @@ def crop_instances(context: AssetExecutionContext, strands, vitality_map: GeoRas
     dem = elevation_tile.data[0] if elevation_tile.data.shape[1:] == ids.shape else None
     x0, y0, x1, y1 = tile.core_bounds
     with timer() as t:
-        df = plm.field_crop_instances(layout, ids, layer_masks.pixel_size, field_crop, table, vitality_map.band("vitality"),
-                                      tr, lambda f: rng(cfg.seed, tile.key, "plants", f), dem=dem,
-                                      keep=tile.core_contains,
-                                      rows_per_strand=k_of, field_edits=edits)
+        if config.placement == "rows" and config.vitality == "map":
+            df = plm.field_crop_instances(layout, ids, layer_masks.pixel_size, field_crop, table,
+                                          vitality_map.band("vitality"), tr,
+                                          lambda f: rng(cfg.seed, tile.key, "plants", f), dem=dem,
+                                          keep=tile.core_contains, rows_per_strand=k_of, field_edits=edits)
+        else:  # a Table 2 baseline / ablation row
+            df = variants.variant_crop_instances(
+                config.placement, config.vitality, layout=layout, field_ids=ids, pixel_size=layer_masks.pixel_size,
+                field_crop=field_crop, crop_table=table, vitality=vitality_map.band("vitality"), transform=tr,
+                seed=cfg.seed, tile_key=tile.key, dem=dem, keep=tile.core_contains, rows_per_strand=k_of,
+                field_edits=edits)
     gdf = plants_to_geodataframe(df, layer_masks.crs)
     gdf["tile"] = tile.key
     area_km2 = max((x1 - x0) * (y1 - y0) / 1e6, 1e-12)
     context.add_output_metadata({
         **tile_metadata(tile, t()),
+        "placement": config.placement,
+        "vitality_source": config.vitality,
         "n_plants": int(len(gdf)),
         "plants_per_km2": float(len(gdf) / area_km2),
         "by_crop": MetadataValue.json({str(k): int(v) for k, v in gdf["crop"].value_counts().to_dict().items()}

@@ -79,7 +79,8 @@ def _empty_plants() -> pd.DataFrame:
 
 def baseline_crop_instances(field_ids, pixel_size: float, transform, field_crop: Mapping[int, str],
                             crop_table: Mapping, *, seed: int = 0, tile_key: str = "",
-                            params: BaselineParams | None = None, dem=None, keep=None) -> pd.DataFrame:
+                            params: BaselineParams | None = None, dem=None, keep=None,
+                            field_vitality: Mapping[int, float] | None = None) -> pd.DataFrame:
     """Crop instances scattered uniformly inside each field (the baseline's crops).
 
     Parameters
@@ -98,6 +99,11 @@ def baseline_crop_instances(field_ids, pixel_size: float, transform, field_crop:
         Terrain height for ``z``.
     keep : callable, optional
         ``keep(x, y) -> bool`` anchor filter (the tile core).
+    field_vitality : mapping field id -> vitality, optional
+        The *fair* baseline (Table 2 row ``baseline_fair``): every plant of a field gets that
+        field's vitality (the mean of the full pipeline's vitality map over the field), so the
+        baseline has the same per-field colour freedom as Ours; without it (the paper's
+        baseline) each plant draws a vitality uniformly in [0, 1].
 
     Returns
     -------
@@ -139,6 +145,8 @@ def baseline_crop_instances(field_ids, pixel_size: float, transform, field_crop:
             if n == 0:
                 continue
         v = g.random(n).astype(np.float32) if crop.vitality else np.full(n, np.nan, np.float32)
+        if crop.vitality and field_vitality is not None and np.isfinite(field_vitality.get(fid, np.nan)):
+            v = np.full(n, float(field_vitality[fid]), np.float32)
         stage = stage_of(np.nan_to_num(v, nan=-1.0), crop.stages)
         h_stage = np.array([crop.stage_height_m.get(int(s), np.nan) for s in range(int(stage.max(initial=0)) + 1)])
         height = np.where(stage > 0, h_stage[stage] * (0.85 + 0.3 * np.nan_to_num(v)), np.nan)

@@ -390,10 +390,13 @@ def field_vitality(rgb: np.ndarray, field_ids: np.ndarray, field_crop: dict, cro
         return calibrated_vitality(rgb, field_ids, field_crop, crop_table, pixel_size, soil_colour,
                                    field_soil=field_soil)
     except RenderUnavailable as exc:
-        import warnings
+        # never a silent switch to another method (issue 15): the configured one runs or the stage fails
+        from farm_pipeline.core.errors import ConfigError
 
-        warnings.warn(f"{exc}; using the paper's Decolorize vitality instead", RuntimeWarning, stacklevel=2)
-        return decolorized()
+        raise ConfigError("params.fields.vitality_method",
+                          f"'calibrated' needs a headless GL context to measure the plant models ({exc}); "
+                          "provide one (EGL_PLATFORM=surfaceless with libEGL / llvmpipe) or set "
+                          "vitality_method: decolorize for the paper's Decolorize vitality") from None
 
 
 def field_crop_instances(layout: FieldLayout, field_ids: np.ndarray, pixel_size: float, field_crop: dict,

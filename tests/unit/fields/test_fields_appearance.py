@@ -88,9 +88,10 @@ def test_green_field_is_never_matched_to_a_crop_without_plants():
     assert raw.loc[1, "subcategory"] == "bare_soil"
 
 
-def test_without_gl_the_vitality_falls_back_to_decolorize(monkeypatch, tmp_path):
+def test_without_gl_the_calibrated_vitality_fails_instead_of_switching_method(monkeypatch, tmp_path):
     import farm_pipeline.fields.appearance as ap
-    from farm_pipeline.fields.layout import field_vitality
+    from farm_pipeline.core.errors import ConfigError
+    from farm_pipeline.fields.layout import FieldPLMParams, field_vitality
     from farm_pipeline.fields.vitality import vitality_map
 
     def no_gl(*a, **k):
@@ -104,8 +105,10 @@ def test_without_gl_the_vitality_falls_back_to_decolorize(monkeypatch, tmp_path)
     ids = np.zeros((48, 48), np.int32)
     ids[4:44, 4:44] = 1
     table = load_crop_table()
-    with pytest.warns(RuntimeWarning, match="no headless GL context"):
-        v = field_vitality(rgb, ids, {1: "corn"}, table, 0.5)
+    with pytest.raises(ConfigError, match="headless GL context.*vitality_method: decolorize"):
+        field_vitality(rgb, ids, {1: "corn"}, table, 0.5)
+    # the paper's method is what runs when it is asked for, GL or not
+    v = field_vitality(rgb, ids, {1: "corn"}, table, 0.5, FieldPLMParams(vitality_method="decolorize"))
     np.testing.assert_array_equal(v, vitality_map(rgb, ids, {1: "corn"}))
 
 
