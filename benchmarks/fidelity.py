@@ -1,42 +1,55 @@
 """Table 2 of the paper (sec. 8.1): fidelity of top-down renders against the input imagery.
 
-For every scene and every tile it runs, by calling the farm_pipeline stage functions
-directly (no Dagster, so it is fast):
+Every row is **the Dagster tile pipeline itself**, materialised in process into an artifact
+root in a temporary folder (nothing here re-wires the stages):
 
-* segmentation -> classification -> layers -> templates (once: every method uses the
-  *same* classified masks);
-* **Ours**: field PLM (orientation, strands, deformation, dense rows), vitality, crop
-  instances, tree PLM, roads, grass, terrain, scene, top-down render;
-* **Ours w/o crop layout / w/o crop vitality / w/o trees**: the same with one PLM switched
-  off through :class:`farm_pipeline.evaluation.metrics.PLMSwitches`;
-* **Baseline**: the foliage-tool scatter of :mod:`farm_pipeline.evaluation.baseline` in the same masks,
-  with the same roads, ground and renderer;
+* ``ours`` (the product default: calibrated vitality) is ``farm_tile_job`` executed for the
+  tile, exactly what a production run materialises;
+* every other row is a run config of four tile assets
+  (:data:`farm_pipeline.evaluation.variants.ROWS`): on a copy of the ``ours`` artifacts the
+  assets whose config differs and everything downstream of them (scene, render) are
+  materialised again, so the classified masks, templates, roads, ground and terrain are the
+  same for every row:
 
-and measures each render against the imagery over the tile core with
-:func:`farm_pipeline.evaluation.metrics.fidelity_metrics` (PSNR, MS-SSIM, LPIPS when local weights are
-configured via FARM_LPIPS_BACKBONE / FARM_LPIPS_LINEAR, row-direction agreement, tree cover,
-road overlap against a DeepGlobe mask when there is one).  Scores are averaged over tiles
-(each tile core counts once), as the paper averages over its scenes.
+  - ``baseline``: the foliage-tool scatter (random positions, per-plant random vitality,
+    jitter, random tree species) in the same masks;
+  - ``baseline_fair``: the same scatter, each field's plants given that field's mean of the
+    product's vitality map (the same per-field colour freedom as Ours);
+  - ``ours_paper``: every PLM as the paper describes it: Decolorize vitality (sec. 5.3);
+  - ``no_crop_layout`` / ``no_vitality`` / ``no_trees``: ablations of ``ours``.
 
-Scenes: ``--sample`` (the bundled data_samples/*/region.yaml), ``--shared`` (the NAIP scenes
-of ../shared/data/agoro_naip_fields at 1 m and the DeepGlobe scenes at 0.5 m), or any
-``--image PATH --pixel-size M`` (repeatable).  Default: ``--sample``.
+Each render (``topdown_render`` artifact) is measured against ``imagery_tile`` over the tile
+core with :func:`farm_pipeline.evaluation.metrics.fidelity_metrics` (PSNR, MS-SSIM, LPIPS when
+local weights are configured via FARM_LPIPS_BACKBONE / FARM_LPIPS_LINEAR, row-direction
+agreement, tree-cover IoU as the tree metric, road F1 against a DeepGlobe mask when there is
+one).  Scores are averaged over the tiles of a scene, then over scenes (each scene counts once).
 
-Prints a Table-2-style table; the last line is one JSON object
-``{"psnr": {...}, "ms_ssim": {...}, "lpips": {...} or null, "row_direction_agreement": {...}}``
-keyed by ``baseline, ours, no_crop_layout, no_vitality, no_trees``.
+A row that cannot run its configured method fails the run with the step's error (e.g.
+calibrated vitality without a headless GL context); nothing falls back to another method.
 
-    .venv/bin/python benchmarks/fidelity.py --shared --max-tiles 1
-    .venv/bin/python benchmarks/fidelity.py --image scene.png --pixel-size 0.5
+Scenes: ``--shared`` = the DeepGlobe scenes of ../shared/data/deepglobe_road (0.5 m) and the
+NAIP scenes of ../shared/data/agoro_naip_fields_extra (1 m; nothing was trained or tuned on
+them; ``--naip-extra N`` takes the first N).  The three agoro_naip_fields scenes are *not*
+in --shared: the committed region classifier was trained on them (give them with --image to
+see in-sample numbers).  ``--sample``: the bundled data_samples/*/region.yaml; ``--image PATH
+--pixel-size M`` (repeatable): any image.
+
+Prints a table per scene and the scene-weighted table; the last line is one JSON object
+``{"psnr": {row: v}, "ms_ssim": {...}, "row_direction_agreement": {...}, "tree_metric": {...},
+"per_scene": {scene: {"psnr": {...}, ..., "tiles": n}}, "lpips": null or {...}}``.
+
+    .venv/bin/python benchmarks/fidelity.py --shared --naip-extra 2 --max-tiles 1
+    .venv/bin/python benchmarks/fidelity.py --image scene.png --pixel-size 0.5 --rows ours baseline
 """
 
 from __future__ import annotations
 
 import argparse
-import importlib
 import json
 import re
+import shutil
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -45,66 +58,14 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from farm_pipeline.core.errors import FarmSceneError, InputError  # noqa: E402
 from farm_pipeline.evaluation import metrics as ev  # noqa: E402
-from farm_pipeline.environment.roads import road_mask_from_edges  # noqa: E402
-from farm_pipeline.evaluation.baseline import BaselineParams, baseline_crop_instances, baseline_tree_points  # noqa: E402
-from farm_pipeline.core.errors import InputError  # noqa: E402
-from farm_pipeline.core.geo import GeoRaster  # noqa: E402
+from farm_pipeline.evaluation.variants import ROWS, check_rows  # noqa: E402
 
-METHODS = ("baseline", "ours", "no_crop_layout", "no_vitality", "no_trees")
+METHODS = tuple(ROWS)
+METRICS = {"psnr": "psnr", "ms_ssim": "ms_ssim", "row_direction_agreement": "row_direction_agreement",
+           "tree_metric": "tree_cover_iou"}
 SHARED = ROOT.parent / "shared" / "data"
-
-
-class MissingStage(RuntimeError):
-    """A pipeline stage the evaluation needs is not implemented (yet)."""
-
-
-def _need(module: str, *names: str):
-    """Import ``module`` and return its attributes ``names``; fail loudly naming the stage."""
-    try:
-        m = importlib.import_module(module)
-    except ImportError as exc:
-        raise MissingStage(f"stage module {module} is missing ({exc}); no numbers without it") from None
-    missing = [n for n in names if not hasattr(m, n)]
-    if missing:
-        raise MissingStage(f"stage {module} lacks {', '.join(missing)}; no numbers without it")
-    out = [getattr(m, n) for n in names]
-    return out[0] if len(out) == 1 else out
-
-
-def _grass_function():
-    """The grass layer stage (issue 5, sec. 3/6): the ground colour raster of the tile.
-
-    Honesty rule of the evaluation: no input pixel may reach field or tree areas of the
-    render, so the projection of satellite colour offsets is kept to grassland (the paper's
-    projection intensity, sec. 3): ``field_intensity = tree_intensity = 0`` here, for every
-    method and scene.  (With the grass stage's own defaults the image's striping shows
-    through the soil under sparse crops and the row-direction measure reads it back.)
-    """
-    fn, params = _need("farm_pipeline.environment.ground", "ground_colour", "GrassParams")
-    p = params(field_intensity=0.0, tree_intensity=0.0)
-    return lambda rgb, class_map, px, road_mask, valid, field_base=None: fn(
-        rgb, class_map, px, p, road_mask=road_mask, valid=valid, field_base=field_base)
-
-
-def check_stages() -> dict:
-    """Every stage function the benchmark calls, resolved up front (MissingStage otherwise)."""
-    s = {}
-    s["propose_regions"] = _need("farm_pipeline.segmentation.proposals", "propose_regions")
-    s["classify_regions"] = _need("farm_pipeline.segmentation.classifier", "classify_regions")
-    s["build_layers"] = _need("farm_pipeline.segmentation.layers", "build_layers")
-    s["region_templates"], s["classify_fields"], s["load_crop_table"] = _need(
-        "farm_pipeline.fields.matching", "region_templates", "classify_fields", "load_crop_table")
-    s["layout_fields"], s["field_crop_instances"], s["FieldPLMParams"] = _need(
-        "farm_pipeline.fields.layout", "layout_fields", "field_crop_instances", "FieldPLMParams")
-    s["vitality_map"] = _need("farm_pipeline.fields.layout", "field_vitality")
-    s["place_trees"], s["TreeParams"] = _need("farm_pipeline.environment.trees", "place_trees", "TreeParams")
-    s["extract_road_network"] = _need("farm_pipeline.environment.roads", "extract_road_network")
-    s["grass"] = _grass_function()
-    s["terrain_mesh"] = _need("farm_pipeline.scene.terrain", "terrain_mesh")
-    s["build_tile_scene"] = _need("farm_pipeline.scene.build", "build_tile_scene")
-    s["render_topdown"] = _need("farm_pipeline.scene.render", "render_topdown")
-    return s
 
 
 # ----------------------------------------------------------------------------- scenes
@@ -115,25 +76,30 @@ def _slug(stem: str) -> str:
     return ("img-" + s)[:48].rstrip("-") or "img"
 
 
-def scene_configs(args) -> list[tuple[object, Path | None]]:
-    """(RegionConfig, road reference mask path or None) of every scene asked for."""
+def scene_configs(args) -> list[tuple[object, Path | None, object]]:
+    """(RegionConfig, road reference mask path or None, region YAML path or mapping) of every scene."""
+    if getattr(args, "naip_extra", None) is not None and args.naip_extra < 0:
+        raise InputError("--naip-extra", "must be >= 0")
     from farm_pipeline.core.config import load_region, region_from_dict
 
     out = []
     if args.sample:
         for p in sorted((ROOT / "data_samples").glob("*/region.yaml")):
-            out.append((load_region(p), None))
+            out.append((load_region(p), None, p))
+    for p in getattr(args, "region", None) or []:
+        out.append((load_region(p), None, Path(p)))
     images = list(args.image or [])
     sizes = list(args.pixel_size or [])
     if args.shared:
         if not SHARED.is_dir():
             raise InputError(SHARED, "shared data folder not found (needed by --shared)")
-        for p in sorted((SHARED / "agoro_naip_fields").glob("*.png")):
-            images.append(str(p))
-            sizes.append(1.0)
         for p in sorted((SHARED / "deepglobe_road").glob("*_sat.jpg")):
             images.append(str(p))
             sizes.append(0.5)
+        extra = sorted((SHARED / "agoro_naip_fields_extra").glob("*.png"))
+        for p in extra[: args.naip_extra] if args.naip_extra is not None else extra:
+            images.append(str(p))
+            sizes.append(1.0)
     if images and len(sizes) not in (1, len(images)):
         raise InputError("--pixel-size", "give it once or once per --image")
     for i, img in enumerate(images):
@@ -147,142 +113,156 @@ def scene_configs(args) -> list[tuple[object, Path | None]]:
             data["pixel_size"] = ps
         cfg = region_from_dict(data, source=str(path), base_dir=str(path.parent))
         mask = path.with_name(path.name.replace("_sat.jpg", "_mask.png"))
-        out.append((cfg, mask if mask.is_file() and mask != path else None))
+        out.append((cfg, mask if mask.is_file() and mask != path else None, data))
     # the same image twice (the bundled NAIP sample is one of the shared scenes) counts once
     import hashlib
 
     seen, unique = {}, []
-    for cfg, mask in out:
+    for cfg, mask, src in out:
         h = hashlib.sha1(Path(cfg.imagery_path).read_bytes()).hexdigest()
         if h in seen:
             print(f"{cfg.name}: same image as {seen[h]}, skipped", file=sys.stderr)
             continue
         seen[h] = cfg.name
-        unique.append((cfg, mask))
+        unique.append((cfg, mask, src))
     return unique
 
 
 # ----------------------------------------------------------------------------- one tile
 
 
-def run_tile(stages: dict, cfg, tile, lpips, lpips_note: str, road_ref_full=None, methods=METHODS,
-             save_dir: Path | None = None, supersample: int = 2) -> dict:
-    """All methods on one tile: {method: metrics dict} plus 'seconds' per stage."""
-    from farm_pipeline.fields.placement import plants_to_geodataframe
-    from farm_pipeline.io.raster import open_imagery, read_tile_elevation, read_tile_imagery
-    from farm_pipeline.core.seeding import rng
+def _region_yaml(src, folder: Path) -> Path:
+    """The region config as a YAML file (the RegionCatalog resource reads files)."""
+    import yaml
 
-    secs: dict[str, float] = {}
+    if isinstance(src, (str, Path)):
+        return Path(src)
+    folder.mkdir(parents=True, exist_ok=True)
+    p = folder / f"{src['name']}.yaml"
+    p.write_text(yaml.safe_dump(dict(src), sort_keys=False))
+    return p
 
-    def timed(name, fn, *a, **k):
-        t0 = time.perf_counter()
-        r = fn(*a, **k)
-        secs[name] = secs.get(name, 0.0) + time.perf_counter() - t0
-        return r
 
-    img = read_tile_imagery(cfg, tile)
-    dem = read_tile_elevation(cfg, tile, open_imagery(cfg).crs)
+class TilePipeline:
+    """The Dagster tile pipeline of one region, materialised in process (one artifact root per row)."""
+
+    def __init__(self, region_yaml: Path, work: Path, supersample: int | None = None):
+        from dagster import DagsterInstance
+
+        from assets.definitions import ASSETS, RESOURCES, TILE_ASSET_KEYS, build_defs
+        from assets.partitions import TILES
+        from assets.registry import TILE_JOB_NAME
+        from resources import FarmArtifactIOManager, RegionCatalog
+
+        self.catalog = RegionCatalog(region_configs=[str(region_yaml)])
+        self.instance = DagsterInstance.ephemeral()
+        self.keys = self.catalog.tile_keys()
+        self.instance.add_dynamic_partitions(TILES, self.keys)
+        self.work = Path(work)
+        self._assets, self._tile_keys, self._build_defs, self._job = ASSETS, TILE_ASSET_KEYS, build_defs, TILE_JOB_NAME
+        self._io, self._base_resources = FarmArtifactIOManager, RESOURCES
+        self.render_config = ({"topdown_render": {"config": {"supersample": int(supersample)}}}
+                              if supersample else {})
+
+    def root(self, row: str, key: str) -> Path:
+        return self.work / key / row
+
+    def _resources(self, root: Path) -> dict:
+        return {**self._base_resources, "regions": self.catalog, "io_manager": self._io(root=str(root))}
+
+    def run_ours(self, key: str):
+        """``farm_tile_job`` for the tile: the product's artifacts, under ``root('ours', key)``."""
+        root = self.root("ours", key)
+        job = self._build_defs(**self._resources(root)).get_job_def(self._job)
+        res = job.execute_in_process(partition_key=key, instance=self.instance,
+                                     run_config={"ops": dict(self.render_config)} if self.render_config else None)
+        self._check_method(res, ROWS["ours"])
+        return root
+
+    def run_row(self, row: str, key: str):
+        """Row ``row`` of Table 2: its changed assets and their downstream on a copy of the ``ours`` root."""
+        from dagster import AssetKey, AssetSelection, materialize
+
+        spec = ROWS[row]
+        if row == "ours":
+            return self.root("ours", key)
+        src, root = self.root("ours", key), self.root(row, key)
+        if root.exists():
+            shutil.rmtree(root)
+        shutil.copytree(src, root)
+        changed = spec.changed_assets()
+        sel = (AssetSelection.assets(*[AssetKey(k) for k in changed]).downstream()
+               & AssetSelection.assets(*self._tile_keys)) - AssetSelection.groups("evaluation")
+        run_config = spec.run_config()
+        run_config.setdefault("ops", {}).update(self.render_config)
+        res = materialize(self._assets, selection=sel, partition_key=key, instance=self.instance,
+                          resources=self._resources(root), run_config=run_config)
+        self._check_method(res, spec)
+        return root
+
+    @staticmethod
+    def _check_method(res, spec):
+        """The vitality method the run reports is the row's (no silent switch)."""
+        if not res.success:
+            raise RuntimeError(f"the tile pipeline failed for row {spec.label!r}")
+        mats = [m for m in res.get_asset_materialization_events()
+                if m.asset_key.to_user_string() == "vitality_map"]
+        for m in mats:
+            got = m.materialization.metadata.get("vitality_method")
+            got = getattr(got, "value", got)
+            if got != spec.vitality_method:
+                raise RuntimeError(f"row {spec.label!r} asked for vitality {spec.vitality_method!r}, the run "
+                                   f"reports {got!r}")
+
+
+def measure_tile(root: Path, key: str, tile, lpips=None, lpips_note=None, road_ref_full=None) -> dict:
+    """Table 2 measures of the ``topdown_render`` artifact against ``imagery_tile`` (tile core)."""
+    from farm_pipeline.environment.roads import road_mask_from_edges
+    from farm_pipeline.io.raster import read_geoparquet, read_geotiff
+
+    img = read_geotiff(root / "imagery_tile" / f"{key}.tif")
+    ren = read_geotiff(root / "topdown_render" / f"{key}.tif")
+    lm = read_geotiff(root / "layer_masks" / f"{key}.tif")
     rgb = img.rgb()
+    render = np.ascontiguousarray(np.moveaxis(ren.data[:3], 0, -1)).astype(np.uint8)
     valid = img.valid if img.valid is not None else np.ones(rgb.shape[:2], bool)
-    px, tr, crs, seed, key = img.pixel_size, img.transform, img.crs, cfg.seed, tile.key
-    core = tile.core_in_halo
-    core_bounds = tile.core_bounds
-    dem_arr = dem.data[0].astype(np.float64)
-
-    # ---- shared by every method: the classified masks, templates, roads, ground, terrain
-    labels = timed("segmentation", stages["propose_regions"], rgb, valid, px)
-    classes = timed("segmentation", stages["classify_regions"], rgb, labels, px)
-    lay = timed("segmentation", stages["build_layers"], labels, classes, rgb, px, valid=valid)
-    crop_table = stages["load_crop_table"](overrides=cfg.crops or None)
-    templates = stages["region_templates"](cfg, crop_table)
-    match, templates = timed("templates", stages["classify_fields"], rgb, lay.field_ids, px, templates, crop_table)
-    from farm_pipeline.core.croptable import field_crops
-
-    sub = field_crops(match)
-    kinds = {int(r.region_id): str(r.kind) for r in lay.tree_regions.itertuples()} if len(lay.tree_regions) else {}
-    roads = timed("roads", stages["extract_road_network"], rgb, lay.background, px, transform=tr, crs=crs,
-                  valid=valid)
-    road_pred = road_mask_from_edges(roads.edges, tr, rgb.shape[:2])  # the mask grass_layer paints
-    from farm_pipeline.fields.matching import field_ground_colours
-    from farm_pipeline.environment.ground import field_base_colours
-
-    field_ground = field_ground_colours(match)
-    base = field_base_colours(lay.field_ids, field_ground)
-    ground_rgb = timed("grass", stages["grass"], rgb, lay.class_map, px, road_pred, valid, base)
-    ground = GeoRaster(np.moveaxis(ground_rgb, -1, 0).copy(), tr, crs, band_names=("red", "green", "blue"),
-                       valid=valid)
-    terrain = timed("terrain", stages["terrain_mesh"], dem, core_bounds)
+    edges = read_geoparquet(root / "road_edges" / f"{key}.parquet")
+    road_pred = road_mask_from_edges(edges, img.transform, rgb.shape[:2])
     road_ref = None
     if road_ref_full is not None:
         w = tile.halo_window
         road_ref = road_ref_full[int(w.row_off):int(w.row_off + w.height), int(w.col_off):int(w.col_off + w.width)]
+    m = ev.fidelity_metrics(render, rgb, pixel_size=img.pixel_size, core=tile.core_in_halo, valid=valid,
+                            field_ids=lm.band("field_id"), tree_region_ids=lm.band("tree_region_id"),
+                            road_pred=road_pred, road_reference=road_ref, lpips=lpips, lpips_note=lpips_note)
+    m.pop("row_per_field", None)
+    m["instances"] = int(len(read_geoparquet(root / "crop_instances" / f"{key}.parquet"))
+                         + len(read_geoparquet(root / "tree_points" / f"{key}.parquet")))
+    m["_render_core"] = render[tile.core_in_halo]
+    m["_image_core"] = rgb[tile.core_in_halo]
+    return m
 
-    fp = stages["FieldPLMParams"]()
-    layout = timed("fields", stages["layout_fields"], rgb, lay.field_ids, px, sub, crop_table, fp, valid=valid)
-    vit = timed("fields", stages["vitality_map"], rgb, lay.field_ids, sub, crop_table, px, fp, seed=seed,
-                field_soil=field_ground)
-    keep = tile.core_contains
 
-    def crops_for(layout_, vit_):
-        df = stages["field_crop_instances"](layout_, lay.field_ids, px, sub, crop_table, vit_, tr,
-                                            lambda f: rng(seed, key, "plants", f), dem=dem_arr, keep=keep)
-        return plants_to_geodataframe(df, crs)
-
-    tp = stages["TreeParams"]()
-    full_trees = timed("trees", stages["place_trees"], rgb, lay.tree_region_ids, kinds, px, transform=tr, crs=crs,
-                       params=tp, seed=seed, tile_key=key, dem=dem_arr, valid=valid, keep_bounds=core_bounds)
-    ours_crops = timed("crops", crops_for, layout, vit)
-
-    out: dict = {}
-    for method in methods:
+def run_tile(pipe: TilePipeline, key: str, tile, rows, lpips=None, lpips_note=None, road_ref_full=None,
+             save_dir: Path | None = None, keep_artifacts: bool = False) -> dict:
+    """Every row asked for on one tile: {row: metrics dict} plus 'seconds' per row."""
+    out: dict = {"seconds": {}}
+    t0 = time.perf_counter()
+    pipe.run_ours(key)
+    out["seconds"]["ours"] = round(time.perf_counter() - t0, 1)
+    for row in rows:
         t0 = time.perf_counter()
-        if method == "baseline":
-            bp = BaselineParams(crown_radius_m=float(full_trees.info.get("crown_radius_m", 3.0)))
-            crops = plants_to_geodataframe(
-                baseline_crop_instances(lay.field_ids, px, tr, sub, crop_table, seed=seed, tile_key=key, params=bp,
-                                        dem=dem_arr, keep=keep), crs)
-            trees = baseline_tree_points(lay.tree_region_ids, px, tr, crs, seed=seed, tile_key=key, params=bp,
-                                         dem=dem_arr, keep_bounds=core_bounds)
-        else:
-            sw = ev.VARIANTS[method]
-            if sw.crop_layout and sw.crop_vitality:
-                crops = ours_crops
-            else:
-                lay_v = layout
-                if not sw.crop_layout:
-                    angles = ev.field_angles_for_ablation(lay.field_ids, sw, seed, key)
-                    lay_v = ev.layout_without_image_rows(lay.field_ids, px, sub, crop_table, angles, fp, valid=valid,
-                                                         rgb=rgb)
-                crops = crops_for(lay_v, ev.switch_vitality(vit, sw))
-            if sw.trees_plm:
-                trees = full_trees.points
-            else:
-                tp2, kinds2 = ev.switch_tree_params(tp, kinds, sw, full_trees.info)
-                trees = stages["place_trees"](rgb, lay.tree_region_ids, kinds2, px, transform=tr, crs=crs, params=tp2,
-                                              seed=seed, tile_key=key, dem=dem_arr, valid=valid,
-                                              keep_bounds=core_bounds).points
-        secs[f"layout_{method}"] = time.perf_counter() - t0
-        t0 = time.perf_counter()
-        scene = stages["build_tile_scene"](terrain, ground=ground, crop_instances=crops, tree_points=trees,
-                                           road_edges=roads.edges, tile_key=key, seed=seed)
-        secs["scene"] = secs.get("scene", 0.0) + time.perf_counter() - t0
-        t0 = time.perf_counter()
-        cr = core
-        shape = (cr[0].stop - cr[0].start, cr[1].stop - cr[1].start)
-        render = stages["render_topdown"](scene, bounds=core_bounds, shape=shape, supersample=supersample)
-        secs["render"] = secs.get("render", 0.0) + time.perf_counter() - t0
-        t0 = time.perf_counter()
-        m = ev.fidelity_metrics(render, rgb, pixel_size=px, core=core, valid=valid, field_ids=lay.field_ids,
-                                tree_region_ids=lay.tree_region_ids, road_pred=road_pred, road_reference=road_ref, lpips=lpips, lpips_note=lpips_note)
-        secs["metrics"] = secs.get("metrics", 0.0) + time.perf_counter() - t0
-        m["instances"] = int(scene.instances)
-        m.pop("row_per_field", None)
-        out[method] = m
+        root = pipe.run_row(row, key)
+        m = measure_tile(root, key, tile, lpips, lpips_note, road_ref_full)
+        if row != "ours":
+            out["seconds"][row] = round(time.perf_counter() - t0, 1)
+        r, im = m.pop("_render_core"), m.pop("_image_core")
         if save_dir is not None:
-            _save_preview(save_dir / f"{key}_{method}.png", render)
-    if save_dir is not None:
-        _save_preview(save_dir / f"{key}_image.png", rgb[core])
-    out["seconds"] = {k: round(v, 2) for k, v in secs.items()}
+            _save_preview(save_dir / f"{key}_{row}.png", r)
+            _save_preview(save_dir / f"{key}_image.png", im)
+        if row != "ours" and not keep_artifacts:
+            shutil.rmtree(root, ignore_errors=True)
+        out[row] = m
     return out
 
 
@@ -301,12 +281,31 @@ def _mean(vals):
     return float(np.mean(v)) if v else None
 
 
-def aggregate(per_tile: list[dict]) -> dict:
-    """Mean over tiles of every metric of every method."""
-    keys = ("psnr", "ms_ssim", "ssim", "lpips", "row_direction_agreement", "row_direction_mean_cos",
-            "tree_cover_iou", "road_f1", "instances")
-    return {m: {k: _mean([t[m].get(k) for t in per_tile if m in t]) for k in keys} for m in METHODS
+KEYS = ("psnr", "ms_ssim", "ssim", "lpips", "row_direction_agreement", "row_direction_mean_cos", "tree_cover_iou",
+        "road_f1", "instances")
+
+
+def aggregate(per_tile: list[dict], rows=METHODS) -> dict:
+    """Mean over the tiles of a scene of every measure of every row."""
+    return {m: {k: _mean([t[m].get(k) for t in per_tile if m in t]) for k in KEYS} for m in rows
             if any(m in t for t in per_tile)}
+
+
+def scene_weighted(per_scene: dict[str, dict], rows=METHODS) -> dict:
+    """Mean over scenes of the per-scene means (each scene counts once, however many tiles it has)."""
+    return {m: {k: _mean([a[m].get(k) for a in per_scene.values() if m in a]) for k in KEYS} for m in rows
+            if any(m in a for a in per_scene.values())}
+
+
+def table_json(agg: dict, per_scene: dict[str, dict], tiles: dict[str, int], with_lpips: bool) -> dict:
+    """The last line of the benchmark: scene-weighted measures per row, per scene, LPIPS or null."""
+    def block(a):
+        return {name: {m: a[m][k] for m in a} for name, k in METRICS.items()}
+
+    out = block(agg)
+    out["per_scene"] = {s: {**block(a), "tiles": tiles.get(s, 0)} for s, a in per_scene.items()}
+    out["lpips"] = {m: agg[m]["lpips"] for m in agg} if with_lpips else None
+    return out
 
 
 def _fmt(v, nd=3):
@@ -315,75 +314,84 @@ def _fmt(v, nd=3):
 
 def print_table(agg: dict, title: str):
     print(f"\n{title}")
-    print(f"{'Method':<26}{'PSNR↑':>9}{'MS-SSIM↑':>10}{'LPIPS↓':>9}{'RowDir↑':>9}{'|cos|↑':>8}{'TreeIoU↑':>10}"
+    print(f"{'Row':<34}{'PSNR↑':>9}{'MS-SSIM↑':>10}{'LPIPS↓':>9}{'RowDir↑':>9}{'|cos|↑':>8}{'TreeIoU↑':>10}"
           f"{'RoadF1↑':>9}{'inst.':>10}")
     for m, r in agg.items():
-        print(f"{ev.VARIANT_LABELS[m]:<26}{_fmt(r['psnr']):>9}{_fmt(r['ms_ssim'], 4):>10}{_fmt(r['lpips'], 4):>9}"
-              f"{_fmt(r['row_direction_agreement']):>9}{_fmt(r['row_direction_mean_cos']):>8}"
-              f"{_fmt(r['tree_cover_iou']):>10}{_fmt(r['road_f1']):>9}{_fmt(r['instances'], 0):>10}")
+        print(f"{ROWS[m].label + ' [' + m + ']':<34}{_fmt(r['psnr']):>9}{_fmt(r['ms_ssim'], 4):>10}"
+              f"{_fmt(r['lpips'], 4):>9}{_fmt(r['row_direction_agreement']):>9}{_fmt(r['row_direction_mean_cos']):>8}"
+              f"{_fmt(r['tree_cover_iou']):>10}{_fmt(r['road_f1']):>9}{_fmt(r['instances'], 0):>10}", flush=True)
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--sample", action="store_true", help="the bundled data_samples regions (default)")
-    ap.add_argument("--shared", action="store_true", help="the shared NAIP and DeepGlobe scenes")
+    ap.add_argument("--shared", action="store_true", help="the shared DeepGlobe and held-out NAIP scenes")
+    ap.add_argument("--naip-extra", type=int, default=None,
+                    help="with --shared: only the first N scenes of agoro_naip_fields_extra (default: all)")
+    ap.add_argument("--no-deepglobe", action="store_true", help="with --shared: leave the DeepGlobe scenes out")
+    ap.add_argument("--region", action="append", help="a region YAML (repeatable)")
     ap.add_argument("--image", action="append", help="any image (PNG/JPEG/GeoTIFF); repeatable")
     ap.add_argument("--pixel-size", action="append", type=float, help="metres per pixel of --image")
+    ap.add_argument("--rows", nargs="+", default=list(METHODS), help=f"Table 2 rows (default: all of {METHODS})")
     ap.add_argument("--max-tiles", type=int, default=0, help="at most this many tiles per scene (0: all)")
     ap.add_argument("--tile-size-m", type=float, default=512.0)
     ap.add_argument("--halo-m", type=float, default=32.0)
     ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--supersample", type=int, default=2,
-                    help="render supersampling (1-4), the same for every method (default: the topdown_render "
-                         "asset's 2)")
+    ap.add_argument("--supersample", type=int, default=None,
+                    help="render supersampling (1-4) of every row (default: the topdown_render asset's)")
+    ap.add_argument("--work", type=Path, default=None, help="artifact roots here (default: a temporary folder)")
     ap.add_argument("--previews", type=Path, default=None, help="write renders and image cores here (PNG)")
     args = ap.parse_args(argv)
-    if not (args.sample or args.shared or args.image):
+    if not (args.sample or args.shared or args.image or args.region):
         args.sample = True
     try:
-        stages = check_stages()
-    except MissingStage as exc:
-        print(f"fidelity benchmark cannot run: {exc}", file=sys.stderr)
+        rows = check_rows(args.rows)
+        scenes = scene_configs(args)
+    except FarmSceneError as exc:
+        print(f"fidelity benchmark: {exc}", file=sys.stderr)
         return 2
+    if args.shared and args.no_deepglobe:
+        scenes = [s for s in scenes if "deepglobe" not in str(s[0].imagery_path)]
     lpips, note = ev.load_lpips()
     print(note)
-    per_tile, per_scene = [], {}
-    for cfg, mask_path in scene_configs(args):
-        from farm_pipeline.io.raster import region_grid
+    work = args.work or Path(tempfile.mkdtemp(prefix="farm-table2-"))
+    per_scene, tiles_of = {}, {}
+    try:
+        for cfg, mask_path, src in scenes:
+            pipe = TilePipeline(_region_yaml(src, work / "regions"), work / cfg.name, args.supersample)
+            ref = None
+            if mask_path is not None:
+                import cv2
 
-        _, grid = region_grid(cfg)
-        ref = None
-        if mask_path is not None:
-            import cv2
-
-            m = cv2.imread(str(mask_path), cv2.IMREAD_GRAYSCALE)
-            ref = m > 127 if m is not None else None
-        tiles = list(grid.tiles())
-        if args.max_tiles:
-            tiles = tiles[: args.max_tiles]
-        scene_tiles = []
-        for tile in tiles:
-            t0 = time.perf_counter()
-            r = run_tile(stages, cfg, tile, lpips, note, ref, save_dir=args.previews, supersample=args.supersample)
-            print(f"{tile.key}: {time.perf_counter() - t0:.1f} s  " + "  ".join(
-                f"{m}={r[m]['psnr']:.2f}dB/{_fmt(r[m]['ms_ssim'], 4)}" for m in METHODS), flush=True)
-            print(f"  seconds: {json.dumps(r['seconds'])}", flush=True)
-            scene_tiles.append(r)
-        per_tile += scene_tiles
-        per_scene[cfg.name] = aggregate(scene_tiles)
-        print_table(per_scene[cfg.name], f"scene {cfg.name} ({len(scene_tiles)} tiles)")
-    if not per_tile:
+                m = cv2.imread(str(mask_path), cv2.IMREAD_GRAYSCALE)
+                ref = m > 127 if m is not None else None
+            keys = pipe.keys[: args.max_tiles] if args.max_tiles else pipe.keys
+            scene_tiles = []
+            for key in keys:
+                t0 = time.perf_counter()
+                tile = pipe.catalog.tile(key)[1]
+                r = run_tile(pipe, key, tile, rows, lpips, note, ref, save_dir=args.previews,
+                             keep_artifacts=args.work is not None)
+                print(f"{key}: {time.perf_counter() - t0:.1f} s  " + "  ".join(
+                    f"{m}={_fmt(r[m]['psnr'], 2)}dB/{_fmt(r[m]['ms_ssim'], 4)}" for m in rows), flush=True)
+                print(f"  seconds: {json.dumps(r['seconds'])}", flush=True)
+                scene_tiles.append(r)
+            per_scene[cfg.name] = aggregate(scene_tiles, rows)
+            tiles_of[cfg.name] = len(scene_tiles)
+            print_table(per_scene[cfg.name], f"scene {cfg.name} ({len(scene_tiles)} tiles)")
+    except Exception as exc:  # noqa: BLE001 - a failed row is never replaced by another method
+        print(f"fidelity benchmark failed: {type(exc).__name__}: {exc}", file=sys.stderr)
+        return 1
+    finally:
+        if args.work is None:
+            shutil.rmtree(work, ignore_errors=True)
+    if not per_scene:
         print("no scene to evaluate", file=sys.stderr)
         return 2
-    agg = aggregate(per_tile)
-    print_table(agg, f"Table 2 (mean over {len(per_tile)} tiles of {len(per_scene)} scenes)")
-    result = {
-        "psnr": {m: agg[m]["psnr"] for m in METHODS},
-        "ms_ssim": {m: agg[m]["ms_ssim"] for m in METHODS},
-        "lpips": ({m: agg[m]["lpips"] for m in METHODS} if lpips is not None else None),
-        "row_direction_agreement": {m: agg[m]["row_direction_agreement"] for m in METHODS},
-    }
-    print(json.dumps(result, allow_nan=False, default=lambda o: None))
+    agg = scene_weighted(per_scene, rows)
+    print_table(agg, f"Table 2 (scene-weighted mean over {len(per_scene)} scenes, {sum(tiles_of.values())} tiles)")
+    print(json.dumps(table_json(agg, per_scene, tiles_of, lpips is not None), allow_nan=False,
+                     default=lambda o: None))
     return 0
 
 
