@@ -394,7 +394,7 @@ def test_boundary_layout_ablation_runs_the_field_plm_without_orientation_signal(
     assert np.median(ang) < 5.0  # along the boundary, not the image's 90 degrees
 
 
-def test_fidelity_benchmark_names_a_missing_stage():
+def test_fidelity_benchmark_rows_are_the_issue_15_rows():
     import importlib.util
     from pathlib import Path
 
@@ -402,11 +402,18 @@ def test_fidelity_benchmark_names_a_missing_stage():
     spec = importlib.util.spec_from_file_location("fidelity_bench", path)
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
-    with pytest.raises(mod.MissingStage, match="farm_pipeline.no_such_stage"):
-        mod._need("farm_pipeline.no_such_stage", "run")
-    with pytest.raises(mod.MissingStage, match="lacks no_such_function"):
-        mod._need("farm_pipeline.evaluation.metrics", "no_such_function")
-    assert set(mod.METHODS) == {"baseline", *ev.VARIANTS}
+    assert set(mod.METHODS) == {"baseline", "baseline_fair", "ours_paper", "ours", "no_crop_layout", "no_vitality",
+                                "no_trees"}
+    assert set(mod.METRICS) == {"psnr", "ms_ssim", "row_direction_agreement", "tree_metric"}
+    # scene-weighted: a scene of 3 tiles counts as much as a scene of 1
+    a = mod.aggregate([{"ours": {"psnr": 10.0}}, {"ours": {"psnr": 10.0}}, {"ours": {"psnr": 10.0}}], ["ours"])
+    b = mod.aggregate([{"ours": {"psnr": 20.0}}], ["ours"])
+    agg = mod.scene_weighted({"a": a, "b": b}, ["ours"])
+    assert agg["ours"]["psnr"] == 15.0
+    js = mod.table_json(agg, {"a": a, "b": b}, {"a": 3, "b": 1}, with_lpips=False)
+    assert js["psnr"] == {"ours": 15.0} and js["lpips"] is None
+    assert js["per_scene"]["a"]["tiles"] == 3 and js["per_scene"]["b"]["psnr"] == {"ours": 20.0}
+    assert list(js)[:4] == ["psnr", "ms_ssim", "row_direction_agreement", "tree_metric"]
 
 
 def test_a_stray_edge_in_flat_soil_is_not_rows():
