@@ -95,6 +95,7 @@ def test_without_gl_the_benchmark_fails_instead_of_switching_method(synth_region
         raise ap.RenderUnavailable("cannot measure the plant appearance: no headless GL context (libEGL missing)")
 
     monkeypatch.setattr(ap, "_measure_isolated", no_gl)
+    monkeypatch.setattr(ap, "_measure_many_isolated", no_gl)
     monkeypatch.setattr(ap, "_MEM", {})
     monkeypatch.setenv("FARM_CACHE_DIR", str(tmp_path / "cache"))
     bench = _bench()
