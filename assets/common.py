@@ -76,8 +76,14 @@ def timer():
     box["t"] = time.perf_counter() - t0
 
 
-def preview_md(img, alt: str = "preview", max_size: int = 320):
-    return MetadataValue.md(preview.png_markdown(img, alt=alt, max_size=max_size))
+def preview_md(img, alt: str = "preview", max_size: int = preview.THUMB_PX):
+    """A thumbnail for the Dagster UI: JPEG of at most ``max_size`` px (capped at twice
+    :data:`~farm_pipeline.viz.preview.THUMB_PX`) as Markdown (a few KB).
+
+    Metadata lives in the run history (event log and index), so it must stay small: the
+    full-resolution result is the artifact itself.
+    """
+    return MetadataValue.md(preview.jpeg_markdown(img, alt=alt, max_size=min(int(max_size), 2 * preview.THUMB_PX)))
 
 
 def tile_metadata(tile: Tile, seconds: float) -> dict:

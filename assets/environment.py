@@ -127,7 +127,7 @@ def tree_points(context: AssetExecutionContext, config: TreeConfig, imagery_tile
     if res.clusters is not None:
         md["clusters"] = MetadataValue.md(res.clusters.table().to_markdown(index=False)
                                           if _has_tabulate() else res.clusters.table().to_string(index=False))
-    context.add_output_metadata(md)
+    context.add_asset_metadata(md)
     return pts
 
 
@@ -179,11 +179,12 @@ def road_graph(context: AssetExecutionContext, config: RoadConfig, imagery_tile:
         context.log.warning(f"{tile.key}: {w}")
     info = {k: v for k, v in net.info.items() if isinstance(v, (int, float, str))}
     prev = preview_md(roads.preview_network(rgb, nodes, edges, imagery_tile.transform), "roads")
-    yield Output(nodes, output_name="road_nodes", metadata={
+    # asset metadata (not output metadata): stored once with the materialisation, not also with the step output
+    context.add_asset_metadata({
         **tile_metadata(tile, t()), "n_nodes": len(nodes),
         "node_types": MetadataValue.json({k: int((nodes["type"] == k).sum()) for k in roads.NODE_TYPES}),
-        "info": MetadataValue.json(info), "preview": prev})
-    yield Output(edges, output_name="road_edges", metadata={
+        "info": MetadataValue.json(info), "preview": prev}, asset_key="road_nodes")
+    context.add_asset_metadata({
         **tile_metadata(tile, t()), "n_edges": len(edges),
         "length_m": float(edges.geometry.length.sum()) if len(edges) else 0.0,
         "user_hints": len(hints), "vector_roads": 0 if vec is None else len(vec),
@@ -191,7 +192,9 @@ def road_graph(context: AssetExecutionContext, config: RoadConfig, imagery_tile:
                                         if "source" in edges.columns else {}),
         "by_surface": MetadataValue.json({k: int(v) for k, v in edges["surface"].value_counts().items()}
                                          if "surface" in edges.columns else {}),
-        "preview": prev})
+        "preview": prev}, asset_key="road_edges")
+    yield Output(nodes, output_name="road_nodes")
+    yield Output(edges, output_name="road_edges")
 
 
 @asset(partitions_def=tiles_partitions, group_name="environment", code_version=_GRASS_VERSION,
@@ -216,7 +219,7 @@ def grass_layer(context: AssetExecutionContext, config: GrassConfig, imagery_til
         reference = ground_region.region_grass_colour(cfg, regions.grid(cfg.name)[1])
         ground = grass.ground_colour(rgb, cls, imagery_tile.pixel_size, p, road_mask=road_mask, valid=valid,
                                      field_base=base, grass_reference=reference)
-    context.add_output_metadata({
+    context.add_asset_metadata({
         **tile_metadata(tile, t()),
         "projection_intensity": k,
         "grass_reference": MetadataValue.json(list(reference)),

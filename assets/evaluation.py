@@ -88,7 +88,7 @@ def fidelity_metrics(context: AssetExecutionContext, config: FidelityConfig, reg
     if m["psnr"] is None:
         m["notes"].append("PSNR infinite: render identical to the image")
     side = np.concatenate([rgb_img, rgb_ren], axis=1)
-    context.add_output_metadata({
+    context.add_asset_metadata({
         **tile_metadata(tile, t()),
         "psnr_db": MetadataValue.float(float(m["psnr"])) if m["psnr"] is not None else MetadataValue.text("inf"),
         "ms_ssim": MetadataValue.float(float(m["ms_ssim"])) if m["ms_ssim"] is not None else MetadataValue.text("n/a"),
@@ -96,7 +96,7 @@ def fidelity_metrics(context: AssetExecutionContext, config: FidelityConfig, reg
         "row_direction_agreement": (MetadataValue.float(float(m["row_direction_agreement"]))
                                     if m["row_direction_agreement"] is not None else MetadataValue.text("n/a")),
         "notes": MetadataValue.json(m["notes"]),
-        "preview": preview_md(side, "image | render", max_size=480),
+        "preview": preview_md(side, "image | render", max_size=320),
     })
     return m
 
@@ -135,7 +135,7 @@ def fidelity_summary(context: AssetExecutionContext) -> dict:
     for reg in sorted({k.split("__")[0] for k in per_tile}):
         out["by_region"][reg] = evaluate.summarise_metrics({k: v for k, v in per_tile.items()
                                                              if k.split("__")[0] == reg})
-    context.add_output_metadata({
+    context.add_asset_metadata({
         "tiles": len(per_tile),
         "tiles_without_metrics": missing,
         "invalid_partition_keys_skipped": len(bad),

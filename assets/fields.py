@@ -114,7 +114,7 @@ def field_subcategories(context: AssetExecutionContext, imagery_tile: GeoRaster,
     gdf["tile"] = tile.key
     counts = df.loc[df["in_core"], "subcategory"].value_counts().to_dict()
     notes = [n for n in df["note"] if n]
-    context.add_output_metadata({
+    context.add_asset_metadata({
         **tile_metadata(tile, t()),
         "n_fields": int(len(df)),
         "templates": MetadataValue.json({tp.name: tp.label for tp in templates}),
@@ -143,7 +143,7 @@ def orientation_map(context: AssetExecutionContext, config: FieldLayoutConfig, i
         angle, conf = plm.fields_orientation(imagery_tile.rgb(), ids, imagery_tile.pixel_size, usable, p)
     m = np.isin(ids, usable)
     hue = preview.overlay(imagery_tile.rgb(), preview.scalar_to_rgb(np.where(m, angle, np.nan), 0, math.pi), 0.6, m)
-    context.add_output_metadata({
+    context.add_asset_metadata({
         **tile_metadata(tile, t()),
         "n_fields": len(usable),
         "mean_confidence": float(conf[m].mean()) if m.any() else 0.0,
@@ -204,7 +204,7 @@ def strands(context: AssetExecutionContext, config: FieldLayoutConfig, imagery_t
             cv2.polylines(img, [np.round(pts).astype(np.int32).reshape(-1, 1, 2)], False,
                           (255, 0, 0) if kind == "dense" else (255, 255, 0), 1)
     notes = {int(f): n for f, n in zip(lay.summary["field_id"], lay.summary["note"]) if n}
-    context.add_output_metadata({
+    context.add_asset_metadata({
         **tile_metadata(tile, t()),
         "counts": MetadataValue.json({k: int(v) for k, v in gdf["kind"].value_counts().to_dict().items()}),
         "fallback_fields": MetadataValue.json(
@@ -213,7 +213,7 @@ def strands(context: AssetExecutionContext, config: FieldLayoutConfig, imagery_t
         "field_notes": MetadataValue.json({str(k): v for k, v in list(notes.items())[:30]}),
         "step_seconds": MetadataValue.json({k: round(v, 3) for k, v in lay.step_seconds.items()}),
         "memo": MetadataValue.json({"hits": memo.hits, "misses": memo.misses} if memo is not None else None),
-        "preview": preview_md(img, "strands", max_size=512),
+        "preview": preview_md(img, "strands"),
     })
     return gdf
 
@@ -232,7 +232,7 @@ def vitality_map(context: AssetExecutionContext, imagery_tile: GeoRaster, layer_
                                field_crops(field_subcategories), _crop_table(cfg), imagery_tile.pixel_size, p,
                                seed=cfg.seed, field_soil=field_ground_colours(field_subcategories))
     fin = np.isfinite(v)
-    context.add_output_metadata({
+    context.add_asset_metadata({
         **tile_metadata(tile, t()),
         "vitality_method": p.vitality_method,
         "field_share_with_vitality": float(fin.mean()),
@@ -274,7 +274,7 @@ def crop_instances(context: AssetExecutionContext, strands, vitality_map: GeoRas
     gdf = plants_to_geodataframe(df, layer_masks.crs)
     gdf["tile"] = tile.key
     area_km2 = max((x1 - x0) * (y1 - y0) / 1e6, 1e-12)
-    context.add_output_metadata({
+    context.add_asset_metadata({
         **tile_metadata(tile, t()),
         "n_plants": int(len(gdf)),
         "plants_per_km2": float(len(gdf) / area_km2),

@@ -24,7 +24,7 @@ def imagery_tile(context: AssetExecutionContext, regions: RegionCatalog):
     with timer() as t:
         raster = read_tile_imagery(cfg, tile)
     info = open_imagery(cfg)
-    context.add_output_metadata({
+    context.add_asset_metadata({
         **tile_metadata(tile, t()),
         "shape": MetadataValue.json(list(raster.data.shape)),
         "bands": MetadataValue.json(list(raster.band_names)),
@@ -60,7 +60,7 @@ def elevation_tile(context: AssetExecutionContext, regions: RegionCatalog):
             context.log.warning(f"{tile.key}: {dem.tags['flat']}")
         else:
             context.log.info(f"{tile.key}: {dem.tags['flat']}")
-    context.add_output_metadata(md)
+    context.add_asset_metadata(md)
     return dem
 
 

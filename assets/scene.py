@@ -92,7 +92,7 @@ def terrain_mesh(context: AssetExecutionContext, config: TerrainConfig, elevatio
     cells = terrain.lattice_cells(cfg.tile_size_m, p.grid_step_m)
     with timer() as t:
         mesh = terrain.terrain_mesh(elevation_tile, tile.core_bounds, cells=cells, max_error_m=p.max_error_m)
-    context.add_output_metadata({
+    context.add_asset_metadata({
         **tile_metadata(tile, t()),
         "triangles": int(len(mesh.triangles)),
         "vertices": int(len(mesh.vertices)),
@@ -120,7 +120,7 @@ def _tile_scene(context: AssetExecutionContext, config: SceneConfig, terrain_mes
                                     max_instances_per_node=p.max_instances_per_node, crops=table)
     with timer() as tr:
         pv = render.render_topdown(ts, tile.core_bounds, (256, 256), supersample=1, crops=table)
-    context.add_output_metadata({
+    context.add_asset_metadata({
         **tile_metadata(tile, t()),
         "origin": MetadataValue.json(list(ts.origin)),
         "frame": "metres from origin; x east, y up (absolute elevation), z south",
@@ -163,7 +163,7 @@ def topdown_render(context: AssetExecutionContext, config: RenderConfig, tile_sc
     valid = np.zeros((imagery_tile.height, imagery_tile.width), bool)
     rs, cs = tile.core_in_halo
     valid[rs, cs] = True
-    context.add_output_metadata({
+    context.add_asset_metadata({
         **tile_metadata(tile, t()),
         "shape": MetadataValue.json([imagery_tile.height, imagery_tile.width]),
         "pixel_size_m": float(imagery_tile.pixel_size),
@@ -295,7 +295,7 @@ def region_tileset(context: AssetExecutionContext, config: TilesetConfig) -> dic
         for rel, obj in sorted(blocks.items()):
             written += _write_if_changed(base / rel, obj)
     ts = scene.combine_tilesets(out)
-    context.add_output_metadata({
+    context.add_asset_metadata({
         "seconds": round(t(), 3),
         "regions": MetadataValue.json(sorted(out)),
         "tiles": int(sum(v["extras"]["farm_scene"]["tiles"] for v in out.values())),

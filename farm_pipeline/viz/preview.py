@@ -1,4 +1,10 @@
-"""Small PNG previews for the Dagster UI (Markdown metadata with an embedded image)."""
+"""Small previews for the Dagster UI (Markdown metadata with an embedded image).
+
+The Dagster UI shows images only through Markdown metadata, and every metadata value is stored
+in the run's event log (with the step output and again with the materialisation) and in the
+instance index. A preview is therefore a thumbnail of at most :data:`THUMB_PX` pixels encoded as
+JPEG (:func:`jpeg_markdown`, a few KB), not a PNG of the tile.
+"""
 
 from __future__ import annotations
 
@@ -7,7 +13,7 @@ import base64
 import cv2
 import numpy as np
 
-__all__ = ["thumbnail", "png_bytes", "png_markdown", "colorize_labels", "overlay", "scalar_to_rgb"]
+__all__ = ["THUMB_PX", "thumbnail", "png_bytes", "png_markdown", "jpeg_bytes", "jpeg_markdown", "colorize_labels", "overlay", "scalar_to_rgb"]
 
 
 def thumbnail(img: np.ndarray, max_size: int = 320) -> np.ndarray:
@@ -36,6 +42,32 @@ def png_markdown(img: np.ndarray, alt: str = "preview", max_size: int = 320) -> 
     """Markdown with the image embedded as a data URI (shown by the Dagster UI)."""
     b64 = base64.b64encode(png_bytes(thumbnail(img, max_size))).decode("ascii")
     return f"![{alt}](data:image/png;base64,{b64})"
+
+
+#: longer side of a metadata thumbnail, pixels
+THUMB_PX = 144
+#: JPEG quality of a metadata thumbnail
+THUMB_QUALITY = 60
+
+
+def jpeg_bytes(img: np.ndarray, quality: int = THUMB_QUALITY) -> bytes:
+    """Baseline JPEG encoding of an RGB (H, W, 3) or grey (H, W) uint8 image (deterministic)."""
+    a = np.asarray(img)
+    if a.dtype != np.uint8:
+        a = np.clip(a, 0, 255).astype(np.uint8)
+    if a.ndim == 3:
+        a = cv2.cvtColor(np.ascontiguousarray(a[..., :3]), cv2.COLOR_RGB2BGR)
+    ok, buf = cv2.imencode(".jpg", a, [cv2.IMWRITE_JPEG_QUALITY, int(quality), cv2.IMWRITE_JPEG_OPTIMIZE, 1])
+    if not ok:
+        raise ValueError("JPEG encoding failed")
+    return buf.tobytes()
+
+
+def jpeg_markdown(img: np.ndarray, alt: str = "preview", max_size: int = THUMB_PX,
+                  quality: int = THUMB_QUALITY) -> str:
+    """Markdown with a JPEG thumbnail (longer side <= ``max_size``) embedded as a data URI."""
+    b64 = base64.b64encode(jpeg_bytes(thumbnail(img, max_size), quality)).decode("ascii")
+    return f"![{alt}](data:image/jpeg;base64,{b64})"
 
 
 def colorize_labels(labels: np.ndarray, seed: int = 0) -> np.ndarray:

@@ -50,7 +50,7 @@ def test_materialize_environment_assets(synth_region, tmp_path):
     assert res.success
     for node in ("tree_points", "road_graph", "grass_layer"):
         mats = res.asset_materializations_for_node(node)
-        assert mats and all("data:image/png;base64" in m.metadata["preview"].value for m in mats), node
+        assert mats and all("data:image/jpeg;base64" in m.metadata["preview"].value for m in mats), node
 
     art = tmp_path / "art"
     pts = read_geoparquet(art / "tree_points" / f"{key}.parquet")

@@ -90,7 +90,7 @@ def test_fidelity_metrics_and_summary(synth_region, tmp_path, monkeypatch):
     assert m["lpips"] is None and any("LPIPS" in n for n in m["notes"])
     assert m["row_fields_evaluated"] >= 1 and m["row_direction_agreement"] is not None
     md = res.asset_materializations_for_node("fidelity_metrics")[0].metadata
-    assert "data:image/png;base64" in md["preview"].value
+    assert "data:image/jpeg;base64" in md["preview"].value
 
     res2 = materialize([fidelity_summary], instance=instance, resources={"io_manager": io})
     assert res2.success

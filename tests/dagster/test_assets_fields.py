@@ -39,7 +39,7 @@ def test_materialize_field_assets(synth_region, tmp_path):
     assert res.success
     for node in ("orientation_map", "strands", "vitality_map"):
         md = res.asset_materializations_for_node(node)[0].metadata
-        assert "data:image/png;base64" in md["preview"].value, node
+        assert "data:image/jpeg;base64" in md["preview"].value, node
 
     lay = read_geotiff(art / "layer_masks" / f"{key}.tif")
     om = read_geotiff(art / "orientation_map" / f"{key}.tif")

@@ -32,7 +32,7 @@ def test_materialize_ingestion_two_partitions(synth_region, tmp_path):
         assert res.success
         mats = res.asset_materializations_for_node("imagery_tile")
         md = mats[0].metadata
-        assert md["tile"].value == key and "data:image/png;base64" in md["preview"].value
+        assert md["tile"].value == key and "data:image/jpeg;base64" in md["preview"].value
         assert md["bands"].value == ["red", "green", "blue", "nir"]
     img = read_geotiff(tmp_path / "art" / "imagery_tile" / f"{keys[1]}.tif")
     dem = read_geotiff(tmp_path / "art" / "elevation_tile" / f"{keys[1]}.tif")

@@ -36,7 +36,7 @@ def test_materialize_segmentation_assets(synth_region, tmp_path):
     assert res.success
     for node in ("region_masks", "region_labels", "layer_masks"):
         md = res.asset_materializations_for_node(node)[0].metadata
-        assert "data:image/png;base64" in md["preview"].value, node
+        assert "data:image/jpeg;base64" in md["preview"].value, node
     md = res.asset_materializations_for_node("region_masks")[0].metadata
     assert md["proposer"].value == "classical" and md["n_regions"].value > 3
 

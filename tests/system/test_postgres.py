@@ -119,7 +119,7 @@ def test_postgres_instance_materialise_and_read_back(pg_database, region, tmp_pa
             md = by_part[key].asset_materialization.metadata
             assert md["tile"].value == key
             assert md["path"].value.endswith(f"imagery_tile/{key}.tif")
-            assert "data:image/png;base64" in md["preview"].value
+            assert "data:image/jpeg;base64" in md["preview"].value
             assert (tmp_path / "art" / "imagery_tile" / f"{key}.tif").exists()
 
     # and the rows are really in PostgreSQL

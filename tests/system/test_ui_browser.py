@@ -4,7 +4,7 @@ A temp DAGSTER_HOME gets two materialised partitions (of four) of a small synthe
 webserver serves the project's workspace.yaml over it.  GraphQL asserts the content (asset
 nodes, partition keys and counts, the preview metadata); chromium, driven over the DevTools
 protocol, opens the asset graph and one asset's partition page, opens the preview and asserts
-that the PNG the page shows is the one stored.  Screenshots and the DOM go to tests/artifacts/.
+that the JPEG thumbnail the page shows is the one stored.  Screenshots and the DOM go to tests/artifacts/.
 ``test_ui_backfill_of_all_partitions_runs_one_tile_at_a_time`` (slow, ~1-2 min) launches the UI's
 "materialise all partitions" backfill through GraphQL and lets a real ``dagster-daemon`` process
 it under the project's run-queue limits.
@@ -249,12 +249,12 @@ def test_graphql_shows_assets_partitions_and_preview(webserver, ui_home):
     assert [m["partition"] for m in mats] == [ui_home["done"][1]]
     md = {e["label"]: e for e in mats[0]["metadataEntries"]}
     assert md["tile"]["text"] == ui_home["done"][1]
-    png = _preview_png(md["preview"]["mdStr"])
-    assert png[:8] == b"\x89PNG\r\n\x1a\n"
+    jpg = _preview_image(md["preview"]["mdStr"])
+    assert jpg[:3] == b"\xff\xd8\xff" and len(jpg) < 16_000  # a JPEG thumbnail, a few KB
 
 
-def _preview_png(md: str) -> bytes:
-    start = md.index("data:image/png;base64,") + len("data:image/png;base64,")
+def _preview_image(md: str) -> bytes:
+    start = md.index("data:image/jpeg;base64,") + len("data:image/jpeg;base64,")
     end = md.index(")", start)
     return base64.b64decode(md[start:end])
 
@@ -290,7 +290,7 @@ def test_browser_asset_graph_and_partition_page(webserver, ui_home, browser):
     graph_dom = browser.dump_dom(ARTIFACTS / "ui_asset_graph.html")
     assert "imagery_tile" in graph_dom and "elevation_tile" in graph_dom
 
-    # 2. one asset's partition page: every tile listed, 2 materialised, the preview shows the stored PNG
+    # 2. one asset's partition page: every tile listed, 2 materialised, the preview shows the stored thumbnail
     browser.goto(f"{base}/assets/imagery_tile?view=partitions&partition={key}")
     browser.wait_for("document.body && document.body.innerText.includes('Show Markdown')", "the partition metadata")
     text = browser.text()
@@ -301,10 +301,10 @@ def test_browser_asset_graph_and_partition_page(webserver, ui_home, browser):
         .filter(e => e.textContent.trim() === '[Show Markdown]');
         if (!els.length) return false; els[els.length - 1].click(); return true; })()""")
     src = browser.wait_for("""(() => { const i = [...document.querySelectorAll('img')].filter(i =>
-        i.src.startsWith('data:image/png;base64,') && i.complete && i.naturalWidth > 0);
+        i.src.startsWith('data:image/jpeg;base64,') && i.complete && i.naturalWidth > 0);
         return i.length ? i[0].src : null; })()""", "the preview image")
     size = browser.js("""(() => { const i = [...document.querySelectorAll('img')].filter(i =>
-        i.src.startsWith('data:image/png;base64,'))[0]; return [i.naturalWidth, i.naturalHeight]; })()""")
+        i.src.startsWith('data:image/jpeg;base64,'))[0]; return [i.naturalWidth, i.naturalHeight]; })()""")
     time.sleep(0.5)
     part_png = browser.screenshot(ARTIFACTS / "ui_partition_preview.png")
     dom = browser.dump_dom(ARTIFACTS / "ui_partition_preview.html")
@@ -315,7 +315,7 @@ def test_browser_asset_graph_and_partition_page(webserver, ui_home, browser):
     q = """query($key: AssetKeyInput!, $parts: [String!]) { assetOrError(assetKey: $key) { ... on Asset {
              assetMaterializations(partitions: $parts) { metadataEntries { label ... on MarkdownMetadataEntry { mdStr } } } } } }"""
     mats = _graphql(base, q, {"key": {"path": ["imagery_tile"]}, "parts": [key]})["assetOrError"]["assetMaterializations"]
-    stored = _preview_png(next(e for e in mats[0]["metadataEntries"] if e["label"] == "preview")["mdStr"])
+    stored = _preview_image(next(e for e in mats[0]["metadataEntries"] if e["label"] == "preview")["mdStr"])
     assert shown == stored
     import cv2
     import numpy as np

@@ -432,7 +432,7 @@ def test_scene_assets_materialize_for_two_neighbouring_tiles(tmp_path):
         assert res.success
         md = res.asset_materializations_for_node("tile_scene")[0].metadata
         assert md["origin"].value == [tile.core_bounds[0], tile.core_bounds[1], 0.0]
-        assert "data:image/png;base64" in md["preview"].value
+        assert "data:image/jpeg;base64" in md["preview"].value
         glb = (art / "tile_scene" / f"{key}.glb").read_bytes()
         assert glb[:4] == b"glTF"
         if "tree_points" in scene_assets.AVAILABLE_INPUTS:
