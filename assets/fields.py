@@ -39,6 +39,7 @@ from farm_pipeline.fields import matching as templates
 from farm_pipeline.fields import layout as plm
 from farm_pipeline.fields import strands as fstrands
 from farm_pipeline.fields.placement import plants_to_geodataframe
+from farm_pipeline.io import plants as plants_io
 from farm_pipeline.core.croptable import field_crops, load_crop_table
 from farm_pipeline.fields.matching import classify_fields, field_ground_colours, region_templates
 from farm_pipeline.core.memo import memo_for
@@ -58,7 +59,7 @@ _V_SUBCATEGORIES = code_version(templates, croptable, params=_P["crops"])
 _V_ORIENTATION = code_version(orientation, plm, croptable, params=_P)
 _V_STRANDS = code_version(fstrands, deform, dense, plm, croptable, params=_P)
 _V_VITALITY = code_version(vitality, appearance, plm, croptable, params=_P)
-_V_CROPS = code_version(crops, plm, croptable, params=_P)
+_V_CROPS = code_version(crops, plm, croptable, plants_io, params=_P)
 
 FieldLayoutConfig = run_config(
     "FieldLayoutConfig", plm.FieldPLMParams,
@@ -245,7 +246,9 @@ def vitality_map(context: AssetExecutionContext, imagery_tile: GeoRaster, layer_
 
 @asset(partitions_def=tiles_partitions, group_name="fields", code_version=_V_CROPS, deps=[field_layout_edits],
        description="Crop instances along the dense strands at the crop's row and plant spacing: crop, model, "
-                   "growth stage (vitality intervals), vitality (mean over the coverage area), yaw, scale, z.")
+                   "growth stage (vitality intervals), vitality (mean over the coverage area), yaw, scale, z. "
+                   "Stored compactly (mm integers, float16, zstd; farm_pipeline/io/plants.py): read with "
+                   "farm_pipeline.io.plants.read_crop_instances (a GeoDataFrame of points).")
 @fail_fast
 def crop_instances(context: AssetExecutionContext, strands, vitality_map: GeoRaster, layer_masks: GeoRaster,
                    field_subcategories, elevation_tile: GeoRaster, regions: RegionCatalog):
@@ -281,7 +284,8 @@ def crop_instances(context: AssetExecutionContext, strands, vitality_map: GeoRas
         "by_crop": MetadataValue.json({str(k): int(v) for k, v in gdf["crop"].value_counts().to_dict().items()}
                                       if len(gdf) else {}),
     })
-    return gdf
+    # stored compactly (farm_pipeline/io/plants.py); read back as this GeoDataFrame by read_crop_instances
+    return plants_io.PlantInstances(gdf, layer_masks.crs, (x0, y0))
 
 
 ASSETS = [field_subcategories, orientation_map, strands, vitality_map, crop_instances]

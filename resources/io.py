@@ -10,6 +10,8 @@ value returned          stored as
 =====================  ==========================================================
 GeoRaster               tiled, deflate-compressed GeoTIFF with CRS and transform
 GeoDataFrame            GeoParquet with CRS (row groups of 64k rows)
+PlantInstances          compact plant Parquet (farm_pipeline/io/plants.py), read back
+                        as a GeoDataFrame by ``read_crop_instances``
 pandas DataFrame        Parquet
 dict / list             JSON (sorted keys, so equal values give equal bytes)
 bytes                   raw file; extension from the asset's metadata ``format``
@@ -47,6 +49,7 @@ from upath import UPath
 from farm_pipeline.core.errors import InputError
 from farm_pipeline.core.geo import GeoRaster
 from farm_pipeline.core.atomic import temp_name, write_bytes_atomic
+from farm_pipeline.io.plants import PlantInstances, write_crop_instances
 from farm_pipeline.io.raster import read_geoparquet, read_geotiff, write_geoparquet, write_geotiff
 
 __all__ = ["FarmArtifactIOManager", "artifact_root_default", "SAFE_NAME_RE"]
@@ -119,6 +122,8 @@ class FarmArtifactIOManager(ConfigurableIOManager):
             return
         if isinstance(obj, GeoRaster):
             ext, writer = "tif", (lambda p: write_geotiff(obj, p))
+        elif isinstance(obj, PlantInstances):
+            ext, writer = "parquet", (lambda p: write_crop_instances(obj, p))
         elif isinstance(obj, (gpd.GeoDataFrame, pd.DataFrame)):
             ext, writer = "parquet", (lambda p: write_geoparquet(obj, p))
         elif isinstance(obj, (dict, list)):

@@ -478,12 +478,17 @@ def write_geoparquet(gdf, path: str | os.PathLike, row_group_size: int | None = 
 
 
 def read_geoparquet(path: str | os.PathLike):
-    """Read a GeoParquet file (plain Parquet gives a pandas DataFrame)."""
+    """Read a GeoParquet file (plain Parquet gives a pandas DataFrame; a compact plant file,
+    :mod:`farm_pipeline.io.plants`, a GeoDataFrame of points)."""
     import geopandas as gpd
     import pandas as pd
     import pyarrow.parquet as pq
 
     md = pq.read_schema(path).metadata or {}
+    from farm_pipeline.io.plants import PLANTS_META_KEY, read_crop_instances
+
+    if PLANTS_META_KEY in md:  # a compact crop_instances file: the same GeoDataFrame as before
+        return read_crop_instances(path)
     if b"geo" in md:
         return gpd.read_parquet(path)
     return pd.read_parquet(path)

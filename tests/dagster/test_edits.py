@@ -17,6 +17,7 @@ from farm_pipeline.core.config import load_region
 from farm_pipeline.editing import load_edits, tile_edits_version
 from farm_pipeline.core.errors import ConfigError
 from farm_pipeline.io.raster import region_grid
+from farm_pipeline.io.plants import read_crop_instances
 from resources import FarmArtifactIOManager, RegionCatalog
 
 from tests.conftest import write_region, write_tif
@@ -390,7 +391,7 @@ def test_readme_edit_flow_with_another_regions_tiles_rebuilds_the_tile(built_til
     monkeypatch.setenv("DAGSTER_HOME", str(built_tile["home"]))
     monkeypatch.setenv("FARM_ARTIFACT_ROOT", str(built_tile["root"]))
     key, root, cfg = built_tile["key"], built_tile["root"], str(built_tile["cfg"])
-    plants = gpd.read_parquet(root / "crop_instances" / f"{key}.parquet")
+    plants = read_crop_instances(root / "crop_instances" / f"{key}.parquet")
     fid = int(plants["field_id"].value_counts().idxmax())
     ids = sorted(int(f) for f in gpd.read_parquet(root / "field_polygons" / f"{key}.parquet")["field_id"])
 
@@ -414,7 +415,7 @@ def test_readme_edit_flow_with_another_regions_tiles_rebuilds_the_tile(built_til
     assert after["crop_instances"] != before["crop_instances"] and after["strands"] != before["strands"]
     assert after["field_subcategories"] == before["field_subcategories"]  # a layout edit: no re-matching
     assert after["tree_points"] == before["tree_points"]
-    edited = gpd.read_parquet(root / "crop_instances" / f"{key}.parquet")
+    edited = read_crop_instances(root / "crop_instances" / f"{key}.parquet")
     assert (edited["field_id"] == fid).sum() != (plants["field_id"] == fid).sum()
 
 
