@@ -20,7 +20,7 @@ from farm_pipeline.core.errors import FarmSceneError, InputError
 from farm_pipeline.core.tiles import Tile
 from resources.regions import RegionCatalog
 
-__all__ = ["tile_of", "timer", "preview_md", "tile_metadata", "fail_fast", "input_failure", "run_config",
+__all__ = ["COG", "tile_of", "timer", "preview_md", "tile_metadata", "fail_fast", "input_failure", "run_config",
            "stage_params"]
 
 
@@ -60,6 +60,10 @@ def fail_fast(fn):
         except FarmSceneError as exc:
             raise input_failure(exc) from None
     return wrapper
+
+
+#: definition metadata of the user-facing rasters: the IO manager stores them as Cloud-Optimized GeoTIFFs
+COG = {"storage": "cog"}
 
 
 def tile_of(context, regions: RegionCatalog) -> tuple[RegionConfig, Tile]:

@@ -31,7 +31,7 @@ from farm_pipeline.core.geo import GeoRaster
 from farm_pipeline.core.versioning import code_version
 from farm_pipeline.io import vectors as road_vectors
 
-from .common import fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
+from .common import COG, fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
 from .edits import region_edits, tile_edits
 from .partitions import tiles_partitions
 from .segmentation import layer_params
@@ -197,7 +197,7 @@ def road_graph(context: AssetExecutionContext, config: RoadConfig, imagery_tile:
     yield Output(edges, output_name="road_edges")
 
 
-@asset(partitions_def=tiles_partitions, group_name="environment", code_version=_GRASS_VERSION,
+@asset(partitions_def=tiles_partitions, metadata=COG, group_name="environment", code_version=_GRASS_VERSION,
        deps=[tile_edits],
        description="Ground colour (RGB) over tile+halo: base grass / soil / forest-floor colours plus the projection "
                    "intensity share of the satellite colour offsets (sec. 3); road surfaces painted.")

@@ -48,7 +48,7 @@ from farm_pipeline.core.seeding import rng
 from farm_pipeline.core.versioning import code_version
 from resources.regions import RegionCatalog
 
-from .common import fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
+from .common import COG, fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
 from .edits import field_crop_edits, field_layout_edits, region_edits
 from .partitions import tiles_partitions
 
@@ -219,7 +219,7 @@ def strands(context: AssetExecutionContext, config: FieldLayoutConfig, imagery_t
     return gdf
 
 
-@asset(partitions_def=tiles_partitions, group_name="fields", code_version=_V_VITALITY,
+@asset(partitions_def=tiles_partitions, metadata=COG, group_name="fields", code_version=_V_VITALITY,
        description="Sec. 5.3 vitality map in [0, 1]: by default the vitality whose plant models best reproduce "
                    "the field's colour (appearance-calibrated); params.fields.vitality_method: decolorize gives the "
                    "paper's per-field Grundland & Dodgson tone. NaN off fields and on harvested land / bare soil.")

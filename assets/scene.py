@@ -35,7 +35,7 @@ from farm_pipeline.core.params import RenderParams, SceneParams, TerrainParams, 
 from farm_pipeline.core.versioning import code_version
 from resources.regions import RegionCatalog
 
-from .common import fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
+from .common import COG, fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
 from .partitions import tiles_partitions
 
 #: optional upstream assets of tile_scene (produced by the fields / environment stages)
@@ -148,7 +148,7 @@ tile_scene = asset(
 )(fail_fast(_tile_scene))
 
 
-@asset(partitions_def=tiles_partitions, group_name="scene", code_version=_RENDER_VERSION,
+@asset(partitions_def=tiles_partitions, metadata=COG, group_name="scene", code_version=_RENDER_VERSION,
        description="Orthographic top-down render of tile_scene over the extent and pixel grid of imagery_tile "
                    "(moderngl/EGL on CPU); valid = the tile core.")
 @fail_fast

@@ -17,7 +17,7 @@ from farm_pipeline.core.versioning import code_version
 from resources.models import ModelWeights
 from resources.regions import RegionCatalog
 
-from .common import fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
+from .common import COG, fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
 from .partitions import tiles_partitions
 
 _SEG_VERSION = code_version(segment, params=segment.SegmentParams)
@@ -52,7 +52,7 @@ def _layers_of(raster: GeoRaster, p: layers.LayerParams) -> layers.Layers:
                                       raster.pixel_size, p, valid=raster.valid)
 
 
-@asset(partitions_def=tiles_partitions, group_name="segmentation", code_version=_SEG_VERSION,
+@asset(partitions_def=tiles_partitions, metadata=COG, group_name="segmentation", code_version=_SEG_VERSION,
        description="Non-overlapping region masks over tile+halo (sec. 4 stage 1): SAM automatic masks when a "
                    "checkpoint is configured, else SLIC superpixels + boundary-aware RAG merging.")
 @fail_fast
@@ -80,7 +80,7 @@ def region_masks(context: AssetExecutionContext, config: RegionMaskConfig, image
     return out
 
 
-@asset(partitions_def=tiles_partitions, group_name="segmentation", code_version=_CLS_VERSION,
+@asset(partitions_def=tiles_partitions, metadata=COG, group_name="segmentation", code_version=_CLS_VERSION,
        description="Eq. (1) Y = c(f(I ⊙ M)): field / tree / background per region, with class probabilities.")
 @fail_fast
 def region_labels(context: AssetExecutionContext, imagery_tile: GeoRaster, region_masks: GeoRaster,
@@ -102,7 +102,7 @@ def region_labels(context: AssetExecutionContext, imagery_tile: GeoRaster, regio
     return df
 
 
-@asset(partitions_def=tiles_partitions, group_name="segmentation", code_version=_LAYER_VERSION,
+@asset(partitions_def=tiles_partitions, metadata=COG, group_name="segmentation", code_version=_LAYER_VERSION,
        description="Layer rasters over tile+halo: class (0 background, 1 field, 2 tree), field_id, tree_region_id.")
 @fail_fast
 def layer_masks(context: AssetExecutionContext, config: LayerConfig, imagery_tile: GeoRaster,

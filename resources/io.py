@@ -8,7 +8,9 @@ asset is not partitioned).  ``root`` is a local folder (default ``./artifacts`` 
 =====================  ==========================================================
 value returned          stored as
 =====================  ==========================================================
-GeoRaster               tiled, deflate-compressed GeoTIFF with CRS and transform
+GeoRaster               tiled, deflate-compressed GeoTIFF with CRS and transform; a
+                        Cloud-Optimized GeoTIFF (zstd) when the asset's definition
+                        metadata says ``storage: cog``
 GeoDataFrame            GeoParquet with CRS (row groups of 64k rows)
 PlantInstances          compact plant Parquet (farm_pipeline/io/plants.py), read back
                         as a GeoDataFrame by ``read_crop_instances``
@@ -121,7 +123,9 @@ class FarmArtifactIOManager(ConfigurableIOManager):
         if obj is None:
             return
         if isinstance(obj, GeoRaster):
-            ext, writer = "tif", (lambda p: write_geotiff(obj, p))
+            md = context.definition_metadata or {}
+            cog = str(md.get("storage", "")) == "cog"
+            ext, writer = "tif", (lambda p: write_geotiff(obj, p, cog=cog))
         elif isinstance(obj, PlantInstances):
             ext, writer = "parquet", (lambda p: write_crop_instances(obj, p))
         elif isinstance(obj, (gpd.GeoDataFrame, pd.DataFrame)):

@@ -415,13 +415,20 @@ def cfg_transform_like(cfg: RegionConfig, src) -> Affine:
     return Affine(ps, 0.0, ox, 0.0, -ps, oy)
 
 
-def write_geotiff(raster: GeoRaster, path: str | os.PathLike) -> Path:
+def write_geotiff(raster: GeoRaster, path: str | os.PathLike, cog: bool = False, overviews: bool = False) -> Path:
     """Write a GeoRaster as a tiled, deflate-compressed GeoTIFF (atomic).
 
     The validity mask (if any) is stored as an internal mask band; band names as band
     descriptions; ``tags`` as dataset tags.  No timestamp is embedded, so equal rasters
     give identical bytes.
+
+    With ``cog`` the file is a Cloud-Optimized GeoTIFF (GDAL's COG driver: 512 px blocks,
+    zstd, the floating-point predictor for float data, IFDs and the mask first), which any
+    COG reader (QGIS, GDAL's ``/vsicurl/``, titiler) opens in ranges; ``overviews`` adds
+    GDAL's automatic overview levels (averaged) to it.
     """
+    if cog:
+        return _write_cog(raster, path, overviews)
     data = raster.data
     bands, h, w = data.shape
     profile = dict(driver="GTiff", width=w, height=h, count=bands, dtype=data.dtype.name,
@@ -442,6 +449,24 @@ def write_geotiff(raster: GeoRaster, path: str | os.PathLike) -> Path:
                     dst.update_tags(**{k: str(v) for k, v in raster.tags.items()})
                 if raster.valid is not None:
                     dst.write_mask(np.where(raster.valid, 255, 0).astype(np.uint8))
+    return path
+
+
+def _write_cog(raster: GeoRaster, path: str | os.PathLike, overviews: bool) -> Path:
+    import tempfile
+
+    from rasterio.shutil import copy as rio_copy
+
+    path = Path(path)
+    floating = np.issubdtype(raster.data.dtype, np.floating)
+    with tempfile.TemporaryDirectory(prefix="farm-cog-") as d:
+        src = Path(d) / "src.tif"
+        write_geotiff(raster, src)
+        with atomic_path(path) as tmp:
+            with rasterio.Env(GDAL_TIFF_INTERNAL_MASK=True):
+                rio_copy(src, tmp, driver="COG", compress="ZSTD", level=15, blocksize=512,
+                         predictor="YES" if floating else "NO", bigtiff="IF_SAFER",
+                         overviews="AUTO" if overviews else "NONE", overview_resampling="average")
     return path
 
 

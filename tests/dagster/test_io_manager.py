@@ -142,3 +142,36 @@ def test_inputs_can_read_part_of_a_point_layer(tmp_path):
     assert got["crop"].tolist() == ["corn", "corn", "wheat"]
     with pytest.raises(Exception, match="not found"):
         io.read_columns("plants_p", "reg__c001_r000", ["crop"])
+
+
+@asset(partitions_def=parts, metadata={"storage": "cog"})
+def cog_raster(context):
+    rs = np.random.default_rng(int(context.partition_key[-6]))
+    v = np.ones((600, 700), bool)
+    v[:50] = False
+    return GeoRaster(rs.random((1, 600, 700)).astype(np.float32), Affine(0.5, 0, 1000, 0, -0.5, 2000),
+                     CRS.from_epsg(32615), band_names=("vitality",), valid=v, nodata=None)
+
+
+@asset(partitions_def=parts)
+def reads_cog(cog_raster):
+    assert cog_raster.band_names == ("vitality",) and cog_raster.valid[:50].sum() == 0 and cog_raster.valid[50:].all()
+    return {"mean": float(cog_raster.data.mean())}
+
+
+def test_cog_storage_is_a_cloud_optimized_geotiff_and_reads_back(tmp_path):
+    import rasterio
+
+    from resources.io import FarmArtifactIOManager as IOM
+
+    key = "reg__c001_r000"
+    res = materialize([cog_raster, reads_cog], partition_key=key, resources={"io_manager": IOM(root=str(tmp_path))})
+    assert res.success
+    p = tmp_path / "cog_raster" / f"{key}.tif"
+    first = p.read_bytes()
+    with rasterio.open(p) as src:
+        assert src.tags(ns="IMAGE_STRUCTURE").get("LAYOUT") == "COG"
+        assert src.compression.name == "zstd" and src.block_shapes[0] == (512, 512)
+        assert src.crs.to_epsg() == 32615 and src.descriptions == ("vitality",)
+    assert materialize([cog_raster], partition_key=key, resources={"io_manager": IOM(root=str(tmp_path))}).success
+    assert p.read_bytes() == first  # byte-deterministic
