@@ -121,7 +121,7 @@ class TerrainMesh:
         return n
 
     def to_bytes(self) -> bytes:
-        """Exact, deterministic serialisation (uncompressed ``.npz``) for the artifact store."""
+        """Exact, deterministic serialisation (deflate-compressed ``.npz``) for the artifact store."""
         import io
         import json
 
@@ -129,9 +129,9 @@ class TerrainMesh:
         meta = {"bounds": list(self.bounds), "crs": None if self.crs is None else str(
             self.crs.to_wkt() if hasattr(self.crs, "to_wkt") else self.crs),
             "tolerance": self.tolerance, "max_error": self.max_error, "version": TERRAIN_VERSION}
-        np.savez(buf, vertices=self.vertices, triangles=self.triangles, lattice_ij=self.lattice_ij,
-                 surface=self.surface, cell_main_diagonal=self.cell_main_diagonal,
-                 meta=np.frombuffer(json.dumps(meta, sort_keys=True).encode(), dtype=np.uint8))
+        np.savez_compressed(buf, vertices=self.vertices, triangles=self.triangles, lattice_ij=self.lattice_ij,
+                            surface=self.surface, cell_main_diagonal=self.cell_main_diagonal,
+                            meta=np.frombuffer(json.dumps(meta, sort_keys=True).encode(), dtype=np.uint8))
         return buf.getvalue()
 
     @classmethod
