@@ -152,7 +152,8 @@ def region_fingerprints(catalog: RegionCatalog) -> dict[str, str]:
 
 
 @sensor(job_name=TILE_JOB_NAME, minimum_interval_seconds=60, default_status=DefaultSensorStatus.STOPPED,
-        description="Registers tiles and launches a run per tile when a region config or its imagery changes.")
+        description="Registers tiles and launches a run per tile when a region config or its imagery changes "
+                    "(on its first tick, only for tiles that are missing or stale).")
 def region_tiles_sensor(context: SensorEvaluationContext, regions: RegionCatalog):
     old = json.loads(context.cursor) if context.cursor else {}
     now = region_fingerprints(regions)
@@ -162,6 +163,14 @@ def region_tiles_sensor(context: SensorEvaluationContext, regions: RegionCatalog
     existing = set(context.instance.get_dynamic_partitions(TILES))
     keys = [k for name in changed for k in regions.tile_keys(name)]
     new = [k for k in keys if k not in existing]
+    # a region seen before whose config or imagery changed: every tile (the imagery is no data
+    # version); a region seen for the first time: only its tiles that are missing or stale
+    first = [k for k in keys if k.split("__")[0] not in old and k in existing]
+    if first:
+        from .rebuild import changed_tiles
+
+        todo = changed_tiles(context, regions, first)
+        keys = [k for k in keys if k not in set(first) or k in todo]
     runs = [RunRequest(run_key=f"{k}:{now[k.split('__')[0]]}", partition_key=k) for k in keys]
     return SensorResult(
         run_requests=runs,

@@ -72,8 +72,11 @@ def _main(argv=None) -> int:
     stale = fail_dead_runs(instance)  # runs left STARTED by a killed process would block the run queue
     if stale:
         print(f"marked {len(stale)} run(s) failed whose process is gone: {', '.join(stale)}", flush=True)
+    from assets.rebuild import observe_edits
+
     try:
         keys = register_tiles(instance, catalog)
+        observe_edits(instance, catalog, keys)  # the runs record the edits' data versions (assets/rebuild.py)
     except FarmSceneError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

@@ -6,7 +6,10 @@ of ``assets/registry.py`` covers the irregular one: a region config or imagery f
 
 ``regional_rebuild_schedule`` requests one run of ``farm_tile_job`` per tile partition that is
 registered on the instance (``DynamicPartitionsDefinition`` "tiles"), restricted to the tiles of
-regions the code location still serves.  Run keys carry the month, so a tick evaluated twice
+regions the code location still serves **and to the tiles where something changed**: a tile
+asset missing, or stale in Dagster's data-version graph (a code version, an upstream partition
+or an observed edit changed; ``assets/rebuild.py``, which also gives the dry run
+``python -m assets.rebuild``). A month with nothing changed launches no run.  Run keys carry the month, so a tick evaluated twice
 launches nothing twice.  Runs go through the instance's run queue; ``dagster_home/dagster.yaml``
 limits how many of them run at once (see README, "Deployment").
 """
@@ -69,7 +72,8 @@ def rebuild_requests(tile_keys, known_regions, period: str) -> tuple[list[RunReq
     execution_timezone="UTC",
     job_name=TILE_JOB_NAME,
     default_status=DefaultScheduleStatus.STOPPED,
-    description="Monthly rebuild of every registered tile (one farm_tile_job run per tile partition).",
+    description="Monthly rebuild of the registered tiles where something changed (missing or stale assets; "
+                "one farm_tile_job run per such tile; nothing changed: no run).",
 )
 def regional_rebuild_schedule(context: ScheduleEvaluationContext, regions: RegionCatalog):
     keys = context.instance.get_dynamic_partitions(TILES)
@@ -81,11 +85,17 @@ def regional_rebuild_schedule(context: ScheduleEvaluationContext, regions: Regio
         return SkipReason(f"region catalog does not load: {exc}")
     when = context.scheduled_execution_time
     period = when.strftime("%Y-%m") if when is not None else "manual"
-    requests, skipped = rebuild_requests(keys, known, period)
+    from .rebuild import changed_tiles
+
+    ours = [k for k in keys if k.split("__", 1)[0] in set(known)]
+    changed = changed_tiles(context, regions, ours)
+    requests, skipped = rebuild_requests([k for k in keys if k in changed or k not in set(ours)], known, period)
     if skipped:
         context.log.warning(f"{len(skipped)} registered tile(s) belong to regions no longer configured, "
                             f"left out: {skipped[:5]}{' ...' if len(skipped) > 5 else ''}")
     if not requests:
+        if ours:
+            return SkipReason(f"nothing changed: all {len(ours)} tile(s) of the configured regions are up to date")
         return SkipReason(f"none of the {len(keys)} registered tiles belongs to a configured region")
     return requests
 
