@@ -22,6 +22,7 @@ import importlib.util
 import sys
 
 import numpy as np
+from affine import Affine
 from dagster import AssetExecutionContext, AssetIn, MetadataValue, asset
 
 from farm_pipeline.scene import plants
@@ -149,8 +150,8 @@ tile_scene = asset(
 
 
 @asset(partitions_def=tiles_partitions, metadata=COG, group_name="scene", code_version=_RENDER_VERSION,
-       description="Orthographic top-down render of tile_scene over the extent and pixel grid of imagery_tile "
-                   "(moderngl/EGL on CPU); valid = the tile core.")
+       description="Orthographic top-down render of tile_scene on the pixel grid of imagery_tile (moderngl/EGL "
+                   "on CPU), stored over the tile core only (a Cloud-Optimized GeoTIFF).")
 @fail_fast
 def topdown_render(context: AssetExecutionContext, config: RenderConfig, tile_scene: bytes, imagery_tile: GeoRaster,
                    regions: RegionCatalog) -> GeoRaster:
@@ -160,17 +161,17 @@ def topdown_render(context: AssetExecutionContext, config: RenderConfig, tile_sc
         rgb = render.render_topdown(tile_scene, imagery_tile.bounds, (imagery_tile.height, imagery_tile.width),
                                     supersample=p.supersample, impostors=p.impostors,
                                     crops=load_crop_table(overrides=cfg.crops or None))
-    valid = np.zeros((imagery_tile.height, imagery_tile.width), bool)
+    # stored over the tile core only (its halo was never valid; fidelity_metrics reads the core)
     rs, cs = tile.core_in_halo
-    valid[rs, cs] = True
+    core = np.ascontiguousarray(rgb[rs, cs])
     context.add_asset_metadata({
         **tile_metadata(tile, t()),
-        "shape": MetadataValue.json([imagery_tile.height, imagery_tile.width]),
+        "shape": MetadataValue.json(list(core.shape[:2])),
         "pixel_size_m": float(imagery_tile.pixel_size),
-        "preview": preview_md(rgb, "top-down render"),
+        "preview": preview_md(core, "top-down render"),
     })
-    return GeoRaster(np.moveaxis(rgb, -1, 0), imagery_tile.transform, imagery_tile.crs,
-                     band_names=("red", "green", "blue"), valid=valid)
+    transform = imagery_tile.transform * Affine.translation(cs.start, rs.start)
+    return GeoRaster(np.moveaxis(core, -1, 0), transform, imagery_tile.crs, band_names=("red", "green", "blue"))
 
 
 @asset(partitions_def=tiles_partitions, group_name="scene", code_version=_LOD_VERSION, metadata={"format": "glb"},

@@ -43,7 +43,9 @@ def main():
     rs, cs = tile.core_in_halo
     for src, name in ((img_p, "sample_input.png"), (ren_p, "sample_render.png")):
         r = read_geotiff(src)
-        rgb = np.moveaxis(r.data[:3], 0, -1)[rs, cs]
+        rgb = np.moveaxis(r.data[:3], 0, -1)
+        if rgb.shape[:2] != (rs.stop - rs.start, cs.stop - cs.start):  # over tile + halo (the render is core only)
+            rgb = rgb[rs, cs]
         cv2.imwrite(str(out / name), cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2BGR))
         print(f"wrote {out / name}")
     # eye-level view: the same renderer with a perspective camera, standing at the south edge

@@ -439,7 +439,9 @@ def test_scene_assets_materialize_for_two_neighbouring_tiles(tmp_path):
             assert sum(v for k, v in glb_instance_counts(glb).items() if k.startswith("tree_")) > 0
         r = read_geotiff(art / "topdown_render" / f"{key}.tif")
         img = read_geotiff(art / "imagery_tile" / f"{key}.tif")
-        assert r.data.shape[1:] == img.data.shape[1:] and r.transform == img.transform
+        rs, cs = catalog.tile(key)[1].core_in_halo  # the render is stored over the tile core only
+        assert r.data.shape[1:] == img.data[0][rs, cs].shape
+        assert r.transform == img.transform * Affine.translation(cs.start, rs.start)
     m0 = TerrainMesh.from_bytes((art / "terrain_mesh" / f"{keys[0]}.bin").read_bytes())
     m1 = TerrainMesh.from_bytes((art / "terrain_mesh" / f"{keys[1]}.bin").read_bytes())
     assert np.array_equal(border_vertices(m0, "east"), border_vertices(m1, "west"))

@@ -1,0 +1,207 @@
+"""What a km² costs to store, and what a tile run costs the Dagster instance (issue 18).
+
+Runs every tile asset of the chosen regions' tiles through Dagster (``farm_tile_job``, in
+process, one run per tile, as ``python -m assets.run_region`` does) on a fresh sqlite
+``DAGSTER_HOME`` and artifact root under ``--workdir``, then measures:
+
+* ``artifact_mb_per_km2`` and ``artifact_mb_per_km2_by_asset``: the artifact files of those
+  tiles over the area of their cores (clipped to the imagery);
+* ``instance_kb_per_tile_run``: growth of the instance folder (``history/``: the per-run
+  event-log databases, ``index.db``, ``runs.db``; ``storage/``; ``schedules/``) per tile run;
+* ``orchestration_seconds_per_tile``: (wall of the tile runs - the sum of their step
+  durations) / tiles;
+* ``noop_rebuild_runs``: run requests of the monthly rebuild schedule right after the build
+  (nothing changed), and ``noop_sensor_runs`` of the region sensor's first tick;
+* ``register_seconds_50k``: registering 50,000 tile keys on a fresh sqlite instance through
+  ``assets.registry.register_keys`` (chunks of ``REGISTER_CHUNK``).
+
+    .venv/bin/python benchmarks/storage.py                                   # synth_farm: 1 km², 4 tiles at 0.5 m
+    .venv/bin/python benchmarks/storage.py --synth-size-m 2048               # a new 4 km² synthetic region (16 tiles)
+    .venv/bin/python benchmarks/storage.py --region data_samples/naip_kansas/region.yaml --tiles 2
+
+Prints a table, then one JSON line.
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime as dt
+import json
+import os
+import shutil
+import sys
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO))
+
+
+def _du(path: Path) -> int:
+    return sum(p.stat().st_size for p in Path(path).rglob("*") if p.is_file()) if Path(path).exists() else 0
+
+
+def _instance_bytes(home: Path) -> int:
+    return sum(_du(home / d) for d in ("history", "storage", "schedules"))
+
+
+def _core_area_km2(catalog, key: str) -> float:
+    from farm_pipeline.io.raster import region_grid
+
+    cfg, tile = catalog.tile(key)
+    info, _ = region_grid(cfg)
+    t = info.transform
+    xs = sorted([t.c, t.c + t.a * info.width])
+    ys = sorted([t.f, t.f + t.e * info.height])
+    x0, y0, x1, y1 = tile.core_bounds
+    w = max(0.0, min(x1, xs[1]) - max(x0, xs[0]))
+    h = max(0.0, min(y1, ys[1]) - max(y0, ys[0]))
+    return w * h / 1e6
+
+
+def register_50k(workdir: Path, n: int = 50_000) -> float:
+    from dagster import DagsterInstance
+
+    from assets.registry import register_keys
+
+    home = workdir / "register_home"
+    shutil.rmtree(home, ignore_errors=True)
+    home.mkdir(parents=True)
+    (home / "dagster.yaml").write_text("telemetry:\n  enabled: false\n")
+    side = int(n ** 0.5) + 1
+    keys = [f"bench__c{c:03d}_r{r:03d}" for c in range(side) for r in range(side)][:n]
+    with DagsterInstance.from_config(str(home)) as inst:
+        t0 = time.perf_counter()
+        added = register_keys(inst, keys)
+        dt_s = time.perf_counter() - t0
+        assert added == n and len(inst.get_dynamic_partitions("tiles")) == n
+    shutil.rmtree(home, ignore_errors=True)
+    return dt_s
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--region", action="append", help="region YAML (repeatable; default data_samples/synth_farm)")
+    ap.add_argument("--synth-size-m", type=float, default=None,
+                    help="generate a synthetic region of this side (m, 0.5 m pixels, 512 m tiles) instead")
+    ap.add_argument("--synth-pixel-m", type=float, default=0.5, help="pixel size of --synth-size-m (m)")
+    ap.add_argument("--synth-tile-m", type=float, default=512.0, help="tile size of --synth-size-m (m)")
+    ap.add_argument("--tiles", type=int, default=None, help="at most this many tiles per region")
+    ap.add_argument("--event-log", choices=("sharded", "consolidated"), default="sharded",
+                    help="sqlite event log: Dagster's default (one database per run + an index, as "
+                         "dagster_home/dagster.yaml) or ConsolidatedSqliteEventLogStorage (one database)")
+    ap.add_argument("--workdir", default="/tmp/farm-storage-bench")
+    ap.add_argument("--register", type=int, default=50_000, help="keys for register_seconds (0: skip)")
+    args = ap.parse_args(argv)
+
+    work = Path(args.workdir)
+    shutil.rmtree(work, ignore_errors=True)
+    work.mkdir(parents=True)
+    home, art = work / "home", work / "artifacts"
+    home.mkdir()
+    yaml_text = "telemetry:\n  enabled: false\n"
+    if args.event_log == "consolidated":
+        yaml_text += ("event_log_storage:\n  module: dagster._core.storage.event_log\n"
+                      "  class: ConsolidatedSqliteEventLogStorage\n  config:\n"
+                      f"    base_dir: {home / 'history'}\n")
+    (home / "dagster.yaml").write_text(yaml_text)
+    regions = [str(Path(r).resolve()) for r in (args.region or [])]
+    if args.synth_size_m:
+        from farm_pipeline.synth.farm import write_synthetic_region
+
+        d = work / "synth"
+        write_synthetic_region(d, name="bench_synth", seed=3, size_m=args.synth_size_m,
+                               pixel_size=args.synth_pixel_m, tile_size_m=args.synth_tile_m,
+                               halo_m=min(32.0, args.synth_tile_m / 8))
+        regions.append(str(d / "region.yaml"))
+    if not regions:
+        regions = [str(REPO / "data_samples" / "synth_farm" / "region.yaml")]
+    os.environ.update(DAGSTER_HOME=str(home), FARM_ARTIFACT_ROOT=str(art), FARM_REGIONS=os.pathsep.join(regions))
+    os.environ.setdefault("FARM_CACHE_DIR", str(work / "cache"))
+
+    from dagster import DagsterInstance, build_schedule_context, build_sensor_context
+
+    from assets.definitions import RESOURCES, TILE_ASSET_KEYS, defs
+    from assets.rebuild import observe_edits, tiles_to_rebuild
+    from assets.registry import TILE_JOB_NAME, region_tiles_sensor, register_tiles
+    from assets.schedules import regional_rebuild_schedule
+
+    catalog = RESOURCES["regions"]
+    instance = DagsterInstance.get()
+    keys = []
+    for name in catalog.regions():
+        ks = register_tiles(instance, catalog, name)
+        keys += ks[: args.tiles] if args.tiles else ks
+    observe_edits(instance, catalog, keys)
+    job = defs.resolve_job_def(TILE_JOB_NAME)
+    s0 = _instance_bytes(home)
+    wall = step = 0.0
+    failed = []
+    per_run_db = []
+    for i, key in enumerate(keys, 1):
+        t0 = time.perf_counter()
+        res = job.execute_in_process(partition_key=key, instance=instance, raise_on_error=False,
+                                     run_config={"loggers": {"console": {"config": {"log_level": "WARNING"}}}})
+        w = time.perf_counter() - t0
+        s = sum(e.event_specific_data.duration_ms for e in res.all_events if e.is_step_success) / 1000.0
+        wall += w
+        step += s
+        db = home / "history" / "runs" / f"{res.run_id}.db"
+        per_run_db.append(db.stat().st_size if db.exists() else 0)
+        print(f"[{i}/{len(keys)}] {key}: {'ok' if res.success else 'FAILED'} {w:.1f} s (steps {s:.1f} s)", flush=True)
+        if not res.success:
+            failed.append(key)
+    s1 = _instance_bytes(home)
+    n = max(len(keys), 1)
+
+    area = sum(_core_area_km2(catalog, k) for k in keys)
+    by_asset = {}
+    for a in TILE_ASSET_KEYS:
+        name = a.to_user_string()
+        b = sum(p.stat().st_size for k in keys for p in (art / name).glob(f"{k}.*") if p.is_file())
+        by_asset[name] = round(b / 1e6 / area, 3)
+    total = round(sum(by_asset.values()), 2)
+
+    # a rebuild with nothing changed: the schedule's tick and the sensor's first tick
+    when = dt.datetime.now(dt.timezone.utc)
+    with build_schedule_context(instance=instance, scheduled_execution_time=when, resources={"regions": catalog},
+                                repository_def=defs.get_repository_def()) as ctx:
+        out = regional_rebuild_schedule(ctx)
+    built = set(keys)  # tiles registered but not built here (--tiles) are rightly missing: not counted
+    noop_runs = len([r for r in out if r.partition_key in built]) if isinstance(out, list) else 0
+    with build_sensor_context(instance=instance, resources={"regions": catalog},
+                              repository_def=defs.get_repository_def()) as sctx:
+        sres = region_tiles_sensor(sctx)
+    noop_sensor = len([r for r in sres.run_requests or [] if r.partition_key in built])
+    t0 = time.perf_counter()
+    observe_edits(instance, catalog, keys)
+    left = tiles_to_rebuild(instance, keys, defs=defs)
+    dry_run_s = time.perf_counter() - t0
+
+    reg_s = register_50k(work) if args.register else None
+
+    print(f"\n{'asset':24s} {'MB/km²':>10s}")
+    for name, v in sorted(by_asset.items(), key=lambda kv: -kv[1]):
+        print(f"{name:24s} {v:10.3f}")
+    print(f"{'total':24s} {total:10.2f}   over {area:.3f} km² ({len(keys)} tiles)")
+    print(f"instance: {(s1 - s0) / n / 1024:.0f} KB per tile run (per-run db {sum(per_run_db) / n / 1024:.0f} KB)")
+    out = {
+        "regions": [Path(r).parent.name for r in regions], "tiles": len(keys), "failed": failed,
+        "area_km2": round(area, 4),
+        "artifact_mb_per_km2": total, "artifact_mb_per_km2_by_asset": by_asset,
+        "artifact_mb_per_km2_without_tile_scene": round(total - by_asset.get("tile_scene", 0.0), 2),
+        "instance_kb_per_tile_run": round((s1 - s0) / n / 1024, 1),
+        "instance_run_db_kb_per_tile_run": round(sum(per_run_db) / n / 1024, 1),
+        "instance_storage": f"sqlite ({args.event_log} event log)",
+        "orchestration_seconds_per_tile": round((wall - step) / n, 3),
+        "wall_seconds_per_tile": round(wall / n, 2),
+        "noop_rebuild_runs": noop_runs, "noop_sensor_runs": noop_sensor,
+        "noop_rebuild_tiles": len(left), "rebuild_dry_run_seconds": round(dry_run_s, 3),
+        "register_seconds_50k": None if reg_s is None else round(reg_s, 2),
+    }
+    print(json.dumps(out, sort_keys=True))
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
