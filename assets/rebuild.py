@@ -27,11 +27,7 @@ only the tiles that are missing or stale.
 from __future__ import annotations
 
 import argparse
-import os
 import sys
-from pathlib import Path
-
-REPO = Path(__file__).resolve().parents[1]
 
 __all__ = ["observe_edits", "tiles_to_rebuild", "changed_tiles", "main"]
 
@@ -140,9 +136,9 @@ def main(argv=None) -> int:
     ap.add_argument("--region", help="only this region's tiles")
     ap.add_argument("--run", action="store_true", help="run the selected tiles (default: only list them)")
     args = ap.parse_args(argv)
-    os.environ.setdefault("DAGSTER_HOME", str(REPO / "dagster_home"))
-    if args.configs:
-        os.environ["FARM_REGIONS"] = os.pathsep.join(str(Path(c).resolve()) for c in args.configs)
+    from assets.run_region import use_regions
+
+    use_regions(args.configs)
     from assets.definitions import RESOURCES, defs
     from assets.registry import TILE_JOB_NAME, open_instance, register_tiles
 

@@ -49,6 +49,14 @@ def failure_summary(result) -> str:
 _QUIET = {"loggers": {"console": {"config": {"log_level": "WARNING"}}}}
 
 
+def use_regions(configs) -> None:
+    """Before the code location is imported: ``DAGSTER_HOME`` defaults to the project-local
+    instance, and region YAML files named on the command line become ``FARM_REGIONS``."""
+    os.environ.setdefault("DAGSTER_HOME", str(REPO / "dagster_home"))
+    if configs:
+        os.environ["FARM_REGIONS"] = os.pathsep.join(str(Path(c).resolve()) for c in configs)
+
+
 def _main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("configs", nargs="*", help="region YAML files (default: every data_samples/*/region.yaml)")
@@ -58,9 +66,7 @@ def _main(argv=None) -> int:
     ap.add_argument("--evaluate-every", type=int, metavar="N",
                     help="evaluate every N-th tile only (1 = every tile, as --evaluate)")
     args = ap.parse_args(argv)
-    os.environ.setdefault("DAGSTER_HOME", str(REPO / "dagster_home"))
-    if args.configs:
-        os.environ["FARM_REGIONS"] = os.pathsep.join(str(Path(c).resolve()) for c in args.configs)
+    use_regions(args.configs)
 
     from assets.definitions import RESOURCES, TILE_ASSET_KEYS, defs
     from assets.registry import EVAL_JOB_NAME, TILE_JOB_NAME, open_instance, register_tiles

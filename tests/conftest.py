@@ -58,6 +58,21 @@ def write_region(dirpath: Path, name="test_region", imagery="image.tif", **extra
     return p
 
 
+def tiny_edit_region(d: Path, seed: int, name: str = "tiny") -> Path:
+    """A one-tile synthetic region (128 m at 1 m, 12 m halo) with an empty edits file; its config path."""
+    import yaml
+
+    from farm_pipeline.synth.farm import write_synthetic_region
+
+    write_synthetic_region(d, name=name, seed=seed, size_m=128, pixel_size=1.0, tile_size_m=128, halo_m=12)
+    cfg_path = Path(d) / "region.yaml"
+    cfg = yaml.safe_load(cfg_path.read_text())
+    cfg["edits"] = "edits.yaml"
+    cfg_path.write_text(yaml.safe_dump(cfg))
+    (Path(d) / "edits.yaml").write_text("version: 1\n")
+    return cfg_path
+
+
 @pytest.fixture
 def small_region(tmp_path):
     """A 300 x 200 px, 1 m, 4-band (RGB+NIR) GeoTIFF region with 128 m tiles and 16 m halo."""

@@ -20,7 +20,7 @@ from farm_pipeline.io.raster import region_grid
 from farm_pipeline.io.plants import read_crop_instances
 from resources import FarmArtifactIOManager, RegionCatalog
 
-from tests.conftest import write_region, write_tif
+from tests.conftest import tiny_edit_region, write_region, write_tif
 
 
 @pytest.fixture
@@ -348,15 +348,9 @@ def built_tile(tmp_path_factory):
 
     from assets.definitions import TILE_JOB_NAME, build_defs
     from assets.registry import register_tiles
-    from farm_pipeline.synth.farm import write_synthetic_region
 
     d = tmp_path_factory.mktemp("built")
-    write_synthetic_region(d, name="tiny", seed=11, size_m=128, pixel_size=1.0, tile_size_m=128, halo_m=12)
-    cfg_path = d / "region.yaml"
-    cfg = yaml.safe_load(cfg_path.read_text())
-    cfg["edits"] = "edits.yaml"
-    cfg_path.write_text(yaml.safe_dump(cfg))
-    (d / "edits.yaml").write_text("version: 1\n")
+    cfg_path = tiny_edit_region(d, seed=11)
     other = _other_region(d)
     home, root = d / "dagster_home", d / "art"
     home.mkdir()

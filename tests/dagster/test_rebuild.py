@@ -3,7 +3,6 @@ tiles whose assets are missing or stale (code versions, upstream data, observed 
 changed they launch nothing."""
 
 import datetime as dt
-import os
 
 import pytest
 import yaml
@@ -11,20 +10,16 @@ from dagster import DagsterInstance, SkipReason, build_schedule_context, build_s
 
 from resources import FarmArtifactIOManager, RegionCatalog
 
+from tests.conftest import tiny_edit_region
+
 
 @pytest.fixture(scope="module")
 def built(tmp_path_factory):
     from assets.definitions import TILE_JOB_NAME, build_defs
     from assets.registry import register_tiles
-    from farm_pipeline.synth.farm import write_synthetic_region
 
     d = tmp_path_factory.mktemp("rebuild")
-    write_synthetic_region(d, name="tiny", seed=5, size_m=128, pixel_size=1.0, tile_size_m=128, halo_m=12)
-    cfg_path = d / "region.yaml"
-    cfg = yaml.safe_load(cfg_path.read_text())
-    cfg["edits"] = "edits.yaml"
-    cfg_path.write_text(yaml.safe_dump(cfg))
-    (d / "edits.yaml").write_text("version: 1\n")
+    cfg_path = tiny_edit_region(d, seed=5)
     home = d / "home"
     home.mkdir()
     catalog = RegionCatalog(region_configs=[str(cfg_path)])
