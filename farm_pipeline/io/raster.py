@@ -415,6 +415,28 @@ def cfg_transform_like(cfg: RegionConfig, src) -> Affine:
     return Affine(ps, 0.0, ox, 0.0, -ps, oy)
 
 
+def _write_gtiff(raster: GeoRaster, tmp) -> None:
+    """Write ``raster`` as a tiled, deflate GeoTIFF at ``tmp`` (not atomic: callers give a private path)."""
+    data = raster.data
+    bands, h, w = data.shape
+    profile = dict(driver="GTiff", width=w, height=h, count=bands, dtype=data.dtype.name,
+                   crs=raster.crs, transform=raster.transform, compress="deflate",
+                   nodata=raster.nodata, interleave="band" if bands > 4 else "pixel")
+    if w >= 256 and h >= 256:
+        profile.update(tiled=True, blockxsize=256, blockysize=256)
+    if np.issubdtype(data.dtype, np.floating) or data.dtype.itemsize > 1:
+        profile["predictor"] = 3 if np.issubdtype(data.dtype, np.floating) else 2
+    with rasterio.Env(GDAL_TIFF_INTERNAL_MASK=True):
+        with rasterio.open(tmp, "w", **profile) as dst:
+            dst.write(data)
+            for i, name in enumerate(raster.band_names[:bands]):
+                dst.set_band_description(i + 1, name)
+            if raster.tags:
+                dst.update_tags(**{k: str(v) for k, v in raster.tags.items()})
+            if raster.valid is not None:
+                dst.write_mask(np.where(raster.valid, 255, 0).astype(np.uint8))
+
+
 def write_geotiff(raster: GeoRaster, path: str | os.PathLike, cog: bool = False, overviews: bool = False) -> Path:
     """Write a GeoRaster as a tiled, deflate-compressed GeoTIFF (atomic).
 
@@ -429,44 +451,33 @@ def write_geotiff(raster: GeoRaster, path: str | os.PathLike, cog: bool = False,
     """
     if cog:
         return _write_cog(raster, path, overviews)
-    data = raster.data
-    bands, h, w = data.shape
-    profile = dict(driver="GTiff", width=w, height=h, count=bands, dtype=data.dtype.name,
-                   crs=raster.crs, transform=raster.transform, compress="deflate",
-                   nodata=raster.nodata, interleave="band" if bands > 4 else "pixel")
-    if w >= 256 and h >= 256:
-        profile.update(tiled=True, blockxsize=256, blockysize=256)
-    if np.issubdtype(data.dtype, np.floating) or data.dtype.itemsize > 1:
-        profile["predictor"] = 3 if np.issubdtype(data.dtype, np.floating) else 2
     path = Path(path)
     with atomic_path(path) as tmp:
-        with rasterio.Env(GDAL_TIFF_INTERNAL_MASK=True):
-            with rasterio.open(tmp, "w", **profile) as dst:
-                dst.write(data)
-                for i, name in enumerate(raster.band_names[:bands]):
-                    dst.set_band_description(i + 1, name)
-                if raster.tags:
-                    dst.update_tags(**{k: str(v) for k, v in raster.tags.items()})
-                if raster.valid is not None:
-                    dst.write_mask(np.where(raster.valid, 255, 0).astype(np.uint8))
+        _write_gtiff(raster, tmp)
     return path
 
 
 def _write_cog(raster: GeoRaster, path: str | os.PathLike, overviews: bool) -> Path:
-    import tempfile
+    import uuid
 
     from rasterio.shutil import copy as rio_copy
+    from rasterio.shutil import delete as rio_delete
 
     path = Path(path)
     floating = np.issubdtype(raster.data.dtype, np.floating)
-    with tempfile.TemporaryDirectory(prefix="farm-cog-") as d:
-        src = Path(d) / "src.tif"
-        write_geotiff(raster, src)
-        with atomic_path(path) as tmp:
+    src = f"/vsimem/farm-cog-{uuid.uuid4().hex}.tif"  # the COG driver copies from a dataset: one in memory
+    try:
+        _write_gtiff(raster, src)
+        with atomic_path(path) as tmp:  # the one file written to disk, atomically
             with rasterio.Env(GDAL_TIFF_INTERNAL_MASK=True):
                 rio_copy(src, tmp, driver="COG", compress="ZSTD", level=15, blocksize=512,
                          predictor="YES" if floating else "NO", bigtiff="IF_SAFER",
                          overviews="AUTO" if overviews else "NONE", overview_resampling="average")
+    finally:
+        try:
+            rio_delete(src)
+        except Exception:  # noqa: BLE001 - not written (the error that got us here is the one to see)
+            pass
     return path
 
 
