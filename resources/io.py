@@ -51,7 +51,7 @@ from upath import UPath
 from farm_pipeline.core.errors import InputError
 from farm_pipeline.core.geo import GeoRaster
 from farm_pipeline.core.atomic import temp_name, write_bytes_atomic
-from farm_pipeline.io.plants import PlantInstances, write_crop_instances
+from farm_pipeline.io.plants import PLANTS_META_KEY, PlantInstances, read_crop_instances, write_crop_instances
 from farm_pipeline.io.raster import read_geoparquet, read_geotiff, write_geoparquet, write_geotiff
 
 __all__ = ["FarmArtifactIOManager", "artifact_root_default", "SAFE_NAME_RE"]
@@ -198,6 +198,8 @@ def _read_parquet_part(path: Path, columns=None, points_xy: bool = False):
     import pyarrow.parquet as pq
 
     schema = pq.read_schema(path)
+    if PLANTS_META_KEY in (schema.metadata or {}):  # compact plants: x / y in metres, points only if asked
+        return read_crop_instances(path, columns=columns, geometry=False)
     names = list(schema.names)
     geo = _json.loads((schema.metadata or {}).get(b"geo", b"{}") or b"{}")
     geom_cols = set((geo.get("columns") or {}).keys())

@@ -60,3 +60,15 @@ def test_empty_and_legacy(tmp_path):
     assert len(back) == 0 and "geometry" in back.columns
     legacy = write_geoparquet(_plants(2000), tmp_path / "old.parquet")  # the GeoParquet of before still reads
     assert len(read_crop_instances(legacy)) == 2000
+
+
+def test_io_manager_partial_reads_of_compact_plants(tmp_path):
+    """tile_scene's points_xy input and the density check's read_columns get metres, not stored mm."""
+    from resources.io import _read_local
+
+    gdf = _plants(5000)
+    p = write_crop_instances(PlantInstances(gdf, "EPSG:32615", (X0, Y0)), tmp_path / "t.parquet")
+    xy = _read_local(p, "parquet", points_xy=True)
+    assert "geometry" not in xy.columns and np.abs(xy["x"].to_numpy() - gdf["x"].to_numpy()).max() <= 1e-3
+    cols = _read_local(p, "parquet", columns=["crop", "y"])
+    assert list(cols.columns) == ["crop", "y"] and np.abs(cols["y"].to_numpy() - gdf["y"].to_numpy()).max() <= 1e-3
