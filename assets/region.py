@@ -137,7 +137,8 @@ def region_render(context: AssetExecutionContext) -> dict:
                     continue
                 with rasterio.open(_local(p)) as ds:  # header only
                     items.append(mosaic.RenderTile(f"../topdown_render/{tile.key}.tif",
-                                                          tuple(tile.core_bounds), ds.transform, ds.width, ds.height))
+                                                          tuple(tile.core_bounds), ds.transform, ds.width, ds.height,
+                                                          tuple(ds.block_shapes[0][::-1])))
             if not items:
                 out[name] = {"tiles": 0, "tiles_missing": missing, "vrt": None}
                 continue

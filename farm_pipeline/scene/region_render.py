@@ -39,6 +39,7 @@ class RenderTile:
     transform: Affine
     width: int
     height: int
+    block: tuple[int, int] = (256, 256)  # (x, y) block size of the GeoTIFF (the COG writer's is 512)
 
 
 def _window(transform: Affine, bounds, what: str):
@@ -82,15 +83,15 @@ def vrt_xml(tiles: list[RenderTile], crs_wkt: str, *, bands=("red", "green", "bl
         dc, dr, dw, dh = _window(gt, t.core_bounds, t.rel_path)
         if sc < 0 or sr < 0 or sc + sw > t.width or sr + sh > t.height:
             raise InputError(t.rel_path, "render does not cover the tile core")
-        sources.append((escape(t.rel_path), t.width, t.height, (sc, sr, sw, sh), (dc, dr, dw, dh)))
+        sources.append((escape(t.rel_path), t.width, t.height, (sc, sr, sw, sh), (dc, dr, dw, dh), t.block))
 
     def src(band: str, s) -> str:
-        path, w, h, (sc, sr, sw, sh), (dc, dr, dw, dh) = s
+        path, w, h, (sc, sr, sw, sh), (dc, dr, dw, dh), (bx, by) = s
         return (f'    <SimpleSource>\n'
                 f'      <SourceFilename relativeToVRT="1">{path}</SourceFilename>\n'
                 f'      <SourceBand>{band}</SourceBand>\n'
                 f'      <SourceProperties RasterXSize="{w}" RasterYSize="{h}" DataType="Byte" '
-                f'BlockXSize="256" BlockYSize="256"/>\n'
+                f'BlockXSize="{bx}" BlockYSize="{by}"/>\n'
                 f'      <SrcRect xOff="{sc}" yOff="{sr}" xSize="{sw}" ySize="{sh}"/>\n'
                 f'      <DstRect xOff="{dc}" yOff="{dr}" xSize="{dw}" ySize="{dh}"/>\n'
                 f'    </SimpleSource>\n')
