@@ -80,7 +80,7 @@ def region_masks(context: AssetExecutionContext, config: RegionMaskConfig, image
     return out
 
 
-@asset(partitions_def=tiles_partitions, metadata=COG, group_name="segmentation", code_version=_CLS_VERSION,
+@asset(partitions_def=tiles_partitions, group_name="segmentation", code_version=_CLS_VERSION,
        description="Eq. (1) Y = c(f(I ⊙ M)): field / tree / background per region, with class probabilities.")
 @fail_fast
 def region_labels(context: AssetExecutionContext, imagery_tile: GeoRaster, region_masks: GeoRaster,
