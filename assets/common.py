@@ -20,7 +20,7 @@ from farm_pipeline.core.errors import FarmSceneError, InputError
 from farm_pipeline.core.tiles import Tile
 from resources.regions import RegionCatalog
 
-__all__ = ["tile_of", "timer", "preview_md", "tile_metadata", "fail_fast", "input_failure", "run_config",
+__all__ = ["COG", "tile_of", "timer", "preview_md", "tile_metadata", "fail_fast", "input_failure", "run_config",
            "stage_params"]
 
 
@@ -62,6 +62,10 @@ def fail_fast(fn):
     return wrapper
 
 
+#: definition metadata of the user-facing rasters: the IO manager stores them as Cloud-Optimized GeoTIFFs
+COG = {"storage": "cog"}
+
+
 def tile_of(context, regions: RegionCatalog) -> tuple[RegionConfig, Tile]:
     """The region config and tile of the partition being materialised."""
     return regions.tile(context.partition_key)
@@ -76,8 +80,14 @@ def timer():
     box["t"] = time.perf_counter() - t0
 
 
-def preview_md(img, alt: str = "preview", max_size: int = 320):
-    return MetadataValue.md(preview.png_markdown(img, alt=alt, max_size=max_size))
+def preview_md(img, alt: str = "preview", max_size: int = preview.THUMB_PX):
+    """A thumbnail for the Dagster UI: JPEG of at most ``max_size`` px (capped at twice
+    :data:`~farm_pipeline.viz.preview.THUMB_PX`) as Markdown (a few KB).
+
+    Metadata lives in the run history (event log and index), so it must stay small: the
+    full-resolution result is the artifact itself.
+    """
+    return MetadataValue.md(preview.jpeg_markdown(img, alt=alt, max_size=min(int(max_size), 2 * preview.THUMB_PX)))
 
 
 def tile_metadata(tile: Tile, seconds: float) -> dict:

@@ -41,6 +41,7 @@ from farm_pipeline.fields import matching as templates
 from farm_pipeline.fields import layout as plm
 from farm_pipeline.fields import strands as fstrands
 from farm_pipeline.fields.placement import plants_to_geodataframe
+from farm_pipeline.io import plants as plants_io
 from farm_pipeline.core.croptable import field_crops, load_crop_table
 from farm_pipeline.fields.matching import classify_fields, field_ground_colours, region_templates
 from farm_pipeline.core.memo import memo_for
@@ -50,7 +51,7 @@ from farm_pipeline.core.seeding import rng
 from farm_pipeline.core.versioning import code_version
 from resources.regions import RegionCatalog
 
-from .common import fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
+from .common import COG, fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
 from .edits import field_crop_edits, field_layout_edits, region_edits
 from .partitions import tiles_partitions
 
@@ -61,7 +62,7 @@ _V_SUBCATEGORIES = code_version(templates, croptable, params=_P["crops"])
 _V_ORIENTATION = code_version(orientation, plm, croptable, params=_P)
 _V_STRANDS = code_version(fstrands, deform, dense, plm, croptable, params=_P)
 _V_VITALITY = code_version(vitality, appearance, plm, croptable, params=_P)
-_V_CROPS = code_version(crops, plm, croptable, params=_P)
+_V_CROPS = code_version(crops, plm, croptable, plants_io, params=_P)
 
 _LAYOUT_FIELDS = ["strands.lam", "strands.alpha", "strands.epsilon", "deform.omega1", "deform.omega2",
                   "deform.iterations", "boundary_range_m", "seed_spacing_m", "min_confidence"]
@@ -136,7 +137,7 @@ def field_subcategories(context: AssetExecutionContext, imagery_tile: GeoRaster,
     gdf["tile"] = tile.key
     counts = df.loc[df["in_core"], "subcategory"].value_counts().to_dict()
     notes = [n for n in df["note"] if n]
-    context.add_output_metadata({
+    context.add_asset_metadata({
         **tile_metadata(tile, t()),
         "n_fields": int(len(df)),
         "templates": MetadataValue.json({tp.name: tp.label for tp in templates}),
@@ -165,7 +166,7 @@ def orientation_map(context: AssetExecutionContext, config: FieldLayoutConfig, i
         angle, conf = plm.fields_orientation(imagery_tile.rgb(), ids, imagery_tile.pixel_size, usable, p)
     m = np.isin(ids, usable)
     hue = preview.overlay(imagery_tile.rgb(), preview.scalar_to_rgb(np.where(m, angle, np.nan), 0, math.pi), 0.6, m)
-    context.add_output_metadata({
+    context.add_asset_metadata({
         **tile_metadata(tile, t()),
         "n_fields": len(usable),
         "mean_confidence": float(conf[m].mean()) if m.any() else 0.0,
@@ -232,7 +233,7 @@ def strands(context: AssetExecutionContext, config: StrandsConfig, imagery_tile:
             cv2.polylines(img, [np.round(pts).astype(np.int32).reshape(-1, 1, 2)], False,
                           (255, 0, 0) if kind == "dense" else (255, 255, 0), 1)
     notes = {int(f): n for f, n in zip(lay.summary["field_id"], lay.summary["note"]) if n}
-    context.add_output_metadata({
+    context.add_asset_metadata({
         **tile_metadata(tile, t()),
         "counts": MetadataValue.json({k: int(v) for k, v in gdf["kind"].value_counts().to_dict().items()}),
         "fallback_fields": MetadataValue.json(
@@ -241,12 +242,12 @@ def strands(context: AssetExecutionContext, config: StrandsConfig, imagery_tile:
         "field_notes": MetadataValue.json({str(k): v for k, v in list(notes.items())[:30]}),
         "step_seconds": MetadataValue.json({k: round(v, 3) for k, v in lay.step_seconds.items()}),
         "memo": MetadataValue.json({"hits": memo.hits, "misses": memo.misses} if memo is not None else None),
-        "preview": preview_md(img, "strands", max_size=512),
+        "preview": preview_md(img, "strands"),
     })
     return gdf
 
 
-@asset(partitions_def=tiles_partitions, group_name="fields", code_version=_V_VITALITY,
+@asset(partitions_def=tiles_partitions, metadata=COG, group_name="fields", code_version=_V_VITALITY,
        description="Sec. 5.3 vitality map in [0, 1]: by default the vitality whose plant models best reproduce "
                    "the field's colour (appearance-calibrated); params.fields.vitality_method: decolorize gives the "
                    "paper's per-field Grundland & Dodgson tone. NaN off fields and on harvested land / bare soil.")
@@ -260,7 +261,7 @@ def vitality_map(context: AssetExecutionContext, config: VitalityConfig, imagery
                                field_crops(field_subcategories), _crop_table(cfg), imagery_tile.pixel_size, p,
                                seed=cfg.seed, field_soil=field_ground_colours(field_subcategories))
     fin = np.isfinite(v)
-    context.add_output_metadata({
+    context.add_asset_metadata({
         **tile_metadata(tile, t()),
         "vitality_method": p.vitality_method,
         "field_share_with_vitality": float(fin.mean()),
@@ -273,7 +274,9 @@ def vitality_map(context: AssetExecutionContext, config: VitalityConfig, imagery
 
 @asset(partitions_def=tiles_partitions, group_name="fields", code_version=_V_CROPS, deps=[field_layout_edits],
        description="Crop instances along the dense strands at the crop's row and plant spacing: crop, model, "
-                   "growth stage (vitality intervals), vitality (mean over the coverage area), yaw, scale, z.")
+                   "growth stage (vitality intervals), vitality (mean over the coverage area), yaw, scale, z. "
+                   "Stored compactly (mm integers, float16, zstd; farm_pipeline/io/plants.py): read with "
+                   "farm_pipeline.io.plants.read_crop_instances (a GeoDataFrame of points).")
 @fail_fast
 def crop_instances(context: AssetExecutionContext, config: CropInstancesConfig, strands, vitality_map: GeoRaster,
                    layer_masks: GeoRaster, field_subcategories, elevation_tile: GeoRaster, regions: RegionCatalog):
@@ -309,7 +312,7 @@ def crop_instances(context: AssetExecutionContext, config: CropInstancesConfig, 
     gdf = plants_to_geodataframe(df, layer_masks.crs)
     gdf["tile"] = tile.key
     area_km2 = max((x1 - x0) * (y1 - y0) / 1e6, 1e-12)
-    context.add_output_metadata({
+    context.add_asset_metadata({
         **tile_metadata(tile, t()),
         "placement": config.placement,
         "vitality_source": config.vitality,
@@ -318,7 +321,8 @@ def crop_instances(context: AssetExecutionContext, config: CropInstancesConfig, 
         "by_crop": MetadataValue.json({str(k): int(v) for k, v in gdf["crop"].value_counts().to_dict().items()}
                                       if len(gdf) else {}),
     })
-    return gdf
+    # stored compactly (farm_pipeline/io/plants.py); read back as this GeoDataFrame by read_crop_instances
+    return plants_io.PlantInstances(gdf, layer_masks.crs, (x0, y0))
 
 
 ASSETS = [field_subcategories, orientation_map, strands, vitality_map, crop_instances]

@@ -22,6 +22,7 @@ import importlib.util
 import sys
 
 import numpy as np
+from affine import Affine
 from dagster import AssetExecutionContext, AssetIn, MetadataValue, asset
 
 from farm_pipeline.scene import plants
@@ -35,7 +36,7 @@ from farm_pipeline.core.params import RenderParams, SceneParams, TerrainParams, 
 from farm_pipeline.core.versioning import code_version
 from resources.regions import RegionCatalog
 
-from .common import fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
+from .common import COG, fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
 from .partitions import tiles_partitions
 
 #: optional upstream assets of tile_scene (produced by the fields / environment stages)
@@ -92,7 +93,7 @@ def terrain_mesh(context: AssetExecutionContext, config: TerrainConfig, elevatio
     cells = terrain.lattice_cells(cfg.tile_size_m, p.grid_step_m)
     with timer() as t:
         mesh = terrain.terrain_mesh(elevation_tile, tile.core_bounds, cells=cells, max_error_m=p.max_error_m)
-    context.add_output_metadata({
+    context.add_asset_metadata({
         **tile_metadata(tile, t()),
         "triangles": int(len(mesh.triangles)),
         "vertices": int(len(mesh.vertices)),
@@ -120,7 +121,7 @@ def _tile_scene(context: AssetExecutionContext, config: SceneConfig, terrain_mes
                                     max_instances_per_node=p.max_instances_per_node, crops=table)
     with timer() as tr:
         pv = render.render_topdown(ts, tile.core_bounds, (256, 256), supersample=1, crops=table)
-    context.add_output_metadata({
+    context.add_asset_metadata({
         **tile_metadata(tile, t()),
         "origin": MetadataValue.json(list(ts.origin)),
         "frame": "metres from origin; x east, y up (absolute elevation), z south",
@@ -148,9 +149,9 @@ tile_scene = asset(
 )(fail_fast(_tile_scene))
 
 
-@asset(partitions_def=tiles_partitions, group_name="scene", code_version=_RENDER_VERSION,
-       description="Orthographic top-down render of tile_scene over the extent and pixel grid of imagery_tile "
-                   "(moderngl/EGL on CPU); valid = the tile core.")
+@asset(partitions_def=tiles_partitions, metadata=COG, group_name="scene", code_version=_RENDER_VERSION,
+       description="Orthographic top-down render of tile_scene on the pixel grid of imagery_tile (moderngl/EGL "
+                   "on CPU), stored over the tile core only (a Cloud-Optimized GeoTIFF).")
 @fail_fast
 def topdown_render(context: AssetExecutionContext, config: RenderConfig, tile_scene: bytes, imagery_tile: GeoRaster,
                    regions: RegionCatalog) -> GeoRaster:
@@ -160,17 +161,17 @@ def topdown_render(context: AssetExecutionContext, config: RenderConfig, tile_sc
         rgb = render.render_topdown(tile_scene, imagery_tile.bounds, (imagery_tile.height, imagery_tile.width),
                                     supersample=p.supersample, impostors=p.impostors,
                                     crops=load_crop_table(overrides=cfg.crops or None))
-    valid = np.zeros((imagery_tile.height, imagery_tile.width), bool)
+    # stored over the tile core only (its halo was never valid; fidelity_metrics reads the core)
     rs, cs = tile.core_in_halo
-    valid[rs, cs] = True
-    context.add_output_metadata({
+    core = np.ascontiguousarray(rgb[rs, cs])
+    context.add_asset_metadata({
         **tile_metadata(tile, t()),
-        "shape": MetadataValue.json([imagery_tile.height, imagery_tile.width]),
+        "shape": MetadataValue.json(list(core.shape[:2])),
         "pixel_size_m": float(imagery_tile.pixel_size),
-        "preview": preview_md(rgb, "top-down render"),
+        "preview": preview_md(core, "top-down render"),
     })
-    return GeoRaster(np.moveaxis(rgb, -1, 0), imagery_tile.transform, imagery_tile.crs,
-                     band_names=("red", "green", "blue"), valid=valid)
+    transform = imagery_tile.transform * Affine.translation(cs.start, rs.start)
+    return GeoRaster(np.moveaxis(core, -1, 0), transform, imagery_tile.crs, band_names=("red", "green", "blue"))
 
 
 @asset(partitions_def=tiles_partitions, group_name="scene", code_version=_LOD_VERSION, metadata={"format": "glb"},
@@ -295,7 +296,7 @@ def region_tileset(context: AssetExecutionContext, config: TilesetConfig) -> dic
         for rel, obj in sorted(blocks.items()):
             written += _write_if_changed(base / rel, obj)
     ts = scene.combine_tilesets(out)
-    context.add_output_metadata({
+    context.add_asset_metadata({
         "seconds": round(t(), 3),
         "regions": MetadataValue.json(sorted(out)),
         "tiles": int(sum(v["extras"]["farm_scene"]["tiles"] for v in out.values())),

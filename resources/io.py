@@ -8,8 +8,12 @@ asset is not partitioned).  ``root`` is a local folder (default ``./artifacts`` 
 =====================  ==========================================================
 value returned          stored as
 =====================  ==========================================================
-GeoRaster               tiled, deflate-compressed GeoTIFF with CRS and transform
+GeoRaster               tiled, deflate-compressed GeoTIFF with CRS and transform; a
+                        Cloud-Optimized GeoTIFF (zstd) when the asset's definition
+                        metadata says ``storage: cog``
 GeoDataFrame            GeoParquet with CRS (row groups of 64k rows)
+PlantInstances          compact plant Parquet (farm_pipeline/io/plants.py), read back
+                        as a GeoDataFrame by ``read_crop_instances``
 pandas DataFrame        Parquet
 dict / list             JSON (sorted keys, so equal values give equal bytes)
 bytes                   raw file; extension from the asset's metadata ``format``
@@ -47,6 +51,7 @@ from upath import UPath
 from farm_pipeline.core.errors import InputError
 from farm_pipeline.core.geo import GeoRaster
 from farm_pipeline.core.atomic import temp_name, write_bytes_atomic
+from farm_pipeline.io.plants import PLANTS_META_KEY, PlantInstances, read_crop_instances, write_crop_instances
 from farm_pipeline.io.raster import read_geoparquet, read_geotiff, write_geoparquet, write_geotiff
 
 __all__ = ["FarmArtifactIOManager", "artifact_root_default", "SAFE_NAME_RE"]
@@ -118,7 +123,11 @@ class FarmArtifactIOManager(ConfigurableIOManager):
         if obj is None:
             return
         if isinstance(obj, GeoRaster):
-            ext, writer = "tif", (lambda p: write_geotiff(obj, p))
+            md = context.definition_metadata or {}
+            cog = str(md.get("storage", "")) == "cog"
+            ext, writer = "tif", (lambda p: write_geotiff(obj, p, cog=cog))
+        elif isinstance(obj, PlantInstances):
+            ext, writer = "parquet", (lambda p: write_crop_instances(obj, p))
         elif isinstance(obj, (gpd.GeoDataFrame, pd.DataFrame)):
             ext, writer = "parquet", (lambda p: write_geoparquet(obj, p))
         elif isinstance(obj, (dict, list)):
@@ -189,6 +198,8 @@ def _read_parquet_part(path: Path, columns=None, points_xy: bool = False):
     import pyarrow.parquet as pq
 
     schema = pq.read_schema(path)
+    if PLANTS_META_KEY in (schema.metadata or {}):  # compact plants: x / y in metres, points only if asked
+        return read_crop_instances(path, columns=columns, geometry=False)
     names = list(schema.names)
     geo = _json.loads((schema.metadata or {}).get(b"geo", b"{}") or b"{}")
     geom_cols = set((geo.get("columns") or {}).keys())

@@ -415,13 +415,8 @@ def cfg_transform_like(cfg: RegionConfig, src) -> Affine:
     return Affine(ps, 0.0, ox, 0.0, -ps, oy)
 
 
-def write_geotiff(raster: GeoRaster, path: str | os.PathLike) -> Path:
-    """Write a GeoRaster as a tiled, deflate-compressed GeoTIFF (atomic).
-
-    The validity mask (if any) is stored as an internal mask band; band names as band
-    descriptions; ``tags`` as dataset tags.  No timestamp is embedded, so equal rasters
-    give identical bytes.
-    """
+def _write_gtiff(raster: GeoRaster, tmp) -> None:
+    """Write ``raster`` as a tiled, deflate GeoTIFF at ``tmp`` (not atomic: callers give a private path)."""
     data = raster.data
     bands, h, w = data.shape
     profile = dict(driver="GTiff", width=w, height=h, count=bands, dtype=data.dtype.name,
@@ -431,17 +426,58 @@ def write_geotiff(raster: GeoRaster, path: str | os.PathLike) -> Path:
         profile.update(tiled=True, blockxsize=256, blockysize=256)
     if np.issubdtype(data.dtype, np.floating) or data.dtype.itemsize > 1:
         profile["predictor"] = 3 if np.issubdtype(data.dtype, np.floating) else 2
+    with rasterio.Env(GDAL_TIFF_INTERNAL_MASK=True):
+        with rasterio.open(tmp, "w", **profile) as dst:
+            dst.write(data)
+            for i, name in enumerate(raster.band_names[:bands]):
+                dst.set_band_description(i + 1, name)
+            if raster.tags:
+                dst.update_tags(**{k: str(v) for k, v in raster.tags.items()})
+            if raster.valid is not None:
+                dst.write_mask(np.where(raster.valid, 255, 0).astype(np.uint8))
+
+
+def write_geotiff(raster: GeoRaster, path: str | os.PathLike, cog: bool = False, overviews: bool = False) -> Path:
+    """Write a GeoRaster as a tiled, deflate-compressed GeoTIFF (atomic).
+
+    The validity mask (if any) is stored as an internal mask band; band names as band
+    descriptions; ``tags`` as dataset tags.  No timestamp is embedded, so equal rasters
+    give identical bytes.
+
+    With ``cog`` the file is a Cloud-Optimized GeoTIFF (GDAL's COG driver: 512 px blocks,
+    zstd, the floating-point predictor for float data, IFDs and the mask first), which any
+    COG reader (QGIS, GDAL's ``/vsicurl/``, titiler) opens in ranges; ``overviews`` adds
+    GDAL's automatic overview levels (averaged) to it.
+    """
+    if cog:
+        return _write_cog(raster, path, overviews)
     path = Path(path)
     with atomic_path(path) as tmp:
-        with rasterio.Env(GDAL_TIFF_INTERNAL_MASK=True):
-            with rasterio.open(tmp, "w", **profile) as dst:
-                dst.write(data)
-                for i, name in enumerate(raster.band_names[:bands]):
-                    dst.set_band_description(i + 1, name)
-                if raster.tags:
-                    dst.update_tags(**{k: str(v) for k, v in raster.tags.items()})
-                if raster.valid is not None:
-                    dst.write_mask(np.where(raster.valid, 255, 0).astype(np.uint8))
+        _write_gtiff(raster, tmp)
+    return path
+
+
+def _write_cog(raster: GeoRaster, path: str | os.PathLike, overviews: bool) -> Path:
+    import uuid
+
+    from rasterio.shutil import copy as rio_copy
+    from rasterio.shutil import delete as rio_delete
+
+    path = Path(path)
+    floating = np.issubdtype(raster.data.dtype, np.floating)
+    src = f"/vsimem/farm-cog-{uuid.uuid4().hex}.tif"  # the COG driver copies from a dataset: one in memory
+    try:
+        _write_gtiff(raster, src)
+        with atomic_path(path) as tmp:  # the one file written to disk, atomically
+            with rasterio.Env(GDAL_TIFF_INTERNAL_MASK=True):
+                rio_copy(src, tmp, driver="COG", compress="ZSTD", level=15, blocksize=512,
+                         predictor="YES" if floating else "NO", bigtiff="IF_SAFER",
+                         overviews="AUTO" if overviews else "NONE", overview_resampling="average")
+    finally:
+        try:
+            rio_delete(src)
+        except Exception:  # noqa: BLE001 - not written (the error that got us here is the one to see)
+            pass
     return path
 
 
@@ -478,12 +514,17 @@ def write_geoparquet(gdf, path: str | os.PathLike, row_group_size: int | None = 
 
 
 def read_geoparquet(path: str | os.PathLike):
-    """Read a GeoParquet file (plain Parquet gives a pandas DataFrame)."""
+    """Read a GeoParquet file (plain Parquet gives a pandas DataFrame; a compact plant file,
+    :mod:`farm_pipeline.io.plants`, a GeoDataFrame of points)."""
     import geopandas as gpd
     import pandas as pd
     import pyarrow.parquet as pq
 
     md = pq.read_schema(path).metadata or {}
+    from farm_pipeline.io.plants import PLANTS_META_KEY, read_crop_instances
+
+    if PLANTS_META_KEY in md:  # a compact crop_instances file: the same GeoDataFrame as before
+        return read_crop_instances(path)
     if b"geo" in md:
         return gpd.read_parquet(path)
     return pd.read_parquet(path)

@@ -17,9 +17,10 @@ from farm_pipeline.core.config import load_region
 from farm_pipeline.editing import load_edits, tile_edits_version
 from farm_pipeline.core.errors import ConfigError
 from farm_pipeline.io.raster import region_grid
+from farm_pipeline.io.plants import read_crop_instances
 from resources import FarmArtifactIOManager, RegionCatalog
 
-from tests.conftest import write_region, write_tif
+from tests.conftest import tiny_edit_region, write_region, write_tif
 
 
 @pytest.fixture
@@ -347,15 +348,9 @@ def built_tile(tmp_path_factory):
 
     from assets.definitions import TILE_JOB_NAME, build_defs
     from assets.registry import register_tiles
-    from farm_pipeline.synth.farm import write_synthetic_region
 
     d = tmp_path_factory.mktemp("built")
-    write_synthetic_region(d, name="tiny", seed=11, size_m=128, pixel_size=1.0, tile_size_m=128, halo_m=12)
-    cfg_path = d / "region.yaml"
-    cfg = yaml.safe_load(cfg_path.read_text())
-    cfg["edits"] = "edits.yaml"
-    cfg_path.write_text(yaml.safe_dump(cfg))
-    (d / "edits.yaml").write_text("version: 1\n")
+    cfg_path = tiny_edit_region(d, seed=11)
     other = _other_region(d)
     home, root = d / "dagster_home", d / "art"
     home.mkdir()
@@ -390,7 +385,7 @@ def test_readme_edit_flow_with_another_regions_tiles_rebuilds_the_tile(built_til
     monkeypatch.setenv("DAGSTER_HOME", str(built_tile["home"]))
     monkeypatch.setenv("FARM_ARTIFACT_ROOT", str(built_tile["root"]))
     key, root, cfg = built_tile["key"], built_tile["root"], str(built_tile["cfg"])
-    plants = gpd.read_parquet(root / "crop_instances" / f"{key}.parquet")
+    plants = read_crop_instances(root / "crop_instances" / f"{key}.parquet")
     fid = int(plants["field_id"].value_counts().idxmax())
     ids = sorted(int(f) for f in gpd.read_parquet(root / "field_polygons" / f"{key}.parquet")["field_id"])
 
@@ -414,7 +409,7 @@ def test_readme_edit_flow_with_another_regions_tiles_rebuilds_the_tile(built_til
     assert after["crop_instances"] != before["crop_instances"] and after["strands"] != before["strands"]
     assert after["field_subcategories"] == before["field_subcategories"]  # a layout edit: no re-matching
     assert after["tree_points"] == before["tree_points"]
-    edited = gpd.read_parquet(root / "crop_instances" / f"{key}.parquet")
+    edited = read_crop_instances(root / "crop_instances" / f"{key}.parquet")
     assert (edited["field_id"] == fid).sum() != (plants["field_id"] == fid).sum()
 
 
