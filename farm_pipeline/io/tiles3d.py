@@ -449,6 +449,21 @@ def _coarse_grid(surface: np.ndarray, step: int) -> tuple[np.ndarray, float]:
     return g, float(np.abs(approx - surface).max())
 
 
+def _draped_gltf(png):
+    """A new glTF document with one unlit-looking material textured by ``png`` (the top-down
+    render draped over a coarse terrain): clamped, mip-mapped, not metallic, fully rough.
+    Returns the document and the material index."""
+    from farm_pipeline.io.gltf import Gltf
+
+    gl = Gltf()
+    gl.doc["samplers"] = [{"magFilter": 9729, "minFilter": 9987, "wrapS": 33071, "wrapT": 33071}]
+    img = gl.add("images", {"bufferView": gl.view(png.tobytes()), "mimeType": "image/png", "name": "topdown"})
+    tex = gl.add("textures", {"sampler": 0, "source": img})
+    mat = gl.add("materials", {"name": "topdown", "pbrMetallicRoughness": {
+        "baseColorTexture": {"index": tex}, "metallicFactor": 0.0, "roughnessFactor": 1.0}})
+    return gl, mat
+
+
 def tile_lod(terrain, scene_glb: bytes, texture_rgb: np.ndarray, *, grid_cells: int = 32,
              texture_px: int = 256, tile_key: str = "") -> TileLod:
     """Coarse content of a tile: its terrain on a ``grid_cells``-square grid draped with the
@@ -460,7 +475,7 @@ def tile_lod(terrain, scene_glb: bytes, texture_rgb: np.ndarray, *, grid_cells: 
     """
     import cv2
 
-    from farm_pipeline.io.gltf import Gltf, crs_text
+    from farm_pipeline.io.gltf import crs_text
 
     if grid_cells < 1:
         raise ConfigError("grid_cells", "must be >= 1")
@@ -497,12 +512,7 @@ def tile_lod(terrain, scene_glb: bytes, texture_rgb: np.ndarray, *, grid_cells: 
     # outward to the centimetre: the stored range always contains the content
     zr = (math.floor(min(lo[2], g.min()) * 100) / 100, math.ceil(max(hi[2], g.max()) * 100) / 100)
     err = float(max(terr_err, tallest))
-    gl = Gltf()
-    gl.doc["samplers"] = [{"magFilter": 9729, "minFilter": 9987, "wrapS": 33071, "wrapT": 33071}]
-    img = gl.add("images", {"bufferView": gl.view(png.tobytes()), "mimeType": "image/png", "name": "topdown"})
-    tex = gl.add("textures", {"sampler": 0, "source": img})
-    mat = gl.add("materials", {"name": "topdown", "pbrMetallicRoughness": {
-        "baseColorTexture": {"index": tex}, "metallicFactor": 0.0, "roughnessFactor": 1.0}})
+    gl, mat = _draped_gltf(png)
     mesh = gl.mesh("terrain_lod", pos, nrm.astype(np.float32), tri, mat, uv=uv)
     extras = {"farm_scene": {"tile_key": tile_key, "crs": crs_text(terrain.crs), "origin": [x0, y0, 0.0],
                              "bounds": [x0, y0, x1, y1], "lod": {
@@ -643,8 +653,6 @@ def merge_lods(members, origin_cr: tuple[int, int], span: int, *, tile_px: int =
     """
     import cv2
 
-    from farm_pipeline.io.gltf import Gltf
-
     tpx = max(int(min_px), int(tile_px) // int(span))
     c0, r0 = origin_cr
     mosaic = np.zeros((span * tpx, span * tpx, 3), np.uint8)
@@ -688,12 +696,7 @@ def merge_lods(members, origin_cr: tuple[int, int], span: int, *, tile_px: int =
     if not ok:
         raise InputError("tile_lod", "could not encode the node texture as PNG")
     ge = float(max(max(errs), texel))
-    gl = Gltf()
-    gl.doc["samplers"] = [{"magFilter": 9729, "minFilter": 9987, "wrapS": 33071, "wrapT": 33071}]
-    img = gl.add("images", {"bufferView": gl.view(png.tobytes()), "mimeType": "image/png", "name": "topdown"})
-    tex = gl.add("textures", {"sampler": 0, "source": img})
-    mat = gl.add("materials", {"name": "topdown", "pbrMetallicRoughness": {
-        "baseColorTexture": {"index": tex}, "metallicFactor": 0.0, "roughnessFactor": 1.0}})
+    gl, mat = _draped_gltf(png)
     mesh = gl.mesh("terrain_lod", pos, nrm.astype(np.float32), tri, mat, uv=np.concatenate(uv_l).astype(np.float32))
     node = gl.add("nodes", {"name": name or "node", "mesh": mesh,
                             "translation": [float(ctr[0]), float(ctr[2]), float(-ctr[1])],
