@@ -80,6 +80,19 @@ def timer():
     box["t"] = time.perf_counter() - t0
 
 
+def add_metadata(context, metadata: dict) -> None:
+    """Attach ``metadata`` to the asset's materialisation, stored once (not also on the step
+    output, which doubled the run history). An asset called directly with
+    ``build_asset_context()`` (unit tests) has no materialisation: the metadata goes to its
+    output there."""
+    from dagster._core.execution.context.invocation import BaseDirectExecutionContext
+
+    if isinstance(context, BaseDirectExecutionContext):
+        context.add_output_metadata(metadata)
+    else:
+        context.add_asset_metadata(metadata)
+
+
 def preview_md(img, alt: str = "preview", max_size: int = preview.THUMB_PX):
     """A thumbnail for the Dagster UI: JPEG of at most ``max_size`` px (capped at twice
     :data:`~farm_pipeline.viz.preview.THUMB_PX`) as Markdown (a few KB).

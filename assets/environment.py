@@ -34,7 +34,7 @@ from farm_pipeline.core.geo import GeoRaster
 from farm_pipeline.core.versioning import code_version
 from farm_pipeline.io import vectors as road_vectors
 
-from .common import COG, fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
+from .common import COG, add_metadata, fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
 from .edits import region_edits, tile_edits
 from .partitions import tiles_partitions
 from .segmentation import layer_params
@@ -140,7 +140,7 @@ def tree_points(context: AssetExecutionContext, config: TreeConfig, imagery_tile
     if res.clusters is not None:
         md["clusters"] = MetadataValue.md(res.clusters.table().to_markdown(index=False)
                                           if _has_tabulate() else res.clusters.table().to_string(index=False))
-    context.add_asset_metadata(md)
+    add_metadata(context, md)
     return pts
 
 
@@ -193,11 +193,11 @@ def road_graph(context: AssetExecutionContext, config: RoadConfig, imagery_tile:
     info = {k: v for k, v in net.info.items() if isinstance(v, (int, float, str))}
     prev = preview_md(roads.preview_network(rgb, nodes, edges, imagery_tile.transform), "roads")
     # asset metadata (not output metadata): stored once with the materialisation, not also with the step output
-    context.add_asset_metadata({
+    add_metadata(context, {
         **tile_metadata(tile, t()), "n_nodes": len(nodes),
         "node_types": MetadataValue.json({k: int((nodes["type"] == k).sum()) for k in roads.NODE_TYPES}),
         "info": MetadataValue.json(info), "preview": prev}, asset_key="road_nodes")
-    context.add_asset_metadata({
+    add_metadata(context, {
         **tile_metadata(tile, t()), "n_edges": len(edges),
         "length_m": float(edges.geometry.length.sum()) if len(edges) else 0.0,
         "user_hints": len(hints), "vector_roads": 0 if vec is None else len(vec),
@@ -232,7 +232,7 @@ def grass_layer(context: AssetExecutionContext, config: GrassConfig, imagery_til
         reference = ground_region.region_grass_colour(cfg, regions.grid(cfg.name)[1])
         ground = grass.ground_colour(rgb, cls, imagery_tile.pixel_size, p, road_mask=road_mask, valid=valid,
                                      field_base=base, grass_reference=reference)
-    context.add_asset_metadata({
+    add_metadata(context, {
         **tile_metadata(tile, t()),
         "projection_intensity": k,
         "grass_reference": MetadataValue.json(list(reference)),

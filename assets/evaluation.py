@@ -25,7 +25,7 @@ from farm_pipeline.core.tiles import KEY_RE
 from farm_pipeline.core.versioning import code_version
 from resources.regions import RegionCatalog
 
-from .common import fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
+from .common import add_metadata, fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
 from .partitions import TILES, tiles_partitions
 
 _VERSION = code_version(evaluate, params=FidelityParams)
@@ -88,7 +88,7 @@ def fidelity_metrics(context: AssetExecutionContext, config: FidelityConfig, reg
     if m["psnr"] is None:
         m["notes"].append("PSNR infinite: render identical to the image")
     side = np.concatenate([rgb_img, rgb_ren], axis=1)
-    context.add_asset_metadata({
+    add_metadata(context, {
         **tile_metadata(tile, t()),
         "psnr_db": MetadataValue.float(float(m["psnr"])) if m["psnr"] is not None else MetadataValue.text("inf"),
         "ms_ssim": MetadataValue.float(float(m["ms_ssim"])) if m["ms_ssim"] is not None else MetadataValue.text("n/a"),
@@ -135,7 +135,7 @@ def fidelity_summary(context: AssetExecutionContext) -> dict:
     for reg in sorted({k.split("__")[0] for k in per_tile}):
         out["by_region"][reg] = evaluate.summarise_metrics({k: v for k, v in per_tile.items()
                                                              if k.split("__")[0] == reg})
-    context.add_asset_metadata({
+    add_metadata(context, {
         "tiles": len(per_tile),
         "tiles_without_metrics": missing,
         "invalid_partition_keys_skipped": len(bad),

@@ -51,7 +51,7 @@ from farm_pipeline.core.seeding import rng
 from farm_pipeline.core.versioning import code_version
 from resources.regions import RegionCatalog
 
-from .common import COG, fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
+from .common import COG, add_metadata, fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
 from .edits import field_crop_edits, field_layout_edits, region_edits
 from .partitions import tiles_partitions
 
@@ -137,7 +137,7 @@ def field_subcategories(context: AssetExecutionContext, imagery_tile: GeoRaster,
     gdf["tile"] = tile.key
     counts = df.loc[df["in_core"], "subcategory"].value_counts().to_dict()
     notes = [n for n in df["note"] if n]
-    context.add_asset_metadata({
+    add_metadata(context, {
         **tile_metadata(tile, t()),
         "n_fields": int(len(df)),
         "templates": MetadataValue.json({tp.name: tp.label for tp in templates}),
@@ -166,7 +166,7 @@ def orientation_map(context: AssetExecutionContext, config: FieldLayoutConfig, i
         angle, conf = plm.fields_orientation(imagery_tile.rgb(), ids, imagery_tile.pixel_size, usable, p)
     m = np.isin(ids, usable)
     hue = preview.overlay(imagery_tile.rgb(), preview.scalar_to_rgb(np.where(m, angle, np.nan), 0, math.pi), 0.6, m)
-    context.add_asset_metadata({
+    add_metadata(context, {
         **tile_metadata(tile, t()),
         "n_fields": len(usable),
         "mean_confidence": float(conf[m].mean()) if m.any() else 0.0,
@@ -233,7 +233,7 @@ def strands(context: AssetExecutionContext, config: StrandsConfig, imagery_tile:
             cv2.polylines(img, [np.round(pts).astype(np.int32).reshape(-1, 1, 2)], False,
                           (255, 0, 0) if kind == "dense" else (255, 255, 0), 1)
     notes = {int(f): n for f, n in zip(lay.summary["field_id"], lay.summary["note"]) if n}
-    context.add_asset_metadata({
+    add_metadata(context, {
         **tile_metadata(tile, t()),
         "counts": MetadataValue.json({k: int(v) for k, v in gdf["kind"].value_counts().to_dict().items()}),
         "fallback_fields": MetadataValue.json(
@@ -261,7 +261,7 @@ def vitality_map(context: AssetExecutionContext, config: VitalityConfig, imagery
                                field_crops(field_subcategories), _crop_table(cfg), imagery_tile.pixel_size, p,
                                seed=cfg.seed, field_soil=field_ground_colours(field_subcategories))
     fin = np.isfinite(v)
-    context.add_asset_metadata({
+    add_metadata(context, {
         **tile_metadata(tile, t()),
         "vitality_method": p.vitality_method,
         "field_share_with_vitality": float(fin.mean()),
@@ -312,7 +312,7 @@ def crop_instances(context: AssetExecutionContext, config: CropInstancesConfig, 
     gdf = plants_to_geodataframe(df, layer_masks.crs)
     gdf["tile"] = tile.key
     area_km2 = max((x1 - x0) * (y1 - y0) / 1e6, 1e-12)
-    context.add_asset_metadata({
+    add_metadata(context, {
         **tile_metadata(tile, t()),
         "placement": config.placement,
         "vitality_source": config.vitality,

@@ -10,7 +10,7 @@ from farm_pipeline.io.raster import open_imagery, read_tile_elevation, read_tile
 from farm_pipeline.core.versioning import code_version
 from resources.regions import RegionCatalog
 
-from .common import fail_fast, preview_md, tile_metadata, tile_of, timer
+from .common import add_metadata, fail_fast, preview_md, tile_metadata, tile_of, timer
 from .partitions import tiles_partitions
 
 _VERSION = code_version(raster_io)
@@ -24,7 +24,7 @@ def imagery_tile(context: AssetExecutionContext, regions: RegionCatalog):
     with timer() as t:
         raster = read_tile_imagery(cfg, tile)
     info = open_imagery(cfg)
-    context.add_asset_metadata({
+    add_metadata(context, {
         **tile_metadata(tile, t()),
         "shape": MetadataValue.json(list(raster.data.shape)),
         "bands": MetadataValue.json(list(raster.band_names)),
@@ -60,7 +60,7 @@ def elevation_tile(context: AssetExecutionContext, regions: RegionCatalog):
             context.log.warning(f"{tile.key}: {dem.tags['flat']}")
         else:
             context.log.info(f"{tile.key}: {dem.tags['flat']}")
-    context.add_asset_metadata(md)
+    add_metadata(context, md)
     return dem
 
 

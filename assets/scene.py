@@ -36,7 +36,7 @@ from farm_pipeline.core.params import RenderParams, SceneParams, TerrainParams, 
 from farm_pipeline.core.versioning import code_version
 from resources.regions import RegionCatalog
 
-from .common import COG, fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
+from .common import COG, add_metadata, fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
 from .partitions import tiles_partitions
 
 #: optional upstream assets of tile_scene (produced by the fields / environment stages)
@@ -93,7 +93,7 @@ def terrain_mesh(context: AssetExecutionContext, config: TerrainConfig, elevatio
     cells = terrain.lattice_cells(cfg.tile_size_m, p.grid_step_m)
     with timer() as t:
         mesh = terrain.terrain_mesh(elevation_tile, tile.core_bounds, cells=cells, max_error_m=p.max_error_m)
-    context.add_asset_metadata({
+    add_metadata(context, {
         **tile_metadata(tile, t()),
         "triangles": int(len(mesh.triangles)),
         "vertices": int(len(mesh.vertices)),
@@ -121,7 +121,7 @@ def _tile_scene(context: AssetExecutionContext, config: SceneConfig, terrain_mes
                                     max_instances_per_node=p.max_instances_per_node, crops=table)
     with timer() as tr:
         pv = render.render_topdown(ts, tile.core_bounds, (256, 256), supersample=1, crops=table)
-    context.add_asset_metadata({
+    add_metadata(context, {
         **tile_metadata(tile, t()),
         "origin": MetadataValue.json(list(ts.origin)),
         "frame": "metres from origin; x east, y up (absolute elevation), z south",
@@ -164,7 +164,7 @@ def topdown_render(context: AssetExecutionContext, config: RenderConfig, tile_sc
     # stored over the tile core only (its halo was never valid; fidelity_metrics reads the core)
     rs, cs = tile.core_in_halo
     core = np.ascontiguousarray(rgb[rs, cs])
-    context.add_asset_metadata({
+    add_metadata(context, {
         **tile_metadata(tile, t()),
         "shape": MetadataValue.json(list(core.shape[:2])),
         "pixel_size_m": float(imagery_tile.pixel_size),
@@ -296,7 +296,7 @@ def region_tileset(context: AssetExecutionContext, config: TilesetConfig) -> dic
         for rel, obj in sorted(blocks.items()):
             written += _write_if_changed(base / rel, obj)
     ts = scene.combine_tilesets(out)
-    context.add_asset_metadata({
+    add_metadata(context, {
         "seconds": round(t(), 3),
         "regions": MetadataValue.json(sorted(out)),
         "tiles": int(sum(v["extras"]["farm_scene"]["tiles"] for v in out.values())),

@@ -17,7 +17,7 @@ from farm_pipeline.core.versioning import code_version
 from resources.models import ModelWeights
 from resources.regions import RegionCatalog
 
-from .common import COG, fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
+from .common import COG, add_metadata, fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
 from .partitions import tiles_partitions
 
 _SEG_VERSION = code_version(segment, params=segment.SegmentParams)
@@ -70,7 +70,7 @@ def region_masks(context: AssetExecutionContext, config: RegionMaskConfig, image
             labels = segment.propose_regions(rgb, valid, imagery_tile.pixel_size, p)
     out = GeoRaster(labels[None].astype(np.int32), imagery_tile.transform, imagery_tile.crs, nodata=0,
                     band_names=("region_id",), valid=valid)
-    context.add_asset_metadata({
+    add_metadata(context, {
         "tile": context.partition_key,
         "seconds": round(t(), 3),
         "proposer": "sam " + models.sam_model_type if models.uses_sam else "classical",
@@ -92,7 +92,7 @@ def region_labels(context: AssetExecutionContext, imagery_tile: GeoRaster, regio
     counts = df["label"].value_counts().to_dict()
     lut = np.zeros(int(labels.max(initial=0)) + 1, np.uint8)
     lut[df["region_id"].to_numpy()] = [{"background": 0, "field": 1, "tree": 2}[v] for v in df["label"]]
-    context.add_asset_metadata({
+    add_metadata(context, {
         "tile": context.partition_key,
         "seconds": round(t(), 3),
         "n_regions": len(df),
@@ -115,7 +115,7 @@ def layer_masks(context: AssetExecutionContext, config: LayerConfig, imagery_til
     data = np.stack([lay.class_map.astype(np.int32), lay.field_ids, lay.tree_region_ids])
     valid = region_masks.valid
     area = float(imagery_tile.pixel_size) ** 2
-    context.add_asset_metadata({
+    add_metadata(context, {
         "tile": context.partition_key,
         "seconds": round(t(), 3),
         "field_share": float((lay.class_map == 1).mean()),
@@ -140,7 +140,7 @@ def field_polygons(context: AssetExecutionContext, config: LayerConfig, layer_ma
                                            layer_masks.crs,
                                             keep_in=tile.core_bounds)
     fields["tile"] = tile.key
-    context.add_asset_metadata({
+    add_metadata(context, {
         **tile_metadata(tile, t()),
         "n_fields": len(fields),
         "area_m2_total": float(fields["area_m2"].sum()) if len(fields) else 0.0,
@@ -159,7 +159,7 @@ def tree_regions(context: AssetExecutionContext, config: LayerConfig, layer_mask
         _, trees = layers.to_geodataframes(lay, layer_masks.transform, layer_masks.crs, keep_in=tile.core_bounds)
     trees["tile"] = tile.key
     kinds = trees["kind"].value_counts().to_dict() if len(trees) else {}
-    context.add_asset_metadata({
+    add_metadata(context, {
         **tile_metadata(tile, t()),
         "n_tree_regions": len(trees),
         "kinds": MetadataValue.json({k: int(v) for k, v in kinds.items()}),
