@@ -198,6 +198,131 @@ def fields_orientation(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float
                              max_period_m=p.orientation.max_period_m)
 
 
+_SUMMARY_COLUMNS = ["field_id", "subcategory", "area_m2", "orientation_source", "confidence", "coherence",
+                    "mean_angle", "spacing_px", "rows_per_strand", "n_sparse", "n_deformed", "n_dense", "rounds",
+                    "note"]
+
+
+def _step_params(p: FieldPLMParams, px: float):
+    """Parameters of steps 2-4 (sparse strands, deformation, dense sampling) in pixels of the tile."""
+    r_px = max(3.0, p.arc_radius_m / px)
+    seed_px = max(2 * r_px, p.seed_spacing_m / px)
+    sp_params = p.strands.model_copy(update={"radius_px": r_px, "seed_spacing_px": seed_px,
+                                             "seed_window_px": int(max(3, round(seed_px / 2))) | 1,
+                                             "min_seed_confidence": p.min_seed_confidence})
+    df_params = p.deform.model_copy(update={"boundary_range_px": p.boundary_range_m / px,
+                                            "length_unit_px": p.deform_unit_m / px,
+                                            "point_spacing_px": r_px,
+                                            "neighbour_radius_px": 1.5 * seed_px})
+    dn_params = p.dense.model_copy(update={"reference_radius_px": max(p.dense.reference_radius_px, 3 * seed_px)})
+    return sp_params, df_params, dn_params
+
+
+def _tile_orientation(rgb, ids, px, usable, p, orientation, steps):
+    """Step 1 (sec. 5.2.1): the orientation map of all usable fields in one filter-bank run,
+    or the precomputed ``orientation`` after a shape check."""
+    t = time.perf_counter()
+    if orientation is None:
+        angle, conf = fields_orientation(rgb, ids, px, usable, p)
+    else:
+        angle, conf = (np.asarray(a, np.float32) for a in orientation)
+        if angle.shape != ids.shape or conf.shape != ids.shape:
+            raise InputError("orientation", f"orientation map shape {angle.shape} does not match {ids.shape}")
+    steps["orientation"] += time.perf_counter() - t
+    return angle, conf
+
+
+def _field_orientation(rec: dict, a, c, fm, p: FieldPLMParams):
+    """Step 1 per field: coherence and confidence of the field's orientation (into ``rec``).
+
+    Returns the longest-boundary direction when the field shows no row direction (the
+    boundary fallback, noted in ``rec``), else ``None``.
+    """
+    mean_a, coh = field_coherence(a, c, fm)
+    mean_c = float(c[fm].mean())
+    rec["coherence"], rec["mean_angle"], rec["confidence"] = coh, mean_a, mean_c
+    incoherent = coh < p.min_coherence and mean_c < p.strong_confidence
+    if not (mean_c < p.min_confidence or incoherent):
+        return None
+    fb = longest_boundary_direction(fm)
+    rec["orientation_source"] = "boundary_fallback"
+    rec["mean_angle"] = fb
+    why = (f"mean confidence {mean_c:.3f} < {p.min_confidence}" if mean_c < p.min_confidence else
+           f"directions incoherent: coherence {coh:.3f} < {p.min_coherence} at confidence {mean_c:.3f}")
+    rec["note"] = (f"no orientation signal ({why}): rows follow the longest boundary direction "
+                   f"({math.degrees(fb):.1f} deg)")
+    return fb
+
+
+def _sparse_strands(fm, a, c, origin, shape, sp_params, df_params, memo, memo_version, steps):
+    """Step 2 (eq. 3): the sparse strands of one field (field-local pixels), or the memo's.
+
+    Returns ``(sparse, deformed, key)``: ``deformed`` is the memoised deformed strands
+    (local pixels) on a memo hit, else ``None``; ``key`` the memo key (``None`` without memo).
+    """
+    key = hit = None
+    if memo is not None:
+        key = digest("sparse+deformed", memo_version, fm, a, c, (*origin, *shape),
+                     sp_params.model_dump(mode="json"), df_params.model_dump(mode="json"))
+        hit = memo.get(key)
+    if hit is not None:
+        sparse, deformed = hit
+        return sparse, deformed, key
+    t = time.perf_counter()
+    sparse = trace_strands(a, c, fm, sp_params)
+    steps["sparse_strands"] += time.perf_counter() - t
+    return sparse, None, key
+
+
+def _deform_tile(ids, sparse_all: list, memo_deformed: dict, df_params, steps) -> dict[int, list]:
+    """Step 3 (eq. 4): deformation of all fields' sparse strands in one optimisation.
+
+    Each field's result depends on that field only, so memoised fields (``memo_deformed``)
+    are simply left out and added back.  Returns field -> deformed strands (tile pixels).
+    """
+    t = time.perf_counter()
+    deformed_all = []
+    if sparse_all:
+        lab = np.where(np.isin(ids, [f for f, _ in sparse_all]), ids, 0)
+        deformed_all = deform_strands([s for _, s in sparse_all], lab, df_params, groups=[f for f, _ in sparse_all])
+    steps["deform"] += time.perf_counter() - t
+    by_field: dict[int, list] = {f: list(v) for f, v in memo_deformed.items()}
+    for fid, s in deformed_all:
+        by_field.setdefault(fid, []).append(s)
+    return by_field
+
+
+def _dense_field(rec: dict, bbox, fb, ids, angle, by_field, dn_params, memo, memo_version, steps):
+    """Step 4 (sec. 5.2.2): dense strands of one field from its deformed strands (or the memo's).
+
+    Rows follow the field's orientation map where no reference is near, or the boundary
+    direction ``fb`` for a field without orientation signal.  Returns the
+    :class:`~farm_pipeline.fields.dense.DenseResult` (field-local pixels) and the field's offset.
+    """
+    r0, r1, c0, c1 = bbox
+    fid = rec["field_id"]
+    fm = ids[r0:r1, c0:c1] == fid
+    off = np.array([c0, r0], float)
+    deformed = [s - off for s in by_field.get(fid, [])]
+    rec["n_deformed"] = len(deformed)
+    if fb is None and not deformed:
+        rec["note"] = "no sparse strand could be traced; dense rows follow the orientation map"
+    fallback = fb if fb is not None else angle[r0:r1, c0:c1]
+    key = res = None
+    if memo is not None:
+        key = digest("dense", memo_version, fm, deformed, float(rec["spacing_px"]),
+                     dn_params.model_dump(mode="json"), fallback if fb is None else float(fb))
+        res = memo.get(key)
+    if res is None:
+        t = time.perf_counter()
+        res = dense_strands(fm, deformed, rec["spacing_px"], dn_params, fallback_angle=fallback)
+        steps["dense"] += time.perf_counter() - t
+        if key is not None:
+            memo.put(key, res)
+    rec["n_dense"], rec["rounds"] = len(res.strands), res.rounds
+    return res, off
+
+
 def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, field_crop: dict,
                   crop_table: dict[str, CropParams], params: FieldPLMParams | None = None,
                   valid: np.ndarray | None = None, orientation=None, overrides: dict | None = None,
@@ -243,21 +368,10 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, fie
         ids = np.where(valid, ids, 0)
     H, W = ids.shape
     px = float(pixel_size)
-    angle = np.zeros((H, W), np.float32)
-    conf = np.zeros((H, W), np.float32)
     steps = {"orientation": 0.0, "sparse_strands": 0.0, "deform": 0.0, "dense": 0.0}
     out_strands = []
     rows = []
-    r_px = max(3.0, p.arc_radius_m / px)
-    seed_px = max(2 * r_px, p.seed_spacing_m / px)
-    sp_params = p.strands.model_copy(update={"radius_px": r_px, "seed_spacing_px": seed_px,
-                                             "seed_window_px": int(max(3, round(seed_px / 2))) | 1,
-                                             "min_seed_confidence": p.min_seed_confidence})
-    df_params = p.deform.model_copy(update={"boundary_range_px": p.boundary_range_m / px,
-                                            "length_unit_px": p.deform_unit_m / px,
-                                            "point_spacing_px": r_px,
-                                            "neighbour_radius_px": 1.5 * seed_px})
-    dn_params = p.dense.model_copy(update={"reference_radius_px": max(p.dense.reference_radius_px, 3 * seed_px)})
+    sp_params, df_params, dn_params = _step_params(p, px)
     todo = []  # (rec, bbox, fallback) of fields that get strands
     sparse_all: list = []
     memo_deformed: dict[int, list] = {}  # field -> deformed strands from the memo (global px)
@@ -266,14 +380,7 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, fie
     checks = field_checks(ids, px, field_crop, crop_table, p, overrides)
     fids = sorted(checks)
     usable = [f for f in fids if checks[f][-1]]
-    t = time.perf_counter()
-    if orientation is None:
-        angle, conf = fields_orientation(rgb, ids, px, usable, p)
-    else:
-        angle, conf = (np.asarray(a, np.float32) for a in orientation)
-        if angle.shape != ids.shape or conf.shape != ids.shape:
-            raise InputError("orientation", f"orientation map shape {angle.shape} does not match {ids.shape}")
-    steps["orientation"] += time.perf_counter() - t
+    angle, conf = _tile_orientation(rgb, ids, px, usable, p, orientation, steps)
     memo_version = _memo_version() if memo is not None else None
     for fid in fids:
         area_m2, sub, spacing_px, k, (r0, r1, c0, c1), width_m, need_w, ok = checks[fid]
@@ -288,79 +395,31 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, fie
                            f"needs >= {p.min_field_area_m2:.0f} m2 and >= {need_w:.1f} m)")
             continue
         a, c = angle[r0:r1, c0:c1], conf[r0:r1, c0:c1]
-        mean_a, coh = field_coherence(a, c, fm)
-        mean_c = float(c[fm].mean())
-        rec["coherence"], rec["mean_angle"], rec["confidence"] = coh, mean_a, mean_c
-        off = np.array([c0, r0], float)
-        incoherent = coh < p.min_coherence and mean_c < p.strong_confidence
-        if mean_c < p.min_confidence or incoherent:
-            fb = longest_boundary_direction(fm)
-            rec["orientation_source"] = "boundary_fallback"
-            rec["mean_angle"] = fb
-            why = (f"mean confidence {mean_c:.3f} < {p.min_confidence}" if mean_c < p.min_confidence else
-                   f"directions incoherent: coherence {coh:.3f} < {p.min_coherence} at confidence {mean_c:.3f}")
-            rec["note"] = (f"no orientation signal ({why}): rows follow the longest boundary direction "
-                           f"({math.degrees(fb):.1f} deg)")
+        fb = _field_orientation(rec, a, c, fm, p)
+        if fb is not None:
             todo.append((rec, (r0, r1, c0, c1), fb))
             continue
-        key = hit = None
-        if memo is not None:
-            key = digest("sparse+deformed", memo_version, fm, a, c, (r0, c0, H, W),
-                         sp_params.model_dump(mode="json"), df_params.model_dump(mode="json"))
-            hit = memo.get(key)
-        if hit is not None:
-            sparse, deformed = hit
+        off = np.array([c0, r0], float)
+        sparse, deformed, key = _sparse_strands(fm, a, c, (r0, c0), (H, W), sp_params, df_params, memo,
+                                                memo_version, steps)
+        if deformed is not None:
             memo_deformed[fid] = [s + off for s in deformed]
         else:
-            t = time.perf_counter()
-            sparse = trace_strands(a, c, fm, sp_params)
-            steps["sparse_strands"] += time.perf_counter() - t
             sparse_all += [(fid, s + off) for s in sparse]
             if key is not None:
                 to_memo[fid] = (key, sparse, off)
         out_strands += [(fid, "sparse", s + off) for s in sparse]
         rec["n_sparse"] = len(sparse)
         todo.append((rec, (r0, r1, c0, c1), None))
-    # strand deformation (eq. 4) of all fields of the tile in one optimisation (each field's
-    # result depends on that field only, so memoised fields are simply left out)
-    t = time.perf_counter()
-    deformed_all = []
-    if sparse_all:
-        lab = np.where(np.isin(ids, [f for f, _ in sparse_all]), ids, 0)
-        deformed_all = deform_strands([s for _, s in sparse_all], lab, df_params, groups=[f for f, _ in sparse_all])
-    steps["deform"] += time.perf_counter() - t
-    by_field: dict[int, list] = {f: list(v) for f, v in memo_deformed.items()}
-    for fid, s in deformed_all:
-        by_field.setdefault(fid, []).append(s)
+    by_field = _deform_tile(ids, sparse_all, memo_deformed, df_params, steps)
     for fid in sorted(by_field):
         out_strands += [(fid, "deformed", s) for s in by_field[fid]]
     for fid, (key, sparse, off) in to_memo.items():
         memo.put(key, (sparse, [s - off for s in by_field.get(fid, [])]))
-    for rec, (r0, r1, c0, c1), fb in todo:
-        fid = rec["field_id"]
-        fm = ids[r0:r1, c0:c1] == fid
-        off = np.array([c0, r0], float)
-        deformed = [s - off for s in by_field.get(fid, [])]
-        rec["n_deformed"] = len(deformed)
-        if fb is None and not deformed:
-            rec["note"] = "no sparse strand could be traced; dense rows follow the orientation map"
-        fallback = fb if fb is not None else angle[r0:r1, c0:c1]
-        key = res = None
-        if memo is not None:
-            key = digest("dense", memo_version, fm, deformed, float(rec["spacing_px"]),
-                         dn_params.model_dump(mode="json"), fallback if fb is None else float(fb))
-            res = memo.get(key)
-        if res is None:
-            t = time.perf_counter()
-            res = dense_strands(fm, deformed, rec["spacing_px"], dn_params, fallback_angle=fallback)
-            steps["dense"] += time.perf_counter() - t
-            if key is not None:
-                memo.put(key, res)
-        out_strands += [(fid, "dense", s + off) for s in res.strands]
-        rec["n_dense"], rec["rounds"] = len(res.strands), res.rounds
-    summary = pd.DataFrame(rows, columns=["field_id", "subcategory", "area_m2", "orientation_source", "confidence", "coherence",
-                                          "mean_angle", "spacing_px", "rows_per_strand", "n_sparse", "n_deformed",
-                                          "n_dense", "rounds", "note"])
+    for rec, bbox, fb in todo:
+        res, off = _dense_field(rec, bbox, fb, ids, angle, by_field, dn_params, memo, memo_version, steps)
+        out_strands += [(rec["field_id"], "dense", s + off) for s in res.strands]
+    summary = pd.DataFrame(rows, columns=_SUMMARY_COLUMNS)
     return FieldLayout(angle, conf, out_strands, summary, steps)
 
 
