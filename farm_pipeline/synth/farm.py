@@ -982,6 +982,242 @@ def _tree_lines(seed: int, roads, scene_box, corridors, parcels, field_polys, wo
     return line_trees, linear_regions, field_polys
 
 
+def _base_layers(seed, H, W, px, to_px, parcels, use, waterway, class_map, tree_region_mask, road_mask):
+    """Base layers of the image: grass ground (noise, dry patches), pastures, the waterway and
+    the woodlot understorey.  Returns ``(rgb, nir, gn2, grain)`` (the fine noises are reused
+    by the road and tree painting)."""
+    n = len(parcels)
+    rb = rng(seed, "synth", "ground")
+    gn1 = _fbm(rb, (H, W), 25.0 / px, 3)
+    gn2 = _noise(rb, (H, W), 2.5 / px)
+    grain = _noise(rb, (H, W), 1.4)
+    dry = np.clip(0.3 + 0.22 * _fbm(rb, (H, W), 90.0 / px, 2), 0.0, 1.0)
+    rgb = (_GRASS_RGB + (_GRASS_DRY_RGB - _GRASS_RGB) * dry[..., None])
+    rgb = rgb * (1.0 + 0.05 * gn1 + 0.05 * gn2 + 0.03 * grain)[..., None]
+    nir = (165.0 - 40.0 * dry) * (1.0 + 0.05 * gn1 + 0.03 * grain)
+    # pasture parcels: a bit more yellow/patchy
+    grass_parcels = [parcels[k] for k in range(n) if use[k] == "grass"]
+    if grass_parcels:
+        gm = rasterio.features.rasterize([(g, 1) for g in grass_parcels], out_shape=(H, W), transform=to_px,
+                                         dtype="uint8").astype(bool) & (class_map == CLASS_GRASS)
+        rgb[gm] = rgb[gm] * np.array([1.08, 1.03, 0.95], np.float32)
+    if waterway is not None and not waterway.is_empty:  # lush grass in the waterway
+        wwm = rasterio.features.rasterize([waterway], out_shape=(H, W), transform=to_px,
+                                          dtype="uint8").astype(bool) & (class_map == CLASS_GRASS)
+        rgb[wwm] = rgb[wwm] * np.array([0.86, 1.0, 0.86], np.float32)
+        nir[wwm] = nir[wwm] * 1.08
+    # woodlot ground (gaps between crowns)
+    # (shrubby, shaded understorey fading into the surrounding grass, no hard edge)
+    if tree_region_mask.any():
+        tr, tc = np.nonzero(tree_region_mask)
+        pad = int(math.ceil(8.0 / px))
+        ws = (slice(max(tr.min() - pad, 0), min(tr.max() + pad + 1, H)),
+              slice(max(tc.min() - pad, 0), min(tc.max() + pad + 1, W)))
+        wf = cv2.GaussianBlur(tree_region_mask[ws].astype(np.float32), (0, 0), 2.0 / px)
+        wf = np.clip(wf * 1.6, 0.0, 1.0) * ~road_mask[ws]
+        under = _WOOD_GROUND_RGB * (1.0 + 0.12 * gn2[ws] + 0.06 * grain[ws])[..., None]
+        rgb[ws] = rgb[ws] * (1.0 - 0.75 * wf[..., None]) + under * (0.75 * wf[..., None])
+        nir[ws] = nir[ws] * (1.0 - 0.3 * wf)
+    return rgb, nir, gn2, grain
+
+
+def _field_crop(r, i: int, crops_cycle: list) -> str:
+    """Crop of field ``i``: the first fields cycle through all crops, later ones are drawn."""
+    crop = CROPS[crops_cycle[i % len(CROPS)]] if i < len(CROPS) else CROPS[int(r.integers(len(CROPS)))]
+    if i >= len(CROPS) and r.random() < 0.35:  # more living crops than bare land
+        crop = ("soybean", "corn", "wheat")[int(r.integers(3))]
+    return crop
+
+
+def _row_kind(r, i: int, g, pk) -> str:
+    """Row kind of field ``i`` (polygon ``g``, parcel ``pk``): straight, contour or boundary-following."""
+    # irregular = the parcel (before tree-line bites) is clearly non-convex or has
+    # curved / many sides; farmers follow such boundaries with their rows
+    concave = 1.0 - g.area / max(g.convex_hull.area, 1e-9)
+    n_sides = len(pk.simplify(1.5).exterior.coords) - 1
+    irregular = concave > 0.06 or n_sides > 8
+    roll = r.random()
+    if irregular and roll < 0.4:
+        kind = "boundary"
+    elif roll < 0.74:
+        kind = "straight"
+    elif roll < 0.92:
+        kind = "contour"
+    else:
+        kind = "boundary"
+    if i == 1:
+        kind = "contour"  # every scene has each row kind
+    elif i == 2:
+        kind = "boundary"
+    return kind
+
+
+def _row_params(kind: str, r, g, dgr, dgc, px: float, H: int, W: int):
+    """Row-geometry parameters of a field by its kind (straight: angle; contour: waves along the
+    slope); returns ``(params, theta_rec)``, the recorded row angle (NaN unless straight)."""
+    c = g.centroid
+    u, L, Wd = _long_axis(g)
+    params: dict = {}
+    theta_rec = float("nan")
+    if kind == "straight":
+        base = math.atan2(u[1], u[0])
+        if r.random() < 0.3:
+            base += math.pi / 2
+        if r.random() < 0.25:
+            base = r.uniform(0, math.pi)
+        theta = float(np.mod(base + math.radians(r.normal(0, 1.5)), math.pi))
+        params["theta"] = theta
+        theta_rec = theta
+    elif kind == "contour":
+        ci = min(max(int(c.y / px), 0), H - 1), min(max(int(c.x / px), 0), W - 1)
+        gcx, gry = float(dgc[ci]), float(dgr[ci])
+        theta0 = math.atan2(gcx, -gry) if abs(gcx) + abs(gry) > 1e-6 else math.atan2(u[1], u[0])
+        wl = r.uniform(0.8, 1.6) * max(L, 60.0)
+        slope_wave = r.uniform(0.15, 0.35)
+        amp = slope_wave * wl / (2 * np.pi)
+        curv = r.uniform(-1.0, 1.0) * 0.3 / max(L / 2, 30.0)
+        params = dict(theta=theta0, centre=(c.x, c.y), amp=amp, wavelength=wl,
+                      phase=r.uniform(0, 2 * np.pi), curv=curv)
+    return params, theta_rec
+
+
+def _paint_fields(seed, field_polys, parcels, rf, field_id_map, dem, dgr, dgc, px, local_to_crs, rgb, nir):
+    """Paint every field's crop rows into ``rgb`` / ``nir`` (in place); row kind, direction and
+    spacing per field, vitality patches (paper sec. 5.3).  Returns ``(row_angle, row_phase,
+    vitality, records)``: the truth rasters and the field records."""
+    H, W = field_id_map.shape
+    row_angle = np.full((H, W), np.nan, np.float32)
+    row_phase = np.full((H, W), np.nan, np.float32)
+    vitality = np.zeros((H, W), np.float32)
+    crops_cycle = list(rf.permutation(len(CROPS)))
+    records = []
+    for i, (k, g) in enumerate(field_polys):
+        fid = i + 1
+        r = rng(seed, "synth", "field", fid)
+        crop = _field_crop(r, i, crops_cycle)
+        kind = _row_kind(r, i, g, parcels[k])
+        st = _CROP_STYLE[crop]
+        spacing = float(max(r.uniform(*st["spacing"]), 3.0 * px))
+        rs, cs = _bbox_slices(g, px, H, W)
+        m = field_id_map[rs, cs] == fid
+        if not m.any():
+            continue
+        X, Y = _grid(rs, cs, px)
+        params, theta_rec = _row_params(kind, r, g, dgr, dgc, px, H, W)
+        phi, ang = _row_geometry(kind, m, X, Y, px, params)
+        # vitality: field mean + smooth patches (healthier / weaker), paper sec. 5.3
+        if crop in LIVING_CROPS:
+            vit = _field_vitality(r, m, X, Y, dem[rs, cs], px)
+        else:
+            vit = np.zeros(m.shape, np.float32)
+        jitter = (r.uniform(0.97, 1.03, 3) * r.uniform(0.92, 1.08)).astype(np.float32)
+        frgb, fnir = _render_field(crop, phi, ang, vit, spacing, r, px, jitter)
+        sub_rgb = rgb[rs, cs]
+        sub_rgb[m] = frgb[m]
+        nir[rs, cs][m] = fnir[m]
+        row_angle[rs, cs][m] = ang[m]
+        row_phase[rs, cs][m] = (phi / spacing)[m]
+        vitality[rs, cs][m] = vit[m]
+        records.append(dict(field_id=fid, crop=crop, row_kind=kind, row_angle=theta_rec,
+                            row_spacing_m=spacing, geometry=affinity.affine_transform(g, local_to_crs)))
+    return row_angle, row_phase, vitality, records
+
+
+def _paint_roads(roads, road_dist, road_idx, px, gn2, grain, rgb, nir) -> None:
+    """Paint the road surfaces (gravel, asphalt, earth; wheel tracks, shoulders) into ``rgb`` /
+    ``nir`` in place."""
+    surf = np.array([1.0 if rd["surface"] != "asphalt" else 0.0 for rd in roads], np.float32)
+    earth = np.array([1.0 if rd["surface"] == "earth" else 0.0 for rd in roads], np.float32)
+    widths = np.array([rd["width_m"] for rd in roads], np.float32)
+    near = road_dist < 1.5
+    if near.any():
+        idx = road_idx[near].astype(np.int64)
+        g = surf[idx][:, None]
+        e = earth[idx][:, None]
+        base = (_GRAVEL_RGB * g + _ASPHALT_RGB * (1 - g)) * (1 - e) + _EARTH_RGB * e
+        dcent = road_dist[near] + 0.5 * widths[idx]  # distance to centreline (m)
+        # wheel tracks on gravel (deeper ruts on earth), darker shoulders on all
+        track = g[:, 0] * (0.10 + 0.05 * e[:, 0]) * _exp(-((dcent - 0.24 * widths[idx]) / 0.5) ** 2)
+        shoulder = 0.10 * _smoothstep(-1.2, 0.0, road_dist[near])
+        col = base * (1.0 - track - shoulder + (0.05 + 0.03 * e[:, 0]) * gn2[near]
+                      + (0.04 + 0.02 * e[:, 0]) * grain[near])[:, None]
+        # earth tracks: a grass strip between the wheel ruts
+        strip = (e[:, 0] * 0.25 * _exp(-(dcent / (0.09 * widths[idx])) ** 2))[:, None]
+        col = col * (1 - strip) + _GRASS_RGB * strip
+        alpha = np.clip(0.5 - road_dist[near] / px, 0.0, 1.0)[:, None]
+        rgb[near] = rgb[near] * (1 - alpha) + col * alpha
+        nir[near] = nir[near] * (1 - alpha[:, 0]) + (70.0 + 30.0 * g[:, 0]) * alpha[:, 0]
+
+
+def _paint_trees(seed, cluster_trees, line_trees, H, W, px, grain, rgb, nir):
+    """Paint the tree crowns and their cast shadows into ``rgb`` / ``nir`` in place.
+
+    Returns ``(all_trees, canopy_height, canopy)``."""
+    all_trees = [t + ("cluster",) for t in cluster_trees] + [t + ("line",) for t in line_trees]
+    ch, tid, canopy = _render_canopy([t[:4] for t in all_trees], H, W, px)
+    rtc = rng(seed, "synth", "tree_colour")
+    shadow = _cast_shadow(ch, px)
+    if all_trees:
+        tcol = np.clip(rtc.normal([52, 78, 42], [6, 8, 5], (len(all_trees), 3)), 25, 120).astype(np.float32)
+        chn = ch + np.where(canopy, 0.35 * _noise(rtc, (H, W), 1.3 / px) + 0.2 * grain, 0.0).astype(np.float32)
+        gr, gc = np.gradient(chn, px)
+        shade = np.clip(_lambert(gc, gr), 0.3, 1.3)
+        cm = canopy
+        tc = tcol[tid[cm]] * (shade[cm] * (1.0 - 0.45 * shadow[cm]))[:, None]
+        rgb[cm] = tc
+        nir[cm] = (185.0 + 20.0 * rtc.standard_normal(len(all_trees)).astype(np.float32)[tid[cm]] / 2) \
+            * shade[cm] * (1.0 - 0.4 * shadow[cm])
+    ground_sh = shadow * (~canopy)
+    rgb *= (1.0 - 0.5 * ground_sh)[..., None]
+    nir *= (1.0 - 0.45 * ground_sh)
+    return all_trees, ch, canopy
+
+
+def _terrain_and_sensor(seed, dgr, dgc, rgb, nir):
+    """Terrain shading and sensor noise (in place); returns the ``uint8`` RGB and NIR images."""
+    hs = np.clip(_lambert(dgc, dgr), 0.6, 1.4)
+    rs_ = rng(seed, "synth", "sensor")
+    rgb *= hs[..., None]
+    nir *= hs
+    rgb += rs_.normal(0.0, 0.6, rgb.shape).astype(np.float32)
+    rgb_u8 = np.clip(np.rint(rgb), 0, 255).astype(np.uint8)
+    nir_u8 = np.clip(np.rint(nir), 0, 255).astype(np.uint8)
+    return rgb_u8, nir_u8
+
+
+def _vector_truth(records, all_trees, tree_regions_local, roads, junctions, scene_box, local_to_crs, ox, oy,
+                  crs_obj):
+    """Vector ground truth in the output CRS: ``(fields, trees, tree_regions, roads, junctions)``."""
+    fields = gpd.GeoDataFrame(records, columns=["field_id", "crop", "row_kind", "row_angle", "row_spacing_m",
+                                                "geometry"], geometry="geometry", crs=crs_obj)
+    fields = fields.astype({"field_id": "int32", "row_angle": "float64", "row_spacing_m": "float64"})
+    tx, ty = ox, oy
+    trec = []
+    for j, (x, y, rad, hgt, kind) in enumerate(all_trees):
+        trec.append(dict(tree_id=j + 1, crown_radius_m=float(rad), height_m=float(hgt), kind=kind,
+                         geometry=Point(tx + x, ty - y)))
+    trees = gpd.GeoDataFrame(trec, columns=["tree_id", "crown_radius_m", "height_m", "kind", "geometry"],
+                             geometry="geometry", crs=crs_obj)
+    trees = trees.astype({"tree_id": "int32"})
+    tree_regions = gpd.GeoDataFrame(
+        [dict(region_id=j + 1, kind=kd, geometry=affinity.affine_transform(g, local_to_crs))
+         for j, (g, kd) in enumerate(tree_regions_local)],
+        columns=["region_id", "kind", "geometry"], geometry="geometry", crs=crs_obj).astype({"region_id": "int32"})
+    road_rec = []
+    for rd in roads:
+        ln = rd["line"].intersection(scene_box)
+        if ln.geom_type != "LineString":
+            ln = max(getattr(ln, "geoms", [ln]), key=lambda q: q.length)
+        road_rec.append(dict(road_id=rd["road_id"], width_m=rd["width_m"], surface=rd["surface"],
+                             kind=rd["kind"], geometry=affinity.affine_transform(ln, local_to_crs)))
+    roads_gdf = gpd.GeoDataFrame(road_rec, columns=["road_id", "width_m", "surface", "kind", "geometry"],
+                                 geometry="geometry", crs=crs_obj).astype({"road_id": "int32"})
+    junctions_gdf = gpd.GeoDataFrame(
+        [dict(kind=kd, geometry=affinity.affine_transform(p, local_to_crs)) for kd, p in junctions],
+        columns=["kind", "geometry"], geometry="geometry", crs=crs_obj)
+    return fields, trees, tree_regions, roads_gdf, junctions_gdf
+
+
 def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5, crs="EPSG:32615",
                   origin=(500000.0, 4600000.0)) -> SynthScene:
     """Generate a procedural farm scene with ground truth.
@@ -1031,8 +1267,6 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
     # natural features cutting the blocks: a stream with a riparian tree belt (a long
     # clustered tree region) and a grassed waterway (a winding grass strip)
     belts, waterway, parcels = _parcels(seed, S, roads, corridors, scene_box)
-
-    n = len(parcels)
     use, woods, wood_union, field_polys, rf = _land_use(seed, parcels, belts)
 
     # ---------------------------------------------------------------- tree lines
@@ -1062,195 +1296,20 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
     field_id_map[class_map != CLASS_FIELD] = 0
 
     # ---------------------------------------------------------------- base layers
-    rb = rng(seed, "synth", "ground")
-    gn1 = _fbm(rb, (H, W), 25.0 / px, 3)
-    gn2 = _noise(rb, (H, W), 2.5 / px)
-    grain = _noise(rb, (H, W), 1.4)
-    dry = np.clip(0.3 + 0.22 * _fbm(rb, (H, W), 90.0 / px, 2), 0.0, 1.0)
-    rgb = (_GRASS_RGB + (_GRASS_DRY_RGB - _GRASS_RGB) * dry[..., None])
-    rgb = rgb * (1.0 + 0.05 * gn1 + 0.05 * gn2 + 0.03 * grain)[..., None]
-    nir = (165.0 - 40.0 * dry) * (1.0 + 0.05 * gn1 + 0.03 * grain)
-    # pasture parcels: a bit more yellow/patchy
-    grass_parcels = [parcels[k] for k in range(n) if use[k] == "grass"]
-    if grass_parcels:
-        gm = rasterio.features.rasterize([(g, 1) for g in grass_parcels], out_shape=(H, W), transform=to_px,
-                                         dtype="uint8").astype(bool) & (class_map == CLASS_GRASS)
-        rgb[gm] = rgb[gm] * np.array([1.08, 1.03, 0.95], np.float32)
-    if waterway is not None and not waterway.is_empty:  # lush grass in the waterway
-        wwm = rasterio.features.rasterize([waterway], out_shape=(H, W), transform=to_px,
-                                          dtype="uint8").astype(bool) & (class_map == CLASS_GRASS)
-        rgb[wwm] = rgb[wwm] * np.array([0.86, 1.0, 0.86], np.float32)
-        nir[wwm] = nir[wwm] * 1.08
-    # woodlot ground (gaps between crowns)
-    # (shrubby, shaded understorey fading into the surrounding grass, no hard edge)
-    if tree_region_mask.any():
-        tr, tc = np.nonzero(tree_region_mask)
-        pad = int(math.ceil(8.0 / px))
-        ws = (slice(max(tr.min() - pad, 0), min(tr.max() + pad + 1, H)),
-              slice(max(tc.min() - pad, 0), min(tc.max() + pad + 1, W)))
-        wf = cv2.GaussianBlur(tree_region_mask[ws].astype(np.float32), (0, 0), 2.0 / px)
-        wf = np.clip(wf * 1.6, 0.0, 1.0) * ~road_mask[ws]
-        under = _WOOD_GROUND_RGB * (1.0 + 0.12 * gn2[ws] + 0.06 * grain[ws])[..., None]
-        rgb[ws] = rgb[ws] * (1.0 - 0.75 * wf[..., None]) + under * (0.75 * wf[..., None])
-        nir[ws] = nir[ws] * (1.0 - 0.3 * wf)
-
+    rgb, nir, gn2, grain = _base_layers(seed, H, W, px, to_px, parcels, use, waterway, class_map,
+                                        tree_region_mask, road_mask)
     # ---------------------------------------------------------------- fields
-    row_angle = np.full((H, W), np.nan, np.float32)
-    row_phase = np.full((H, W), np.nan, np.float32)
-    vitality = np.zeros((H, W), np.float32)
-    crops_cycle = list(rf.permutation(len(CROPS)))
-    records = []
-    for i, (k, g) in enumerate(field_polys):
-        fid = i + 1
-        r = rng(seed, "synth", "field", fid)
-        crop = CROPS[crops_cycle[i % len(CROPS)]] if i < len(CROPS) else CROPS[int(r.integers(len(CROPS)))]
-        if i >= len(CROPS) and r.random() < 0.35:  # more living crops than bare land
-            crop = ("soybean", "corn", "wheat")[int(r.integers(3))]
-        # irregular = the parcel (before tree-line bites) is clearly non-convex or has
-        # curved / many sides; farmers follow such boundaries with their rows
-        pk = parcels[k]
-        concave = 1.0 - g.area / max(g.convex_hull.area, 1e-9)
-        n_sides = len(pk.simplify(1.5).exterior.coords) - 1
-        irregular = concave > 0.06 or n_sides > 8
-        roll = r.random()
-        if irregular and roll < 0.4:
-            kind = "boundary"
-        elif roll < 0.74:
-            kind = "straight"
-        elif roll < 0.92:
-            kind = "contour"
-        else:
-            kind = "boundary"
-        if i == 1:
-            kind = "contour"  # every scene has each row kind
-        elif i == 2:
-            kind = "boundary"
-        st = _CROP_STYLE[crop]
-        spacing = float(max(r.uniform(*st["spacing"]), 3.0 * px))
-        rs, cs = _bbox_slices(g, px, H, W)
-        m = field_id_map[rs, cs] == fid
-        if not m.any():
-            continue
-        X, Y = _grid(rs, cs, px)
-        c = g.centroid
-        u, L, Wd = _long_axis(g)
-        params: dict = {}
-        theta_rec = float("nan")
-        if kind == "straight":
-            base = math.atan2(u[1], u[0])
-            if r.random() < 0.3:
-                base += math.pi / 2
-            if r.random() < 0.25:
-                base = r.uniform(0, math.pi)
-            theta = float(np.mod(base + math.radians(r.normal(0, 1.5)), math.pi))
-            params["theta"] = theta
-            theta_rec = theta
-        elif kind == "contour":
-            ci = min(max(int(c.y / px), 0), H - 1), min(max(int(c.x / px), 0), W - 1)
-            gcx, gry = float(dgc[ci]), float(dgr[ci])
-            theta0 = math.atan2(gcx, -gry) if abs(gcx) + abs(gry) > 1e-6 else math.atan2(u[1], u[0])
-            wl = r.uniform(0.8, 1.6) * max(L, 60.0)
-            slope_wave = r.uniform(0.15, 0.35)
-            amp = slope_wave * wl / (2 * np.pi)
-            curv = r.uniform(-1.0, 1.0) * 0.3 / max(L / 2, 30.0)
-            params = dict(theta=theta0, centre=(c.x, c.y), amp=amp, wavelength=wl,
-                          phase=r.uniform(0, 2 * np.pi), curv=curv)
-        phi, ang = _row_geometry(kind, m, X, Y, px, params)
-        # vitality: field mean + smooth patches (healthier / weaker), paper sec. 5.3
-        if crop in LIVING_CROPS:
-            vit = _field_vitality(r, m, X, Y, dem[rs, cs], px)
-        else:
-            vit = np.zeros(m.shape, np.float32)
-        jitter = (r.uniform(0.97, 1.03, 3) * r.uniform(0.92, 1.08)).astype(np.float32)
-        frgb, fnir = _render_field(crop, phi, ang, vit, spacing, r, px, jitter)
-        sub_rgb = rgb[rs, cs]
-        sub_rgb[m] = frgb[m]
-        nir[rs, cs][m] = fnir[m]
-        row_angle[rs, cs][m] = ang[m]
-        row_phase[rs, cs][m] = (phi / spacing)[m]
-        vitality[rs, cs][m] = vit[m]
-        records.append(dict(field_id=fid, crop=crop, row_kind=kind, row_angle=theta_rec,
-                            row_spacing_m=spacing, geometry=affinity.affine_transform(g, local_to_crs)))
-
+    row_angle, row_phase, vitality, records = _paint_fields(seed, field_polys, parcels, rf, field_id_map, dem,
+                                                            dgr, dgc, px, local_to_crs, rgb, nir)
     # ---------------------------------------------------------------- roads
-    surf = np.array([1.0 if rd["surface"] != "asphalt" else 0.0 for rd in roads], np.float32)
-    earth = np.array([1.0 if rd["surface"] == "earth" else 0.0 for rd in roads], np.float32)
-    widths = np.array([rd["width_m"] for rd in roads], np.float32)
-    near = road_dist < 1.5
-    if near.any():
-        idx = road_idx[near].astype(np.int64)
-        g = surf[idx][:, None]
-        e = earth[idx][:, None]
-        base = (_GRAVEL_RGB * g + _ASPHALT_RGB * (1 - g)) * (1 - e) + _EARTH_RGB * e
-        dcent = road_dist[near] + 0.5 * widths[idx]  # distance to centreline (m)
-        # wheel tracks on gravel (deeper ruts on earth), darker shoulders on all
-        track = g[:, 0] * (0.10 + 0.05 * e[:, 0]) * _exp(-((dcent - 0.24 * widths[idx]) / 0.5) ** 2)
-        shoulder = 0.10 * _smoothstep(-1.2, 0.0, road_dist[near])
-        col = base * (1.0 - track - shoulder + (0.05 + 0.03 * e[:, 0]) * gn2[near]
-                      + (0.04 + 0.02 * e[:, 0]) * grain[near])[:, None]
-        # earth tracks: a grass strip between the wheel ruts
-        strip = (e[:, 0] * 0.25 * _exp(-(dcent / (0.09 * widths[idx])) ** 2))[:, None]
-        col = col * (1 - strip) + _GRASS_RGB * strip
-        alpha = np.clip(0.5 - road_dist[near] / px, 0.0, 1.0)[:, None]
-        rgb[near] = rgb[near] * (1 - alpha) + col * alpha
-        nir[near] = nir[near] * (1 - alpha[:, 0]) + (70.0 + 30.0 * g[:, 0]) * alpha[:, 0]
-
+    _paint_roads(roads, road_dist, road_idx, px, gn2, grain, rgb, nir)
     # ---------------------------------------------------------------- trees
-    all_trees = [t + ("cluster",) for t in cluster_trees] + [t + ("line",) for t in line_trees]
-    ch, tid, canopy = _render_canopy([t[:4] for t in all_trees], H, W, px)
-    rtc = rng(seed, "synth", "tree_colour")
-    shadow = _cast_shadow(ch, px)
-    if all_trees:
-        tcol = np.clip(rtc.normal([52, 78, 42], [6, 8, 5], (len(all_trees), 3)), 25, 120).astype(np.float32)
-        chn = ch + np.where(canopy, 0.35 * _noise(rtc, (H, W), 1.3 / px) + 0.2 * grain, 0.0).astype(np.float32)
-        gr, gc = np.gradient(chn, px)
-        shade = np.clip(_lambert(gc, gr), 0.3, 1.3)
-        cm = canopy
-        tc = tcol[tid[cm]] * (shade[cm] * (1.0 - 0.45 * shadow[cm]))[:, None]
-        rgb[cm] = tc
-        nir[cm] = (185.0 + 20.0 * rtc.standard_normal(len(all_trees)).astype(np.float32)[tid[cm]] / 2) \
-            * shade[cm] * (1.0 - 0.4 * shadow[cm])
-    ground_sh = shadow * (~canopy)
-    rgb *= (1.0 - 0.5 * ground_sh)[..., None]
-    nir *= (1.0 - 0.45 * ground_sh)
-
+    all_trees, ch, canopy = _paint_trees(seed, cluster_trees, line_trees, H, W, px, grain, rgb, nir)
     # ---------------------------------------------------------------- terrain shading, sensor
-    hs = np.clip(_lambert(dgc, dgr), 0.6, 1.4)
-    rs_ = rng(seed, "synth", "sensor")
-    rgb *= hs[..., None]
-    nir *= hs
-    rgb += rs_.normal(0.0, 0.6, rgb.shape).astype(np.float32)
-    rgb_u8 = np.clip(np.rint(rgb), 0, 255).astype(np.uint8)
-    nir_u8 = np.clip(np.rint(nir), 0, 255).astype(np.uint8)
-
+    rgb_u8, nir_u8 = _terrain_and_sensor(seed, dgr, dgc, rgb, nir)
     # ---------------------------------------------------------------- vector truth
-    fields = gpd.GeoDataFrame(records, columns=["field_id", "crop", "row_kind", "row_angle", "row_spacing_m",
-                                                "geometry"], geometry="geometry", crs=crs_obj)
-    fields = fields.astype({"field_id": "int32", "row_angle": "float64", "row_spacing_m": "float64"})
-    tx, ty = ox, oy
-    trec = []
-    for j, (x, y, rad, hgt, kind) in enumerate(all_trees):
-        trec.append(dict(tree_id=j + 1, crown_radius_m=float(rad), height_m=float(hgt), kind=kind,
-                         geometry=Point(tx + x, ty - y)))
-    trees = gpd.GeoDataFrame(trec, columns=["tree_id", "crown_radius_m", "height_m", "kind", "geometry"],
-                             geometry="geometry", crs=crs_obj)
-    trees = trees.astype({"tree_id": "int32"})
-    tree_regions = gpd.GeoDataFrame(
-        [dict(region_id=j + 1, kind=kd, geometry=affinity.affine_transform(g, local_to_crs))
-         for j, (g, kd) in enumerate(tree_regions_local)],
-        columns=["region_id", "kind", "geometry"], geometry="geometry", crs=crs_obj).astype({"region_id": "int32"})
-    road_rec = []
-    for rd in roads:
-        ln = rd["line"].intersection(scene_box)
-        if ln.geom_type != "LineString":
-            ln = max(getattr(ln, "geoms", [ln]), key=lambda q: q.length)
-        road_rec.append(dict(road_id=rd["road_id"], width_m=rd["width_m"], surface=rd["surface"],
-                             kind=rd["kind"], geometry=affinity.affine_transform(ln, local_to_crs)))
-    roads_gdf = gpd.GeoDataFrame(road_rec, columns=["road_id", "width_m", "surface", "kind", "geometry"],
-                                 geometry="geometry", crs=crs_obj).astype({"road_id": "int32"})
-    junctions_gdf = gpd.GeoDataFrame(
-        [dict(kind=kd, geometry=affinity.affine_transform(p, local_to_crs)) for kd, p in junctions],
-        columns=["kind", "geometry"], geometry="geometry", crs=crs_obj)
+    fields, trees, tree_regions, roads_gdf, junctions_gdf = _vector_truth(
+        records, all_trees, tree_regions_local, roads, junctions, scene_box, local_to_crs, ox, oy, crs_obj)
 
     return SynthScene(
         rgb=rgb_u8, nir=nir_u8, dem=dem, transform=Affine(px, 0.0, ox, 0.0, -px, oy), crs=crs_obj,
