@@ -80,17 +80,22 @@ def timer():
     box["t"] = time.perf_counter() - t0
 
 
-def add_metadata(context, metadata: dict) -> None:
+def add_metadata(context, metadata: dict, asset_key: str | None = None) -> None:
     """Attach ``metadata`` to the asset's materialisation, stored once (not also on the step
-    output, which doubled the run history). An asset called directly with
-    ``build_asset_context()`` (unit tests) has no materialisation: the metadata goes to its
-    output there."""
+    output, which doubled the run history); ``asset_key`` picks one asset of a multi-asset.
+    An asset called directly with ``build_asset_context()`` (unit tests) has no
+    materialisation: the metadata goes to its output there (output name = asset key)."""
     from dagster._core.execution.context.invocation import BaseDirectExecutionContext
 
     if isinstance(context, BaseDirectExecutionContext):
-        context.add_output_metadata(metadata)
-    else:
+        if asset_key is None:
+            context.add_output_metadata(metadata)
+        else:
+            context.add_output_metadata(metadata, output_name=asset_key)
+    elif asset_key is None:
         context.add_asset_metadata(metadata)
+    else:
+        context.add_asset_metadata(metadata, asset_key=asset_key)
 
 
 def preview_md(img, alt: str = "preview", max_size: int = preview.THUMB_PX):
