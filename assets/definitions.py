@@ -11,6 +11,7 @@ assets.run_region --evaluate`` / ``--evaluate-every N``, ``assets.edit_cli --eva
 from __future__ import annotations
 
 import importlib
+import os
 
 from dagster import AssetSelection, Backoff, Definitions, RetryPolicy, define_asset_job, multiprocess_executor
 
@@ -98,7 +99,9 @@ TILE_EXECUTOR = multiprocess_executor.configured(
 RESOURCES = {
     "regions": RegionCatalog(),
     "io_manager": FarmArtifactIOManager(),
-    "models": ModelWeights(),
+    # $FARM_FIELD_MODEL: another field network file ("" = the classical proposer alone)
+    "models": ModelWeights(**({"field_model_weights": os.environ["FARM_FIELD_MODEL"]}
+                              if "FARM_FIELD_MODEL" in os.environ else {})),
 }
 
 

@@ -81,6 +81,7 @@ def _main(argv=None) -> int:
     from assets.rebuild import observe_edits
 
     try:
+        RESOURCES["models"].check()  # a broken weights file fails here, before any run
         keys = register_tiles(instance, catalog)
         observe_edits(instance, catalog, keys)  # the runs record the edits' data versions (assets/rebuild.py)
     except FarmSceneError as exc:

@@ -8,8 +8,11 @@ Thin wrappers around :mod:`farm_pipeline.segmentation.proposals`, :mod:`farm_pip
 import numpy as np
 from dagster import AssetExecutionContext, MetadataValue, asset
 
+import logging
+
 from farm_pipeline.segmentation import classifier as classify
 from farm_pipeline.segmentation import features
+from farm_pipeline.segmentation import fieldnet
 from farm_pipeline.segmentation import layers
 from farm_pipeline.segmentation import proposals as segment
 from farm_pipeline.core.geo import GeoRaster
@@ -20,7 +23,7 @@ from resources.regions import RegionCatalog
 from .common import COG, add_metadata, fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
 from .partitions import tiles_partitions
 
-_SEG_VERSION = code_version(segment, params=segment.SegmentParams)
+_SEG_VERSION = code_version(segment, fieldnet, params=segment.SegmentParams)
 _CLS_VERSION = code_version(classify, features)
 _LAYER_VERSION = code_version(layers, params=layers.LayerParams)
 
@@ -54,26 +57,44 @@ def _layers_of(raster: GeoRaster, p: layers.LayerParams) -> layers.Layers:
 
 @asset(partitions_def=tiles_partitions, metadata=COG, group_name="segmentation", code_version=_SEG_VERSION,
        description="Non-overlapping region masks over tile+halo (sec. 4 stage 1): SAM automatic masks when a "
-                   "checkpoint is configured, else SLIC superpixels + boundary-aware RAG merging.")
+                   "checkpoint is configured; else field instances of the field network (extent, boundary, "
+                   "distance -> watershed + boundary merging) with the classical proposer's regions elsewhere; "
+                   "band field_prob = P(field) x 255.")
 @fail_fast
 def region_masks(context: AssetExecutionContext, config: RegionMaskConfig, imagery_tile: GeoRaster,
                  models: ModelWeights, regions: RegionCatalog) -> GeoRaster:
     cfg, _ = tile_of(context, regions)
     p = stage_params(cfg.params.segmentation, config)
     rgb, valid = _rgb_valid(imagery_tile)
+    field_model = models.field_model()
+    ps = imagery_tile.pixel_size
+    proposer = "sam " + models.sam_model_type if models.uses_sam else "classical"
+    if field_model is not None and not fieldnet.in_trained_range(ps):
+        logging.getLogger(__name__).warning(
+            "%s: pixel size %.3g m is outside the field network's range %s m; using the classical proposer",
+            context.partition_key, ps, fieldnet.TRAINED_PIXEL_RANGE)
+        context.log.warning(f"pixel size {ps:.3g} m outside the field network's range "
+                            f"{fieldnet.TRAINED_PIXEL_RANGE} m: classical proposer")
+        proposer = f"classical (pixel size {ps:.3g} m outside the field network's range)"
+        field_model = None
+    prob = None
     with timer() as t:
         if models.uses_sam:
             labels = segment.sam_regions(rgb, models.sam_checkpoint, models.sam_model_type, valid=valid,
-                                         pixel_size=imagery_tile.pixel_size,
-                                         points_per_side=p.sam_points_per_side, device=models.device)
+                                         pixel_size=ps, points_per_side=p.sam_points_per_side, device=models.device)
+        elif field_model is not None:
+            labels, prob, n_fields = fieldnet.field_regions(rgb, valid, ps, field_model, p)
+            proposer = f"field network ({n_fields} field instances) + classical elsewhere"
         else:
-            labels = segment.propose_regions(rgb, valid, imagery_tile.pixel_size, p)
-    out = GeoRaster(labels[None].astype(np.int32), imagery_tile.transform, imagery_tile.crs, nodata=0,
-                    band_names=("region_id",), valid=valid)
+            labels = segment.propose_regions(rgb, valid, ps, p)
+    bands = [labels.astype(np.int32)] + ([prob.astype(np.int32)] if prob is not None else [])
+    names = ("region_id",) + (("field_prob",) if prob is not None else ())
+    out = GeoRaster(np.stack(bands), imagery_tile.transform, imagery_tile.crs, nodata=0,
+                    band_names=names, valid=valid)
     add_metadata(context, {
         "tile": context.partition_key,
         "seconds": round(t(), 3),
-        "proposer": "sam " + models.sam_model_type if models.uses_sam else "classical",
+        "proposer": proposer,
         "n_regions": int(labels.max()),
         "preview": preview_md(layers.preview_regions(rgb, labels), "region masks"),
     })
@@ -87,8 +108,10 @@ def region_labels(context: AssetExecutionContext, imagery_tile: GeoRaster, regio
                   models: ModelWeights):
     rgb, _ = _rgb_valid(imagery_tile)
     labels = region_masks.band("region_id")
+    prob = region_masks.band("field_prob") if "field_prob" in region_masks.band_names else None
     with timer() as t:
-        df = classify.classify_regions(rgb, labels, imagery_tile.pixel_size, models.classifier(), models.resnet())
+        df = classify.classify_regions(rgb, labels, imagery_tile.pixel_size, models.classifier(), models.resnet(),
+                                       field_prob=prob)
     counts = df["label"].value_counts().to_dict()
     lut = np.zeros(int(labels.max(initial=0)) + 1, np.uint8)
     lut[df["region_id"].to_numpy()] = [{"background": 0, "field": 1, "tree": 2}[v] for v in df["label"]]
@@ -133,7 +156,7 @@ def layer_masks(context: AssetExecutionContext, config: LayerConfig, imagery_til
        description="Field polygons (field_id, area_m2) whose representative point lies in the tile core.")
 @fail_fast
 def field_polygons(context: AssetExecutionContext, config: LayerConfig, layer_masks: GeoRaster,
-                   regions: RegionCatalog):
+                   imagery_tile: GeoRaster, regions: RegionCatalog):
     cfg, tile = tile_of(context, regions)
     with timer() as t:
         fields, _ = layers.to_geodataframes(_layers_of(layer_masks, layer_params(cfg, config)), layer_masks.transform,
@@ -144,6 +167,8 @@ def field_polygons(context: AssetExecutionContext, config: LayerConfig, layer_ma
         **tile_metadata(tile, t()),
         "n_fields": len(fields),
         "area_m2_total": float(fields["area_m2"].sum()) if len(fields) else 0.0,
+        "preview": preview_md(layers.preview_fields(imagery_tile.rgb(), layer_masks.band("field_id"),
+                                                    valid=layer_masks.valid), "field instances"),
     })
     return fields
 

@@ -17,6 +17,23 @@ pixels put in the background layer, where the roads stage looks for them).
 synthetic 0.5 m scenes (of the real scenes when ``--synthetic 0``); ``cpu_seconds_per_km2``
 the process CPU time of the same (wall time is inflated on a shared machine).
 
+Leave-scenes-out cross-validation of the field network (``--cv K``): the labelled NAIP
+scenes under ``--data`` (``agoro_naip_fields*/``, 33 in ../shared/data) are split into K
+folds (a fixed shuffle of the sorted names); for each fold a network is trained on the
+other folds (+ synthetic farms) with the committed recipe
+(:class:`farm_pipeline.segmentation.fieldnet_train.Recipe`) and the whole segmentation
+stage (field network + classical regions elsewhere -> classifier -> layers) is scored on
+the held-out scenes; the classical proposer path is scored on the same scenes in the same
+run. Keys: ``cv_field_iou_median``, ``cv_polygon_iou_median`` (median over scenes of each
+scene's median best-match polygon IoU), ``cv_polygon_iou_p25`` (25th percentile over scenes
+of the same), ``cv_boundary_f1_3m`` (median over scenes), ``cv_over_segmentation`` (mean over
+scenes of the mean number of predicted regions lying mostly inside a labelled polygon),
+the same with the prefix ``classical_``, and ``cv_seconds_per_km2`` /
+``cv_cpu_seconds_per_km2`` of the model path. Metric definitions:
+:mod:`farm_pipeline.evaluation.delineation`.
+
+    .venv/bin/python benchmarks/segmentation.py --cv 5 --synthetic 0
+
 Prints a table; the last line is one JSON object.
 
     .venv/bin/python benchmarks/segmentation.py \\
@@ -39,7 +56,9 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from farm_pipeline.evaluation import delineation  # noqa: E402
 from farm_pipeline.segmentation import classifier as classify  # noqa: E402
+from farm_pipeline.segmentation import fieldnet  # noqa: E402
 from farm_pipeline.segmentation import layers as L  # noqa: E402
 from farm_pipeline.segmentation import proposals as segment  # noqa: E402
 from farm_pipeline.core.errors import InputError  # noqa: E402
@@ -50,16 +69,20 @@ CLASS_NAMES = ("background", "field", "tree")
 SEGMENT_PARAMS: dict = {}
 
 
-def run_pipeline(rgb, pixel_size, model, sam_checkpoint=None, sam_model_type="vit_b"):
-    """propose -> classify -> layers; returns (Layers, labels, seconds)."""
+def run_pipeline(rgb, pixel_size, model, sam_checkpoint=None, sam_model_type="vit_b", field_model=None):
+    """propose -> classify -> layers (the region_masks / region_labels / layer_masks assets);
+    returns (Layers, labels, seconds)."""
     t0 = time.perf_counter()
     c0 = time.process_time()
     valid = np.ones(rgb.shape[:2], bool)
+    prob = None
     if sam_checkpoint:
         labels = segment.sam_regions(rgb, sam_checkpoint, sam_model_type, valid=valid, pixel_size=pixel_size)
+    elif field_model is not None and fieldnet.in_trained_range(pixel_size):
+        labels, prob, _ = fieldnet.field_regions(rgb, valid, pixel_size, field_model, SEGMENT_PARAMS or None)
     else:
         labels = segment.propose_regions(rgb, valid, pixel_size, SEGMENT_PARAMS or None)
-    df = classify.classify_regions(rgb, labels, pixel_size, model)
+    df = classify.classify_regions(rgb, labels, pixel_size, model, field_prob=prob)
     lay = L.build_layers(labels, df, rgb, pixel_size)
     run_pipeline.cpu_seconds = time.process_time() - c0
     return lay, labels, time.perf_counter() - t0
@@ -107,12 +130,27 @@ def main(argv=None):
     ap.add_argument("--classifier", action="append", default=[],
                     help="classifier weights (default: committed); repeat once per --image to give each real "
                          "scene its own (e.g. leave-one-scene-out) model")
+    ap.add_argument("--proposer", choices=("fieldnet", "classical"), default="fieldnet",
+                    help="field proposer of the --image / synthetic scenes (default: the product's, fieldnet)")
+    ap.add_argument("--field-model", default=None, help="field network weights (default: committed)")
+    ap.add_argument("--cv", type=int, default=0, metavar="K",
+                    help="K-fold leave-scenes-out cross-validation of the field network over --data")
+    ap.add_argument("--data", default=str(Path(__file__).resolve().parents[2] / "shared" / "data"),
+                    help="folder with agoro_naip_fields*/ (default ../shared/data)")
+    ap.add_argument("--cv-steps", type=int, default=None,
+                    help="override the recipe's training steps (smoke tests only: not the committed recipe)")
+    ap.add_argument("--jobs", type=int, default=1,
+                    help="folds trained and scored side by side (each training uses one thread)")
+    ap.add_argument("--cv-folds", default=None, help="only these fold indices, comma separated (smoke tests)")
     ap.add_argument("--sam-checkpoint", default=None, help="use the SAM path with this checkpoint")
     ap.add_argument("--sam-model-type", default="vit_b")
     ap.add_argument("--preview-dir", default=None, help="write overlay PNGs here")
+    ap.add_argument("--preview-width", type=int, default=0,
+                    help="scale previews to this width and write JPEG (for docs/)")
     ap.add_argument("--segment", action="append", default=[], metavar="KEY=VALUE",
                     help="override a SegmentParams default of the classical proposer")
     args = ap.parse_args(argv)
+    _preview.width = args.preview_width
     SEGMENT_PARAMS.clear()
     for kv in args.segment:
         k, _, v = kv.partition("=")
@@ -122,6 +160,11 @@ def main(argv=None):
     model = models[0]
     rows = []
     out: dict = {}
+    fmodel = None
+    if args.proposer == "fieldnet" and not args.sam_checkpoint:
+        fmodel = fieldnet.load_field_model(args.field_model) if args.field_model else fieldnet.load_default_field_model()
+    if args.cv:
+        out.update(run_cv(args, model, rows))
     syn_time, syn_area, syn_cpu = 0.0, 0.0, 0.0
     if args.synthetic > 0:
         from farm_pipeline.synth import farm as synth
@@ -134,7 +177,7 @@ def main(argv=None):
             truth = np.zeros(sc.class_map.shape, np.uint8)
             truth[sc.class_map == synth.CLASS_FIELD] = 1
             truth[sc.class_map == synth.CLASS_TREE] = 2
-            lay, labels, dt = run_pipeline(sc.rgb, 0.5, model, args.sam_checkpoint, args.sam_model_type)
+            lay, labels, dt = run_pipeline(sc.rgb, 0.5, model, args.sam_checkpoint, args.sam_model_type, fmodel)
             km2 = sc.rgb.shape[0] * sc.rgb.shape[1] * 0.25 / 1e6
             syn_time += dt
             syn_cpu += run_pipeline.cpu_seconds
@@ -172,7 +215,7 @@ def main(argv=None):
             ap.error("--pixel-size is required with --image")
         rgb = load_image(img)
         m_i = models[i] if len(models) == len(args.image) else model
-        lay, labels, dt = run_pipeline(rgb, ps, m_i, args.sam_checkpoint, args.sam_model_type)
+        lay, labels, dt = run_pipeline(rgb, ps, m_i, args.sam_checkpoint, args.sam_model_type, fmodel)
         km2 = rgb.shape[0] * rgb.shape[1] * ps * ps / 1e6
         real_time += dt
         real_area += km2
@@ -219,11 +262,13 @@ def main(argv=None):
         out["seconds_per_km2"] = round(real_time / real_area, 3)
     if real_area > 0:
         out["seconds_per_km2_real"] = round(real_time / real_area, 3)
-    out["path"] = "sam" if args.sam_checkpoint else "classical"
+    out["path"] = "sam" if args.sam_checkpoint else args.proposer
     if SEGMENT_PARAMS:
         out["segment_params"] = dict(SEGMENT_PARAMS)
 
     cols = ["scene", "px_m", "regions", "iou_background", "iou_field", "iou_tree", "field_iou", "poly_iou_med", "road_bg_recall", "s_per_km2"]
+    if args.cv:
+        cols = ["scene", "fold", "path", "n_polys", "fields", "field_iou", "poly_iou_med", "bf1_3m", "overseg", "s_per_km2"]
     print(" ".join(f"{c:>24s}" if c == "scene" else f"{c:>14s}" for c in cols))
     for r in rows:
         cells = []
@@ -240,7 +285,123 @@ def main(argv=None):
     return out
 
 
-def _preview(folder, name, rgb, lay):
+def cv_folds(names: list[str], k: int, seed: int = 0) -> dict[str, int]:
+    """Fold of each scene: a fixed shuffle of the sorted names, dealt round-robin."""
+    order = sorted(names)
+    perm = np.random.default_rng(seed).permutation(len(order))
+    return {order[j]: i % k for i, j in enumerate(perm)}
+
+
+def _summary(per_scene: list[dict], prefix: str) -> dict:
+    def med(key):
+        v = np.array([r[key] for r in per_scene if np.isfinite(r[key])])
+        return round(float(np.median(v)), 4) if v.size else float("nan")
+
+    pol = np.array([r["polygon_iou_median"] for r in per_scene if np.isfinite(r["polygon_iou_median"])])
+    ov = np.array([r["over_segmentation"] for r in per_scene if np.isfinite(r["over_segmentation"])])
+    return {
+        f"{prefix}field_iou_median": med("field_iou"),
+        f"{prefix}polygon_iou_median": med("polygon_iou_median"),
+        f"{prefix}polygon_iou_p25": round(float(np.percentile(pol, 25)), 4) if pol.size else float("nan"),
+        f"{prefix}polygon_iou_min": round(float(pol.min()), 4) if pol.size else float("nan"),
+        f"{prefix}boundary_f1_3m": med("boundary_f1_3m"),
+        f"{prefix}over_segmentation": round(float(ov.mean()), 4) if ov.size else float("nan"),
+    }
+
+
+def _cv_fold(job) -> dict:
+    """Train on every fold but ``k``, score fold ``k`` with both paths (one process)."""
+    from farm_pipeline.segmentation import fieldnet_train as T
+
+    args, k, folds, recipe = job
+    _preview.width = args.preview_width
+    classifier_model = classify.load_default_classifier()
+    naip = T.labelled_naip_scenes(args.data)
+    synth = [T.synthetic_scene(5000 + i, recipe.synthetic_size_m) for i in range(recipe.synthetic_scenes)]
+    tr = [x for x in naip if folds[x[0]] != k]
+    te = [x for x in naip if folds[x[0]] == k]
+    t0 = time.perf_counter()
+    net, info = T.train([T.naip_scene(*x) for x in tr] + synth, recipe,
+                        log=lambda m, k=k: print(f"  fold {k}: {m}", file=sys.stderr, flush=True))
+    train = (time.perf_counter() - t0, info["train_cpu_s"])
+    fm = fieldnet.FieldModel(net.double().eval(), info, f"cv fold {k}")
+    res = {"fieldnet": [], "classical": []}
+    cost = {"wall": 0.0, "cpu": 0.0, "km2": 0.0}
+    per_scene, rows = {}, []
+    for name, path, polys in te:
+        rgb = load_image(path)
+        gt = T.polygon_ids(rgb.shape[:2], polys)
+        km2 = rgb.shape[0] * rgb.shape[1] / 1e6
+        rec = {}
+        for pth in ("fieldnet", "classical"):
+            lay, labels, dt = run_pipeline(rgb, 1.0, classifier_model, field_model=fm if pth == "fieldnet" else None)
+            sc = delineation.score_scene(gt, lay.class_map == 1, lay.field_ids, 1.0)
+            sc["s_per_km2"] = dt / km2
+            sc["cpu_s_per_km2"] = run_pipeline.cpu_seconds / km2
+            res[pth].append(sc)
+            if pth == "fieldnet":
+                cost["wall"] += dt
+                cost["cpu"] += run_pipeline.cpu_seconds
+                cost["km2"] += km2
+            rec[pth] = {kk: (round(v, 4) if isinstance(v, float) else v) for kk, v in sc.items()}
+            rows.append({"scene": name[:24], "fold": str(k), "path": pth, "n_polys": str(sc["n_polygons"]),
+                         "fields": str(sc["n_pred_fields"]), "field_iou": sc["field_iou"],
+                         "poly_iou_med": sc["polygon_iou_median"], "bf1_3m": sc["boundary_f1_3m"],
+                         "overseg": sc["over_segmentation"], "s_per_km2": sc["s_per_km2"]})
+            if args.preview_dir and pth == "fieldnet":
+                _preview(args.preview_dir, f"cv_{name}", rgb, lay, gt)
+        per_scene[name] = {"fold": k, **rec}
+        print(f"  fold {k} {name[:24]}: fieldnet poly {rec['fieldnet']['polygon_iou_median']:.3f} "
+              f"classical {rec['classical']['polygon_iou_median']:.3f}", file=sys.stderr, flush=True)
+    return {"res": res, "cost": cost, "per_scene": per_scene, "rows": rows, "train": train, "info": info}
+
+
+def run_cv(args, classifier_model, rows: list) -> dict:
+    """K-fold leave-scenes-out CV (see module doc); appends table rows, returns JSON keys."""
+    from dataclasses import replace
+
+    from farm_pipeline.segmentation import fieldnet_train as T
+
+    naip = T.labelled_naip_scenes(args.data)
+    if len(naip) < args.cv:
+        raise SystemExit(f"{args.data}: {len(naip)} labelled scenes, fewer than --cv {args.cv}")
+    recipe = T.Recipe() if args.cv_steps is None else replace(T.Recipe(), steps=args.cv_steps)
+    folds = cv_folds([n for n, _, _ in naip], args.cv)
+    only = {int(x) for x in args.cv_folds.split(",")} if args.cv_folds else None
+    todo = [k for k in range(args.cv) if only is None or k in only]
+    if args.jobs > 1 and len(todo) > 1:
+        import concurrent.futures as cf
+        import multiprocessing as mp
+
+        with cf.ProcessPoolExecutor(max_workers=args.jobs, mp_context=mp.get_context("spawn")) as ex:
+            parts = list(ex.map(_cv_fold, [(args, k, folds, recipe) for k in todo]))
+    else:
+        parts = [_cv_fold((args, k, folds, recipe)) for k in todo]
+    res = {"fieldnet": [], "classical": []}
+    cost = {"wall": 0.0, "cpu": 0.0, "km2": 0.0}
+    per_scene: dict = {}
+    train_s = []
+    for part in parts:
+        for pth in res:
+            res[pth] += part["res"][pth]
+        for kk in cost:
+            cost[kk] += part["cost"][kk]
+        per_scene.update(part["per_scene"])
+        rows += part["rows"]
+        train_s.append(part["train"])
+        info = part["info"]
+    out = {"cv_k": args.cv, "cv_scenes": len(per_scene), "cv_recipe": json.loads(info["recipe"]),
+           "cv_recipe_is_committed": args.cv_steps is None,
+           **_summary(res["fieldnet"], "cv_"), **_summary(res["classical"], "classical_cv_"),
+           "cv_seconds_per_km2": round(cost["wall"] / max(cost["km2"], 1e-9), 3),
+           "cv_cpu_seconds_per_km2": round(cost["cpu"] / max(cost["km2"], 1e-9), 3),
+           "cv_train_wall_s_mean": round(float(np.mean([a for a, _ in train_s])), 1),
+           "cv_train_cpu_s_mean": round(float(np.mean([b for _, b in train_s])), 1),
+           "cv_per_scene": per_scene}
+    return out
+
+
+def _preview(folder, name, rgb, lay, gt=None):
     from farm_pipeline.viz import preview
 
     Path(folder).mkdir(parents=True, exist_ok=True)
@@ -251,7 +412,20 @@ def _preview(folder, name, rgb, lay):
     ov = preview.overlay(rgb, colours, 0.45)
     edge = cv2.morphologyEx(lay.field_ids.astype(np.float32), cv2.MORPH_GRADIENT, np.ones((3, 3))) > 0
     ov[edge] = (255, 0, 0)
-    cv2.imwrite(str(Path(folder) / f"{name}.png"), cv2.cvtColor(np.concatenate([rgb, ov], 1), cv2.COLOR_RGB2BGR))
+    if gt is not None:  # labelled outlines in cyan
+        ge = cv2.morphologyEx(gt.astype(np.float32), cv2.MORPH_GRADIENT, np.ones((3, 3))) > 0
+        ov[ge & ~edge] = (0, 255, 255)
+    pic = np.concatenate([rgb, ov], 1)
+    width = int(_preview.width or 0)
+    if width and pic.shape[1] > width:  # small JPEGs for the docs
+        pic = cv2.resize(pic, (width, int(round(pic.shape[0] * width / pic.shape[1]))), interpolation=cv2.INTER_AREA)
+        cv2.imwrite(str(Path(folder) / f"{name}.jpg"), cv2.cvtColor(pic, cv2.COLOR_RGB2BGR),
+                    [cv2.IMWRITE_JPEG_QUALITY, 82])
+    else:
+        cv2.imwrite(str(Path(folder) / f"{name}.png"), cv2.cvtColor(pic, cv2.COLOR_RGB2BGR))
+
+
+_preview.width = 0
 
 
 if __name__ == "__main__":

@@ -322,6 +322,7 @@ def classify_regions(
     pixel_size: float,
     model: RegionClassifier | str | Path | None = None,
     resnet: ResNetRegionFeatures | None = None,
+    field_prob: np.ndarray | None = None,
 ) -> pd.DataFrame:
     """Label every region field / tree / background (eq. (1)).
 
@@ -335,6 +336,12 @@ def classify_regions(
         Default: the committed classifier.
     resnet : ResNetRegionFeatures, optional
         Needed when ``model.feature == "resnet34"``.
+    field_prob : ndarray (H, W) uint8, optional
+        P(field) × 255 per pixel from the field network
+        (:func:`farm_pipeline.segmentation.fieldnet.field_regions`). When given, it decides
+        field or not: a region is a field iff its mean P(field) ≥ 0.5, ``prob_field`` is that
+        mean, and the classifier only splits the rest between tree and background
+        (its two probabilities rescaled to ``1 - prob_field``).
 
     Returns
     -------
@@ -350,7 +357,10 @@ def classify_regions(
         raise InputError("labels", f"label image shape {labels.shape} does not match image {np.asarray(rgb).shape[:2]}")
     ids, X = region_descriptors(rgb, labels, pixel_size, model.feature, resnet)
     P = model.predict_proba(X)
-    area = np.bincount(labels.ravel().astype(np.int64), minlength=int(ids.max(initial=0)) + 1)[ids] * float(pixel_size) ** 2
+    counts = np.bincount(labels.ravel().astype(np.int64), minlength=int(ids.max(initial=0)) + 1)
+    area = counts[ids] * float(pixel_size) ** 2
+    if field_prob is not None and len(ids):
+        P = _with_field_prob(P, labels, ids, counts, field_prob)
     df = pd.DataFrame(
         {
             "region_id": ids.astype(np.int64),
@@ -360,6 +370,31 @@ def classify_regions(
         }
     )
     return df
+
+
+def _with_field_prob(P: np.ndarray, labels: np.ndarray, ids: np.ndarray, counts: np.ndarray,
+                     field_prob: np.ndarray) -> np.ndarray:
+    """Replace the field column by the network's mean P(field) per region (see classify_regions)."""
+    fp = np.asarray(field_prob)
+    if fp.shape != labels.shape:
+        raise InputError("field_prob", f"field probability shape {fp.shape} does not match labels {labels.shape}")
+    s = np.bincount(labels.ravel().astype(np.int64), weights=fp.ravel().astype(np.float64),
+                    minlength=counts.size)
+    pf = (s[ids] / np.maximum(counts[ids], 1) / 255.0)
+    pf = np.round(pf * 65536.0) / 65536.0  # a grid, so that the >= 0.5 test is machine independent
+    P = np.asarray(P, np.float64).copy()
+    fi, bi, ti = CLASSES.index("field"), CLASSES.index("background"), CLASSES.index("tree")
+    rest = P[:, bi] + P[:, ti]
+    share_b = np.where(rest > 0, P[:, bi] / np.maximum(rest, 1e-12), 0.5)
+    P[:, fi] = pf
+    P[:, bi] = (1 - pf) * share_b
+    P[:, ti] = (1 - pf) * (1 - share_b)
+    # argmax must give field exactly when pf >= 0.5
+    is_field = pf >= 0.5
+    P[is_field, bi] = np.minimum(P[is_field, bi], pf[is_field] - 1e-9)
+    P[is_field, ti] = np.minimum(P[is_field, ti], pf[is_field] - 1e-9)
+    P[~is_field, fi] = np.minimum(pf[~is_field], np.maximum(P[~is_field, bi], P[~is_field, ti]) - 1e-9).clip(0)
+    return P
 
 
 # ----------------------------------------------------------------------------- training

@@ -408,6 +408,28 @@ def preview_classes(rgb: np.ndarray, class_map: np.ndarray, field_ids: np.ndarra
     return ov
 
 
+def preview_fields(rgb: np.ndarray, field_ids: np.ndarray, valid=None) -> np.ndarray:
+    """Field instances over the image: each field a tint of its own colour, outlines in
+    yellow (the Dagster preview of ``field_polygons``: one outline per field instance)."""
+    import cv2
+
+    from farm_pipeline.viz import preview
+
+    ids = np.asarray(field_ids)
+    n = int(ids.max(initial=0))
+    lut = np.zeros((n + 1, 3), np.uint8)
+    if n:
+        # fixed colours per id (golden-ratio hues), independent of any random state
+        h = (np.arange(1, n + 1) * 0.61803398875) % 1.0
+        hsv = np.stack([h * 179, np.full(n, 200), np.full(n, 230)], 1).astype(np.uint8)[None]
+        lut[1:] = cv2.cvtColor(hsv, cv2.COLOR_HSV2RGB)[0]
+    mask = ids > 0 if valid is None else (ids > 0) & np.asarray(valid, bool)
+    ov = preview.overlay(rgb, lut[ids], 0.35, mask=mask)
+    edge = cv2.morphologyEx(ids.astype(np.float32), cv2.MORPH_GRADIENT, np.ones((3, 3))) > 0
+    ov[edge] = (255, 255, 0)
+    return ov
+
+
 def to_geodataframes(layers: Layers, transform, crs, keep_in: tuple[float, float, float, float] | None = None):
     """Field and tree-region polygon tables as GeoDataFrames in CRS coordinates.
 

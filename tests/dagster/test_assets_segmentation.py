@@ -34,11 +34,11 @@ def test_materialize_segmentation_assets(synth_region, tmp_path):
         resources={"regions": catalog, "io_manager": io, "models": ModelWeights()},
     )
     assert res.success
-    for node in ("region_masks", "region_labels", "layer_masks"):
+    for node in ("region_masks", "region_labels", "layer_masks", "field_polygons"):
         md = res.asset_materializations_for_node(node)[0].metadata
         assert "data:image/jpeg;base64" in md["preview"].value, node
     md = res.asset_materializations_for_node("region_masks")[0].metadata
-    assert md["proposer"].value == "classical" and md["n_regions"].value > 3
+    assert md["proposer"].value.startswith("field network") and md["n_regions"].value > 3
 
     masks = read_geotiff(tmp_path / "art" / "region_masks" / f"{key}.tif")
     lay = read_geotiff(tmp_path / "art" / "layer_masks" / f"{key}.tif")
@@ -95,3 +95,69 @@ def test_missing_sam_checkpoint_fails_with_clear_message(synth_region, tmp_path)
         msg += err.message
         err = err.cause
     assert "nope.pth" in msg and "does not exist" in msg
+
+
+def _materialize_masks(synth_region, tmp_path, models):
+    catalog = RegionCatalog(region_configs=[str(synth_region)])
+    key = catalog.tile_keys()[0]
+    instance = DagsterInstance.ephemeral()
+    instance.add_dynamic_partitions(TILES, [key])
+    io = FarmArtifactIOManager(root=str(tmp_path / "art"))
+    res = materialize([imagery_tile, region_masks, region_labels], partition_key=key, instance=instance,
+                      raise_on_error=False, resources={"regions": catalog, "io_manager": io, "models": models})
+    return res, key
+
+
+def test_pixel_size_outside_the_field_networks_range_falls_back_with_a_warning(synth_region, tmp_path,
+                                                                               monkeypatch, caplog):
+    import logging
+
+    from farm_pipeline.segmentation import fieldnet
+
+    monkeypatch.setattr(fieldnet, "TRAINED_PIXEL_RANGE", (0.3, 0.9))  # the 1 m region is now "outside"
+    with caplog.at_level(logging.WARNING, logger="assets.segmentation"):
+        res, key = _materialize_masks(synth_region, tmp_path, ModelWeights())
+    assert res.success
+    md = res.asset_materializations_for_node("region_masks")[0].metadata
+    assert md["proposer"].value.startswith("classical (pixel size 1 m outside")
+    assert any("outside the field network" in r.getMessage() for r in caplog.records), "the fallback is logged"
+    masks = read_geotiff(tmp_path / "art" / "region_masks" / f"{key}.tif")
+    assert masks.band_names == ("region_id",)  # no field_prob band: the classifier decides
+
+
+def test_field_model_probability_decides_field_regions(synth_region, tmp_path):
+    res, key = _materialize_masks(synth_region, tmp_path, ModelWeights())
+    assert res.success
+    masks = read_geotiff(tmp_path / "art" / "region_masks" / f"{key}.tif")
+    assert masks.band_names == ("region_id", "field_prob")
+    labels_df = read_geoparquet(tmp_path / "art" / "region_labels" / f"{key}.parquet")
+    lab, prob = masks.band("region_id"), masks.band("field_prob")
+    mean = np.bincount(lab.ravel(), prob.ravel().astype(float)) / np.maximum(np.bincount(lab.ravel()), 1)
+    is_field = labels_df["label"].eq("field").to_numpy()
+    np.testing.assert_array_equal(is_field, mean[labels_df["region_id"].to_numpy()] / 255.0 >= 0.5)
+
+
+@pytest.mark.parametrize("problem", ["missing", "truncated"])
+def test_broken_field_model_file_is_a_one_line_error_before_any_run(tmp_path, monkeypatch, capsys, problem):
+    from farm_pipeline.segmentation import fieldnet
+    from farm_pipeline.synth.farm import write_synthetic_region
+
+    bad = tmp_path / "field_net.pt"
+    if problem == "truncated":
+        bad.write_bytes(fieldnet.DEFAULT_MODEL_PATH.read_bytes()[:5000])
+    write_synthetic_region(tmp_path / "r", name="badmodel", seed=3, size_m=128, pixel_size=1.0, tile_size_m=128,
+                           halo_m=16)
+    monkeypatch.setenv("DAGSTER_HOME", str(tmp_path / "home"))
+    monkeypatch.setenv("FARM_ARTIFACT_ROOT", str(tmp_path / "art"))
+    (tmp_path / "home").mkdir()
+    import subprocess
+    import sys
+
+    env = {**__import__("os").environ, "FARM_FIELD_MODEL": str(bad)}
+    p = subprocess.run([sys.executable, "-m", "assets.run_region", str(tmp_path / "r" / "region.yaml")],
+                       capture_output=True, text=True, env=env, timeout=300)
+    assert p.returncode == 2, p.stderr[-2000:]
+    err = p.stderr.strip().splitlines()[-1]
+    assert str(bad) in err and ("not found" in err or "truncated" in err)
+    assert "Traceback" not in p.stderr
+    assert not (tmp_path / "art" / "region_masks").exists()  # nothing ran

@@ -215,7 +215,8 @@ def test_layer_params_reach_every_asset_that_rebuilds_layers(synth_dir):
         instance = DagsterInstance.ephemeral()
         instance.add_dynamic_partitions(TILES, cat.tile_keys())
         cfg = config or LayerConfig()
-        fp = field_polygons(build_asset_context(partition_key=key, instance=instance), cfg, layer_masks=lm, regions=cat)
+        fp = field_polygons(build_asset_context(partition_key=key, instance=instance), cfg, layer_masks=lm,
+                            imagery_tile=img, regions=cat)
         tr = tree_regions(build_asset_context(partition_key=key, instance=instance), cfg, layer_masks=lm, regions=cat)
         return fp, tr, lm
 
