@@ -16,11 +16,12 @@ from pydantic import BaseModel, Field, create_model
 
 from farm_pipeline.viz import preview
 from farm_pipeline.core.config import RegionConfig
+from farm_pipeline.core.context import TileContext
 from farm_pipeline.core.errors import FarmSceneError, InputError
 from farm_pipeline.core.tiles import Tile
 from resources.regions import RegionCatalog
 
-__all__ = ["COG", "tile_of", "timer", "preview_md", "tile_metadata", "fail_fast", "input_failure", "run_config",
+__all__ = ["COG", "tile_of", "tile_context", "timer", "preview_md", "tile_metadata", "fail_fast", "input_failure", "run_config",
            "stage_params"]
 
 
@@ -69,6 +70,18 @@ COG = {"storage": "cog"}
 def tile_of(context, regions: RegionCatalog) -> tuple[RegionConfig, Tile]:
     """The region config and tile of the partition being materialised."""
     return regions.tile(context.partition_key)
+
+
+def tile_context(cfg: RegionConfig, tile: Tile, *, imagery=None, elevation=None, grid=None) -> TileContext:
+    """The :class:`~farm_pipeline.core.context.TileContext` of ``tile``, from the ingest outputs.
+
+    ``imagery`` (the ``imagery_tile`` raster) gives the grid, ``rgb`` and ``valid``;
+    ``elevation`` (``elevation_tile``) the ``dem``; an asset that reads no image passes a
+    raster on the tile grid as ``grid`` (e.g. ``layer_masks``).  Key, core / halo bounds and
+    seed are the tile's and the region's.
+    """
+    return TileContext.from_rasters(tile.key, seed=cfg.seed, core_bounds=tile.core_bounds,
+                                    halo_bounds=tile.halo_bounds, imagery=imagery, elevation=elevation, grid=grid)
 
 
 @contextmanager

@@ -34,7 +34,8 @@ from farm_pipeline.core.geo import GeoRaster
 from farm_pipeline.core.versioning import code_version
 from farm_pipeline.io import vectors as road_vectors
 
-from .common import COG, add_metadata, fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
+from .common import (COG, add_metadata, fail_fast, preview_md, run_config, stage_params, tile_context, tile_metadata,
+                     tile_of, timer)
 from .edits import region_edits, tile_edits
 from .partitions import tiles_partitions
 from .segmentation import layer_params
@@ -62,12 +63,6 @@ _ROADS_VERSION = code_version(roads, road_vectors, params=roads.RoadParams)
 _GRASS_VERSION = code_version(grass, ground_region, params=grass.GrassParams)
 
 GrassConfig = run_config("GrassConfig", grass.GrassParams, ["projection_intensity", "field_intensity", "blur_m"])
-
-
-def _rgb_valid(img: GeoRaster):
-    rgb = img.rgb()
-    valid = img.valid if img.valid is not None else np.ones(rgb.shape[:2], bool)
-    return rgb, valid
 
 
 def _tile_edits(cfg, tile) -> dict:
@@ -98,7 +93,7 @@ def tree_points(context: AssetExecutionContext, config: TreeConfig, imagery_tile
                 elevation_tile: GeoRaster, layer_masks: GeoRaster, tree_regions, regions: RegionCatalog):
     cfg, tile = tile_of(context, regions)
     ed = _tile_edits(cfg, tile)["region"]
-    rgb, valid = _rgb_valid(imagery_tile)
+    ctx = tile_context(cfg, tile, imagery=imagery_tile, elevation=elevation_tile)
     ids = layer_masks.band("tree_region_id").astype(np.int32)
     kinds = _region_kinds(layer_masks, tree_regions, layer_params(cfg))
     base = stage_params(cfg.params.trees, config)
@@ -118,15 +113,9 @@ def tree_points(context: AssetExecutionContext, config: TreeConfig, imagery_tile
         update["line_spacing_m"] = ed["tree_spacing_m"]
     params = stage_params(base, **update)
     with timer() as t:
-        res = trees.place_trees(rgb, ids, kinds, imagery_tile.pixel_size, transform=imagery_tile.transform,
-                                crs=imagery_tile.crs, params=params, seed=cfg.seed, tile_key=tile.key,
-                                dem=elevation_tile.data[0], valid=valid, keep_bounds=tile.core_bounds)
+        res = trees.place_trees(ctx, ids, kinds, params)
         if config.placement != "plm":  # a Table 2 baseline / ablation row
-            res = variants.variant_tree_points(
-                config.placement, res, rgb=rgb, tree_region_ids=ids, region_kinds=kinds,
-                pixel_size=imagery_tile.pixel_size, transform=imagery_tile.transform, crs=imagery_tile.crs,
-                params=params, seed=cfg.seed, tile_key=tile.key, dem=elevation_tile.data[0], valid=valid,
-                keep_bounds=tile.core_bounds)
+            res = variants.variant_tree_points(config.placement, res, ctx, ids, kinds, params)
     pts = res.points
     pts["tile"] = tile.key
     md = {
@@ -135,7 +124,7 @@ def tree_points(context: AssetExecutionContext, config: TreeConfig, imagery_tile
         "n_trees": len(pts),
         "by_source": MetadataValue.json({k: int(v) for k, v in pts["source"].value_counts().items()}),
         "info": MetadataValue.json({k: v for k, v in res.info.items() if isinstance(v, (int, float, str, type(None)))}),
-        "preview": preview_md(trees.preview_trees(rgb, pts, imagery_tile.transform), "trees"),
+        "preview": preview_md(trees.preview_trees(ctx.rgb, pts, ctx.transform), "trees"),
     }
     if res.clusters is not None:
         md["clusters"] = MetadataValue.md(res.clusters.table().to_markdown(index=False)
@@ -171,27 +160,26 @@ def road_graph(context: AssetExecutionContext, config: RoadConfig, imagery_tile:
     cfg, tile = tile_of(context, regions)
     road_edits = _tile_edits(cfg, tile)["roads"]
     hints = [LineString(r["points"]) for r in road_edits]
-    rgb, valid = _rgb_valid(imagery_tile)
+    ctx = tile_context(cfg, tile, imagery=imagery_tile)
     background = layer_masks.band("class") == 0
     params = stage_params(cfg.params.roads, config)
     with timer() as t:
         vec, vec_warnings = None, []
         if cfg.road_vectors is not None:  # trusted road vectors (issue 21), clipped to tile + halo
             vec, vec_warnings = road_vectors.read_road_vectors(
-                cfg.road_vectors_path, crs=imagery_tile.crs, bounds=tuple(tile.halo_bounds),
+                cfg.road_vectors_path, crs=ctx.crs, bounds=tuple(ctx.halo_bounds),
                 declared_crs=cfg.road_vectors.crs, layer=cfg.road_vectors.layer,
                 default_width_m=params.default_width_m)
-        net = roads.extract_road_network(rgb, background, imagery_tile.pixel_size, transform=imagery_tile.transform,
-                                         crs=imagery_tile.crs, params=params, valid=valid, hint_polylines=hints,
+        net = roads.extract_road_network(ctx, background, params=params, hint_polylines=hints,
                                          hint_widths=[float(r.get("width_m", 6.0)) for r in road_edits],
                                          vector_roads=vec)
-    nodes, edges = roads.keep_in_bounds(net.nodes, net.edges, tile.core_bounds)
+    nodes, edges = roads.keep_in_bounds(net.nodes, net.edges, ctx.core_bounds)
     nodes["tile"] = tile.key
     edges["tile"] = tile.key
     for w in vec_warnings + net.info.get("warnings", []):
         context.log.warning(f"{tile.key}: {w}")
     info = {k: v for k, v in net.info.items() if isinstance(v, (int, float, str))}
-    prev = preview_md(roads.preview_network(rgb, nodes, edges, imagery_tile.transform), "roads")
+    prev = preview_md(roads.preview_network(ctx.rgb, nodes, edges, ctx.transform), "roads")
     # asset metadata (not output metadata): stored once with the materialisation, not also with the step output
     add_metadata(context, {
         **tile_metadata(tile, t()), "n_nodes": len(nodes),
@@ -219,18 +207,18 @@ def grass_layer(context: AssetExecutionContext, config: GrassConfig, imagery_til
                 layer_masks: GeoRaster, road_edges, field_subcategories, regions: RegionCatalog) -> GeoRaster:
     cfg, tile = tile_of(context, regions)
     ed = _tile_edits(cfg, tile)["region"]
-    rgb, valid = _rgb_valid(imagery_tile)
+    ctx = tile_context(cfg, tile, imagery=imagery_tile)
     cls = layer_masks.band("class").astype(np.uint8)
     p = stage_params(cfg.params.grass, config)
     if "grass_projection" in ed:
         p = stage_params(p, projection_intensity=float(ed["grass_projection"]))
     k = p.projection_intensity
     with timer() as t:
-        road_mask = roads.road_mask_from_edges(road_edges, imagery_tile.transform, cls.shape)
+        road_mask = roads.road_mask_from_edges(road_edges, ctx.transform, cls.shape)
         base = grass.field_base_colours(layer_masks.band("field_id"), field_ground_colours(field_subcategories))
         # one grass reference colour per region (not per tile): no colour step at tile seams
         reference = ground_region.region_grass_colour(cfg, regions.grid(cfg.name)[1])
-        ground = grass.ground_colour(rgb, cls, imagery_tile.pixel_size, p, road_mask=road_mask, valid=valid,
+        ground = grass.ground_colour(ctx.rgb, cls, ctx.pixel_size, p, road_mask=road_mask, valid=ctx.valid,
                                      field_base=base, grass_reference=reference)
     add_metadata(context, {
         **tile_metadata(tile, t()),
@@ -239,8 +227,8 @@ def grass_layer(context: AssetExecutionContext, config: GrassConfig, imagery_til
         "grass_share": float(grass.grass_mask(cls, road_mask).mean()),
         "preview": preview_md(ground, "ground colour"),
     })
-    return GeoRaster(np.moveaxis(ground, -1, 0).copy(), imagery_tile.transform, imagery_tile.crs, nodata=None,
-                     band_names=("red", "green", "blue"), valid=valid)
+    return GeoRaster(np.moveaxis(ground, -1, 0).copy(), ctx.transform, ctx.crs, nodata=None,
+                     band_names=("red", "green", "blue"), valid=ctx.valid)
 
 
 ASSETS = [tree_points, road_graph, grass_layer]

@@ -47,11 +47,11 @@ from farm_pipeline.fields.matching import classify_fields, field_ground_colours,
 from farm_pipeline.core.memo import memo_for
 from farm_pipeline.evaluation import variants
 from farm_pipeline.core.geo import GeoRaster, pixel_to_world, world_to_pixel
-from farm_pipeline.core.seeding import rng
 from farm_pipeline.core.versioning import code_version
 from resources.regions import RegionCatalog
 
-from .common import COG, add_metadata, fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
+from .common import (COG, add_metadata, fail_fast, preview_md, run_config, stage_params, tile_context, tile_metadata,
+                     tile_of, timer)
 from .edits import field_crop_edits, field_layout_edits, region_edits
 from .partitions import tiles_partitions
 
@@ -285,7 +285,8 @@ def crop_instances(context: AssetExecutionContext, config: CropInstancesConfig, 
     table = _crop_table(cfg)
     field_crop = field_crops(field_subcategories)
     edits = _field_edits(cfg, tile, layer_masks)
-    tr = layer_masks.transform
+    ctx = tile_context(cfg, tile, grid=layer_masks, elevation=elevation_tile)  # no image: the layer grid
+    tr = ctx.transform
     dense = strands[strands["kind"] == "dense"] if len(strands) else strands
     lay_strands = []
     k_of: dict[int, int] = {}
@@ -295,21 +296,12 @@ def crop_instances(context: AssetExecutionContext, config: CropInstancesConfig, 
         lay_strands.append((int(fid), "dense", np.stack([c - 0.5, r - 0.5], axis=1)))
         k_of[int(fid)] = int(k)
     layout = plm.FieldLayout(np.zeros(ids.shape, np.float32), np.zeros(ids.shape, np.float32), lay_strands)
-    dem = elevation_tile.data[0] if elevation_tile.data.shape[1:] == ids.shape else None
-    x0, y0, x1, y1 = tile.core_bounds
-    with timer() as t:
-        if config.placement == "rows" and config.vitality == "map":
-            df = plm.field_crop_instances(layout, ids, layer_masks.pixel_size, field_crop, table,
-                                          vitality_map.band("vitality"), tr,
-                                          lambda f: rng(cfg.seed, tile.key, "plants", f), dem=dem,
-                                          keep=tile.core_contains, rows_per_strand=k_of, field_edits=edits)
-        else:  # a Table 2 baseline / ablation row
-            df = variants.variant_crop_instances(
-                config.placement, config.vitality, layout=layout, field_ids=ids, pixel_size=layer_masks.pixel_size,
-                field_crop=field_crop, crop_table=table, vitality=vitality_map.band("vitality"), transform=tr,
-                seed=cfg.seed, tile_key=tile.key, dem=dem, keep=tile.core_contains, rows_per_strand=k_of,
-                field_edits=edits)
-    gdf = plants_to_geodataframe(df, layer_masks.crs)
+    x0, y0, x1, y1 = ctx.core_bounds
+    with timer() as t:  # rows x map is the product; the other pairs are Table 2 baseline / ablation rows
+        df = variants.variant_crop_instances(
+            config.placement, config.vitality, ctx, layout=layout, field_ids=ids, field_crop=field_crop,
+            crop_table=table, vitality=vitality_map.band("vitality"), rows_per_strand=k_of, field_edits=edits)
+    gdf = plants_to_geodataframe(df, ctx.crs)
     gdf["tile"] = tile.key
     area_km2 = max((x1 - x0) * (y1 - y0) / 1e6, 1e-12)
     add_metadata(context, {
@@ -322,7 +314,7 @@ def crop_instances(context: AssetExecutionContext, config: CropInstancesConfig, 
                                       if len(gdf) else {}),
     })
     # stored compactly (farm_pipeline/io/plants.py); read back as this GeoDataFrame by read_crop_instances
-    return plants_io.PlantInstances(gdf, layer_masks.crs, (x0, y0))
+    return plants_io.PlantInstances(gdf, ctx.crs, (x0, y0))
 
 
 ASSETS = [field_subcategories, orientation_map, strands, vitality_map, crop_instances]

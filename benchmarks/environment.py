@@ -58,6 +58,7 @@ import cv2  # noqa: E402
 from affine import Affine  # noqa: E402
 from scipy.spatial import cKDTree  # noqa: E402
 
+from farm_pipeline.core.context import TileContext
 from farm_pipeline.environment import roads as R  # noqa: E402
 from farm_pipeline.environment import trees as T  # noqa: E402
 
@@ -172,7 +173,9 @@ def osm_merge(s, background, truth, seed: int):
         x0, y1 = s.transform.c, s.transform.f
         bounds = (x0, y1 + s.transform.e * H, x0 + s.transform.a * W, y1)
         vec, _ = read_road_vectors(str(path), crs=s.crs, bounds=bounds)
-    net = R.extract_road_network(s.rgb, background, s.pixel_size, transform=s.transform, crs=s.crs, vector_roads=vec)
+    net = R.extract_road_network(TileContext(key="", transform=s.transform, pixel_size=s.pixel_size, crs=s.crs,
+                                             rgb=s.rgb),
+                                 background, vector_roads=vec)
     return centreline_prf(sample_lines(net.edges.geometry), truth)
 
 
@@ -190,11 +193,14 @@ def run_synthetic(seed: int, size_m: float, pixel_size: float) -> dict:
     background = np.isin(s.class_map, [CLASS_GRASS, CLASS_ROAD])
     c0 = time.process_time()
     t0 = time.perf_counter()
-    tp = T.place_trees(s.rgb, ids, kinds, s.pixel_size, transform=s.transform, crs=s.crs, seed=seed,
-                       tile_key=f"synth{seed}", dem=s.dem)
+    tp = T.place_trees(TileContext(key=f"synth{seed}", transform=s.transform, pixel_size=s.pixel_size, crs=s.crs,
+                                   seed=seed, rgb=s.rgb, dem=s.dem),
+                       ids, kinds)
     t_trees = time.perf_counter() - t0
     t0 = time.perf_counter()
-    net = R.extract_road_network(s.rgb, background, s.pixel_size, transform=s.transform, crs=s.crs)
+    net = R.extract_road_network(TileContext(key="", transform=s.transform, pixel_size=s.pixel_size, crs=s.crs,
+                                             rgb=s.rgb),
+                                 background)
     t_roads = time.perf_counter() - t0
     cpu = time.process_time() - c0
     pts = tp.points
@@ -242,7 +248,8 @@ def run_real(image: str, pixel_size: float, roads_mask: str | None) -> dict:
     tf = Affine(pixel_size, 0, 0, 0, -pixel_size, H * pixel_size)
     c0 = time.process_time()
     t0 = time.perf_counter()
-    net = R.extract_road_network(rgb, np.ones((H, W), bool), pixel_size, transform=tf, crs=None)
+    net = R.extract_road_network(TileContext(key="", transform=tf, pixel_size=pixel_size, rgb=rgb),
+                                 np.ones((H, W), bool))
     t_roads = time.perf_counter() - t0
     cpu = time.process_time() - c0
     out = {"scene": Path(image).name, "seconds_roads": t_roads,
@@ -279,8 +286,9 @@ def _warm_up():
     rgb = rs.integers(60, 140, (96, 96, 3), dtype=np.uint8)
     ids = np.zeros((96, 96), np.int32)
     ids[10:60, 10:60] = 1
-    T.place_trees(rgb, ids, {1: "clustered"}, 1.0, transform=Affine.identity(), crs=None)
-    R.extract_road_network(rgb, np.ones((96, 96), bool), 1.0, transform=Affine.identity())
+    T.place_trees(TileContext(key="", transform=Affine.identity(), pixel_size=1.0, rgb=rgb), ids, {1: "clustered"})
+    R.extract_road_network(TileContext(key="", transform=Affine.identity(), pixel_size=1.0, rgb=rgb),
+                           np.ones((96, 96), bool))
 
 
 def main(argv=None):

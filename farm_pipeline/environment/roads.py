@@ -43,6 +43,7 @@ from affine import Affine
 from pydantic import Field
 from shapely.geometry import LineString, Point
 
+from farm_pipeline.core.context import TileContext
 from farm_pipeline.core.errors import ConfigError, InputError
 from farm_pipeline.core.geo import Bounds, check_pixel_size, check_rgb, pixel_to_world, world_to_pixel
 from farm_pipeline.core.params_base import ParamsModel, Positive
@@ -1552,24 +1553,21 @@ def classify_surface(f: dict | None, params: RoadParams | None = None) -> str:
     return "gravel"
 
 
-def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: float, *, transform: Affine,
-                         crs=None, params: RoadParams | None = None, valid: np.ndarray | None = None,
+def extract_road_network(ctx: TileContext, background: np.ndarray, *, params: RoadParams | None = None,
                          hint_polylines=None, hint_widths: Sequence[float] | None = None,
                          hint_model=None, vector_roads: gpd.GeoDataFrame | None = None) -> RoadNetwork:
     """Road network of one tile (section 6.2, Algorithm 1).
 
     Parameters
     ----------
-    rgb : ndarray uint8 (H, W, 3)
-        Tile(+halo) image.
+    ctx : TileContext
+        The tile: ``rgb`` (uint8 (H, W, 3), tile+halo; required), ``pixel_size`` (metres per
+        pixel of ``rgb``), ``transform`` and ``crs`` of ``rgb`` (outputs are in CRS
+        coordinates) and ``valid`` (roads are searched only there; None: everywhere).
+        The whole tile+halo network is returned: cut it to the core with :func:`keep_in_bounds`.
     background : ndarray bool (H, W)
         Background mask (neither field nor tree); roads are searched only here.
-    pixel_size : float
-        Metres per pixel of ``rgb``.
-    transform, crs
-        Of ``rgb``; outputs are in CRS coordinates.
     params : RoadParams
-    valid : ndarray bool (H, W), optional
     hint_polylines : GeoDataFrame / list of LineString or (N, 2) arrays in CRS coords, optional
         User-drawn road hints (interactive editing).  Hints outside the tile are ignored with
         a warning in ``info['warnings']``.
@@ -1595,7 +1593,8 @@ def extract_road_network(rgb: np.ndarray, background: np.ndarray, pixel_size: fl
     """
     t_start = time.perf_counter()
     params = params or RoadParams()
-    rgb = check_rgb(rgb)
+    rgb = check_rgb(ctx.image())
+    pixel_size, transform, crs, valid = ctx.pixel_size, ctx.transform, ctx.crs, ctx.valid
     check_pixel_size(pixel_size)
     bg = np.asarray(background)
     if bg.shape != rgb.shape[:2]:

@@ -25,8 +25,8 @@ Example
 >>> from affine import Affine
 >>> rgb = np.full((64, 64, 3), 90, np.uint8); rgb[8:56, 8:56] = (30, 80, 30)
 >>> regions = np.zeros((64, 64), np.int32); regions[4:60, 4:60] = 1
->>> res = place_trees(rgb, regions, {1: "clustered"}, 0.5, transform=Affine(0.5, 0, 0, 0, -0.5, 32),
-...                   crs=None, params=TreeParams(k=2, crown_radius_m=1.5), seed=0, tile_key="doc")
+>>> ctx = TileContext(key="doc", transform=Affine(0.5, 0, 0, 0, -0.5, 32), pixel_size=0.5, rgb=rgb)
+>>> res = place_trees(ctx, regions, {1: "clustered"}, TreeParams(k=2, crown_radius_m=1.5))
 >>> len(res.points) > 10
 True
 """
@@ -44,6 +44,7 @@ import pandas as pd
 from shapely import points as _shp_points
 from pydantic import Field
 
+from farm_pipeline.core.context import TileContext
 from farm_pipeline.core.errors import ConfigError, InputError
 from farm_pipeline.core.params_base import ParamsModel
 from farm_pipeline.core.geo import Bounds, check_pixel_size, check_rgb, pixel_to_world
@@ -723,33 +724,23 @@ def _empty_points(crs) -> gpd.GeoDataFrame:
     return gpd.GeoDataFrame(df, geometry=gpd.GeoSeries([], crs=crs), crs=crs)
 
 
-def place_trees(rgb: np.ndarray, tree_region_ids: np.ndarray, region_kinds: Mapping[int, str],
-                pixel_size: float, *, transform, crs, params: TreeParams | None = None, seed: int = 0,
-                tile_key: str = "", dem: np.ndarray | None = None, valid: np.ndarray | None = None,
-                keep_bounds: tuple[float, float, float, float] | None = None) -> TreePlacement:
+def place_trees(ctx: TileContext, tree_region_ids: np.ndarray, region_kinds: Mapping[int, str],
+                params: TreeParams | None = None) -> TreePlacement:
     """Place the trees of one tile (section 6.1).
 
     Parameters
     ----------
-    rgb : ndarray uint8 (H, W, 3)
-        Tile(+halo) image.
+    ctx : TileContext
+        The tile: ``rgb`` (uint8 (H, W, 3), tile+halo; required), ``pixel_size`` (metres),
+        ``transform`` and ``crs`` of the arrays (output points are in CRS coordinates),
+        ``seed`` and ``key`` (generators ``rng(seed, key, "trees", ...)``), ``dem`` (sampled
+        for ``z``; 0 when absent), ``valid`` (trees are placed only there) and
+        ``core_bounds`` (only trees anchored in the core are kept; None keeps all).
     tree_region_ids : ndarray int (H, W)
         Tree region id per pixel (0 = no tree region).
     region_kinds : mapping int -> str
         ``'clustered'`` or ``'linear'`` per region id (ids missing here count as clustered).
-    pixel_size : float
-        Metres per pixel.
-    transform, crs
-        Of the arrays; output points are in CRS coordinates.
     params : TreeParams
-    seed, tile_key
-        Seed the generators: ``rng(seed, tile_key, "trees", ...)``.
-    dem : ndarray (H, W), optional
-        Elevation sampled for ``z`` (0 when absent).
-    valid : ndarray bool (H, W), optional
-        Pixels holding data; trees are placed only there.
-    keep_bounds : (x0, y0, x1, y1), optional
-        Keep only trees whose anchor lies in these CRS bounds (the tile core).
 
     Returns
     -------
@@ -764,7 +755,9 @@ def place_trees(rgb: np.ndarray, tree_region_ids: np.ndarray, region_kinds: Mapp
         On malformed arrays or parameters.
     """
     params = params or TreeParams()
-    rgb = check_rgb(rgb)
+    rgb = check_rgb(ctx.image())
+    pixel_size, transform, crs, dem, valid = ctx.pixel_size, ctx.transform, ctx.crs, ctx.dem, ctx.valid
+    seed, tile_key, keep_bounds = ctx.seed, ctx.key, ctx.core_bounds
     check_pixel_size(pixel_size)
     ids = _check_mask(tree_region_ids, rgb.shape[:2], "tree_region_ids").astype(np.int64)
     if dem is not None:

@@ -32,6 +32,7 @@ from typing import Literal, Mapping
 import numpy as np
 from pydantic import BaseModel, ConfigDict
 
+from farm_pipeline.core.context import TileContext
 from farm_pipeline.core.errors import ConfigError
 from farm_pipeline.evaluation import metrics as ev
 from farm_pipeline.evaluation.baseline import BaselineParams, baseline_crop_instances, baseline_tree_points
@@ -122,12 +123,17 @@ def _per_field_constant(vitality, field_ids) -> np.ndarray:
     return np.where(np.isfinite(np.asarray(vitality, np.float32)), out, np.nan).astype(np.float32)
 
 
-def variant_crop_instances(placement: str, vitality_source: str, *, layout, field_ids, pixel_size, field_crop,
-                           crop_table, vitality, transform, seed: int, tile_key: str, dem=None, keep=None,
-                           rows_per_strand=None, field_edits=None):
-    """The ``crop_instances`` asset for ``placement`` x ``vitality_source`` (a DataFrame of plants)."""
-    from farm_pipeline.core.seeding import rng
+def variant_crop_instances(placement: str, vitality_source: str, ctx: TileContext, *, layout, field_ids, field_crop,
+                           crop_table, vitality, rows_per_strand=None, field_edits=None):
+    """The ``crop_instances`` asset for ``placement`` x ``vitality_source`` (a DataFrame of plants);
+    ``rows`` x ``map`` is the product.
+
+    ``ctx`` gives the grid (``pixel_size``, ``transform``), the elevation (``dem``), the
+    seeds (``rng(seed, key, "plants", field_id)``) and the core plants are kept in.
+    """
     from farm_pipeline.fields.layout import field_crop_instances
+
+    pixel_size, transform, dem, keep = ctx.pixel_size, ctx.transform, ctx.dem, ctx.keep
 
     if (placement, vitality_source) not in _ALLOWED:
         raise ConfigError("crop_instances.config", f"placement {placement!r} with vitality {vitality_source!r} is "
@@ -139,7 +145,7 @@ def variant_crop_instances(placement: str, vitality_source: str, *, layout, fiel
         elif vitality_source == "field_mean":
             v = _per_field_constant(vitality, field_ids)
         return field_crop_instances(layout, field_ids, pixel_size, field_crop, crop_table, v, transform,
-                                    lambda f: rng(seed, tile_key, "plants", f), dem=dem, keep=keep,
+                                    lambda f: ctx.rng("plants", f), dem=dem, keep=keep,
                                     rows_per_strand=rows_per_strand, field_edits=field_edits)
     fv = None
     if vitality_source == "field_mean":
@@ -148,13 +154,12 @@ def variant_crop_instances(placement: str, vitality_source: str, *, layout, fiel
         v = np.asarray(vitality, np.float64)
         c = float(np.nanmean(v)) if np.isfinite(v).any() else 0.5
         fv = {int(f): c for f in np.unique(field_ids) if f > 0}
-    return baseline_crop_instances(field_ids, pixel_size, transform, field_crop, crop_table, seed=seed,
-                                   tile_key=tile_key, params=BaselineParams(), dem=dem, keep=keep, field_vitality=fv)
+    return baseline_crop_instances(field_ids, pixel_size, transform, field_crop, crop_table, seed=ctx.seed,
+                                   tile_key=ctx.key, params=BaselineParams(), dem=dem, keep=keep, field_vitality=fv)
 
 
-def variant_tree_points(placement: str, full, *, rgb, tree_region_ids, region_kinds, pixel_size, transform, crs,
-                        params, seed: int, tile_key: str, dem=None, valid=None, keep_bounds=None):
-    """The ``tree_points`` asset for ``placement`` given the full PLM's placement ``full``.
+def variant_tree_points(placement: str, full, ctx: TileContext, tree_region_ids, region_kinds, params):
+    """The ``tree_points`` asset for ``placement`` given the full PLM's placement ``full`` on tile ``ctx``.
 
     ``uniform``: the same number of trees and crown radius as ``full``, uniform over the
     masks (:func:`farm_pipeline.evaluation.metrics.switch_tree_params`); ``scatter``: the
@@ -166,12 +171,11 @@ def variant_tree_points(placement: str, full, *, rgb, tree_region_ids, region_ki
         return full
     if placement == "uniform":
         p2, kinds2 = ev.switch_tree_params(params, region_kinds, ev.PLMSwitches(trees_plm=False), full.info)
-        return place_trees(rgb, tree_region_ids, kinds2, pixel_size, transform=transform, crs=crs, params=p2,
-                           seed=seed, tile_key=tile_key, dem=dem, valid=valid, keep_bounds=keep_bounds)
+        return place_trees(ctx, tree_region_ids, kinds2, p2)
     if placement == "scatter":
         bp = BaselineParams(crown_radius_m=float(full.info.get("crown_radius_m", 3.0)))
-        pts = baseline_tree_points(tree_region_ids, pixel_size, transform, crs, seed=seed, tile_key=tile_key,
-                                   params=bp, dem=dem, keep_bounds=keep_bounds)
+        pts = baseline_tree_points(tree_region_ids, ctx.pixel_size, ctx.transform, ctx.crs, seed=ctx.seed,
+                                   tile_key=ctx.key, params=bp, dem=ctx.dem, keep_bounds=ctx.core_bounds)
         return TreePlacement(pts, None, {"trees": int(len(pts)), "crown_radius_m": bp.crown_radius_m,
                                          "placement": "baseline scatter"})
     raise ConfigError("tree_points.config.placement", f"unknown placement {placement!r}; one of {TREE_PLACEMENTS}")

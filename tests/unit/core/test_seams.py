@@ -6,6 +6,7 @@ import numpy as np
 from affine import Affine
 from shapely.geometry import LineString, Point
 
+from farm_pipeline.core.context import TileContext
 from farm_pipeline.environment import roads
 from farm_pipeline.scene import build as scene
 from farm_pipeline.environment import trees
@@ -77,8 +78,10 @@ def test_one_rgb_check_everywhere():
     bad = np.zeros((8, 8, 3), np.float32)
     calls = [
         lambda: segment.propose_regions(bad, None, 1.0),
-        lambda: trees.place_trees(bad, np.zeros((8, 8), int), {}, 1.0, transform=TF, crs=None),
-        lambda: roads.extract_road_network(bad, np.ones((8, 8), bool), 1.0, transform=TF),
+        lambda: trees.place_trees(TileContext(key="", transform=TF, pixel_size=1.0, rgb=bad),
+                                  np.zeros((8, 8), int), {}),
+        lambda: roads.extract_road_network(TileContext(key="", transform=TF, pixel_size=1.0, rgb=bad),
+                                           np.ones((8, 8), bool)),
         lambda: grass.ground_colour(bad, np.zeros((8, 8), np.uint8), 1.0),
     ]
     for call in calls:

@@ -13,6 +13,7 @@ from affine import Affine
 from pyproj import Transformer
 from shapely.geometry import LineString
 
+from farm_pipeline.core.context import TileContext
 from farm_pipeline.core.config import region_from_dict
 from farm_pipeline.core.errors import ConfigError, InputError
 from farm_pipeline.environment import roads as R
@@ -118,7 +119,8 @@ def test_broken_far_and_missing_geometries_warn_never_crash(tmp_path):
     gdf2, warns2 = V.read_road_vectors(str(only_far), crs=CRS, bounds=BOUNDS)
     assert len(gdf2) == 0 and any("outside the tile" in w for w in warns2)
     # an empty vector table merges into nothing: detected roads only
-    net = R.extract_road_network(_scene(), np.ones((300, 300), bool), 1.0, transform=TF, crs=CRS, vector_roads=gdf2)
+    net = R.extract_road_network(TileContext(key="", transform=TF, pixel_size=1.0, crs=CRS, rgb=_scene()),
+                                 np.ones((300, 300), bool), vector_roads=gdf2)
     assert (net.edges["source"] == "detected").all()
     with pytest.raises(InputError, match="does not exist"):
         V.read_road_vectors(str(tmp_path / "nope.osm"), crs=CRS)
@@ -144,7 +146,9 @@ def test_vector_roads_are_trusted_and_detected_roads_fill_the_rest(tmp_path):
     vec, warns = V.read_road_vectors(str(p), crs=s.crs, bounds=bounds)
     assert warns == [] and len(vec) == 2
     bg = np.isin(s.class_map, [CLASS_GRASS, CLASS_ROAD])
-    net = R.extract_road_network(s.rgb, bg, s.pixel_size, transform=s.transform, crs=s.crs, vector_roads=vec)
+    net = R.extract_road_network(TileContext(key="", transform=s.transform, pixel_size=s.pixel_size, crs=s.crs,
+                                             rgb=s.rgb),
+                                 bg, vector_roads=vec)
     e = net.edges
     v = e[e.source == "vector"]
     assert (v.surface == "paved").all() and (v.surface_source == "tag").all() and (v.width_m == 7.5).all()
@@ -176,7 +180,8 @@ def test_vector_ways_sharing_nodes_give_a_junction_and_curves_are_kept():
     b = LineString([(X0 + 150, Y0 - 150), (X0 + 150, Y0 - 60), (X0 + 210, Y0 - 10)])
     vec = gpd.GeoDataFrame({"width_m": [6.0, 4.0], "surface": [None, None]}, geometry=[a, b], crs=CRS)
     img = np.full((300, 300, 3), (98, 118, 70), np.uint8)
-    net = R.extract_road_network(img, np.ones((300, 300), bool), 1.0, transform=TF, crs=CRS, vector_roads=vec)
+    net = R.extract_road_network(TileContext(key="", transform=TF, pixel_size=1.0, crs=CRS, rgb=img),
+                                 np.ones((300, 300), bool), vector_roads=vec)
     n = net.nodes
     j = n[n["type"] == "Junction"]
     assert len(j) == 1 and j.geometry.iloc[0].distance(shapely_point((X0 + 150, Y0 - 150))) < 1.0
@@ -233,7 +238,8 @@ def test_hostile_vector_tables_never_crash_the_merge():
     vec = gpd.GeoDataFrame({"width_m": [5.0, np.nan, 4.0, 3.0], "surface": ["earth", None, "weird", None]},
                            geometry=[loop, multi, dup, Point(X0 + 5, Y0 - 5)], crs=CRS).to_crs("EPSG:4326")
     img = _scene()
-    net = R.extract_road_network(img, np.ones((300, 300), bool), 1.0, transform=TF, crs=CRS, vector_roads=vec)
+    net = R.extract_road_network(TileContext(key="", transform=TF, pixel_size=1.0, crs=CRS, rgb=img),
+                                 np.ones((300, 300), bool), vector_roads=vec)
     e = net.edges
     assert (e.source == "vector").sum() >= 4 and np.isfinite(e.width_m).all()
     assert set(e.surface) <= set(R.SURFACES)

@@ -11,6 +11,7 @@ from affine import Affine
 from scipy.spatial import cKDTree
 from shapely.geometry import LineString
 
+from farm_pipeline.core.context import TileContext
 from farm_pipeline.environment import roads as R
 from farm_pipeline.core.errors import ConfigError, InputError
 
@@ -155,7 +156,8 @@ def test_merge_nothing_to_merge_and_degenerate():
 def test_extract_network_on_drawn_scene():
     rgb, lines, junctions = road_scene()
     H, W = rgb.shape[:2]
-    net = R.extract_road_network(rgb, np.ones((H, W), bool), 1.0, transform=TF1, crs="EPSG:32615")
+    net = R.extract_road_network(TileContext(key="", transform=TF1, pixel_size=1.0, crs="EPSG:32615", rgb=rgb),
+                                 np.ones((H, W), bool))
     assert net.info["hint_source"] == "classical"
     truth = np.concatenate([_samples([LineString(list(zip(*(TF1 * (ln[:, 0] + 0.5, ln[:, 1] + 0.5)))))])
                             for ln in lines])
@@ -178,18 +180,20 @@ def test_extract_network_on_drawn_scene():
 
 def test_extract_is_deterministic():
     rgb, _, _ = road_scene(size=200, seed=4)
-    a = R.extract_road_network(rgb, np.ones((200, 200), bool), 1.0, transform=TF1)
-    b = R.extract_road_network(rgb, np.ones((200, 200), bool), 1.0, transform=TF1)
+    a = R.extract_road_network(TileContext(key="", transform=TF1, pixel_size=1.0, rgb=rgb), np.ones((200, 200), bool))
+    b = R.extract_road_network(TileContext(key="", transform=TF1, pixel_size=1.0, rgb=rgb), np.ones((200, 200), bool))
     assert a.nodes.equals(b.nodes) and a.edges.equals(b.edges)
 
 
 def test_no_background_and_hint_outside_tile():
     rgb = np.full((100, 100, 3), 120, np.uint8)
-    net = R.extract_road_network(rgb, np.zeros((100, 100), bool), 1.0, transform=TF1)
+    net = R.extract_road_network(TileContext(key="", transform=TF1, pixel_size=1.0, rgb=rgb),
+                                 np.zeros((100, 100), bool))
     assert len(net.nodes) == 0 and len(net.edges) == 0
     assert any("no background" in w for w in net.info["warnings"])
     far = LineString([(600000, 4700000), (600100, 4700000)])
-    net2 = R.extract_road_network(rgb, np.ones((100, 100), bool), 1.0, transform=TF1, hint_polylines=[far])
+    net2 = R.extract_road_network(TileContext(key="", transform=TF1, pixel_size=1.0, rgb=rgb),
+                                  np.ones((100, 100), bool), hint_polylines=[far])
     assert any("outside the tile" in w for w in net2.info["warnings"])
     assert len(net2.edges) == 0  # a flat image has no roads
 
@@ -197,8 +201,8 @@ def test_no_background_and_hint_outside_tile():
 def test_user_hint_polyline_becomes_road():
     rgb = np.full((120, 120, 3), 120, np.uint8)
     hint = LineString([(500010.0, 4599940.0), (500110.0, 4599940.0)])  # row 60, cols 10..110
-    net = R.extract_road_network(rgb, np.ones((120, 120), bool), 1.0, transform=TF1, hint_polylines=[hint],
-                                 hint_widths=[9.0])
+    net = R.extract_road_network(TileContext(key="", transform=TF1, pixel_size=1.0, rgb=rgb),
+                                 np.ones((120, 120), bool), hint_polylines=[hint], hint_widths=[9.0])
     assert net.info["user_hints"] == 1
     assert net.edges.width_m.between(7.5, 10.5).all()  # the hint's width, measured back from the hint mask
     pts = _samples(net.edges.geometry)
@@ -210,16 +214,18 @@ def test_bad_hints_and_inputs():
     rgb = np.full((50, 50, 3), 120, np.uint8)
     bg = np.ones((50, 50), bool)
     with pytest.raises(InputError, match="zero-length"):
-        R.extract_road_network(rgb, bg, 1.0, transform=TF1, hint_polylines=[np.array([[500010.0, 4599990.0]] * 2)])
+        R.extract_road_network(TileContext(key="", transform=TF1, pixel_size=1.0, rgb=rgb),
+                               bg, hint_polylines=[np.array([[500010.0, 4599990.0]] * 2)])
     with pytest.raises(InputError, match="widths"):
-        R.extract_road_network(rgb, bg, 1.0, transform=TF1, hint_polylines=[LineString([(0, 0), (1, 1)])],
-                               hint_widths=[1.0, 2.0])
+        R.extract_road_network(TileContext(key="", transform=TF1, pixel_size=1.0, rgb=rgb),
+                               bg, hint_polylines=[LineString([(0, 0), (1, 1)])], hint_widths=[1.0, 2.0])
     with pytest.raises(InputError, match="at least 2"):
-        R.extract_road_network(rgb, bg, 1.0, transform=TF1, hint_polylines=[np.array([[1.0, 2.0]])])
+        R.extract_road_network(TileContext(key="", transform=TF1, pixel_size=1.0, rgb=rgb),
+                               bg, hint_polylines=[np.array([[1.0, 2.0]])])
     with pytest.raises(InputError, match="background"):
-        R.extract_road_network(rgb, np.ones((10, 10), bool), 1.0, transform=TF1)
+        R.extract_road_network(TileContext(key="", transform=TF1, pixel_size=1.0, rgb=rgb), np.ones((10, 10), bool))
     with pytest.raises(InputError, match="uint8"):
-        R.extract_road_network(rgb.astype(np.float32), bg, 1.0, transform=TF1)
+        R.extract_road_network(TileContext(key="", transform=TF1, pixel_size=1.0, rgb=rgb.astype(np.float32)), bg)
     with pytest.raises(ConfigError):
         R.RoadParams(cluster_angle_deg=0).validate()
     with pytest.raises(ConfigError):
@@ -252,7 +258,8 @@ def test_deeplabv3plus_weights_roundtrip(tmp_path):
     sd0, sd1 = model.state_dict(), loaded.state_dict()
     assert sd0.keys() == sd1.keys() and all(torch.equal(sd0[k], sd1[k]) for k in sd0)
     rgb = np.random.default_rng(0).integers(0, 255, (40, 56, 3), dtype=np.uint8)
-    net = R.extract_road_network(rgb, np.ones((40, 56), bool), 1.0, transform=TF1, hint_model=loaded)
+    net = R.extract_road_network(TileContext(key="", transform=TF1, pixel_size=1.0, rgb=rgb),
+                                 np.ones((40, 56), bool), hint_model=loaded)
     assert net.info["hint_source"] == "deeplabv3plus"
     prob = R.predict_road_probability(loaded, rgb)
     assert prob.shape == (40, 56) and (prob >= 0).all() and (prob <= 1).all()
@@ -274,7 +281,7 @@ def test_deepglobe_113_main_road_found():
     rgb = cv2.cvtColor(cv2.imread(str(img)), cv2.COLOR_BGR2RGB)
     m = cv2.imread(str(mask), cv2.IMREAD_GRAYSCALE) >= 128
     tf = Affine(0.5, 0, 0, 0, -0.5, 512.0)
-    net = R.extract_road_network(rgb, np.ones(m.shape, bool), 0.5, transform=tf)
+    net = R.extract_road_network(TileContext(key="", transform=tf, pixel_size=0.5, rgb=rgb), np.ones(m.shape, bool))
     rr, cc = np.nonzero(skeletonize(m))
     xs, ys = tf * (cc + 0.5, rr + 0.5)
     p, r, f = _prf(_samples(net.edges.geometry), np.c_[xs, ys])

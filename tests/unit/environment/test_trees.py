@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 from affine import Affine
 
+from farm_pipeline.core.context import TileContext
 from farm_pipeline.environment import trees as T
 from farm_pipeline.core.errors import ConfigError, InputError
 
@@ -116,8 +117,8 @@ def test_multinomial_cluster_draw_follows_s():
 
 def test_place_trees_on_canopy_without_overlap():
     rgb, ids, truth, canopy = forest_scene()
-    res = T.place_trees(rgb, ids, {1: "clustered"}, PX, transform=TF, crs="EPSG:32615",
-                        params=T.TreeParams(crown_radius_m=3.0, box_scale=1.0), seed=0, tile_key="t")
+    res = T.place_trees(TileContext(key="t", transform=TF, pixel_size=PX, crs="EPSG:32615", seed=0, rgb=rgb),
+                        ids, {1: "clustered"}, params=T.TreeParams(crown_radius_m=3.0, box_scale=1.0))
     pts = res.points
     assert list(pts.columns[:9]) == T.TREE_COLUMNS
     assert res.clusters.roles.count("ground") == 1
@@ -136,12 +137,13 @@ def test_place_trees_on_canopy_without_overlap():
 def test_explicit_tree_count_and_weights():
     rgb, ids, truth, canopy = forest_scene(n_trees=60)
     p = T.TreeParams(k=4, weights=(0.0, 0.5, 0.5, 0.0), n_trees=40, crown_radius_m=2.0)
-    res = T.place_trees(rgb, ids, {1: "clustered"}, PX, transform=TF, crs=None, params=p, seed=1, tile_key="a")
+    res = T.place_trees(TileContext(key="a", transform=TF, pixel_size=PX, seed=1, rgb=rgb),
+                        ids, {1: "clustered"}, params=p)
     assert len(res.points) == 40
     np.testing.assert_allclose(res.clusters.weights, [0, 0.5, 0.5, 0])
     with pytest.raises(ConfigError):
-        T.place_trees(rgb, ids, {1: "clustered"}, PX, transform=TF, crs=None,
-                      params=T.TreeParams(k=3, weights=(1, 1)), seed=1)
+        T.place_trees(TileContext(key="", transform=TF, pixel_size=PX, seed=1, rgb=rgb),
+                      ids, {1: "clustered"}, params=T.TreeParams(k=3, weights=(1, 1)))
 
 
 def test_line_trees_follow_centre_line_at_spacing():
@@ -150,7 +152,8 @@ def test_line_trees_follow_centre_line_at_spacing():
     ids[26:34, 20:480] = 7  # a 4 m wide, 230 m long tree line
     rgb = np.full((H, W, 3), 110, np.uint8)
     p = T.TreeParams(line_spacing_m=8.0, crown_radius_m=2.5, line_jitter=0.2)
-    res = T.place_trees(rgb, ids, {7: "linear"}, PX, transform=TF, crs=None, params=p, seed=0, tile_key="l")
+    res = T.place_trees(TileContext(key="l", transform=TF, pixel_size=PX, seed=0, rgb=rgb),
+                        ids, {7: "linear"}, params=p)
     pts = res.points
     assert (pts.source == "line").all()
     n_expected = 230 / 8.0
@@ -170,17 +173,18 @@ def test_line_spacing_estimated_from_crowns():
         rgb[np.hypot(xx - c, yy - 30) < 6] = (90, 160, 80)
     ids = np.zeros((H, W), np.int32)
     ids[22:38, 20:585] = 3
-    res = T.place_trees(rgb, ids, {3: "linear"}, PX, transform=TF, crs=None,
-                        params=T.TreeParams(crown_radius_m=3.0), seed=0, tile_key="e")
+    res = T.place_trees(TileContext(key="e", transform=TF, pixel_size=PX, seed=0, rgb=rgb),
+                        ids, {3: "linear"}, params=T.TreeParams(crown_radius_m=3.0))
     assert res.info["line_spacing_m"] == pytest.approx(10.0, rel=0.15)
 
 
 def test_deterministic_and_seed_dependent():
     rgb, ids, _, _ = forest_scene(n_trees=50)
-    kw = dict(transform=TF, crs=None, params=T.TreeParams(crown_radius_m=2.5))
-    a = T.place_trees(rgb, ids, {1: "clustered"}, PX, seed=5, tile_key="k", **kw).points
-    b = T.place_trees(rgb, ids, {1: "clustered"}, PX, seed=5, tile_key="k", **kw).points
-    c = T.place_trees(rgb, ids, {1: "clustered"}, PX, seed=6, tile_key="k", **kw).points
+    p = T.TreeParams(crown_radius_m=2.5)
+    ctx = TileContext(key="k", transform=TF, pixel_size=PX, seed=5, rgb=rgb)
+    a = T.place_trees(ctx, ids, {1: "clustered"}, p).points
+    b = T.place_trees(ctx, ids, {1: "clustered"}, p).points
+    c = T.place_trees(ctx.replace(seed=6), ids, {1: "clustered"}, p).points
     assert a.drop(columns="geometry").equals(b.drop(columns="geometry"))
     assert not np.array_equal(a.x.to_numpy()[:10], c.x.to_numpy()[:10])
 
@@ -190,8 +194,8 @@ def test_keep_bounds_and_dem():
     dem = np.full(ids.shape, 42.0, np.float32)
     x0, y1 = TF.c, TF.f
     bounds = (x0, y1 - 75.0, x0 + 75.0, y1)  # the top-left quarter
-    res = T.place_trees(rgb, ids, {1: "clustered"}, PX, transform=TF, crs=None, dem=dem,
-                        params=T.TreeParams(crown_radius_m=3.0), keep_bounds=bounds, tile_key="q")
+    res = T.place_trees(TileContext(key="q", transform=TF, pixel_size=PX, rgb=rgb, dem=dem, core_bounds=bounds),
+                        ids, {1: "clustered"}, params=T.TreeParams(crown_radius_m=3.0))
     pts = res.points
     assert len(pts) > 0 and (pts.z == 42.0).all()
     assert (pts.x < x0 + 75.0).all() and (pts.y >= y1 - 75.0).all()
@@ -199,7 +203,8 @@ def test_keep_bounds_and_dem():
 
 def test_no_forest_gives_empty_table():
     rgb = np.full((50, 50, 3), 100, np.uint8)
-    res = T.place_trees(rgb, np.zeros((50, 50), np.int32), {}, 1.0, transform=Affine.identity(), crs=None)
+    res = T.place_trees(TileContext(key="", transform=Affine.identity(), pixel_size=1.0, rgb=rgb),
+                        np.zeros((50, 50), np.int32), {})
     assert len(res.points) == 0 and res.info["trees"] == 0
     assert list(res.points.columns[:9]) == T.TREE_COLUMNS
     with pytest.raises(InputError):
@@ -210,13 +215,15 @@ def test_bad_inputs_raise_clear_errors():
     rgb = np.full((20, 20, 3), 100, np.uint8)
     ids = np.zeros((20, 20), np.int32)
     with pytest.raises(InputError, match="tree_region_ids"):
-        T.place_trees(rgb, np.zeros((10, 10), np.int32), {}, 1.0, transform=Affine.identity(), crs=None)
+        T.place_trees(TileContext(key="", transform=Affine.identity(), pixel_size=1.0, rgb=rgb),
+                      np.zeros((10, 10), np.int32), {})
     with pytest.raises(InputError, match="uint8"):
-        T.place_trees(rgb.astype(float), ids, {}, 1.0, transform=Affine.identity(), crs=None)
+        T.place_trees(TileContext(key="", transform=Affine.identity(), pixel_size=1.0, rgb=rgb.astype(float)),
+                      ids, {})
     with pytest.raises(InputError, match="kind"):
-        T.place_trees(rgb, ids, {1: "forest"}, 1.0, transform=Affine.identity(), crs=None)
+        T.place_trees(TileContext(key="", transform=Affine.identity(), pixel_size=1.0, rgb=rgb), ids, {1: "forest"})
     with pytest.raises(InputError, match="pixel_size"):
-        T.place_trees(rgb, ids, {}, 0.0, transform=Affine.identity(), crs=None)
+        T.place_trees(TileContext(key="", transform=Affine.identity(), pixel_size=0.0, rgb=rgb), ids, {})
     with pytest.raises(ConfigError):
         T.TreeParams(k=0).validate()
     with pytest.raises(ConfigError):
@@ -233,6 +240,8 @@ def test_synthetic_farm_counts_within_15_percent():
     ids = rasterio.features.rasterize([(g, int(r)) for g, r in zip(s.tree_regions.geometry, s.tree_regions.region_id)],
                                       out_shape=s.shape, transform=s.transform, fill=0).astype(np.int32)
     kinds = {int(r): k for r, k in zip(s.tree_regions.region_id, s.tree_regions.kind)}
-    res = T.place_trees(s.rgb, ids, kinds, s.pixel_size, transform=s.transform, crs=s.crs, seed=0, tile_key="s")
+    res = T.place_trees(TileContext(key="s", transform=s.transform, pixel_size=s.pixel_size, crs=s.crs, seed=0,
+                                    rgb=s.rgb),
+                        ids, kinds)
     assert abs(len(res.points) - len(s.trees)) <= 0.15 * max(len(s.trees), 1) + 3
     assert math.isfinite(res.info["crown_radius_m"])

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 from affine import Affine
 
+from farm_pipeline.core.context import TileContext
 from farm_pipeline.evaluation import metrics as ev
 from farm_pipeline.evaluation.baseline import BaselineParams, baseline_crop_instances, baseline_tree_points
 from farm_pipeline.core.errors import ConfigError, InputError
@@ -283,9 +284,10 @@ def test_uniform_tree_switch_spreads_trees_over_ground_clusters():
     ids = np.ones((h, w), np.int32)
     tr = Affine(0.5, 0, 0, 0, -0.5, 48)
     prm = TreeParams(k=2, crown_radius_m=1.0, n_trees=60)
-    full = place_trees(rgb, ids, {1: "clustered"}, 0.5, transform=tr, crs=None, params=prm, seed=1, tile_key="t")
+    full = place_trees(TileContext(key="t", transform=tr, pixel_size=0.5, seed=1, rgb=rgb),
+                       ids, {1: "clustered"}, params=prm)
     p2, kinds = ev.switch_tree_params(prm, {1: "clustered"}, ev.VARIANTS["no_trees"], full.info)
-    abl = place_trees(rgb, ids, kinds, 0.5, transform=tr, crs=None, params=p2, seed=1, tile_key="t")
+    abl = place_trees(TileContext(key="t", transform=tr, pixel_size=0.5, seed=1, rgb=rgb), ids, kinds, params=p2)
     share_full = float((full.points["x"] > 24).mean())
     share_abl = float((abl.points["x"] > 24).mean())
     assert share_full < 0.05

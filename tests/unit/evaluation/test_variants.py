@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 from affine import Affine
 
+from farm_pipeline.core.context import TileContext
 from farm_pipeline.core.croptable import load_crop_table
 from farm_pipeline.core.errors import ConfigError
 from farm_pipeline.evaluation import variants as va
@@ -45,5 +46,5 @@ def test_field_mean_vitality_and_the_fair_baseline():
     # positions are the same draw: only the vitality differs
     assert np.allclose(plain[["x", "y"]].to_numpy(), fair[["x", "y"]].to_numpy())
     with pytest.raises(ConfigError, match="not a Table 2 configuration"):
-        va.variant_crop_instances("rows", "random", layout=None, field_ids=ids, pixel_size=1.0, field_crop={},
-                                  crop_table=table, vitality=v, transform=tr, seed=0, tile_key="t")
+        va.variant_crop_instances("rows", "random", TileContext(key="t", transform=tr, pixel_size=1.0), layout=None,
+                                  field_ids=ids, field_crop={}, crop_table=table, vitality=v)
