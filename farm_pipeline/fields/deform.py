@@ -16,6 +16,17 @@ within ``neighbour_radius_px`` whose direction differs by less than ``neighbour_
 and pbar_i the point's initial position.  E is minimised with torch's Adam for 50
 iterations (omega1 = 10, omega2 = 50: the paper's values).
 
+**Boundary range.**  The paper's l is "the influence range of the boundary constraint": the
+boundary bends a strand only where beta > 0, i.e. within l of the field edge.  Eq. (4) as
+written still lets a bend travel further: the curvature term omega1 |p_{i-1} - 2p_i + p_{i+1}|^2
+and the neighbourhood term E_N carry the displacement of the points near the edge along the
+strand and across to its neighbours, deep into the field (on a real field this turned
+straight passes into S-curves).  With ``confine_to_boundary_range`` (default) only points
+whose initial position lies within l of the boundary (m(pbar_i) < l, i.e. beta(pbar_i) > 0)
+are free: ``p_i = pbar_i + [m(pbar_i) < l] * delta_i`` and Adam optimises delta, so the
+displacement is exactly zero beyond the boundary range and eq. (4) is minimised over the
+points inside it (the frozen interior points act as the fixed ends of the bend).
+
 Pixels on the array border are not treated as field boundary: a field cut by the tile
 edge is not bounded there.
 """
@@ -58,6 +69,9 @@ class DeformParams(BaseModel):
         Maximum direction difference (radians) of a neighbour in N(p).
     max_neighbours : int
         At most this many nearest neighbours per point enter N(p).
+    confine_to_boundary_range : bool
+        Only points within ``boundary_range_px`` of the boundary move (see the module
+        docstring); False is eq. (4) over all points.
     length_unit_px : float, optional
         Unit of length of E_R (default: ``point_spacing_px``).  The paper does not state
         the unit of p; measuring positions in strand-point spacings makes the weights
@@ -77,6 +91,7 @@ class DeformParams(BaseModel):
     neighbour_angle: float = Field(math.pi / 6, gt=0, le=math.pi / 2)
     max_neighbours: int = Field(4, ge=0)
     length_unit_px: float | None = Field(None, gt=0)
+    confine_to_boundary_range: bool = True
 
 
 class BoundaryField:
@@ -297,19 +312,27 @@ def deform_strands(strands: list[np.ndarray], mask: np.ndarray, params: DeformPa
 
 def _optimise(P0, prev, nxt, interior, pairs, bf: BoundaryField, params: DeformParams) -> np.ndarray:
     """Adam on eq. (4); beta and d(B(p)) are re-read at the current positions every iteration."""
-    P = torch.tensor(P0, requires_grad=True)
     Pbar = torch.tensor(P0)
+    if params.confine_to_boundary_range:
+        m0, _ = bf.sample(P0)
+        free = torch.from_numpy((m0 < params.boundary_range_px).astype(np.float32))[:, None]
+    else:
+        free = torch.ones((len(P0), 1))
+    delta = torch.zeros_like(Pbar, requires_grad=True)
     t_prev, t_nxt = torch.from_numpy(prev), torch.from_numpy(nxt)
     t_int = torch.from_numpy(interior)
     t_pairs = torch.from_numpy(pairs)
-    opt = torch.optim.Adam([P], lr=params.lr)
+    opt = torch.optim.Adam([delta], lr=params.lr)
+    P = Pbar + free * delta
     for _ in range(params.iterations):
         with torch.no_grad():
             mdist, tb = bf.sample(P.detach().numpy())
             beta = torch.from_numpy(np.maximum(1.0 - mdist / params.boundary_range_px, 0.0).astype(np.float32))
             tbt = torch.from_numpy(np.ascontiguousarray(tb))
         opt.zero_grad()
+        P = Pbar + free * delta
         E = strand_energy(P, Pbar, t_prev, t_nxt, t_int, beta, tbt, t_pairs, params)
         E.backward()
         opt.step()
+        P = Pbar + free * delta
     return P.detach().numpy().astype(np.float64)

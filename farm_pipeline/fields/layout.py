@@ -10,10 +10,26 @@ parameters P_l (``crops.yaml``), following the layout rules R_s:
 5. vitality map (sec. 5.3, :func:`~farm_pipeline.fields.vitality.vitality_map`);
 6. crop instances (:func:`~farm_pipeline.fields.placement.place_plants`).
 
+Row direction of a field (``orientation_source`` of the summary), decided once per field:
+
+* ``'image'``: the image shows one coherent dominant row direction over the whole field
+  (:func:`~farm_pipeline.fields.orientation.dominant_row_direction`: robust field-wide
+  structure tensor, coherence >= ``row_min_coherence`` and support >= ``row_min_support``).
+  The sparse strands are straight lines along it across the field
+  (:func:`~farm_pipeline.fields.strands.straight_strands`), eq. (4) bends them only within the
+  boundary range l of beta = max(1 - m/l, 0) (``boundary_range_m``; the deformation is
+  confined to it, see :mod:`~farm_pipeline.fields.deform`), and the dense sampling falls
+  back to the same direction.  A uniformly planted field thus gets straight passes, not the
+  noise of the local orientation map.
+* ``'image_local'``: no single direction, but the local orientation map O_n is strong
+  (mean confidence >= ``strong_confidence``: curved or contour rows): strands are traced
+  through O_n by eq. (3), as in the paper.
+* ``'boundary_fallback'``: neither: the texture shows no row direction, and the rows follow
+  the field's longest boundary edge (the boundary-following default of sec. 5.2.2: "crops
+  planted close to contour boundaries tend to align more closely with the contours").
+
 Bad inputs are reported per field in the summary's ``note`` instead of failing the tile:
-a field too small or too thin for a row gets no strands; a field whose texture shows no
-row direction (mean confidence below ``min_confidence``) is laid out along its longest boundary
-direction (``orientation_source = 'boundary_fallback'``).
+a field too small or too thin for a row gets no strands (``orientation_source = 'none'``).
 """
 
 from __future__ import annotations
@@ -38,8 +54,8 @@ from farm_pipeline.core.versioning import code_version
 from farm_pipeline.fields.placement import PLANT_COLUMNS, place_plants
 from farm_pipeline.fields.deform import DeformParams, deform_strands
 from farm_pipeline.fields.dense import DenseParams, dense_strands, strand_spacing
-from farm_pipeline.fields.orientation import field_coherence, orientation_field
-from farm_pipeline.fields.strands import StrandParams, trace_strands
+from farm_pipeline.fields.orientation import dominant_row_direction, field_coherence, orientation_field
+from farm_pipeline.fields.strands import StrandParams, straight_strands, trace_strands
 from farm_pipeline.core.croptable import CropParams
 
 __all__ = ["OrientationParams", "FieldPLMParams", "FieldLayout", "layout_fields", "longest_boundary_direction",
@@ -88,10 +104,17 @@ class FieldPLMParams(BaseModel):
     min_field_area_m2: float = Field(100.0, ge=0)
     min_width_m: float = Field(3.0, ge=0, description="fields thinner than this hold no row")
     min_confidence: float = Field(0.1, ge=0, le=1, description="mean confidence below: no orientation signal")
-    min_coherence: float = Field(0.15, ge=0, le=1, description="coherence of the field's directions below this, "
-                                 "with a mean confidence under strong_confidence: no row signal (boundary fallback)")
-    strong_confidence: float = Field(0.35, ge=0, le=1, description="mean confidence from which a field keeps its "
-                                     "image orientation however incoherent (curved, contour rows)")
+    min_coherence: float = Field(0.15, ge=0, le=1, description="coherence of the orientation map's directions "
+                                 "(reported in the summary; the straight-row decision uses row_min_coherence)")
+    strong_confidence: float = Field(0.5, ge=0, le=1, description="mean confidence of the orientation map from which "
+                                     "a field without one dominant direction keeps its local image orientation "
+                                     "(curved, contour rows); below it: boundary fallback")
+    straight_rows: bool = Field(True, description="a field with one coherent dominant row direction gets straight "
+                                "rows along it (False: every field is traced through the local orientation map)")
+    row_min_coherence: float = Field(0.3, ge=0, le=1, description="field-wide structure-tensor coherence from "
+                                     "which a field shows one dominant row direction (dominant_row_direction)")
+    row_min_support: float = Field(0.35, ge=0, le=1, description="share of the field's pixels oriented along the "
+                                   "dominant direction needed as well")
     min_seed_confidence: float = Field(0.1, ge=0, le=1)
     vitality_effect: float = Field(0.5, ge=0, le=1)
     vitality_noise: float = Field(0.001, ge=0, lt=0.5)
@@ -199,7 +222,7 @@ def fields_orientation(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float
 
 
 _SUMMARY_COLUMNS = ["field_id", "subcategory", "area_m2", "orientation_source", "confidence", "coherence",
-                    "mean_angle", "spacing_px", "rows_per_strand", "n_sparse", "n_deformed", "n_dense", "rounds",
+                    "row_coherence", "row_support", "mean_angle", "spacing_px", "rows_per_strand", "n_sparse", "n_deformed", "n_dense", "rounds",
                     "note"]
 
 
@@ -232,29 +255,48 @@ def _tile_orientation(rgb, ids, px, usable, p, orientation, steps):
     return angle, conf
 
 
-def _field_orientation(rec: dict, a, c, fm, p: FieldPLMParams):
-    """Step 1 per field: coherence and confidence of the field's orientation (into ``rec``).
+def _field_orientation(rec: dict, a, c, fm, p: FieldPLMParams, rgb_sub=None, px: float = 1.0):
+    """Step 1 per field: how the field's rows are directed (into ``rec``, see the module docstring).
 
-    Returns the longest-boundary direction when the field shows no row direction (the
-    boundary fallback, noted in ``rec``), else ``None``.
+    Returns ``(mode, angle)``: ``('straight', dominant angle)`` for a field with one coherent
+    row direction, ``('local', None)`` for rows traced through the local orientation map,
+    ``('boundary', longest-boundary direction)`` for the boundary fallback.
     """
     mean_a, coh = field_coherence(a, c, fm)
     mean_c = float(c[fm].mean())
     rec["coherence"], rec["mean_angle"], rec["confidence"] = coh, mean_a, mean_c
-    incoherent = coh < p.min_coherence and mean_c < p.strong_confidence
-    if not (mean_c < p.min_confidence or incoherent):
-        return None
+    rd = None
+    if p.straight_rows and rgb_sub is not None:
+        rd = dominant_row_direction(rgb_sub, fm, px, min_coherence=p.row_min_coherence,
+                                    min_support=p.row_min_support)
+        rec["row_coherence"], rec["row_support"] = rd.coherence, rd.support
+        if rd.coherent:
+            rec["orientation_source"] = "image"
+            rec["mean_angle"] = rd.angle
+            return "straight", rd.angle
+    elif mean_c >= p.min_confidence and coh >= p.min_coherence:
+        rec["orientation_source"] = "image_local"
+        return "local", None
+    if mean_c >= p.strong_confidence:
+        rec["orientation_source"] = "image_local"
+        return "local", None
     fb = longest_boundary_direction(fm)
     rec["orientation_source"] = "boundary_fallback"
     rec["mean_angle"] = fb
-    why = (f"mean confidence {mean_c:.3f} < {p.min_confidence}" if mean_c < p.min_confidence else
-           f"directions incoherent: coherence {coh:.3f} < {p.min_coherence} at confidence {mean_c:.3f}")
+    if mean_c < p.min_confidence:
+        why = f"mean confidence {mean_c:.3f} < {p.min_confidence}"
+    elif rd is not None:
+        why = (f"no dominant direction: coherence {rd.coherence:.3f} (>= {p.row_min_coherence}), support "
+               f"{rd.support:.3f} (>= {p.row_min_support}); orientation-map confidence {mean_c:.3f} < "
+               f"{p.strong_confidence}")
+    else:
+        why = f"directions incoherent: coherence {coh:.3f} < {p.min_coherence} at confidence {mean_c:.3f}"
     rec["note"] = (f"no orientation signal ({why}): rows follow the longest boundary direction "
                    f"({math.degrees(fb):.1f} deg)")
-    return fb
+    return "boundary", fb
 
 
-def _sparse_strands(fm, a, c, origin, shape, sp_params, df_params, memo, memo_version, steps):
+def _sparse_strands(fm, a, c, origin, shape, sp_params, df_params, memo, memo_version, steps, straight=None):
     """Step 2 (eq. 3): the sparse strands of one field (field-local pixels), or the memo's.
 
     Returns ``(sparse, deformed, key)``: ``deformed`` is the memoised deformed strands
@@ -263,13 +305,17 @@ def _sparse_strands(fm, a, c, origin, shape, sp_params, df_params, memo, memo_ve
     key = hit = None
     if memo is not None:
         key = digest("sparse+deformed", memo_version, fm, a, c, (*origin, *shape),
-                     sp_params.model_dump(mode="json"), df_params.model_dump(mode="json"))
+                     sp_params.model_dump(mode="json"), df_params.model_dump(mode="json"),
+                     None if straight is None else float(straight))
         hit = memo.get(key)
     if hit is not None:
         sparse, deformed = hit
         return sparse, deformed, key
     t = time.perf_counter()
-    sparse = trace_strands(a, c, fm, sp_params)
+    if straight is None:
+        sparse = trace_strands(a, c, fm, sp_params)
+    else:  # one coherent direction: straight strands across the field
+        sparse = straight_strands(fm, straight, sp_params.seed_spacing_px, sp_params.radius_px, sp_params.min_points)
     steps["sparse_strands"] += time.perf_counter() - t
     return sparse, None, key
 
@@ -295,8 +341,9 @@ def _deform_tile(ids, sparse_all: list, memo_deformed: dict, df_params, steps) -
 def _dense_field(rec: dict, bbox, fb, ids, angle, by_field, dn_params, memo, memo_version, steps):
     """Step 4 (sec. 5.2.2): dense strands of one field from its deformed strands (or the memo's).
 
-    Rows follow the field's orientation map where no reference is near, or the boundary
-    direction ``fb`` for a field without orientation signal.  Returns the
+    Where no reference is near, rows follow the field's orientation map (``fb`` None), the
+    boundary direction ``fb`` (a float) for a field without orientation signal, or the
+    dominant direction ``a`` of a coherent field (``fb = ('straight', a)``).  Returns the
     :class:`~farm_pipeline.fields.dense.DenseResult` (field-local pixels) and the field's offset.
     """
     r0, r1, c0, c1 = bbox
@@ -305,7 +352,9 @@ def _dense_field(rec: dict, bbox, fb, ids, angle, by_field, dn_params, memo, mem
     off = np.array([c0, r0], float)
     deformed = [s - off for s in by_field.get(fid, [])]
     rec["n_deformed"] = len(deformed)
-    if fb is None and not deformed:
+    if isinstance(fb, tuple):  # coherent field: the dominant direction where no reference is near
+        fb = float(fb[1])
+    elif fb is None and not deformed:
         rec["note"] = "no sparse strand could be traced; dense rows follow the orientation map"
     fallback = fb if fb is not None else angle[r0:r1, c0:c1]
     key = res = None
@@ -385,7 +434,7 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, fie
     for fid in fids:
         area_m2, sub, spacing_px, k, (r0, r1, c0, c1), width_m, need_w, ok = checks[fid]
         rec = dict(field_id=fid, subcategory=sub, area_m2=area_m2, orientation_source="image", confidence=np.nan,
-                   coherence=np.nan, mean_angle=np.nan, spacing_px=spacing_px, rows_per_strand=k, n_sparse=0,
+                   coherence=np.nan, row_coherence=np.nan, row_support=np.nan, mean_angle=np.nan, spacing_px=spacing_px, rows_per_strand=k, n_sparse=0,
                    n_deformed=0, n_dense=0, rounds=0, note="")
         rows.append(rec)
         fm = ids[r0:r1, c0:c1] == fid
@@ -395,13 +444,15 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, fie
                            f"needs >= {p.min_field_area_m2:.0f} m2 and >= {need_w:.1f} m)")
             continue
         a, c = angle[r0:r1, c0:c1], conf[r0:r1, c0:c1]
-        fb = _field_orientation(rec, a, c, fm, p)
-        if fb is not None:
-            todo.append((rec, (r0, r1, c0, c1), fb))
+        t_o = time.perf_counter()
+        mode, fa = _field_orientation(rec, a, c, fm, p, rgb[r0:r1, c0:c1], px)
+        steps["orientation"] += time.perf_counter() - t_o
+        if mode == "boundary":
+            todo.append((rec, (r0, r1, c0, c1), fa))
             continue
         off = np.array([c0, r0], float)
         sparse, deformed, key = _sparse_strands(fm, a, c, (r0, c0), (H, W), sp_params, df_params, memo,
-                                                memo_version, steps)
+                                                memo_version, steps, straight=fa)
         if deformed is not None:
             memo_deformed[fid] = [s + off for s in deformed]
         else:
@@ -410,7 +461,7 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, fie
                 to_memo[fid] = (key, sparse, off)
         out_strands += [(fid, "sparse", s + off) for s in sparse]
         rec["n_sparse"] = len(sparse)
-        todo.append((rec, (r0, r1, c0, c1), None))
+        todo.append((rec, (r0, r1, c0, c1), None if mode == "local" else ("straight", fa)))
     by_field = _deform_tile(ids, sparse_all, memo_deformed, df_params, steps)
     for fid in sorted(by_field):
         out_strands += [(fid, "deformed", s) for s in by_field[fid]]

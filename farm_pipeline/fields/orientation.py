@@ -26,6 +26,11 @@ This module implements that scheme for the striped texture of farmland:
   from it and the confidence becomes the local coherence (a round of Chai et al.'s
   iterative refinement, which re-filters the previous confidence-weighted estimate).
 
+Per field, :func:`dominant_row_direction` decides whether the image shows *one* coherent
+row direction over the whole field (a uniformly planted field with straight passes): a
+field-wide structure tensor of robustly weighted local tensors.  The field PLM then lays
+straight rows along it (see :mod:`farm_pipeline.fields.layout`).
+
 Angles follow the project convention: radians in image (col, row) space, measured from the
 +col axis towards +row, mod pi.  The angle is the *row* (stripe) direction, i.e.
 perpendicular to the Gabor wave vector.
@@ -35,6 +40,7 @@ from __future__ import annotations
 
 import math
 from functools import lru_cache
+from typing import NamedTuple
 
 import cv2
 import numpy as np
@@ -42,7 +48,8 @@ from scipy import ndimage
 
 from farm_pipeline.core.errors import InputError
 
-__all__ = ["orientation_field", "gabor_pair", "to_gray", "field_coherence", "angle_difference"]
+__all__ = ["orientation_field", "gabor_pair", "to_gray", "field_coherence", "angle_difference",
+           "RowDirection", "dominant_row_direction"]
 
 
 def to_gray(gray_or_rgb: np.ndarray) -> np.ndarray:
@@ -351,3 +358,146 @@ def field_coherence(angle: np.ndarray, confidence: np.ndarray, mask: np.ndarray)
     sx, sy = (c * np.cos(2 * a)).sum(), (c * np.sin(2 * a)).sum()
     n = max(float(m.sum()), 1.0)
     return float(np.mod(0.5 * math.atan2(sy, sx), np.pi)), float(math.hypot(sx, sy) / n)
+
+
+class RowDirection(NamedTuple):
+    """Dominant row direction of one field (:func:`dominant_row_direction`).
+
+    Attributes
+    ----------
+    angle : float
+        Row direction, radians mod pi (image space), NaN when the field has no texture.
+    coherence : float
+        Field-wide coherence in [0, 1]: length of the weighted mean doubled-angle vector of the
+        local directions (1 = every pixel along ``angle``, 0 = isotropic).
+    support : float
+        Share of the field's inner pixels whose local texture is oriented (local coherence
+        >= ``min_local_coherence``, gradient energy >= ``min_energy``) *and* within
+        ``tolerance_deg`` of ``angle``: a single stray edge in flat soil gives a coherent
+        tensor but little support.
+    sigma_px : float
+        Gradient scale (pixels) that gave the most coherent result.
+    pixels : int
+        Inner pixels measured.
+    coherent : bool
+        Whether the field shows one dominant row direction (see :func:`dominant_row_direction`).
+    """
+
+    angle: float
+    coherence: float
+    support: float
+    sigma_px: float
+    pixels: int
+    coherent: bool = False
+
+
+def _local_tensor(g: np.ndarray, sigma: float, window: float):
+    """Local structure tensor (J_xx, J_yy, J_xy) of ``g``: Scharr gradients (more isotropic than
+    Sobel at stripe periods of a few pixels) of the image smoothed at ``sigma``, integrated
+    with a Gaussian of ``window`` pixels."""
+    gs = cv2.GaussianBlur(g, (0, 0), sigma) if sigma > 0 else g
+    gx = cv2.Scharr(gs, cv2.CV_32F, 1, 0) / 32.0
+    gy = cv2.Scharr(gs, cv2.CV_32F, 0, 1) / 32.0
+    jxx = cv2.GaussianBlur(gx * gx, (0, 0), window)
+    jyy = cv2.GaussianBlur(gy * gy, (0, 0), window)
+    jxy = cv2.GaussianBlur(gx * gy, (0, 0), window)
+    return jxx, jyy, jxy
+
+
+def _direction_mode(theta: np.ndarray, w: np.ndarray, bins: int = 180, smooth_bins: float = 2.0,
+                    refine_deg: float = 6.0) -> float:
+    """Mode (radians mod pi) of axial angles ``theta`` weighted by ``w``, refined by the weighted
+    doubled-angle mean within ``refine_deg`` of the histogram peak."""
+    h = np.bincount(np.minimum((theta / math.pi * bins).astype(np.int64), bins - 1), weights=w, minlength=bins)
+    h = ndimage.gaussian_filter1d(h, smooth_bins, mode="wrap")
+    a0 = (int(np.argmax(h)) + 0.5) * math.pi / bins
+    near = angle_difference(theta, a0) <= math.radians(refine_deg)
+    if not near.any():
+        return float(a0)
+    d = np.mod(theta[near] - a0 + math.pi / 2, math.pi) - math.pi / 2  # signed, around a0
+    wn = w[near]
+    x, y = (wn * np.cos(2 * d)).sum(), (wn * np.sin(2 * d)).sum()
+    return float(np.mod(a0 + 0.5 * math.atan2(y, x), math.pi))
+
+
+def dominant_row_direction(gray_or_rgb: np.ndarray, mask: np.ndarray, pixel_size: float, *,
+                           sigma_px: tuple[float, ...] = (1.0, 2.0), window_m: float = 3.0,
+                           edge_margin_m: float = 3.0, min_local_coherence: float = 0.3,
+                           min_energy: float = 1.0, tolerance_deg: float = 20.0,
+                           energy_clip_quantile: float = 0.9, min_coherence: float = 0.3,
+                           min_support: float = 0.35) -> RowDirection:
+    """One row direction of a whole field, with a robust measure of how coherent it is.
+
+    The paper's orientation map O_n (sec. 5.2.1, after Chai et al. 2012) is a *local* field;
+    a uniformly planted field has one direction of travel of the planter, which a local
+    field read through noise turns into wavy rows.  This is the field-wide estimate:
+
+    * the field is eroded by ``edge_margin_m`` so that its outline (a step edge to a road or
+      a tree line) does not count as rows;
+    * at every inner pixel the local structure tensor ``J_p = G_w * (grad I grad I^T)``
+      (gradients at scale sigma, window ``window_m``) gives a local direction theta_p
+      (perpendicular to the dominant gradient), a local coherence
+      ``c_p = sqrt((J_xx - J_yy)^2 + 4 J_xy^2) / (J_xx + J_yy)`` and an energy
+      ``e_p = J_xx + J_yy``;
+    * robust weighting: ``w_p = c_p * min(e_p, e_q)`` with ``e_q`` the ``energy_clip_quantile``
+      of the energies, so a few strong edges (a track, a ditch) cannot outweigh the rows;
+    * the field's coherence is the length of ``sum_p w_p exp(2 i theta_p)`` over
+      ``sum_p w_p``; its direction is the *mode* of the weighted distribution of theta_p
+      (peak of a 1-degree histogram smoothed over 2 degrees), refined by the weighted
+      doubled-angle mean of the pixels within 6 degrees of the peak: pixels of other
+      structures (tracks, wheel marks, soil patches) are left out instead of biasing a mean;
+    * support: the share of inner pixels that are oriented (``c_p >= min_local_coherence``,
+      ``e_p >= min_energy``) and within ``tolerance_deg`` of the field direction.
+
+    The field is *coherent* (one dominant row direction) when coherence >= ``min_coherence``
+    and support >= ``min_support`` (defaults tuned on the three scenes of
+    ``agoro_naip_fields`` against the visible rows of
+    :func:`farm_pipeline.evaluation.metrics.row_direction_agreement`, never on a reported
+    scene).  The gradient scales ``sigma_px`` (pixels: rows are a few pixels apart at any
+    resolution the product takes, 0.3-1 m) are tried from fine to coarse and the first
+    coherent one is returned (a coarser scale is never preferred when a finer one already
+    shows the rows, as smoothing alone raises coherence); when none is coherent, the finest.
+
+    Returns
+    -------
+    RowDirection
+        NaN angle and zero coherence when the inner field is empty or flat.
+    """
+    m = np.asarray(mask, bool)
+    g = to_gray(gray_or_rgb)
+    if m.shape != g.shape:
+        raise InputError("mask", f"shape {m.shape} does not match image shape {g.shape}")
+    if not (pixel_size and pixel_size > 0):
+        raise InputError("pixel_size", f"must be > 0, got {pixel_size!r}")
+    margin = max(2, int(math.ceil(edge_margin_m / pixel_size)))
+    k = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * margin + 1, 2 * margin + 1))
+    inner = cv2.erode(m.astype(np.uint8), k, borderType=cv2.BORDER_CONSTANT, borderValue=0).astype(bool)
+    n = int(inner.sum())
+    best = RowDirection(math.nan, 0.0, 0.0, 0.0, n)
+    if n < 16:
+        return best
+    window = max(1.0, window_m / pixel_size)
+    for sigma in sigma_px:
+        jxx, jyy, jxy = (j[inner].astype(np.float64) for j in _local_tensor(g, sigma, window))
+        tr = jxx + jyy
+        if tr.max(initial=0.0) <= 1e-9:
+            continue
+        coh = np.sqrt((jxx - jyy) ** 2 + 4 * jxy * jxy) / np.maximum(tr, 1e-9)
+        # local row direction: perpendicular to the dominant gradient (doubled angle + pi)
+        c2, s2 = -(jxx - jyy) / np.maximum(coh * tr, 1e-12), -2 * jxy / np.maximum(coh * tr, 1e-12)
+        w = coh * np.minimum(tr, np.quantile(tr, energy_clip_quantile))
+        sx, sy, sw = float((w * c2).sum()), float((w * s2).sum()), float(w.sum())
+        if sw <= 1e-12:
+            continue
+        R = float(min(1.0, math.hypot(sx, sy) / sw))
+        theta = np.mod(0.5 * np.arctan2(s2, c2), np.pi)
+        ang = _direction_mode(theta, w)
+        ok = (coh >= min_local_coherence) & (tr >= min_energy) & \
+             (angle_difference(theta, ang) <= math.radians(tolerance_deg))
+        sup = float(ok.mean())
+        cand = RowDirection(ang, R, sup, sigma, n, bool(R >= min_coherence and sup >= min_support))
+        if cand.coherent:
+            return cand
+        if not np.isfinite(best.angle):
+            best = cand
+    return best

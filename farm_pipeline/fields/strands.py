@@ -41,7 +41,8 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from farm_pipeline.core.errors import InputError
 
-__all__ = ["StrandParams", "trace_strands", "find_seeds", "bresenham", "arc_scores", "resample_polyline"]
+__all__ = ["StrandParams", "trace_strands", "find_seeds", "bresenham", "arc_scores", "resample_polyline",
+           "straight_strands"]
 
 
 class StrandParams(BaseModel):
@@ -303,3 +304,54 @@ def resample_polyline(pts: np.ndarray, step: float) -> np.ndarray:
     n = max(2, int(round(L / step)) + 1)
     t = np.linspace(0, L, n)
     return np.stack([np.interp(t, s, pts[:, 0]), np.interp(t, s, pts[:, 1])], axis=1)
+
+
+def straight_strands(mask: np.ndarray, angle: float, spacing_px: float, step_px: float,
+                     min_points: int = 3) -> list[np.ndarray]:
+    """Straight sparse strands along one direction across a field (a coherent field, sec. 5.2.1).
+
+    Where the image shows one dominant row direction over the whole field
+    (:func:`farm_pipeline.fields.orientation.dominant_row_direction`), tracing eq. (3) through
+    the local orientation map O_n follows the noise of the local estimates; the rows of
+    such a field are the straight passes of the planter.  The strands are the lines at
+    ``angle`` through the field, ``spacing_px`` apart (offsets measured from the field's
+    centroid, so the result does not depend on the bounding box), sampled every
+    ``step_px``; each run of samples inside the mask with at least ``min_points`` points is
+    one strand.  They are the reference set that eq. (4) then deforms near the boundary.
+
+    Returns
+    -------
+    list of ndarray
+        ``(N, 2)`` (col, row) polylines.
+    """
+    m = np.asarray(mask, bool)
+    if m.ndim != 2:
+        raise InputError("mask", f"expected (H, W), got shape {m.shape}")
+    if spacing_px <= 0 or step_px <= 0:
+        raise InputError("spacing_px", f"spacing and step must be > 0, got {spacing_px}, {step_px}")
+    rr, cc = np.nonzero(m)
+    if len(rr) == 0:
+        return []
+    H, W = m.shape
+    u = np.array([math.cos(angle), math.sin(angle)])  # along the rows
+    nrm = np.array([-u[1], u[0]])  # across
+    ctr = np.array([cc.mean(), rr.mean()])
+    pts = np.stack([cc, rr], axis=1).astype(np.float64) - ctr
+    a_lo, a_hi = float((pts @ u).min()) - 1.0, float((pts @ u).max()) + 1.0
+    n_lo, n_hi = float((pts @ nrm).min()), float((pts @ nrm).max())
+    k0, k1 = int(math.floor(n_lo / spacing_px)), int(math.ceil(n_hi / spacing_px))
+    t = np.arange(a_lo, a_hi + step_px, step_px)
+    out = []
+    for k in range(k0, k1 + 1):
+        line = ctr + (k * spacing_px) * nrm + t[:, None] * u
+        c = np.floor(line[:, 0] + 0.5).astype(np.int64)
+        r = np.floor(line[:, 1] + 0.5).astype(np.int64)
+        inside = (c >= 0) & (c < W) & (r >= 0) & (r < H)
+        inside[inside] = m[r[inside], c[inside]]
+        if not inside.any():
+            continue
+        runs = np.flatnonzero(np.diff(np.concatenate([[0], inside.astype(np.int8), [0]])))
+        for st, en in zip(runs[0::2], runs[1::2]):
+            if en - st >= min_points:
+                out.append(line[st:en].copy())
+    return out

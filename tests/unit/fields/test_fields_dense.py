@@ -68,7 +68,9 @@ def test_deformation_aligns_strands_with_the_boundary_and_lowers_energy():
     s_tilt = np.stack([xs, 26 + (xs - 20) * math.tan(math.radians(20))], 1)
     s_deep = np.stack([xs, 80 + (xs - 20) * math.tan(math.radians(8)) * 0.3], 1)
     strands = [s_near, s_tilt, s_deep]
-    p = DeformParams(boundary_range_px=40, point_spacing_px=4)
+    # eq. (4) over every point (the tilted strand leaves the boundary range; the confined
+    # default is tested below)
+    p = DeformParams(boundary_range_px=40, point_spacing_px=4, confine_to_boundary_range=False)
     out = deform_strands(strands, m, p)
     assert len(out) == 3
     before = np.degrees(np.median(adiff(seg_angles(s_tilt), 0.0)))
@@ -101,6 +103,54 @@ def test_deformation_aligns_strands_with_the_boundary_and_lowers_energy():
 
     P1 = D._optimise(P0, prev, nxt, inter.numpy(), np.zeros((0, 2), np.int64), bf, p).astype(np.float32)
     assert energy(P1) < energy(P0)
+
+
+def test_deformation_displacement_is_zero_beyond_the_boundary_range():
+    """Confined eq. (4) (the default): points farther than l from the boundary never move,
+    points within l bend towards the boundary direction."""
+    m = np.zeros((160, 240), bool)
+    m[20:150, 10:230] = True
+    l = 20.0
+    p = DeformParams(boundary_range_px=l, point_spacing_px=4)
+    assert p.confine_to_boundary_range
+    # straight strands at 25 deg across the field: their ends are near the boundary
+    th = math.radians(25)
+    strands = []
+    for off in range(-60, 61, 10):
+        t = np.arange(-200, 201, 4.0)
+        pts = np.stack([120 + t * math.cos(th) - off * math.sin(th), 85 + t * math.sin(th) + off * math.cos(th)], 1)
+        c, r = np.round(pts).astype(int).T
+        ok = (c >= 0) & (c < 240) & (r >= 0) & (r < 160)
+        ok[ok] = m[r[ok], c[ok]]
+        pts = pts[ok]
+        if len(pts) >= 3:
+            strands.append(pts)
+    from farm_pipeline.fields import deform as D
+    from farm_pipeline.fields.strands import resample_polyline
+
+    rs = [resample_polyline(s, 4) for s in strands]
+    lens = np.array([len(s) for s in rs])
+    first = np.repeat(np.concatenate([[0], np.cumsum(lens)[:-1]]), lens)
+    idx = np.arange(lens.sum())
+    last = first + np.repeat(lens, lens) - 1
+    prev, nxt = np.maximum(idx - 1, first), np.minimum(idx + 1, last)
+    inter = ((idx > first) & (idx < last)).astype(np.float32)
+    P0 = np.concatenate(rs).astype(np.float32)
+    bf = boundary_field(m)
+    # neighbour pairs between adjacent strands, so E_N could carry a bend inwards
+    sid = np.repeat(np.arange(len(rs)), lens)
+    from scipy.spatial import cKDTree
+
+    pairs = np.array([(i, j) for i, j in cKDTree(P0).query_pairs(12.0) if sid[i] != sid[j]], np.int64)
+    pairs = np.concatenate([pairs, pairs[:, ::-1]])
+    P1 = D._optimise(P0, prev, nxt, inter, pairs, bf, p)
+    disp = np.linalg.norm(P1 - P0, axis=1)
+    m0, _ = bf.sample(P0)
+    assert (disp[m0 >= l] == 0).all()  # exactly zero beyond the boundary range
+    assert disp[m0 < l / 2].max() > 0.5  # and the boundary does bend the strands near it
+    # unconfined eq. (4) moves interior points too (what the confinement prevents)
+    P2 = D._optimise(P0, prev, nxt, inter, pairs, bf, p.model_copy(update={"confine_to_boundary_range": False}))
+    assert np.linalg.norm(P2 - P0, axis=1)[m0 >= 2 * l].max() > 0.05
 
 
 def test_strand_spacing_multiples():

@@ -80,3 +80,39 @@ def test_bad_inputs():
         orientation_field(stripes(0.1), mask, 0.0)
     a, c = orientation_field(stripes(0.1), np.zeros_like(mask), 0.5)
     assert not a.any() and not c.any()
+
+
+# --------------------------------------------------------------- dominant row direction of a field
+
+
+@pytest.mark.parametrize("theta_deg", [0.0, 17.0, 63.0, 90.0, 128.0, 171.0])
+@pytest.mark.parametrize("pixel_size", [0.5, 1.0])
+def test_dominant_direction_of_a_striped_field(theta_deg, pixel_size):
+    """Synthetic striped field at a known angle (4 m period, noisy, a strong stray edge across
+    it): the field-wide direction is recovered within 2 deg and the field is coherent."""
+    from farm_pipeline.fields.orientation import dominant_row_direction
+
+    th = np.radians(theta_deg)
+    img = stripes(th, period=4.0 / pixel_size, noise=12.0, seed=int(theta_deg))
+    img[100:103, :] += 80  # a track across the field: must not win over the rows
+    rd = dominant_row_direction(img, box_mask(), pixel_size)
+    assert rd.coherent and rd.support > 0.5 and rd.coherence > 0.5
+    assert np.degrees(angle_difference(rd.angle, th)) < 2.0
+
+
+def test_incoherent_noise_field_has_no_dominant_direction():
+    from farm_pipeline.fields.orientation import dominant_row_direction
+
+    rs = np.random.default_rng(3)
+    img = cv2_blur(rs.normal(120, 25, (192, 192)).astype(np.float32), 1.0)
+    rd = dominant_row_direction(img, box_mask(), 1.0)
+    assert not rd.coherent and rd.coherence < 0.1
+    flat = np.full((192, 192), 100.0, np.float32)
+    rd = dominant_row_direction(flat, box_mask(), 1.0)
+    assert not rd.coherent and rd.coherence == 0.0
+
+
+def cv2_blur(a, s):
+    import cv2
+
+    return cv2.GaussianBlur(a, (0, 0), s)

@@ -131,3 +131,72 @@ def test_memoised_layout_is_identical_and_incremental(tmp_path):
         assert len(a) == len(b) and all(np.array_equal(x, y) for x, y in zip(a, b))
     assert len(_dense_of(edited, 1)) < len(_dense_of(plain, 1))  # wider rows: fewer strands
     assert m3.prune() == 1  # the old dense entry of field 1
+
+
+def _field_scene(kind, theta, pixel_size=1.0, seed=0):
+    """A 1 m tile with one 150 x 90 m field (long side along +col): ``kind`` 'stripes' (rows at
+    ``theta``, 4 m period, with local noise) or 'noise' (isotropic texture, no rows)."""
+    H, W = 140, 220
+    yy, xx = np.mgrid[0:H, 0:W].astype(np.float32)
+    rs = np.random.default_rng(seed)
+    ids = np.zeros((H, W), np.int32)
+    ids[25:115, 35:185] = 1
+    if kind == "stripes":
+        u = -xx * math.sin(theta) + yy * math.cos(theta)
+        g = 110 + 30 * np.sin(2 * np.pi * u / (4.0 / pixel_size)) + rs.normal(0, 15, (H, W))
+    else:
+        import cv2
+
+        g = 110 + cv2.GaussianBlur(rs.normal(0, 30, (H, W)).astype(np.float32), (0, 0), 1.5)
+    g = np.where(ids > 0, g, 150)
+    rgb = np.clip(np.stack([g * 0.8, g, g * 0.6], -1), 0, 255).astype(np.uint8)
+    return rgb, ids
+
+
+def _dense_angles(lay, fid=1):
+    segs = [p for f, k, p in lay.strands if f == fid and k == "dense"]
+    return segs
+
+
+def test_coherent_field_gets_straight_rows_along_the_image_direction():
+    """Known truth: rows at 37 deg.  The field is detected as coherent, its rows are straight
+    along 37 deg in the interior (beyond the boundary range), only the edge may bend."""
+    from farm_pipeline.fields.layout import FieldPLMParams
+
+    th = math.radians(37)
+    rgb, ids = _field_scene("stripes", th)
+    p = FieldPLMParams()
+    lay = layout_fields(rgb, ids, 1.0, {1: "corn"}, load_crop_table(), p)
+    s = lay.summary.set_index("field_id")
+    assert s.loc[1, "orientation_source"] == "image"
+    assert float(angle_difference(s.loc[1, "mean_angle"], th)) < math.radians(2)
+    import cv2
+
+    inner = cv2.distanceTransform(np.pad(ids == 1, 1).astype(np.uint8), cv2.DIST_L2, 5)[1:-1, 1:-1]
+    errs = []
+    for pts in _dense_angles(lay):
+        mid = 0.5 * (pts[1:] + pts[:-1])
+        d = np.diff(pts, axis=0)
+        far = inner[np.round(mid[:, 1]).astype(int), np.round(mid[:, 0]).astype(int)] > p.boundary_range_m + 2
+        errs.append(angle_difference(np.arctan2(d[far, 1], d[far, 0]), th))
+    e = np.degrees(np.concatenate(errs))
+    assert len(e) > 200 and np.percentile(e, 95) < 2.0  # straight, not waving
+    # the sparse strands are straight lines along the detected direction
+    sparse = [p_ for f, k, p_ in lay.strands if k == "sparse"]
+    assert sparse
+    for pts in sparse:
+        d = np.diff(pts, axis=0)
+        assert np.degrees(angle_difference(np.arctan2(d[:, 1], d[:, 0]), s.loc[1, "mean_angle"])).max() < 1e-6
+
+
+def test_incoherent_noise_field_uses_the_boundary_following_default():
+    from farm_pipeline.fields.layout import FieldPLMParams
+
+    rgb, ids = _field_scene("noise", 0.0, seed=2)
+    lay = layout_fields(rgb, ids, 1.0, {1: "corn"}, load_crop_table(), FieldPLMParams())
+    s = lay.summary.set_index("field_id")
+    assert s.loc[1, "orientation_source"] == "boundary_fallback"
+    assert "longest boundary" in s.loc[1, "note"]
+    e = np.degrees(np.concatenate([angle_difference(np.arctan2(*np.diff(p_, axis=0).T[::-1]), 0.0)
+                                   for p_ in _dense_angles(lay)]))
+    assert np.percentile(e, 90) < 3.0  # along the 150 m side (+col)
