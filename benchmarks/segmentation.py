@@ -56,6 +56,8 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from dataclasses import asdict  # noqa: E402
+
 from farm_pipeline.evaluation import delineation  # noqa: E402
 from farm_pipeline.segmentation import classifier as classify  # noqa: E402
 from farm_pipeline.segmentation import fieldnet  # noqa: E402
@@ -67,6 +69,7 @@ CLASS_NAMES = ("background", "field", "tree")
 
 
 SEGMENT_PARAMS: dict = {}
+INSTANCE_PARAMS: dict = {}
 
 
 def run_pipeline(rgb, pixel_size, model, sam_checkpoint=None, sam_model_type="vit_b", field_model=None):
@@ -79,7 +82,8 @@ def run_pipeline(rgb, pixel_size, model, sam_checkpoint=None, sam_model_type="vi
     if sam_checkpoint:
         labels = segment.sam_regions(rgb, sam_checkpoint, sam_model_type, valid=valid, pixel_size=pixel_size)
     elif field_model is not None and fieldnet.in_trained_range(pixel_size):
-        labels, prob, _ = fieldnet.field_regions(rgb, valid, pixel_size, field_model, SEGMENT_PARAMS or None)
+        labels, prob, _ = fieldnet.field_regions(rgb, valid, pixel_size, field_model, SEGMENT_PARAMS or None,
+                                                 fieldnet.InstanceParams(**INSTANCE_PARAMS))
     else:
         labels = segment.propose_regions(rgb, valid, pixel_size, SEGMENT_PARAMS or None)
     df = classify.classify_regions(rgb, labels, pixel_size, model, field_prob=prob)
@@ -139,6 +143,9 @@ def main(argv=None):
                     help="folder with agoro_naip_fields*/ (default ../shared/data)")
     ap.add_argument("--cv-steps", type=int, default=None,
                     help="override the recipe's training steps (smoke tests only: not the committed recipe)")
+    ap.add_argument("--cv-model-dir", default=None,
+                    help="keep each fold's trained network here and reuse it when the recipe and the fold's "
+                         "training scenes are the same (re-scoring without retraining)")
     ap.add_argument("--jobs", type=int, default=1,
                     help="folds trained and scored side by side (each training uses one thread)")
     ap.add_argument("--cv-folds", default=None, help="only these fold indices, comma separated (smoke tests)")
@@ -147,10 +154,15 @@ def main(argv=None):
     ap.add_argument("--preview-dir", default=None, help="write overlay PNGs here")
     ap.add_argument("--preview-width", type=int, default=0,
                     help="scale previews to this width and write JPEG (for docs/)")
+    ap.add_argument("--instance", action="append", default=[], metavar="KEY=VALUE",
+                    help="override an InstanceParams default of the field network's instance step")
+    ap.add_argument("--cv-scenes", default=None,
+                    help="score only held-out scenes whose name starts with one of these (comma separated)")
     ap.add_argument("--segment", action="append", default=[], metavar="KEY=VALUE",
                     help="override a SegmentParams default of the classical proposer")
     args = ap.parse_args(argv)
     _preview.width = args.preview_width
+    _set_instance_params(args)
     SEGMENT_PARAMS.clear()
     for kv in args.segment:
         k, _, v = kv.partition("=")
@@ -265,6 +277,8 @@ def main(argv=None):
     out["path"] = "sam" if args.sam_checkpoint else args.proposer
     if SEGMENT_PARAMS:
         out["segment_params"] = dict(SEGMENT_PARAMS)
+    if INSTANCE_PARAMS:
+        out["instance_params"] = dict(INSTANCE_PARAMS)
 
     cols = ["scene", "px_m", "regions", "iou_background", "iou_field", "iou_tree", "field_iou", "poly_iou_med", "road_bg_recall", "s_per_km2"]
     if args.cv:
@@ -283,6 +297,13 @@ def main(argv=None):
         print(" ".join(cells))
     print(json.dumps(out, sort_keys=True))
     return out
+
+
+def _set_instance_params(args):
+    INSTANCE_PARAMS.clear()
+    for kv in args.instance:
+        k, _, v = kv.partition("=")
+        INSTANCE_PARAMS[k.strip()] = float(v)
 
 
 def cv_folds(names: list[str], k: int, seed: int = 0) -> dict[str, int]:
@@ -315,19 +336,35 @@ def _cv_fold(job) -> dict:
 
     args, k, folds, recipe = job
     _preview.width = args.preview_width
+    _set_instance_params(args)
     classifier_model = classify.load_default_classifier()
     naip = T.labelled_naip_scenes(args.data)
     synth = [T.synthetic_scene(5000 + i, recipe.synthetic_size_m) for i in range(recipe.synthetic_scenes)]
     tr = [x for x in naip if folds[x[0]] != k]
     te = [x for x in naip if folds[x[0]] == k]
     t0 = time.perf_counter()
-    net, info = T.train([T.naip_scene(*x) for x in tr] + synth, recipe,
-                        log=lambda m, k=k: print(f"  fold {k}: {m}", file=sys.stderr, flush=True))
+    cached = Path(args.cv_model_dir) / f"fold{k}of{args.cv}.pt" if args.cv_model_dir else None
+    fm = None
+    if cached is not None and cached.is_file():
+        fm = fieldnet.load_field_model(cached)
+        names = [x[0] for x in tr] + [s.name for s in synth]
+        if fm.info.get("recipe") != json.dumps(asdict(recipe), sort_keys=True) or json.loads(fm.info["scenes"]) != names:
+            fm = None
+        else:
+            print(f"  fold {k}: reusing {cached}", file=sys.stderr, flush=True)
+    if fm is None:
+        net, info = T.train([T.naip_scene(*x) for x in tr] + synth, recipe,
+                            log=lambda m, k=k: print(f"  fold {k}: {m}", file=sys.stderr, flush=True))
+        if cached is not None:
+            fieldnet.save_field_model(net, cached, info)
+        fm = fieldnet.FieldModel(net.double().eval(), info, f"cv fold {k}")
+    info = fm.info
     train = (time.perf_counter() - t0, info["train_cpu_s"])
-    fm = fieldnet.FieldModel(net.double().eval(), info, f"cv fold {k}")
     res = {"fieldnet": [], "classical": []}
     cost = {"wall": 0.0, "cpu": 0.0, "km2": 0.0}
     per_scene, rows = {}, []
+    if args.cv_scenes:
+        te = [x for x in te if x[0].startswith(tuple(args.cv_scenes.split(",")))]
     for name, path, polys in te:
         rgb = load_image(path)
         gt = T.polygon_ids(rgb.shape[:2], polys)
@@ -350,7 +387,7 @@ def _cv_fold(job) -> dict:
                          "overseg": sc["over_segmentation"], "s_per_km2": sc["s_per_km2"]})
             if args.preview_dir and pth == "fieldnet":
                 _preview(args.preview_dir, f"cv_{name}", rgb, lay, gt)
-        per_scene[name] = {"fold": k, **rec}
+        per_scene[name] = {"fold": k, "set": Path(path).parent.name, **rec}
         print(f"  fold {k} {name[:24]}: fieldnet poly {rec['fieldnet']['polygon_iou_median']:.3f} "
               f"classical {rec['classical']['polygon_iou_median']:.3f}", file=sys.stderr, flush=True)
     return {"res": res, "cost": cost, "per_scene": per_scene, "rows": rows, "train": train, "info": info}
@@ -381,6 +418,7 @@ def run_cv(args, classifier_model, rows: list) -> dict:
     cost = {"wall": 0.0, "cpu": 0.0, "km2": 0.0}
     per_scene: dict = {}
     train_s = []
+    info = {}
     for part in parts:
         for pth in res:
             res[pth] += part["res"][pth]
@@ -398,6 +436,13 @@ def run_cv(args, classifier_model, rows: list) -> dict:
            "cv_train_wall_s_mean": round(float(np.mean([a for a, _ in train_s])), 1),
            "cv_train_cpu_s_mean": round(float(np.mean([b for _, b in train_s])), 1),
            "cv_per_scene": per_scene}
+    # the 30 scenes of agoro_naip_fields_extra alone: the first wave's three scenes were its
+    # development set (the classical defaults and the instance step's thresholds were looked at there)
+    extra = [n for n, r in per_scene.items() if r["set"] == "agoro_naip_fields_extra"]
+    if extra and len(extra) < len(per_scene):
+        for pth, pre in (("fieldnet", "cv_extra_"), ("classical", "classical_cv_extra_")):
+            out.update(_summary([per_scene[n][pth] for n in extra], pre))
+        out["cv_extra_scenes"] = len(extra)
     return out
 
 

@@ -276,8 +276,9 @@ class InstanceParams:
     extent_threshold: float = 0.5
     marker_distance: float = 0.1       # markers at >= 0.1 * D_MAX = 3 m from an edge
     marker_boundary: float = 0.3       # edges for the marker distance: boundary >= 0.3
-    marker_h_px: float = 2.0           # h of the h-maxima (working pixels)
-    merge_boundary: float = 0.3        # merge neighbours whose shared border is weaker than this
+    marker_h_px: float = 4.0           # h of the h-maxima (working pixels, 8 m)
+    merge_boundary: float = 0.5        # merge neighbours whose shared border is, on average, more
+                                       # likely not a boundary than a boundary (P < 0.5)
     min_field_m2: float = 600.0
 
 
