@@ -83,7 +83,8 @@ def region_masks(context: AssetExecutionContext, config: RegionMaskConfig, image
             labels = segment.sam_regions(rgb, models.sam_checkpoint, models.sam_model_type, valid=valid,
                                          pixel_size=ps, points_per_side=p.sam_points_per_side, device=models.device)
         elif field_model is not None:
-            labels, prob, n_fields = fieldnet.field_regions(rgb, valid, ps, field_model, p)
+            labels, prob, n_fields = fieldnet.field_regions(rgb, valid, ps, field_model, p,
+                                                            classifier=models.classifier(), resnet=models.resnet())
             proposer = f"field network ({n_fields} field instances) + classical elsewhere"
         else:
             labels = segment.propose_regions(rgb, valid, ps, p)

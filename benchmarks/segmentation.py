@@ -83,7 +83,7 @@ def run_pipeline(rgb, pixel_size, model, sam_checkpoint=None, sam_model_type="vi
         labels = segment.sam_regions(rgb, sam_checkpoint, sam_model_type, valid=valid, pixel_size=pixel_size)
     elif field_model is not None and fieldnet.in_trained_range(pixel_size):
         labels, prob, _ = fieldnet.field_regions(rgb, valid, pixel_size, field_model, SEGMENT_PARAMS or None,
-                                                 fieldnet.InstanceParams(**INSTANCE_PARAMS))
+                                                 fieldnet.InstanceParams(**INSTANCE_PARAMS), classifier=model)
     else:
         labels = segment.propose_regions(rgb, valid, pixel_size, SEGMENT_PARAMS or None)
     df = classify.classify_regions(rgb, labels, pixel_size, model, field_prob=prob)

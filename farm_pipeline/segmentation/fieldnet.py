@@ -17,10 +17,11 @@ regions whose shared border is weak (mean boundary probability along it below
 ``merge_boundary``), the ultrametric-contour-map idea of boundary-driven merging
 (``skimage.graph.merge_hierarchical``).
 
-:func:`field_regions` is what the pipeline calls: field instances from the network, and,
-outside the predicted extent, the classical proposer's regions
-(:func:`farm_pipeline.segmentation.proposals.propose_regions`) so that the region classifier
-(Eq. 1) still separates trees from background there.
+:func:`field_regions` is what the pipeline calls: the field extent is the ensemble (mean) of
+the network's extent and the region classifier's P(field) (Eq. 1) on the classical
+proposer's regions (:func:`farm_pipeline.segmentation.proposals.propose_regions`); field
+instances come from the network's boundary and distance maps inside it, and outside it the
+classical regions remain, so that the classifier still separates trees from background.
 
 Weights are a local file (``torch.load(weights_only=True)``), committed at
 ``farm_pipeline/data/models/field_net.pt`` and never downloaded; training:
@@ -271,14 +272,16 @@ def predict_maps(model: FieldModel, rgb: np.ndarray, valid: np.ndarray | None, p
 
 @dataclass(frozen=True)
 class InstanceParams:
-    """Thresholds of :func:`instances_from_maps` (fixed a priori, not tuned on scored scenes)."""
+    """Thresholds of :func:`instances_from_maps`: geometric / a-priori values, except
+    ``merge_boundary``, chosen on the development scenes only (docs/FIELDNET.md)."""
 
     extent_threshold: float = 0.5
     marker_distance: float = 0.1       # markers at >= 0.1 * D_MAX = 3 m from an edge
     marker_boundary: float = 0.3       # edges for the marker distance: boundary >= 0.3
     marker_h_px: float = 4.0           # h of the h-maxima (working pixels, 8 m)
-    merge_boundary: float = 0.5        # merge neighbours whose shared border is, on average, more
-                                       # likely not a boundary than a boundary (P < 0.5)
+    merge_boundary: float = 0.7        # merge neighbours whose shared border's mean P(boundary) is
+                                       # below this (chosen on the development scenes, see
+                                       # docs/FIELDNET.md: 0.65-0.8 a plateau, 0.9 merges real fields)
     min_field_m2: float = 600.0
 
 
@@ -382,29 +385,50 @@ def field_instances(rgb: np.ndarray, valid: np.ndarray | None, pixel_size: float
 
 
 def field_regions(rgb: np.ndarray, valid: np.ndarray | None, pixel_size: float, model: FieldModel,
-                  segment_params: Any = None, params: InstanceParams | None = None
-                  ) -> tuple[np.ndarray, np.ndarray, int]:
-    """Region labels for the classifier: network field instances + classical regions elsewhere.
+                  segment_params: Any = None, params: InstanceParams | None = None,
+                  classifier: Any = None, resnet: Any = None) -> tuple[np.ndarray, np.ndarray, int]:
+    """Region labels for the classifier: field instances + classical regions elsewhere.
+
+    The classical proposer (:func:`~farm_pipeline.segmentation.proposals.propose_regions`)
+    partitions the whole tile; with a ``classifier`` (eq. 1) each of its regions gets
+    P(field), and the field extent is the mean of that and the network's extent (an
+    ensemble of the two field detectors: the texture classifier sees each region as a
+    whole, the network its context). The instance step (:func:`instances_from_maps`) runs
+    on the network's boundary and distance maps inside that extent; the classical regions
+    fill the rest, for the classifier to split into trees and background.
 
     Returns ``(labels, field_prob, n_fields)``: ``labels`` int32 (0 = invalid), ids
-    ``1..n_fields`` are the network's field instances, higher ids the classical proposer's
-    regions restricted to the rest of the valid area; ``field_prob`` uint8 (P(field) ×
-    255) per pixel.
+    ``1..n_fields`` are the field instances, higher ids the classical regions restricted to
+    the rest of the valid area; ``field_prob`` uint8 (P(field) × 255) per pixel.
     """
     from farm_pipeline.segmentation import proposals
 
     valid_m = np.ones(rgb.shape[:2], bool) if valid is None else valid.astype(bool)
-    fields, ext = field_instances(rgb, valid_m, pixel_size, model, params)
+    shape = rgb.shape[:2]
+    classical = proposals.propose_regions(rgb, valid_m, pixel_size, segment_params)
+    maps = predict_maps(model, rgb, valid_m, pixel_size)
+    if classifier is not None and classical.max() > 0:
+        from farm_pipeline.segmentation.classifier import classify_regions
+
+        df = classify_regions(rgb, classical, pixel_size, classifier, resnet)
+        lut = np.zeros(int(classical.max()) + 1, np.float32)
+        lut[df["region_id"].to_numpy()] = df["prob_field"].to_numpy(np.float32)
+        p_cls = cv2.resize(lut[classical], (maps.extent.shape[1], maps.extent.shape[0]), interpolation=cv2.INTER_AREA)
+        ext = np.round((maps.extent + p_cls) * 0.5 * 65536.0) / 65536.0
+        ext[maps.extent == 0] = 0.0  # invalid
+        maps = FieldMaps(ext.astype(np.float32), maps.boundary, maps.distance, maps.scale)
+    lab = instances_from_maps(maps, params)
+    fields = upsample_labels(lab, shape)
+    fields[~valid_m] = 0
     n_fields = int(fields.max(initial=0))
     rest = valid_m & (fields == 0)
     labels = fields.copy()
     if rest.any():
-        other = proposals.propose_regions(rgb, rest, pixel_size, segment_params)
-        other[~rest] = 0
+        other = np.where(rest, classical, 0)
         # split classical regions that the field instances cut into pieces
         other = _split_components(other)
         labels[other > 0] = other[other > 0] + n_fields
-    prob = np.clip(np.round(ext * 255.0), 0, 255).astype(np.uint8)
+    prob = np.clip(np.round(upsample_map(maps.extent, shape) * 255.0), 0, 255).astype(np.uint8)
     return labels.astype(np.int32), prob, n_fields
 
 
