@@ -887,7 +887,9 @@ def layout_without_image_rows(field_ids, pixel_size: float, field_crop: Mapping,
         if rgb is None:
             raise InputError("rgb", "the 'boundary' layout ablation runs layout_fields and needs the image")
         zero = np.zeros(ids.shape, np.float32)
-        return layout_fields(rgb, ids, pixel_size, dict(field_crop), dict(crop_table), p, valid=valid,
+        # no image signal at all: neither the orientation map nor the field-wide dominant direction
+        p_nosignal = p.model_copy(update={"straight_rows": False})
+        return layout_fields(rgb, ids, pixel_size, dict(field_crop), dict(crop_table), p_nosignal, valid=valid,
                              orientation=(zero, zero), overrides=overrides)
     px = float(pixel_size)
     H, W = ids.shape
