@@ -20,7 +20,8 @@ from farm_pipeline.core.versioning import code_version
 from resources.models import ModelWeights
 from resources.regions import RegionCatalog
 
-from .common import COG, add_metadata, fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
+from .common import (COG, add_metadata, fail_fast, preview_md, run_config, stage_params, tile_context, tile_metadata,
+                     tile_of, timer)
 from .partitions import tiles_partitions
 
 _SEG_VERSION = code_version(segment, fieldnet, params=segment.SegmentParams)
@@ -36,12 +37,6 @@ RegionMaskConfig = run_config(
 
 LayerConfig = run_config("LayerConfig", layers.LayerParams,
                          ["min_field_m2", "min_tree_m2", "linear_max_width_m", "linear_min_elongation"])
-
-
-def _rgb_valid(img: GeoRaster):
-    rgb = img.rgb()
-    valid = img.valid if img.valid is not None else np.ones(rgb.shape[:2], bool)
-    return rgb, valid
 
 
 def layer_params(cfg, config=None) -> layers.LayerParams:
@@ -63,11 +58,11 @@ def _layers_of(raster: GeoRaster, p: layers.LayerParams) -> layers.Layers:
 @fail_fast
 def region_masks(context: AssetExecutionContext, config: RegionMaskConfig, imagery_tile: GeoRaster,
                  models: ModelWeights, regions: RegionCatalog) -> GeoRaster:
-    cfg, _ = tile_of(context, regions)
+    cfg, tile = tile_of(context, regions)
     p = stage_params(cfg.params.segmentation, config)
-    rgb, valid = _rgb_valid(imagery_tile)
+    ctx = tile_context(cfg, tile, imagery=imagery_tile)
+    rgb, valid, ps = ctx.image(), ctx.valid, ctx.pixel_size
     field_model = models.field_model()
-    ps = imagery_tile.pixel_size
     proposer = "sam " + models.sam_model_type if models.uses_sam else "classical"
     if field_model is not None and not fieldnet.in_trained_range(ps):
         logging.getLogger(__name__).warning(
@@ -107,7 +102,7 @@ def region_masks(context: AssetExecutionContext, config: RegionMaskConfig, image
 @fail_fast
 def region_labels(context: AssetExecutionContext, imagery_tile: GeoRaster, region_masks: GeoRaster,
                   models: ModelWeights):
-    rgb, _ = _rgb_valid(imagery_tile)
+    rgb = imagery_tile.rgb()
     labels = region_masks.band("region_id")
     prob = region_masks.band("field_prob") if "field_prob" in region_masks.band_names else None
     with timer() as t:
@@ -132,7 +127,7 @@ def region_labels(context: AssetExecutionContext, imagery_tile: GeoRaster, regio
 def layer_masks(context: AssetExecutionContext, config: LayerConfig, imagery_tile: GeoRaster,
                 region_masks: GeoRaster, region_labels, regions: RegionCatalog) -> GeoRaster:
     cfg, _ = tile_of(context, regions)
-    rgb, _ = _rgb_valid(imagery_tile)
+    rgb = imagery_tile.rgb()
     p = layer_params(cfg, config)
     with timer() as t:
         lay = layers.build_layers(region_masks.band("region_id"), region_labels, rgb, imagery_tile.pixel_size, p)
