@@ -128,7 +128,9 @@ def check_glb(data: bytes, size_xz: tuple[float, float] | None = None, margin_m:
         if len(counts) != 1:
             problems.append(f"node {n.get('name')}: instancing attributes differ in count {sorted(counts)}")
             continue
-        t = accessor_array(doc, binv, ext["attributes"]["TRANSLATION"])
+        from farm_pipeline.io.gltf import instance_trs
+
+        t = instance_trs(doc, binv, n)[0]  # in the tile frame: the node's (cell's) translation applied
         instances += len(t)
         if not np.isfinite(t).all():
             problems.append(f"node {n.get('name')}: non-finite instance translations")

@@ -468,12 +468,12 @@ class TileScene:
 #: class -> property -> (metadata type, component type or enum name)
 FEATURE_CLASSES = {
     "crop": {"field_id": ("SCALAR", "INT32"), "crop": ("ENUM", "crop"), "growth_stage": ("SCALAR", "FLOAT32"),
-             "vitality": ("SCALAR", "FLOAT32")},
+             "vitality": ("SCALAR", "UINT8")},
     "tree": {"species": ("ENUM", "species"), "height_m": ("SCALAR", "FLOAT32")},
 }
 _FEATURE_DESCRIPTIONS = {
     "field_id": "field polygon id (-1: none)", "crop": "crop type", "growth_stage": "growth stage (-1: from vitality)",
-    "vitality": "vitality 0..1", "species": "tree species", "height_m": "tree height (m)",
+    "vitality": "vitality 0..1 (normalised UINT8)", "species": "tree species", "height_m": "tree height (m)",
 }
 
 
@@ -493,6 +493,9 @@ class _FeatureTables:
                     self.enums[enum] = sorted(vals)
         self.tables: list[dict] = []
 
+    def enum_dtype(self, enum: str):
+        return np.uint8 if len(self.enums.get(enum, [])) <= 256 else np.uint16
+
     @staticmethod
     def class_of(grp) -> str | None:
         if not grp.features:
@@ -508,7 +511,9 @@ class _FeatureTables:
             v = np.asarray(grp.features[name])[sl]
             if typ == "ENUM":
                 lut = {k: i for i, k in enumerate(self.enums[ct])}
-                arr = np.array([lut[str(x)] for x in v], dtype=np.uint16)
+                arr = np.array([lut[str(x)] for x in v], dtype=self.enum_dtype(ct))
+            elif ct == "UINT8":  # normalised 0..1
+                arr = np.round(np.clip(v.astype(np.float64), 0, 1) * 255).astype(np.uint8)
             else:
                 arr = v.astype(np.int32 if ct == "INT32" else np.float32)
             props[name] = {"values": g.view(np.ascontiguousarray(arr).tobytes(), align=8)}
@@ -517,11 +522,13 @@ class _FeatureTables:
 
     def extension(self) -> dict:
         classes = {c: {"properties": {n: ({"type": "ENUM", "enumType": ct} if t == "ENUM"
+                                          else {"type": t, "componentType": ct, "normalized": True} if ct == "UINT8"
                                           else {"type": t, "componentType": ct})
                                       | {"description": _FEATURE_DESCRIPTIONS[n]}
                                       for n, (t, ct) in props.items()}}
                    for c, props in FEATURE_CLASSES.items() if any(tb["class"] == c for tb in self.tables)}
-        enums = {e: {"values": [{"name": v, "value": i} for i, v in enumerate(vals)]}
+        enums = {e: {"valueType": "UINT8" if len(vals) <= 256 else "UINT16",
+                     "values": [{"name": v, "value": i} for i, v in enumerate(vals)]}
                  for e, vals in self.enums.items() if vals and any(
                      p == ("ENUM", e) for c in classes for p in FEATURE_CLASSES[c].values())}
         schema = {"id": "farm_scene", "classes": classes}
@@ -542,6 +549,8 @@ def build_tile_scene(
     seed: int = 0,
     texture_max_px: int = 1024,
     max_instances_per_node: int = 1 << 20,
+    cell_m: float = 128.0,
+    max_cell_instances: int = 80_000,
     crops=None,
 ) -> TileScene:
     """Assemble one tile's binary glTF 2.0 scene with ``EXT_mesh_gpu_instancing``.
@@ -561,7 +570,14 @@ def build_tile_scene(
     texture_max_px : int
         Longest side of the ground texture.
     max_instances_per_node : int
-        Instances of one model are split into nodes of at most this many.
+        Instances of one model in one cell are split into nodes of at most this many.
+    cell_m, max_cell_instances : float, int
+        Instances are grouped into spatial cells: squares of ``cell_m`` from the tile's
+        south-west corner, each split into quadrants while it holds more than
+        ``max_cell_instances`` (so every cell's content stays under the 3D Tiles content
+        budget, :func:`farm_pipeline.io.tiles3d.split_tile_contents`).  Every (cell, model)
+        is one ``EXT_mesh_gpu_instancing`` node (``extras.cell``) whose ``translation`` is the
+        cell's corner; its ``TRANSLATION`` attribute is relative to it.
     crops : dict of CropParams, optional
         The region's crop table (:func:`farm_pipeline.core.croptable.load_crop_table`): stages
         and model family of every crop (default: the built-in registry).
@@ -576,6 +592,8 @@ def build_tile_scene(
         raise InputError("terrain_mesh", f"expected a TerrainMesh, got {type(terrain).__name__}")
     if max_instances_per_node < 1:
         raise ConfigError("max_instances_per_node", "must be >= 1")
+    if not cell_m > 0 or max_cell_instances < 1:
+        raise ConfigError("cell_m", f"cell_m must be > 0 and max_cell_instances >= 1, got {cell_m}, {max_cell_instances}")
     x0, y0, x1, y1 = terrain.bounds
     origin = (float(x0), float(y0), 0.0)
     crop_groups = crop_instance_groups(crop_instances, terrain, origin, crops=crops)
@@ -603,48 +621,70 @@ def build_tile_scene(
     tv = _to_local(terrain.vertices, origin)
     uv = np.column_stack([(terrain.vertices[:, 0] - x0) / (x1 - x0), (y1 - terrain.vertices[:, 1]) / (y1 - y0)])
     tn = _smooth_normals(tv.astype(np.float64), terrain.triangles)
-    mt = g.mesh("terrain", tv, tn, terrain.triangles, m_terrain, uv=uv)
-    children.append(g.add("nodes", {"name": "terrain", "mesh": mt}))
+    mt, xf = g.mesh("terrain", tv, tn, terrain.triangles, m_terrain, uv=uv, quantize_position=True)
+    children.append(g.add("nodes", {"name": "terrain", "mesh": mt, **xf}))
     # roads
     if len(roads.triangles):
         rv = _to_local(roads.positions, origin)
-        mr = g.mesh("roads", rv, _smooth_normals(rv.astype(np.float64), roads.triangles), roads.triangles, m_vc,
-                    colors=roads.colors)
-        children.append(g.add("nodes", {"name": "roads", "mesh": mr}))
+        mr, xf = g.mesh("roads", rv, _smooth_normals(rv.astype(np.float64), roads.triangles), roads.triangles, m_vc,
+                        colors=roads.colors, quantize_position=True)
+        children.append(g.add("nodes", {"name": "roads", "mesh": mr, **xf}))
     # instanced plants and trees
     counts: dict[str, int] = {}
     ftab = _FeatureTables(crop_groups + tree_groups)
     total_tris = len(terrain.triangles) + len(roads.triangles)
     unique_tris = total_tris
+    cells = _instance_cells(crop_groups + tree_groups, (x1 - x0, y1 - y0), float(cell_m), int(max_cell_instances))
     for grp in crop_groups + tree_groups:
         model = get_model(grp.model_id, crops)
-        mm = g.mesh(grp.model_id, model.positions, model.normals, model.indices, m_plant, colors=model.colors)
+        # model geometry: float positions (the mesh is shared by all instances, a few kB; a
+        # dequantization transform on the node would also scale the instance translations),
+        # normalised int8 normals (KHR_mesh_quantization)
+        mm = g.mesh(grp.model_id, model.positions, model.normals, model.indices, m_plant, colors=model.colors,
+                    quantize=True)
         unique_tris += model.triangle_count
         counts[grp.model_id] = counts.get(grp.model_id, 0) + len(grp)
         total_tris += model.triangle_count * len(grp)
-        rot16 = np.round(np.clip(grp.rotation, -1, 1) * 32767).astype(np.int16)
-        for part, s0 in enumerate(range(0, len(grp), max_instances_per_node)):
-            sl = slice(s0, s0 + max_instances_per_node)
-            attrs = {"TRANSLATION": g.accessor(grp.translation[sl], "VEC3", minmax=True),
-                     "ROTATION": g.accessor(rot16[sl], "VEC4", normalized=True),
-                     "SCALE": g.accessor(grp.scale[sl], "VEC3", minmax=True)}
-            n = len(grp.translation[sl])
-            exts = {"EXT_mesh_gpu_instancing": {"attributes": attrs}}
-            feat = ftab.add(g, grp, sl)
-            if feat is not None:
-                exts["EXT_instance_features"] = feat
-            children.append(g.add("nodes", {"name": f"{grp.model_id}#{part}", "mesh": mm, "extensions": exts,
-                                            "extras": {"model_id": grp.model_id, "instance_count": n}}))
+        # yaw-only unit quaternions as normalised int8 (< 0.5 degree)
+        rot8 = np.round(np.clip(grp.rotation, -1, 1) * 127).astype(np.int8)
+        cid = cells.index_of(grp.translation)
+        order = np.argsort(cid, kind="stable")
+        bounds_ = np.searchsorted(cid[order], np.arange(len(cells.names) + 1))
+        for c in range(len(cells.names)):
+            sel = order[bounds_[c]:bounds_[c + 1]]
+            if not len(sel):
+                continue
+            corner = np.array([cells.boxes[c][0], 0.0, -cells.boxes[c][1]])
+            t_rel = (grp.translation[sel].astype(np.float64) - corner).astype(np.float32)
+            sub = InstanceGroup(grp.model_id, t_rel, grp.rotation[sel], grp.scale[sel],
+                                {k: np.asarray(v)[sel] for k, v in grp.features.items()} if grp.features else None)
+            r8 = rot8[sel]
+            for part, s0 in enumerate(range(0, len(sub), max_instances_per_node)):
+                sl = slice(s0, s0 + max_instances_per_node)
+                attrs = {"TRANSLATION": g.accessor(sub.translation[sl], "VEC3", minmax=True),
+                         "ROTATION": g.accessor(r8[sl], "VEC4", normalized=True),
+                         "SCALE": g.accessor(np.ascontiguousarray(sub.scale[sl], np.float32), "VEC3", minmax=True)}
+                n = len(sub.translation[sl])
+                exts = {"EXT_mesh_gpu_instancing": {"attributes": attrs}}
+                feat = ftab.add(g, sub, sl)
+                if feat is not None:
+                    exts["EXT_instance_features"] = feat
+                children.append(g.add("nodes", {
+                    "name": f"{grp.model_id}#{cells.names[c]}#{part}", "mesh": mm, "extensions": exts,
+                    "translation": [float(v) for v in corner],
+                    "extras": {"model_id": grp.model_id, "instance_count": n, "cell": cells.names[c]}}))
     if crop_groups or tree_groups:
-        doc["extensionsUsed"] = ["EXT_mesh_gpu_instancing"]
+        g.use("EXT_mesh_gpu_instancing")
     if ftab.tables:
-        doc["extensionsUsed"] += ["EXT_instance_features", "EXT_structural_metadata"]
+        g.use("EXT_instance_features")
+        g.use("EXT_structural_metadata")
         doc.setdefault("extensions", {})["EXT_structural_metadata"] = ftab.extension()
     extras = {"farm_scene": {
         "tile_key": tile_key, "crs": _crs_text(terrain.crs), "origin": list(origin),
         "bounds": [float(v) for v in terrain.bounds],
         "frame": "metres from origin; x east, y up (absolute elevation), z south",
         "instance_counts": dict(sorted(counts.items())),
+        "cells": {nm: [float(v) for v in b] for nm, b in zip(cells.names, cells.boxes) if nm in cells.used},
         "terrain": {"triangles": int(len(terrain.triangles)), "max_error_m": float(terrain.max_error),
                     "tolerance_m": float(terrain.tolerance), "cells": terrain.cells},
     }}
@@ -656,6 +696,70 @@ def build_tile_scene(
                      triangles=int(total_tris), unique_triangles=int(unique_tris),
                      terrain_triangles=int(len(terrain.triangles)), road_triangles=int(len(roads.triangles)),
                      extras=extras["farm_scene"])
+
+
+@dataclass
+class _Cells:
+    """Spatial cells of a tile's instances: names, boxes ``(x0, y0, x1, y1)`` in metres from
+    the tile's south-west corner (x east, y north), the quadtree leaves of a ``cell_m`` grid."""
+
+    names: list
+    boxes: list
+    cell_m: float
+    levels: dict
+    used: set
+
+    def index_of(self, t_local) -> np.ndarray:
+        """Cell index of each local glTF translation ``(N, 3)`` (x east, z south)."""
+        x = np.asarray(t_local[:, 0], np.float64)
+        y = -np.asarray(t_local[:, 2], np.float64)
+        out = np.zeros(len(x), np.int64)
+        for i, (bx0, by0, bx1, by1) in enumerate(self.boxes):
+            m = (x >= bx0) & (x < bx1) & (y >= by0) & (y < by1)
+            out[m] = i
+        # anchors on the far edges (x = w, y = 0 of the core's half-open convention)
+        # fall in the nearest cell
+        lost = np.ones(len(x), bool)
+        for bx0, by0, bx1, by1 in self.boxes:
+            lost &= ~((x >= bx0) & (x < bx1) & (y >= by0) & (y < by1))
+        if lost.any():
+            c = np.array([[(b[0] + b[2]) / 2, (b[1] + b[3]) / 2] for b in self.boxes])
+            d = (x[lost, None] - c[None, :, 0]) ** 2 + (y[lost, None] - c[None, :, 1]) ** 2
+            out[lost] = np.argmin(d, axis=1)
+        self.used.update(self.names[i] for i in np.unique(out))
+        return out
+
+
+def _instance_cells(groups, size, cell_m: float, max_n: int, min_m: float = 4.0) -> _Cells:
+    """Quadtree cells over ``size`` (w, h) metres: a ``cell_m`` grid, each cell split into
+    quadrants while it holds more than ``max_n`` of the groups' instances."""
+    w, h = size
+    if groups:
+        x = np.concatenate([np.asarray(g_.translation[:, 0], np.float64) for g_ in groups])
+        y = np.concatenate([-np.asarray(g_.translation[:, 2], np.float64) for g_ in groups])
+    else:
+        x = y = np.zeros(0)
+    names, boxes = [], []
+
+    def visit(bx0, by0, s, idx):
+        if len(idx) > max_n and s / 2 >= min_m:
+            hs = s / 2
+            for dy in (0.0, hs):
+                for dx in (0.0, hs):
+                    cx0, cy0 = bx0 + dx, by0 + dy
+                    m = (x[idx] >= cx0) & (x[idx] < cx0 + hs) & (y[idx] >= cy0) & (y[idx] < cy0 + hs)
+                    visit(cx0, cy0, hs, idx[m])
+            return
+        names.append(f"x{bx0:07.2f}_y{by0:07.2f}_s{s:06.2f}".replace(".", "p"))
+        boxes.append((bx0, by0, bx0 + s, by0 + s))
+
+    nx, ny = max(1, math.ceil(w / cell_m - 1e-9)), max(1, math.ceil(h / cell_m - 1e-9))
+    xc = np.clip(np.floor(x / cell_m), 0, nx - 1).astype(np.int64)
+    yc = np.clip(np.floor(y / cell_m), 0, ny - 1).astype(np.int64)
+    for j in range(ny):
+        for i in range(nx):
+            visit(i * cell_m, j * cell_m, cell_m, np.flatnonzero((xc == i) & (yc == j)))
+    return _Cells(names, boxes, cell_m, {}, set())
 
 
 def glb_instance_counts(data: bytes) -> dict[str, int]:

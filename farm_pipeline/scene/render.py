@@ -31,6 +31,7 @@ import os
 import numpy as np
 
 from farm_pipeline.core.errors import ConfigError, InputError
+from farm_pipeline.io.gltf import instance_trs, node_offset_scale
 from farm_pipeline.scene.build import TileScene, accessor_array, read_glb
 
 __all__ = ["render_topdown", "perspective_view", "SceneBuffers", "scene_buffers"]
@@ -184,12 +185,14 @@ def scene_buffers(scene) -> SceneBuffers:
             continue
         inst = None
         ext = node.get("extensions", {}).get("EXT_mesh_gpu_instancing")
+        off, nsc = node_offset_scale(node)
         if ext is not None:
-            a = ext["attributes"]
-            inst = {"t": accessor_array(doc, binv, a["TRANSLATION"]).astype(np.float32),
-                    "q": accessor_array(doc, binv, a["ROTATION"]).astype(np.float32),
-                    "s": accessor_array(doc, binv, a["SCALE"]).astype(np.float32)}
+            t, q, sc = instance_trs(doc, binv, node)
+            inst = {"t": t.astype(np.float32), "q": q.astype(np.float32), "s": sc.astype(np.float32)}
         for d in prim_arrays(node["mesh"]):
+            if ext is None and (off.any() or (nsc != 1).any()):
+                # the node's translation / uniform scale (the dequantization of KHR_mesh_quantization)
+                d = dict(d, positions=(d["positions"].astype(np.float64) * nsc + off).astype(np.float32))
             out.append(dict(d, instances=inst, name=node.get("name", ""),
                             model_id=node.get("extras", {}).get("model_id") if inst is not None else None))
     return SceneBuffers(out, tuple(meta["origin"]), tuple(meta["bounds"]))

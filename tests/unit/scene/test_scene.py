@@ -17,6 +17,7 @@ from scipy import ndimage
 from farm_pipeline.core.errors import InputError
 from farm_pipeline.core.geo import GeoRaster
 from farm_pipeline.scene.plants import get_model
+from farm_pipeline.io.gltf import accessor_bounds, instance_trs, node_offset_scale
 from farm_pipeline.scene.build import (
     accessor_array,
     build_tile_scene,
@@ -98,7 +99,9 @@ def test_instance_counts_match_inputs_in_the_core(tile):
     assert sum(v for k, v in counts.items() if k.startswith("tree_")) == int(_in(mesh.bounds, trees).sum()) == 12
     assert counts == ts.instance_counts
     doc, _ = read_glb(ts.glb)
-    assert doc["extensionsUsed"] == ["EXT_mesh_gpu_instancing", "EXT_instance_features", "EXT_structural_metadata"]
+    assert doc["extensionsUsed"] == ["KHR_mesh_quantization", "EXT_mesh_gpu_instancing", "EXT_instance_features",
+                                     "EXT_structural_metadata"]
+    assert doc["extensionsRequired"] == ["KHR_mesh_quantization"]
     # one mesh per model, several nodes (chunks of 10) may share it
     names = [m["name"] for m in doc["meshes"]]
     assert len(names) == len(set(names))
@@ -115,12 +118,10 @@ def test_instances_stand_on_the_terrain_with_rotation_from_yaw(tile):
         if not ext:
             continue
         a = ext["attributes"]
-        t = accessor_array(doc, binv, a["TRANSLATION"]).astype(np.float64)
-        q = accessor_array(doc, binv, a["ROTATION"])
-        s = accessor_array(doc, binv, a["SCALE"])
+        t, q, s = instance_trs(doc, binv, n)  # translations relative to the cell's node, made absolute
         assert len(t) == len(q) == len(s) == n["extras"]["instance_count"]
-        assert doc["accessors"][a["ROTATION"]]["componentType"] == 5122 and doc["accessors"][a["ROTATION"]]["normalized"]
-        assert np.allclose(np.linalg.norm(q, axis=1), 1.0, atol=1e-3)
+        assert doc["accessors"][a["ROTATION"]]["componentType"] == 5120 and doc["accessors"][a["ROTATION"]]["normalized"]
+        assert np.allclose(np.linalg.norm(q, axis=1), 1.0, atol=1e-2)
         x, y = t[:, 0] + ox, -t[:, 2] + oy
         assert np.allclose(t[:, 1], terrain_height(mesh, x, y) - oz, atol=2e-3)
         checked += len(t)
@@ -128,7 +129,8 @@ def test_instances_stand_on_the_terrain_with_rotation_from_yaw(tile):
             # the plant's yaw is recovered from its quaternion
             gx, gy = shapely.get_x(crops.geometry.values), shapely.get_y(crops.geometry.values)
             k = np.argmin((gx[:, None] - x[None, :]) ** 2 + (gy[:, None] - y[None, :]) ** 2, axis=0)
-            assert np.allclose(np.abs(q[:, 1]), np.abs(np.sin(crops["yaw"].to_numpy()[k] / 2)), atol=1e-3)
+            # normalised int8 quaternion: 1/254 per component, about 0.5 degree of yaw
+            assert np.allclose(np.abs(q[:, 1]), np.abs(np.sin(crops["yaw"].to_numpy()[k] / 2)), atol=4.5e-3)
             assert np.allclose(s[:, 0], crops["scale"].to_numpy()[k], atol=1e-5)
     assert checked == ts.instances
 
@@ -241,19 +243,18 @@ def _content_bounds(glb: bytes):
         if "mesh" not in n:
             continue
         prim = doc["meshes"][n["mesh"]]["primitives"][0]
-        acc = doc["accessors"][prim["attributes"]["POSITION"]]
-        lo, hi = np.array(acc["min"]), np.array(acc["max"])
+        lo, hi = accessor_bounds(doc, prim["attributes"]["POSITION"])
         ext = n.get("extensions", {}).get("EXT_mesh_gpu_instancing")
+        off, nsc = node_offset_scale(n)
         if ext:
-            t = accessor_array(doc, binv, ext["attributes"]["TRANSLATION"]).astype(np.float64)
-            s = accessor_array(doc, binv, ext["attributes"]["SCALE"]).astype(np.float64)
+            t, _, s = instance_trs(doc, binv, n)
             model = get_model(n["extras"]["model_id"])
             hr = float(np.hypot(model.positions[:, 0], model.positions[:, 2]).max())  # yaw-invariant
             r = hr * np.maximum(s[:, 0], s[:, 2])
             pts += [np.column_stack([t[:, 0] - r, t[:, 1] + lo[1] * s[:, 1], t[:, 2] - r]).min(0),
                     np.column_stack([t[:, 0] + r, t[:, 1] + hi[1] * s[:, 1], t[:, 2] + r]).max(0)]
         else:
-            pts += [lo, hi]
+            pts += [lo * nsc + off, hi * nsc + off]
     p = np.array(pts)
     zup = np.column_stack([p[:, 0], -p[:, 2], p[:, 1]])
     return zup.min(0), zup.max(0)
@@ -449,10 +450,15 @@ def test_scene_assets_materialize_for_two_neighbouring_tiles(tmp_path):
     assert res.success
     ts = json.loads((art / "region_tileset" / "region_tileset.json").read_text())
     uris = [n["content"]["uri"] for n, _, _ in _walk(ts["root"], np.eye(4)) if "content" in n]
-    # the root's coarse content, two tiles with coarse + full content, two (not built) with the full URI only
-    assert len(uris) == 7
+    # the root's coarse content, two tiles with coarse content + streamed contents (base + cells, issue 17),
+    # two (not built) with the full URI only
+    streamed = [u for u in uris if "/tile_contents/" in u]
+    assert len(streamed) >= 4 and sum("/base.glb" in u for u in streamed) == 2
+    assert sum("/tile_scene/" in u for u in uris) == 2
+    assert len(uris) == 5 + len(streamed)
     base = art / "region_tileset"
-    assert sum((base / u).resolve().exists() for u in uris) == 5  # the root's and the two materialised tiles' resolve
+    # the root's and the two materialised tiles' resolve
+    assert sum((base / u).resolve().exists() for u in uris) == 3 + len(streamed)
     assert ts["root"]["refine"] == "REPLACE" and ts["root"]["content"]["uri"].startswith("nodes/scn/")
     assert ts["extras"]["farm_scene"]["tiles_without_lod"] == 2
     lods = [n for n, _, _ in _walk(ts["root"], np.eye(4)) if "tile_lod" in n.get("content", {}).get("uri", "")]
