@@ -175,19 +175,23 @@ def topdown_render(context: AssetExecutionContext, config: RenderConfig, tile_sc
 
 
 @asset(partitions_def=tiles_partitions, group_name="scene", code_version=_LOD_VERSION, metadata={"format": "glb"},
+       required_resource_keys={"io_manager", "regions"},
        description="Coarse (HLOD) content of the tile for the region tileset: the terrain on a 32-cell grid draped "
                    "with the core of topdown_render (256 px), no instances; its geometric error (what it leaves "
                    "out: the grid's vertical error and the tallest instance) and the tile content's height range "
-                   "are measured and stored in the glb's extras.")
+                   "are measured and stored in the glb's extras.  Also writes the tile's streamed leaf contents "
+                   "(tile_contents/<key>/: base.glb with terrain and roads, one glb per spatial cell of "
+                   "instances, each at most 4 MB), listed with their boxes in the same extras.")
 @fail_fast
-def tile_lod(context: AssetExecutionContext, terrain_mesh: bytes, tile_scene: bytes, topdown_render: GeoRaster,
-             regions: RegionCatalog) -> bytes:
+def tile_lod(context: AssetExecutionContext, terrain_mesh: bytes, tile_scene: bytes, topdown_render: GeoRaster) -> bytes:
+    regions: RegionCatalog = context.resources.regions
     _, tile = tile_of(context, regions)
     mesh = terrain.TerrainMesh.from_bytes(terrain_mesh)
     rs, cs = tile.core_in_halo
     rgb = np.moveaxis(np.asarray(topdown_render.data), 0, -1)[rs, cs]
     with timer() as t:
         lod = tiles3d.tile_lod(mesh, tile_scene, rgb, tile_key=tile.key)
+    written = _write_contents(context, tile.key, lod.contents)
     context.add_output_metadata({
         **tile_metadata(tile, t()),
         "geometric_error_m": round(lod.geometric_error, 3),
@@ -195,8 +199,36 @@ def tile_lod(context: AssetExecutionContext, terrain_mesh: bytes, tile_scene: by
         "tallest_instance_m": round(lod.tallest_instance_m, 3),
         "height_range": MetadataValue.json(list(lod.height_range)),
         "glb_kb": round(len(lod.glb) / 1e3, 1),
+        "contents": len(lod.contents),
+        "contents_written": written,
+        "max_content_mb": round(max((len(c.glb) for c in lod.contents), default=0) / 1e6, 3),
+        "contents_mb": round(sum(len(c.glb) for c in lod.contents) / 1e6, 3),
     })
     return lod.glb
+
+
+#: folder of the streamed leaf contents in the artifact store (``<key>/<name>.glb``)
+CONTENTS_FOLDER = "tile_contents"
+
+
+def _write_contents(context, key: str, contents) -> int:
+    """Write a tile's streamed leaf contents next to the assets' artifacts (atomic, only those
+    that changed; contents of an earlier layout removed).  Without an artifact root (another
+    IO manager) nothing is written and region_tileset keeps the whole tile_scene as the leaf."""
+    from upath import UPath
+
+    root = getattr(context.resources.io_manager, "root", None)
+    if root is None:
+        context.log.warning(f"{key}: io_manager has no root folder; streamed contents not written")
+        return 0
+    folder = UPath(root) / CONTENTS_FOLDER / key
+    n = sum(_write_if_changed(folder / f"{c.name}.glb", c.glb) for c in contents)
+    names = {f"{c.name}.glb" for c in contents}
+    if folder.exists():
+        for p in folder.iterdir():
+            if p.name.endswith(".glb") and p.name not in names:
+                p.unlink()
+    return n
 
 
 def _vertical(cfg):
@@ -210,8 +242,9 @@ def _vertical(cfg):
     return tiles3d.height_offset(datum, cfg.geoid_offset_m)
 
 
-def _lod_infos(folder, keys) -> dict:
-    """Height range and geometric error of every tile whose tile_lod exists (JSON chunk only)."""
+def _lod_infos(folder, keys, contents_folder=None) -> dict:
+    """Height range, geometric error and streamed contents of every tile whose tile_lod exists
+    (JSON chunk only); contents whose files are not in ``contents_folder`` are dropped."""
     out = {}
     for k in keys:
         p = folder / f"{k}.glb"
@@ -221,6 +254,9 @@ def _lod_infos(folder, keys) -> dict:
             head = f.read(20)
             jlen = int.from_bytes(head[12:16], "little")
             out[k] = tiles3d.lod_info(head + f.read(jlen))
+        parts = out[k].get("contents")
+        if parts and (contents_folder is None or not (contents_folder / k / f"{parts[-1]['name']}.glb").exists()):
+            out[k].pop("contents")
     return out
 
 
@@ -281,7 +317,8 @@ def region_tileset(context: AssetExecutionContext, config: TilesetConfig) -> dic
             node_files: dict = {}
             files = tiles3d.region_tileset_files(
                 tiles, info.crs, content_uri="../tile_scene/{key}.glb", lod_uri="../tile_lod/{key}.glb",
-                tile_info=_lod_infos(art / "tile_lod", [tl.key for tl in tiles]),
+                tile_info=_lod_infos(art / "tile_lod", [tl.key for tl in tiles], art / CONTENTS_FOLDER),
+                contents_uri=f"../{CONTENTS_FOLDER}/{{key}}/{{name}}.glb",
                 height_range=(config.min_height_m, config.max_height_m), height_offset=fn, vertical_datum=desc,
                 block_file=f"blocks/{name}/c{{col:04d}}_r{{row:04d}}.json",
                 node_lod=_node_lod(art / "tile_lod", f"nodes/{name}", node_files))

@@ -1,5 +1,10 @@
 """Streaming size of the region 3D Tiles (issue 17) on a synthetic region through the Dagster assets.
 
+``leaf_mb_per_km2`` counts the leaf contents the tileset references: each tile's
+``tile_contents/<key>/*.glb`` (base + spatial cells) where written, else its whole
+``tile_scene`` glb (``tile_scene_mb_per_km2``: the whole-tile glbs, an artifact, not streamed);
+``max_content_mb`` the largest of those and the LOD contents.
+
 ``encode_seconds_per_km2`` is the build time of ``tile_scene`` + ``tile_lod`` (asset metadata
 ``seconds``); the region_tileset step is reported apart.  Upstream stages (crops, trees) are the synthetic truth written where their assets would be (as in
 tests/unit/scene/test_scene.py), so this measures the scene -> tileset part only.  Last line: JSON.
@@ -83,13 +88,17 @@ def main() -> None:
     res = materialize([sa.region_tileset], instance=inst, resources={"regions": cat, "io_manager": io})
     tileset_s = time.perf_counter() - t0
     km2 = a.size_m ** 2 / 1e6
-    leaves = sorted((art / "tile_scene").glob("*.glb"))
+    # the leaf level a client streams: each tile's contents (base + spatial cells, tile_contents/)
+    # where region_tileset references them, else the whole tile_scene glb
+    scenes = sorted((art / "tile_scene").glob("*.glb"))
+    leaves = [p for s_ in scenes for p in (sorted((art / "tile_contents" / s_.stem).glob("*.glb"))
+                                             if (art / "tile_contents" / s_.stem).is_dir() else [s_])]
     lods = sorted((art / "tile_lod").glob("*.glb")) + sorted((art / "region_tileset").rglob("nodes/**/*.glb"))
     leaf_b = sum(p.stat().st_size for p in leaves)
     lod_b = sum(p.stat().st_size for p in lods)
     root = art / "region_tileset" / "region_tileset.json"
     blocks = list((art / "region_tileset").rglob("blocks/**/*.json"))
-    inst_n = sum(sum(glb_instance_counts(p.read_bytes()).values()) for p in leaves)
+    inst_n = sum(sum(glb_instance_counts(p.read_bytes()).values()) for p in scenes)
     # root size at 40,000 tiles: the same structure for a 200 x 200 key grid (no scenes)
     x0, y0 = 500000.0, 4600000.0
     grid = [(f"g__c{c:03d}_r{r:03d}", (x0 + c * 512, y0 - (r + 1) * 512, x0 + (c + 1) * 512, y0 - r * 512))
@@ -105,7 +114,8 @@ def main() -> None:
         return max([d] + [depth(c, d + 1) for c in n.get("children", [])])
 
     out = {
-        "region_km2": round(km2, 4), "tiles": len(keys), "tiles_built": len(leaves),
+        "region_km2": round(km2, 4), "tiles": len(keys), "tiles_built": len(scenes), "leaf_contents": len(leaves),
+        "tile_scene_mb_per_km2": round(sum(p.stat().st_size for p in scenes) / 1e6 / km2, 3),
         "leaf_mb_per_km2": round(leaf_b / 1e6 / km2, 3),
         "all_levels_mb_per_km2": round((leaf_b + lod_b) / 1e6 / km2, 3),
         "lod_mb_per_km2": round(lod_b / 1e6 / km2, 3),

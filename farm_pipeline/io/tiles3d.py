@@ -139,6 +139,7 @@ def region_tileset_files(
     block_tiles: int | None = 16,
     block_file: str = "blocks/c{col:04d}_r{row:04d}.json",
     node_lod=None,
+    contents_uri: str | None = None,
 ) -> dict[str, dict]:
     """OGC 3D Tiles 1.1 tileset of a region: a root ``tileset.json`` plus one external tileset per block.
 
@@ -158,6 +159,12 @@ def region_tileset_files(
     content_uri, lod_uri : str
         Formats (``{key}``) of a tile's full content and of its coarse (HLOD) content,
         relative to the root tileset's folder (rewritten relative to each block file).
+    contents_uri : str, optional
+        Format (``{key}``, ``{name}``) of a tile's streamed leaf contents
+        (:func:`split_tile_contents`, listed in ``tile_info[key]["contents"]``).  A tile with
+        them gets, below its coarse level, the ``base`` content refined by ADD into one child
+        per spatial cell (each content at most :data:`MAX_CONTENT_BYTES`) instead of the
+        whole scene as one content.
     tile_info : dict, optional
         Per tile key, what :func:`tile_lod` measured: ``height_range`` (min, max elevation
         of the tile's content, m) and ``geometric_error`` (m, what the coarse content leaves
@@ -235,6 +242,31 @@ def region_tileset_files(
     c0_r0 = {key: cr for cr, (key, _) in grid.items()}
     offsets = []
 
+    def _split_leaf(key, box, parts, ti, fname, z0, z1):
+        """The full detail of a tile as its streamed contents: the ``base`` content (terrain,
+        roads) on the tile, each spatial cell of instances a child with its tight box.  The
+        base leaves out the instances: its geometric error is the tallest one (below the
+        coarse level's, which also leaves out the terrain's detail)."""
+        def cbox(p):
+            lo, hi = np.array(p["lo"], float), np.array(p["hi"], float)
+            lo[2], hi[2] = max(lo[2], z0), min(hi[2], z1)  # inside the tile's measured range
+            c, hh = (lo + hi) / 2, np.maximum((hi - lo) / 2, 0) + 1e-3
+            return _box(*c, *hh)
+
+        uri = lambda nm: _rel(contents_uri.format(key=key, name=nm), fname)  # noqa: E731
+        base = next((p for p in parts if p["name"] == "base"), None)
+        cells = [p for p in parts if p["name"] != "base"]
+        ge = float(ti["geometric_error"])
+        tall = float(ti.get("tallest_instance_m", ge))
+        node = {"boundingVolume": {"box": box}, "refine": "ADD",
+                "geometricError": float(max(min(tall, ge - 1e-3), 1e-3)) if cells else 0.0}
+        if base is not None:
+            node["content"] = {"uri": uri("base"), "boundingVolume": {"box": cbox(base)}}
+        if cells:
+            node["children"] = [{"boundingVolume": {"box": cbox(p)}, "geometricError": 0.0,
+                                 "content": {"uri": uri(p["name"])}} for p in cells]
+        return node
+
     def leaf(key, b, fname):
         w, h = b[2] - b[0], b[3] - b[1]
         ti = info.get(key)
@@ -258,9 +290,13 @@ def region_tileset_files(
         cr = (m @ corners.T).T[:, :3]
         full = {"content": {"uri": _rel(content_uri.format(key=key), fname)}}
         if ti is not None and lod_uri is not None:
+            child = {"boundingVolume": {"box": box}, "geometricError": 0.0, **full}
+            parts = ti.get("contents") if contents_uri is not None else None
+            if parts:
+                child = _split_leaf(key, box, parts, ti, fname, z0, z1)
             node = {"boundingVolume": {"box": box}, "geometricError": float(ti["geometric_error"]),
                     "content": {"uri": _rel(lod_uri.format(key=key), fname)}, "refine": "REPLACE",
-                    "children": [{"boundingVolume": {"box": box}, "geometricError": 0.0, **full}]}
+                    "children": [child]}
         else:
             without_lod.append(key)
             node = {"boundingVolume": {"box": box}, "geometricError": 0.0, **full}
@@ -370,7 +406,7 @@ def glb_content_box(glb: bytes) -> tuple[np.ndarray, np.ndarray]:
     its translations and scales with the model's extent (instances turn about the vertical
     only, so the vertical extent is exact and the horizontal one the model's radius).
     """
-    from farm_pipeline.io.gltf import accessor_array, read_glb
+    from farm_pipeline.io.gltf import accessor_array, accessor_bounds, instance_trs, node_offset_scale, read_glb
 
     doc, binv = read_glb(glb)
     los, his = [], []
@@ -378,17 +414,14 @@ def glb_content_box(glb: bytes) -> tuple[np.ndarray, np.ndarray]:
         if "mesh" not in n:
             continue
         prim = doc["meshes"][n["mesh"]]["primitives"][0]
-        acc = doc["accessors"][prim["attributes"]["POSITION"]]
-        pmin, pmax = np.array(acc["min"], float), np.array(acc["max"], float)
+        pmin, pmax = accessor_bounds(doc, prim["attributes"]["POSITION"])
         ext = n.get("extensions", {}).get("EXT_mesh_gpu_instancing")
+        off, nsc = node_offset_scale(n)  # nodes here never rotate; scale: the dequantization's
         if ext is None:
-            off = np.array(n.get("translation", (0.0, 0.0, 0.0)), float)  # nodes here never rotate or scale
-            los.append(pmin + off)
-            his.append(pmax + off)
+            los.append(pmin * nsc + off)
+            his.append(pmax * nsc + off)
             continue
-        a = ext["attributes"]
-        t = accessor_array(doc, binv, a["TRANSLATION"]).astype(np.float64)
-        sc = accessor_array(doc, binv, a["SCALE"]).astype(np.float64) if "SCALE" in a else np.ones_like(t)
+        t, _, sc = instance_trs(doc, binv, n)
         pos = accessor_array(doc, binv, prim["attributes"]["POSITION"]).astype(np.float64)
         rad = float(np.sqrt(pos[:, 0] ** 2 + pos[:, 2] ** 2).max())
         rh = rad * np.maximum(sc[:, 0], sc[:, 2])
@@ -404,7 +437,7 @@ def glb_content_box(glb: bytes) -> tuple[np.ndarray, np.ndarray]:
 
 def tallest_instance_m(glb: bytes) -> float:
     """Largest height of an instanced model above its anchor (m): what a ground-only level leaves out."""
-    from farm_pipeline.io.gltf import accessor_array, read_glb
+    from farm_pipeline.io.gltf import accessor_array, accessor_bounds, read_glb
 
     doc, binv = read_glb(glb)
     best = 0.0
@@ -413,11 +446,60 @@ def tallest_instance_m(glb: bytes) -> float:
         if ext is None:
             continue
         prim = doc["meshes"][n["mesh"]]["primitives"][0]
-        ymax = float(doc["accessors"][prim["attributes"]["POSITION"]]["max"][1])
+        ymax = float(accessor_bounds(doc, prim["attributes"]["POSITION"])[1][1])
         a = ext["attributes"]
         sy = accessor_array(doc, binv, a["SCALE"])[:, 1].max() if "SCALE" in a else 1.0
         best = max(best, ymax * float(sy))
     return best
+
+
+#: largest 3D Tiles content file (bytes) :func:`split_tile_contents` aims at
+MAX_CONTENT_BYTES = 4_000_000
+
+
+@dataclass(frozen=True)
+class TileContent:
+    """One streamed leaf content of a tile: ``name``, glb bytes and its box ``(lo, hi)`` in the
+    3D Tiles tile frame (x east, y north, z up from the tile origin)."""
+
+    name: str
+    glb: bytes
+    lo: tuple
+    hi: tuple
+    instances: int = 0
+
+
+def split_tile_contents(scene_glb: bytes, tile_key: str = "") -> list[TileContent]:
+    """The tile scene as streamed leaf contents: ``base`` (terrain, roads: every node without
+    instances) and one content per spatial cell (the ``extras.cell`` of its instanced nodes,
+    :func:`farm_pipeline.scene.build.build_tile_scene`), each with its tight box.
+
+    Buffers are copied, not re-encoded (:func:`farm_pipeline.io.gltf.subset_glb`): the
+    contents are byte-deterministic and hold exactly what the scene holds.
+    """
+    from farm_pipeline.io.gltf import read_glb, subset_glb
+
+    doc, _ = read_glb(scene_glb)
+    root = doc["nodes"][doc["scenes"][0]["nodes"][0]]
+    meta = root.get("extras", {}).get("farm_scene", {})
+    base, cells = [], {}
+    for ci in root.get("children", []):
+        n = doc["nodes"][ci]
+        if "EXT_mesh_gpu_instancing" in n.get("extensions", {}):
+            cells.setdefault(n.get("extras", {}).get("cell", "all"), []).append(ci)
+        else:
+            base.append(ci)
+    out = []
+    for name, nodes in [("base", base), *sorted(cells.items())]:
+        if not nodes:
+            continue
+        ex = {"farm_scene": {"tile_key": tile_key or meta.get("tile_key", ""), "content": name,
+                             "origin": meta.get("origin"), "crs": meta.get("crs"), "frame": meta.get("frame")}}
+        glb = subset_glb(scene_glb, nodes, name=f"{tile_key}/{name}", extras=ex)
+        lo, hi = glb_content_box(glb)
+        ninst = sum(int(doc["nodes"][i]["extras"].get("instance_count", 0)) for i in nodes if "extras" in doc["nodes"][i])
+        out.append(TileContent(name, glb, tuple(float(v) for v in lo), tuple(float(v) for v in hi), ninst))
+    return out
 
 
 @dataclass
@@ -429,6 +511,7 @@ class TileLod:
     terrain_error_m: float
     tallest_instance_m: float
     height_range: tuple[float, float]
+    contents: list = None
 
 
 def _coarse_grid(surface: np.ndarray, step: int) -> tuple[np.ndarray, float]:
@@ -512,17 +595,22 @@ def tile_lod(terrain, scene_glb: bytes, texture_rgb: np.ndarray, *, grid_cells: 
     # outward to the centimetre: the stored range always contains the content
     zr = (math.floor(min(lo[2], g.min()) * 100) / 100, math.ceil(max(hi[2], g.max()) * 100) / 100)
     err = float(max(terr_err, tallest))
+    contents = split_tile_contents(scene_glb, tile_key)
     gl, mat = _draped_gltf(png)
     mesh = gl.mesh("terrain_lod", pos, nrm.astype(np.float32), tri, mat, uv=uv)
     extras = {"farm_scene": {"tile_key": tile_key, "crs": crs_text(terrain.crs), "origin": [x0, y0, 0.0],
                              "bounds": [x0, y0, x1, y1], "lod": {
                                  "geometric_error_m": round(err, 4), "terrain_error_m": round(terr_err, 4),
                                  "tallest_instance_m": round(tallest, 4), "grid_cells": m - 1,
-                                 "height_range": [zr[0], zr[1]]}}}
+                                 "height_range": [zr[0], zr[1]],
+                                 # the streamed leaf contents (split_tile_contents): name -> box
+                                 "contents": [{"name": c.name, "lo": [round(v, 3) for v in c.lo],
+                                               "hi": [round(v, 3) for v in c.hi], "instances": c.instances}
+                                              for c in contents]}}}
     node = gl.add("nodes", {"name": tile_key or "tile", "mesh": mesh, "extras": extras})
     gl.doc["scenes"] = [{"name": tile_key or "tile", "nodes": [node]}]
     return TileLod(glb=gl.to_bytes(), geometric_error=err, terrain_error_m=terr_err, tallest_instance_m=tallest,
-                   height_range=zr)
+                   height_range=zr, contents=contents)
 
 
 def lod_info(glb_head: bytes) -> dict:
@@ -534,7 +622,11 @@ def lod_info(glb_head: bytes) -> dict:
     jlen = struct.unpack_from("<I", glb_head, 12)[0]
     doc = json.loads(bytes(glb_head[20:20 + jlen]))
     lod = doc["nodes"][doc["scenes"][0]["nodes"][0]]["extras"]["farm_scene"]["lod"]
-    return {"height_range": tuple(lod["height_range"]), "geometric_error": float(lod["geometric_error_m"])}
+    out = {"height_range": tuple(lod["height_range"]), "geometric_error": float(lod["geometric_error_m"])}
+    if "contents" in lod:
+        out["contents"] = lod["contents"]
+        out["tallest_instance_m"] = float(lod.get("tallest_instance_m", 0.0))
+    return out
 
 
 # ----------------------------------------------------------------------------- vertical datum

@@ -247,8 +247,12 @@ def test_instanced_nodes_carry_per_instance_metadata(tile):
             bv = doc["bufferViews"][tb["properties"][name]["values"]]
             assert bv["byteOffset"] % 8 == 0
             p = cls[name]
-            dt = np.uint16 if p["type"] == "ENUM" else {"INT32": np.int32, "FLOAT32": np.float32}[p["componentType"]]
-            return np.frombuffer(binv, dt, count=count, offset=bv["byteOffset"])
+            if p["type"] == "ENUM":
+                dt = {"UINT8": np.uint8, "UINT16": np.uint16}[meta["schema"]["enums"][p["enumType"]]["valueType"]]
+            else:
+                dt = {"INT32": np.int32, "FLOAT32": np.float32, "UINT8": np.uint8}[p["componentType"]]
+            v = np.frombuffer(binv, dt, count=count, offset=bv["byteOffset"])
+            return v / 255.0 if p.get("normalized") else v
 
         n_total += count
         if tb["class"] == "tree":
