@@ -69,7 +69,8 @@ AVAILABLE_INPUTS = tuple(k for k in OPTIONAL_INPUTS if k in _defined_asset_keys(
 
 
 TerrainConfig = run_config("TerrainConfig", TerrainParams, ["grid_step_m", "max_error_m"])
-SceneConfig = run_config("SceneConfig", SceneParams, ["texture_max_px", "max_instances_per_node"])
+SceneConfig = run_config("SceneConfig", SceneParams, ["texture_max_px", "max_instances_per_node", "cell_m",
+                                                      "max_cell_instances"])
 RenderConfig = run_config("RenderConfig", RenderParams, ["supersample", "impostors"])
 TilesetConfig = run_config("TilesetConfig", TilesetParams, ["min_height_m", "max_height_m"])
 
@@ -118,7 +119,8 @@ def _tile_scene(context: AssetExecutionContext, config: SceneConfig, terrain_mes
                                     crop_instances=upstream.get("crop_instances"),
                                     tree_points=upstream.get("tree_points"), road_edges=upstream.get("road_edges"),
                                     tile_key=tile.key, seed=cfg.seed, texture_max_px=p.texture_max_px,
-                                    max_instances_per_node=p.max_instances_per_node, crops=table)
+                                    max_instances_per_node=p.max_instances_per_node, cell_m=p.cell_m,
+                                    max_cell_instances=p.max_cell_instances, crops=table)
     with timer() as tr:
         pv = render.render_topdown(ts, tile.core_bounds, (256, 256), supersample=1, crops=table)
     add_metadata(context, {

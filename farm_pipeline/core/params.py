@@ -67,6 +67,11 @@ class SceneParams(ParamsModel):
                                 description="longest side of the ground colour texture")
     max_instances_per_node: int = Field(signature_default(build_tile_scene, "max_instances_per_node"), ge=1,
                                         description="instances of one model per glTF node")
+    cell_m: float = Field(signature_default(build_tile_scene, "cell_m"), gt=0,
+                          description="side of the spatial instance cells (m), one streamed content each")
+    max_cell_instances: int = Field(signature_default(build_tile_scene, "max_cell_instances"), ge=1,
+                                    description="a cell holding more instances is split into quadrants "
+                                                "(keeps each content under 4 MB)")
 
 
 class RenderParams(ParamsModel):
