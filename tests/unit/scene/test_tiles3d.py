@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import time
 
 import numpy as np
 import pytest
@@ -36,9 +35,7 @@ def _nbytes(obj) -> int:
 
 def test_root_tileset_stays_small_at_40000_tiles_and_one_new_tile_rewrites_one_block():
     recs = _grid(200)  # 40,000 keys, no scenes
-    t = time.perf_counter()
     files = region_tileset_files(recs, CRS, content_uri="../tile_scene/{key}.glb", height_range=(0, 600))
-    took = time.perf_counter() - t
     root = files[ROOT_FILE]
     assert _nbytes(root) < 1_000_000
     assert max(_nbytes(v) for v in files.values()) < 1_000_000
@@ -52,7 +49,7 @@ def test_root_tileset_stays_small_at_40000_tiles_and_one_new_tile_rewrites_one_b
                                 height_range=(0, 600))
     changed = sorted(k for k in more if files.get(k) != more[k])
     assert ROOT_FILE in changed and len(changed) == 2, changed
-    assert took < 60
+    # (its time is a benchmark figure, benchmarks/streaming.py, not a test assertion)
 
 
 def _nodes(files, name=ROOT_FILE, m=np.eye(4), depth=0):
