@@ -4,6 +4,11 @@
     python -m assets.run_region data_samples/naip_kansas/region.yaml --tiles naip_kansas__c000_r000
     python -m assets.run_region --evaluate          # and score every tile (fidelity_metrics, sec. 8)
     python -m assets.run_region --evaluate-every 10 # score every 10th tile only
+    python -m assets.run_region --workers 1         # one tile at a time, in this process
+
+Each tile is one Dagster run whose steps execute in one process (the in-process executor: no
+per-step process, ~20-30 CPU-s per tile cheaper than the multiprocess executor); two tiles run at
+once by default, in two worker processes (``--workers`` / ``$FARM_TILE_WORKERS``; assets/tile_runs.py).
 
 Evaluation (``farm_eval_job``: ``fidelity_metrics``) is not part of a production tile run; with
 ``--evaluate`` / ``--evaluate-every`` it runs after the tile's product assets, and
@@ -65,12 +70,15 @@ def _main(argv=None) -> int:
                     help="also run the evaluation (fidelity_metrics) of every tile, then fidelity_summary")
     ap.add_argument("--evaluate-every", type=int, metavar="N",
                     help="evaluate every N-th tile only (1 = every tile, as --evaluate)")
+    ap.add_argument("--workers", type=int, metavar="N",
+                    help="tiles run at once, each tile's steps in one worker process "
+                         "(default $FARM_TILE_WORKERS, else 2; 1 = every tile in this process)")
     args = ap.parse_args(argv)
     use_regions(args.configs)
 
-    from assets.definitions import RESOURCES, TILE_ASSET_KEYS, defs
-    from assets.registry import EVAL_JOB_NAME, TILE_JOB_NAME, open_instance, register_tiles
-    from assets.run_monitor import fail_dead_runs, run_tags
+    from assets.definitions import RESOURCES, TILE_ASSET_KEYS
+    from assets.registry import open_instance, register_tiles
+    from assets.run_monitor import fail_dead_runs
     from farm_pipeline.core.errors import FarmSceneError
 
     catalog = RESOURCES["regions"]
@@ -95,36 +103,32 @@ def _main(argv=None) -> int:
     if args.evaluate_every is not None and args.evaluate_every < 1:
         print("error: --evaluate-every must be >= 1", file=sys.stderr)
         return 2
+    if args.workers is not None and args.workers < 1:
+        print("error: --workers must be >= 1", file=sys.stderr)
+        return 2
     every = args.evaluate_every or (1 if args.evaluate else 0)
-    job = defs.resolve_job_def(TILE_JOB_NAME)
-    eval_job = defs.resolve_job_def(EVAL_JOB_NAME) if every else None
+    from assets.tile_runs import default_workers, run_tiles
+
+    workers = args.workers or default_workers(len(keys))
     evaluated = 0
     print(f"{len(keys)} tiles, {len(TILE_ASSET_KEYS)} assets per tile "
-          f"({', '.join(k.to_user_string() for k in TILE_ASSET_KEYS)})", flush=True)
+          f"({', '.join(k.to_user_string() for k in TILE_ASSET_KEYS)})"
+          + (f", {min(workers, len(keys))} at once" if min(workers, len(keys)) > 1 else ""), flush=True)
     failed = []
     t_all = time.perf_counter()
-    for i, key in enumerate(keys, 1):
-        t0 = time.perf_counter()
-        print(f"[{i}/{len(keys)}] {key} ...", end=" ", flush=True)
-        res = job.execute_in_process(partition_key=key, instance=instance, raise_on_error=False, tags=run_tags(),
-                                     run_config=_QUIET)
-        dt = time.perf_counter() - t0
-        if res.success and eval_job is not None and (i - 1) % every == 0:
-            t1 = time.perf_counter()
-            res = eval_job.execute_in_process(partition_key=key, instance=instance, raise_on_error=False,
-                                              tags=run_tags(), run_config=_QUIET)
-            evaluated += res.success
-            dt_e = time.perf_counter() - t1
-            if res.success:
-                print(f"ok ({dt:.1f} s, evaluated in {dt_e:.1f} s)", flush=True)
-            else:
-                failed.append(key)
-                print(f"evaluation FAILED ({dt_e:.1f} s): {failure_summary(res)}", flush=True)
-        elif res.success:
-            print(f"ok ({dt:.1f} s)", flush=True)
+    for done, r in enumerate(run_tiles(keys, workers=workers, evaluate_every=every, instance=instance), 1):
+        head = f"[{done}/{len(keys)}] {r.key} ..."
+        evaluated += r.evaluated and r.eval_ok
+        if not r.ok:
+            failed.append(r.key)
+            print(f"{head} FAILED ({r.seconds:.1f} s): {r.message}", flush=True)
+        elif r.evaluated and not r.eval_ok:
+            failed.append(r.key)
+            print(f"{head} evaluation FAILED ({r.eval_seconds:.1f} s): {r.message}", flush=True)
+        elif r.evaluated:
+            print(f"{head} ok ({r.seconds:.1f} s, evaluated in {r.eval_seconds:.1f} s)", flush=True)
         else:
-            failed.append(key)
-            print(f"FAILED ({dt:.1f} s): {failure_summary(res)}", flush=True)
+            print(f"{head} ok ({r.seconds:.1f} s)", flush=True)
     if evaluated:
         from dagster import materialize
 
