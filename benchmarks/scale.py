@@ -5,6 +5,9 @@ For each size (default 1, 4 and 16 km²) it writes a synthetic farm region at 0.
 its tiles in a fresh Dagster instance and materialises every tile-partitioned asset of the
 code location through the tile job with the **multiprocess executor** (each step in its own
 worker process, at most 2 at once, as the code location is configured), one run per tile.
+``--tile-workers N`` runs the region as ``python -m assets.run_region`` does instead: every step
+of a tile in one process (the in-process executor), N tiles at once in N worker processes
+(:func:`assets.tile_runs.run_tiles`); ``--in-process``: one tile after the other in one process.
 
 Reported:
 
@@ -35,6 +38,7 @@ and in total: > 1 means faster than the paper's i7 + RTX 3080), ``edit_remateria
 
     .venv/bin/python benchmarks/scale.py --sizes 1            # ~ one 1 km² region
     .venv/bin/python benchmarks/scale.py --sizes 1 4 16
+    .venv/bin/python benchmarks/scale.py --sizes 1 --tile-workers 2   # as run_region runs a region
 """
 
 import argparse
@@ -138,7 +142,7 @@ def step_seconds(instance, run_id: str) -> dict[str, float]:
 
 
 def run_size(cfg_path: Path, km2: float, workdir: Path, edit: bool, evaluate: bool = False,
-             in_process: bool = False) -> dict:
+             in_process: bool = False, tile_workers: int = 0) -> dict:
     """Materialise a region through Dagster in a child process (fresh imports, its own env)."""
     env = dict(os.environ)
     home = workdir / f"dagster_home_{cfg_path.parent.name}"
@@ -153,6 +157,8 @@ def run_size(cfg_path: Path, km2: float, workdir: Path, edit: bool, evaluate: bo
         cmd.append("--evaluate")
     if in_process:
         cmd.append("--in-process")
+    if tile_workers:
+        cmd += ["--tile-workers", str(tile_workers)]
     p = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, text=True)  # progress goes to stderr as it runs
     lines = [ln for ln in p.stdout.splitlines() if ln.startswith("{")]
     if p.returncode != 0 or not lines:
@@ -229,9 +235,12 @@ class ProcessSampler:
         return max(self.rss.values(), default=0) / 1024 ** 3
 
 
-def child(cfg_path: Path, km2: float, edit: bool, evaluate: bool = False, in_process: bool = False) -> int:
+def child(cfg_path: Path, km2: float, edit: bool, evaluate: bool = False, in_process: bool = False,
+          tile_workers: int = 0) -> int:
     """Inside the child: register tiles, run every tile with the multiprocess executor (or, with
-    ``in_process``, every step of a tile in this process, as ``python -m assets.run_region`` does), then edit."""
+    ``in_process``, every step of a tile in this process, one tile after the other; or, with
+    ``tile_workers`` N, as ``python -m assets.run_region`` does: N tiles at once, each tile's steps in
+    one worker process, :func:`assets.tile_runs.run_tiles`), then edit."""
     from dagster import DagsterInstance, execute_job, reconstructable
 
     from assets.definitions import RESOURCES, defs
@@ -254,30 +263,45 @@ def child(cfg_path: Path, km2: float, edit: bool, evaluate: bool = False, in_pro
     failed = []
     t0 = time.perf_counter()
     cpu0 = resource.getrusage(resource.RUSAGE_SELF)
-    sampler = ProcessSampler(include_self=in_process).__enter__()
-    for i, key in enumerate(keys, 1):
-        t1 = time.perf_counter()
-        ok = True
-        for job in jobs:
-            if in_process:
-                res = job.execute_in_process(partition_key=key, instance=instance, raise_on_error=False,
-                                             run_config={"loggers": {"console": {"config": {"log_level": "WARNING"}}}})
-                ok &= res.success
-                run_id = res.run_id
-            else:
-                with execute_job(job, instance=instance, tags={"dagster/partition": key},
-                                 raise_on_error=False) as res:
+    sampler = ProcessSampler(include_self=in_process or bool(tile_workers)).__enter__()
+    if tile_workers:
+        from assets.tile_runs import run_tiles
+
+        for i, r in enumerate(run_tiles(keys, workers=tile_workers, evaluate_every=1 if evaluate else 0,
+                                        instance=instance), 1):
+            for run_id in r.run_ids:
+                for step, (s0, s1, pid) in step_windows(instance, run_id).items():
+                    stages[_stage(step, groups)] += s1 - s0
+                    windows.append((_stage(step, groups), s0, s1, pid))
+            ok = r.ok and r.eval_ok
+            print(f"[{i}/{len(keys)}] {r.key}: {'ok' if ok else 'FAILED ' + r.message} {r.seconds + r.eval_seconds:.1f} s"
+                  f" (worker {r.pid})", file=sys.stderr, flush=True)
+            if not ok:
+                failed.append(r.key)
+    else:
+        for i, key in enumerate(keys, 1):
+            t1 = time.perf_counter()
+            ok = True
+            for job in jobs:
+                if in_process:
+                    res = job.execute_in_process(partition_key=key, instance=instance, raise_on_error=False,
+                                                 run_config={"loggers": {"console": {"config": {"log_level": "WARNING"}}}})
                     ok &= res.success
                     run_id = res.run_id
-            for step, (s0, s1, pid) in step_windows(instance, run_id).items():
-                stages[_stage(step, groups)] += s1 - s0
-                windows.append((_stage(step, groups), s0, s1, pid))
+                else:
+                    with execute_job(job, instance=instance, tags={"dagster/partition": key},
+                                     raise_on_error=False) as res:
+                        ok &= res.success
+                        run_id = res.run_id
+                for step, (s0, s1, pid) in step_windows(instance, run_id).items():
+                    stages[_stage(step, groups)] += s1 - s0
+                    windows.append((_stage(step, groups), s0, s1, pid))
+                if not ok:
+                    break
+            print(f"[{i}/{len(keys)}] {key}: {'ok' if ok else 'FAILED'} {time.perf_counter() - t1:.1f} s",
+                  file=sys.stderr, flush=True)
             if not ok:
-                break
-        print(f"[{i}/{len(keys)}] {key}: {'ok' if ok else 'FAILED'} {time.perf_counter() - t1:.1f} s",
-              file=sys.stderr, flush=True)
-        if not ok:
-            failed.append(key)
+                failed.append(key)
     wall = time.perf_counter() - t0
     sampler.__exit__(None, None, None)
     cpu1 = resource.getrusage(resource.RUSAGE_SELF)
@@ -354,9 +378,12 @@ def main(argv=None) -> int:
     ap.add_argument("--in-process", action="store_true",
                     help="run every step of a tile in one process (the in-process executor, as "
                          "python -m assets.run_region does) instead of the multiprocess executor")
+    ap.add_argument("--tile-workers", type=int, default=0, metavar="N",
+                    help="as python -m assets.run_region runs a region: N tiles at once, each tile's steps in "
+                         "one worker process (assets/tile_runs.py)")
     args = ap.parse_args(argv)
     if args.child:
-        return child(args.child, args.km2, not args.no_edit, args.evaluate, args.in_process)
+        return child(args.child, args.km2, not args.no_edit, args.evaluate, args.in_process, args.tile_workers)
     args.workdir.mkdir(parents=True, exist_ok=True)
     results = {}
     for km2 in args.sizes:
@@ -364,7 +391,7 @@ def main(argv=None) -> int:
         cfg = make_region(args.workdir, km2, args.seed)
         print(f"{km2:g} km²: region written in {time.perf_counter() - t0:.1f} s", flush=True)
         results[km2] = run_size(cfg, km2, args.workdir, edit=not args.no_edit and km2 == min(args.sizes),
-                                evaluate=args.evaluate, in_process=args.in_process)
+                                evaluate=args.evaluate, in_process=args.in_process, tile_workers=args.tile_workers)
     print(f"\n{'km²':>6}{'tiles':>7}" + "".join(f"{s:>10}" for s in STAGES) + f"{'steps s':>9}{'wall s':>9}"
           f"{'s/km²':>9}{'CPU s/km²':>10}{'RSS GB':>8}")
     for km2, r in results.items():
@@ -406,7 +433,8 @@ def main(argv=None) -> int:
         "peak_rss_gb": max(r["peak_rss_worker_gb"] for r in results.values()),
         "load_average": {f"{k:g}": r["load_average"] for k, r in results.items()},
         "evaluation_included": bool(args.evaluate),
-        "executor": "in_process" if args.in_process else "multiprocess",
+        "executor": (f"in_process, {args.tile_workers} tiles at once (run_region)" if args.tile_workers
+                     else "in_process" if args.in_process else "multiprocess"),
         "paper_table1_ratio": ratios,
         "edit_rematerialize_seconds": edit,
         "edit_rematerialize_seconds_second_edit": next((r.get("edit_seconds_again") for r in results.values()
