@@ -65,7 +65,7 @@ def test_two_workers_record_runs_materialisations_data_versions_and_checks(paral
                 rec = inst.get_latest_data_version_record(key, partition_key=tile)
                 assert rec is not None, (key, tile)
                 assert rec.asset_materialization.tags.get("dagster/data_version"), (key, tile)
-        check_keys = [k for c in CHECKS for k in c.check_keys]
+        check_keys = [k for c in CHECKS for k in c.check_keys if k.asset_key in TILE_ASSET_KEYS]
         assert check_keys
         for ck in check_keys:
             recs = inst.event_log_storage.get_asset_check_execution_history(ck, limit=10)
