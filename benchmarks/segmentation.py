@@ -59,6 +59,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from dataclasses import asdict  # noqa: E402
 
 from farm_pipeline.evaluation import delineation  # noqa: E402
+from farm_pipeline.io.raster import read_rgb  # noqa: E402
 from farm_pipeline.segmentation import classifier as classify  # noqa: E402
 from farm_pipeline.segmentation import fieldnet  # noqa: E402
 from farm_pipeline.segmentation import layers as L  # noqa: E402
@@ -92,23 +93,6 @@ def run_pipeline(rgb, pixel_size, model, sam_checkpoint=None, sam_model_type="vi
     return lay, labels, time.perf_counter() - t0
 
 
-def class_iou(pred, truth, k):
-    p, t = pred == k, truth == k
-    u = (p | t).sum()
-    return float((p & t).sum() / u) if u else float("nan")
-
-
-def best_match_iou(gt_ids, pred_ids):
-    """For each gt id > 0, the best IoU with any pred id > 0."""
-    ng, npd = int(gt_ids.max()) + 1, int(pred_ids.max()) + 1
-    C = np.bincount(gt_ids.ravel().astype(np.int64) * npd + pred_ids.ravel(), minlength=ng * npd).reshape(ng, npd).astype(np.float64)
-    g = C.sum(axis=1)
-    p = C.sum(axis=0)
-    iou = C / np.maximum(g[:, None] + p[None, :] - C, 1)
-    iou[:, 0] = 0
-    return iou[1:][g[1:] > 0].max(axis=1) if ng > 1 else np.zeros(0)
-
-
 def vgg_entry(ann: dict, image: Path) -> dict | None:
     for k, v in ann.items():
         if k == image.stem or v.get("filename") == image.name:
@@ -116,11 +100,6 @@ def vgg_entry(ann: dict, image: Path) -> dict | None:
     return None
 
 
-def load_image(path: Path) -> np.ndarray:
-    bgr = cv2.imread(str(path), cv2.IMREAD_COLOR)
-    if bgr is None:
-        raise InputError(path, "cannot read image")
-    return cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB)
 
 
 def main(argv=None):
@@ -198,14 +177,14 @@ def main(argv=None):
                 inter[k] += ((lay.class_map == k) & (truth == k)).sum()
                 union[k] += ((lay.class_map == k) | (truth == k)).sum()
             fid_truth = np.asarray(sc.field_id_map)
-            pm = best_match_iou(fid_truth, lay.field_ids)
+            pm = delineation.best_match_iou(fid_truth, lay.field_ids)
             rows.append(
                 {
                     "scene": f"synth_{seed}",
                     "px_m": 0.5,
                     "regions": int(labels.max()),
-                    **{f"iou_{c}": class_iou(lay.class_map, truth, k) for k, c in enumerate(CLASS_NAMES)},
-                    "field_iou": class_iou(lay.class_map, truth, 1),
+                    **{f"iou_{c}": delineation.class_iou(lay.class_map == k, truth == k) for k, c in enumerate(CLASS_NAMES)},
+                    "field_iou": delineation.class_iou(lay.class_map == 1, truth == 1),
                     "poly_iou_med": float(np.median(pm)) if pm.size else float("nan"),
                     "s_per_km2": dt / km2,
                 }
@@ -225,7 +204,7 @@ def main(argv=None):
         ps = args.pixel_size[i] if i < len(args.pixel_size) else (args.pixel_size[0] if args.pixel_size else None)
         if ps is None:
             ap.error("--pixel-size is required with --image")
-        rgb = load_image(img)
+        rgb = read_rgb(img)
         m_i = models[i] if len(models) == len(args.image) else model
         lay, labels, dt = run_pipeline(rgb, ps, m_i, args.sam_checkpoint, args.sam_model_type, fmodel)
         km2 = rgb.shape[0] * rgb.shape[1] * ps * ps / 1e6
@@ -239,8 +218,8 @@ def main(argv=None):
                 gt = np.zeros(rgb.shape[:2], np.int32)
                 for j, pts in enumerate(classify.field_polygons_from_vgg(e)):
                     cv2.fillPoly(gt, [pts], j + 1)
-                f_iou = class_iou(lay.class_map == 1, gt > 0, True)
-                pm = best_match_iou(gt, lay.field_ids)
+                f_iou = delineation.class_iou(lay.class_map == 1, gt > 0)
+                pm = delineation.best_match_iou(gt, lay.field_ids)
                 row.update(field_iou=f_iou, poly_iou_med=float(np.median(pm)))
                 fi.append(f_iou)
                 pol.append(float(np.median(pm)))
@@ -366,7 +345,7 @@ def _cv_fold(job) -> dict:
     if args.cv_scenes:
         te = [x for x in te if x[0].startswith(tuple(args.cv_scenes.split(",")))]
     for name, path, polys in te:
-        rgb = load_image(path)
+        rgb = read_rgb(path)
         gt = T.polygon_ids(rgb.shape[:2], polys)
         km2 = rgb.shape[0] * rgb.shape[1] / 1e6
         rec = {}

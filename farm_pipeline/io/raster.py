@@ -528,3 +528,19 @@ def read_geoparquet(path: str | os.PathLike):
     if b"geo" in md:
         return gpd.read_parquet(path)
     return pd.read_parquet(path)
+
+
+def read_rgb(path: str | os.PathLike) -> np.ndarray:
+    """An 8-bit RGB image file (PNG / JPEG, not georeferenced) as ``(H, W, 3) uint8``.
+
+    Raises
+    ------
+    InputError
+        The file is missing or not an image OpenCV can decode.
+    """
+    import cv2
+
+    bgr = cv2.imread(str(path), cv2.IMREAD_COLOR)
+    if bgr is None:
+        raise InputError(path, "cannot read image")
+    return cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB)

@@ -41,6 +41,7 @@ from farm_pipeline.segmentation import features as feat
 from farm_pipeline.core.atomic import atomic_path
 from farm_pipeline.data import data_path
 from farm_pipeline.core.errors import ConfigError, InputError
+from farm_pipeline.io.raster import read_rgb
 
 __all__ = [
     "CLASSES",
@@ -489,10 +490,7 @@ def naip_scenes(data_dir: str | Path | None = None, labels_dir: str | Path | Non
     out = []
     for stem, v in sorted(ann.items()):
         img_path = data_dir / "agoro_naip_fields" / v["filename"]
-        bgr = cv2.imread(str(img_path), cv2.IMREAD_COLOR)
-        if bgr is None:
-            raise InputError(img_path, "cannot read image")
-        rgb = cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB)
+        rgb = read_rgb(img_path)
         truth = np.full(rgb.shape[:2], 255, np.uint8)
         extra = labels_dir / f"{stem}.geojson"
         if extra.is_file():
@@ -534,10 +532,7 @@ def labelled_scene(spec: str) -> dict:
         raise InputError(spec, f"pixel size {ps!r} is not a number") from None
     if not pixel_size > 0:
         raise InputError(spec, "pixel size must be > 0")
-    bgr = cv2.imread(img_path, cv2.IMREAD_COLOR)
-    if bgr is None:
-        raise InputError(img_path, "cannot read image")
-    rgb = cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB)
+    rgb = read_rgb(img_path)
     try:
         gj = json.loads(Path(lab_path).read_text())
         feats = gj["features"]

@@ -40,6 +40,7 @@ import numpy as np
 import torch
 from scipy import ndimage as ndi
 
+from farm_pipeline.io.raster import read_rgb
 from farm_pipeline.segmentation import fieldnet as fn
 
 UNKNOWN = 0
@@ -93,15 +94,6 @@ def labelled_naip_scenes(data_root: str | Path) -> list[tuple[str, Path, list[np
             if img.is_file():
                 out.append((img.stem, img, field_polygons_from_vgg(e)))
     return out
-
-
-def read_rgb(path: Path) -> np.ndarray:
-    from farm_pipeline.core.errors import InputError
-
-    bgr = cv2.imread(str(path), cv2.IMREAD_COLOR)
-    if bgr is None:
-        raise InputError(path, "cannot read image")
-    return cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB)
 
 
 def polygon_ids(shape: tuple[int, int], polygons: list[np.ndarray], scale: float = 1.0) -> np.ndarray:

@@ -180,8 +180,6 @@ def test_delineation_metrics_on_known_truth():
     assert D.best_match_iou(gt, split)[0] == pytest.approx(0.5)
     assert s["boundary_f1_3m"] < 1.0
     # a predicted field where nothing is labelled does not cost boundary precision
-    extra = gt.copy()
-    extra[92:99, 92:99] = 0
     far = np.zeros((140, 140), np.int32)
     far[:100, :100] = gt
     farp = far.copy()
