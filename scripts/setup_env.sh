@@ -10,9 +10,17 @@ fi
 stamp=.venv/.farm-installed
 if [ ! -x .venv/bin/python ] || [ ! -f "$stamp" ] || [ requirements.lock -nt "$stamp" ] || [ pyproject.toml -nt "$stamp" ]; then
   echo "setting up .venv (first time: a few minutes) ..."
+  # The CUDA build of torch that torchvision/segment-anything need brings ~5 GB of nvidia
+  # libraries; the install needs ~12 GB free at its peak. Say so before pip fails half-way.
+  avail_kb=$(df -Pk . | awk 'NR==2 {print $4}')
+  echo "free disk here: $((avail_kb / 1024 / 1024)) GiB"
+  if [ "${avail_kb:-0}" -lt $((12 * 1024 * 1024)) ]; then
+    echo "warning: less than 12 GiB free; the environment install may run out of disk" >&2
+  fi
   "$PY" -m venv .venv
-  .venv/bin/pip install -q --disable-pip-version-check -r requirements.lock
-  .venv/bin/pip install -q --disable-pip-version-check --no-deps --no-build-isolation -e .
+  # --no-cache-dir: no second copy of the ~3 GB of downloaded wheels in pip's cache.
+  .venv/bin/pip install -q --no-cache-dir --disable-pip-version-check -r requirements.lock
+  .venv/bin/pip install -q --no-cache-dir --disable-pip-version-check --no-deps --no-build-isolation -e .
   touch "$stamp"
 fi
 # Node packages of the web viewer and glTF validation (optional: skipped without npm).
