@@ -30,6 +30,7 @@ _MODULES = [
     "assets.scene",
     "assets.evaluation",
     "assets.region",
+    "assets.region_state",
     "assets.checks",
     "assets.edits",
     "assets.registry",
@@ -64,6 +65,19 @@ def _tile_asset_keys(evaluation: bool):
 TILE_ASSET_KEYS = _tile_asset_keys(evaluation=False)
 #: what ``farm_eval_job`` materialises (its upstream product assets must exist)
 EVAL_ASSET_KEYS = _tile_asset_keys(evaluation=True)
+
+#: the region-level assets: unpartitioned, reading their tiles through the tile digests
+#: (assets/region_state.py); ``farm_region_job`` builds them, run_region after its tiles
+REGION_ASSET_KEYS = sorted(
+    (k for a in ASSETS if getattr(a, "is_materializable", False) and getattr(a, "partitions_def", None) is None
+     for k in a.keys if any(d.path[0] == "tiles_digest" for d in a.asset_deps.get(k, ()))),
+    key=lambda k: k.to_user_string())
+REGION_JOB_NAME = "farm_region_job"
+farm_region_job = define_asset_job(
+    REGION_JOB_NAME, selection=AssetSelection.assets(*REGION_ASSET_KEYS),
+    description="The region-level assets (road graph, render mosaic, 3D Tiles tileset, fidelity summary) over "
+                "the registered tiles; each reads its tiles' files, never loads every partition.",
+    tags={"farm/kind": "region"})
 
 #: transient storage errors (network filesystems, object stores) are retried; a permanent
 #: failure fails this tile's run only: every tile is its own run, so neighbours go on.
@@ -110,7 +124,7 @@ def build_defs(**resources) -> Definitions:
     return Definitions(
         assets=ASSETS,
         asset_checks=CHECKS,
-        jobs=[farm_tile_job, farm_eval_job, *JOBS],
+        jobs=[farm_tile_job, farm_eval_job, farm_region_job, *JOBS],
         sensors=SENSORS,
         schedules=SCHEDULES,
         resources={**RESOURCES, **resources},

@@ -27,6 +27,7 @@ from resources.regions import RegionCatalog
 
 from .common import add_metadata, fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
 from .partitions import TILES, tiles_partitions
+from .region_state import region_deps
 
 _VERSION = code_version(evaluate, params=FidelityParams)
 
@@ -101,7 +102,7 @@ def fidelity_metrics(context: AssetExecutionContext, config: FidelityConfig, reg
     return m
 
 
-@asset(group_name="evaluation", code_version=_VERSION, deps=[AssetKey("fidelity_metrics")],
+@asset(group_name="evaluation", code_version=_VERSION, deps=region_deps("fidelity_metrics"),
        required_resource_keys={"io_manager"},
        description="Region-level summary of fidelity_metrics (mean/min/max per metric) from the per-tile JSON "
                    "files; reads no raster.")

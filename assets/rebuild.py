@@ -18,6 +18,10 @@ edits file writes nothing and an edited field makes exactly its tile's downstrea
 With nothing changed, no tile is selected and the schedule and the sensor launch no run
 (``assets/schedules.py``, ``assets/registry.py``).
 
+Region-level assets (road graph, render mosaic, tileset) are stale when one of their tiles was
+re-materialised since they were built, for any number of tiles (the tile digests of
+``assets/region_state.py``); ``--run`` rebuilds them after the tiles, the dry run lists them.
+
 A new imagery file or region config is not visible to Dagster's data versions (the imagery is
 read by an asset, not versioned as a source): ``region_tiles_sensor`` rebuilds every tile of a
 region whose config or imagery fingerprint changed since its last tick, and on its first tick
@@ -151,8 +155,19 @@ def main(argv=None) -> int:
           + (f"; edits observed on {len(edited)} tile(s)" if edited else ""))
     for k, reasons in todo.items():
         print(f"  {k}: {'; '.join(reasons)}")
-    if not args.run or not todo:
+    if not args.run:
+        from assets.region_state import observe_tile_digests, region_assets_to_rebuild
+
+        observe_tile_digests(instance)  # bookkeeping like observe_edits: an unchanged digest writes nothing
+        # the region assets as they stand (tiles still to rebuild will make them stale again)
+        regional = region_assets_to_rebuild(instance, defs.resolve_asset_graph())
+        print(f"{len(regional)} region asset(s) to rebuild (dry run)"
+              + "".join(f"\n  {n}: {why}" for n, why in sorted(regional.items())))
         return 0
+    if not todo:
+        from assets.run_region import build_region_assets
+
+        return 0 if build_region_assets(instance) else 1
     job = defs.resolve_job_def(TILE_JOB_NAME)
     failed = 0
     for k in todo:
@@ -161,7 +176,10 @@ def main(argv=None) -> int:
                                      run_config={"loggers": {"console": {"config": {"log_level": "WARNING"}}}})
         print(f"  {k}: {'ok' if res.success else 'FAILED'}")
         failed += not res.success
-    return 1 if failed else 0
+    from assets.run_region import build_region_assets
+
+    ok = build_region_assets(instance)
+    return 1 if failed or not ok else 0
 
 
 if __name__ == "__main__":

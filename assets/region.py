@@ -34,6 +34,7 @@ from resources.regions import RegionCatalog
 
 from .common import fail_fast, timer
 from .partitions import TILES
+from .region_state import region_deps
 
 _ROADS_VERSION = code_version(road_region, seam_geo)
 _RENDER_VERSION = code_version(mosaic, seam_geo)
@@ -70,7 +71,7 @@ def _local(p) -> str:
     return p.path
 
 
-@asset(group_name="region", code_version=_ROADS_VERSION, deps=[AssetKey("road_nodes"), AssetKey("road_edges")],
+@asset(group_name="region", code_version=_ROADS_VERSION, deps=region_deps("road_nodes", "road_edges"),
        required_resource_keys={"io_manager", "regions"},
        description="One road graph per region: the per-tile road graphs clipped to their cores, joined across "
                    "seams (snap, gap join, dedupe), stable region-wide ids; GeoParquet per region.")
@@ -114,7 +115,7 @@ def region_road_graph(context: AssetExecutionContext) -> dict:
     return out
 
 
-@asset(group_name="region", code_version=_RENDER_VERSION, deps=[AssetKey("topdown_render")],
+@asset(group_name="region", code_version=_RENDER_VERSION, deps=region_deps("topdown_render"),
        required_resource_keys={"io_manager", "regions"},
        description="topdown_render of every tile of a region as one GDAL VRT (tile cores only, mask = rendered "
                    "tiles), and the mean colour step across seams against 20 m away (render_seam_step).")

@@ -14,6 +14,10 @@ Evaluation (``farm_eval_job``: ``fidelity_metrics``) is not part of a production
 ``--evaluate`` / ``--evaluate-every`` it runs after the tile's product assets, and
 ``fidelity_summary`` is then rebuilt over the tiles that have metrics.
 
+After the tiles, the region-level assets (``region_road_graph``, ``region_render``,
+``region_tileset``) that are missing or whose tiles changed are rebuilt in one run
+(``farm_region_job``; assets/region_state.py; ``--no-region`` skips it).
+
 Runs are recorded in the Dagster instance of ``$DAGSTER_HOME`` (the project-local
 ``dagster_home/`` by default), so ``dagster dev`` shows them afterwards.
 """
@@ -62,6 +66,35 @@ def use_regions(configs) -> None:
         os.environ["FARM_REGIONS"] = os.pathsep.join(str(Path(c).resolve()) for c in configs)
 
 
+def build_region_assets(instance, *, with_summary: bool = False) -> bool:
+    """After the tiles: observe the tile digests and rebuild the region-level assets that are
+    missing or stale (assets/region_state.py), in one in-process run; ``fidelity_summary`` only
+    ``with_summary`` (tiles were evaluated). Returns False when the run failed."""
+    from dagster import AssetKey
+
+    from assets.definitions import REGION_JOB_NAME, defs
+    from assets.region_state import observe_tile_digests, region_assets_to_rebuild
+
+    observe_tile_digests(instance)
+    graph = defs.resolve_asset_graph()
+    names = [k.to_user_string() for k in graph.get_all_asset_keys()]
+    include = {n for n in names if with_summary or n != "fidelity_summary"}
+    todo = region_assets_to_rebuild(instance, graph, include=include)
+    if not todo:
+        print("region assets: up to date", flush=True)
+        return True
+    t0 = time.perf_counter()
+    res = defs.resolve_job_def(REGION_JOB_NAME).execute_in_process(
+        instance=instance, raise_on_error=False, run_config=_QUIET,
+        asset_selection=[AssetKey(n) for n in sorted(todo)], tags={"farm/trigger": "run_region"})
+    what = ", ".join(f"{n} ({why})" for n, why in sorted(todo.items()))
+    if res.success:
+        print(f"region assets: {what}: ok ({time.perf_counter() - t0:.1f} s)", flush=True)
+    else:
+        print(f"region assets: {what}: FAILED: {failure_summary(res)}", flush=True)
+    return res.success
+
+
 def _main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("configs", nargs="*", help="region YAML files (default: every data_samples/*/region.yaml)")
@@ -70,6 +103,8 @@ def _main(argv=None) -> int:
                     help="also run the evaluation (fidelity_metrics) of every tile, then fidelity_summary")
     ap.add_argument("--evaluate-every", type=int, metavar="N",
                     help="evaluate every N-th tile only (1 = every tile, as --evaluate)")
+    ap.add_argument("--no-region", action="store_true",
+                    help="do not rebuild the region-level assets (road graph, render mosaic, tileset) afterwards")
     ap.add_argument("--workers", type=int, metavar="N",
                     help="tiles run at once, each tile's steps in one worker process "
                          "(default $FARM_TILE_WORKERS, else 2; 1 = every tile in this process)")
@@ -130,15 +165,8 @@ def _main(argv=None) -> int:
             print(f"{head} ok ({r.seconds:.1f} s, evaluated in {r.eval_seconds:.1f} s)", flush=True)
         else:
             print(f"{head} ok ({r.seconds:.1f} s)", flush=True)
-    if evaluated:
-        from dagster import materialize
-
-        from assets.evaluation import fidelity_summary
-
-        res = materialize([fidelity_summary], instance=instance, raise_on_error=False, run_config=_QUIET,
-                          resources={"io_manager": RESOURCES["io_manager"]})
-        print(f"fidelity_summary over the evaluated tiles: {'ok' if res.success else 'FAILED'}")
-        if not res.success:
+    if not args.no_region and len(failed) < len(keys):
+        if not build_region_assets(instance, with_summary=bool(evaluated)):
             return 1
     root = RESOURCES["io_manager"].root
     print(f"\ndone: {len(keys) - len(failed)}/{len(keys)} tiles in {time.perf_counter() - t_all:.1f} s")

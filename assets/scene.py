@@ -38,6 +38,7 @@ from resources.regions import RegionCatalog
 
 from .common import COG, add_metadata, fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
 from .partitions import tiles_partitions
+from .region_state import region_deps
 
 #: optional upstream assets of tile_scene (produced by the fields / environment stages)
 OPTIONAL_INPUTS = ("grass_layer", "crop_instances", "tree_points", "road_edges")
@@ -292,7 +293,7 @@ def _write_if_changed(path, obj) -> bool:
     return True
 
 
-@asset(group_name="scene", code_version=_TILESET_VERSION, deps=[tile_lod], required_resource_keys={"io_manager", "regions"},
+@asset(group_name="scene", code_version=_TILESET_VERSION, deps=region_deps("tile_lod"), required_resource_keys={"io_manager", "regions"},
        description="OGC 3D Tiles 1.1 tileset of every region: the root tileset.json (block level only, < 1 MB at "
                    "40,000 tiles) and one external tileset per 16 x 16-tile block (region_tileset/blocks/<region>/, "
                    "rewritten only when it changes). Each tile: tile_lod content refined by REPLACE into tile_scene; "
