@@ -15,7 +15,7 @@ region summary.
 import json
 
 import numpy as np
-from dagster import AssetExecutionContext, AssetKey, MetadataValue, asset
+from dagster import AssetExecutionContext, MetadataValue, asset
 
 from farm_pipeline.evaluation import metrics as evaluate
 from farm_pipeline.core.errors import InputError

@@ -21,7 +21,7 @@ run while the tiles are still being materialised.
 
 import json
 
-from dagster import AssetExecutionContext, AssetKey, MetadataValue, asset
+from dagster import AssetExecutionContext, MetadataValue, asset
 
 from farm_pipeline.core import seams as seam_geo
 from farm_pipeline.core.atomic import write_bytes_atomic
