@@ -28,8 +28,11 @@ A row that cannot run its configured method fails the run with the step's error 
 calibrated vitality without a headless GL context); nothing falls back to another method.
 
 Scenes: ``--shared`` = the DeepGlobe scenes of ../shared/data/deepglobe_road (0.5 m) and the
-NAIP scenes of ../shared/data/agoro_naip_fields_extra (1 m; nothing was trained or tuned on
-them; ``--naip-extra N`` takes the first N).  The three agoro_naip_fields scenes are *not*
+NAIP scenes of ../shared/data/agoro_naip_fields_extra (1 m; ``--naip-extra N`` takes the first
+N).  The shipped field network was trained on all 33 labelled NAIP scenes, so on a NAIP scene
+it segments in-sample: ``--cv-model-dir DIR`` segments each labelled NAIP scene with the
+cross-validation fold network that never saw it (the JSON's ``field_network`` says, per scene,
+which network ran and whether it saw the scene).  The three agoro_naip_fields scenes are *not*
 in --shared: the committed region classifier was trained on them (give them with --image to
 see in-sample numbers).  ``--sample``: the bundled data_samples/*/region.yaml; ``--image PATH
 --pixel-size M`` (repeatable): any image.
@@ -128,6 +131,32 @@ def scene_configs(args) -> list[tuple[object, Path | None, object]]:
     return unique
 
 
+def field_model_for(image: Path, cv_model_dir: Path | None, k: int) -> tuple[Path | None, str]:
+    """(field network file or None for the shipped one, what it saw) for the scene of ``image``.
+
+    With ``cv_model_dir``, a labelled NAIP scene gets the fold network that never saw it
+    (``fieldnet_train.held_out_model``). Otherwise the shipped network is used, and the note
+    says whether it was trained on this very scene (its recorded training scenes), so an
+    in-sample figure is never reported as held out.
+    """
+    from assets.definitions import RESOURCES
+    from farm_pipeline.segmentation import fieldnet_train
+
+    if cv_model_dir is not None and SHARED.is_dir():
+        p = fieldnet_train.held_out_model(cv_model_dir, image.stem, SHARED, k)
+        if p is not None:
+            return p, f"held out ({p.name}, not trained on this scene)"
+    fm = RESOURCES["models"].field_model()  # what the product uses ($FARM_FIELD_MODEL or the shipped file)
+    if fm is None:
+        return None, "none (classical proposer)"
+    seen = json.loads(fm.info.get("scenes", "[]"))
+    if image.stem in seen:
+        print(f"warning: {image.name}: the shipped field network was trained on this scene (in-sample "
+              f"segmentation); give --cv-model-dir for a held-out figure", file=sys.stderr)
+        return None, f"{Path(fm.path).name} (IN-SAMPLE: trained on this scene)"
+    return None, f"{Path(fm.path).name} (not trained on this scene)"
+
+
 # ----------------------------------------------------------------------------- one tile
 
 
@@ -146,7 +175,7 @@ def _region_yaml(src, folder: Path) -> Path:
 class TilePipeline:
     """The Dagster tile pipeline of one region, materialised in process (one artifact root per row)."""
 
-    def __init__(self, region_yaml: Path, work: Path, supersample: int | None = None):
+    def __init__(self, region_yaml: Path, work: Path, supersample: int | None = None, field_model: Path | None = None):
         from dagster import DagsterInstance
 
         from assets.definitions import ASSETS, RESOURCES, TILE_ASSET_KEYS, build_defs
@@ -160,7 +189,11 @@ class TilePipeline:
         self.instance.add_dynamic_partitions(TILES, self.keys)
         self.work = Path(work)
         self._assets, self._tile_keys, self._build_defs, self._job = ASSETS, TILE_ASSET_KEYS, build_defs, TILE_JOB_NAME
-        self._io, self._base_resources = FarmArtifactIOManager, RESOURCES
+        self._io, self._base_resources = FarmArtifactIOManager, dict(RESOURCES)
+        if field_model is not None:  # a held-out cross-validation network instead of the shipped one
+            from resources.models import ModelWeights
+
+            self._base_resources["models"] = ModelWeights(field_model_weights=str(field_model))
         self.render_config = ({"topdown_render": {"config": {"supersample": int(supersample)}}}
                               if supersample else {})
 
@@ -341,6 +374,11 @@ def main(argv=None) -> int:
                     help="render supersampling (1-4) of every row (default: the topdown_render asset's)")
     ap.add_argument("--work", type=Path, default=None, help="artifact roots here (default: a temporary folder)")
     ap.add_argument("--previews", type=Path, default=None, help="write renders and image cores here (PNG)")
+    ap.add_argument("--cv-model-dir", type=Path, default=None,
+                    help="segment each labelled NAIP scene with the cross-validation fold network that never saw "
+                         "it (fold<k>of<K>.pt, as benchmarks/segmentation.py --cv K --cv-model-dir writes them); "
+                         "other scenes use the shipped network")
+    ap.add_argument("--cv", type=int, default=5, help="number of folds of --cv-model-dir (default 5)")
     args = ap.parse_args(argv)
     if not (args.sample or args.shared or args.image or args.region):
         args.sample = True
@@ -355,10 +393,12 @@ def main(argv=None) -> int:
     lpips, note = ev.load_lpips()
     print(note)
     work = args.work or Path(tempfile.mkdtemp(prefix="farm-table2-"))
-    per_scene, tiles_of = {}, {}
+    per_scene, tiles_of, provenance = {}, {}, {}
     try:
         for cfg, mask_path, src in scenes:
-            pipe = TilePipeline(_region_yaml(src, work / "regions"), work / cfg.name, args.supersample)
+            model, provenance[cfg.name] = field_model_for(Path(cfg.imagery_path), args.cv_model_dir, args.cv)
+            print(f"{cfg.name}: field network: {provenance[cfg.name]}", flush=True)
+            pipe = TilePipeline(_region_yaml(src, work / "regions"), work / cfg.name, args.supersample, model)
             ref = None
             if mask_path is not None:
                 import cv2
@@ -390,8 +430,9 @@ def main(argv=None) -> int:
         return 2
     agg = scene_weighted(per_scene, rows)
     print_table(agg, f"Table 2 (scene-weighted mean over {len(per_scene)} scenes, {sum(tiles_of.values())} tiles)")
-    print(json.dumps(table_json(agg, per_scene, tiles_of, lpips is not None), allow_nan=False,
-                     default=lambda o: None))
+    out = table_json(agg, per_scene, tiles_of, lpips is not None)
+    out["field_network"] = provenance
+    print(json.dumps(out, allow_nan=False, default=lambda o: None))
     return 0
 
 

@@ -285,13 +285,6 @@ def _set_instance_params(args):
         INSTANCE_PARAMS[k.strip()] = float(v)
 
 
-def cv_folds(names: list[str], k: int, seed: int = 0) -> dict[str, int]:
-    """Fold of each scene: a fixed shuffle of the sorted names, dealt round-robin."""
-    order = sorted(names)
-    perm = np.random.default_rng(seed).permutation(len(order))
-    return {order[j]: i % k for i, j in enumerate(perm)}
-
-
 def _summary(per_scene: list[dict], prefix: str) -> dict:
     def med(key):
         v = np.array([r[key] for r in per_scene if np.isfinite(r[key])])
@@ -382,7 +375,7 @@ def run_cv(args, classifier_model, rows: list) -> dict:
     if len(naip) < args.cv:
         raise SystemExit(f"{args.data}: {len(naip)} labelled scenes, fewer than --cv {args.cv}")
     recipe = T.Recipe() if args.cv_steps is None else replace(T.Recipe(), steps=args.cv_steps)
-    folds = cv_folds([n for n, _, _ in naip], args.cv)
+    folds = T.cv_folds([n for n, _, _ in naip], args.cv)
     only = {int(x) for x in args.cv_folds.split(",")} if args.cv_folds else None
     todo = [k for k in range(args.cv) if only is None or k in only]
     if args.jobs > 1 and len(todo) > 1:

@@ -29,7 +29,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import sys
 import time
 from dataclasses import asdict, dataclass
@@ -94,6 +93,40 @@ def labelled_naip_scenes(data_root: str | Path) -> list[tuple[str, Path, list[np
             if img.is_file():
                 out.append((img.stem, img, field_polygons_from_vgg(e)))
     return out
+
+
+def cv_folds(names: list[str], k: int, seed: int = 0) -> dict[str, int]:
+    """Fold of each scene for leave-scenes-out cross-validation: a fixed shuffle of the sorted
+    names, dealt round-robin (``benchmarks/segmentation.py --cv K`` trains fold ``k``'s network
+    on every scene whose fold is not ``k`` and saves it as ``fold{k}of{K}.pt``)."""
+    order = sorted(names)
+    perm = np.random.default_rng(seed).permutation(len(order))
+    return {order[j]: i % k for i, j in enumerate(perm)}
+
+
+def held_out_model(cv_model_dir: str | Path, scene: str, data_root: str | Path, k: int = 5) -> Path | None:
+    """The cross-validation fold network of ``cv_model_dir`` that never saw ``scene`` (an image
+    stem of the labelled NAIP scenes under ``data_root``), or None when ``scene`` is not one of them.
+
+    Raises ``InputError`` when the fold file is missing or was trained on ``scene`` after all
+    (its recorded training scenes), so a benchmark never reports in-sample figures as held out.
+    """
+    from farm_pipeline.core.errors import InputError
+
+    from .fieldnet import load_field_model
+
+    names = [n for n, _, _ in labelled_naip_scenes(data_root)]
+    if scene not in names:
+        return None
+    fold = cv_folds(names, k)[scene]
+    path = Path(cv_model_dir) / f"fold{fold}of{k}.pt"
+    if not path.is_file():
+        raise InputError(path, f"no fold model for {scene} (fold {fold} of {k}); train it with "
+                               f"benchmarks/segmentation.py --cv {k} --cv-model-dir {cv_model_dir}")
+    seen = json.loads(load_field_model(path).info.get("scenes", "[]"))
+    if scene in seen:
+        raise InputError(path, f"was trained on {scene}: not a held-out model for it")
+    return path
 
 
 def polygon_ids(shape: tuple[int, int], polygons: list[np.ndarray], scale: float = 1.0) -> np.ndarray:

@@ -148,13 +148,8 @@ def test_targets_treat_unlabelled_pixels_as_unknown():
 
 
 def test_cv_folds_partition_the_scenes():
-    import importlib.util
-    from pathlib import Path
+    from farm_pipeline.segmentation import fieldnet_train as mod
 
-    spec = importlib.util.spec_from_file_location(
-        "seg_bench", Path(__file__).resolve().parents[3] / "benchmarks" / "segmentation.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
     names = [f"s{i:02d}" for i in range(33)]
     f = mod.cv_folds(names, 5)
     assert set(f) == set(names) and sorted(set(f.values())) == [0, 1, 2, 3, 4]
@@ -196,3 +191,42 @@ def test_committed_model_delineates_a_synthetic_farm():
     truth = np.asarray(sc.field_id_map)
     assert D.class_iou(lab > 0, truth > 0) > 0.8
     assert np.median(D.best_match_iou(truth, lab)) > 0.6
+
+
+def test_held_out_model_is_the_fold_that_never_saw_the_scene(tmp_path):
+    import json as _json
+
+    import cv2
+    import pytest
+
+    from farm_pipeline.core.errors import InputError
+    from farm_pipeline.segmentation import fieldnet_train as T
+    from farm_pipeline.segmentation.fieldnet import FieldNet, save_field_model
+
+    data = tmp_path / "data"
+    d = data / "agoro_naip_fields_x"
+    d.mkdir(parents=True)
+    names = [f"s{i:02d}" for i in range(7)]
+    ann = {}
+    for n in names:
+        cv2.imwrite(str(d / f"{n}.png"), np.zeros((8, 8, 3), np.uint8))
+        ann[n] = {"filename": f"{n}.png", "regions": []}
+    (d / "annotations_subset.json").write_text(_json.dumps(ann))
+    folds = T.cv_folds(names, 3)
+    models = tmp_path / "cv"
+    net = FieldNet(widths=(4, 4, 4, 4, 4))
+    for k in range(3):
+        train = [n for n in names if folds[n] != k]
+        save_field_model(net, models / f"fold{k}of3.pt", {"scenes": _json.dumps(train)})
+    for n in names:
+        p = T.held_out_model(models, n, data, k=3)
+        assert p == models / f"fold{folds[n]}of3.pt"
+    assert T.held_out_model(models, "not-a-labelled-scene", data, k=3) is None
+    # a fold file that did see the scene is refused, never used as "held out"
+    k0 = folds[names[0]]
+    save_field_model(net, models / f"fold{k0}of3.pt", {"scenes": _json.dumps(names)})
+    with pytest.raises(InputError, match="was trained on s00"):
+        T.held_out_model(models, names[0], data, k=3)
+    (models / f"fold{k0}of3.pt").unlink()
+    with pytest.raises(InputError, match="no fold model"):
+        T.held_out_model(models, names[0], data, k=3)
