@@ -51,6 +51,7 @@ import numpy as np
 import rasterio
 import rasterio.features
 import shapely
+import shapely.ops
 from scipy import ndimage
 import yaml
 from affine import Affine
@@ -70,6 +71,7 @@ __all__ = [
     "CLASS_FIELD",
     "CLASS_TREE",
     "CLASS_ROAD",
+    "CLASS_WATER",
     "CLASS_NAMES",
     "CROPS",
     "ROW_KINDS",
@@ -84,7 +86,10 @@ CLASS_GRASS = 0
 CLASS_FIELD = 1
 CLASS_TREE = 2
 CLASS_ROAD = 3
-CLASS_NAMES = {CLASS_GRASS: "grass", CLASS_FIELD: "field", CLASS_TREE: "tree", CLASS_ROAD: "road"}
+#: open water (ponds, a river, a ditch); only in scenes generated with ``water=True``
+CLASS_WATER = 4
+CLASS_NAMES = {CLASS_GRASS: "grass", CLASS_FIELD: "field", CLASS_TREE: "tree", CLASS_ROAD: "road",
+               CLASS_WATER: "water"}
 
 #: crops the generator draws: those of the crop registry with a ``synth:`` style (registry order)
 CROPS = tuple(n for n, p in builtin_crop_table().items() if p.synth)
@@ -152,6 +157,12 @@ class SynthScene:
         Row phase ``phi / spacing`` (rows at integer values), NaN outside fields (extra).
     seed : int
         Seed the scene was generated from.
+    water : GeoDataFrame or None
+        Water truth (scenes generated with ``water=True``): ``water_id, kind`` (pond /
+        river / ditch), ``surface_m`` (the flat water level: the 5th percentile of the DEM
+        on a 1 m shore ring, the DEM inside being hydro-flattened to it as in lidar DEMs),
+        ``area_m2, geometry``. ``None`` for dry scenes. Water pixels are
+        ``class_map == CLASS_WATER`` (a road over water is a bridge and stays road).
     """
 
     rgb: np.ndarray
@@ -173,6 +184,7 @@ class SynthScene:
     canopy_height: np.ndarray
     row_phase: np.ndarray
     seed: int = 0
+    water: gpd.GeoDataFrame | None = None
 
     @property
     def shape(self) -> tuple[int, int]:
@@ -1218,8 +1230,170 @@ def _vector_truth(records, all_trees, tree_regions_local, roads, junctions, scen
     return fields, trees, tree_regions, roads_gdf, junctions_gdf
 
 
+# =================================================================================
+# water (an extension beyond the paper: issue 21 item 4)
+# =================================================================================
+
+#: water colours (mean RGB, per-body spread) and NIR (open water absorbs the near infrared)
+_WATER_STYLE = {"pond": ((34.0, 54.0, 62.0), 7.0, (12.0, 26.0)),
+                "river": ((44.0, 62.0, 64.0), 6.0, (16.0, 30.0)),
+                "ditch": ((56.0, 64.0, 52.0), 5.0, (24.0, 40.0))}
+#: shore ring width (m) and DEM percentile on it that set a water body's level
+SHORE_RING_M = 1.0
+SHORE_PERCENTILE = 5.0
+
+
+def _water_geometry(seed: int, S: float, dem: np.ndarray, px: float, roads, corridors, verges) -> list:
+    """Water bodies in local metres: ``[(kind, polygon, flat_m, fade_m), ...]``.
+
+    A river in the north-west (from the west edge to the north edge, north of the main
+    road), a ditch beside the main road east of the crossing road (where the road is
+    flattest), and one or two ponds at the lowest points of the smoothed DEM away from
+    roads and the river.
+    """
+    r = rng(seed, "synth", "water")
+    ext = 0.1 * S
+    y0 = r.uniform(0.08, 0.16) * S
+    x3 = r.uniform(0.28, 0.42) * S
+    pts = np.array([(-ext, y0), (0.15 * S, y0 + r.uniform(0.0, 0.06) * S),
+                    (x3 - r.uniform(0.04, 0.1) * S, r.uniform(0.08, 0.14) * S), (x3, -ext)])
+    _, river = _strip(r, pts, (5.0, 8.0), r.uniform(4.0, 10.0), r.uniform(90.0, 150.0))
+    road_surf = unary_union([rd["line"].buffer(rd["width_m"] / 2 + 0.5, cap_style="flat") for rd in roads])
+    bodies = []
+    if river is not None:
+        bodies.append(("river", river.intersection(box(0, 0, S, S)).difference(road_surf), 4.0, 45.0))
+    # ditch: beside road A, east of road B, on the side and stretch where the DEM varies least
+    A = roads[0]
+    off = A["width_m"] / 2 + verges[A["road_id"]] + 1.5
+    length = float(r.uniform(60.0, 110.0))
+    side = 1.0 if r.random() < 0.5 else -1.0
+    line = A["line"]
+    best = None
+    H, W = dem.shape
+    for x_start in np.linspace(0.72 * S, S - length - 10.0, 6):
+        s0 = line.project(Point(x_start, line.centroid.y))
+        seg = shapely.ops.substring(line, s0, s0 + length)
+        cand = seg.offset_curve(side * off)
+        if cand.is_empty:
+            continue
+        q = np.array([cand.interpolate(t, normalized=True).coords[0] for t in np.linspace(0, 1, 12)])
+        rr_ = np.clip((q[:, 1] / px).astype(int), 0, H - 1)
+        cc_ = np.clip((q[:, 0] / px).astype(int), 0, W - 1)
+        spread = float(np.ptp(dem[rr_, cc_]))
+        if best is None or spread < best[0]:
+            best = (spread, cand)
+    if best is not None:
+        ditch = best[1].buffer(float(r.uniform(0.9, 1.4)), cap_style="round").difference(road_surf)
+        bodies.append(("ditch", ditch, 1.0, 6.0))
+    # ponds at the lowest points of the smoothed DEM, away from roads, the river and the ditch
+    sm = cv2.GaussianBlur(dem.astype(np.float32), (0, 0), 10.0 / px)
+    step = 8.0
+    g = np.arange(45.0, S - 45.0, step)
+    X, Y = np.meshgrid(g, g)
+    X, Y = X.ravel(), Y.ravel()
+    z = sm[np.clip((Y / px).astype(int), 0, H - 1), np.clip((X / px).astype(int), 0, W - 1)]
+    avoid = unary_union([corridors.buffer(30.0)] + [b[1].buffer(35.0) for b in bodies])
+    ok = ~shapely.contains_xy(avoid, X, Y)
+    order = np.lexsort((X, Y, z))
+    ponds = []
+    for i in order:
+        if not ok[i]:
+            continue
+        if any(math.hypot(X[i] - px_, Y[i] - py_) < 90.0 for px_, py_ in ponds):
+            continue
+        ponds.append((float(X[i]), float(Y[i])))
+        if len(ponds) == 2:
+            break
+    for k, (cx, cy) in enumerate(ponds):
+        rx = float(r.uniform(14.0, 24.0)) if k == 0 else float(r.uniform(8.0, 13.0))
+        pond = _blob(r, cx, cy, rx, rx * float(r.uniform(0.6, 0.95)), float(r.uniform(0, math.pi)))
+        bodies.append(("pond", pond.difference(road_surf), 3.0, 30.0))
+    return [(k, _largest(p), f, fd) for k, p, f, fd in bodies if _largest(p) is not None and _largest(p).area > 20.0]
+
+
+def _carve_water(bodies, dem: np.ndarray, px: float, to_px: Affine):
+    """Lower (or raise) the terrain around each water body to a flat level and hydro-flatten
+    the water (the DEM inside = the level, as lidar DEMs deliver it).
+
+    The level of a body is the ``SHORE_PERCENTILE`` percentile of the carved DEM on a
+    ``SHORE_RING_M`` shore ring outside it (what :mod:`farm_pipeline.environment.water` measures).
+    Returns ``(dem, body_ids, levels)``: body ids 1..n per pixel (0 = dry).
+    """
+    H, W = dem.shape
+    dem = dem.astype(np.float32).copy()
+    ids = np.zeros((H, W), np.int32)
+    levels = []
+    for k, (kind, poly, flat_m, fade_m) in enumerate(bodies, start=1):
+        m = rasterio.features.rasterize([poly], out_shape=(H, W), transform=to_px, fill=0, dtype="uint8").astype(bool)
+        m &= ids == 0
+        dist = cv2.distanceTransform((~m).astype(np.uint8), cv2.DIST_L2, 5) * px
+        zb = float(np.percentile(dem[m], 5.0)) if m.any() else float(dem.min())
+        w = 1.0 - _smoothstep(flat_m, fade_m, dist)
+        dem = (dem + (zb - dem) * w).astype(np.float32)
+        ids[m] = k
+    for k in range(1, len(bodies) + 1):
+        m = ids == k
+        ring_px = max(1, int(round(SHORE_RING_M / px)))
+        ring = cv2.dilate(m.astype(np.uint8), np.ones((2 * ring_px + 1, 2 * ring_px + 1), np.uint8)).astype(bool)
+        ring &= ids == 0
+        lev = float(np.percentile(dem[ring], SHORE_PERCENTILE)) if ring.any() else float(dem[m].min())
+        dem[m] = lev
+        levels.append(lev)
+    return dem, ids, levels
+
+
+def _cut_by_water(water_union, field_polys, woods, linear_regions, cluster_trees, line_trees):
+    """Fields, woodlots, tree lines and trees lose what lies in the water (1 m margin)."""
+    wu = water_union.buffer(1.0)
+    fp = []
+    for k, g in field_polys:
+        g2 = _largest(g.difference(wu))
+        if g2 is not None and g2.area > 300.0:
+            fp.append((k, g2))
+    woods = [p for w in woods for p in _polys(w.difference(wu)) if p.area > 200.0]
+    linear_regions = [p for w in linear_regions for p in _polys(w.difference(wu)) if p.area > 1.0]
+
+    def dry(trees):
+        if not trees:
+            return trees
+        t = np.asarray([tr[:3] for tr in trees], np.float64)
+        d = shapely.distance(water_union, shapely.points(t[:, 0], t[:, 1]))
+        return [tr for tr, dd in zip(trees, d) if dd > tr[2] + 0.5]
+
+    return fp, woods, linear_regions, dry(cluster_trees), dry(line_trees)
+
+
+def _paint_water(seed, bodies, ids, gn2, grain, px, rgb, nir) -> None:
+    """Paint the water bodies (dark, smooth, low NIR; a soft 1 px shore) into ``rgb`` / ``nir``."""
+    for k, (kind, _, _, _) in enumerate(bodies, start=1):
+        m = ids == k
+        if not m.any():
+            continue
+        r = rng(seed, "synth", "water_colour", k)
+        mean, sd, nir_rng = _WATER_STYLE[kind]
+        col = np.clip(np.asarray(mean, np.float32) + r.normal(0.0, sd, 3).astype(np.float32), 12, 120)
+        nv = float(r.uniform(*nir_rng))
+        a = np.clip(cv2.GaussianBlur(m.astype(np.float32), (0, 0), 0.6), 0.0, 1.0)
+        a = np.maximum(a, m.astype(np.float32))
+        sel = a > 0.01
+        ripple = (1.0 + 0.025 * gn2[sel] + 0.012 * grain[sel])[:, None]
+        aa = a[sel][:, None]
+        rgb[sel] = rgb[sel] * (1 - aa) + col * ripple * aa
+        nir[sel] = nir[sel] * (1 - aa[:, 0]) + nv * aa[:, 0]
+
+
+def _water_truth(bodies, ids, levels, px, local_to_crs, crs_obj) -> gpd.GeoDataFrame:
+    rec = []
+    for k, (kind, poly, _, _) in enumerate(bodies, start=1):
+        rec.append(dict(water_id=k, kind=kind, surface_m=float(levels[k - 1]),
+                        area_m2=float((ids == k).sum()) * px * px,
+                        geometry=affinity.affine_transform(poly, local_to_crs)))
+    return gpd.GeoDataFrame(rec, columns=["water_id", "kind", "surface_m", "area_m2", "geometry"],
+                            geometry="geometry", crs=crs_obj).astype({"water_id": "int32"})
+
+
 def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5, crs="EPSG:32615",
-                  origin=(500000.0, 4600000.0)) -> SynthScene:
+                  origin=(500000.0, 4600000.0), water: bool = False) -> SynthScene:
     """Generate a procedural farm scene with ground truth.
 
     Parameters
@@ -1234,6 +1408,11 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
         Projected metric CRS of the output.
     origin : (float, float)
         CRS coordinates of the north-west (upper-left) corner.
+    water : bool
+        Add water (``CLASS_WATER``, truth in ``SynthScene.water``): a river, a ditch beside
+        the main road and one or two ponds at DEM lows, the terrain carved to a flat level
+        around each. ``False`` (default) leaves every other output byte-identical to a
+        scene generated before water existed.
 
     Returns
     -------
@@ -1262,6 +1441,12 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
                              for rd in roads])
     road_dist, road_idx = _road_distance(roads, H, W, px, to_px)
     road_mask = road_dist <= 0.0
+    bodies, water_ids, levels = [], None, []
+    if water:
+        bodies = _water_geometry(seed, S, dem, px, roads, corridors, verges)
+        dem, water_ids, levels = _carve_water(bodies, dem, px, to_px)
+        dgr, dgc = np.gradient(dem.astype(np.float32), px)
+        water_ids[road_mask] = 0  # bridges
 
     # ---------------------------------------------------------------- parcels
     # natural features cutting the blocks: a stream with a riparian tree belt (a long
@@ -1276,6 +1461,9 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
     cluster_trees: list[tuple] = []
     for wi, wpoly in enumerate(woods):
         cluster_trees.extend(_cluster_trees(rng(seed, "synth", "wood_trees", wi), wpoly, px))
+    if bodies:
+        field_polys, woods, linear_regions, cluster_trees, line_trees = _cut_by_water(
+            unary_union([b[1] for b in bodies]), field_polys, woods, linear_regions, cluster_trees, line_trees)
 
     # ---------------------------------------------------------------- rasterise truth
     field_id_map = np.zeros((H, W), np.int32)
@@ -1292,6 +1480,9 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
     class_map = np.full((H, W), CLASS_GRASS, np.uint8)
     class_map[field_id_map > 0] = CLASS_FIELD
     class_map[tree_region_mask] = CLASS_TREE
+    if water_ids is not None:
+        class_map[water_ids > 0] = CLASS_WATER
+        tree_region_mask &= water_ids == 0
     class_map[road_mask] = CLASS_ROAD
     field_id_map[class_map != CLASS_FIELD] = 0
 
@@ -1305,6 +1496,12 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
     _paint_roads(roads, road_dist, road_idx, px, gn2, grain, rgb, nir)
     # ---------------------------------------------------------------- trees
     all_trees, ch, canopy = _paint_trees(seed, cluster_trees, line_trees, H, W, px, grain, rgb, nir)
+    water_gdf = None
+    if water_ids is not None:
+        _paint_water(seed, bodies, water_ids, gn2, grain, px, rgb, nir)
+        flat = water_ids > 0  # water is not hill-shaded
+        dgr, dgc = np.where(flat, 0.0, dgr).astype(np.float32), np.where(flat, 0.0, dgc).astype(np.float32)
+        water_gdf = _water_truth(bodies, water_ids, levels, px, [1.0, 0.0, 0.0, -1.0, ox, oy], crs_obj)
     # ---------------------------------------------------------------- terrain shading, sensor
     rgb_u8, nir_u8 = _terrain_and_sensor(seed, dgr, dgc, rgb, nir)
     # ---------------------------------------------------------------- vector truth
@@ -1315,7 +1512,8 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
         rgb=rgb_u8, nir=nir_u8, dem=dem, transform=Affine(px, 0.0, ox, 0.0, -px, oy), crs=crs_obj,
         pixel_size=px, class_map=class_map, field_id_map=field_id_map, row_angle=row_angle,
         vitality=vitality, fields=fields, trees=trees, tree_regions=tree_regions, roads=roads_gdf,
-        junctions=junctions_gdf, tree_canopy=canopy, canopy_height=ch, row_phase=row_phase, seed=seed)
+        junctions=junctions_gdf, tree_canopy=canopy, canopy_height=ch, row_phase=row_phase, seed=seed,
+        water=water_gdf)
 
 
 # =================================================================================
