@@ -1234,10 +1234,11 @@ def _vector_truth(records, all_trees, tree_regions_local, roads, junctions, scen
 # water (an extension beyond the paper: issue 21 item 4)
 # =================================================================================
 
-#: water colours (mean RGB, per-body spread) and NIR (open water absorbs the near infrared)
-_WATER_STYLE = {"pond": ((34.0, 54.0, 62.0), 7.0, (12.0, 26.0)),
-                "river": ((44.0, 62.0, 64.0), 6.0, (16.0, 30.0)),
-                "ditch": ((56.0, 64.0, 52.0), 5.0, (24.0, 40.0))}
+#: water colours (mean RGB, per-body spread) and NIR as a share of the green band (open
+#: water absorbs the near infrared: NDWI 0.3-0.7; a muddy ditch reflects a little more)
+_WATER_STYLE = {"pond": ((34.0, 54.0, 62.0), 7.0, (0.2, 0.45)),
+                "river": ((44.0, 62.0, 64.0), 6.0, (0.25, 0.45)),
+                "ditch": ((56.0, 64.0, 52.0), 5.0, (0.35, 0.5))}
 #: shore ring width (m) and DEM percentile on it that set a water body's level
 SHORE_RING_M = 1.0
 SHORE_PERCENTILE = 5.0
@@ -1372,7 +1373,7 @@ def _paint_water(seed, bodies, ids, gn2, grain, px, rgb, nir) -> None:
         r = rng(seed, "synth", "water_colour", k)
         mean, sd, nir_rng = _WATER_STYLE[kind]
         col = np.clip(np.asarray(mean, np.float32) + r.normal(0.0, sd, 3).astype(np.float32), 12, 120)
-        nv = float(r.uniform(*nir_rng))
+        nv = float(col[1] * r.uniform(*nir_rng))
         a = np.clip(cv2.GaussianBlur(m.astype(np.float32), (0, 0), 0.6), 0.0, 1.0)
         a = np.maximum(a, m.astype(np.float32))
         sel = a > 0.01
