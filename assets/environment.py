@@ -9,6 +9,8 @@ Thin wrappers around :mod:`farm_pipeline.environment.trees`, :mod:`farm_pipeline
   the graph's nodes and edges as GeoParquet (load them with
   :func:`farm_pipeline.environment.roads.to_networkx`): section 6.2, Algorithm 1.
 * ``grass_layer`` (GeoTIFF, RGB ground colour): the projection-intensity rule of section 3.
+* ``water_bodies`` (GeoParquet polygons with area, flat surface height at the shore minimum
+  and colour): an extension beyond the paper (:mod:`farm_pipeline.environment.water`).
 
 Region edits (``tile_edits``) override ``tree_count``, ``cluster_weights``,
 ``tree_spacing_m``, ``grass_projection`` and add user-drawn road polylines.
@@ -27,6 +29,8 @@ from farm_pipeline.environment import ground_region
 from farm_pipeline.segmentation import layers
 from farm_pipeline.environment import roads
 from farm_pipeline.environment import trees
+from farm_pipeline.environment import water
+from farm_pipeline.core.errors import InputError
 from farm_pipeline.editing import edits_for_tile
 from farm_pipeline.evaluation import variants
 from farm_pipeline.fields.matching import field_ground_colours
@@ -61,6 +65,7 @@ RoadConfig = run_config(
 _TREES_VERSION = code_version(trees, params=trees.TreeParams)
 _ROADS_VERSION = code_version(roads, road_vectors, params=roads.RoadParams)
 _GRASS_VERSION = code_version(grass, ground_region, params=grass.GrassParams)
+_WATER_VERSION = code_version(water, params=water.WaterBodyParams)
 
 GrassConfig = run_config("GrassConfig", grass.GrassParams, ["projection_intensity", "field_intensity", "blur_m"])
 
@@ -231,4 +236,32 @@ def grass_layer(context: AssetExecutionContext, config: GrassConfig, imagery_til
                      band_names=("red", "green", "blue"), valid=ctx.valid)
 
 
-ASSETS = [tree_points, road_graph, grass_layer]
+@asset(partitions_def=tiles_partitions, group_name="environment", code_version=_WATER_VERSION,
+       description="Water bodies of the water layer (an extension beyond the paper): polygons with area_m2, the "
+                   "flat surface height surface_m (a low percentile of the DEM on the shore ring: the terrain's "
+                   "local minimum along the shore) and the median image colour; anchored in the tile core.")
+@fail_fast
+def water_bodies(context: AssetExecutionContext, imagery_tile: GeoRaster, elevation_tile: GeoRaster,
+                 layer_masks: GeoRaster, regions: RegionCatalog):
+    cfg, tile = tile_of(context, regions)
+    ctx = tile_context(cfg, tile, imagery=imagery_tile, elevation=elevation_tile)
+    if ctx.dem is None:
+        raise InputError("elevation_tile", f"{tile.key}: the elevation {elevation_tile.data.shape[1:]} is not on the "
+                                           f"imagery grid {imagery_tile.data.shape[1:]}")
+    ids = (layer_masks.band("water_id") if "water_id" in layer_masks.band_names
+           else np.zeros(layer_masks.data.shape[1:], np.int32))
+    with timer() as t:
+        bodies = water.water_bodies(ids, ctx.dem, ctx.rgb, ctx.transform, ctx.crs,
+                                    params=stage_params(cfg.params.water_bodies), valid=ctx.valid,
+                                    keep_in=tile.core_bounds)
+    bodies["tile"] = tile.key
+    add_metadata(context, {
+        **tile_metadata(tile, t()),
+        "n_water_bodies": len(bodies),
+        "water_m2": float(bodies["area_m2"].sum()) if len(bodies) else 0.0,
+        "preview": preview_md(layers.preview_classes(ctx.rgb, layer_masks.band("class"), valid=ctx.valid), "water"),
+    })
+    return bodies
+
+
+ASSETS = [tree_points, road_graph, grass_layer, water_bodies]

@@ -11,25 +11,30 @@ import numpy as np
 __all__ = ["check_layer_partition", "check_strands_in_fields", "check_instance_density", "check_glb"]
 
 
-def check_layer_partition(class_map, field_id, tree_region_id, valid=None):
+def check_layer_partition(class_map, field_id, tree_region_id, valid=None, water_id=None):
     """Layer masks partition the tile: each valid pixel is exactly one of background (0),
-    field (1) or tree (2); field ids are set exactly on field pixels, tree-region ids exactly
-    on tree pixels."""
+    field (1), tree (2) or water (3); field ids are set exactly on field pixels, tree-region
+    ids exactly on tree pixels, water ids (when given) exactly on water pixels."""
     c = np.asarray(class_map)
     f = np.asarray(field_id)
     t = np.asarray(tree_region_id)
     v = np.ones(c.shape, bool) if valid is None else np.asarray(valid, bool)
-    bad_class = int(np.count_nonzero(v & ~np.isin(c, (0, 1, 2))))
+    bad_class = int(np.count_nonzero(v & ~np.isin(c, (0, 1, 2, 3))))
+    water_mismatch = (0 if water_id is None
+                      else int(np.count_nonzero(v & ((c == 3) != (np.asarray(water_id) > 0)))))
     field_mismatch = int(np.count_nonzero(v & ((c == 1) != (f > 0))))
     tree_mismatch = int(np.count_nonzero(v & ((c == 2) != (t > 0))))
     both = int(np.count_nonzero(v & (f > 0) & (t > 0)))
     n = max(int(v.sum()), 1)
-    shares = {k: float(np.count_nonzero(v & (c == i)) / n) for i, k in enumerate(("background", "field", "tree"))}
-    stats = {"bad_class_px": bad_class, "field_id_mismatch_px": field_mismatch,
+    shares = {k: float(np.count_nonzero(v & (c == i)) / n)
+              for i, k in enumerate(("background", "field", "tree", "water"))}
+    stats = {"bad_class_px": bad_class, "field_id_mismatch_px": field_mismatch, "water_id_mismatch_px": water_mismatch,
              "tree_id_mismatch_px": tree_mismatch, "overlap_px": both, **{f"share_{k}": s for k, s in shares.items()}}
     problems = []
     if bad_class:
-        problems.append(f"{bad_class} px have a class other than background/field/tree")
+        problems.append(f"{bad_class} px have a class other than background/field/tree/water")
+    if water_mismatch:
+        problems.append(f"{water_mismatch} px disagree between the water class and water ids")
     if field_mismatch:
         problems.append(f"{field_mismatch} px disagree between the field class and field ids")
     if tree_mismatch:

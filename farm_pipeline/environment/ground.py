@@ -40,9 +40,10 @@ from farm_pipeline.core.errors import InputError
 from farm_pipeline.core.geo import check_rgb
 from farm_pipeline.core.params_base import ParamsModel
 
-__all__ = ["GrassParams", "ground_colour", "grass_mask", "CLASS_BACKGROUND", "CLASS_FIELD", "CLASS_TREE"]
+__all__ = ["GrassParams", "ground_colour", "grass_mask", "CLASS_BACKGROUND", "CLASS_FIELD", "CLASS_TREE",
+           "CLASS_WATER"]
 
-CLASS_BACKGROUND, CLASS_FIELD, CLASS_TREE = 0, 1, 2
+from farm_pipeline.segmentation.layers import CLASS_BACKGROUND, CLASS_FIELD, CLASS_TREE, CLASS_WATER  # noqa: E402
 
 #: an (r, g, b) colour, three values in 0..255
 RGBColour = tuple[Annotated[float, Field(ge=0, le=255, allow_inf_nan=False)],
@@ -99,7 +100,9 @@ def ground_colour(rgb: np.ndarray, class_map: np.ndarray, pixel_size: float,
     rgb : ndarray uint8 (H, W, 3)
         Satellite image of the tile.
     class_map : ndarray (H, W)
-        0 background, 1 field, 2 tree (``layer_masks`` band ``class``).
+        0 background, 1 field, 2 tree, 3 water (``layer_masks`` band ``class``); under water
+        the ground is the (blurred) image colour, seen through the water surface of the
+        scene.
     pixel_size : float
         Metres per pixel (for ``blur_m``).
     params : GrassParams
@@ -131,10 +134,10 @@ def ground_colour(rgb: np.ndarray, class_map: np.ndarray, pixel_size: float,
     cls = np.asarray(class_map)
     if cls.shape != rgb.shape[:2]:
         raise InputError("class_map", f"shape {cls.shape} does not match the image {rgb.shape[:2]}")
-    bad = ~np.isin(cls, (CLASS_BACKGROUND, CLASS_FIELD, CLASS_TREE))
+    bad = ~np.isin(cls, (CLASS_BACKGROUND, CLASS_FIELD, CLASS_TREE, CLASS_WATER))
     if bad.any():
         raise InputError("class_map", f"unknown class values {np.unique(cls[bad])[:5].tolist()} "
-                                      "(expected 0 background, 1 field, 2 tree)")
+                                      "(expected 0 background, 1 field, 2 tree, 3 water)")
     if not (pixel_size and pixel_size > 0):
         raise InputError("pixel_size", f"must be > 0, got {pixel_size}")
     img = rgb[..., :3].astype(np.float32)
@@ -173,6 +176,9 @@ def ground_colour(rgb: np.ndarray, class_map: np.ndarray, pixel_size: float,
         if sel.any():
             mean = img[(cls == CLASS_FIELD) & ok].mean(0)
             out[sel] = fb[sel] + params.field_intensity * (img[sel] - mean)
+    wet = (cls == CLASS_WATER) & ok
+    if wet.any():
+        out[wet] = img[wet]
     if roads.any():
         out[roads & ok] = np.asarray(params.road_colour, np.float32)
     return np.clip(np.rint(out), 0, 255).astype(np.uint8)

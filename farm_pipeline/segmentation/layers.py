@@ -5,7 +5,8 @@ the image is divided into a *field layer*, a *tree layer* and a *background laye
 (roads and grassland, handled by the roads / grass stages). This module turns the
 classified regions into
 
-* ``class_map`` (0 background, 1 field, 2 tree),
+* ``class_map`` (0 background, 1 field, 2 tree, 3 water: the water layer is an extension
+  beyond the paper, laid over the other layers by :func:`with_water`),
 * ``field_ids``: one id per field region (each field mask ``M_n`` of eq. (2)), numbered
   by position (centroid row, then column) so ids do not depend on proposer internals,
 * ``tree_region_ids``: connected tree areas, each classified *clustered* (woodlot,
@@ -35,6 +36,7 @@ __all__ = [
     "CLASS_BACKGROUND",
     "CLASS_FIELD",
     "CLASS_TREE",
+    "CLASS_WATER",
     "LayerParams",
     "Layers",
     "build_layers",
@@ -44,9 +46,10 @@ __all__ = [
     "preview_regions",
     "preview_classes",
     "CLASS_COLOURS",
+    "with_water",
 ]
 
-CLASS_BACKGROUND, CLASS_FIELD, CLASS_TREE = 0, 1, 2
+CLASS_BACKGROUND, CLASS_FIELD, CLASS_TREE, CLASS_WATER = 0, 1, 2, 3
 _NAME_TO_CLASS = {"background": CLASS_BACKGROUND, "field": CLASS_FIELD, "tree": CLASS_TREE}
 
 
@@ -99,6 +102,7 @@ class Layers:
     fields : DataFrame ``field_id, area_m2, region_id, geometry`` (pixel space)
     tree_regions : DataFrame ``region_id, kind, area_m2, width_m, length_m, geometry``
     pixel_size : float
+    water_ids : (H, W) int32, 0 = dry (water bodies of :func:`with_water`)
     """
 
     class_map: np.ndarray
@@ -109,6 +113,11 @@ class Layers:
     fields: pd.DataFrame
     tree_regions: pd.DataFrame
     pixel_size: float
+    water_ids: np.ndarray | None = None
+
+    def __post_init__(self):
+        if self.water_ids is None:
+            self.water_ids = np.zeros(np.asarray(self.class_map).shape, np.int32)
 
 
 def _region_class_lut(region_classes, n_max: int) -> np.ndarray:
@@ -329,10 +338,12 @@ def layers_from_rasters(
     pixel_size: float,
     params: LayerParams | None = None,
     valid: np.ndarray | None = None,
+    water_ids: np.ndarray | None = None,
 ) -> Layers:
-    """Rebuild :class:`Layers` (polygon tables, tree kinds) from the three layer rasters.
+    """Rebuild :class:`Layers` (polygon tables, tree kinds) from the layer rasters.
 
-    Used by the polygon assets, which read the stored ``layer_masks`` raster.
+    Used by the polygon assets, which read the stored ``layer_masks`` raster. ``water_ids``
+    (band ``water_id``) defaults to the water bodies of ``class_map == CLASS_WATER``.
     """
     p = params or LayerParams()
     ps = float(pixel_size)
@@ -375,7 +386,38 @@ def layers_from_rasters(
         }
     )
     background = valid & (cls == CLASS_BACKGROUND)
-    return Layers(cls, field_ids, tree_ids, background, valid, fields, trees, ps)
+    if water_ids is None:
+        from farm_pipeline.segmentation.water import label_water_bodies
+
+        water_ids = label_water_bodies(cls == CLASS_WATER)
+    return Layers(cls, field_ids, tree_ids, background, valid, fields, trees, ps,
+                  np.asarray(water_ids).astype(np.int32))
+
+
+def with_water(layers: Layers, water_mask: np.ndarray, params: LayerParams | None = None) -> Layers:
+    """Lay the water layer over the field / tree / background layers (an extension beyond the
+    paper; the mask comes from :func:`farm_pipeline.segmentation.water.detect_water`).
+
+    Water pixels get class ``CLASS_WATER`` and lose their field / tree-region id; fields and
+    tree areas keep their ids elsewhere (a field cut by a pond stays one field).  Water
+    bodies are numbered by position (:func:`~farm_pipeline.segmentation.water.label_water_bodies`).
+    """
+    from farm_pipeline.segmentation.water import label_water_bodies
+
+    w = np.asarray(water_mask, bool) & layers.valid
+    if w.shape != layers.class_map.shape:
+        raise InputError("water_mask", f"shape {w.shape} does not match the layers {layers.class_map.shape}")
+    cls = layers.class_map.copy()
+    cls[w] = CLASS_WATER
+    fid = np.where(w, 0, layers.field_ids).astype(np.int32)
+    tid = np.where(w, 0, layers.tree_region_ids).astype(np.int32)
+    tid = _sequential(tid) if tid.any() else tid
+    out = layers_from_rasters(cls, fid, tid, layers.pixel_size, params, valid=layers.valid,
+                              water_ids=label_water_bodies(w))
+    if len(layers.fields) and "region_id" in layers.fields.columns:
+        reg = dict(zip(layers.fields["field_id"], layers.fields["region_id"]))
+        out.fields["region_id"] = [reg.get(int(k), 0) for k in out.fields["field_id"]]
+    return out
 
 
 def preview_regions(rgb: np.ndarray, labels: np.ndarray) -> np.ndarray:
@@ -390,8 +432,8 @@ def preview_regions(rgb: np.ndarray, labels: np.ndarray) -> np.ndarray:
     return ov
 
 
-#: preview colours of the classes: background magenta, field yellow, tree green
-CLASS_COLOURS = np.array([[200, 0, 200], [255, 220, 0], [0, 190, 0]], np.uint8)
+#: preview colours of the classes: background magenta, field yellow, tree green, water blue
+CLASS_COLOURS = np.array([[200, 0, 200], [255, 220, 0], [0, 190, 0], [0, 90, 255]], np.uint8)
 
 
 def preview_classes(rgb: np.ndarray, class_map: np.ndarray, field_ids: np.ndarray | None = None, valid=None) -> np.ndarray:
@@ -400,7 +442,7 @@ def preview_classes(rgb: np.ndarray, class_map: np.ndarray, field_ids: np.ndarra
 
     from farm_pipeline.viz import preview
 
-    cm = np.clip(np.asarray(class_map), 0, 2)
+    cm = np.clip(np.asarray(class_map), 0, len(CLASS_COLOURS) - 1)
     ov = preview.overlay(rgb, CLASS_COLOURS[cm], 0.45, mask=valid)
     if field_ids is not None:
         edge = cv2.morphologyEx(np.asarray(field_ids, np.float32), cv2.MORPH_GRADIENT, np.ones((3, 3))) > 0

@@ -47,7 +47,7 @@ class WaterParams(ParamsModel):
     section = "water"
 
     enabled: bool = Field(True, description="detect water (False: no water layer)")
-    ndwi_threshold: float = Field(0.25, ge=-1, le=1, description="NDWI above this is water (NIR path)")
+    ndwi_threshold: float = Field(0.3, ge=-1, le=1, description="NDWI above this is water (NIR path)")
     ndwi_smooth_m: float = Field(0.25, ge=0, description="Gaussian sigma (m) of G and NIR before the index")
     ndwi_min_green: float = Field(12.0, ge=0, le=255, description="darker green: NDWI not trusted")
     max_lightness: float = Field(34.0, ge=0, le=100, description="CIE L* below this (RGB path)")

@@ -65,6 +65,7 @@ from farm_pipeline.core.croptable import builtin_crop_table
 from farm_pipeline.core.errors import ConfigError, InputError
 from farm_pipeline.core.geo import GeoRaster
 from farm_pipeline.core.seeding import rng
+from farm_pipeline.environment.water import SHORE_PERCENTILE, SHORE_RING_M, shore_level
 
 __all__ = [
     "CLASS_GRASS",
@@ -1239,9 +1240,6 @@ def _vector_truth(records, all_trees, tree_regions_local, roads, junctions, scen
 _WATER_STYLE = {"pond": ((34.0, 54.0, 62.0), 7.0, (0.2, 0.45)),
                 "river": ((44.0, 62.0, 64.0), 6.0, (0.25, 0.45)),
                 "ditch": ((56.0, 64.0, 52.0), 5.0, (0.35, 0.5))}
-#: shore ring width (m) and DEM percentile on it that set a water body's level
-SHORE_RING_M = 1.0
-SHORE_PERCENTILE = 5.0
 
 
 def _water_geometry(seed: int, S: float, dem: np.ndarray, px: float, roads, corridors, verges) -> list:
@@ -1316,8 +1314,9 @@ def _carve_water(bodies, dem: np.ndarray, px: float, to_px: Affine):
     """Lower (or raise) the terrain around each water body to a flat level and hydro-flatten
     the water (the DEM inside = the level, as lidar DEMs deliver it).
 
-    The level of a body is the ``SHORE_PERCENTILE`` percentile of the carved DEM on a
-    ``SHORE_RING_M`` shore ring outside it (what :mod:`farm_pipeline.environment.water` measures).
+    The level of a body is the pipeline's own definition
+    (:func:`farm_pipeline.environment.water.shore_level`: the ``SHORE_PERCENTILE``
+    percentile of the carved DEM on a ``SHORE_RING_M`` shore ring outside it).
     Returns ``(dem, body_ids, levels)``: body ids 1..n per pixel (0 = dry).
     """
     H, W = dem.shape
@@ -1332,12 +1331,10 @@ def _carve_water(bodies, dem: np.ndarray, px: float, to_px: Affine):
         w = 1.0 - _smoothstep(flat_m, fade_m, dist)
         dem = (dem + (zb - dem) * w).astype(np.float32)
         ids[m] = k
+    ring_px = max(1, int(round(SHORE_RING_M / px)))
     for k in range(1, len(bodies) + 1):
         m = ids == k
-        ring_px = max(1, int(round(SHORE_RING_M / px)))
-        ring = cv2.dilate(m.astype(np.uint8), np.ones((2 * ring_px + 1, 2 * ring_px + 1), np.uint8)).astype(bool)
-        ring &= ids == 0
-        lev = float(np.percentile(dem[ring], SHORE_PERCENTILE)) if ring.any() else float(dem[m].min())
+        lev, _ = shore_level(dem, m, dry=ids == 0, ring_px=ring_px, percentile=SHORE_PERCENTILE)
         dem[m] = lev
         levels.append(lev)
     return dem, ids, levels
