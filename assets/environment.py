@@ -239,7 +239,8 @@ def grass_layer(context: AssetExecutionContext, config: GrassConfig, imagery_til
 @asset(partitions_def=tiles_partitions, group_name="environment", code_version=_WATER_VERSION,
        description="Water bodies of the water layer (an extension beyond the paper): polygons with area_m2, the "
                    "flat surface height surface_m (a low percentile of the DEM on the shore ring: the terrain's "
-                   "local minimum along the shore) and the median image colour; anchored in the tile core.")
+                   "local minimum along the shore) and the median image colour; every body reaching into the tile core "
+                   "(column anchored: its representative point lies in the core).")
 @fail_fast
 def water_bodies(context: AssetExecutionContext, imagery_tile: GeoRaster, elevation_tile: GeoRaster,
                  layer_masks: GeoRaster, regions: RegionCatalog):
@@ -257,8 +258,8 @@ def water_bodies(context: AssetExecutionContext, imagery_tile: GeoRaster, elevat
     bodies["tile"] = tile.key
     add_metadata(context, {
         **tile_metadata(tile, t()),
-        "n_water_bodies": len(bodies),
-        "water_m2": float(bodies["area_m2"].sum()) if len(bodies) else 0.0,
+        "n_water_bodies": int(bodies["anchored"].sum()) if len(bodies) else 0,
+        "water_m2": float(bodies.loc[bodies["anchored"], "area_m2"].sum()) if len(bodies) else 0.0,
         "preview": preview_md(layers.preview_classes(ctx.rgb, layer_masks.band("class"), valid=ctx.valid), "water"),
     })
     return bodies

@@ -40,7 +40,7 @@ from .common import COG, add_metadata, fail_fast, preview_md, run_config, stage_
 from .partitions import tiles_partitions
 
 #: optional upstream assets of tile_scene (produced by the fields / environment stages)
-OPTIONAL_INPUTS = ("grass_layer", "crop_instances", "tree_points", "road_edges")
+OPTIONAL_INPUTS = ("grass_layer", "crop_instances", "tree_points", "road_edges", "water_bodies")
 _FALLBACK_MODULES = ("assets.ingest", "assets.segmentation", "assets.fields", "assets.environment",
                      "assets.trees", "assets.roads", "assets.grass")
 
@@ -118,6 +118,7 @@ def _tile_scene(context: AssetExecutionContext, config: SceneConfig, terrain_mes
         ts = scene.build_tile_scene(mesh, ground=upstream.get("grass_layer"),
                                     crop_instances=upstream.get("crop_instances"),
                                     tree_points=upstream.get("tree_points"), road_edges=upstream.get("road_edges"),
+                                    water_bodies=upstream.get("water_bodies"),
                                     tile_key=tile.key, seed=cfg.seed, texture_max_px=p.texture_max_px,
                                     max_instances_per_node=p.max_instances_per_node, cell_m=p.cell_m,
                                     max_cell_instances=p.max_cell_instances, crops=table)

@@ -33,7 +33,7 @@ __all__ = ["WaterBodyParams", "water_bodies", "shore_level", "SHORE_RING_M", "SH
 #: synthetic generator levels its water the same way, so its truth is this definition)
 SHORE_RING_M = 1.0
 SHORE_PERCENTILE = 5.0
-WATER_COLUMNS = ["water_id", "area_m2", "surface_m", "shore_px", "red", "green", "blue", "geometry"]
+WATER_COLUMNS = ["water_id", "area_m2", "surface_m", "shore_px", "red", "green", "blue", "anchored", "geometry"]
 
 
 class WaterBodyParams(ParamsModel):
@@ -84,7 +84,9 @@ def water_bodies(water_ids: np.ndarray, dem: np.ndarray, rgb: np.ndarray, transf
     valid : ndarray bool (H, W), optional
         Data pixels (shore pixels outside are not used).
     keep_in : (x0, y0, x1, y1), optional
-        Tile core bounds: only bodies whose representative point lies inside are kept.
+        Tile core bounds: only bodies that reach into the core are kept; ``anchored`` says
+        whose representative point lies inside (each body is anchored in exactly one tile;
+        the scene draws every kept body clipped to its tile, so a pond across a seam is whole).
 
     Returns
     -------
@@ -131,13 +133,14 @@ def water_bodies(water_ids: np.ndarray, dem: np.ndarray, rgb: np.ndarray, transf
             g = polys[k][0] if len(polys[k]) == 1 else shapely.union_all(polys[k])
             if p.simplify_m > 0:
                 g = g.simplify(p.simplify_m, preserve_topology=True)
-            rows.append((k, float(m.sum()) * ps * ps, level, n_ring, *(float(c) for c in col), g))
+            rows.append((k, float(m.sum()) * ps * ps, level, n_ring, *(float(c) for c in col), True, g))
     df = gpd.GeoDataFrame(
         {c: [r[i] for r in rows] for i, c in enumerate(WATER_COLUMNS[:-1])},
         geometry=gpd.GeoSeries([r[-1] for r in rows], crs=crs), crs=crs)
     df = df.astype({"water_id": "int32", "area_m2": "float64", "surface_m": "float64", "shore_px": "int64",
-                    "red": "float64", "green": "float64", "blue": "float64"})
+                    "red": "float64", "green": "float64", "blue": "float64", "anchored": "bool"})
     if keep_in is not None and len(df):
         rp = shapely.point_on_surface(df.geometry.values)
-        df = df[Bounds(*keep_in).contains(shapely.get_x(rp), shapely.get_y(rp))].reset_index(drop=True)
+        df["anchored"] = Bounds(*keep_in).contains(shapely.get_x(rp), shapely.get_y(rp))
+        df = df[shapely.intersects(df.geometry.values, shapely.box(*keep_in))].reset_index(drop=True)
     return df

@@ -54,6 +54,8 @@ __all__ = [
     "crop_instance_groups",
     "tree_instance_groups",
     "road_ribbons",
+    "water_surfaces",
+    "WATER_FALLBACK_COLOUR",
     "ground_texture",
     "build_tile_scene",
     "write_glb",
@@ -370,6 +372,61 @@ def road_ribbons(road_edges, terrain: TerrainMesh, bounds=None, *, step_m: float
     return RoadMesh(positions, np.concatenate(col), triangles)
 
 
+#: water colour (sRGB 0..1) of a body without a measured colour
+WATER_FALLBACK_COLOUR = (0.16, 0.24, 0.27)
+
+
+def water_surfaces(water_bodies, terrain: TerrainMesh, bounds=None, *, lift_m: float = 0.1,
+                   max_edge_m: float | None = None) -> RoadMesh:
+    """Flat water surfaces (an extension beyond the paper): each water body polygon,
+    clipped to ``bounds`` (default the terrain's), triangulated (constrained Delaunay, edges
+    densified to ``max_edge_m``, default the terrain lattice spacing) at its ``surface_m``
+    plus ``lift_m`` (above the terrain mesh's simplification error over hydro-flattened
+    water), coloured with the body's ``red, green, blue`` (the image colour,
+    :func:`farm_pipeline.environment.water.water_bodies`).  Same mesh type as the roads."""
+    import shapely
+
+    empty = RoadMesh(np.zeros((0, 3)), np.zeros((0, 4), np.uint8), np.zeros((0, 3), np.uint32))
+    if water_bodies is None or len(water_bodies) == 0:
+        return empty
+    for c in ("geometry", "surface_m"):
+        if c not in water_bodies.columns:
+            raise InputError("water_bodies", f"needs a {c!r} column")
+    x0, y0, x1, y1 = bounds or terrain.bounds
+    step = float(max_edge_m or (terrain.bounds[2] - terrain.bounds[0]) / terrain.cells)
+    geoms = shapely.clip_by_rect(np.asarray(water_bodies.geometry.values), x0, y0, x1, y1)
+    levels = water_bodies["surface_m"].to_numpy(np.float64)
+    has_col = {"red", "green", "blue"} <= set(water_bodies.columns)
+    cols = (water_bodies[["red", "green", "blue"]].to_numpy(np.float64) / 255.0 if has_col
+            else np.tile(WATER_FALLBACK_COLOUR, (len(water_bodies), 1)))
+    pos, col, tri = [], [], []
+    nv = 0
+    for g, z, c in zip(geoms, levels, cols):
+        if g is None or g.is_empty or not np.isfinite(z):
+            continue
+        c = np.where(np.isfinite(c), c, WATER_FALLBACK_COLOUR)
+        g = shapely.segmentize(g.buffer(0), step)
+        tris = shapely.get_parts(shapely.constrained_delaunay_triangles(g))
+        if not len(tris):
+            continue
+        xy = shapely.get_coordinates(tris).reshape(-1, 4, 2)[:, :3]  # closed rings: drop the repeat
+        k = len(xy)
+        pos.append(np.column_stack([xy.reshape(-1, 2), np.full(3 * k, z + lift_m)]))
+        rgba = np.r_[_srgb8_to_linear8(np.clip(c, 0, 1)), 255].astype(np.uint8)
+        col.append(np.tile(rgba, (3 * k, 1)))
+        tri.append(nv + np.arange(3 * k, dtype=np.int64).reshape(-1, 3))
+        nv += 3 * k
+    if not pos:
+        return empty
+    positions = np.concatenate(pos)
+    triangles = np.concatenate(tri).astype(np.uint32)
+    pp = positions[triangles]
+    area = (pp[:, 1, 0] - pp[:, 0, 0]) * (pp[:, 2, 1] - pp[:, 0, 1]) - (pp[:, 2, 0] - pp[:, 0, 0]) * (pp[:, 1, 1] - pp[:, 0, 1])
+    flip = area < 0
+    triangles[flip] = triangles[flip][:, [0, 2, 1]]
+    return RoadMesh(positions, np.concatenate(col), triangles)
+
+
 # ----------------------------------------------------------------------------- ground texture
 
 
@@ -545,6 +602,7 @@ def build_tile_scene(
     tree_points=None,
     road_edges=None,
     soil_polygons=None,
+    water_bodies=None,
     tile_key: str = "",
     seed: int = 0,
     texture_max_px: int = 1024,
@@ -565,6 +623,8 @@ def build_tile_scene(
         See :func:`crop_instance_groups`, :func:`tree_instance_groups`, :func:`road_ribbons`.
     soil_polygons : GeoDataFrame, optional
         Field polygons; the texture shows soil colour under them.
+    water_bodies : GeoDataFrame, optional
+        Water bodies (``surface_m``, colour): flat surfaces, :func:`water_surfaces`.
     tile_key : str
         Recorded in the glb and used to seed tree shapes and yaws.
     texture_max_px : int
@@ -599,6 +659,7 @@ def build_tile_scene(
     crop_groups = crop_instance_groups(crop_instances, terrain, origin, crops=crops)
     tree_groups = tree_instance_groups(tree_points, terrain, origin, seed=seed, tile_key=tile_key)
     roads = road_ribbons(road_edges, terrain)
+    water = water_surfaces(water_bodies, terrain)
 
     g = _Gltf()
     doc = g.doc
@@ -629,10 +690,18 @@ def build_tile_scene(
         mr, xf = g.mesh("roads", rv, _smooth_normals(rv.astype(np.float64), roads.triangles), roads.triangles, m_vc,
                         colors=roads.colors, quantize_position=True)
         children.append(g.add("nodes", {"name": "roads", "mesh": mr, **xf}))
+    # water surfaces (flat, facing up)
+    if len(water.triangles):
+        wv = _to_local(water.positions, origin)
+        wn = np.tile(np.array([[0.0, 1.0, 0.0]], np.float32), (len(wv), 1))
+        m_water = g.add("materials", {"name": "water", "pbrMetallicRoughness": {
+            "metallicFactor": 0.0, "roughnessFactor": 0.1}})
+        mw, xf = g.mesh("water", wv, wn, water.triangles, m_water, colors=water.colors, quantize_position=True)
+        children.append(g.add("nodes", {"name": "water", "mesh": mw, **xf}))
     # instanced plants and trees
     counts: dict[str, int] = {}
     ftab = _FeatureTables(crop_groups + tree_groups)
-    total_tris = len(terrain.triangles) + len(roads.triangles)
+    total_tris = len(terrain.triangles) + len(roads.triangles) + len(water.triangles)
     unique_tris = total_tris
     cells = _instance_cells(crop_groups + tree_groups, (x1 - x0, y1 - y0), float(cell_m), int(max_cell_instances))
     for grp in crop_groups + tree_groups:
@@ -687,6 +756,8 @@ def build_tile_scene(
         "cells": {nm: [float(v) for v in b] for nm, b in zip(cells.names, cells.boxes) if nm in cells.used},
         "terrain": {"triangles": int(len(terrain.triangles)), "max_error_m": float(terrain.max_error),
                     "tolerance_m": float(terrain.tolerance), "cells": terrain.cells},
+        "water": {"bodies": int(len(water_bodies)) if water_bodies is not None else 0,
+                  "triangles": int(len(water.triangles))},
     }}
     root = g.add("nodes", {"name": tile_key or "tile", "children": children, "extras": extras})
     doc["scenes"] = [{"name": tile_key or "tile", "nodes": [root]}]

@@ -21,8 +21,9 @@ built and laid over them (:func:`farm_pipeline.segmentation.layers.with_water`):
   lidar DEMs are hydro-flattened) and lie low (its median elevation at most
   ``max_rise_m`` above the lowest point of its shore ring).
 
-Both paths are cleaned the same way: an opening of ``open_m``, holes below
-``fill_holes_m2`` filled, bodies below ``min_area_m2`` dropped.  Defaults were tuned on
+Both paths are cleaned the same way: holes below ``fill_holes_m2`` filled, bodies below
+``min_area_m2`` dropped; the colour path is opened by ``open_m`` first (NDWI needs no
+opening, and an opening would break a 2 m ditch at 0.5 m pixels).  Defaults were tuned on
 synthetic seeds 0-2 (``farm_pipeline.synth.farm.generate_farm(water=True)``) and checked
 visually on the shared NAIP GeoTIFF; the benchmark (``benchmarks/environment.py``)
 reports other seeds.
@@ -57,7 +58,7 @@ class WaterParams(ParamsModel):
     texture_window_m: float = Field(3.0, gt=0, description="window of the local std (m)")
     max_slope: float = Field(0.03, ge=0, description="median DEM slope inside a body (DEM cue)")
     max_rise_m: float = Field(1.5, ge=0, description="median height above the shore minimum (DEM cue)")
-    open_m: float = Field(0.5, ge=0, description="opening radius (m)")
+    open_m: float = Field(0.5, ge=0, description="opening radius (m) of the colour path")
     fill_holes_m2: float = Field(30.0, ge=0, description="holes smaller than this are filled")
     min_area_m2: float = Field(60.0, ge=0, description="smaller water bodies are dropped")
 
@@ -92,9 +93,9 @@ def _colour_candidates(rgb: np.ndarray, pixel_size: float, p: WaterParams) -> np
     return ndi.binary_propagation(seeds, structure=np.ones((3, 3), bool), mask=base)
 
 
-def _clean(mask: np.ndarray, pixel_size: float, p: WaterParams) -> np.ndarray:
+def _clean(mask: np.ndarray, pixel_size: float, p: WaterParams, open_m: float) -> np.ndarray:
     m = mask.astype(np.uint8)
-    r = int(round(p.open_m / pixel_size))
+    r = int(round(open_m / pixel_size))
     if r >= 1:
         m = cv2.morphologyEx(m, cv2.MORPH_OPEN, _disk(r))
     m = m.astype(bool)
@@ -200,7 +201,7 @@ def detect_water(rgb: np.ndarray, pixel_size: float, nir: np.ndarray | None = No
     else:
         cand = _colour_candidates(img, ps, p)
         method = "colour"
-    mask = _clean(cand & ok, ps, p) & ok
+    mask = _clean(cand & ok, ps, p, p.open_m if method == "colour" else 0.0) & ok
     if dem is not None and method == "colour":
         mask = _dem_filter(mask, dem, ps, p)
     return mask, method
