@@ -75,11 +75,13 @@ def fidelity_metrics(context: AssetExecutionContext, config: FidelityConfig, reg
         fids = lm[layer_masks.band_names.index("field_id")]
         trees = (lm[layer_masks.band_names.index("tree_region_id")] if "tree_region_id" in layer_masks.band_names
                  else None)
+        wet = (lm[layer_masks.band_names.index("class")] == 3) if "water_id" in layer_masks.band_names else None
         lp, note = _lpips(p)
         rgb_img = np.ascontiguousarray(np.moveaxis(img[:3], 0, -1)).astype(np.uint8)
         rgb_ren = np.ascontiguousarray(np.moveaxis(ren[:3], 0, -1)).astype(np.uint8)
         m = evaluate.fidelity_metrics(rgb_ren, rgb_img, pixel_size=imagery_tile.pixel_size, valid=valid,
-                                      field_ids=fids, tree_region_ids=trees, lpips=lp, lpips_note=note,
+                                      field_ids=fids, tree_region_ids=trees, water_mask=wet, lpips=lp,
+                                      lpips_note=note,
                                       row_tolerance_deg=p.row_tolerance_deg,
                                       row_min_coherence=p.row_min_coherence,
                                       row_min_support=p.row_min_support)

@@ -37,6 +37,18 @@ Metrics
   truth (``osm_merge_precision`` / ``osm_merge_recall`` too).
 * ``seconds_per_km2``: wall time of tree placement plus road extraction per km^2
   (``cpu_seconds_per_km2``: the process CPU time, less sensitive to other load).
+* ``water_iou`` (synthetic, an extension beyond the paper): the IoU of the detected water
+  layer (:func:`farm_pipeline.segmentation.water.detect_water`, NDWI: the synthetic image has
+  a NIR band) with the true water of ``generate_farm(water=True)`` (a river, a ditch, ponds)
+  over ``--water-seeds`` (default 3 4 5: the detector's defaults were tuned on seeds 0-2);
+  ``water_iou_rgb`` the same without the NIR band (colour + texture + DEM cue);
+  ``water_dry_false_m2`` the water found in the dry scenes of ``--seeds`` (target 0);
+  ``water_level_error_m`` the mean |surface_m - truth| over the detected bodies (matched by
+  overlap; the truth uses the same shore-ring definition, so this measures the detected
+  shore, not the definition).
+* ``--water-image PATH`` (a real RGB+NIR GeoTIFF, e.g. the shared NAIP scene): no labels
+  exist, so ``water_rgb_vs_ndwi_iou`` is the agreement of the colour path with the NDWI path
+  (not a truth IoU) and ``water_share_ndwi`` the NDWI water share.
 
 The last printed line is one JSON object (means over the synthetic seeds).
 """
@@ -272,6 +284,54 @@ def run_real(image: str, pixel_size: float, roads_mask: str | None) -> dict:
     return out
 
 
+def run_water(seed: int, size_m: float, pixel_size: float) -> dict:
+    """Water layer and water bodies against the synthetic truth (see the module docstring)."""
+    from farm_pipeline.environment.water import water_bodies
+    from farm_pipeline.segmentation import water as W
+    from farm_pipeline.synth.farm import CLASS_WATER, generate_farm
+
+    s = generate_farm(seed=seed, size_m=size_m, pixel_size=pixel_size, water=True)
+    truth = s.class_map == CLASS_WATER
+    t0 = time.perf_counter()
+    m, _ = W.detect_water(s.rgb, s.pixel_size, nir=s.nir)
+    secs = time.perf_counter() - t0
+    m_rgb, _ = W.detect_water(s.rgb, s.pixel_size, dem=s.dem)
+
+    def iou(a, b):
+        return float((a & b).sum() / max((a | b).sum(), 1))
+
+    bodies = water_bodies(W.label_water_bodies(m), s.dem, s.rgb, s.transform, s.crs)
+    errs = []
+    for g, z in zip(bodies.geometry, bodies.surface_m):
+        ov = s.water.geometry.intersection(g).area
+        if ov.max() > 0:
+            errs.append(abs(float(z) - float(s.water.surface_m.iloc[int(ov.argmax())])))
+    return {"scene": f"synthetic water seed {seed}", "water_iou": iou(m, truth), "water_iou_rgb": iou(m_rgb, truth),
+            "water_level_error_m": float(np.mean(errs)) if errs else None,
+            "water_bodies": int(len(bodies)), "water_bodies_true": int(len(s.water)),
+            "water_seconds_per_km2": secs / (s.shape[0] * s.shape[1] * s.pixel_size**2 / 1e6)}
+
+
+def run_water_image(path: str) -> dict:
+    """A real RGB+NIR GeoTIFF without labels: the colour path's agreement with NDWI."""
+    import rasterio
+
+    from farm_pipeline.segmentation import water as W
+
+    with rasterio.open(path) as src:
+        if src.count < 4:
+            raise SystemExit(f"{path}: needs 4 bands (R, G, B, NIR), has {src.count}")
+        a = src.read()
+        ps = float(abs(src.transform.a))
+    rgb = np.ascontiguousarray(np.moveaxis(a[:3], 0, -1)).astype(np.uint8)
+    valid = a.max(axis=0) > 0
+    m, _ = W.detect_water(rgb, ps, nir=a[3], valid=valid)
+    m_rgb, _ = W.detect_water(rgb, ps, valid=valid)
+    return {"scene": Path(path).name, "water_share_ndwi": float(m[valid].mean()),
+            "water_share_rgb": float(m_rgb[valid].mean()),
+            "water_rgb_vs_ndwi_iou": float((m & m_rgb).sum() / max((m | m_rgb).sum(), 1))}
+
+
 def _fmt(v):
     if v is None:
         return "-"
@@ -299,6 +359,9 @@ def main(argv=None):
     ap.add_argument("--image", help="real scene (RGB image); the synthetic scenes are skipped")
     ap.add_argument("--pixel-size", type=float, help="metres per pixel of --image")
     ap.add_argument("--roads", help="road mask PNG of --image (DeepGlobe format, road = 255)")
+    ap.add_argument("--water-seeds", type=int, nargs="*", default=[3, 4, 5],
+                    help="synthetic seeds of the water benchmark (0-2 tuned the detector)")
+    ap.add_argument("--water-image", help="a real RGB+NIR GeoTIFF: colour-path agreement with NDWI (no labels)")
     a = ap.parse_args(argv)
     _warm_up()
     rows = []
@@ -321,6 +384,29 @@ def main(argv=None):
                      "osm_merge_precision", "osm_merge_recall"]:
         vals = [row.get(k) for row in rows if row.get(k) is not None]
         summary[k] = float(np.mean(vals)) if vals else None
+    # ---- water (an extension beyond the paper)
+    wrows = [] if a.image else [run_water(seed, a.size_m, a.synthetic_pixel_size) for seed in a.water_seeds]
+    if a.water_image:
+        wrows.append(run_water_image(a.water_image))
+    wkeys = ["water_iou", "water_iou_rgb", "water_level_error_m", "water_rgb_vs_ndwi_iou", "water_share_ndwi"]
+    if wrows:
+        print(f"{'water scene':32s} " + " ".join(f"{k[:20]:>20s}" for k in wkeys))
+        for row in wrows:
+            print(f"{row['scene'][:32]:32s} " + " ".join(f"{_fmt(row.get(k)):>20s}" for k in wkeys))
+    for k in wkeys:
+        vals = [row.get(k) for row in wrows if row.get(k) is not None]
+        summary[k] = float(np.mean(vals)) if vals else None
+    if not a.image:
+        from farm_pipeline.segmentation import water as W
+        from farm_pipeline.synth.farm import generate_farm
+
+        dry = []
+        for seed in a.seeds:
+            sc = generate_farm(seed=seed, size_m=a.size_m, pixel_size=a.synthetic_pixel_size)
+            dm, _ = W.detect_water(sc.rgb, sc.pixel_size, nir=sc.nir)
+            dry.append(float(dm.sum()) * sc.pixel_size**2)
+        summary["water_dry_false_m2"] = float(np.mean(dry)) if dry else None
+    summary["water_scenes"] = [row["scene"] for row in wrows]
     summary["scenes"] = [row["scene"] for row in rows]
     print(json.dumps(summary))
 

@@ -49,6 +49,11 @@ chromaticity ``(2G - R - B) / (R + G + B) > veg_min``) and darker than a luminan
 chosen on the *image* by Otsu's method over the evaluated area; the same threshold is
 applied to the render, so one detector judges both.
 
+**Water** (an extension beyond the paper): with the water layer given (``water_mask``,
+``layer_masks`` class 3), water is left out of the tree-cover region (a dark pond is not
+canopy), and ``water_delta_e`` is the mean CIE76 colour difference (Lab) between render and
+image over the water pixels (``water_share``: their share of the core).
+
 **Road overlap** (``road_*``): precision, recall and F1 of a rendered road mask against a
 reference road mask with a tolerance of ``tol_m`` (a predicted pixel is correct when a
 reference pixel lies within the tolerance, and vice versa: the relaxed measures of Mnih &
@@ -690,7 +695,7 @@ def road_overlap(pred, reference, pixel_size: float, *, tol_m: float = 3.0, regi
 
 def fidelity_metrics(render, image, *, pixel_size: float, core: tuple[slice, slice] | None = None,
                      valid=None, field_ids=None, tree_region_ids=None, road_pred=None, road_reference=None,
-                     lpips: LPIPS | None = None, lpips_note: str | None = None,
+                     water_mask=None, lpips: LPIPS | None = None, lpips_note: str | None = None,
                      row_tolerance_deg: float = 10.0, row_min_coherence: float = 0.1,
                      row_min_support: float = 0.3, tree_margin_m: float = 5.0) -> dict:
     """Every Table-2 measure and the structural measures of one render against its image.
@@ -709,6 +714,8 @@ def fidelity_metrics(render, image, *, pixel_size: float, core: tuple[slice, sli
         to exclude fields from the tree cover; tree region ids (0 = none): the tree cover is
         compared within these regions grown by ``tree_margin_m`` (else over all non-field
         pixels); rendered and reference road masks.
+    water_mask : ndarray bool, optional
+        The water layer: left out of the tree cover, ``water_delta_e`` measured on it.
     lpips : LPIPS, optional
         When None, ``lpips`` is None and ``lpips_note`` says why.
 
@@ -716,11 +723,12 @@ def fidelity_metrics(render, image, *, pixel_size: float, core: tuple[slice, sli
     -------
     dict of plain floats / None (JSON-ready): ``psnr, ssim, ms_ssim, lpips,
     row_direction_agreement, row_direction_mean_cos, row_direction_median_error_deg,
-    row_fields_evaluated, tree_cover_iou, tree_cover_image, tree_cover_render, road_*``,
+    row_fields_evaluated, tree_cover_iou, tree_cover_image, tree_cover_render, road_*,
+    water_share, water_delta_e``,
     ``core_shape`` and ``notes``.
     """
-    render, image, valid, field_ids, tree_region_ids, road_pred, road_reference = align_to_core(
-        render, image, core, valid, field_ids, tree_region_ids, road_pred, road_reference)
+    render, image, valid, field_ids, tree_region_ids, road_pred, road_reference, water_mask = align_to_core(
+        render, image, core, valid, field_ids, tree_region_ids, road_pred, road_reference, water_mask)
     a, b, valid = _check_pair(render, image, valid)
     notes = []
     out: dict = {"core_shape": [int(a.shape[0]), int(a.shape[1])]}
@@ -755,6 +763,22 @@ def fidelity_metrics(render, image, *, pixel_size: float, core: tuple[slice, sli
         r = max(1, int(round(tree_margin_m / pixel_size)))
         t = cv2.dilate(t.astype(np.uint8), cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * r + 1, 2 * r + 1)))
         region &= t.astype(bool)
+    if water_mask is not None:
+        wet = np.asarray(water_mask, bool)
+        if wet.shape != a.shape[:2]:
+            raise InputError("water_mask", f"shape {wet.shape} does not match the render {a.shape[:2]}")
+        region &= ~wet
+        if valid is not None:
+            wet = wet & np.asarray(valid, bool)
+        out["water_share"] = float(wet.mean())
+        if wet.any():
+            la = cv2.cvtColor(np.ascontiguousarray(a[..., :3]).astype(np.float32) / 255.0, cv2.COLOR_RGB2LAB)
+            lb = cv2.cvtColor(np.ascontiguousarray(b[..., :3]).astype(np.float32) / 255.0, cv2.COLOR_RGB2LAB)
+            out["water_delta_e"] = float(np.linalg.norm(la[wet] - lb[wet], axis=1).mean())
+        else:
+            out["water_delta_e"] = None
+    else:
+        out.update(water_share=None, water_delta_e=None)
     out.update(tree_cover_agreement(a, b, region))
     if road_pred is not None and road_reference is not None:
         out.update(road_overlap(road_pred, road_reference, pixel_size, region=valid))
