@@ -1554,7 +1554,8 @@ def _quantise(a: np.ndarray, step_pow2: int) -> np.ndarray:
 
 def write_synthetic_region(out_dir, name: str, seed: int, size_m: float, pixel_size: float,
                            tile_size_m: float = 512, halo_m: float = 32, crs="EPSG:32615",
-                           origin=(500000.0, 4600000.0), image_compress: str = "deflate") -> SynthScene:
+                           origin=(500000.0, 4600000.0), image_compress: str = "deflate",
+                           water: bool = False) -> SynthScene:
     """Generate a scene and write it as a region folder.
 
     Writes ``image.tif`` (R, G, B, NIR uint8), ``dem.tif`` (float32 metres),
@@ -1578,6 +1579,8 @@ def write_synthetic_region(out_dir, name: str, seed: int, size_m: float, pixel_s
         Compression of ``image.tif``: lossless deflate (default; the file holds exactly
         ``scene.rgb`` / ``scene.nir``) or JPEG quality 92 (about 2.5x smaller, lossy,
         like NAIP's own delivery). Truth rasters are always deflate.
+    water : bool
+        As in :func:`generate_farm`; the water truth is written to ``truth/water.parquet``.
 
     Returns
     -------
@@ -1599,7 +1602,7 @@ def write_synthetic_region(out_dir, name: str, seed: int, size_m: float, pixel_s
             raise ConfigError(key, f"must be a positive number, got {v!r}")
     if image_compress not in ("deflate", "jpeg"):
         raise ConfigError("image_compress", f"must be 'deflate' or 'jpeg', got {image_compress!r}")
-    scene = generate_farm(seed=seed, size_m=size_m, pixel_size=pixel_size, crs=crs, origin=origin)
+    scene = generate_farm(seed=seed, size_m=size_m, pixel_size=pixel_size, crs=crs, origin=origin, water=water)
     out = Path(out_dir)
     try:
         (out / "truth").mkdir(parents=True, exist_ok=True)
@@ -1616,6 +1619,8 @@ def write_synthetic_region(out_dir, name: str, seed: int, size_m: float, pixel_s
     _write_tif(out / "truth" / "vitality.tif", _quantise(scene.vitality, 8), t, c, descriptions=("vitality",))
     for nm in ("fields", "trees", "tree_regions", "roads", "junctions"):
         _write_parquet(out / "truth" / f"{nm}.parquet", getattr(scene, nm))
+    if scene.water is not None:
+        _write_parquet(out / "truth" / "water.parquet", scene.water)
     cfg = dict(name=name, imagery="image.tif", elevation="dem.tif", tile_size_m=float(tile_size_m),
                halo_m=float(halo_m), seed=int(scene.seed))
     write_text_atomic(out / "region.yaml", yaml.safe_dump(cfg, sort_keys=False))

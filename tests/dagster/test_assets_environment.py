@@ -114,3 +114,43 @@ def test_road_graph_merges_region_road_vectors(synth_region, tmp_path):
     assert max(road.distance(g) for g in vec.geometry) < 0.5
     md = [m for m in res.asset_materializations_for_node("road_graph") if m.asset_key.path[-1] == "road_edges"][0]
     assert md.metadata["vector_roads"].value >= 1
+
+
+def test_water_layer_and_water_bodies_on_a_wet_synthetic_tile(tmp_path):
+    """A synthetic region with a river, a ditch and ponds (an extension beyond the paper): the
+    water layer of layer_masks matches the truth and water_bodies carries the truth's levels."""
+    import rasterio
+
+    from assets.environment import water_bodies
+    from farm_pipeline.synth.farm import CLASS_WATER, write_synthetic_region
+
+    d = tmp_path / "wet"
+    scene = write_synthetic_region(d, name="synth_w", seed=9, size_m=256, pixel_size=1.0, tile_size_m=256,
+                                   halo_m=16, water=True)
+    assert (d / "truth" / "water.parquet").exists()
+    catalog = RegionCatalog(region_configs=[str(d / "region.yaml")])
+    key = catalog.tile_keys()[0]
+    instance = DagsterInstance.ephemeral()
+    instance.add_dynamic_partitions(TILES, catalog.tile_keys())
+    io = FarmArtifactIOManager(root=str(tmp_path / "art"))
+    res = materialize([imagery_tile, elevation_tile, region_masks, region_labels, layer_masks, water_bodies],
+                      partition_key=key, instance=instance,
+                      resources={"regions": catalog, "io_manager": io, "models": ModelWeights()})
+    assert res.success
+    lay = read_geotiff(tmp_path / "art" / "layer_masks" / f"{key}.tif")
+    with rasterio.open(d / "truth" / "class_map.tif") as src:
+        win = rasterio.windows.from_bounds(*lay.bounds, transform=src.transform).round_offsets().round_lengths()
+        truth = src.read(1, window=win, boundless=True, fill_value=255)
+    t = truth == CLASS_WATER
+    p = lay.band("class") == 3
+    assert t.sum() > 500
+    assert (p & t).sum() / (p | t).sum() > 0.8
+    assert ((lay.band("water_id") > 0) == p).all()
+    wb = read_geoparquet(tmp_path / "art" / "water_bodies" / f"{key}.parquet")
+    assert {"water_id", "area_m2", "surface_m", "red", "green", "blue", "anchored", "geometry"} <= set(wb.columns)
+    assert wb.crs.to_epsg() == 32615 and len(wb) >= 2
+    for g, z in zip(wb.geometry, wb.surface_m):
+        ov = scene.water.geometry.intersection(g).area
+        assert ov.max() > 0.5 * g.area
+        # the DEM tile is resampled and quantised: a few centimetres
+        assert abs(z - float(scene.water.surface_m.iloc[int(ov.argmax())])) < 0.3
