@@ -13,8 +13,9 @@ transform of the mask, fig. 5(a)), B(p_i) the nearest boundary point (the index 
 the Euclidean distance transform) and d(B) the boundary tangent there; d(p) is the unit
 direction of the strand at p (central difference), N(p) the points of *other* strands
 within ``neighbour_radius_px`` whose direction differs by less than ``neighbour_angle``,
-and pbar_i the point's initial position.  E is minimised with torch's Adam for 50
-iterations (omega1 = 10, omega2 = 50: the paper's values).
+and pbar_i the point's initial position.  E is minimised with Adam for 50
+iterations (omega1 = 10, omega2 = 50: the paper's values) on its analytic gradient
+(:class:`_Eq4`: batched numpy over all strands of a tile, no autograd graph).
 
 **Boundary range.**  The paper's l is "the influence range of the boundary constraint": the
 boundary bends a strand only where beta > 0, i.e. within l of the field edge.  Eq. (4) as
@@ -37,7 +38,6 @@ import math
 
 import cv2
 import numpy as np
-import torch
 from pydantic import BaseModel, ConfigDict, Field
 from scipy import ndimage
 from scipy.spatial import cKDTree
@@ -45,7 +45,8 @@ from scipy.spatial import cKDTree
 from farm_pipeline.core.errors import InputError
 from farm_pipeline.fields.strands import resample_polyline
 
-__all__ = ["DeformParams", "BoundaryField", "boundary_field", "boundary_field_labels", "deform_strands", "strand_energy"]
+__all__ = ["DeformParams", "BoundaryField", "boundary_field", "boundary_field_labels", "deform_strands", "strand_energy",
+           "strand_energy_gradient"]
 
 
 class DeformParams(BaseModel):
@@ -109,12 +110,16 @@ class BoundaryField:
         self.distance = distance
         self.tangent = tangent
 
+    def flat_index(self, col: np.ndarray, row: np.ndarray) -> np.ndarray:
+        """Flat (row-major) index of the pixel nearest to each (col, row), clipped to the array."""
+        H, W = self.distance.shape
+        return (np.clip(np.round(row).astype(np.int64), 0, H - 1) * W
+                + np.clip(np.round(col).astype(np.int64), 0, W - 1))
+
     def sample(self, pts: np.ndarray):
         """(m, d(B)) at ``pts (N, 2)`` (col, row), nearest pixel."""
-        H, W = self.distance.shape
-        c = np.clip(np.round(pts[:, 0]).astype(np.int64), 0, W - 1)
-        r = np.clip(np.round(pts[:, 1]).astype(np.int64), 0, H - 1)
-        return self.distance[r, c], self.tangent[r, c]
+        i = self.flat_index(pts[:, 0], pts[:, 1])
+        return self.distance.reshape(-1)[i], self.tangent.reshape(-1, 2)[i]
 
 
 def boundary_field(mask: np.ndarray, smooth_px: float = 2.0) -> BoundaryField:
@@ -161,10 +166,19 @@ def boundary_field_labels(labels: np.ndarray, smooth_px: float = 2.0) -> Boundar
         return BoundaryField(np.full((H, W), np.inf, np.float32), np.zeros((H, W, 2), np.float32))
     tx = np.zeros((H, W), np.float32)
     ty = np.zeros((H, W), np.float32)
-    for fid in np.unique(lab[bnd]):
-        rr, cc = np.nonzero(lab == fid)
-        r0, r1 = max(0, rr.min() - 4), min(H, rr.max() + 5)
-        c0, c1 = max(0, cc.min() - 4), min(W, cc.max() + 5)
+    fids = np.unique(lab[bnd])
+    # bounding box of every field in one pass (labels are small non-negative integers)
+    boxes = ndimage.find_objects(lab) if np.issubdtype(lab.dtype, np.integer) and lab.min() >= 0 \
+        and fids.max() < 1 << 20 else None
+    for fid in fids:
+        if boxes is not None:
+            rs, cs = boxes[int(fid) - 1]
+            rmin, rmax, cmin, cmax = rs.start, rs.stop - 1, cs.start, cs.stop - 1
+        else:
+            rr, cc = np.nonzero(lab == fid)
+            rmin, rmax, cmin, cmax = rr.min(), rr.max(), cc.min(), cc.max()
+        r0, r1 = max(0, rmin - 4), min(H, rmax + 5)
+        c0, c1 = max(0, cmin - 4), min(W, cmax + 5)
         sub = (lab[r0:r1, c0:c1] == fid).astype(np.float32)
         sm = cv2.GaussianBlur(sub, (0, 0), smooth_px)
         gy, gx = np.gradient(sm)
@@ -179,28 +193,108 @@ def boundary_field_labels(labels: np.ndarray, smooth_px: float = 2.0) -> Boundar
     return BoundaryField(dist.astype(np.float32), tan)
 
 
-def _directions(P: torch.Tensor, prev: torch.Tensor, nxt: torch.Tensor) -> torch.Tensor:
-    v = P[nxt] - P[prev]
-    return v / (torch.linalg.norm(v, dim=1, keepdim=True) + 1e-9)
+class _Eq4:
+    """Eq. (4) and its analytic gradient for a fixed set of stacked strands (numpy, no autograd).
+
+    Built once per optimisation from the strand topology (``prev``/``nxt``/``interior``) and the
+    neighbourhood pairs, so every iteration is a handful of vectorised numpy operations over all
+    points of the tile.  With ``d_i = v_i / (|v_i| + eps)``, ``v_i = p_{nxt(i)} - p_{prev(i)}``:
+
+    * dE_B/dd_i = -omega2 beta_i sgn(d_i . d(B_i)) d(B_i)
+    * dE_N/dd_a = -omega2 (1 - beta_a) sgn(d_a . d_b) d_b for every pair (a, b) of N, and the
+      same with a and b exchanged for d_b (two ``bincount`` scatters)
+    * dd/dv = I / (|v| + eps) - v v^T / (|v| (|v| + eps)^2), then dE/dp_nxt += dE/dv, dE/dp_prev -= dE/dv
+    * dE_R/dp_i = 2 (p_i - pbar_i) / u^2 + omega1 sum over the Laplacians L_j = (p_{j-1} - 2p_j + p_{j+1}) / u
+      that contain p_i of 2 L_j c_ij / u (c = 1, -2, 1)
+
+    beta and d(B) are constants of an iteration (re-read at the current positions by the
+    caller), as in the paper's iterative minimisation; |x| has derivative sgn(x) (0 at 0).
+    """
+
+    def __init__(self, Pbar, prev, nxt, interior, pairs, params: DeformParams):
+        self.Pbar = np.asarray(Pbar, np.float64)
+        self.prev = np.asarray(prev, np.int64)
+        self.nxt = np.asarray(nxt, np.int64)
+        self.interior = np.asarray(interior, np.float64)
+        pairs = np.asarray(pairs, np.int64).reshape(-1, 2)
+        self.pa, self.pb = pairs[:, 0], pairs[:, 1]
+        self.pab = np.concatenate([self.pa, self.pb])  # scatter targets of the E_N gradient
+        self.np_ = np.concatenate([self.nxt, self.prev])  # scatter targets of dE/dv and the Laplacian
+        self.n = len(self.Pbar)
+        self.unit = float(params.length_unit_px or params.point_spacing_px)
+        self.omega1, self.omega2 = float(params.omega1), float(params.omega2)
+
+    def _directions(self, x, y):
+        vx, vy = x[self.nxt] - x[self.prev], y[self.nxt] - y[self.prev]
+        nv = np.sqrt(vx * vx + vy * vy)
+        ne = nv + 1e-9
+        return vx, vy, nv, ne, vx / ne, vy / ne
+
+    def energy(self, P, beta, tb) -> float:
+        """E of eq. (4) at ``P (N, 2)``."""
+        P = np.asarray(P, np.float64)
+        beta = np.asarray(beta, np.float64)
+        tb = np.asarray(tb, np.float64)
+        x, y = P[:, 0], P[:, 1]
+        _, _, _, _, dx, dy = self._directions(x, y)
+        e_b = beta * (1.0 - np.abs(dx * tb[:, 0] + dy * tb[:, 1]))
+        e_n = 0.0
+        if len(self.pa):
+            dots = np.abs(dx[self.pa] * dx[self.pb] + dy[self.pa] * dy[self.pb])
+            e_n = np.bincount(self.pa, 1.0 - dots, self.n) * (1.0 - beta)
+        u = self.unit
+        lx = (x[self.prev] - 2 * x + x[self.nxt]) / u
+        ly = (y[self.prev] - 2 * y + y[self.nxt]) / u
+        rx, ry = (x - self.Pbar[:, 0]) / u, (y - self.Pbar[:, 1]) / u
+        e_r = rx * rx + ry * ry + self.omega1 * (lx * lx + ly * ly) * self.interior
+        return float((self.omega2 * (e_b + e_n) + e_r).sum())
+
+    def gradient(self, P, beta, tb) -> np.ndarray:
+        """dE/dP ``(N, 2)`` of eq. (4) at ``P`` (beta, d(B) held constant)."""
+        P = np.asarray(P, np.float64)
+        g = np.empty_like(P)
+        g[:, 0], g[:, 1] = self.gradient_xy(P[:, 0], P[:, 1], np.asarray(beta, np.float64),
+                                            np.asarray(tb, np.float64))
+        return g
+
+    def gradient_xy(self, x, y, beta, tb):
+        """dE/dx, dE/dy for point columns ``x, y (N,)`` (the optimiser's layout)."""
+        w2, u, n = self.omega2, self.unit, self.n
+        vx, vy, nv, ne, dx, dy = self._directions(x, y)
+        tx, ty = tb[:, 0], tb[:, 1]
+        wb = -w2 * beta * np.sign(dx * tx + dy * ty)
+        gdx, gdy = wb * tx, wb * ty
+        if len(self.pa):
+            pa, pb = self.pa, self.pb
+            dax, day, dbx, dby = dx[pa], dy[pa], dx[pb], dy[pb]
+            w = -w2 * (1.0 - beta[pa]) * np.sign(dax * dbx + day * dby)
+            gdx += np.bincount(self.pab, np.concatenate([w * dbx, w * dax]), n)
+            gdy += np.bincount(self.pab, np.concatenate([w * dby, w * day]), n)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            k = np.where(nv > 0, (vx * gdx + vy * gdy) / (nv * ne * ne), 0.0)
+        gvx, gvy = gdx / ne - vx * k, gdy / ne - vy * k
+        c = 2.0 * self.omega1 / (u * u)
+        lx = c * self.interior * (x[self.prev] - 2 * x + x[self.nxt])
+        ly = c * self.interior * (y[self.prev] - 2 * y + y[self.nxt])
+        r = 2.0 / (u * u)
+        gx = r * (x - self.Pbar[:, 0]) - 2.0 * lx + np.bincount(self.np_, np.concatenate([gvx + lx, lx - gvx]), n)
+        gy = r * (y - self.Pbar[:, 1]) - 2.0 * ly + np.bincount(self.np_, np.concatenate([gvy + ly, ly - gvy]), n)
+        return gx, gy
 
 
-def strand_energy(P, Pbar, prev, nxt, interior, beta, tb, pairs, params: DeformParams):
-    """Total energy E of eq. (4) for stacked points ``P (N, 2)`` (torch).
+def strand_energy(P, Pbar, prev, nxt, interior, beta, tb, pairs, params: DeformParams) -> float:
+    """Total energy E of eq. (4) for stacked points ``P (N, 2)`` (arrays or CPU tensors).
 
     ``beta (N,)`` and ``tb (N, 2)`` (boundary tangents) are treated as constants of an
     iteration; ``pairs (K, 2)`` index the neighbourhood N(p); ``interior`` marks points with
     both neighbours on their strand (the curvature term applies there).
     """
-    d = _directions(P, prev, nxt)
-    e_b = beta * (1.0 - torch.abs((d * tb).sum(1)))
-    e_n = torch.zeros_like(beta)
-    if pairs.shape[0]:
-        dots = torch.abs((d[pairs[:, 0]] * d[pairs[:, 1]]).sum(1))
-        e_n = e_n.index_add(0, pairs[:, 0], 1.0 - dots) * (1.0 - beta)
-    unit = params.length_unit_px or params.point_spacing_px
-    lap = (P[prev] - 2 * P + P[nxt]) / unit
-    e_r = (((P - Pbar) / unit) ** 2).sum(1) + params.omega1 * (lap**2).sum(1) * interior
-    return (params.omega2 * (e_b + e_n) + e_r).sum()
+    return _Eq4(Pbar, prev, nxt, interior, pairs, params).energy(P, beta, tb)
+
+
+def strand_energy_gradient(P, Pbar, prev, nxt, interior, beta, tb, pairs, params: DeformParams) -> np.ndarray:
+    """Analytic dE/dP ``(N, 2)`` of eq. (4) (see :class:`_Eq4`), arguments as :func:`strand_energy`."""
+    return _Eq4(Pbar, prev, nxt, interior, pairs, params).gradient(P, beta, tb)
 
 
 def deform_strands(strands: list[np.ndarray], mask: np.ndarray, params: DeformParams | None = None,
@@ -285,12 +379,7 @@ def deform_strands(strands: list[np.ndarray], mask: np.ndarray, params: DeformPa
         if found:
             pairs = np.concatenate(found).astype(np.int64)
 
-    n_threads = torch.get_num_threads()
-    torch.set_num_threads(1)  # tiny tensors: extra threads only add synchronisation cost
-    try:
-        out = _optimise(P0, prev, nxt, interior, pairs, bf, params)
-    finally:
-        torch.set_num_threads(n_threads)
+    out = _optimise(P0, prev, nxt, interior, pairs, bf, params)
     H, W = lab.shape
     res = []
     for s0, n, g in zip(start, lens, sgroup):
@@ -311,28 +400,35 @@ def deform_strands(strands: list[np.ndarray], mask: np.ndarray, params: DeformPa
 
 
 def _optimise(P0, prev, nxt, interior, pairs, bf: BoundaryField, params: DeformParams) -> np.ndarray:
-    """Adam on eq. (4); beta and d(B(p)) are re-read at the current positions every iteration."""
-    Pbar = torch.tensor(P0)
+    """Adam on eq. (4) with its analytic gradient; beta and d(B(p)) are re-read at the current
+    positions every iteration.
+
+    Adam is torch's default (betas 0.9 / 0.999, eps 1e-8) written out in numpy over the
+    displacements delta, ``p = pbar + free * delta``.
+    """
+    eq = _Eq4(P0, prev, nxt, interior, pairs, params)
+    Pbar = eq.Pbar
+    n = len(Pbar)
     if params.confine_to_boundary_range:
         m0, _ = bf.sample(P0)
-        free = torch.from_numpy((m0 < params.boundary_range_px).astype(np.float32))[:, None]
+        free = (m0 < params.boundary_range_px).astype(np.float64)
     else:
-        free = torch.ones((len(P0), 1))
-    delta = torch.zeros_like(Pbar, requires_grad=True)
-    t_prev, t_nxt = torch.from_numpy(prev), torch.from_numpy(nxt)
-    t_int = torch.from_numpy(interior)
-    t_pairs = torch.from_numpy(pairs)
-    opt = torch.optim.Adam([delta], lr=params.lr)
-    P = Pbar + free * delta
-    for _ in range(params.iterations):
-        with torch.no_grad():
-            mdist, tb = bf.sample(P.detach().numpy())
-            beta = torch.from_numpy(np.maximum(1.0 - mdist / params.boundary_range_px, 0.0).astype(np.float32))
-            tbt = torch.from_numpy(np.ascontiguousarray(tb))
-        opt.zero_grad()
-        P = Pbar + free * delta
-        E = strand_energy(P, Pbar, t_prev, t_nxt, t_int, beta, tbt, t_pairs, params)
-        E.backward()
-        opt.step()
-        P = Pbar + free * delta
-    return P.detach().numpy().astype(np.float64)
+        free = np.ones(n)
+    b1, b2, eps = 0.9, 0.999, 1e-8
+    bx, by = Pbar[:, 0].copy(), Pbar[:, 1].copy()
+    dlt = np.zeros((2, n))  # delta, Adam's first and second moments, as (x, y) rows
+    m1 = np.zeros((2, n))
+    m2 = np.zeros((2, n))
+    x, y = bx, by
+    dist = bf.distance.reshape(-1)
+    tan = bf.tangent.reshape(-1, 2)
+    for t in range(1, params.iterations + 1):
+        i = bf.flat_index(x, y)  # beta and d(B) at the current positions
+        beta = np.maximum(1.0 - dist[i].astype(np.float64) / params.boundary_range_px, 0.0)
+        g = np.stack(eq.gradient_xy(x, y, beta, tan[i].astype(np.float64)))
+        g *= free
+        m1 = b1 * m1 + (1.0 - b1) * g
+        m2 = b2 * m2 + (1.0 - b2) * (g * g)
+        dlt -= (params.lr / (1.0 - b1**t)) * m1 / (np.sqrt(m2) / math.sqrt(1.0 - b2**t) + eps)
+        x, y = bx + free * dlt[0], by + free * dlt[1]
+    return np.stack([x, y], axis=1)

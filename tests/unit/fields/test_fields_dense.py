@@ -11,7 +11,7 @@ from shapely.geometry import LineString
 
 from farm_pipeline.core.errors import InputError
 from farm_pipeline.fields.deform import (DeformParams, boundary_field, boundary_field_labels, deform_strands,
-                                         strand_energy)
+                                         strand_energy, strand_energy_gradient)
 from farm_pipeline.fields.dense import DenseParams, dense_strands, strand_spacing
 
 
@@ -151,6 +151,95 @@ def test_deformation_displacement_is_zero_beyond_the_boundary_range():
     # unconfined eq. (4) moves interior points too (what the confinement prevents)
     P2 = D._optimise(P0, prev, nxt, inter, pairs, bf, p.model_copy(update={"confine_to_boundary_range": False}))
     assert np.linalg.norm(P2 - P0, axis=1)[m0 >= 2 * l].max() > 0.05
+
+
+def _random_strands(rng, lens):
+    lens = np.asarray(lens)
+    first = np.repeat(np.concatenate([[0], np.cumsum(lens)[:-1]]), lens)
+    idx = np.arange(lens.sum())
+    last = first + np.repeat(lens, lens) - 1
+    prev, nxt = np.maximum(idx - 1, first), np.minimum(idx + 1, last)
+    inter = ((idx > first) & (idx < last)).astype(np.float64)
+    # wiggly polylines ~4 px apart, and a perturbed copy of them as the current positions
+    steps = rng.normal(size=(lens.sum(), 2)) + np.array([4.0, 0.0])
+    P0 = np.concatenate([np.cumsum(steps[f:f + n], 0) + [0, 6.0 * k]
+                         for k, (f, n) in enumerate(zip(np.concatenate([[0], np.cumsum(lens)[:-1]]), lens))])
+    P = P0 + rng.normal(scale=0.7, size=P0.shape)
+    beta = rng.uniform(0, 1, len(P0))
+    beta[rng.uniform(size=len(P0)) < 0.3] = 0.0  # beyond the boundary range
+    tb = rng.normal(size=P0.shape)
+    tb /= np.linalg.norm(tb, axis=1, keepdims=True)
+    sid = np.repeat(np.arange(len(lens)), lens)
+    a = rng.integers(0, len(P0), 4 * len(P0))
+    b = rng.integers(0, len(P0), 4 * len(P0))
+    pairs = np.stack([a, b], 1)[sid[a] != sid[b]]
+    return P, P0, prev, nxt, inter, beta, tb, pairs
+
+
+def _eq4_autograd(P, P0, prev, nxt, inter, beta, tb, pairs, p):
+    """Eq. (4) transcribed in torch (float64), differentiated by autograd: the reference."""
+    t = {k: torch.from_numpy(np.asarray(v)) for k, v in dict(P0=P0, prev=prev, nxt=nxt, inter=inter, beta=beta,
+                                                             tb=tb, pairs=pairs).items()}
+    Pt = torch.tensor(P, dtype=torch.float64, requires_grad=True)
+    v = Pt[t["nxt"]] - Pt[t["prev"]]
+    d = v / (torch.linalg.norm(v, dim=1, keepdim=True) + 1e-9)
+    e_b = t["beta"] * (1 - torch.abs((d * t["tb"]).sum(1)))
+    pa, pb = t["pairs"][:, 0], t["pairs"][:, 1]
+    e_n = torch.zeros_like(t["beta"]).index_add(0, pa, 1 - torch.abs((d[pa] * d[pb]).sum(1))) * (1 - t["beta"])
+    u = p.length_unit_px or p.point_spacing_px
+    lap = (Pt[t["prev"]] - 2 * Pt + Pt[t["nxt"]]) / u
+    e_r = (((Pt - t["P0"]) / u) ** 2).sum(1) + p.omega1 * (lap**2).sum(1) * t["inter"]
+    E = (p.omega2 * (e_b + e_n) + e_r).sum()
+    E.backward()
+    return float(E.detach()), Pt.grad.numpy()
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_analytic_gradient_of_eq4_matches_autograd_and_finite_differences(seed):
+    rng = np.random.default_rng(seed)
+    P, P0, prev, nxt, inter, beta, tb, pairs = _random_strands(rng, rng.integers(3, 30, 12))
+    p = DeformParams(length_unit_px=2.0)
+    args = (P0, prev, nxt, inter, beta, tb, pairs, p)
+    g = strand_energy_gradient(P, *args)
+    E_ref, g_ref = _eq4_autograd(P, *args)
+    assert strand_energy(P, *args) == pytest.approx(E_ref, rel=1e-12)
+    assert np.abs(g).max() > 1.0  # a non-trivial gradient
+    np.testing.assert_allclose(g, g_ref, rtol=1e-9, atol=1e-9 * np.abs(g_ref).max())
+    # central differences of the energy on a sample of coordinates (|.| is smooth away from 0)
+    h = 1e-6
+    for i in rng.choice(len(P), 25, replace=False):
+        for c in (0, 1):
+            Pp, Pm = P.copy(), P.copy()
+            Pp[i, c] += h
+            Pm[i, c] -= h
+            fd = (strand_energy(Pp, *args) - strand_energy(Pm, *args)) / (2 * h)
+            assert fd == pytest.approx(g[i, c], rel=1e-5, abs=1e-4)
+
+
+def test_adam_on_the_analytic_gradient_lowers_eq4_like_torch_adam():
+    """The numpy Adam of _optimise takes torch.optim.Adam's steps on the same gradients (unconfined;
+    the mask covers the array, so beta = 0 everywhere) and lowers E."""
+    from farm_pipeline.fields import deform as D
+
+    rng = np.random.default_rng(5)
+    P, P0, prev, nxt, inter, beta, tb, pairs = _random_strands(rng, [12, 15, 9])
+    P0 = P0 + 20.0
+    bf = boundary_field(np.ones((100, 120), bool))
+    p = DeformParams(iterations=20, confine_to_boundary_range=False, length_unit_px=2.0)
+    P1 = D._optimise(P0, prev, nxt, inter, pairs, bf, p)
+    # torch Adam on the autograd energy of the same problem
+    zero = np.zeros(len(P0))
+    delta = torch.zeros((len(P0), 2), dtype=torch.float64, requires_grad=True)
+    opt = torch.optim.Adam([delta], lr=p.lr)
+    for _ in range(p.iterations):
+        opt.zero_grad()
+        _, g = _eq4_autograd((torch.from_numpy(P0) + delta).detach().numpy(), P0, prev, nxt, inter, zero,
+                             np.zeros_like(P0), pairs, p)
+        delta.grad = torch.from_numpy(g)
+        opt.step()
+    np.testing.assert_allclose(P1, P0 + delta.detach().numpy(), atol=1e-9)
+    args = (P0, prev, nxt, inter, zero, np.zeros_like(P0), pairs, p)
+    assert strand_energy(P1, *args) < 0.9 * strand_energy(P0, *args)
 
 
 def test_strand_spacing_multiples():
