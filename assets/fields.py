@@ -40,7 +40,7 @@ from farm_pipeline.fields import placement as crops
 from farm_pipeline.fields import matching as templates
 from farm_pipeline.fields import layout as plm
 from farm_pipeline.fields import strands as fstrands
-from farm_pipeline.fields.placement import plants_to_geodataframe
+from farm_pipeline.fields.placement import plants_frame
 from farm_pipeline.io import plants as plants_io
 from farm_pipeline.core.croptable import field_crops, load_crop_table
 from farm_pipeline.fields.matching import classify_fields, field_ground_colours, region_templates
@@ -297,11 +297,16 @@ def crop_instances(context: AssetExecutionContext, config: CropInstancesConfig, 
         k_of[int(fid)] = int(k)
     layout = plm.FieldLayout(np.zeros(ids.shape, np.float32), np.zeros(ids.shape, np.float32), lay_strands)
     x0, y0, x1, y1 = ctx.core_bounds
+    memo = memo_for("crop_instances", tile.key)  # per-field plants: an edit of one field re-places one field
     with timer() as t:  # rows x map is the product; the other pairs are Table 2 baseline / ablation rows
         df = variants.variant_crop_instances(
             config.placement, config.vitality, ctx, layout=layout, field_ids=ids, field_crop=field_crop,
-            crop_table=table, vitality=vitality_map.band("vitality"), rows_per_strand=k_of, field_edits=edits)
-    gdf = plants_to_geodataframe(df, ctx.crs)
+            crop_table=table, vitality=vitality_map.band("vitality"), rows_per_strand=k_of, field_edits=edits,
+            memo=memo)
+    if memo is not None:
+        memo.prune()
+    # the stored table has no geometry (farm_pipeline/io/plants.py): no Point objects are built here
+    gdf = plants_frame(df)
     gdf["tile"] = tile.key
     area_km2 = max((x1 - x0) * (y1 - y0) / 1e6, 1e-12)
     add_metadata(context, {
@@ -309,6 +314,7 @@ def crop_instances(context: AssetExecutionContext, config: CropInstancesConfig, 
         "placement": config.placement,
         "vitality_source": config.vitality,
         "n_plants": int(len(gdf)),
+        "memo": MetadataValue.json({"hits": memo.hits, "misses": memo.misses} if memo is not None else None),
         "plants_per_km2": float(len(gdf) / area_km2),
         "by_crop": MetadataValue.json({str(k): int(v) for k, v in gdf["crop"].value_counts().to_dict().items()}
                                       if len(gdf) else {}),

@@ -18,11 +18,13 @@ Reported:
   0.25 s: insensitive to other load on the machine, unlike wall time);
 * peak RSS of a worker (the largest step process seen by the sampler, and
   ``getrusage(RUSAGE_CHILDREN)`` as a cross-check);
-* the time to re-materialise after changing one field's parameters with
-  ``python -m assets.edit_cli <region.yaml> field --tile T --field-id F --row-spacing ...``
-  (only that tile's assets downstream of ``field_layout_edits`` are re-run; the strands
-  memo recomputes only that field), measured as the wall time of that command, for a first
-  and a second edit, and with ``--scene-only`` (evaluation left stale).
+* the time to re-materialise after changing one field with
+  ``python -m assets.edit_cli <region.yaml> field --tile T --field-id F --crop / --row-spacing /
+  --growth-stage ...`` (only that tile's assets downstream of the changed edit source are re-run,
+  in that process; the per-field memos recompute only that field), measured as the wall time of
+  that command (it returns when the tile's glb and render are rewritten): the median of three
+  edits of three different fields (a crop, a row spacing, a growth stage), then a second row
+  spacing edit and one with ``--scene-only``.
 
 Evaluation (``fidelity_metrics``) is off the production tile job; ``--evaluate`` runs
 ``farm_eval_job`` after each tile as well (column Eval).
@@ -32,8 +34,9 @@ size in km²), ``stage_cpu_seconds_per_km2`` (CPU of each step's process between
 success events, interpolated from the sampler, by Table-1 stage), ``orchestration_seconds_per_tile``
 (all other CPU: the run coordinator, the forkserver, step start-up and event handling, per tile),
 ``peak_rss_gb``, ``load_average`` (1-minute load sampled during the run: mean, max, at the end),
+``edit_rematerialize_seconds`` (median of the three edits; ``..._by_kind`` each, ``edit_load_average``),
 ``paper_table1_ratio`` (the paper's Table 1 seconds of the region's scene class / ours, per stage
-and in total: > 1 means faster than the paper's i7 + RTX 3080), ``edit_rematerialize_seconds``,
+and in total: > 1 means faster than the paper's i7 + RTX 3080),
 ``stage_seconds`` and ``wall_seconds`` (keyed by size).
 
     .venv/bin/python benchmarks/scale.py --sizes 1            # ~ one 1 km² region
@@ -332,37 +335,69 @@ def child(cfg_path: Path, km2: float, edit: bool, evaluate: bool = False, in_pro
            "load_average": {"mean_1min": sum(sampler.loads) / max(1, len(sampler.loads)),
                             "max_1min": max(sampler.loads, default=0.0), "end": list(os.getloadavg())}}
     if edit and not failed:
-        out["edit_seconds"], out["edit_output"] = edit_one_field(cfg_path, keys, 0.9)
-        out["edit_seconds_again"], _ = edit_one_field(cfg_path, keys, 0.8)
-        out["edit_scene_only_seconds"], _ = edit_one_field(cfg_path, keys, 0.7, "--scene-only")
+        out.update(edit_three_fields(cfg_path, keys))
     print(json.dumps(out))
     return 0 if not failed else 1
 
 
-def edit_one_field(cfg_path: Path, keys: list[str], spacing: float = 0.9, *extra: str):
-    """Change one field's row spacing with the edit CLI; wall seconds of the command."""
+def _edit_targets(keys: list[str], n: int = 3):
+    """The first tile with fields, its ``n`` largest fields (largest first) and their crops."""
     import geopandas as gpd
+    import pandas as pd
 
     root = Path(os.environ["FARM_ARTIFACT_ROOT"])
-    key, fid = None, None
     for k in keys:
         p = root / "field_polygons" / f"{k}.parquet"
         if p.exists():
             df = gpd.read_parquet(p)
             if len(df):
-                key, fid = k, int(df.sort_values("area_m2").iloc[-1]["field_id"])
-                break
-    if key is None:
-        return None, "no field to edit (field_polygons missing or empty)"
+                fids = [int(f) for f in df.sort_values("area_m2", ascending=False)["field_id"].head(n)]
+                sub = root / "field_subcategories" / f"{k}.parquet"
+                crops = {}
+                if sub.exists():
+                    sc = pd.read_parquet(sub, columns=["field_id", "crop"])
+                    crops = {int(f): str(c) for f, c in zip(sc["field_id"], sc["crop"])}
+                return k, fids, crops
+    return None, [], {}
+
+
+def edit_one_field(cfg_path: Path, key: str, fid: int, edit: list[str], *extra: str):
+    """Apply one field edit with the edit CLI (``edit``: its options, e.g. ``["--row-spacing", "0.9"]``),
+    which returns once the tile's glb and render are rewritten; wall seconds of the command."""
     cmd = [sys.executable, "-m", "assets.edit_cli", str(cfg_path), *extra, "field", "--tile", key, "--field-id",
-           str(fid), "--row-spacing", str(spacing)]
-    t0 = time.perf_counter()
+           str(fid), *edit]
+    r0, t0 = resource.getrusage(resource.RUSAGE_CHILDREN), time.perf_counter()
     p = subprocess.run(cmd, cwd=str(REPO), capture_output=True, text=True, env=dict(os.environ))
-    dt = time.perf_counter() - t0
+    dt, r1 = time.perf_counter() - t0, resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
     lines = [ln for ln in (p.stdout + p.stderr).splitlines()
              if ln.strip() and " - DEBUG - " not in ln and "Warning" not in ln and "return fn(" not in ln]
-    return (dt if p.returncode == 0 else None), "\n".join([f"field {fid} of {key}: row spacing -> {spacing} m"]
-                                                          + lines[-12:])
+    return (dt if p.returncode == 0 else None), "\n".join(
+        [f"field {fid} of {key}: {' '.join(edit)} ({dt:.1f} s wall, {cpu:.1f} CPU-s, load {os.getloadavg()[0]:.1f})"]
+        + lines[-12:])
+
+
+def edit_three_fields(cfg_path: Path, keys: list[str]) -> dict:
+    """Three edits of three different fields, one after the other: a crop, a row spacing and a
+    growth stage (``edit_rematerialize_seconds`` is their median wall time), then a second row
+    spacing edit of the same field and one with ``--scene-only``."""
+    key, fids, crops = _edit_targets(keys)
+    if key is None or len(fids) < 3:
+        return {"edit_output": "fewer than 3 fields to edit (field_polygons missing or too few fields)"}
+    other = next(c for c in ("corn", "soybean", "wheat") if c != crops.get(fids[0]))
+    edits = [("crop", fids[0], ["--crop", other]), ("row_spacing", fids[1], ["--row-spacing", "0.9"]),
+             ("growth_stage", fids[2], ["--growth-stage", "2"])]
+    out, logs = {}, []
+    for name, fid, ed in edits:
+        out[name], log = edit_one_field(cfg_path, key, fid, ed)
+        logs.append(f"[{name}: {out[name] if out[name] is None else round(out[name], 1)} s] {log}")
+    ok = [v for v in out.values() if v is not None]
+    med = sorted(ok)[len(ok) // 2] if len(ok) == 3 else None
+    again, _ = edit_one_field(cfg_path, key, fids[1], ["--row-spacing", "0.8"])
+    scene_only, _ = edit_one_field(cfg_path, key, fids[1], ["--row-spacing", "0.7"], "--scene-only")
+    return {"edit_seconds": med, "edit_seconds_by_kind": out, "edit_output": "\n".join(logs),
+            "edit_seconds_again": again, "edit_scene_only_seconds": scene_only,
+            "edit_load_average": list(os.getloadavg())}
 
 
 def main(argv=None) -> int:
@@ -437,6 +472,10 @@ def main(argv=None) -> int:
                      else "in_process" if args.in_process else "multiprocess"),
         "paper_table1_ratio": ratios,
         "edit_rematerialize_seconds": edit,
+        "edit_rematerialize_seconds_by_kind": next((r.get("edit_seconds_by_kind") for r in results.values()
+                                                    if r.get("edit_seconds_by_kind")), None),
+        "edit_load_average": next((r.get("edit_load_average") for r in results.values()
+                                   if r.get("edit_load_average")), None),
         "edit_rematerialize_seconds_second_edit": next((r.get("edit_seconds_again") for r in results.values()
                                                         if r.get("edit_seconds_again") is not None), None),
         "edit_scene_only_seconds": next((r.get("edit_scene_only_seconds") for r in results.values()

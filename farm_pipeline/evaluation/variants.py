@@ -124,12 +124,13 @@ def _per_field_constant(vitality, field_ids) -> np.ndarray:
 
 
 def variant_crop_instances(placement: str, vitality_source: str, ctx: TileContext, *, layout, field_ids, field_crop,
-                           crop_table, vitality, rows_per_strand=None, field_edits=None):
+                           crop_table, vitality, rows_per_strand=None, field_edits=None, memo=None):
     """The ``crop_instances`` asset for ``placement`` x ``vitality_source`` (a DataFrame of plants);
     ``rows`` x ``map`` is the product.
 
     ``ctx`` gives the grid (``pixel_size``, ``transform``), the elevation (``dem``), the
-    seeds (``rng(seed, key, "plants", field_id)``) and the core plants are kept in.
+    seeds (``rng(seed, key, "plants", field_id)``) and the core plants are kept in.  ``memo``: the
+    per-field memo of the ``rows`` placement (:func:`~farm_pipeline.fields.layout.field_crop_instances`).
     """
     from farm_pipeline.fields.layout import field_crop_instances
 
@@ -144,9 +145,11 @@ def variant_crop_instances(placement: str, vitality_source: str, ctx: TileContex
             v = ev.switch_vitality(vitality, ev.PLMSwitches(crop_vitality=False))
         elif vitality_source == "field_mean":
             v = _per_field_constant(vitality, field_ids)
+        core = None if ctx.core_bounds is None else [float(b) for b in ctx.core_bounds]
         return field_crop_instances(layout, field_ids, pixel_size, field_crop, crop_table, v, transform,
                                     lambda f: ctx.rng("plants", f), dem=dem, keep=keep,
-                                    rows_per_strand=rows_per_strand, field_edits=field_edits)
+                                    rows_per_strand=rows_per_strand, field_edits=field_edits, memo=memo,
+                                    memo_id={"seed": ctx.seed, "tile": ctx.key, "rng": "plants", "core": core})
     fv = None
     if vitality_source == "field_mean":
         fv = field_mean_vitality(vitality, field_ids)

@@ -509,10 +509,17 @@ def field_vitality(rgb: np.ndarray, field_ids: np.ndarray, field_crop: dict, cro
                           "vitality_method: decolorize for the paper's Decolorize vitality") from None
 
 
+def _plants_memo_version() -> str:
+    """Version of the memoised per-field plant placement: the source digest of its modules."""
+    from farm_pipeline.fields import placement
+
+    return code_version(placement, sys.modules[__name__])
+
+
 def field_crop_instances(layout: FieldLayout, field_ids: np.ndarray, pixel_size: float, field_crop: dict,
                          crop_table: dict[str, CropParams], vitality: np.ndarray | None, transform,
                          rng_for, dem: np.ndarray | None = None, keep=None, rows_per_strand: dict | None = None,
-                         field_edits: dict | None = None) -> pd.DataFrame:
+                         field_edits: dict | None = None, memo=None, memo_id=None) -> pd.DataFrame:
     """Crop instances of every field of a tile along its dense strands (sec. 5.2.2 / 5.3).
 
     ``rng_for(field_id)`` returns the seeded generator of a field (e.g.
@@ -520,7 +527,17 @@ def field_crop_instances(layout: FieldLayout, field_ids: np.ndarray, pixel_size:
     (e.g. to the tile core); ``rows_per_strand`` (field id -> k) replaces the layout
     summary's; ``field_edits`` (:func:`resolve_field_edits`) applies user edits of spacing,
     growth stage and vitality offset.  Returns a DataFrame with :data:`PLANT_COLUMNS`.
+
+    ``memo`` (:class:`farm_pipeline.core.memo.DiskMemo`) keeps each field's plants under a
+    digest of everything its placement reads (its strands, mask, crop parameters, vitality and
+    DEM windows, transform, edits, the code version) and ``memo_id``, a JSON-able identity of
+    ``rng_for`` and ``keep`` (e.g. seed, tile key, core bounds) that the caller must give with a
+    memo: an edit of one field re-places that field only, with the same bytes as a full run
+    (each field's placement depends on that field alone).
     """
+    if memo is not None and memo_id is None:
+        raise ValueError("field_crop_instances: a memo needs memo_id (the identity of rng_for and keep)")
+    version = _plants_memo_version() if memo is not None else None
     ids = np.asarray(field_ids)
     H, W = ids.shape
     by_field: dict[int, list] = {}
@@ -545,9 +562,19 @@ def field_crop_instances(layout: FieldLayout, field_ids: np.ndarray, pixel_size:
         vit = None if vitality is None else vitality[r0:r1, c0:c1]
         dm = None if dem is None else dem[r0:r1, c0:c1]
         tr = transform * Affine.translation(c0, r0)
-        df = place_plants([s - off for s in strands], fm_full[r0:r1, c0:c1], crop, pixel_size, k, vit,
-                          rng_for(fid), tr, fid, dm, keep, vitality_offset=float(ed.get("vitality_offset") or 0.0),
-                          growth_stage=ed.get("growth_stage"))
+        local = [s - off for s in strands]
+        fm = fm_full[r0:r1, c0:c1]
+        voff, stage = float(ed.get("vitality_offset") or 0.0), ed.get("growth_stage")
+        key = df = None
+        if memo is not None:
+            key = digest("plants", version, memo_id, int(fid), local, fm, crop.model_dump(mode="json"),
+                         float(pixel_size), k, vit, tuple(tr), dm, voff, stage)
+            df = memo.get(key)
+        if df is None:
+            df = place_plants(local, fm, crop, pixel_size, k, vit, rng_for(fid), tr, fid, dm, keep,
+                              vitality_offset=voff, growth_stage=stage)
+            if key is not None:
+                memo.put(key, df)
         if len(df):
             parts.append(df)
     if not parts:

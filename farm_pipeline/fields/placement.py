@@ -28,7 +28,7 @@ from farm_pipeline.core.geo import pixel_to_world
 from farm_pipeline.fields.matching import stage_of
 from farm_pipeline.fields.vitality import plant_vitality
 
-__all__ = ["PLANT_COLUMNS", "crop_rows", "place_plants", "plants_to_geodataframe"]
+__all__ = ["PLANT_COLUMNS", "crop_rows", "place_plants", "plants_frame", "plants_to_geodataframe"]
 
 PLANT_COLUMNS = ["field_id", "crop", "model", "stage", "vitality", "yaw", "scale", "height_m", "x", "y", "z"]
 
@@ -232,10 +232,17 @@ def place_plants(strands: list[np.ndarray], field_mask: np.ndarray, crop: CropPa
     })
 
 
+def plants_frame(df: pd.DataFrame) -> pd.DataFrame:
+    """The plant table as stored (:class:`farm_pipeline.io.plants.PlantInstances`: attributes and
+    ``x``/``y``/``z``, no geometry); an empty one has the :data:`PLANT_COLUMNS`."""
+    if len(df) == 0:
+        return pd.DataFrame({c: pd.Series(dtype="float64") for c in PLANT_COLUMNS})
+    return df
+
+
 def plants_to_geodataframe(df: pd.DataFrame, crs):
     """A GeoDataFrame of Point geometries (x, y) with the plant attributes."""
     import geopandas as gpd
 
-    if len(df) == 0:
-        df = pd.DataFrame({c: pd.Series(dtype="float64") for c in PLANT_COLUMNS})
+    df = plants_frame(df)
     return gpd.GeoDataFrame(df, geometry=gpd.points_from_xy(df["x"], df["y"]), crs=crs)

@@ -133,6 +133,49 @@ def test_memoised_layout_is_identical_and_incremental(tmp_path):
     assert m3.prune() == 1  # the old dense entry of field 1
 
 
+def test_memoised_plants_are_identical_and_only_the_edited_field_is_re_placed(tmp_path):
+    import pandas as pd
+
+    from farm_pipeline.core.memo import DiskMemo
+
+    rgb, ids, _ = scene(2)
+    tab = load_crop_table()
+    sub = {1: "corn", 2: "corn"}
+    lay = layout_fields(rgb, ids, 0.5, sub, tab)
+    tr = Affine(0.5, 0, 0, 0, -0.5, 0)
+    vit = np.where(ids > 0, 0.5, np.nan).astype(np.float32)
+
+    def plants(edits=None, memo=None, memo_id=None):
+        return field_crop_instances(lay, ids, 0.5, sub, tab, vit, tr, lambda f: np.random.default_rng(f),
+                                    field_edits=edits, memo=memo, memo_id=memo_id)
+
+    plain = plants()
+    ident = {"rng": "default_rng(field id)"}
+    m1 = DiskMemo(tmp_path / "plants")
+    pd.testing.assert_frame_equal(plants(memo=m1, memo_id=ident), plain)
+    assert (m1.hits, m1.misses) == (0, 2)
+    m2 = DiskMemo(tmp_path / "plants")
+    pd.testing.assert_frame_equal(plants(memo=m2, memo_id=ident), plain)
+    assert (m2.hits, m2.misses) == (2, 0)
+    # a growth-stage edit of field 2 re-places field 2 only, as a fresh run does
+    stage = 1 if int(plain[plain.field_id == 2]["stage"].iloc[0]) != 1 else 3
+    ed = {2: {"growth_stage": stage}}
+    m3 = DiskMemo(tmp_path / "plants")
+    edited = plants(ed, m3, ident)
+    assert (m3.hits, m3.misses) == (1, 1)
+    pd.testing.assert_frame_equal(edited, plants(ed))
+    assert (edited[edited.field_id == 2]["stage"] == stage).all()
+    assert not (plain[plain.field_id == 2]["stage"] == stage).any()
+    pd.testing.assert_frame_equal(edited[edited.field_id == 1], plain[plain.field_id == 1])
+    assert m3.prune() == 1  # field 2's old entry
+    # another generator identity is another key: nothing is reused across seeds
+    m4 = DiskMemo(tmp_path / "plants")
+    plants(ed, m4, {"rng": "other"})
+    assert m4.hits == 0
+    with pytest.raises(ValueError):
+        plants(memo=m4)
+
+
 def _field_scene(kind, theta, pixel_size=1.0, seed=0):
     """A 1 m tile with one 150 x 90 m field (long side along +col): ``kind`` 'stripes' (rows at
     ``theta``, 4 m period, with local noise) or 'noise' (isotropic texture, no rows)."""
