@@ -22,6 +22,7 @@ edits file (``field_crop_edits`` for the crop, ``field_layout_edits`` for the re
 
 
 import math
+import os
 from typing import Literal
 
 import geopandas as gpd
@@ -297,7 +298,9 @@ def crop_instances(context: AssetExecutionContext, config: CropInstancesConfig, 
         k_of[int(fid)] = int(k)
     layout = plm.FieldLayout(np.zeros(ids.shape, np.float32), np.zeros(ids.shape, np.float32), lay_strands)
     x0, y0, x1, y1 = ctx.core_bounds
-    memo = memo_for("crop_instances", tile.key)  # per-field plants: an edit of one field re-places one field
+    # per-field plants, so an edit of one field re-places one field: opt-in ($FARM_PLANT_MEMO=1),
+    # because it keeps ~53 MB of pickled plants per 512 m tile in the cache for ~1 CPU-s per edit
+    memo = memo_for("crop_instances", tile.key) if os.environ.get("FARM_PLANT_MEMO") == "1" else None
     with timer() as t:  # rows x map is the product; the other pairs are Table 2 baseline / ablation rows
         df = variants.variant_crop_instances(
             config.placement, config.vitality, ctx, layout=layout, field_ids=ids, field_crop=field_crop,
