@@ -7,10 +7,11 @@ Usage::
 ``DIR`` is served under ``/data/``; open
 
 * ``http://127.0.0.1:8123/?glb=data/<tile>.glb`` for one tile, or
-* ``http://127.0.0.1:8123/?tileset=data/tileset.json`` for a region,
+* ``http://127.0.0.1:8123/?tileset=data/tileset.json`` for a region (3DTilesRendererJS), or
+* ``http://127.0.0.1:8123/cesium.html?tileset=data/tileset.json`` for the region in CesiumJS,
 
-optionally with ``&view=top`` or ``&view=eye``.  The viewer bundle ``viewer/dist/viewer.js``
-is built with esbuild (``npm ci && npm run build`` in ``viewer/``) when it is missing and
+optionally with ``&view=top``, ``&view=overview`` or ``&view=eye``.  The viewer bundles ``viewer/dist/*.js``
+are built with esbuild (``npm ci && npm run build`` in ``viewer/``) when it is missing and
 node is available.  Nothing is fetched from the internet.
 
 The server answers only requests whose ``Host`` header names this server (``127.0.0.1``,
@@ -34,7 +35,7 @@ from urllib.parse import unquote, urlsplit
 
 from farm_pipeline.core.errors import ConfigError
 
-__all__ = ["VIEWER_DIR", "IDLE_TIMEOUT_S", "ensure_bundle", "make_server", "serve_in_thread", "main"]
+__all__ = ["VIEWER_DIR", "IDLE_TIMEOUT_S", "ensure_bundle", "cesium_dir", "make_server", "serve_in_thread", "main"]
 
 #: seconds an idle connection may hold its thread
 IDLE_TIMEOUT_S = 30.0
@@ -46,8 +47,15 @@ mimetypes.add_type("text/javascript", ".js")
 mimetypes.add_type("application/json", ".json")
 
 
+#: the bundles esbuild makes (committed; rebuilt here when missing)
+BUNDLES = {"dist/viewer.js": "src/main.js", "dist/cesium_page.js": "src/cesium_page.js"}
+#: CesiumJS's static build, copied into dist/cesium/ by ``npm run build`` (not committed); served
+#: from node_modules when the copy is missing
+CESIUM_BUILD = Path("node_modules") / "cesium" / "Build" / "Cesium"
+
+
 def ensure_bundle(viewer_dir: Path = VIEWER_DIR, force: bool = False) -> Path:
-    """Path of ``dist/viewer.js``, building it with the local esbuild when missing.
+    """Path of ``dist/viewer.js``, building the bundles with the local esbuild when missing.
 
     Raises
     ------
@@ -55,14 +63,25 @@ def ensure_bundle(viewer_dir: Path = VIEWER_DIR, force: bool = False) -> Path:
         If the bundle is missing and cannot be built (node or node_modules absent).
     """
     out = viewer_dir / "dist" / "viewer.js"
-    if out.exists() and not force:
+    todo = [(o, s) for o, s in BUNDLES.items() if force or not (viewer_dir / o).exists()]
+    if not todo:
         return out
     esbuild = viewer_dir / "node_modules" / ".bin" / "esbuild"
     if not esbuild.exists() or shutil.which("node") is None:
-        raise ConfigError(str(out), "viewer bundle missing; run `npm ci && npm run build` in viewer/ (needs node)")
-    subprocess.run([str(esbuild), "src/main.js", "--bundle", "--minify", "--format=esm", "--outfile=dist/viewer.js"],
-                   cwd=viewer_dir, check=True, capture_output=True, timeout=120)
+        raise ConfigError(str(viewer_dir / todo[0][0]),
+                          "viewer bundle missing; run `npm ci && npm run build` in viewer/ (needs node)")
+    for o, s in todo:
+        subprocess.run([str(esbuild), s, "--bundle", "--minify", "--format=esm", f"--outfile={o}"],
+                       cwd=viewer_dir, check=True, capture_output=True, timeout=120)
     return out
+
+
+def cesium_dir(viewer_dir: Path = VIEWER_DIR) -> Path | None:
+    """Folder with CesiumJS's static build (``dist/cesium`` or the npm package's), or None."""
+    for d in (viewer_dir / "dist" / "cesium", viewer_dir / CESIUM_BUILD):
+        if (d / "Cesium.js").exists():
+            return d
+    return None
 
 
 class _Handler(http.server.SimpleHTTPRequestHandler):
@@ -90,6 +109,8 @@ class _Handler(http.server.SimpleHTTPRequestHandler):
         p = unquote(urlsplit(path).path)
         if p.startswith("/data/"):
             root, rel = self.data_dir, p[len("/data/"):]
+        elif p.startswith("/dist/cesium/") and not (VIEWER_DIR / "dist" / "cesium" / "Cesium.js").exists():
+            root, rel = VIEWER_DIR / CESIUM_BUILD, p[len("/dist/cesium/"):]
         else:
             root, rel = VIEWER_DIR, p.lstrip("/")
         target = (root / rel).resolve()

@@ -39,9 +39,10 @@ def browser(fn):
     return fn
 
 
-def _tile(c, r, n_plants=1500, seed=0):
-    b = (X0 + 64 * c, Y0 + 64 * r, X0 + 64 * (c + 1), Y0 + 64 * (r + 1))
-    z = np.fromfunction(lambda rr, cc: 200 + 3 * np.sin((cc + 64 * c) / 20.0) + 2 * np.cos((rr - 64 * r) / 15.0), (80, 80))
+def _tile(c, r, n_plants=1500, seed=0, **scene_kw):
+    # rows run south (the key convention of the region grid)
+    b = (X0 + 64 * c, Y0 - 64 * (r + 1), X0 + 64 * (c + 1), Y0 - 64 * r)
+    z = np.fromfunction(lambda rr, cc: 200 + 3 * np.sin((cc + 64 * c) / 20.0) + 2 * np.cos((rr + 64 * r) / 15.0), (80, 80))
     dem = GeoRaster(z[None].astype(np.float32), Affine(1, 0, b[0] - 8, 0, -1, b[3] + 8), CRS)
     mesh = terrain_mesh(dem, b, grid_step_m=1.0)
     g = np.random.default_rng(seed)
@@ -53,7 +54,54 @@ def _tile(c, r, n_plants=1500, seed=0):
     roads = gpd.GeoDataFrame({"width_m": [5.0]}, geometry=[shapely.LineString([(b[0], b[1] + 50), (b[2], b[1] + 52)])], crs=CRS)
     ground = GeoRaster(np.stack([np.full((64, 64), v, np.uint8) for v in (95, 130, 60)]), Affine(1, 0, b[0], 0, -1, b[3]), CRS)
     return b, build_tile_scene(mesh, ground=ground, crop_instances=crops, tree_points=trees, road_edges=roads,
-                               tile_key=f"v__c{c:03d}_r{r:03d}")
+                               tile_key=f"v__c{c:03d}_r{r:03d}", **scene_kw), mesh
+
+
+def build_region(d: Path, n: int = 4, fail: tuple[str, ...] = ()) -> dict:
+    """A small region tileset laid out as the region_tileset asset writes it (``d/region_tileset/``
+    root + external block tilesets, HLOD node contents; ``tile_scene``, ``tile_lod`` and
+    ``tile_contents/<key>/`` next to it): ``n`` x ``n`` tiles of 64 m, each streamed as base +
+    spatial cells of 32 m.  A key in ``fail`` is listed with contents whose cell files are then
+    deleted (a tile whose scene failed after the tileset was written).  Returns the tileset files."""
+    import posixpath
+
+    from farm_pipeline.io.tiles3d import ROOT_FILE, lod_grid, lod_info, merge_lods, region_tileset_files, tile_lod
+
+    recs, info, lods = [], {}, {}
+    for c in range(n):
+        for r in range(n):
+            key = f"v__c{c:03d}_r{r:03d}"
+            b, ts, mesh = _tile(c, r, seed=c + 2 * r, cell_m=32.0)
+            rgb = np.full((64, 64, 3), (95, 130, 60), np.uint8)
+            lod = tile_lod(mesh, ts.glb, rgb, grid_cells=8, tile_key=key)
+            for sub, data in (("tile_scene", ts.glb), ("tile_lod", lod.glb)):
+                (d / sub).mkdir(parents=True, exist_ok=True)
+                (d / sub / f"{key}.glb").write_bytes(data)
+            for part in lod.contents:
+                (d / "tile_contents" / key).mkdir(parents=True, exist_ok=True)
+                (d / "tile_contents" / key / f"{part.name}.glb").write_bytes(part.glb)
+            recs.append((key, b))
+            info[key] = lod_info(lod.glb)
+            lods[key] = lod_grid(lod.glb)
+    out = d / "region_tileset"
+
+    def node_lod(node_id, cr, span, members):
+        data, ge = merge_lods([(m, *lods[k], cc) for k, m, cc in members], cr, span, name=node_id)
+        (out / "nodes").mkdir(parents=True, exist_ok=True)
+        (out / "nodes" / f"{node_id}.glb").write_bytes(data)
+        return f"nodes/{node_id}.glb", ge
+
+    files = region_tileset_files(recs, CRS, content_uri="../tile_scene/{key}.glb", lod_uri="../tile_lod/{key}.glb",
+                                 tile_info=info, contents_uri="../tile_contents/{key}/{name}.glb",
+                                 node_lod=node_lod, height_range=(150, 300), block_tiles=2)
+    for name, obj in files.items():
+        (out / posixpath.dirname(name)).mkdir(parents=True, exist_ok=True)
+        (out / name).write_text(json.dumps(obj))
+    for key in fail:
+        for p in (d / "tile_contents" / key).glob("x*.glb"):
+            p.unlink()
+    assert ROOT_FILE in files
+    return files
 
 
 def _shot(base_url: str, query: str, out: Path) -> np.ndarray:
@@ -83,7 +131,7 @@ def served(tmp_path_factory):
     recs = []
     for c in range(2):
         for r in range(2):
-            b, ts = _tile(c, r, seed=c + 2 * r)
+            b, ts, _ = _tile(c, r, seed=c + 2 * r)
             (d / f"v__c{c:03d}_r{r:03d}.glb").write_bytes(ts.glb)
             recs.append((f"v__c{c:03d}_r{r:03d}", b))
     (d / "tileset.json").write_text(json.dumps(region_tileset(recs, CRS, height_range=(150, 300))))

@@ -1,21 +1,33 @@
-// farm-scene viewer: opens one tile's binary glTF (EXT_mesh_gpu_instancing) or a region's
-// OGC 3D Tiles 1.1 tileset.json with an orbit camera.  Everything (three.js included) is
-// bundled into dist/viewer.js by esbuild; nothing is fetched from the internet.
+// farm-scene viewer: opens one tile's binary glTF (EXT_mesh_gpu_instancing) or streams a
+// region's OGC 3D Tiles 1.1 tileset.json with 3DTilesRendererJS (screen-space-error
+// refinement over the whole region, external block tilesets, HLOD).  Everything (three.js,
+// 3d-tiles-renderer, three's meshopt decoder) is bundled into dist/viewer.js by esbuild;
+// nothing is fetched from the internet.
 //
 // URL parameters:
 //   ?glb=URL          a tile glb (default: data/scene.glb when no tileset is given)
-//   ?tileset=URL      a tileset.json; every leaf content is loaded (max ?max=16 tiles,
-//                     nearest to the region centre first) and placed by the tiles'
-//                     transforms relative to the root (the root's globe transform is dropped)
-//   ?view=oblique|top|eye   initial camera (default oblique)
-// The page sets document.title to "ready: ..." when the scene is drawn, "error: ..." on failure.
+//   ?tileset=URL      a tileset.json, streamed by screen-space error
+//   ?view=oblique|top|eye|overview   initial camera (default oblique; overview = region seen
+//                     from 3 km, eye = 1.7 m above the ground, looking over the region)
+//   ?sse=N            the renderer's errorTarget in pixels (default 16)
+//   ?distance=M       overview distance in metres (default 3000)
+// The page sets document.title to "ready: ..." when the first frame of the view is drawn,
+// "error: ..." on failure.  window.__viewerStatus holds the counts (see README.md).
 import * as THREE from "three";
 import { GLTFLoader } from "three/examples/jsm/loaders/GLTFLoader.js";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
+import { MeshoptDecoder } from "three/examples/jsm/libs/meshopt_decoder.module.js";
+import { TilesRenderer } from "3d-tiles-renderer";
+import { GLTFExtensionsPlugin, ReorientationPlugin } from "3d-tiles-renderer/plugins";
 
 const params = new URLSearchParams(window.location.search);
 const info = document.getElementById("info");
-const status = { loaded: false, meshes: 0, instances: 0, triangles: 0, tiles: 0, error: null };
+const status = {
+  loaded: false, meshes: 0, instances: 0, triangles: 0, tiles: 0, error: null,
+  // tileset mode
+  tilesLoaded: 0, tilesetsLoaded: 0, tilesFailed: 0, failed: [], visible: 0, frames: 0,
+  firstFrameMs: null, drawnShare: null, groundY: null, view: null,
+};
 window.__viewerStatus = status;
 
 const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
@@ -24,17 +36,12 @@ renderer.setSize(window.innerWidth, window.innerHeight);
 renderer.outputColorSpace = THREE.SRGBColorSpace;
 document.body.appendChild(renderer.domElement);
 
+const SKY = 0xaecde8;
 const scene = new THREE.Scene();
-scene.background = new THREE.Color(0xaecde8);
-scene.fog = new THREE.Fog(0xaecde8, 2000, 8000);
+scene.background = new THREE.Color(SKY);
+scene.fog = new THREE.Fog(SKY, 2000, 8000);
 const camera = new THREE.PerspectiveCamera(50, window.innerWidth / window.innerHeight, 0.1, 20000);
 const controls = new OrbitControls(camera, renderer.domElement);
-// render on demand only (no animation loop): cheap on CPU-only machines and lets headless
-// screenshots settle
-function draw() {
-  renderer.render(scene, camera);
-}
-controls.addEventListener("change", draw);
 scene.add(new THREE.HemisphereLight(0xdfefff, 0x4a4030, 1.4));
 const sun = new THREE.DirectionalLight(0xfff4e0, 2.2);
 sun.position.set(0.35, 0.85, 0.4);
@@ -43,6 +50,7 @@ scene.add(sun);
 const world = new THREE.Group();
 scene.add(world);
 const loader = new GLTFLoader();
+loader.setMeshoptDecoder(MeshoptDecoder);
 
 function say(text) {
   if (info) info.textContent = text;
@@ -65,62 +73,25 @@ function loadGlb(url) {
   return new Promise((resolve, reject) => loader.load(url, (g) => resolve(g.scene), undefined, reject));
 }
 
-function mat4(arr) {
-  const m = new THREE.Matrix4();
-  if (arr) m.fromArray(arr); // 3D Tiles matrices are column-major like three's
-  return m;
-}
-
-async function loadTileset(url, maxTiles) {
-  const res = await fetch(url);
-  if (!res.ok) throw new Error(`${url}: HTTP ${res.status}`);
-  const ts = await res.json();
-  const leaves = [];
-  // the finest content of every branch (HLOD parents refine by REPLACE); external tilesets
-  // (content *.json, e.g. the region's blocks) are fetched and walked in the referencing frame
-  const walk = async (node, m, isRoot, base) => {
-    const local = isRoot ? new THREE.Matrix4() : mat4(node.transform);
-    const mm = m.clone().multiply(local);
-    const uri = node.content && node.content.uri ? new URL(node.content.uri, base).href : null;
-    if (uri && uri.split("?")[0].endsWith(".json")) {
-      const sub = await fetch(uri);
-      if (!sub.ok) throw new Error(`${uri}: HTTP ${sub.status}`);
-      await walk((await sub.json()).root, mm, false, new URL(uri));
-      return;
+// share of (sampled) pixels that differ from the sky colour: the page's own "not blank" check
+function drawnShare() {
+  const gl = renderer.getContext();
+  const w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
+  const px = new Uint8Array(w * h * 4);
+  gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px); // also waits for the frame to finish
+  const sky = [174, 205, 232]; // #aecde8
+  let n = 0, d = 0;
+  for (let y = 0; y < h; y += 4) {
+    for (let x = 0; x < w; x += 4) {
+      const i = (y * w + x) * 4;
+      n += 1;
+      if (Math.abs(px[i] - sky[0]) + Math.abs(px[i + 1] - sky[1]) + Math.abs(px[i + 2] - sky[2]) > 40) d += 1;
     }
-    const kids = node.children || [];
-    if (uri && (kids.length === 0 || node.refine === "ADD")) leaves.push({ uri, m: mm });
-    for (const ch of kids) await walk(ch, mm, false, base);
-  };
-  await walk(ts.root, new THREE.Matrix4(), true, new URL(url, window.location.href));
-  // nearest to the region centre first
-  const c = new THREE.Vector3();
-  leaves.forEach((l) => (l.p = new THREE.Vector3().setFromMatrixPosition(l.m)));
-  leaves.forEach((l) => c.add(l.p));
-  c.divideScalar(Math.max(1, leaves.length));
-  leaves.sort((a, b) => a.p.distanceTo(c) - b.p.distanceTo(c));
-  // z-up root frame -> three's y-up; glTF content is y-up -> z-up (3D Tiles rule)
-  const zUpToYUp = new THREE.Matrix4().makeRotationX(-Math.PI / 2);
-  const yUpToZUp = new THREE.Matrix4().makeRotationX(Math.PI / 2);
-  const picked = leaves.slice(0, maxTiles);
-  let done = 0;
-  await Promise.all(
-    picked.map(async (l) => {
-      const obj = await loadGlb(l.uri);
-      const m = zUpToYUp.clone().multiply(l.m).multiply(yUpToZUp);
-      const holder = new THREE.Group();
-      holder.matrixAutoUpdate = false;
-      holder.matrix.copy(m);
-      holder.add(obj);
-      world.add(holder);
-      done += 1;
-      status.tiles = done;
-      say(`loading tiles ${done}/${picked.length}`);
-    })
-  );
-  return { total: leaves.length, shown: picked.length };
+  }
+  return n ? d / n : 0;
 }
 
+// ------------------------------------------------------------------ single glb
 function frame(view) {
   world.updateMatrixWorld(true);
   const box = new THREE.Box3();
@@ -151,31 +122,162 @@ function frame(view) {
   controls.update();
 }
 
+async function showGlb(glb, view) {
+  say(`loading ${glb}`);
+  world.add(await loadGlb(glb));
+  countScene(world);
+  frame(view);
+  renderer.render(scene, camera);
+  controls.addEventListener("change", () => renderer.render(scene, camera));
+  status.loaded = true;
+  status.drawnShare = drawnShare();
+  status.firstFrameMs = performance.now();
+  say(`${glb} | ${status.instances.toLocaleString()} instances, ${Math.round(status.triangles).toLocaleString()} triangles drawn | drag to orbit, wheel to zoom`);
+  document.title = `ready: ${status.meshes} meshes, ${status.instances} instances`;
+}
+
+// ------------------------------------------------------------------ tileset
+function streamTileset(url, view) {
+  const tiles = new TilesRenderer(url);
+  tiles.registerPlugin(new GLTFExtensionsPlugin({ meshoptDecoder: MeshoptDecoder, metadata: true, rtc: true }));
+  // the region's centre at the origin, local up = three's +y (east-north-up frame of the centre)
+  tiles.registerPlugin(new ReorientationPlugin({ recenter: true }));
+  tiles.errorTarget = parseFloat(params.get("sse") || "16");
+  tiles.setCamera(camera);
+  tiles.setResolutionFromRenderer(camera, renderer);
+  scene.add(tiles.group);
+  window.__tiles = tiles;
+  status.view = view;
+
+  let dirty = true;
+  let placed = false; // camera in its final place (eye view: after the ground under it is known)
+  let quiet = 0; // consecutive updates with nothing queued, downloading or parsing
+  let sphere = null;
+  let lastDraw = 0;
+
+  tiles.addEventListener("load-model", ({ scene: s, tile }) => {
+    status.tilesLoaded += 1;
+    s.traverse((o) => {
+      if (o.isInstancedMesh) o.frustumCulled = false;
+    });
+    dirty = true;
+  });
+  tiles.addEventListener("load-tileset", () => {
+    status.tilesetsLoaded += 1;
+    dirty = true;
+  });
+  tiles.addEventListener("load-error", ({ tile, url: u, error }) => {
+    status.tilesFailed += 1;
+    const where = String(u || (tile && tile.content && tile.content.uri) || "?");
+    status.failed.push(where);
+    console.warn(`tile failed: ${where}: ${error && error.message ? error.message : error}`);
+    dirty = true;
+  });
+  tiles.addEventListener("dispose-model", () => (dirty = true));
+  tiles.addEventListener("tile-visibility-change", () => (dirty = true));
+  tiles.addEventListener("needs-render", () => (dirty = true));
+  tiles.addEventListener("needs-update", () => (dirty = true));
+  controls.addEventListener("change", () => (dirty = true));
+
+  function region() {
+    const s = new THREE.Sphere();
+    if (!tiles.getBoundingSphere(s)) return null;
+    tiles.group.updateMatrixWorld(true);
+    return s.applyMatrix4(tiles.group.matrixWorld);
+  }
+
+  function ground(x, z) {
+    const top = (sphere ? sphere.center.y + sphere.radius : 1000) + 10;
+    const ray = new THREE.Raycaster(new THREE.Vector3(x, top, z), new THREE.Vector3(0, -1, 0));
+    const hit = ray.intersectObject(tiles.group, true).find((h) => !h.object.isInstancedMesh);
+    return hit ? hit.point.y : null;
+  }
+
+  function placeCamera() {
+    const r = sphere.radius;
+    const c = sphere.center;
+    if (view === "eye") {
+      // 1.7 m above the ground at a point south-west of the centre, looking towards the centre
+      const p = new THREE.Vector3(c.x - 0.25 * r, c.y, c.z + 0.25 * r);
+      const g = ground(p.x, p.z);
+      camera.near = 0.1;
+      camera.far = Math.max(4 * r, 2000);
+      if (g === null) {
+        // no terrain loaded below yet: wait at the mid height of the region
+        camera.position.set(p.x, c.y + 1.7, p.z);
+      } else {
+        status.groundY = g;
+        camera.position.set(p.x, g + 1.7, p.z);
+        placed = true;
+      }
+      controls.target.set(c.x, camera.position.y - 0.5, c.z);
+    } else {
+      const d = view === "overview" ? parseFloat(params.get("distance") || "3000") : r * 1.6;
+      const dir = view === "top" ? new THREE.Vector3(0, 1, 0.001) : new THREE.Vector3(-0.45, 0.75, 0.5);
+      camera.position.copy(c).addScaledVector(dir.normalize(), d);
+      controls.target.copy(c);
+      camera.near = Math.max(0.5, d / 2000);
+      camera.far = d + 4 * r;
+      placed = true;
+    }
+    camera.updateProjectionMatrix();
+    controls.update();
+  }
+
+  function loop() {
+    requestAnimationFrame(loop);
+    if (!sphere && tiles.root) {
+      sphere = region();
+      if (sphere) placeCamera();
+    } else if (sphere && !placed) {
+      placeCamera();
+    }
+    camera.updateMatrixWorld();
+    tiles.update();
+    const st = tiles.stats;
+    const busy = st.queued + st.downloading + st.parsing + tiles.loadingTiles.size;
+    quiet = busy === 0 && !tiles.isLoading ? quiet + 1 : 0;
+    status.visible = st.visible;
+    // while tiles stream in, draw at most once a second (software GL spends seconds per frame)
+    const now = performance.now();
+    if ((dirty && (busy === 0 || now - lastDraw > 1000)) || (quiet === 2 && status.firstFrameMs === null)) {
+      renderer.render(scene, camera);
+      status.frames += 1;
+      dirty = false;
+      lastDraw = performance.now();
+    }
+    if (status.firstFrameMs === null && placed && quiet >= 2 && status.tilesLoaded > 0) {
+      // everything the current view needs is loaded and this frame drew it
+      status.drawnShare = drawnShare();
+      status.firstFrameMs = performance.now();
+      status.loaded = true;
+      const gap = status.tilesFailed ? ` | ${status.tilesFailed} tile(s) failed to load: ${status.failed.slice(0, 3).join(", ")}` : "";
+      say(`${url}: ${status.tilesLoaded} contents loaded, ${st.visible} visible, first frame ${(status.firstFrameMs / 1000).toFixed(1)} s${gap} | drag to orbit, wheel to zoom`);
+      document.title = `ready: ${status.tilesLoaded} contents, ${st.visible} visible`;
+    }
+    if (tiles.rootLoadingState === -1 /* FAILED */) fail(new Error(`${url}: root tileset failed`));
+  }
+  say(`loading ${url}`);
+  loop();
+}
+
+function fail(e) {
+  if (status.error) return;
+  status.error = String(e && e.message ? e.message : e);
+  document.title = `error: ${status.error}`;
+  say(`error: ${status.error}`);
+  console.error(e);
+}
+
 async function main() {
   const view = params.get("view") || "oblique";
   const tileset = params.get("tileset");
   const glb = params.get("glb") || (tileset ? null : "data/scene.glb");
   try {
-    let label;
-    if (tileset) {
-      const r = await loadTileset(tileset, parseInt(params.get("max") || "16", 10));
-      label = `${tileset}: ${r.shown}/${r.total} tiles`;
-    } else {
-      say(`loading ${glb}`);
-      world.add(await loadGlb(glb));
-      label = glb;
-    }
-    countScene(world);
-    frame(view);
-    renderer.render(scene, camera);
-    status.loaded = true;
-    say(`${label} | ${status.instances.toLocaleString()} instances, ${Math.round(status.triangles).toLocaleString()} triangles drawn | drag to orbit, wheel to zoom`);
-    document.title = `ready: ${status.meshes} meshes, ${status.instances} instances`;
+    if (tileset) streamTileset(tileset, view);
+    else await showGlb(glb, view);
   } catch (e) {
-    status.error = String(e && e.message ? e.message : e);
-    document.title = `error: ${status.error}`;
-    say(`error: ${status.error}`);
-    console.error(e);
+    fail(e);
   }
 }
 
@@ -183,7 +285,7 @@ window.addEventListener("resize", () => {
   camera.aspect = window.innerWidth / window.innerHeight;
   camera.updateProjectionMatrix();
   renderer.setSize(window.innerWidth, window.innerHeight);
-  draw();
+  renderer.render(scene, camera);
 });
 
 main();
