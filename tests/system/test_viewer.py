@@ -61,8 +61,8 @@ def build_region(d: Path, n: int = 4, fail: tuple[str, ...] = ()) -> dict:
     """A small region tileset laid out as the region_tileset asset writes it (``d/region_tileset/``
     root + external block tilesets, HLOD node contents; ``tile_scene``, ``tile_lod`` and
     ``tile_contents/<key>/`` next to it): ``n`` x ``n`` tiles of 64 m, each streamed as base +
-    spatial cells of 32 m.  A key in ``fail`` is listed with contents whose cell files are then
-    deleted (a tile whose scene failed after the tileset was written).  Returns the tileset files."""
+    spatial cells of 32 m.  A key in ``fail`` is a tile whose scene failed: no scene, LOD or contents
+    written, so the tileset lists it without LOD and its content is missing.  Returns the tileset files."""
     import posixpath
 
     from farm_pipeline.io.tiles3d import ROOT_FILE, lod_grid, lod_info, merge_lods, region_tileset_files, tile_lod
@@ -72,6 +72,9 @@ def build_region(d: Path, n: int = 4, fail: tuple[str, ...] = ()) -> dict:
         for r in range(n):
             key = f"v__c{c:03d}_r{r:03d}"
             b, ts, mesh = _tile(c, r, seed=c + 2 * r, cell_m=32.0)
+            recs.append((key, b))
+            if key in fail:
+                continue
             rgb = np.full((64, 64, 3), (95, 130, 60), np.uint8)
             lod = tile_lod(mesh, ts.glb, rgb, grid_cells=8, tile_key=key)
             for sub, data in (("tile_scene", ts.glb), ("tile_lod", lod.glb)):
@@ -80,7 +83,6 @@ def build_region(d: Path, n: int = 4, fail: tuple[str, ...] = ()) -> dict:
             for part in lod.contents:
                 (d / "tile_contents" / key).mkdir(parents=True, exist_ok=True)
                 (d / "tile_contents" / key / f"{part.name}.glb").write_bytes(part.glb)
-            recs.append((key, b))
             info[key] = lod_info(lod.glb)
             lods[key] = lod_grid(lod.glb)
     out = d / "region_tileset"
@@ -97,9 +99,6 @@ def build_region(d: Path, n: int = 4, fail: tuple[str, ...] = ()) -> dict:
     for name, obj in files.items():
         (out / posixpath.dirname(name)).mkdir(parents=True, exist_ok=True)
         (out / name).write_text(json.dumps(obj))
-    for key in fail:
-        for p in (d / "tile_contents" / key).glob("x*.glb"):
-            p.unlink()
     assert ROOT_FILE in files
     return files
 
@@ -165,6 +164,126 @@ def test_viewer_check_fails_when_nothing_is_drawn(served, tmp_path):
     base, _ = served
     img = _shot(base, "?glb=data/does_not_exist.glb", tmp_path / "none.png")
     assert _drawn_share(img) < 0.02
+
+
+# --- region tileset streamed by 3DTilesRendererJS and CesiumJS (CDP-driven headless chromium) ----
+
+def _cdp_missing() -> str | None:
+    import importlib.util
+
+    from farm_pipeline.tools.serve_viewer import cesium_dir
+
+    if CHROMIUM is None:
+        return "chromium not installed (apt-get install chromium)"
+    if importlib.util.find_spec("websocket") is None:
+        return "websocket-client missing (drives chromium over the DevTools protocol)"
+    if not (VIEWER / "dist" / "viewer.js").exists():
+        return "viewer/dist/viewer.js missing (npm ci && npm run build in viewer/)"
+    if cesium_dir() is None:
+        return "CesiumJS build missing (npm ci in viewer/)"
+    return None
+
+
+streaming = pytest.mark.skipif(_cdp_missing() is not None, reason=str(_cdp_missing()))
+GAP = "v__c001_r002"  # the tile whose scene failed in the "gap" region
+
+
+@pytest.fixture(scope="module")
+def regions(tmp_path_factory):
+    """Two 256 m regions of 16 tiles (root + 4 external blocks, HLOD, base + cells): ``ok`` and
+    ``gap`` (one tile's scene failed), served on 127.0.0.1."""
+    from farm_pipeline.tools.serve_viewer import serve_in_thread
+
+    d = tmp_path_factory.mktemp("regions")
+    files = build_region(d / "ok")
+    build_region(d / "gap", fail=(GAP,))
+    srv, base = serve_in_thread(d)
+    yield base, d, files
+    srv.shutdown()
+    srv.server_close()
+
+
+def _open(base: str, page: str, query: str, status: str, shot: Path, timeout: float = 300.0):
+    """Load a viewer page in headless chromium until it reports its first frame (or an error);
+    returns (status object, browser problems, requested URLs, screenshot)."""
+    import cv2
+
+    from farm_pipeline.tools.headless import Chromium
+
+    with Chromium(window=(800, 560), allowed_prefixes=(base, "data:", "blob:", "about:")) as b:
+        b.goto(base + page + query)
+        b.wait_for(f"(window.{status} && (window.{status}.firstFrameMs !== null || window.{status}.error !== null))"
+                   " || document.title.startsWith('error')", timeout=timeout)
+        st = b.js(f"window.{status}")
+        st["title"] = b.js("document.title")
+        st["info"] = b.js("document.getElementById('info').textContent")
+        if page.startswith("cesium"):
+            st["crop"] = b.js("window.__pickScan(10, 'vitality')")
+            st["tree"] = b.js("window.__pickScan(12, 'species')")
+        b.screenshot(shot)
+        return st, list(b.problems), list(b.requests), cv2.imread(str(shot))[:, :, ::-1]
+
+
+@streaming
+def test_3dtiles_renderer_streams_the_region_by_screen_space_error(regions, tmp_path):
+    base, d, files = regions
+    url = "?tileset=data/ok/region_tileset/tileset.json"
+    st, problems, reqs, img = _open(base, "", url + "&view=oblique", "__viewerStatus", tmp_path / "near.png")
+    shutil.copy(tmp_path / "near.png", d / "stream_screenshot.png")
+    assert problems == [] and st["error"] is None, (problems, st)
+    assert st["title"].startswith("ready:") and st["tilesFailed"] == 0
+    # the root and its 4 external block tilesets, then down to every tile's cells (all in view)
+    assert st["tilesetsLoaded"] == 1 + sum(1 for k in files if k.startswith("blocks/"))
+    cells = sum(1 for _ in (d / "ok" / "tile_contents").rglob("x*.glb"))
+    assert sum("/tile_contents/" in u and "/x" in u for u in reqs) == cells
+    assert st["tilesLoaded"] >= cells + 16 and st["visible"] > 16
+    assert st["drawnShare"] > 0.15 and _drawn_share(img) > 0.15  # the page's own check and the screenshot
+    # 3 km away the region is a few pixels: the coarse levels suffice, no leaf content is fetched
+    st, problems, reqs, img = _open(base, "", url + "&view=overview", "__viewerStatus", tmp_path / "far.png")
+    assert problems == [] and st["error"] is None and st["tilesLoaded"] >= 1, (problems, st)
+    assert not any("/tile_contents/" in u for u in reqs)
+    assert any("/nodes/" in u for u in reqs)
+    assert _drawn_share(img) > 0.0005
+
+
+@streaming
+def test_cesium_loads_the_region_tileset_and_picks_plant_metadata(regions, tmp_path):
+    base, d, _ = regions
+    st, problems, reqs, img = _open(base, "cesium.html", "?tileset=data/ok/region_tileset/tileset.json",
+                                    "__cesiumStatus", tmp_path / "cesium.png")
+    shutil.copy(tmp_path / "cesium.png", d / "cesium_screenshot.png")
+    assert problems == [] and st["error"] is None, (problems, st)  # nothing outside 127.0.0.1 either
+    assert st["title"].startswith("ready:") and st["tilesFailed"] == 0 and st["allLoaded"]
+    assert sum("/tile_contents/" in u for u in reqs) > 16 and any("/blocks/" in u for u in reqs)
+    assert any(u.startswith(base + "dist/cesium/Cesium.js") for u in reqs)  # CesiumJS served from here
+    assert st["tilesLoaded"] > 16 and st["drawnShare"] > 0.15
+    # EXT_instance_features + EXT_structural_metadata through Cesium's picking: a crop plant, a tree
+    crop = st["crop"]["properties"]
+    assert set(crop) == {"field_id", "crop", "growth_stage", "vitality"}, crop
+    assert crop["crop"] == "corn" and crop["field_id"] == -1 and abs(crop["vitality"] - 0.8) < 0.01
+    tree = st["tree"]["properties"]
+    assert {"species", "height_m"} <= set(tree) and 6 <= tree["height_m"] <= 15, tree
+    assert st["info"].startswith("data/ok/region_tileset/tileset.json:")
+
+
+@streaming
+def test_a_tile_whose_scene_failed_leaves_a_reported_gap(regions, tmp_path):
+    base, d, _ = regions
+    st, problems, reqs, img = _open(base, "", "?tileset=data/gap/region_tileset/tileset.json&view=oblique",
+                                    "__viewerStatus", tmp_path / "gap.png")
+    # the viewer goes on: every other tile and the levels above the gap load and draw
+    assert st["error"] is None and st["title"].startswith("ready:"), st
+    assert st["tilesFailed"] == 1 and GAP in st["failed"][0] and GAP in st["info"] and "failed" in st["info"]
+    # ... and the only problems reported are the missing tile's (404, 3d-tiles-renderer's own log of it)
+    assert all(GAP in p or "Failed to load resource" in p or "error code 404" in p for p in problems), problems
+    assert any(GAP in p for p in problems)
+    keys = {p.stem for p in (d / "gap" / "tile_lod").glob("*.glb")}
+    assert len(keys) == 15 and GAP not in keys
+    for k in keys:  # every other tile is drawn (its coarse level at least; the near ones down to the cells)
+        assert any(f"/tile_lod/{k}.glb" in u or f"/tile_contents/{k}/" in u for u in reqs), k
+    assert sum("/tile_contents/" in u and "/x" in u for u in reqs) > 20
+    assert any("/nodes/L1_c0000_r0002.glb" in u for u in reqs)  # the gap's parent level
+    assert st["drawnShare"] > 0.15
 
 
 # --- the server itself (no browser, no bundle needed) ---------------------------------------

@@ -5,8 +5,8 @@
 // URL parameters: ?tileset=URL (required), ?view=oblique|top|overview (overview: 3 km away),
 // ?sse=N (maximumScreenSpaceError, default 16), ?distance=M (overview distance, default 3000).
 // document.title becomes "ready: ..." when every tile the view needs is loaded and drawn,
-// "error: ..." on failure; window.__cesiumStatus holds the counts, window.__pickScan(n) picks
-// on an n x n grid of the canvas and returns the first feature's properties.
+// "error: ..." on failure; window.__cesiumStatus holds the counts, window.__pickScan(n, need) picks
+// on an n x n grid of the canvas and returns the first feature's properties (with property `need`).
 const Cesium = window.Cesium;
 const params = new URLSearchParams(window.location.search);
 const info = document.getElementById("info");
@@ -128,13 +128,13 @@ async function main() {
   };
   const handler = new Cesium.ScreenSpaceEventHandler(scene.canvas);
   handler.setInputAction((e) => show(properties(scene.pick(e.position))), Cesium.ScreenSpaceEventType.LEFT_CLICK);
-  window.__pickScan = (n = 12) => {
+  window.__pickScan = (n = 12, need = null) => {
     const c = scene.canvas;
     for (let j = 1; j < n; j += 1) {
       for (let i = 1; i < n; i += 1) {
         const p = new Cesium.Cartesian2((c.clientWidth * i) / n, (c.clientHeight * j) / n);
         const props = properties(scene.pick(p));
-        if (props) {
+        if (props && (need === null || need in props)) {
           show(props);
           return { x: p.x, y: p.y, properties: props };
         }
