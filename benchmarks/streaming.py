@@ -5,11 +5,19 @@
 ``tile_scene`` glb (``tile_scene_mb_per_km2``: the whole-tile glbs, an artifact, not streamed);
 ``max_content_mb`` the largest of those and the LOD contents.
 
+``first_frame_seconds_overview`` / ``first_frame_seconds_eye`` (targets 15 s / 30 s): the region
+in the bundled 3DTilesRendererJS viewer (viewer/index.html) in headless chromium with software GL
+(SwiftShader), cold, from 3 km and at eye level (1.7 m); "first frame" as defined in docs/TILES.md
+(navigation start until every tile the view needs is loaded and one frame with them is drawn).
+``js_heap_mb_peak``: the page's used JS heap (main isolate), peak of the two loads
+(``js_heap_with_array_buffers_mb_peak``: plus its array buffer backing stores, the tile data).
+``cesium_first_frame_seconds_overview``: the overview in viewer/cesium.html.  ``--no-browser`` skips these.
+
 ``encode_seconds_per_km2`` is the build time of ``tile_scene`` + ``tile_lod`` (asset metadata
 ``seconds``); the region_tileset step is reported apart.  Upstream stages (crops, trees) are the synthetic truth written where their assets would be (as in
 tests/unit/scene/test_scene.py), so this measures the scene -> tileset part only.  Last line: JSON.
 
-    PYTHONPATH=$PWD EGL_PLATFORM=surfaceless .venv/bin/python benchmarks/streaming.py [--size-m 1024] [--tile-m 256]
+    PYTHONPATH=$PWD EGL_PLATFORM=surfaceless .venv/bin/python benchmarks/streaming.py [--size-m 1024] [--tile-m 256] [--no-browser]
 """
 
 from __future__ import annotations
@@ -24,12 +32,74 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 
+def _first_frame(base: str, page: str, query: str, status: str, window, timeout: float = 1800.0) -> dict:
+    """One cold load of a viewer page in a fresh headless chromium (software GL): the page's first
+    frame (ms since navigation start, see docs/TILES.md), its counts and the peak JS heap sampled
+    every 0.25 s (Runtime.getHeapUsage of the page's main isolate)."""
+    from farm_pipeline.tools.headless import Chromium
+
+    peak = [0.0, 0.0]
+    with Chromium(window=window, allowed_prefixes=(base, "data:", "blob:", "about:")) as b:
+        def sample():
+            used, with_buffers = b.heap_mb()
+            peak[0], peak[1] = max(peak[0], used), max(peak[1], with_buffers)
+
+        b.goto(base + page + query)
+        b.wait_for(f"(window.{status} && (window.{status}.firstFrameMs !== null || window.{status}.error !== null))"
+                   " || document.title.startsWith('error')", timeout=timeout, on_poll=sample)
+        sample()
+        st = b.js(f"window.{status}")
+        if st.get("error") or st.get("firstFrameMs") is None:
+            raise RuntimeError(f"{page}{query}: {st.get('error') or b.js('document.title')}")
+        return {"seconds": st["firstFrameMs"] / 1000.0, "heap_mb": peak[0], "heap_buffers_mb": peak[1],
+                "contents": st.get("tilesLoaded"),
+                "problems": len(b.problems), "drawn_share": st.get("drawnShare")}
+
+
+def browser_figures(art: Path, window=(1280, 720)) -> dict:
+    """First frame of the region in the bundled 3DTilesRendererJS viewer from 3 km (overview) and at
+    eye level (1.7 m), and of the overview in CesiumJS; JS heap peak over the viewer's two loads."""
+    from farm_pipeline.tools.headless import CHROMIUM
+    from farm_pipeline.tools.serve_viewer import cesium_dir, serve_in_thread
+
+    if CHROMIUM is None:
+        return {"browser_note": "chromium not installed"}
+    srv, base = serve_in_thread(art)
+    try:
+        q = "?tileset=data/region_tileset/region_tileset.json"
+        ov = _first_frame(base, "", q + "&view=overview&distance=3000", "__viewerStatus", window)
+        eye = _first_frame(base, "", q + "&view=eye", "__viewerStatus", window)
+        out = {"first_frame_seconds_overview": round(ov["seconds"], 2), "first_frame_seconds_eye": round(eye["seconds"], 2),
+               "js_heap_mb_peak": round(max(ov["heap_mb"], eye["heap_mb"]), 1),
+               "js_heap_with_array_buffers_mb_peak": round(max(ov["heap_buffers_mb"], eye["heap_buffers_mb"]), 1),
+               "first_frame_contents_overview": ov["contents"], "first_frame_contents_eye": eye["contents"],
+               "browser_problems": ov["problems"] + eye["problems"], "browser_window": f"{window[0]}x{window[1]}"}
+        if cesium_dir() is not None:
+            ce = _first_frame(base, "cesium.html", q + "&view=overview&distance=3000", "__cesiumStatus", window)
+            out.update(cesium_first_frame_seconds_overview=round(ce["seconds"], 2),
+                       cesium_js_heap_mb_peak=round(ce["heap_mb"], 1), browser_problems=out["browser_problems"] + ce["problems"])
+        return out
+    finally:
+        srv.shutdown()
+        srv.server_close()
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--size-m", type=float, default=1024.0)
     ap.add_argument("--tile-m", type=float, default=256.0)
     ap.add_argument("--keep", action="store_true", help="keep the temporary artifact folder (printed)")
+    ap.add_argument("--no-browser", action="store_true", help="skip the headless chromium first-frame figures")
+    ap.add_argument("--window", default="1280x720", help="browser window for the first-frame figures (WxH)")
+    ap.add_argument("--browser-only", metavar="ART", help="only the first-frame figures, on an artifact folder kept "
+                                                          "by an earlier --keep run (its region_tileset)")
     a = ap.parse_args()
+    if a.browser_only:
+        out = browser_figures(Path(a.browser_only), tuple(int(v) for v in a.window.split("x")))
+        for k, v in out.items():
+            print(f"{k:40s} {v}")
+        print(json.dumps(out, sort_keys=True))
+        return
     from dagster import DagsterInstance, SourceAsset, materialize
 
     from assets import scene as sa
@@ -141,6 +211,11 @@ def main() -> None:
             out["validator_errors"] = sum(json.loads(x)["errors"] for x in r.stdout.splitlines() if x.startswith("{"))
     except Exception as e:  # noqa: BLE001 - reported, not fatal
         out["validator_note"] = str(e)
+    if not a.no_browser:
+        try:
+            out.update(browser_figures(art, tuple(int(v) for v in a.window.split("x"))))
+        except Exception as e:  # noqa: BLE001 - reported, not fatal
+            out["browser_note"] = f"{type(e).__name__}: {e}"[:500]
     if a.keep:
         out["artifacts"] = str(art)
     else:

@@ -115,9 +115,10 @@ class Chromium:
         self.call("Page.navigate", url=url)
         return t
 
-    def heap_mb(self) -> float:
-        """Used JS heap of the page's main isolate (MB)."""
-        return self.call("Runtime.getHeapUsage")["usedSize"] / 1e6
+    def heap_mb(self) -> tuple[float, float]:
+        """(used JS heap, used heap + array buffer backing stores) of the page's main isolate, MB."""
+        h = self.call("Runtime.getHeapUsage")
+        return h["usedSize"] / 1e6, (h["usedSize"] + h.get("backingStorageSize", 0)) / 1e6
 
     def wait_for(self, expr: str, timeout: float = 120.0, poll: float = 0.25, on_poll=None):
         """Poll ``expr`` until truthy; returns its value (raises TimeoutError with the page state)."""

@@ -140,32 +140,6 @@ def served(tmp_path_factory):
     srv.server_close()
 
 
-@browser
-def test_viewer_draws_a_tile_glb(served, tmp_path):
-    base, d = served
-    img = _shot(base, "?glb=data/v__c000_r000.glb", tmp_path / "tile.png")
-    shutil.copy(tmp_path / "tile.png", d / "tile_screenshot.png")
-    assert _drawn_share(img) > 0.2
-    body = img[60:].astype(int)
-    green = (body[..., 1] > body[..., 0] + 10) & (body[..., 1] > body[..., 2] + 10)
-    assert green.mean() > 0.05  # terrain grass, crops and trees
-
-
-@browser
-@pytest.mark.slow
-def test_viewer_draws_the_region_tileset(served, tmp_path):
-    base, _ = served
-    img = _shot(base, "?tileset=data/tileset.json&view=top", tmp_path / "tileset.png")
-    assert _drawn_share(img) > 0.2
-
-
-@browser
-def test_viewer_check_fails_when_nothing_is_drawn(served, tmp_path):
-    base, _ = served
-    img = _shot(base, "?glb=data/does_not_exist.glb", tmp_path / "none.png")
-    assert _drawn_share(img) < 0.02
-
-
 # --- region tileset streamed by 3DTilesRendererJS and CesiumJS (CDP-driven headless chromium) ----
 
 def _cdp_missing() -> str | None:
@@ -222,6 +196,34 @@ def _open(base: str, page: str, query: str, status: str, shot: Path, timeout: fl
             st["tree"] = b.js("window.__pickScan(12, 'species')")
         b.screenshot(shot)
         return st, list(b.problems), list(b.requests), cv2.imread(str(shot))[:, :, ::-1]
+
+
+@browser
+def test_viewer_draws_a_tile_glb(served, tmp_path):
+    base, d = served
+    img = _shot(base, "?glb=data/v__c000_r000.glb", tmp_path / "tile.png")
+    shutil.copy(tmp_path / "tile.png", d / "tile_screenshot.png")
+    assert _drawn_share(img) > 0.2
+    body = img[60:].astype(int)
+    green = (body[..., 1] > body[..., 0] + 10) & (body[..., 1] > body[..., 2] + 10)
+    assert green.mean() > 0.05  # terrain grass, crops and trees
+
+
+@streaming
+@pytest.mark.slow
+def test_viewer_draws_the_region_tileset(served, tmp_path):
+    # a tileset of whole-tile glbs (no LOD): streamed, so driven over CDP (it never stops animating)
+    base, _ = served
+    st, problems, _, img = _open(base, "", "?tileset=data/tileset.json&view=top", "__viewerStatus", tmp_path / "t.png")
+    assert problems == [] and st["tilesLoaded"] == 4, (problems, st)
+    assert _drawn_share(img) > 0.2
+
+
+@browser
+def test_viewer_check_fails_when_nothing_is_drawn(served, tmp_path):
+    base, _ = served
+    img = _shot(base, "?glb=data/does_not_exist.glb", tmp_path / "none.png")
+    assert _drawn_share(img) < 0.02
 
 
 @streaming

@@ -246,6 +246,15 @@ function streamTileset(url, view) {
       dirty = false;
       lastDraw = performance.now();
     }
+    if (status.firstFrameMs === null && placed && quiet >= 2 && view === "eye") {
+      // the terrain under the eye may have been refined since: stand on the finest ground loaded
+      const g = ground(camera.position.x, camera.position.z);
+      if (g !== null && Math.abs(g - status.groundY) > 0.05) {
+        placed = false;
+        quiet = 0;
+        return;
+      }
+    }
     if (status.firstFrameMs === null && placed && quiet >= 2 && status.tilesLoaded > 0) {
       // everything the current view needs is loaded and this frame drew it
       status.drawnShare = drawnShare();
