@@ -39,7 +39,7 @@ def _first_frame(base: str, page: str, query: str, status: str, window, timeout:
     from farm_pipeline.tools.headless import Chromium
 
     peak = [0.0, 0.0]
-    with Chromium(window=window, allowed_prefixes=(base, "data:", "blob:", "about:")) as b:
+    with Chromium(window=window, allowed_prefixes=(base, "data:", "blob:", "about:"), reply_timeout=timeout) as b:
         def sample():
             used, with_buffers = b.heap_mb()
             peak[0], peak[1] = max(peak[0], used), max(peak[1], with_buffers)
@@ -51,7 +51,8 @@ def _first_frame(base: str, page: str, query: str, status: str, window, timeout:
         st = b.js(f"window.{status}")
         if st.get("error") or st.get("firstFrameMs") is None:
             raise RuntimeError(f"{page}{query}: {st.get('error') or b.js('document.title')}")
-        return {"seconds": st["firstFrameMs"] / 1000.0, "heap_mb": peak[0], "heap_buffers_mb": peak[1],
+        return {"seconds": st["firstFrameMs"] / 1000.0, "frame_seconds": (st.get("frameMs") or 0) / 1000.0,
+                "heap_mb": peak[0], "heap_buffers_mb": peak[1],
                 "contents": st.get("tilesLoaded"),
                 "problems": len(b.problems), "drawn_share": st.get("drawnShare")}
 
@@ -73,6 +74,8 @@ def browser_figures(art: Path, window=(1280, 720)) -> dict:
                "js_heap_mb_peak": round(max(ov["heap_mb"], eye["heap_mb"]), 1),
                "js_heap_with_array_buffers_mb_peak": round(max(ov["heap_buffers_mb"], eye["heap_buffers_mb"]), 1),
                "first_frame_contents_overview": ov["contents"], "first_frame_contents_eye": eye["contents"],
+               "first_frame_draw_seconds_overview": round(ov["frame_seconds"], 2),
+               "first_frame_draw_seconds_eye": round(eye["frame_seconds"], 2),
                "browser_problems": ov["problems"] + eye["problems"], "browser_window": f"{window[0]}x{window[1]}"}
         if cesium_dir() is not None:
             ce = _first_frame(base, "cesium.html", q + "&view=overview&distance=3000", "__cesiumStatus", window)
@@ -95,7 +98,10 @@ def main() -> None:
                                                           "by an earlier --keep run (its region_tileset)")
     a = ap.parse_args()
     if a.browser_only:
-        out = browser_figures(Path(a.browser_only), tuple(int(v) for v in a.window.split("x")))
+        try:
+            out = browser_figures(Path(a.browser_only), tuple(int(v) for v in a.window.split("x")))
+        except Exception as e:  # noqa: BLE001 - reported as the JSON line
+            out = {"browser_note": f"{type(e).__name__}: {e}"[:500]}
         for k, v in out.items():
             print(f"{k:40s} {v}")
         print(json.dumps(out, sort_keys=True))

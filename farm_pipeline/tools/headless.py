@@ -29,9 +29,10 @@ FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--use-angle=swiftshader
 
 
 class Chromium:
-    """One headless chromium with one page; ``allowed_prefixes``: URLs the page may request."""
+    """One headless chromium with one page; ``allowed_prefixes``: URLs the page may request;
+    ``reply_timeout``: seconds a protocol call may wait (a software-GL frame blocks the page for long)."""
 
-    def __init__(self, window=(1000, 700), allowed_prefixes=("data:", "blob:", "about:")):
+    def __init__(self, window=(1000, 700), allowed_prefixes=("data:", "blob:", "about:"), reply_timeout: float = 600.0):
         import websocket  # websocket-client
 
         if CHROMIUM is None:
@@ -55,7 +56,7 @@ class Chromium:
             port = int(portfile.read_text().split()[0])
             with urllib.request.urlopen(f"http://127.0.0.1:{port}/json/list", timeout=20) as r:
                 page = next(t for t in json.load(r) if t["type"] == "page")
-            self.ws = websocket.create_connection(page["webSocketDebuggerUrl"], timeout=120, suppress_origin=True)
+            self.ws = websocket.create_connection(page["webSocketDebuggerUrl"], timeout=reply_timeout, suppress_origin=True)
             self._id = 0
             for domain in ("Page", "Runtime", "Network", "Log"):
                 self.call(f"{domain}.enable")

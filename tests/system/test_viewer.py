@@ -216,7 +216,7 @@ def test_viewer_draws_the_region_tileset(served, tmp_path):
     base, _ = served
     st, problems, _, img = _open(base, "", "?tileset=data/tileset.json&view=top", "__viewerStatus", tmp_path / "t.png")
     assert problems == [] and st["tilesLoaded"] == 4, (problems, st)
-    assert _drawn_share(img) > 0.2
+    assert _drawn_share(img) > 0.1 and st["drawnShare"] > 0.1  # the 128 m square seen from 1.6 radii
 
 
 @browser
@@ -332,6 +332,24 @@ def test_server_serves_files_but_never_lists_folders(plain_server):
     for folder in ["/data/", "/data/sub/", "/data/sub/../"]:
         assert _raw(port, folder) == 404, folder
     assert _raw(port, "/data") in (301, 404)  # a redirect to /data/, which is 404
+
+
+def test_server_serves_cesium_from_its_package_when_not_copied(plain_server, tmp_path, monkeypatch):
+    from farm_pipeline.tools import serve_viewer
+
+    if not (VIEWER / serve_viewer.CESIUM_BUILD / "Cesium.js").exists():
+        pytest.skip("node_modules/cesium missing (npm ci in viewer/)")
+    _, port = plain_server
+    assert _raw(port, "/dist/cesium/Cesium.js") == 200
+    assert _raw(port, "/dist/cesium/Workers/") == 404  # no listing there either
+    assert _raw(port, "/dist/cesium/does_not_exist.js") == 404
+    # without a copy in dist/cesium the package's build is what is served
+    monkeypatch.setattr(serve_viewer, "VIEWER_DIR", tmp_path)
+    (tmp_path / serve_viewer.CESIUM_BUILD).mkdir(parents=True)
+    (tmp_path / serve_viewer.CESIUM_BUILD / "Cesium.js").write_text("// stub")
+    assert _raw(port, "/dist/cesium/Cesium.js") == 200
+    assert serve_viewer.cesium_dir(tmp_path) == tmp_path / serve_viewer.CESIUM_BUILD
+    assert serve_viewer.cesium_dir(tmp_path / "nothing") is None
 
 
 def test_server_refuses_nul_bytes_with_400(plain_server):

@@ -26,7 +26,7 @@ const status = {
   loaded: false, meshes: 0, instances: 0, triangles: 0, tiles: 0, error: null,
   // tileset mode
   tilesLoaded: 0, tilesetsLoaded: 0, tilesFailed: 0, failed: [], visible: 0, frames: 0,
-  firstFrameMs: null, drawnShare: null, groundY: null, view: null,
+  firstFrameMs: null, frameMs: null, lastDrawMs: null, drawnShare: null, groundY: null, view: null,
 };
 window.__viewerStatus = status;
 
@@ -154,8 +154,9 @@ function streamTileset(url, view) {
   let quiet = 0; // consecutive updates with nothing queued, downloading or parsing
   let sphere = null;
   let lastDraw = 0;
+  let replaced = 0; // eye view: times the camera moved onto refined ground
 
-  tiles.addEventListener("load-model", ({ scene: s, tile }) => {
+  tiles.addEventListener("load-model", ({ scene: s }) => {
     status.tilesLoaded += 1;
     s.traverse((o) => {
       if (o.isInstancedMesh) o.frustumCulled = false;
@@ -245,11 +246,13 @@ function streamTileset(url, view) {
       status.frames += 1;
       dirty = false;
       lastDraw = performance.now();
+      status.lastDrawMs = lastDraw - now; // (submission only; the GPU work finishes at readPixels)
     }
     if (status.firstFrameMs === null && placed && quiet >= 2 && view === "eye") {
       // the terrain under the eye may have been refined since: stand on the finest ground loaded
       const g = ground(camera.position.x, camera.position.z);
-      if (g !== null && Math.abs(g - status.groundY) > 0.05) {
+      if (g !== null && Math.abs(g - status.groundY) > 0.05 && replaced < 8) {
+        replaced += 1;
         placed = false;
         quiet = 0;
         return;
@@ -259,6 +262,7 @@ function streamTileset(url, view) {
       // everything the current view needs is loaded and this frame drew it
       status.drawnShare = drawnShare();
       status.firstFrameMs = performance.now();
+      status.frameMs = status.firstFrameMs - now; // the first frame's draw + read back
       status.loaded = true;
       const gap = status.tilesFailed ? ` | ${status.tilesFailed} tile(s) failed to load: ${status.failed.slice(0, 3).join(", ")}` : "";
       say(`${url}: ${status.tilesLoaded} contents loaded, ${st.visible} visible, first frame ${(status.firstFrameMs / 1000).toFixed(1)} s${gap} | drag to orbit, wheel to zoom`);
