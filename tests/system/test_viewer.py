@@ -39,9 +39,10 @@ def browser(fn):
     return fn
 
 
-def _tile(c, r, n_plants=1500, seed=0):
-    b = (X0 + 64 * c, Y0 + 64 * r, X0 + 64 * (c + 1), Y0 + 64 * (r + 1))
-    z = np.fromfunction(lambda rr, cc: 200 + 3 * np.sin((cc + 64 * c) / 20.0) + 2 * np.cos((rr - 64 * r) / 15.0), (80, 80))
+def _tile(c, r, n_plants=1500, seed=0, **scene_kw):
+    # rows run south (the key convention of the region grid)
+    b = (X0 + 64 * c, Y0 - 64 * (r + 1), X0 + 64 * (c + 1), Y0 - 64 * r)
+    z = np.fromfunction(lambda rr, cc: 200 + 3 * np.sin((cc + 64 * c) / 20.0) + 2 * np.cos((rr + 64 * r) / 15.0), (80, 80))
     dem = GeoRaster(z[None].astype(np.float32), Affine(1, 0, b[0] - 8, 0, -1, b[3] + 8), CRS)
     mesh = terrain_mesh(dem, b, grid_step_m=1.0)
     g = np.random.default_rng(seed)
@@ -53,7 +54,53 @@ def _tile(c, r, n_plants=1500, seed=0):
     roads = gpd.GeoDataFrame({"width_m": [5.0]}, geometry=[shapely.LineString([(b[0], b[1] + 50), (b[2], b[1] + 52)])], crs=CRS)
     ground = GeoRaster(np.stack([np.full((64, 64), v, np.uint8) for v in (95, 130, 60)]), Affine(1, 0, b[0], 0, -1, b[3]), CRS)
     return b, build_tile_scene(mesh, ground=ground, crop_instances=crops, tree_points=trees, road_edges=roads,
-                               tile_key=f"v__c{c:03d}_r{r:03d}")
+                               tile_key=f"v__c{c:03d}_r{r:03d}", **scene_kw), mesh
+
+
+def build_region(d: Path, n: int = 4, fail: tuple[str, ...] = ()) -> dict:
+    """A small region tileset laid out as the region_tileset asset writes it (``d/region_tileset/``
+    root + external block tilesets, HLOD node contents; ``tile_scene``, ``tile_lod`` and
+    ``tile_contents/<key>/`` next to it): ``n`` x ``n`` tiles of 64 m, each streamed as base +
+    spatial cells of 32 m.  A key in ``fail`` is a tile whose scene failed: no scene, LOD or contents
+    written, so the tileset lists it without LOD and its content is missing.  Returns the tileset files."""
+    import posixpath
+
+    from farm_pipeline.io.tiles3d import ROOT_FILE, lod_grid, lod_info, merge_lods, region_tileset_files, tile_lod
+
+    recs, info, lods = [], {}, {}
+    for c in range(n):
+        for r in range(n):
+            key = f"v__c{c:03d}_r{r:03d}"
+            b, ts, mesh = _tile(c, r, seed=c + 2 * r, cell_m=32.0)
+            recs.append((key, b))
+            if key in fail:
+                continue
+            rgb = np.full((64, 64, 3), (95, 130, 60), np.uint8)
+            lod = tile_lod(mesh, ts.glb, rgb, grid_cells=8, tile_key=key)
+            for sub, data in (("tile_scene", ts.glb), ("tile_lod", lod.glb)):
+                (d / sub).mkdir(parents=True, exist_ok=True)
+                (d / sub / f"{key}.glb").write_bytes(data)
+            for part in lod.contents:
+                (d / "tile_contents" / key).mkdir(parents=True, exist_ok=True)
+                (d / "tile_contents" / key / f"{part.name}.glb").write_bytes(part.glb)
+            info[key] = lod_info(lod.glb)
+            lods[key] = lod_grid(lod.glb)
+    out = d / "region_tileset"
+
+    def node_lod(node_id, cr, span, members):
+        data, ge = merge_lods([(m, *lods[k], cc) for k, m, cc in members], cr, span, name=node_id)
+        (out / "nodes").mkdir(parents=True, exist_ok=True)
+        (out / "nodes" / f"{node_id}.glb").write_bytes(data)
+        return f"nodes/{node_id}.glb", ge
+
+    files = region_tileset_files(recs, CRS, content_uri="../tile_scene/{key}.glb", lod_uri="../tile_lod/{key}.glb",
+                                 tile_info=info, contents_uri="../tile_contents/{key}/{name}.glb",
+                                 node_lod=node_lod, height_range=(150, 300), block_tiles=2)
+    for name, obj in files.items():
+        (out / posixpath.dirname(name)).mkdir(parents=True, exist_ok=True)
+        (out / name).write_text(json.dumps(obj))
+    assert ROOT_FILE in files
+    return files
 
 
 def _shot(base_url: str, query: str, out: Path) -> np.ndarray:
@@ -83,7 +130,7 @@ def served(tmp_path_factory):
     recs = []
     for c in range(2):
         for r in range(2):
-            b, ts = _tile(c, r, seed=c + 2 * r)
+            b, ts, _ = _tile(c, r, seed=c + 2 * r)
             (d / f"v__c{c:03d}_r{r:03d}.glb").write_bytes(ts.glb)
             recs.append((f"v__c{c:03d}_r{r:03d}", b))
     (d / "tileset.json").write_text(json.dumps(region_tileset(recs, CRS, height_range=(150, 300))))
@@ -91,6 +138,64 @@ def served(tmp_path_factory):
     yield base, d
     srv.shutdown()
     srv.server_close()
+
+
+# --- region tileset streamed by 3DTilesRendererJS and CesiumJS (CDP-driven headless chromium) ----
+
+def _cdp_missing() -> str | None:
+    import importlib.util
+
+    from farm_pipeline.tools.serve_viewer import cesium_dir
+
+    if CHROMIUM is None:
+        return "chromium not installed (apt-get install chromium)"
+    if importlib.util.find_spec("websocket") is None:
+        return "websocket-client missing (drives chromium over the DevTools protocol)"
+    if not (VIEWER / "dist" / "viewer.js").exists():
+        return "viewer/dist/viewer.js missing (npm ci && npm run build in viewer/)"
+    if cesium_dir() is None:
+        return "CesiumJS build missing (npm ci in viewer/)"
+    return None
+
+
+streaming = pytest.mark.skipif(_cdp_missing() is not None, reason=str(_cdp_missing()))
+GAP = "v__c001_r002"  # the tile whose scene failed in the "gap" region
+
+
+@pytest.fixture(scope="module")
+def regions(tmp_path_factory):
+    """Two 256 m regions of 16 tiles (root + 4 external blocks, HLOD, base + cells): ``ok`` and
+    ``gap`` (one tile's scene failed), served on 127.0.0.1."""
+    from farm_pipeline.tools.serve_viewer import serve_in_thread
+
+    d = tmp_path_factory.mktemp("regions")
+    files = build_region(d / "ok")
+    build_region(d / "gap", fail=(GAP,))
+    srv, base = serve_in_thread(d)
+    yield base, d, files
+    srv.shutdown()
+    srv.server_close()
+
+
+def _open(base: str, page: str, query: str, status: str, shot: Path, timeout: float = 300.0):
+    """Load a viewer page in headless chromium until it reports its first frame (or an error);
+    returns (status object, browser problems, requested URLs, screenshot)."""
+    import cv2
+
+    from farm_pipeline.tools.headless import Chromium
+
+    with Chromium(window=(800, 560), allowed_prefixes=(base, "data:", "blob:", "about:")) as b:
+        b.goto(base + page + query)
+        b.wait_for(f"(window.{status} && (window.{status}.firstFrameMs !== null || window.{status}.error !== null))"
+                   " || document.title.startsWith('error')", timeout=timeout)
+        st = b.js(f"window.{status}")
+        st["title"] = b.js("document.title")
+        st["info"] = b.js("document.getElementById('info').textContent")
+        if page.startswith("cesium"):
+            st["crop"] = b.js("window.__pickScan(10, 'vitality')")
+            st["tree"] = b.js("window.__pickScan(12, 'species')")
+        b.screenshot(shot)
+        return st, list(b.problems), list(b.requests), cv2.imread(str(shot))[:, :, ::-1]
 
 
 @browser
@@ -104,12 +209,14 @@ def test_viewer_draws_a_tile_glb(served, tmp_path):
     assert green.mean() > 0.05  # terrain grass, crops and trees
 
 
-@browser
+@streaming
 @pytest.mark.slow
 def test_viewer_draws_the_region_tileset(served, tmp_path):
+    # a tileset of whole-tile glbs (no LOD): streamed, so driven over CDP (it never stops animating)
     base, _ = served
-    img = _shot(base, "?tileset=data/tileset.json&view=top", tmp_path / "tileset.png")
-    assert _drawn_share(img) > 0.2
+    st, problems, _, img = _open(base, "", "?tileset=data/tileset.json&view=top", "__viewerStatus", tmp_path / "t.png")
+    assert problems == [] and st["tilesLoaded"] == 4, (problems, st)
+    assert _drawn_share(img) > 0.1 and st["drawnShare"] > 0.1  # the 128 m square seen from 1.6 radii
 
 
 @browser
@@ -117,6 +224,68 @@ def test_viewer_check_fails_when_nothing_is_drawn(served, tmp_path):
     base, _ = served
     img = _shot(base, "?glb=data/does_not_exist.glb", tmp_path / "none.png")
     assert _drawn_share(img) < 0.02
+
+
+@streaming
+def test_3dtiles_renderer_streams_the_region_by_screen_space_error(regions, tmp_path):
+    base, d, files = regions
+    url = "?tileset=data/ok/region_tileset/tileset.json"
+    st, problems, reqs, img = _open(base, "", url + "&view=oblique", "__viewerStatus", tmp_path / "near.png")
+    shutil.copy(tmp_path / "near.png", d / "stream_screenshot.png")
+    assert problems == [] and st["error"] is None, (problems, st)
+    assert st["title"].startswith("ready:") and st["tilesFailed"] == 0
+    # the root and its 4 external block tilesets, then down to every tile's cells (all in view)
+    assert st["tilesetsLoaded"] == 1 + sum(1 for k in files if k.startswith("blocks/"))
+    cells = sum(1 for _ in (d / "ok" / "tile_contents").rglob("x*.glb"))
+    assert sum("/tile_contents/" in u and "/x" in u for u in reqs) == cells
+    assert st["tilesLoaded"] >= cells + 16 and st["visible"] > 16
+    assert st["drawnShare"] > 0.15 and _drawn_share(img) > 0.15  # the page's own check and the screenshot
+    # 3 km away the region is a few pixels: the coarse levels suffice, no leaf content is fetched
+    st, problems, reqs, img = _open(base, "", url + "&view=overview", "__viewerStatus", tmp_path / "far.png")
+    assert problems == [] and st["error"] is None and st["tilesLoaded"] >= 1, (problems, st)
+    assert not any("/tile_contents/" in u for u in reqs)
+    assert any("/nodes/" in u for u in reqs)
+    assert _drawn_share(img) > 0.0005
+
+
+@streaming
+def test_cesium_loads_the_region_tileset_and_picks_plant_metadata(regions, tmp_path):
+    base, d, _ = regions
+    st, problems, reqs, img = _open(base, "cesium.html", "?tileset=data/ok/region_tileset/tileset.json",
+                                    "__cesiumStatus", tmp_path / "cesium.png")
+    shutil.copy(tmp_path / "cesium.png", d / "cesium_screenshot.png")
+    assert problems == [] and st["error"] is None, (problems, st)  # nothing outside 127.0.0.1 either
+    assert st["title"].startswith("ready:") and st["tilesFailed"] == 0 and st["allLoaded"]
+    assert sum("/tile_contents/" in u for u in reqs) > 16 and any("/blocks/" in u for u in reqs)
+    assert any(u.startswith(base + "dist/cesium/Cesium.js") for u in reqs)  # CesiumJS served from here
+    assert st["tilesLoaded"] > 16 and st["drawnShare"] > 0.15
+    # EXT_instance_features + EXT_structural_metadata through Cesium's picking: a crop plant, a tree
+    crop = st["crop"]["properties"]
+    assert set(crop) == {"field_id", "crop", "growth_stage", "vitality"}, crop
+    assert crop["crop"] == "corn" and crop["field_id"] == -1 and abs(crop["vitality"] - 0.8) < 0.01
+    tree = st["tree"]["properties"]
+    assert {"species", "height_m"} <= set(tree) and 6 <= tree["height_m"] <= 15, tree
+    assert st["info"].startswith("data/ok/region_tileset/tileset.json:")
+
+
+@streaming
+def test_a_tile_whose_scene_failed_leaves_a_reported_gap(regions, tmp_path):
+    base, d, _ = regions
+    st, problems, reqs, img = _open(base, "", "?tileset=data/gap/region_tileset/tileset.json&view=oblique",
+                                    "__viewerStatus", tmp_path / "gap.png")
+    # the viewer goes on: every other tile and the levels above the gap load and draw
+    assert st["error"] is None and st["title"].startswith("ready:"), st
+    assert st["tilesFailed"] == 1 and GAP in st["failed"][0] and GAP in st["info"] and "failed" in st["info"]
+    # ... and the only problems reported are the missing tile's (404, 3d-tiles-renderer's own log of it)
+    assert all(GAP in p or "Failed to load resource" in p or "error code 404" in p for p in problems), problems
+    assert any(GAP in p for p in problems)
+    keys = {p.stem for p in (d / "gap" / "tile_lod").glob("*.glb")}
+    assert len(keys) == 15 and GAP not in keys
+    for k in keys:  # every other tile is drawn (its coarse level at least; the near ones down to the cells)
+        assert any(f"/tile_lod/{k}.glb" in u or f"/tile_contents/{k}/" in u for u in reqs), k
+    assert sum("/tile_contents/" in u and "/x" in u for u in reqs) > 20
+    assert any("/nodes/L1_c0000_r0002.glb" in u for u in reqs)  # the gap's parent level
+    assert st["drawnShare"] > 0.15
 
 
 # --- the server itself (no browser, no bundle needed) ---------------------------------------
@@ -163,6 +332,24 @@ def test_server_serves_files_but_never_lists_folders(plain_server):
     for folder in ["/data/", "/data/sub/", "/data/sub/../"]:
         assert _raw(port, folder) == 404, folder
     assert _raw(port, "/data") in (301, 404)  # a redirect to /data/, which is 404
+
+
+def test_server_serves_cesium_from_its_package_when_not_copied(plain_server, tmp_path, monkeypatch):
+    from farm_pipeline.tools import serve_viewer
+
+    if not (VIEWER / serve_viewer.CESIUM_BUILD / "Cesium.js").exists():
+        pytest.skip("node_modules/cesium missing (npm ci in viewer/)")
+    _, port = plain_server
+    assert _raw(port, "/dist/cesium/Cesium.js") == 200
+    assert _raw(port, "/dist/cesium/Workers/") == 404  # no listing there either
+    assert _raw(port, "/dist/cesium/does_not_exist.js") == 404
+    # without a copy in dist/cesium the package's build is what is served
+    monkeypatch.setattr(serve_viewer, "VIEWER_DIR", tmp_path)
+    (tmp_path / serve_viewer.CESIUM_BUILD).mkdir(parents=True)
+    (tmp_path / serve_viewer.CESIUM_BUILD / "Cesium.js").write_text("// stub")
+    assert _raw(port, "/dist/cesium/Cesium.js") == 200
+    assert serve_viewer.cesium_dir(tmp_path) == tmp_path / serve_viewer.CESIUM_BUILD
+    assert serve_viewer.cesium_dir(tmp_path / "nothing") is None
 
 
 def test_server_refuses_nul_bytes_with_400(plain_server):
