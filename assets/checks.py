@@ -40,18 +40,18 @@ def strands_inside_fields(strands, field_polygons):
 
 
 @asset_check(asset=crop_instances, partitions_def=tiles_partitions, additional_ins={"layer_masks": AssetIn("layer_masks"),
-                                                   "field_subcategories": AssetIn("field_subcategories")},
+                                                   "tile_fields": AssetIn("tile_fields")},
              required_resource_keys={"io_manager", "regions"},
              description="plants per m² of each crop within [0.25, 4] x 1 / (row spacing x plant spacing)")
 @fail_fast
-def crop_density_in_bounds(context, layer_masks: GeoRaster, field_subcategories):
+def crop_density_in_bounds(context, layer_masks: GeoRaster, tile_fields):
     cfg, tile = context.resources.regions.tile(context.partition_key)
     table = load_crop_table(overrides=cfg.crops or None)
     ids = layer_masks.band("field_id")
     rs, cs = tile.core_in_halo
     core = ids[rs, cs]
     px_area = layer_masks.pixel_size ** 2
-    crop_of = field_crops(field_subcategories)
+    crop_of = field_crops(tile_fields)
     fid, n = np.unique(core[core > 0], return_counts=True)
     area: dict[str, float] = {}
     for f, c in zip(fid, n):

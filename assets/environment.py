@@ -204,7 +204,7 @@ def road_graph(context: AssetExecutionContext, config: RoadConfig, imagery_tile:
                    "intensity share of the satellite colour offsets (sec. 3); road surfaces painted.")
 @fail_fast
 def grass_layer(context: AssetExecutionContext, config: GrassConfig, imagery_tile: GeoRaster,
-                layer_masks: GeoRaster, road_edges, field_subcategories, regions: RegionCatalog) -> GeoRaster:
+                layer_masks: GeoRaster, road_edges, tile_fields, regions: RegionCatalog) -> GeoRaster:
     cfg, tile = tile_of(context, regions)
     ed = _tile_edits(cfg, tile)["region"]
     ctx = tile_context(cfg, tile, imagery=imagery_tile)
@@ -215,7 +215,7 @@ def grass_layer(context: AssetExecutionContext, config: GrassConfig, imagery_til
     k = p.projection_intensity
     with timer() as t:
         road_mask = roads.road_mask_from_edges(road_edges, ctx.transform, cls.shape)
-        base = grass.field_base_colours(layer_masks.band("field_id"), field_ground_colours(field_subcategories))
+        base = grass.field_base_colours(layer_masks.band("field_id"), field_ground_colours(tile_fields))
         # one grass reference colour per region (not per tile): no colour step at tile seams
         reference = ground_region.region_grass_colour(cfg, regions.grid(cfg.name)[1])
         ground = grass.ground_colour(ctx.rgb, cls, ctx.pixel_size, p, road_mask=road_mask, valid=ctx.valid,

@@ -27,7 +27,7 @@ from typing import Literal
 import geopandas as gpd
 import numpy as np
 import pandas as pd
-from dagster import AssetExecutionContext, Config, MetadataValue, asset
+from dagster import AssetExecutionContext, AssetKey, Config, DataVersion, MetadataValue, Output, asset
 from pydantic import Field, create_model
 from shapely import box as shp_box
 from shapely.geometry import LineString
@@ -38,6 +38,7 @@ from farm_pipeline.editing import edits_for_tile
 from farm_pipeline.fields import appearance, deform, dense, orientation, vitality
 from farm_pipeline.fields import placement as crops
 from farm_pipeline.fields import matching as templates
+from farm_pipeline.fields import region_fields as rfields
 from farm_pipeline.fields import layout as plm
 from farm_pipeline.fields import strands as fstrands
 from farm_pipeline.fields.placement import plants_to_geodataframe
@@ -60,6 +61,7 @@ from .partitions import tiles_partitions
 _P = {"fields": plm.FieldPLMParams(), "crops": load_crop_table()}
 _V_SUBCATEGORIES = code_version(templates, croptable, params=_P["crops"])
 _V_ORIENTATION = code_version(orientation, plm, croptable, params=_P)
+_V_TILE_FIELDS = code_version(rfields, croptable, params=_P["crops"])
 _V_STRANDS = code_version(fstrands, deform, dense, plm, croptable, params=_P)
 _V_VITALITY = code_version(vitality, appearance, plm, croptable, params=_P)
 _V_CROPS = code_version(crops, plm, croptable, plants_io, params=_P)
@@ -95,9 +97,21 @@ def _params(cfg, config=None) -> plm.FieldPLMParams:
     return stage_params(cfg.params.fields, config)
 
 
-def _field_edits(cfg, tile, layer_masks: GeoRaster) -> dict[int, dict]:
+def _field_edits(cfg, tile, layer_masks: GeoRaster, tile_fields=None) -> dict[int, dict]:
+    """The tile's field edits; a field crossing a seam takes its region field's merged layout
+    edits (``tile_fields``), so an edit of one part applies to the whole field."""
     ed = edits_for_tile(region_edits(cfg), tile)
-    return plm.resolve_field_edits(ed, layer_masks.band("field_id"), layer_masks.transform)
+    out = plm.resolve_field_edits(ed, layer_masks.band("field_id"), layer_masks.transform)
+    for fid, e in rfields.region_layout_edits(tile_fields).items():
+        out.setdefault(fid, {}).update(e)
+    return out
+
+
+def _lattice(tile, layer_masks: GeoRaster, tile_fields) -> dict:
+    """Region row lattice of the tile's crossing fields, anchored at the region raster's origin."""
+    rt = tile.raster_transform
+    c, r = world_to_pixel(layer_masks.transform, [rt.c], [rt.f])
+    return rfields.region_lattice(tile_fields, (float(c[0]), float(r[0])))
 
 
 def _crop_table(cfg):
@@ -148,6 +162,51 @@ def field_subcategories(context: AssetExecutionContext, imagery_tile: GeoRaster,
     return gdf
 
 
+def _cut_version(gdf) -> str:
+    """DataVersion of a tile's cut of the region fields: the hash of its content (docs/REGION.md §3)."""
+    import hashlib
+
+    h = hashlib.sha256()
+    cols = [c for c in gdf.columns if c != "geometry"]
+    h.update(",".join(cols).encode())
+    h.update(pd.util.hash_pandas_object(pd.DataFrame(gdf[cols]).astype(str), index=False).values.tobytes())
+    for g in gdf.geometry:
+        h.update(b"" if g is None else g.wkb)
+    return h.hexdigest()[:32]
+
+
+def region_fields_path(context, region: str):
+    """``<root>/region_fields/<region>.parquet`` of the IO manager's root (written by ``region_fields``)."""
+    from .region import _local, _root
+
+    return _local(_root(context) / "region_fields" / f"{region}.parquet")
+
+
+@asset(partitions_def=tiles_partitions, group_name="fields", code_version=_V_TILE_FIELDS,
+       deps=[AssetKey("region_fields")], required_resource_keys={"io_manager", "regions"},
+       description="The tile's cut of region_fields (issue 16): field_subcategories with the region-wide crop, "
+                   "template and ground colour of every field crossing a seam, its region id, row angle and "
+                   "merged layout edits. DataVersion = hash of the cut, so a region_fields change makes stale "
+                   "only the tiles whose cut changed. Without region_fields: the tile's own decisions.")
+@fail_fast
+def tile_fields(context: AssetExecutionContext, field_subcategories):
+    from pathlib import Path
+
+    cfg, tile = tile_of(context, context.resources.regions)
+    path = region_fields_path(context, cfg.name)
+    region = pd.read_parquet(path, filters=[("tile", "==", tile.key)]) if Path(path).exists() else None
+    gdf = rfields.apply_region_fields(field_subcategories, region, tile.key)
+    n_cross = int(gdf["crossing"].sum()) if len(gdf) else 0
+    version = _cut_version(gdf)
+    add_metadata(context, {
+        **tile_metadata(tile, 0.0),
+        "region_fields": "read" if region is not None else "missing (per-tile decisions)",
+        "crossing_fields": n_cross,
+        "cut_version": version,
+    })
+    return Output(gdf, data_version=DataVersion(version))
+
+
 @asset(partitions_def=tiles_partitions, group_name="fields", code_version=_V_ORIENTATION,
        description="Sec. 5.2.1 orientation map (Chai et al. 2012 filter bank, >= 32 orientations, iterative "
                    "refinement) over the fields that can hold rows: bands angle (rad mod pi), confidence.")
@@ -186,13 +245,13 @@ def _to_world(transform, pts):
                    "rule-based sampling at the crop's row spacing) LineStrings, clipped to the tile core.")
 @fail_fast
 def strands(context: AssetExecutionContext, config: StrandsConfig, imagery_tile: GeoRaster,
-            layer_masks: GeoRaster, orientation_map: GeoRaster, field_subcategories, regions: RegionCatalog):
+            layer_masks: GeoRaster, orientation_map: GeoRaster, tile_fields, regions: RegionCatalog):
     cfg, tile = tile_of(context, regions)
     p = _params(cfg, config)
     ids = layer_masks.band("field_id").astype(np.int32)
     table = _crop_table(cfg)
-    field_crop = field_crops(field_subcategories)
-    ovr = _overrides(table, field_crop, _field_edits(cfg, tile, layer_masks))
+    field_crop = field_crops(tile_fields)
+    ovr = _overrides(table, field_crop, _field_edits(cfg, tile, layer_masks, tile_fields))
     memo = memo_for("strands", tile.key)  # per-field results: an edit of one field redoes one field
     with timer() as t:
         if config.layout == "random":  # Table 2 "w/o crop layout"
@@ -204,7 +263,7 @@ def strands(context: AssetExecutionContext, config: StrandsConfig, imagery_tile:
             lay = plm.layout_fields(imagery_tile.rgb(), ids, imagery_tile.pixel_size, field_crop, table, p,
                                     valid=layer_masks.valid,
                                     orientation=(orientation_map.band("angle"), orientation_map.band("confidence")),
-                                    overrides=ovr, memo=memo)
+                                    overrides=ovr, memo=memo, lattice=_lattice(tile, layer_masks, tile_fields))
     if memo is not None:
         memo.prune()
     px = imagery_tile.pixel_size
@@ -253,13 +312,13 @@ def strands(context: AssetExecutionContext, config: StrandsConfig, imagery_tile:
                    "paper's per-field Grundland & Dodgson tone. NaN off fields and on harvested land / bare soil.")
 @fail_fast
 def vitality_map(context: AssetExecutionContext, config: VitalityConfig, imagery_tile: GeoRaster,
-                 layer_masks: GeoRaster, field_subcategories, regions: RegionCatalog) -> GeoRaster:
+                 layer_masks: GeoRaster, tile_fields, regions: RegionCatalog) -> GeoRaster:
     cfg, tile = tile_of(context, regions)
     p = _params(cfg, config)
     with timer() as t:
         v = plm.field_vitality(imagery_tile.rgb(), layer_masks.band("field_id").astype(np.int32),
-                               field_crops(field_subcategories), _crop_table(cfg), imagery_tile.pixel_size, p,
-                               seed=cfg.seed, field_soil=field_ground_colours(field_subcategories))
+                               field_crops(tile_fields), _crop_table(cfg), imagery_tile.pixel_size, p,
+                               seed=cfg.seed, field_soil=field_ground_colours(tile_fields))
     fin = np.isfinite(v)
     add_metadata(context, {
         **tile_metadata(tile, t()),
@@ -279,12 +338,12 @@ def vitality_map(context: AssetExecutionContext, config: VitalityConfig, imagery
                    "farm_pipeline.io.plants.read_crop_instances (a GeoDataFrame of points).")
 @fail_fast
 def crop_instances(context: AssetExecutionContext, config: CropInstancesConfig, strands, vitality_map: GeoRaster,
-                   layer_masks: GeoRaster, field_subcategories, elevation_tile: GeoRaster, regions: RegionCatalog):
+                   layer_masks: GeoRaster, tile_fields, elevation_tile: GeoRaster, regions: RegionCatalog):
     cfg, tile = tile_of(context, regions)
     ids = layer_masks.band("field_id").astype(np.int32)
     table = _crop_table(cfg)
-    field_crop = field_crops(field_subcategories)
-    edits = _field_edits(cfg, tile, layer_masks)
+    field_crop = field_crops(tile_fields)
+    edits = _field_edits(cfg, tile, layer_masks, tile_fields)
     ctx = tile_context(cfg, tile, grid=layer_masks, elevation=elevation_tile)  # no image: the layer grid
     tr = ctx.transform
     dense = strands[strands["kind"] == "dense"] if len(strands) else strands
@@ -317,4 +376,4 @@ def crop_instances(context: AssetExecutionContext, config: CropInstancesConfig, 
     return plants_io.PlantInstances(gdf, ctx.crs, (x0, y0))
 
 
-ASSETS = [field_subcategories, orientation_map, strands, vitality_map, crop_instances]
+ASSETS = [field_subcategories, tile_fields, orientation_map, strands, vitality_map, crop_instances]

@@ -21,13 +21,14 @@ run while the tiles are still being materialised.
 
 import json
 
-from dagster import AssetExecutionContext, AssetKey, MetadataValue, asset
+from dagster import AssetExecutionContext, AssetKey, DataVersion, MetadataValue, Output, asset
 
 from farm_pipeline.core import seams as seam_geo
 from farm_pipeline.core.atomic import write_bytes_atomic
 from farm_pipeline.core.tiles import KEY_RE
 from farm_pipeline.core.versioning import code_version
 from farm_pipeline.environment import road_region
+from farm_pipeline.fields import region_fields as rfields
 from farm_pipeline.io.raster import read_geoparquet, write_geoparquet
 from farm_pipeline.scene import region_render as mosaic
 from resources.regions import RegionCatalog
@@ -37,6 +38,7 @@ from .partitions import TILES
 
 _ROADS_VERSION = code_version(road_region, seam_geo)
 _RENDER_VERSION = code_version(mosaic, seam_geo)
+_FIELDS_VERSION = code_version(rfields)
 
 #: the seam-join and snap distances of the road stitch (metres)
 SNAP_M, JOIN_M = 3.0, 12.0
@@ -161,4 +163,68 @@ def region_render(context: AssetExecutionContext) -> dict:
     return json.loads(json.dumps(out))
 
 
-ASSETS = [region_road_graph, region_render]
+def _field_views(root, tiles, cfg, missing):
+    """:class:`rfields.TileFieldView` of each tile with its phase-A field artifacts, read one at a
+    time, sorted by (row, col) (what :func:`rfields.merge_region_fields` holds: two tile rows)."""
+    import pandas as pd
+
+    from farm_pipeline.editing import edits_for_tile
+    from farm_pipeline.fields.layout import resolve_field_edits
+    from farm_pipeline.io.raster import read_geotiff
+
+    from .edits import region_edits
+
+    edits = region_edits(cfg)
+    for tile in sorted(tiles, key=lambda t: (t.row, t.col)):
+        pl = root / "layer_masks" / f"{tile.key}.tif"
+        pc = root / "field_subcategories" / f"{tile.key}.parquet"
+        po = root / "orientation_map" / f"{tile.key}.tif"
+        if not (pl.exists() and pc.exists()):
+            missing.append(tile.key)
+            continue
+        lm = read_geotiff(_local(pl))
+        ids = lm.band("field_id").astype("int32")
+        om = read_geotiff(_local(po)) if po.exists() else None
+        ed = resolve_field_edits(edits_for_tile(edits, tile), ids, lm.transform)
+        yield rfields.TileFieldView(
+            tile.key, ids, lm.transform, tile.core_in_halo,
+            pd.read_parquet(_local(pc), columns=["field_id", "crop", "subcategory", "ground_r", "ground_g",
+                                                 "ground_b", "edited"]),
+            None if om is None else om.band("angle"), None if om is None else om.band("confidence"), ed)
+
+
+@asset(group_name="region", code_version=_FIELDS_VERSION,
+       deps=[AssetKey("layer_masks"), AssetKey("field_subcategories"), AssetKey("orientation_map"),
+             AssetKey("field_layout_edits")],
+       required_resource_keys={"io_manager", "regions"},
+       description="Fields merged across tile seams (overlap of the tiles' halos), one region-wide id each, and "
+                   "one crop / template / ground colour / row direction / layout edit per field crossing a seam "
+                   "(docs/REGION.md §5); parquet per region, read by each tile's tile_fields cut. "
+                   "DataVersion = hash of the tables.")
+@fail_fast
+def region_fields(context: AssetExecutionContext):
+    import hashlib
+
+    regions: RegionCatalog = context.resources.regions
+    root = _root(context)
+    out_dir = root / "region_fields"
+    out, h = {}, hashlib.sha256()
+    with timer() as t:
+        for name, tiles in _region_tiles(context, regions).items():
+            missing: list[str] = []
+            table, st = rfields.merge_region_fields(_field_views(root, tiles, regions.region(name), missing))
+            out_dir.mkdir(parents=True, exist_ok=True)
+            path = out_dir / f"{name}.parquet"
+            table.to_parquet(_local(path), index=False)
+            h.update(name.encode())
+            h.update(table.to_csv(index=False).encode())
+            out[name] = {**st, "tiles_missing": len(missing), "file": f"{name}.parquet"}
+    context.add_output_metadata({
+        "seconds": round(t(), 3),
+        "regions": MetadataValue.json(sorted(out)),
+        "crossing_fields": int(sum(v["crossing"] for v in out.values())),
+    })
+    return Output(out, data_version=DataVersion(h.hexdigest()[:32]))
+
+
+ASSETS = [region_road_graph, region_fields, region_render]

@@ -23,12 +23,20 @@ Metrics (the issue's keys that are measured so far)
   ground colour cannot step at a seam.
 * ``fields_split_share``: of the truth fields whose parts lie in two or more tile cores, the
   share that got more than one crop or ground colour (target 0; ``fields_crossing`` counts them).
+  The tiles' field table is ``tile_fields`` (the region decisions) where it exists, else
+  ``field_subcategories`` (before region fields).
+* ``row_seam_gap_p95_m`` / ``row_seam_angle_p95_deg``: for every dense strand ending on an
+  interior seam (within 0.25 m), the distance to the nearest strand end on the other side of
+  the seam in the same truth field, and the angle between the two strands (directions over
+  their last 3 m); 95th percentiles (targets 0.05 m and 1 deg). ``row_seam_ends`` counts the
+  ends, ``row_seam_unmatched`` those with no strand end of the same truth field across.
+* ``tree_seam_density_ratio``: trees per m² of tree-class land within 10 m of a seam (a 20 m
+  band) over the same away from it (target 0.9-1.1; few trees in a small region: noisy).
 * ``region_step_seconds_per_km2``: wall time of the region-level assets per km²;
   ``tile_seconds_per_km2``: of all per-tile assets (the issue's target: region <= 10 % of it).
 
-Not measured yet (need the region-level fields of docs/REGION.md §5): ``row_seam_gap_p95_m``,
-``row_seam_angle_p95_deg``; nor ``tree_seam_density_ratio``. ``fields_split_share`` is
-measured but not fixed yet.
+``--measure-only WORKDIR`` measures the artifacts of an earlier run (e.g. of another branch)
+without running anything (timings are then ``null``). All numbers are synthetic.
 """
 
 from __future__ import annotations
@@ -100,7 +108,7 @@ def fields_split(art: Path, region_dir: Path, catalog, keys, min_px: int = 200) 
         inv = ~tt
         c0, r0 = inv * (tile.core_bounds[0], tile.core_bounds[3])
         tr = truth[round(r0):round(r0) + pred.shape[0], round(c0):round(c0) + pred.shape[1]]
-        sub = read_geoparquet(art / "field_subcategories" / f"{k}.parquet")
+        sub = _field_table(art, k)
         info = {int(r.field_id): (str(r.crop), tuple(round(float(v), 1) for v in (r.ground_r, r.ground_g, r.ground_b)))
                 for r in sub.itertuples()}
         for f in np.unique(tr[tr > 0]):
@@ -118,6 +126,128 @@ def fields_split(art: Path, region_dir: Path, catalog, keys, min_px: int = 200) 
             "fields_split_share": round(len(split) / len(crossing), 4) if crossing else None}
 
 
+def _field_table(art: Path, k: str):
+    from farm_pipeline.io.raster import read_geoparquet
+
+    p = art / "tile_fields" / f"{k}.parquet"
+    return read_geoparquet(p if p.exists() else art / "field_subcategories" / f"{k}.parquet")
+
+
+def _end_dir(line, at_start: bool, back_m: float = 3.0):
+    """Unit direction of a strand at one end, over its last ``back_m`` metres (pointing outwards)."""
+    L = line.length
+    d = min(back_m, L)
+    if at_start:
+        p0, p1 = line.interpolate(d), line.interpolate(0.0)
+    else:
+        p0, p1 = line.interpolate(L - d), line.interpolate(L)
+    v = np.array([p1.x - p0.x, p1.y - p0.y])
+    n = np.hypot(*v)
+    return v / n if n > 0 else v
+
+
+def row_seams(art: Path, region_dir: Path, catalog, keys, tol_m: float = 0.25) -> dict:
+    """Gap and angle of the dense strands at the seams (module docstring)."""
+    import rasterio
+
+    from farm_pipeline.core.seams import seam_segments
+    from farm_pipeline.io.raster import read_geoparquet
+
+    with rasterio.open(region_dir / "truth" / "field_id.tif") as src:
+        truth = src.read(1)
+        inv = ~src.transform
+    tiles = {k: catalog.tile(k)[1] for k in keys}
+    segs = seam_segments([t.core_bounds for t in tiles.values()])
+    ends = []  # (tile, truth field, x, y, direction)
+
+    def truth_at(x, y):
+        c, r = inv * (x, y)
+        r, c = int(np.floor(r)), int(np.floor(c))
+        return int(truth[r, c]) if 0 <= r < truth.shape[0] and 0 <= c < truth.shape[1] else 0
+
+    for k in keys:
+        st = read_geoparquet(art / "strands" / f"{k}.parquet")
+        st = st[st["kind"] == "dense"] if len(st) else st
+        x0, y0, x1, y1 = tiles[k].core_bounds
+        cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
+        for g in st.geometry:
+            for at_start in (True, False):
+                p = np.asarray(g.coords[0 if at_start else -1])
+                on = False
+                for kind, at, lo, hi in segs:
+                    if kind == "v" and abs(p[0] - at) <= tol_m and lo - tol_m <= p[1] <= hi + tol_m:
+                        on = True
+                    if kind == "h" and abs(p[1] - at) <= tol_m and lo - tol_m <= p[0] <= hi + tol_m:
+                        on = True
+                if not on:
+                    continue
+                inside = p + 0.5 * (np.array([cx, cy]) - p) / max(np.hypot(cx - p[0], cy - p[1]), 1e-9)
+                f = truth_at(*inside)
+                if f > 0:
+                    ends.append((k, f, p, _end_dir(g, at_start)))
+    gaps, angles, unmatched = [], [], 0
+    for i, (k, f, p, d) in enumerate(ends):
+        best = None
+        for k2, f2, p2, d2 in ends:
+            if k2 == k or f2 != f:
+                continue
+            dist = float(np.hypot(*(p2 - p)))
+            if best is None or dist < best[0]:
+                best = (dist, d2)
+        if best is None or best[0] > 20.0:
+            unmatched += 1
+            continue
+        gaps.append(best[0])
+        # the two ends point at each other across the seam: the angle between d and -d2
+        c = float(np.clip(np.dot(d, -best[1]), -1.0, 1.0))
+        angles.append(float(np.degrees(np.arccos(c))))
+    p95 = (lambda v: round(float(np.percentile(v, 95)), 4) if v else None)
+    return {"row_seam_ends": len(ends), "row_seam_unmatched": unmatched, "row_seam_gap_p95_m": p95(gaps),
+            "row_seam_angle_p95_deg": p95(angles)}
+
+
+def tree_seam_density(art: Path, catalog, keys, band_m: float = 10.0) -> dict:
+    """Trees per m² of tree-class land within ``band_m`` of a seam over the same away from it."""
+    from farm_pipeline.core.seams import seam_segments
+    from farm_pipeline.io.raster import read_geoparquet, read_geotiff
+
+    tiles = {k: catalog.tile(k)[1] for k in keys}
+    segs = seam_segments([t.core_bounds for t in tiles.values()])
+
+    def near(x, y):
+        x, y = np.asarray(x, float), np.asarray(y, float)
+        m = np.zeros(np.broadcast(x, y).shape, bool)
+        for kind, at, lo, hi in segs:
+            if kind == "v":
+                m |= (np.abs(x - at) <= band_m) & (y >= lo - band_m) & (y <= hi + band_m)
+            else:
+                m |= (np.abs(y - at) <= band_m) & (x >= lo - band_m) & (x <= hi + band_m)
+        return m
+
+    n_band = n_away = 0
+    a_band = a_away = 0.0
+    for k in keys:
+        lm = read_geotiff(art / "layer_masks" / f"{k}.tif")
+        rs, cs = tiles[k].core_in_halo
+        cls = lm.band("class")[rs, cs]
+        tr = lm.transform
+        rr, cc = np.nonzero(cls == 2)
+        xs, ys = tr * (cc + cs.start + 0.5, rr + rs.start + 0.5)
+        px2 = abs(tr.a * tr.e)
+        nb = near(xs, ys)
+        a_band += nb.sum() * px2
+        a_away += (~nb).sum() * px2
+        tp = read_geoparquet(art / "tree_points" / f"{k}.parquet")
+        if len(tp):
+            tb = near(tp["x"].to_numpy(), tp["y"].to_numpy())
+            n_band += int(tb.sum())
+            n_away += int((~tb).sum())
+    d_band = n_band / a_band if a_band else None
+    d_away = n_away / a_away if a_away else None
+    ratio = round(d_band / d_away, 4) if d_band is not None and d_away else None
+    return {"trees_seam_band": n_band, "trees_away": n_away, "tree_seam_density_ratio": ratio}
+
+
 def main(argv=None) -> dict:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--size-m", type=float, default=256.0)
@@ -126,23 +256,47 @@ def main(argv=None) -> dict:
     ap.add_argument("--pixel-size", type=float, default=1.0)
     ap.add_argument("--seed", type=int, default=5)
     ap.add_argument("--workdir", default=None)
+    ap.add_argument("--measure-only", default=None, metavar="WORKDIR",
+                    help="measure the artifacts of an earlier run in WORKDIR (nothing is run)")
     args = ap.parse_args(argv)
 
-    from dagster import DagsterInstance, materialize
+    from resources import RegionCatalog
+
+    t_tiles = t_region = None
+    if args.measure_only:
+        work = Path(args.measure_only)
+        catalog = RegionCatalog(region_configs=[str(work / "region" / "region.yaml")])
+        keys = catalog.tile_keys()
+        size_m = None
+    else:
+        work, catalog, keys, t_tiles, t_region = _run(args)
+        size_m = args.size_m
+    out = measure(work, catalog, keys)
+    out["size_m"] = size_m
+    km2 = (args.size_m / 1000.0) ** 2
+    out["region_step_seconds_per_km2"] = round(t_region / km2, 3) if t_region is not None else None
+    out["tile_seconds_per_km2"] = round(t_tiles / km2, 3) if t_tiles is not None else None
+    for k, v in out.items():
+        print(f"{k:32s} {v}")
+    print(json.dumps(out, sort_keys=True))
+    return out
+
+
+def _run(args):
+    """Write the synthetic region and materialise it: phase A of every tile, ``region_fields``,
+    phase C of every tile (``tile_fields`` and what follows), the region leaves."""
+    from dagster import AssetSelection, DagsterInstance, materialize
 
     from assets import region as region_assets
     from assets.definitions import ASSETS
     from assets.partitions import TILES, tiles_partitions
-    from farm_pipeline.core.seams import interior_seams
-    from farm_pipeline.environment import road_region
-    from farm_pipeline.io.raster import read_geoparquet
     from farm_pipeline.synth.farm import write_synthetic_region
     from resources import FarmArtifactIOManager, RegionCatalog
     from resources.models import ModelWeights
 
     work = Path(args.workdir or tempfile.mkdtemp(prefix="seams-bench-"))
-    sc = write_synthetic_region(work / "region", name="seams", seed=args.seed, size_m=args.size_m,
-                                pixel_size=args.pixel_size, tile_size_m=args.tile_m, halo_m=args.halo_m)
+    write_synthetic_region(work / "region", name="seams", seed=args.seed, size_m=args.size_m,
+                           pixel_size=args.pixel_size, tile_size_m=args.tile_m, halo_m=args.halo_m)
     catalog = RegionCatalog(region_configs=[str(work / "region" / "region.yaml")])
     keys = catalog.tile_keys()
     instance = DagsterInstance.ephemeral()
@@ -151,21 +305,43 @@ def main(argv=None) -> dict:
     res = {"regions": catalog, "io_manager": FarmArtifactIOManager(root=str(art)), "models": ModelWeights()}
     tile_assets = [a for a in ASSETS if getattr(a, "partitions_def", None) == tiles_partitions
                    or not getattr(a, "is_materializable", True)]
-    t0 = time.perf_counter()
-    for k in keys:
-        if not materialize(tile_assets, partition_key=k, instance=instance, resources=res).success:
-            raise SystemExit(f"tile {k} failed")
-    t_tiles = time.perf_counter() - t0
+    keys_c = {k for a in tile_assets if getattr(a, "partitions_def", None) == tiles_partitions
+              and getattr(a, "is_materializable", False) for k in a.keys}
+    phase_c = AssetSelection.assets("tile_fields").downstream() & AssetSelection.assets(*keys_c)
+    phase_a = AssetSelection.assets(*keys_c) - phase_c
+    t_tiles = 0.0
+    for sel in (phase_a, None, phase_c):
+        t0 = time.perf_counter()
+        if sel is None:
+            if not materialize([region_assets.region_fields], instance=instance, resources=res).success:
+                raise SystemExit("region_fields failed")
+            t_region_fields = time.perf_counter() - t0
+            continue
+        for k in keys:
+            if not materialize(tile_assets, selection=sel, partition_key=k, instance=instance, resources=res).success:
+                raise SystemExit(f"tile {k} failed")
+        t_tiles += time.perf_counter() - t0
     t0 = time.perf_counter()
     if not materialize([region_assets.region_road_graph, region_assets.region_render], instance=instance,
                        resources=res).success:
         raise SystemExit("region assets failed")
-    t_region = time.perf_counter() - t0
-    km2 = (args.size_m / 1000.0) ** 2
+    t_region = time.perf_counter() - t0 + t_region_fields
+    return work, catalog, keys, t_tiles, t_region
 
+
+def measure(work: Path, catalog, keys) -> dict:
+    """Every metric of the module docstring from the artifacts under ``work/art``."""
+    import geopandas as gpd
+    import pandas as pd
+
+    from farm_pipeline.core.seams import interior_seams
+    from farm_pipeline.environment import road_region
+    from farm_pipeline.io.raster import read_geoparquet
+
+    art = work / "art"
     tiles = [catalog.tile(k)[1] for k in keys]
     seams = interior_seams([t.core_bounds for t in tiles])
-    truth = list(sc.roads.geometry)
+    truth = list(read_geoparquet(work / "region" / "truth" / "roads.parquet").geometry)
     man = json.loads((art / "region_road_graph" / "region_road_graph.json").read_text())["seams"]
     nodes = read_geoparquet(art / "region_road_graph" / man["nodes_file"])
     edges = read_geoparquet(art / "region_road_graph" / man["edges_file"])
@@ -176,15 +352,11 @@ def main(argv=None) -> dict:
         off = i << 32
         n_raw.append(n.assign(node_id=n["node_id"] + off))
         e_raw.append(e.assign(u=e["u"] + off, v=e["v"] + off))
-    import geopandas as gpd
-    import pandas as pd
-
     raw_n = gpd.GeoDataFrame(pd.concat(n_raw, ignore_index=True), crs=nodes.crs)
     raw_e = gpd.GeoDataFrame(pd.concat(e_raw, ignore_index=True), crs=nodes.crs)
     rman = json.loads((art / "region_render" / "region_render.json").read_text())["seams"]
-    out = {
+    return {
         "tiles": len(keys),
-        "size_m": args.size_m,
         "road_seam_breaks": road_region.seam_breaks(nodes, edges, seams, truth=truth),
         "road_seam_breaks_unstitched": road_region.seam_breaks(raw_n, raw_e, seams, truth=truth),
         "road_seam_joins": man["joined"],
@@ -194,13 +366,9 @@ def main(argv=None) -> dict:
         "render_seam_ratio": rman["render_seam_ratio"],
         "grass_same_pixel_diff": _grass_same_pixel(art, catalog, keys),
         **fields_split(art, work / "region", catalog, keys),
-        "region_step_seconds_per_km2": round(t_region / km2, 3),
-        "tile_seconds_per_km2": round(t_tiles / km2, 3),
+        **row_seams(art, work / "region", catalog, keys),
+        **tree_seam_density(art, catalog, keys),
     }
-    for k, v in out.items():
-        print(f"{k:32s} {v}")
-    print(json.dumps(out, sort_keys=True))
-    return out
 
 
 if __name__ == "__main__":

@@ -375,7 +375,7 @@ def _dense_field(rec: dict, bbox, fb, ids, angle, by_field, dn_params, memo, mem
 def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, field_crop: dict,
                   crop_table: dict[str, CropParams], params: FieldPLMParams | None = None,
                   valid: np.ndarray | None = None, orientation=None, overrides: dict | None = None,
-                  memo=None) -> FieldLayout:
+                  memo=None, lattice: dict | None = None) -> FieldLayout:
     """Orientation map, sparse, deformed and dense strands of every field of a tile.
 
     Parameters
@@ -401,6 +401,15 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, fie
         Per-field memo of the sparse + deformed strands and of the dense strands, keyed by
         a digest of everything each depends on (so an edit of one field's row spacing
         recomputes that field's dense strands only); the result is identical without it.
+    lattice : dict, optional
+        field id -> ``(angle, anchor_col, anchor_row)`` for the fields whose rows were decided
+        once for the whole region (a field crossing a tile seam, docs/REGION.md section 5):
+        their dense strands are the straight lines of the region lattice
+        (:func:`~farm_pipeline.fields.strands.straight_strands` with ``anchor``) clipped to
+        the field, with no per-tile orientation decision, deformation or size check (the
+        tile's part of a large field may be a sliver; the field is not), so the strands of
+        two tiles are the same polylines and continue across the seam
+        (``orientation_source = 'region_lattice'``).
 
     Raises
     ------
@@ -438,6 +447,15 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, fie
                    n_deformed=0, n_dense=0, rounds=0, note="")
         rows.append(rec)
         fm = ids[r0:r1, c0:c1] == fid
+        if lattice and fid in lattice:
+            t_l = time.perf_counter()
+            la, ac, ar = lattice[fid]
+            dense_l = straight_strands(fm, float(la), spacing_px, 1.0, 2, anchor=(ac - c0, ar - r0))
+            rec["orientation_source"], rec["mean_angle"], rec["n_dense"] = "region_lattice", float(la), len(dense_l)
+            off = np.array([c0, r0], float)
+            out_strands += [(fid, "dense", s[[0, -1]] + off) for s in dense_l]  # straight: the two ends
+            steps["dense"] += time.perf_counter() - t_l
+            continue
         if not ok:
             rec["orientation_source"] = "none"
             rec["note"] = (f"field too small or too thin for a row (area {area_m2:.0f} m2, width {width_m:.1f} m; "

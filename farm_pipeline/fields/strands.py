@@ -307,7 +307,7 @@ def resample_polyline(pts: np.ndarray, step: float) -> np.ndarray:
 
 
 def straight_strands(mask: np.ndarray, angle: float, spacing_px: float, step_px: float,
-                     min_points: int = 3) -> list[np.ndarray]:
+                     min_points: int = 3, anchor=None, phase: float = 0.0) -> list[np.ndarray]:
     """Straight sparse strands along one direction across a field (a coherent field, sec. 5.2.1).
 
     Where the image shows one dominant row direction over the whole field
@@ -318,6 +318,12 @@ def straight_strands(mask: np.ndarray, angle: float, spacing_px: float, step_px:
     centroid, so the result does not depend on the bounding box), sampled every
     ``step_px``; each run of samples inside the mask with at least ``min_points`` points is
     one strand.  They are the reference set that eq. (4) then deforms near the boundary.
+
+    ``anchor`` (col, row), optional: measure the line offsets (``(k + phase) * spacing_px``)
+    and the sample positions from this point instead of the centroid.  Two tiles that give
+    the same anchor in region coordinates (each in its own pixel frame) lay the same lattice
+    of lines, so the rows of a field crossing a seam are the same lines on both sides
+    (issue 16, docs/REGION.md section 5).
 
     Returns
     -------
@@ -335,15 +341,18 @@ def straight_strands(mask: np.ndarray, angle: float, spacing_px: float, step_px:
     H, W = m.shape
     u = np.array([math.cos(angle), math.sin(angle)])  # along the rows
     nrm = np.array([-u[1], u[0]])  # across
-    ctr = np.array([cc.mean(), rr.mean()])
+    ctr = np.array([cc.mean(), rr.mean()]) if anchor is None else np.asarray(anchor, np.float64)
     pts = np.stack([cc, rr], axis=1).astype(np.float64) - ctr
     a_lo, a_hi = float((pts @ u).min()) - 1.0, float((pts @ u).max()) + 1.0
     n_lo, n_hi = float((pts @ nrm).min()), float((pts @ nrm).max())
-    k0, k1 = int(math.floor(n_lo / spacing_px)), int(math.ceil(n_hi / spacing_px))
-    t = np.arange(a_lo, a_hi + step_px, step_px)
+    k0, k1 = int(math.floor(n_lo / spacing_px - phase)), int(math.ceil(n_hi / spacing_px - phase))
+    if anchor is None:
+        t = np.arange(a_lo, a_hi + step_px, step_px)
+    else:  # sample positions on the lattice too: the same points in every tile
+        t = np.arange(math.floor(a_lo / step_px), math.ceil(a_hi / step_px) + 1) * step_px
     out = []
     for k in range(k0, k1 + 1):
-        line = ctr + (k * spacing_px) * nrm + t[:, None] * u
+        line = ctr + ((k + phase) * spacing_px) * nrm + t[:, None] * u
         c = np.floor(line[:, 0] + 0.5).astype(np.int64)
         r = np.floor(line[:, 1] + 0.5).astype(np.int64)
         inside = (c >= 0) & (c < W) & (r >= 0) & (r < H)
