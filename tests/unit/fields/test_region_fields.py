@@ -1,0 +1,191 @@
+"""Region-wide fields (issue 16): merge across seams, one decision per crossing field, row lattice."""
+
+import math
+
+import numpy as np
+import pandas as pd
+import pytest
+from affine import Affine
+from shapely import box
+from shapely.geometry import LineString
+
+from farm_pipeline.core.errors import InputError
+from farm_pipeline.fields import region_fields as rf
+from farm_pipeline.fields.layout import FieldPLMParams, layout_fields
+from farm_pipeline.fields.strands import straight_strands
+
+# region raster: 200 x 100 px at 1 m, origin (1000, 2000); two tiles of 100 px, halo 10 px
+PX, X0, Y0, T, H = 1.0, 1000.0, 2000.0, 100, 10
+TRUTH = np.zeros((100, 200), np.int32)
+TRUTH[10:60, 30:170] = 1  # crosses the seam x = 100 px
+TRUTH[10:90, 5:25] = 2  # tile 0 only (75 px from tile 1's raster)
+TRUTH[70:90, 101:108] = 3  # right of the seam, inside tile 0's halo: tile 1's field, seen by both
+
+
+def _view(col, crops=None, angle=None, conf=1.0, edits=None, relabel=None, edited=()):
+    c0 = max(0, col * T - H)
+    c1 = min(200, (col + 1) * T + H)
+    ids = TRUTH[:, c0:c1].copy()
+    if relabel:  # tiles number their fields independently
+        ids = np.vectorize(lambda v: relabel.get(v, v))(ids).astype(np.int32)
+    tr = Affine(PX, 0, X0 + c0 * PX, 0, -PX, Y0)
+    core = (slice(0, 100), slice(col * T - c0, col * T - c0 + T))
+    fids = sorted(int(f) for f in np.unique(ids) if f > 0)
+    crops = crops or {}
+    classes = pd.DataFrame({"field_id": fids, "crop": [crops.get(f, "corn") for f in fids],
+                            "subcategory": [crops.get(f, "corn") + "_t" for f in fids],
+                            "ground_r": [10.0 * (col + 1)] * len(fids), "ground_g": [20.0] * len(fids),
+                            "ground_b": [30.0] * len(fids), "edited": [f in edited for f in fids]})
+    a = None if angle is None else np.full(ids.shape, angle, np.float32)
+    c = None if angle is None else np.full(ids.shape, conf, np.float32)
+    return rf.TileFieldView(f"r__c{col:03d}_r000", ids, tr, core, classes, a, c, edits or {})
+
+
+def test_a_field_crossing_the_seam_is_merged_with_the_smallest_id_and_one_decision():
+    # tile 1 numbers the crossing field 7 and the seam-side field 3 as 4
+    v0 = _view(0, crops={1: "corn"}, angle=0.3)
+    v1 = _view(1, crops={7: "wheat", 4: "corn"}, angle=0.3, relabel={1: 7, 3: 4})
+    table, st = rf.merge_region_fields([v0, v1])
+    rid = rf.region_field_id("r__c000_r000", 1)
+    cross = table[table["region_field_id"] == rid]
+    assert sorted(zip(cross["tile"], cross["field_id"])) == [("r__c000_r000", 1), ("r__c001_r000", 7)]
+    assert cross["crossing"].all() and set(cross["n_tiles"]) == {2}
+    # area vote: tile 0 owns 70 columns of the field's core, tile 1 70 as well -> tie broken by crop name
+    assert set(cross["crop"]) == {"corn"} and set(cross["subcategory"]) == {"corn_t"}
+    assert set(cross["ground_r"]) == {10.0}  # the representative's (tile 0's) ground colour
+    # field 3 lies in tile 1's core (and tile 0's halo): merged with tile 0's view, but not crossing
+    f3 = table[table["region_field_id"] == rf.region_field_id("r__c000_r000", 3)]
+    assert sorted(zip(f3["tile"], f3["field_id"])) == [("r__c000_r000", 3), ("r__c001_r000", 4)]
+    assert not f3["crossing"].any()
+    # field 2 is seen by tile 0 only: merged with nothing, not in the table
+    assert 2 not in set(table.loc[table["tile"] == "r__c000_r000", "field_id"])
+    assert st["crossing"] == 1
+    # the order the tiles come in does not change the result (ids, decisions)
+    t2, _ = rf.merge_region_fields(iter([v0, v1]))
+    pd.testing.assert_frame_equal(table, t2)
+
+
+def test_the_larger_part_decides_the_crop_and_a_user_crop_edit_wins():
+    v0 = _view(0, crops={1: "wheat"})
+    v1 = _view(1, crops={1: "corn"})
+    # the field keeps 30 core columns in tile 0, 70 in tile 1
+    v0.field_ids[:, : 60 + H] = np.where(v0.field_ids[:, : 60 + H] == 1, 0, v0.field_ids[:, : 60 + H])
+    table, _ = rf.merge_region_fields([v0, v1])
+    cross = table[table["crossing"]]
+    assert set(cross["crop"]) == {"corn"} and set(cross["ground_r"]) == {20.0}
+    v0e = _view(0, crops={1: "wheat"}, edited=(1,))
+    v0e.field_ids[:] = v0.field_ids
+    table, _ = rf.merge_region_fields([v0e, v1])
+    cross = table[table["crossing"]]
+    assert set(cross["crop"]) == {"wheat"} and cross["crop_edited"].all()
+
+
+def test_row_direction_is_the_field_wide_doubled_angle_mean():
+    a0, a1 = math.radians(10), math.radians(20)
+    table, _ = rf.merge_region_fields([_view(0, angle=a0), _view(1, angle=a1)])
+    ang = table.loc[table["crossing"], "row_angle"]
+    assert np.allclose(ang, math.radians(15), atol=1e-4)
+    # angles near 0 and pi are the same direction: the mean is 0, not pi / 2
+    table, _ = rf.merge_region_fields([_view(0, angle=math.radians(2)), _view(1, angle=math.radians(178))])
+    a = float(table.loc[table["crossing"], "row_angle"].iloc[0])
+    assert min(a, math.pi - a) < 1e-4
+    # no orientation signal: the longest boundary edge (the field is 140 x 50 px: horizontal)
+    table, _ = rf.merge_region_fields([_view(0), _view(1)])
+    a = float(table.loc[table["crossing"], "row_angle"].iloc[0])
+    assert min(a, math.pi - a) < 0.05
+
+
+def test_layout_edits_of_one_part_apply_to_the_whole_field():
+    v0 = _view(0, edits={1: {"row_spacing_m": 1.5}})
+    v1 = _view(1, edits={1: {"growth_stage": 3}})
+    table, _ = rf.merge_region_fields([v0, v1])
+    edits = set(table.loc[table["crossing"], "edit"])
+    assert edits == {'{"growth_stage": 3, "row_spacing_m": 1.5}'}
+
+
+def test_bad_tiles_are_refused_with_a_clear_error():
+    v0, v1 = _view(0), _view(1)
+    with pytest.raises(InputError, match="twice"):
+        rf.merge_region_fields([v0, v0])
+    v1.transform = v1.transform * Affine.translation(0.5, 0)
+    with pytest.raises(InputError, match="not aligned"):
+        rf.merge_region_fields([v0, v1])
+    v2 = _view(1)
+    v2.transform = Affine(0.5, 0, v2.transform.c, 0, -0.5, v2.transform.f)
+    with pytest.raises(InputError, match="pixel grid"):
+        rf.merge_region_fields([v0, v2])
+    with pytest.raises(InputError, match="sorted"):
+        rf.merge_region_fields(iter([_view(1), _view(0)]))
+
+
+def test_apply_region_fields_replaces_the_crossing_fields_decisions_only():
+    v0, v1 = _view(0, crops={1: "corn", 2: "wheat"}, angle=0.2), _view(1, crops={1: "wheat"}, angle=0.2)
+    table, _ = rf.merge_region_fields([v0, v1])
+    cut = rf.apply_region_fields(v1.classes, table[table["tile"] == v1.key], v1.key)
+    r = cut.set_index("field_id")
+    assert r.loc[1, "crop"] == "corn" and r.loc[1, "crossing"] and r.loc[1, "ground_r"] == 10.0
+    assert r.loc[1, "region_field_id"] == rf.region_field_id("r__c000_r000", 1)
+    assert not r.loc[3, "crossing"] and r.loc[3, "region_field_id"] == rf.region_field_id(v1.key, 3)
+    # without region_fields: the tile's own table, tile-local region ids
+    own = rf.apply_region_fields(v1.classes, None, v1.key)
+    assert list(own["crop"]) == list(v1.classes["crop"]) and not own["crossing"].any()
+
+
+def test_straight_strands_with_an_anchor_are_the_same_lines_in_every_frame():
+    m = np.zeros((60, 80), bool)
+    m[5:55, 5:75] = True
+    a = 0.4
+    s1 = straight_strands(m, a, 4.0, 1.0, 2, anchor=(-100.0, -30.0))
+    # the same mask seen from a frame shifted by (13, 7) px
+    m2 = np.zeros((80, 100), bool)
+    m2[12:62, 18:88] = True
+    s2 = straight_strands(m2, a, 4.0, 1.0, 2, anchor=(-87.0, -23.0))
+    assert len(s1) == len(s2) > 5
+    for p, q in zip(s1, s2):
+        assert np.allclose(p + [13, 7], q, atol=1e-9)
+
+
+def test_rows_of_a_crossing_field_meet_at_the_seam_from_both_tiles():
+    """layout_fields with the region lattice in two tiles, clipped to their cores: every row of
+    the field ending on the seam in one tile has the same end point and direction in the other."""
+    ang = math.radians(33)
+    rng = np.random.default_rng(0)
+    strands_w = {}
+    for col in (0, 1):
+        v = _view(col, relabel={1: 5 + col})  # different local ids
+        rgb = rng.integers(0, 255, (*v.field_ids.shape, 3), dtype=np.uint8)
+        fid = 5 + col
+        anchor = (~v.transform) * (X0, Y0)
+        lay = layout_fields(rgb, v.field_ids, PX, {}, _crop_table(), FieldPLMParams(),
+                            lattice={fid: (ang, *anchor)})
+        summ = lay.summary.set_index("field_id")
+        assert summ.loc[fid, "orientation_source"] == "region_lattice"
+        core = box(X0 + col * T, Y0 - 100, X0 + (col + 1) * T, Y0)
+        out = []
+        for f, kind, pts in lay.strands:
+            if f != fid or kind != "dense":
+                continue
+            xy = [v.transform * (c + 0.5, r + 0.5) for c, r in pts]
+            g = LineString(xy).intersection(core)
+            if not g.is_empty:
+                out.append(g)
+        strands_w[col] = out
+    seam_x = X0 + T
+    ends = {col: [] for col in (0, 1)}
+    for col, lines in strands_w.items():
+        for g in lines:
+            for p in (g.coords[0], g.coords[-1]):
+                if abs(p[0] - seam_x) < 1e-6:
+                    ends[col].append(p)
+    assert len(ends[0]) == len(ends[1]) >= 8
+    e0, e1 = np.array(sorted(ends[0], key=lambda p: p[1])), np.array(sorted(ends[1], key=lambda p: p[1]))
+    assert np.abs(e0 - e1).max() < 1e-6
+    for g in strands_w[0] + strands_w[1]:
+        (x0, y0), (x1, y1) = g.coords[0], g.coords[-1]
+        assert abs(((math.atan2(-(y1 - y0), x1 - x0)) - ang + math.pi / 2) % math.pi - math.pi / 2) < 1e-6
+
+
+def _crop_table():
+    from farm_pipeline.core.croptable import load_crop_table
+
+    return load_crop_table()
