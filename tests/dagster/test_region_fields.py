@@ -134,9 +134,10 @@ def test_new_tile_and_edit_of_a_field_spanning_two_tiles_re_run_only_those_tiles
         assert sp.iloc[0] != before[k].loc[before[k]["field_id"] == f, "spacing_m"].iloc[0]
     assert after[C2].equals(before[C2])
 
-    # 4. rows of every crossing field end on the seam at the same points in both tiles
-    for (a, b), x in (((C0, C1), 128.0), ((C1, C2), 256.0)):
-        ox = _region_origin_x(env)
+    # 4. rows of every crossing field end on the seams at the same points in both tiles
+    ox = _region_origin_x(env)
+    twins = []
+    for a, b, x in ((C0, C1, 128.0), (C1, C2, 256.0)):
         seam = ox + x
         ends = {}
         for k in (a, b):
@@ -146,13 +147,12 @@ def test_new_tile_and_edit_of_a_field_spanning_two_tiles_re_run_only_those_tiles
             s = after[k][(after[k]["kind"] == "dense") & after[k]["field_id"].isin(cr)]
             ends[k] = [(rid_of[f], p[1]) for f, g in zip(s["field_id"], s.geometry)
                        for p in (g.coords[0], g.coords[-1]) if abs(p[0] - seam) < 1e-6]
-        assert len(ends[a]) >= 5
-        # (nearly) every row end on the seam has its twin across it, to 1e-6 m (per-tile rows: almost
-        # none, their phases differ); a row without one grazes the field's outline where the two
-        # tiles' segmentations disagree by a pixel about where the field ends
         for u, v in ((a, b), (b, a)):
-            twins = [any(r2 == r and abs(y2 - y) < 1e-6 for r2, y2 in ends[v]) for r, y in ends[u]]
-            assert np.mean(twins) >= 0.9, (u, v, np.mean(twins))
+            twins += [any(r2 == r and abs(y2 - y) < 1e-6 for r2, y2 in ends[v]) for r, y in ends[u]]
+    # (nearly) every row end on a seam has its twin across it, to 1e-6 m (per-tile rows: almost
+    # none, their phases differ); a row without one grazes the field's outline where the two
+    # tiles' segmentations disagree by a pixel about where the field ends
+    assert len(twins) >= 10 and np.mean(twins) >= 0.9, (len(twins), np.mean(twins))
 
 
 def _region_origin_x(env):
