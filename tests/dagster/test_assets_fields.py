@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from dagster import DagsterInstance, materialize
 
-from assets.fields import crop_instances, field_subcategories, orientation_map, strands, vitality_map
+from assets.fields import crop_instances, field_subcategories, orientation_map, strands, tile_fields, vitality_map
 from assets.ingest import elevation_tile, imagery_tile
 from assets.partitions import TILES
 from assets.segmentation import field_polygons, layer_masks, region_labels, region_masks
@@ -32,7 +32,7 @@ def test_materialize_field_assets(synth_region, tmp_path):
     art = tmp_path / "art"
     res = materialize(
         [imagery_tile, elevation_tile, region_masks, region_labels, layer_masks, field_polygons,
-         field_subcategories, orientation_map, strands, vitality_map, crop_instances],
+         field_subcategories, tile_fields, orientation_map, strands, vitality_map, crop_instances],
         partition_key=key, instance=instance,
         resources={"regions": catalog, "io_manager": FarmArtifactIOManager(root=str(art)), "models": ModelWeights()},
     )
@@ -50,6 +50,11 @@ def test_materialize_field_assets(synth_region, tmp_path):
     subs = read_geoparquet(art / "field_subcategories" / f"{key}.parquet")
     assert {"field_id", "subcategory", "similarity", "in_core"} <= set(subs.columns)
     assert any(col.startswith("sim_") for col in subs.columns) and subs["in_core"].any()
+
+    # no region_fields materialised: the cut is the tile's own table (no crossing field), tile-local ids
+    cut = read_geoparquet(art / "tile_fields" / f"{key}.parquet")
+    assert list(cut["crop"]) == list(subs["crop"]) and not cut["crossing"].any()
+    assert list(cut["region_field_id"] & 0xFFFFFFFF) == list(subs["field_id"])
 
     st = read_geoparquet(art / "strands" / f"{key}.parquet")
     assert st.crs.to_epsg() == 32615 and set(st["kind"]) <= {"sparse", "deformed", "dense"}
