@@ -206,8 +206,10 @@ def row_seams(art: Path, region_dir: Path, catalog, keys, tol_m: float = 0.25) -
             "row_seam_angle_p95_deg": p95(angles)}
 
 
-def tree_seam_density(art: Path, catalog, keys, band_m: float = 10.0) -> dict:
-    """Trees per m² of tree-class land within ``band_m`` of a seam over the same away from it."""
+def tree_seam_density(art: Path, catalog, keys, band_m: float = 10.0, truth=None) -> dict:
+    """Trees per m² of tree-class land within ``band_m`` of a seam over the same away from it;
+    ``tree_seam_density_ratio_truth``: the same ratio of the truth trees (``truth``: x, y) over
+    the same land, i.e. what the scene itself gives (a small region has few trees)."""
     from farm_pipeline.core.seams import seam_segments
     from farm_pipeline.io.raster import read_geoparquet, read_geotiff
 
@@ -242,10 +244,17 @@ def tree_seam_density(art: Path, catalog, keys, band_m: float = 10.0) -> dict:
             tb = near(tp["x"].to_numpy(), tp["y"].to_numpy())
             n_band += int(tb.sum())
             n_away += int((~tb).sum())
-    d_band = n_band / a_band if a_band else None
-    d_away = n_away / a_away if a_away else None
-    ratio = round(d_band / d_away, 4) if d_band is not None and d_away else None
-    return {"trees_seam_band": n_band, "trees_away": n_away, "tree_seam_density_ratio": ratio}
+    def ratio(nb, na):
+        return round((nb / a_band) / (na / a_away), 4) if a_band and a_away and na else None
+
+    out = {"trees_seam_band": n_band, "trees_away": n_away, "tree_seam_density_ratio": ratio(n_band, n_away)}
+    if truth is not None and len(truth):
+        inside = np.zeros(len(truth), bool)
+        for t in tiles.values():
+            inside |= t.core_contains(truth[:, 0], truth[:, 1])
+        tb = near(truth[inside, 0], truth[inside, 1])
+        out["tree_seam_density_ratio_truth"] = ratio(int(tb.sum()), int((~tb).sum()))
+    return out
 
 
 def main(argv=None) -> dict:
@@ -329,6 +338,13 @@ def _run(args):
     return work, catalog, keys, t_tiles, t_region
 
 
+def _truth_trees(region_dir: Path):
+    from farm_pipeline.io.raster import read_geoparquet
+
+    t = read_geoparquet(region_dir / "truth" / "trees.parquet")
+    return np.stack([t.geometry.x.to_numpy(), t.geometry.y.to_numpy()], axis=1) if len(t) else None
+
+
 def measure(work: Path, catalog, keys) -> dict:
     """Every metric of the module docstring from the artifacts under ``work/art``."""
     import geopandas as gpd
@@ -367,7 +383,7 @@ def measure(work: Path, catalog, keys) -> dict:
         "grass_same_pixel_diff": _grass_same_pixel(art, catalog, keys),
         **fields_split(art, work / "region", catalog, keys),
         **row_seams(art, work / "region", catalog, keys),
-        **tree_seam_density(art, catalog, keys),
+        **tree_seam_density(art, catalog, keys, truth=_truth_trees(work / "region")),
     }
 
 
