@@ -189,3 +189,63 @@ def _crop_table():
     from farm_pipeline.core.croptable import load_crop_table
 
     return load_crop_table()
+
+
+def test_a_2km_field_over_4x4_tiles_is_one_region_field_with_continuous_rows():
+    """A 2 km x 1.96 km field (4 m pixels) over 16 tiles of 512 m: one region field, every part
+    crossing, and every row end on every seam has its twin on the other side."""
+    px, tile, halo, n = 4.0, 128, 8, 4
+    truth = np.zeros((n * tile, n * tile), np.int32)
+    truth[10:500, 4:504] = 1
+    truth[0:6, 0:20] = 2  # a small field at the region's outer edge: clipped there, merged with nothing
+    origin = (5000.0, 9000.0)
+    views, frames = [], {}
+    for row in range(n):
+        for col in range(n):
+            r0, c0 = max(0, row * tile - halo), max(0, col * tile - halo)
+            r1, c1 = min(n * tile, (row + 1) * tile + halo), min(n * tile, (col + 1) * tile + halo)
+            ids = truth[r0:r1, c0:c1] * (10 + row * n + col)  # each tile numbers its own fields
+            ids[truth[r0:r1, c0:c1] == 2] = 1
+            tr = Affine(px, 0, origin[0] + c0 * px, 0, -px, origin[1] - r0 * px)
+            core = (slice(row * tile - r0, row * tile - r0 + tile), slice(col * tile - c0, col * tile - c0 + tile))
+            fids = sorted(int(f) for f in np.unique(ids) if f > 0)
+            classes = pd.DataFrame({"field_id": fids, "crop": ["corn"] * len(fids), "subcategory": ["corn"] * len(fids),
+                                    "ground_r": [1.0] * len(fids), "ground_g": [2.0] * len(fids),
+                                    "ground_b": [3.0] * len(fids), "edited": [False] * len(fids)})
+            a = np.full(ids.shape, 0.7, np.float32)
+            key = f"big__c{col:03d}_r{row:03d}"
+            views.append(rf.TileFieldView(key, ids, tr, core, classes, a, np.ones_like(a), {}))
+            frames[key] = (ids, tr, core, classes)
+    table, st = rf.merge_region_fields(iter(views))
+    big = table[table["crossing"]]
+    assert big["region_field_id"].nunique() == 1 and len(big) == 16 and set(big["n_tiles"]) == {16}
+    assert np.allclose(big["row_angle"], 0.7, atol=1e-5)
+    assert not ((table["tile"] == "big__c000_r000") & (table["field_id"] == 1)).any()
+    ends = []
+    for key, (ids, tr, core, classes) in frames.items():
+        cut = rf.apply_region_fields(classes, table[table["tile"] == key], key)
+        lat = rf.region_lattice(cut, (~tr) * origin)
+        assert len(lat) == 1
+        z = np.zeros(ids.shape, np.float32)
+        lay = layout_fields(np.zeros((*ids.shape, 3), np.uint8), ids, px, {}, _crop_table(), FieldPLMParams(),
+                            orientation=(z, z), lattice=lat)
+        (rs, cs) = core
+        cb = box(*(tr * (cs.start, rs.stop)), *(tr * (cs.stop, rs.start)))
+        for f, kind, pts in lay.strands:
+            if kind != "dense" or f not in lat:
+                continue
+            g = LineString([tr * (c + 0.5, r + 0.5) for c, r in pts]).intersection(cb)
+            for part in getattr(g, "geoms", [g]):
+                if part.is_empty:
+                    continue
+                for p in (part.coords[0], part.coords[-1]):
+                    on_v = min(abs((p[0] - origin[0]) / px - k * tile) for k in range(1, n)) < 1e-6
+                    on_h = min(abs((origin[1] - p[1]) / px - k * tile) for k in range(1, n)) < 1e-6
+                    if on_v or on_h:
+                        ends.append((key, p))
+    assert len(ends) > 300
+    pts = np.array([p for _, p in ends])
+    keys = np.array([k for k, _ in ends])
+    for i, (k, p) in enumerate(ends):
+        d = np.hypot(*(pts - p).T)
+        assert ((d < 1e-6) & (keys != k)).any(), (k, p)
