@@ -6,6 +6,10 @@ tile-partitioned asset:
 ``field_subcategories`` (5.1)  GeoDataFrame, one row per field of the tile+halo raster:
     subcategory (best template), crop, similarity to every template (``sim_<name>``),
     ``in_core`` (anchored in this tile), geometry where ``field_polygons`` has it.
+``tile_fields`` (issue 16)     the tile's cut of ``region_fields`` (docs/REGION.md §5): ``field_subcategories``
+    with one crop / template / ground colour, row angle and layout edits per field crossing a
+    seam, ``region_field_id``, ``crossing``; DataVersion = hash of the cut. What the stages
+    below read (the tile's own decisions where no ``region_fields`` exists).
 ``orientation_map`` (5.2.1)    GeoRaster bands ``angle`` (radians mod pi) and ``confidence``.
 ``strands`` (5.2.1-5.2.2)      GeoDataFrame LineStrings ``field_id, kind`` (sparse / deformed /
     dense), ``spacing_m``, ``rows_per_strand``, clipped to the tile core.
@@ -194,12 +198,13 @@ def tile_fields(context: AssetExecutionContext, field_subcategories):
 
     cfg, tile = tile_of(context, context.resources.regions)
     path = region_fields_path(context, cfg.name)
-    region = pd.read_parquet(path, filters=[("tile", "==", tile.key)]) if Path(path).exists() else None
-    gdf = rfields.apply_region_fields(field_subcategories, region, tile.key)
+    with timer() as t:
+        region = pd.read_parquet(path, filters=[("tile", "==", tile.key)]) if Path(path).exists() else None
+        gdf = rfields.apply_region_fields(field_subcategories, region, tile.key)
     n_cross = int(gdf["crossing"].sum()) if len(gdf) else 0
     version = _cut_version(gdf)
     add_metadata(context, {
-        **tile_metadata(tile, 0.0),
+        **tile_metadata(tile, t()),
         "region_fields": "read" if region is not None else "missing (per-tile decisions)",
         "crossing_fields": n_cross,
         "cut_version": version,

@@ -11,6 +11,7 @@ Modules (one per step of the paper):
 * :mod:`.vitality` - Grundland & Dodgson's Decolorize vitality map (sec. 5.3)
 * :mod:`.placement` - crop instances along the rows (sec. 5.2.2, 5.3)
 * :mod:`.layout` - all steps for every field of a tile (eq. 2)
+* :mod:`.region_fields` - fields merged across tile seams, one decision per field (issue 16)
 """
 
 from farm_pipeline.fields.orientation import orientation_field
