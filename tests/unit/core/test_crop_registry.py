@@ -19,7 +19,7 @@ import pytest
 import yaml
 from dagster import DagsterInstance, asset, materialize
 
-from assets.fields import crop_instances, field_subcategories, orientation_map, strands, vitality_map
+from assets.fields import crop_instances, field_subcategories, orientation_map, strands, tile_fields, vitality_map
 from assets.ingest import elevation_tile, imagery_tile
 from assets.partitions import TILES, tiles_partitions
 from assets.scene import AVAILABLE_INPUTS, terrain_mesh, tile_scene
@@ -124,7 +124,8 @@ def test_config_crop_and_renamed_template_through_the_assets(tmp_path, monkeypat
     art = tmp_path / "art"
     stand_ins = {"grass_layer": grass_layer, "tree_points": tree_points, "road_edges": road_edges}
     res = materialize(
-        [imagery_tile, elevation_tile, layer_masks, field_polygons, field_subcategories, orientation_map, strands,
+        [imagery_tile, elevation_tile, layer_masks, field_polygons, field_subcategories, tile_fields, orientation_map,
+         strands,
          vitality_map, crop_instances, terrain_mesh, tile_scene] + [stand_ins[k] for k in AVAILABLE_INPUTS if k in stand_ins],
         partition_key=key, instance=instance,
         resources={"regions": catalog, "io_manager": FarmArtifactIOManager(root=str(art))},
