@@ -73,6 +73,32 @@ REGION_ASSET_KEYS = sorted(
      for k in a.keys if any(d.path[0] == "tiles_digest" for d in a.asset_deps.get(k, ()))),
     key=lambda k: k.to_user_string())
 REGION_JOB_NAME = "farm_region_job"
+
+
+def _tile_phases():
+    """(phase A, phase C) of the tile assets: A = what a region asset that tiles read back
+    (``region_fields``, through ``tile_fields``) needs from the tiles, with its tile ancestors;
+    C = the rest. ``run_region`` runs A for every tile, then that region asset, then C."""
+    by_key = {k: a for a in ASSETS if hasattr(a, "asset_deps") for k in a.keys}
+    tile_keys = set(TILE_ASSET_KEYS)
+    feeding = set()  # region assets that per-tile assets depend on
+    for k in tile_keys:
+        for d in by_key[k].asset_deps.get(k, ()):
+            if d in set(REGION_ASSET_KEYS):
+                feeding.add(d)
+    need, stack = set(), [d for r in feeding for d in by_key[r].asset_deps.get(r, ()) if d in tile_keys]
+    while stack:
+        k = stack.pop()
+        if k in need:
+            continue
+        need.add(k)
+        stack.extend(d for d in by_key[k].asset_deps.get(k, ()) if d in tile_keys)
+    a = [k for k in TILE_ASSET_KEYS if k in need]
+    return a, [k for k in TILE_ASSET_KEYS if k not in need], sorted(feeding, key=lambda k: k.to_user_string())
+
+
+#: tile assets before / after the region assets that tiles read back (``FEEDING_REGION_KEYS``)
+TILE_PHASE_A_KEYS, TILE_PHASE_C_KEYS, FEEDING_REGION_KEYS = _tile_phases()
 farm_region_job = define_asset_job(
     REGION_JOB_NAME, selection=AssetSelection.assets(*REGION_ASSET_KEYS),
     description="The region-level assets (road graph, render mosaic, 3D Tiles tileset, fidelity summary) over "

@@ -144,7 +144,7 @@ def main(argv=None) -> int:
 
     use_regions(args.configs)
     from assets.definitions import RESOURCES, defs
-    from assets.registry import TILE_JOB_NAME, open_instance, register_tiles
+    from assets.registry import open_instance, register_tiles
 
     catalog = RESOURCES["regions"]
     instance = open_instance()
@@ -168,18 +168,39 @@ def main(argv=None) -> int:
         from assets.run_region import build_region_assets
 
         return 0 if build_region_assets(instance) else 1
-    job = defs.resolve_job_def(TILE_JOB_NAME)
-    failed = 0
-    for k in todo:
-        res = job.execute_in_process(partition_key=k, instance=instance, raise_on_error=False,
-                                     tags={"farm/trigger": "rebuild"},
-                                     run_config={"loggers": {"console": {"config": {"log_level": "WARNING"}}}})
-        print(f"  {k}: {'ok' if res.success else 'FAILED'}")
-        failed += not res.success
+    failed = _run_tiles(defs, instance, todo)
     from assets.run_region import build_region_assets
 
     ok = build_region_assets(instance)
+    # region_fields changed: every tile's tile_fields cut is stale; re-cut them (cheap), then run
+    # in full only the tiles whose cut changed (their strands etc. are now stale)
+    again = tiles_to_rebuild(instance, keys, defs=defs)
+    cut_only = [k for k, r in again.items() if r == ["stale: tile_fields"]]
+    if cut_only:
+        from dagster import AssetKey
+
+        failed += _run_tiles(defs, instance, cut_only, selection=[AssetKey("tile_fields")], label="re-cut")
+        again = tiles_to_rebuild(instance, keys, defs=defs)
+    if again:
+        print(f"{len(again)} tile(s) whose region field decisions changed")
+        failed += _run_tiles(defs, instance, again)
+        ok = build_region_assets(instance) and ok
     return 1 if failed or not ok else 0
+
+
+def _run_tiles(defs, instance, keys, selection=None, label="") -> int:
+    """farm_tile_job (or ``selection`` of it) of each tile, in process; returns how many failed."""
+    from assets.registry import TILE_JOB_NAME
+
+    job = defs.resolve_job_def(TILE_JOB_NAME)
+    failed = 0
+    for k in keys:
+        res = job.execute_in_process(partition_key=k, instance=instance, raise_on_error=False,
+                                     tags={"farm/trigger": "rebuild"}, asset_selection=selection,
+                                     run_config={"loggers": {"console": {"config": {"log_level": "WARNING"}}}})
+        print(f"  {k}{' ' + label if label else ''}: {'ok' if res.success else 'FAILED'}")
+        failed += not res.success
+    return failed
 
 
 if __name__ == "__main__":

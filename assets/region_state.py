@@ -44,7 +44,10 @@ __all__ = ["TRACKED", "DIGEST_PREFIX", "region_deps", "tile_digest", "observe_ti
            "region_assets_to_rebuild", "tiles_digest"]
 
 #: per-tile assets read by a region-level asset (each has a ``tiles_digest/<name>`` source)
-TRACKED = ("road_nodes", "road_edges", "topdown_render", "tile_lod", "fidelity_metrics")
+TRACKED = ("road_nodes", "road_edges", "topdown_render", "tile_lod", "fidelity_metrics",
+           "layer_masks", "field_subcategories", "orientation_map", "field_layout_edits")
+#: of those, the observable sources (their digest follows their latest observation per tile)
+SOURCES = ("field_layout_edits",)
 DIGEST_PREFIX = "tiles_digest"
 _DATA_VERSION_TAG = "dagster/data_version"  # dagster._core.definitions.data_version.DATA_VERSION_TAG
 
@@ -65,13 +68,15 @@ def tile_digest(instance, name: str, keys=None) -> tuple[str, int]:
     """``(digest, tiles)`` of the per-tile asset ``name`` over the registered tile partitions.
 
     ``digest`` is the SHA-256 (first 16 hex digits) of the sorted ``key<TAB>storage id`` lines of
-    the tiles that have a materialisation; ``tiles`` their number.  ``keys``: the partitions to
+    the tiles that have a materialisation (an observation, for the edit sources: one is written
+    only when a tile's edits changed, ``assets/rebuild.py: observe_edits``); ``tiles`` their number.  ``keys``: the partitions to
     cover (default: every registered plain tile key).
     """
     if keys is None:
         keys = instance.get_dynamic_partitions(TILES)
     wanted = {k for k in keys if KEY_RE.fullmatch(k)}
-    latest = instance.get_latest_storage_id_by_partition(AssetKey(name), DagsterEventType.ASSET_MATERIALIZATION)
+    kind = DagsterEventType.ASSET_OBSERVATION if name in SOURCES else DagsterEventType.ASSET_MATERIALIZATION
+    latest = instance.get_latest_storage_id_by_partition(AssetKey(name), kind)
     h = hashlib.sha256()
     n = 0
     for k in sorted(wanted.intersection(latest)):

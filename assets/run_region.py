@@ -14,9 +14,12 @@ Evaluation (``farm_eval_job``: ``fidelity_metrics``) is not part of a production
 ``--evaluate`` / ``--evaluate-every`` it runs after the tile's product assets, and
 ``fidelity_summary`` is then rebuilt over the tiles that have metrics.
 
-After the tiles, the region-level assets (``region_road_graph``, ``region_render``,
-``region_tileset``) that are missing or whose tiles changed are rebuilt in one run
-(``farm_region_job``; assets/region_state.py; ``--no-region`` skips it).
+The tiles run in two phases: every tile up to its field decisions (``TILE_PHASE_A_KEYS``), then
+``region_fields`` (fields crossing seams decided once, docs/REGION.md §5), then the rest of every
+tile; then the region-level assets (``region_road_graph``, ``region_render``, ``region_tileset``)
+that are missing or whose tiles changed are rebuilt in one run (``farm_region_job``;
+assets/region_state.py). ``--no-region`` runs each tile in one pass with its own field decisions
+and builds no region asset.
 
 Runs are recorded in the Dagster instance of ``$DAGSTER_HOME`` (the project-local
 ``dagster_home/`` by default), so ``dagster dev`` shows them afterwards.
@@ -66,10 +69,11 @@ def use_regions(configs) -> None:
         os.environ["FARM_REGIONS"] = os.pathsep.join(str(Path(c).resolve()) for c in configs)
 
 
-def build_region_assets(instance, *, with_summary: bool = False) -> bool:
+def build_region_assets(instance, *, with_summary: bool = False, only=None) -> bool:
     """After the tiles: observe the tile digests and rebuild the region-level assets that are
     missing or stale (assets/region_state.py), in one in-process run; ``fidelity_summary`` only
-    ``with_summary`` (tiles were evaluated). Returns False when the run failed."""
+    ``with_summary`` (tiles were evaluated); ``only``: just these asset names. Returns False when
+    the run failed."""
     from dagster import AssetKey
 
     from assets.definitions import REGION_JOB_NAME, defs
@@ -78,7 +82,7 @@ def build_region_assets(instance, *, with_summary: bool = False) -> bool:
     observe_tile_digests(instance)
     graph = defs.resolve_asset_graph()
     names = [k.to_user_string() for k in graph.get_all_asset_keys()]
-    include = {n for n in names if with_summary or n != "fidelity_summary"}
+    include = {n for n in names if (with_summary or n != "fidelity_summary") and (only is None or n in only)}
     todo = region_assets_to_rebuild(instance, graph, include=include)
     if not todo:
         print("region assets: up to date", flush=True)
@@ -152,7 +156,26 @@ def _main(argv=None) -> int:
           + (f", {min(workers, len(keys))} at once" if min(workers, len(keys)) > 1 else ""), flush=True)
     failed = []
     t_all = time.perf_counter()
-    for done, r in enumerate(run_tiles(keys, workers=workers, evaluate_every=every, instance=instance), 1):
+    from assets.definitions import FEEDING_REGION_KEYS, TILE_PHASE_A_KEYS, TILE_PHASE_C_KEYS
+
+    selection = None
+    if not args.no_region and FEEDING_REGION_KEYS:
+        # two phases, so a field that crosses a seam is decided once for the region (docs/REGION.md §5):
+        # every tile up to its field decisions, then region_fields, then the rest of every tile
+        feeding = {k.to_user_string() for k in FEEDING_REGION_KEYS}
+        for done, r in enumerate(run_tiles(keys, workers=workers, instance=instance, selection=TILE_PHASE_A_KEYS), 1):
+            if not r.ok:
+                failed.append(r.key)
+                print(f"[{done}/{len(keys)}] {r.key}: fields ... FAILED ({r.seconds:.1f} s): {r.message}", flush=True)
+            else:
+                print(f"[{done}/{len(keys)}] {r.key}: fields ... ok ({r.seconds:.1f} s)", flush=True)
+        if len(failed) == len(keys) or not build_region_assets(instance, only=feeding):
+            print(f"\ndone: 0/{len(keys)} tiles in {time.perf_counter() - t_all:.1f} s")
+            return 1
+        keys = [k for k in keys if k not in set(failed)]
+        selection = TILE_PHASE_C_KEYS
+    for done, r in enumerate(run_tiles(keys, workers=workers, evaluate_every=every, instance=instance,
+                                       selection=selection), 1):
         head = f"[{done}/{len(keys)}] {r.key} ..."
         evaluated += r.evaluated and r.eval_ok
         if not r.ok:
@@ -169,7 +192,8 @@ def _main(argv=None) -> int:
         if not build_region_assets(instance, with_summary=bool(evaluated)):
             return 1
     root = RESOURCES["io_manager"].root
-    print(f"\ndone: {len(keys) - len(failed)}/{len(keys)} tiles in {time.perf_counter() - t_all:.1f} s")
+    total = len(set(keys) | set(failed))
+    print(f"\ndone: {total - len(failed)}/{total} tiles in {time.perf_counter() - t_all:.1f} s")
     print(f"artifacts: {root}/<asset>/<tile>.<ext>")
     print(f"dagster instance: {os.environ['DAGSTER_HOME']}")
     print("open the UI:  bash scripts/ui.sh   (then browse http://127.0.0.1:3000)")

@@ -102,15 +102,17 @@ def _init_worker(threads: int, parent: int) -> None:
     _setup(threads)
 
 
-def run_tile(index: int, key: str, evaluate: bool) -> TileOutcome:
-    """Execute the tile job of ``key`` in this process (then the evaluation job when ``evaluate``)."""
+def run_tile(index: int, key: str, evaluate: bool, selection=None) -> TileOutcome:
+    """Execute the tile job of ``key`` in this process (then the evaluation job when ``evaluate``);
+    ``selection``: only these asset keys of the tile job (one phase of a two-phase region run)."""
     from assets.run_monitor import run_tags
     from assets.run_region import failure_summary
 
     st = _setup()
     t0 = time.perf_counter()
     res = st["job"].execute_in_process(partition_key=key, instance=st["instance"], raise_on_error=False,
-                                       tags=run_tags(), run_config=_QUIET)
+                                       tags=run_tags(), run_config=_QUIET,
+                                       asset_selection=list(selection) if selection is not None else None)
     out = TileOutcome(index, key, res.success, time.perf_counter() - t0, run_ids=[res.run_id], pid=os.getpid())
     if not res.success:
         out.message = failure_summary(res)
@@ -127,14 +129,14 @@ def run_tile(index: int, key: str, evaluate: bool) -> TileOutcome:
 
 
 def run_tiles(keys: Sequence[str], workers: int = 1, evaluate_every: int = 0,
-              instance=None) -> Iterator[TileOutcome]:
+              instance=None, selection=None) -> Iterator[TileOutcome]:
     """Run every tile of ``keys`` (in-process runs), ``workers`` tiles at once; yield each as it ends.
 
     ``evaluate_every`` N > 0 also evaluates the 1st, (N+1)-th, ... tile of ``keys`` after its tile run.
     With one worker (or one tile) the tiles run in this process, in order (in ``instance`` when
     given, else in :func:`assets.registry.open_instance`'s); workers open their own.
     """
-    jobs = [(i, k, bool(evaluate_every) and i % evaluate_every == 0) for i, k in enumerate(keys)]
+    jobs = [(i, k, bool(evaluate_every) and i % evaluate_every == 0, selection) for i, k in enumerate(keys)]
     workers = max(1, min(workers, len(jobs)))
     if workers == 1:
         _setup(instance=instance)
@@ -158,7 +160,7 @@ def run_tiles(keys: Sequence[str], workers: int = 1, evaluate_every: int = 0,
             while pending:
                 done, _ = wait(pending, return_when=FIRST_COMPLETED)
                 for fut in done:
-                    i, key, _ev = pending.pop(fut)
+                    i, key, _ev, _sel = pending.pop(fut)
                     try:
                         yield fut.result()
                     except BrokenProcessPool:

@@ -118,7 +118,7 @@ def test_every_region_asset_of_the_code_location_reads_its_tiles_through_digests
     graph = defs.resolve_asset_graph()
     region = region_asset_keys(graph)
     names = sorted(k.to_user_string() for k in region)
-    assert names == ["fidelity_summary", "region_render", "region_road_graph", "region_tileset"]
+    assert names == ["fidelity_summary", "region_fields", "region_render", "region_road_graph", "region_tileset"]
     for node in graph.asset_nodes:
         if not node.is_materializable or node.partitions_def is not None:
             continue
