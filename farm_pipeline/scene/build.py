@@ -361,15 +361,20 @@ def road_ribbons(road_edges, terrain: TerrainMesh, bounds=None, *, step_m: float
     if not pos:
         return empty
     positions = np.concatenate(pos)
-    triangles = np.concatenate(tri).astype(np.uint32)
-    # counter-clockwise seen from above
+    triangles = _facing_up(positions, np.concatenate(tri).astype(np.uint32), drop_degenerate=True)
+    return RoadMesh(positions, np.concatenate(col), triangles)
+
+
+def _facing_up(positions: np.ndarray, triangles: np.ndarray, *, drop_degenerate: bool = False) -> np.ndarray:
+    """``triangles`` wound counter-clockwise seen from above (optionally without zero-area ones)."""
     pp = positions[triangles]
     area = (pp[:, 1, 0] - pp[:, 0, 0]) * (pp[:, 2, 1] - pp[:, 0, 1]) - (pp[:, 2, 0] - pp[:, 0, 0]) * (pp[:, 1, 1] - pp[:, 0, 1])
-    triangles = triangles[np.abs(area) > 1e-9]
-    area = area[np.abs(area) > 1e-9]
+    if drop_degenerate:
+        keep = np.abs(area) > 1e-9
+        triangles, area = triangles[keep], area[keep]
     flip = area < 0
     triangles[flip] = triangles[flip][:, [0, 2, 1]]
-    return RoadMesh(positions, np.concatenate(col), triangles)
+    return triangles
 
 
 #: water colour (sRGB 0..1) of a body without a measured colour
@@ -419,11 +424,7 @@ def water_surfaces(water_bodies, terrain: TerrainMesh, bounds=None, *, lift_m: f
     if not pos:
         return empty
     positions = np.concatenate(pos)
-    triangles = np.concatenate(tri).astype(np.uint32)
-    pp = positions[triangles]
-    area = (pp[:, 1, 0] - pp[:, 0, 0]) * (pp[:, 2, 1] - pp[:, 0, 1]) - (pp[:, 2, 0] - pp[:, 0, 0]) * (pp[:, 1, 1] - pp[:, 0, 1])
-    flip = area < 0
-    triangles[flip] = triangles[flip][:, [0, 2, 1]]
+    triangles = _facing_up(positions, np.concatenate(tri).astype(np.uint32))
     return RoadMesh(positions, np.concatenate(col), triangles)
 
 

@@ -1,7 +1,8 @@
 """``python -m assets.run_region`` runs each tile's steps in one process, two tiles at once (issue 19).
 
-What the Dagster UI shows stays what the multiprocess executor recorded: one SUCCESS run of
-``farm_tile_job`` per tile (tagged with its worker's pid), a materialisation with a data version
+What the Dagster UI shows stays what the multiprocess executor recorded: SUCCESS runs of
+``farm_tile_job`` per tile (two: up to the field decisions, then the rest after ``region_fields``;
+tagged with their worker's pid), a materialisation with a data version
 of every product asset of every tile, and every asset check evaluated; the artifacts are the
 same bytes as one tile after the other in one process.
 """
@@ -57,9 +58,17 @@ def test_two_workers_record_runs_materialisations_data_versions_and_checks(paral
     assert "2 at once" in out
     with DagsterInstance.from_config(str(home)) as inst:
         runs = inst.get_runs(RunsFilter(job_name=TILE_JOB_NAME))
-        assert sorted(r.tags["dagster/partition"] for r in runs) == KEYS
+        # two runs per tile: up to the field decisions, then (after region_fields) the rest
+        assert sorted(r.tags["dagster/partition"] for r in runs) == sorted(KEYS * 2)
         assert all(r.status == DagsterRunStatus.SUCCESS for r in runs)
-        assert len({r.tags[PID_TAG] for r in runs}) == 2, "the two tiles ran in two worker processes"
+        phases = {}
+        for r in runs:
+            phases.setdefault(frozenset(r.asset_selection or ()), []).append(r)
+        assert len(phases) == 2
+        for group in phases.values():  # in each phase the two tiles ran in two worker processes
+            assert sorted(r.tags["dagster/partition"] for r in group) == KEYS
+            assert len({r.tags[PID_TAG] for r in group}) == 2
+        assert inst.get_latest_materialization_event(AssetKey("region_fields")) is not None
         for key in TILE_ASSET_KEYS:
             for tile in KEYS:
                 rec = inst.get_latest_data_version_record(key, partition_key=tile)
@@ -69,7 +78,8 @@ def test_two_workers_record_runs_materialisations_data_versions_and_checks(paral
         assert check_keys
         for ck in check_keys:
             recs = inst.event_log_storage.get_asset_check_execution_history(ck, limit=10)
-            assert {r.run_id for r in recs} >= {r.run_id for r in runs}, ck
+            # evaluated in the run (of each tile) that materialised its asset
+            assert len({r.run_id for r in recs} & {r.run_id for r in runs}) == len(KEYS), ck
         assert AssetKey("tile_scene") in TILE_ASSET_KEYS
 
 

@@ -19,7 +19,6 @@ import signal
 import socket
 import subprocess
 import sys
-import tempfile
 import time
 import urllib.error
 import urllib.request
@@ -27,11 +26,11 @@ from pathlib import Path
 
 import pytest
 
+from farm_pipeline.tools import headless
+
 REPO = Path(__file__).resolve().parents[2]
 ARTIFACTS = REPO / "tests" / "artifacts"
-CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
-CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
-                  "--disable-component-update", "--disable-sync", "--no-first-run", "--window-size=1600,1000"]
+CHROMIUM = headless.CHROMIUM
 
 pytestmark = [
     pytest.mark.skipif(CHROMIUM is None, reason="chromium is not installed (apt-get install -y chromium)"),
@@ -138,44 +137,15 @@ def webserver(ui_home, tmp_path_factory):
         _kill_group(proc)
 
 
-class Chromium:
-    """Headless chromium driven over the DevTools protocol (loopback only)."""
+class Chromium(headless.Chromium):
+    """The project's headless chromium (farm_pipeline.tools.headless) with the UI tests' helpers."""
 
     def __init__(self):
-        websocket = pytest.importorskip("websocket", reason="websocket-client (a dagster-k8s dependency) is missing")
-        self._userdir = tempfile.mkdtemp(prefix="farm-chromium-")
-        self.proc = subprocess.Popen([CHROMIUM, *CHROMIUM_FLAGS, f"--user-data-dir={self._userdir}",
-                                      "--remote-debugging-address=127.0.0.1", "--remote-debugging-port=0",
-                                      "about:blank"],
-                                     stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
-        try:
-            portfile = Path(self._userdir) / "DevToolsActivePort"
-            deadline = time.monotonic() + 60
-            while not (portfile.exists() and portfile.read_text().strip()) and time.monotonic() < deadline:
-                if self.proc.poll() is not None:
-                    raise RuntimeError(f"chromium exited with {self.proc.returncode}")
-                time.sleep(0.2)
-            port = int(portfile.read_text().split()[0])
-            with urllib.request.urlopen(f"http://127.0.0.1:{port}/json/list", timeout=20) as r:
-                page = next(t for t in json.load(r) if t["type"] == "page")
-            self.ws = websocket.create_connection(page["webSocketDebuggerUrl"], timeout=60, suppress_origin=True)
-        except BaseException:
-            self.close()
-            raise
-        self._id = 0
-        self.call("Page.enable")
-
-    def call(self, method, **params):
-        self._id += 1
-        self.ws.send(json.dumps({"id": self._id, "method": method, "params": params}))
-        while True:
-            msg = json.loads(self.ws.recv())
-            if msg.get("id") == self._id:
-                if "error" in msg:
-                    raise RuntimeError(f"{method}: {msg['error']}")
-                return msg["result"]
+        pytest.importorskip("websocket", reason="websocket-client (a dagster-k8s dependency) is missing")
+        super().__init__(window=(1600, 1000), allowed_prefixes=("",), reply_timeout=60.0)
 
     def js(self, expr):
+        # lenient: an expression that throws while the SPA renders reads as "not yet"
         r = self.call("Runtime.evaluate", expression=expr, returnByValue=True, awaitPromise=True)
         return r["result"].get("value")
 
@@ -190,32 +160,14 @@ class Chromium:
         shot = self.screenshot(ARTIFACTS / "ui_failure.png")
         raise AssertionError(f"timed out waiting for {what} (screenshot {shot}); page text: {text[:1500]!r}")
 
-    def goto(self, url):
-        self.call("Page.navigate", url=url)
-
     def text(self) -> str:
         return self.js("document.body ? document.body.innerText : ''") or ""
-
-    def screenshot(self, path: Path) -> Path:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_bytes(base64.b64decode(self.call("Page.captureScreenshot", format="png")["data"]))
-        return path
 
     def dump_dom(self, path: Path) -> str:
         html = self.js("document.documentElement.outerHTML")
         path.parent.mkdir(parents=True, exist_ok=True)
         path.write_text(html)
         return html
-
-    def close(self):
-        ws = getattr(self, "ws", None)
-        if ws is not None:
-            try:
-                ws.close()
-            except Exception:
-                pass
-        _kill_group(self.proc)
-        shutil.rmtree(self._userdir, ignore_errors=True)
 
 
 @pytest.fixture
