@@ -10,7 +10,7 @@ stale, whatever the tiles did.
 So each per-tile asset that a region asset reads has a **tile digest**: an observable source
 asset ``tiles_digest/<asset>`` whose data version is the hash of the latest materialisation
 storage id of every registered tile partition of that asset (one SQL query per asset,
-``get_latest_storage_id_by_partition``; ~0.1 s at 50,000 tiles on SQLite).  A region asset
+``get_latest_storage_id_by_partition``).  A region asset
 depends on the digests of what it reads (:func:`region_deps`), so it is stale exactly when one
 of its tiles was re-materialised (or added, or removed) since it was built, for any number of
 tiles.  The storage id, not the tile's data version, is hashed because a tile re-run on new
@@ -39,6 +39,7 @@ from dagster import (
 from farm_pipeline.core.tiles import KEY_RE
 
 from .partitions import TILES
+from .rebuild import _DATA_VERSION_TAG
 
 __all__ = ["TRACKED", "DIGEST_PREFIX", "region_deps", "tile_digest", "observe_tile_digests",
            "region_assets_to_rebuild", "tiles_digest"]
@@ -49,7 +50,6 @@ TRACKED = ("road_nodes", "road_edges", "topdown_render", "tile_lod", "fidelity_m
 #: of those, the observable sources (their digest follows their latest observation per tile)
 SOURCES = ("field_layout_edits",)
 DIGEST_PREFIX = "tiles_digest"
-_DATA_VERSION_TAG = "dagster/data_version"  # dagster._core.definitions.data_version.DATA_VERSION_TAG
 
 
 def digest_key(name: str) -> AssetKey:
