@@ -95,9 +95,10 @@ def test_region_render_vrt_and_seam_step(materialised):
         mos = ds.read()
         assert (ds.read_masks(1) == 255).all()
     for k, col in (("seam2__c000_r000", 0), ("seam2__c001_r000", 1)):
-        rs, cs = catalog.tile(k)[1].core_in_halo  # the halo is clipped at the region's edge
         with rasterio.open(art / "topdown_render" / f"{k}.tif") as t:
-            core = t.read()[:, rs, cs]
+            core = t.read()  # stored as the tile core only (a COG of the core, issue 18)
+            assert (t.width, t.height) == (128, 128)
+            assert t.transform == catalog.tile(k)[1].transform  # the core's own transform
         assert np.array_equal(mos[:, :, col * 128:(col + 1) * 128], core)
     assert man["render_seam_step"] is not None and man["render_away_step"] > 0
     print("render_seam_step", man["render_seam_step"], "away", man["render_away_step"])
