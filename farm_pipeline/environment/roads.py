@@ -188,6 +188,13 @@ class RoadParams(ParamsModel):
     max_width_m: float = 15.0
     hint_polyline_width_m: Positive = 5.0
     max_iterations: int = 5000
+    trace_length_m: float | None = Field(200.0, description="minimal-path hint completion reach; None = off")
+    trace_min_strength: float = Field(0.45, ge=0, le=1, description="least mean road-likeness of a traced path")
+    trace_cone_deg: float = Field(50.0, gt=0, le=90, description="cone of a traced path's target around the end")
+    trace_max_gap_m: float = Field(40.0, ge=0, description="longest weak run (r < 0.25) along a traced path")
+    trace_max_tortuosity: float = Field(1.5, ge=1, description="path length / straight distance, at most")
+    trace_smooth_m: float = Field(4.0, ge=0, description="Gaussian smoothing (sigma) along a traced path")
+    trace_cover_m: float = Field(8.0, ge=0, description="traced path parts this close to a hint are not new")
     vector_dedup_m: Positive = Field(8.0, description="detected road parts closer than this to a vector road "
                                                       "are duplicates of it")
     surface_paved_max_chroma: float = Field(12.0, description="paved: CIELAB chroma at most this ...")
@@ -1625,13 +1632,14 @@ def extract_road_network(ctx: TileContext, background: np.ndarray, *, params: Ro
         return RoadNetwork(nodes, edges, np.zeros(bgw.shape, bool), wtf, info)
 
     t0 = time.perf_counter()
-    hint, hint_detected, strength = _road_hints(img, bgw, wpx, params, hint_model, user_px, user_w, info)
+    hint, hint_detected, strength, traced = _road_hints(img, bgw, wpx, params, hint_model, user_px, user_w, info)
     info["hint_seconds"] = time.perf_counter() - t0
     info["hint_share"] = float(hint.mean())
 
     t0 = time.perf_counter()
     segs, n_strands, zone, ridge_img, relaxed, field = _segments_near_hints(
-        hint, hint_detected, strength, bgw, wpx, params, learned=info["hint_source"] == "deeplabv3plus")
+        hint, hint_detected, strength, bgw, wpx, params, learned=info["hint_source"] == "deeplabv3plus",
+        traced=traced)
     info.update(strands=int(n_strands), segments=int(len(segs)), segment_seconds=time.perf_counter() - t0)
 
     t0 = time.perf_counter()
@@ -1694,12 +1702,15 @@ def _road_hints(img, bgw, wpx, params: RoadParams, hint_model, user_px, user_w, 
                                        low_threshold=params.hint_low_threshold)
         info["hint_source"] = "classical"
     hint_detected = hint.copy()
+    hint, paths = complete_hints(hint, strength, bgw, wpx, params, info,
+                                 scale=params.hint_model_threshold if hint_model is not None else None)
     for pl, wm in zip(user_px, user_w):
         hint |= _rasterise_polylines(bgw.shape, [pl], (wm or params.hint_polyline_width_m) / wpx)
-    return hint, hint_detected, strength
+    return hint, hint_detected, strength, paths
 
 
-def _segments_near_hints(hint, hint_detected, strength, bgw, wpx, params: RoadParams, learned: bool):
+def _segments_near_hints(hint, hint_detected, strength, bgw, wpx, params: RoadParams, learned: bool,
+                         traced: list | None = None):
     """Algorithm 1 lines 1 and 8: potential segments, traced as strands near the hints.
 
     The strands run on the road-likeness image (its ridge is the road centre line). Returns the
@@ -1712,6 +1723,7 @@ def _segments_near_hints(hint, hint_detected, strength, bgw, wpx, params: RoadPa
                                                                          (2 * zone_r + 1, 2 * zone_r + 1))).astype(bool)
     zone &= bgw | hint
     hint_lines = skeleton_polylines(hint_detected) if hint_detected.any() else []
+    hint_lines += list(traced or [])  # the minimal paths that complete the hints
     ridge_scale = max(float(np.percentile(strength[zone], 99)) if zone.any() else 0.0,
                       params.hint_model_threshold if learned else params.hint_threshold)
     ridge = np.clip(strength / max(ridge_scale, 1e-6), 0, 1)
@@ -1894,3 +1906,157 @@ def keep_in_bounds(nodes: gpd.GeoDataFrame, edges: gpd.GeoDataFrame, bounds):
 
 
 __all__.append("keep_in_bounds")
+
+
+# ============================================================================ hint completion
+
+
+def _runs(flags: np.ndarray) -> list[tuple[int, int]]:
+    """``[start, stop)`` index ranges of the True runs of a 1-D bool array."""
+    f = np.r_[False, np.asarray(flags, bool), False].astype(np.int8)
+    d = np.diff(f)
+    return list(zip(np.flatnonzero(d == 1).tolist(), np.flatnonzero(d == -1).tolist()))
+
+
+def _skeleton_ends(mask: np.ndarray, tangent_px: float):
+    """Open ends of the hint mask's centre lines: ``(N, 2)`` (col, row) points, their outward unit
+    tangents (from the last ``tangent_px`` of the centre line) and the component label of each."""
+    from farm_pipeline.environment.trees import skeleton_polylines
+
+    from skimage.morphology import skeletonize
+
+    sk = skeletonize(mask)
+    nb = cv2.filter2D(sk.astype(np.uint8), -1, np.ones((3, 3), np.float32), borderType=cv2.BORDER_CONSTANT)
+    is_end = sk & (nb == 2)  # itself plus one neighbour
+    _, lab = cv2.connectedComponents(mask.astype(np.uint8), connectivity=8)
+    pts, tans, comps = [], [], []
+    k = max(2, int(round(tangent_px)))
+    for pl in skeleton_polylines(mask):
+        pl = np.asarray(pl, float)
+        if len(pl) < 3:
+            continue
+        for end, back in ((pl[0], pl[min(k, len(pl) - 1)]), (pl[-1], pl[max(0, len(pl) - 1 - k)])):
+            c, r = int(round(end[0])), int(round(end[1]))
+            if not is_end[r, c]:
+                continue
+            t = end - back
+            n = float(np.hypot(*t))
+            if n < 1e-6:
+                continue
+            pts.append(end)
+            tans.append(t / n)
+            comps.append(int(lab[r, c]))
+    return (np.asarray(pts, float).reshape(-1, 2), np.asarray(tans, float).reshape(-1, 2),
+            np.asarray(comps, int), lab)
+
+
+def complete_hints(hint: np.ndarray, strength: np.ndarray, mask: np.ndarray, pixel_size: float,
+                   params: RoadParams | None = None, info: dict | None = None,
+                   scale: float | None = None) -> tuple[np.ndarray, list]:
+    """Complete the road hints by minimal paths from their open ends (Alg. 1 line 8, "extend the
+    search from hint positions", across stretches where the hint detector is weak: roads under
+    trees, through villages, round curves).
+
+    From every open end of the hint mask's centre lines a minimal-cost path (Dijkstra on the
+    8-connected grid, :class:`skimage.graph.MCP_Geometric`) is searched over the road-likeness
+    ``r = clip(strength / hint_threshold, 0, 1)`` with the cost ``1 / (0.1 + r)^2`` per metre, so
+    the path follows the ridge of the strip detector and crosses weak gaps only where they are
+    short.  Targets are another hint component or the image border within ``trace_length_m``
+    and in a cone of ``trace_cone_deg`` around the end's outward tangent; the target with the
+    least cost per straight-line metre is taken.  The path is kept when it is road-like: its
+    mean ``r`` is at least ``trace_min_strength``, its longest run with ``r < 0.25`` is at most
+    ``trace_max_gap_m`` and its length is at most ``trace_max_tortuosity`` times the straight
+    distance.  Kept paths are drawn into the hint mask (``hint_polyline_width_m`` wide), so the
+    rest of Algorithm 1 (segments, clusters, merging, junctions, curves) treats them as hints.
+
+    Returns
+    -------
+    hint : ndarray bool
+        The completed hint mask.
+    paths : list of ndarray (N, 2)
+        The kept paths, (col, row) working pixels.
+    """
+    from scipy.ndimage import gaussian_filter1d
+    from skimage.graph import MCP_Geometric
+
+    params = params or RoadParams()
+    hint = np.asarray(hint, bool).copy()
+    smooth_px = params.trace_smooth_m / pixel_size
+    paths: list[np.ndarray] = []
+    if params.trace_length_m is None or not hint.any():
+        return hint, paths
+    H, W = hint.shape
+    m = np.asarray(mask, bool)
+    r = np.clip(np.asarray(strength, np.float32) / max(params.hint_threshold if scale is None else scale, 1e-6),
+                0, 1)
+    r = np.where(m, r, 0).astype(np.float32)
+    cost = (1.0 / (0.1 + r) ** 2).astype(np.float64)
+    cost[~m] = np.inf
+    R = params.trace_length_m / pixel_size
+    ends, tans, comps, lab = _skeleton_ends(hint, 15.0 / pixel_size)
+    done = np.zeros(len(ends), bool)
+    cone = math.cos(math.radians(params.trace_cone_deg))
+    border = np.zeros((H, W), bool)
+    border[0, :] = border[-1, :] = border[:, 0] = border[:, -1] = True
+    Ri = int(math.ceil(R))
+    gap_px = params.trace_max_gap_m / pixel_size
+    pad_px = params.trace_cover_m / pixel_size
+    covered = cv2.dilate(hint.astype(np.uint8), cv2.getStructuringElement(
+        cv2.MORPH_ELLIPSE, (2 * int(pad_px) + 1, 2 * int(pad_px) + 1))).astype(bool)
+    n_tried = 0
+    for i in np.argsort(comps, kind="stable"):
+        if done[i]:
+            continue
+        p, t, ci = ends[i], tans[i], comps[i]
+        c0, r0 = int(round(p[0])), int(round(p[1]))
+        x0, x1, y0, y1 = max(0, c0 - Ri), min(W, c0 + Ri + 1), max(0, r0 - Ri), min(H, r0 + Ri + 1)
+        lw = lab[y0:y1, x0:x1]
+        target = ((lw > 0) & (lw != ci)) | (border[y0:y1, x0:x1] & m[y0:y1, x0:x1])
+        yy, xx = np.nonzero(target)
+        if not len(yy):
+            continue
+        dx, dy = xx + x0 - p[0], yy + y0 - p[1]
+        d = np.hypot(dx, dy)
+        ok = (d <= R) & (d >= 3) & ((dx * t[0] + dy * t[1]) >= cone * d)
+        if not ok.any():
+            continue
+        yy, xx, d = yy[ok], xx[ok], d[ok]
+        n_tried += 1
+        mcp = MCP_Geometric(cost[y0:y1, x0:x1], fully_connected=True)
+        cum, _ = mcp.find_costs([(r0 - y0, c0 - x0)])
+        score = cum[yy, xx] / d
+        if not np.isfinite(score).any():
+            continue
+        j = int(np.nanargmin(np.where(np.isfinite(score), score, np.inf)))
+        path = np.asarray(mcp.traceback((int(yy[j]), int(xx[j]))), float)  # (row, col) in window
+        if len(path) < 3:
+            continue
+        rv = r[path[:, 0].astype(int) + y0, path[:, 1].astype(int) + x0]
+        steps = np.hypot(*np.diff(path, axis=0).T)
+        length = float(steps.sum())
+        weak = np.r_[rv < 0.25, False]
+        run, longest = 0.0, 0.0
+        for w_, s_ in zip(weak[:-1], np.r_[steps, 0.0]):
+            run = run + s_ if w_ else 0.0
+            longest = max(longest, run)
+        if (float(rv.mean()) < params.trace_min_strength or longest > gap_px
+                or length > params.trace_max_tortuosity * d[j]):
+            continue
+        # the 8-connected grid path zigzags round the ridge: smooth it along its length
+        pl = gaussian_filter1d(np.c_[path[:, 1] + x0, path[:, 0] + y0], smooth_px, axis=0, mode="nearest")
+        # only the parts off the detected hints are new: elsewhere the hint's own centre line
+        # (the middle of the strip, not the detector's ridge) stays the road's position
+        off = ~covered[np.clip(np.round(pl[:, 1]).astype(int), 0, H - 1), np.clip(np.round(pl[:, 0]).astype(int), 0, W - 1)]
+        k_pad = int(round(pad_px))
+        for a, b in _runs(off):
+            a, b = max(0, a - k_pad), min(len(pl), b + k_pad)
+            if float(steps[a:b - 1].sum()) >= params.min_segment_m / pixel_size:
+                paths.append(pl[a:b])
+                hint |= _rasterise_polylines(hint.shape, [pl[a:b]], params.hint_polyline_width_m / pixel_size)
+        # the ends this path reached are connected now
+        done |= np.hypot(*(ends - pl[-1]).T) <= 10.0 / pixel_size
+        done[i] = True
+    if info is not None:
+        info["trace_tried"] = int(n_tried)
+        info["trace_paths"] = len(paths)
+    return hint & (m | np.asarray(hint, bool)), paths
