@@ -25,6 +25,14 @@ Metrics
 * ``road_precision`` / ``road_recall`` / ``road_f1``: predicted and true centre lines sampled
   every 1 m; a sample matches when it lies within 3 m of the other centre line.  For real
   scenes the true centre line is the skeleton of the road mask (binarised at 128).
+* ``road_recall_main`` (per DeepGlobe scene, ``--deepglobe DIR`` runs every ``<id>_mask.png``
+  there): ``road_recall`` against the mask, whose roads are the mapped (main) roads only;
+  ``road_precision_visible``: precision against the mask's roads plus the hand-drawn visible,
+  unlabelled farm tracks of ``benchmarks/deepglobe_tracks.py`` (343 only).  The road defaults
+  were not tuned on these scenes (the hint completion's were set on the synthetic scenes)::
+
+      .venv/bin/python benchmarks/environment.py --deepglobe ../shared/data/deepglobe_road
+
 * ``junction_recall``: share of true junctions with a predicted *Junction* node within 10 m
   (synthetic only).
 * ``road_surface_accuracy``: share of true roads (synthetic: asphalt, gravel, earth) whose
@@ -73,6 +81,7 @@ from scipy.spatial import cKDTree  # noqa: E402
 from farm_pipeline.core.context import TileContext
 from farm_pipeline.environment import roads as R  # noqa: E402
 from farm_pipeline.environment import trees as T  # noqa: E402
+from deepglobe_tracks import VISIBLE_TRACKS  # noqa: E402 (hand-drawn visible tracks)
 
 TOL_M = 3.0
 JUNCTION_TOL_M = 10.0
@@ -277,8 +286,16 @@ def run_real(image: str, pixel_size: float, roads_mask: str | None) -> dict:
         sk = skeletonize(m >= 128)
         rr, cc = np.nonzero(sk)
         xs, ys = tf * (cc + 0.5, rr + 0.5)
-        p, r, f = centreline_prf(sample_lines(net.edges.geometry), np.c_[xs, ys])
-        out.update(road_precision=p, road_recall=r, road_f1=f)
+        pred = sample_lines(net.edges.geometry)
+        p, r, f = centreline_prf(pred, np.c_[xs, ys])
+        out.update(road_precision=p, road_recall=r, road_f1=f, road_recall_main=r)
+        tracks = VISIBLE_TRACKS.get(Path(image).name)
+        if tracks:  # precision against the mask's roads plus the hand-drawn visible tracks
+            from shapely.geometry import LineString
+
+            seen = np.concatenate([np.c_[xs, ys], sample_lines(
+                [LineString([tf * (c + 0.5, r_ + 0.5) for c, r_ in pl]) for pl in tracks])])
+            out["road_precision_visible"] = centreline_prf(pred, seen)[0]
     else:
         out.update(road_precision=None, road_recall=None, road_f1=None)
     return out
@@ -359,6 +376,8 @@ def main(argv=None):
     ap.add_argument("--image", help="real scene (RGB image); the synthetic scenes are skipped")
     ap.add_argument("--pixel-size", type=float, help="metres per pixel of --image")
     ap.add_argument("--roads", help="road mask PNG of --image (DeepGlobe format, road = 255)")
+    ap.add_argument("--deepglobe", help="a folder of DeepGlobe scenes (<id>_sat.jpg + <id>_mask.png, 0.5 m): "
+                                        "each one is run like --image; the synthetic scenes are skipped")
     ap.add_argument("--water-seeds", type=int, nargs="*", default=[3, 4, 5],
                     help="synthetic seeds of the water benchmark (0-2 tuned the detector)")
     ap.add_argument("--water-image", help="a real RGB+NIR GeoTIFF: colour-path agreement with NDWI (no labels)")
@@ -369,6 +388,12 @@ def main(argv=None):
         if not a.pixel_size:
             ap.error("--pixel-size is required with --image")
         rows.append(run_real(a.image, a.pixel_size, a.roads))
+    elif a.deepglobe:
+        masks = sorted(Path(a.deepglobe).glob("*_mask.png"))
+        if not masks:
+            ap.error(f"--deepglobe {a.deepglobe}: no <id>_mask.png files there")
+        for m in masks:
+            rows.append(run_real(str(m.with_name(m.name.replace("_mask.png", "_sat.jpg"))), 0.5, str(m)))
     else:
         for seed in a.seeds:
             rows.append(run_synthetic(seed, a.size_m, a.synthetic_pixel_size))
@@ -385,7 +410,7 @@ def main(argv=None):
         vals = [row.get(k) for row in rows if row.get(k) is not None]
         summary[k] = float(np.mean(vals)) if vals else None
     # ---- water (an extension beyond the paper)
-    wrows = [] if a.image else [run_water(seed, a.size_m, a.synthetic_pixel_size) for seed in a.water_seeds]
+    wrows = [] if (a.image or a.deepglobe) else [run_water(seed, a.size_m, a.synthetic_pixel_size) for seed in a.water_seeds]
     if a.water_image:
         wrows.append(run_water_image(a.water_image))
     wkeys = ["water_iou", "water_iou_rgb", "water_level_error_m", "water_rgb_vs_ndwi_iou", "water_share_ndwi"]
@@ -396,7 +421,7 @@ def main(argv=None):
     for k in wkeys:
         vals = [row.get(k) for row in wrows if row.get(k) is not None]
         summary[k] = float(np.mean(vals)) if vals else None
-    if not a.image:
+    if not (a.image or a.deepglobe):
         from farm_pipeline.segmentation import water as W
         from farm_pipeline.synth.farm import generate_farm
 
@@ -406,6 +431,8 @@ def main(argv=None):
             dm, _ = W.detect_water(sc.rgb, sc.pixel_size, nir=sc.nir)
             dry.append(float(dm.sum()) * sc.pixel_size**2)
         summary["water_dry_false_m2"] = float(np.mean(dry)) if dry else None
+    for k in ("road_recall_main", "road_precision_visible"):  # per DeepGlobe scene
+        summary[k] = {row["scene"].split("_")[0]: row[k] for row in rows if row.get(k) is not None} or None
     summary["water_scenes"] = [row["scene"] for row in wrows]
     summary["scenes"] = [row["scene"] for row in rows]
     print(json.dumps(summary))

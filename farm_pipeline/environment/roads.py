@@ -2059,4 +2059,4 @@ def complete_hints(hint: np.ndarray, strength: np.ndarray, mask: np.ndarray, pix
     if info is not None:
         info["trace_tried"] = int(n_tried)
         info["trace_paths"] = len(paths)
-    return hint & (m | np.asarray(hint, bool)), paths
+    return hint, paths  # (the cost is infinite outside the mask: paths stay in it)
