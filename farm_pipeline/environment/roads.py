@@ -16,7 +16,10 @@ Inside the background mask (everything that is neither field nor tree, section 4
    configured (no download), else the classical default :func:`classical_road_hints`, an
    oriented strip detector (a homogeneous strip whose colour differs from both flanking
    strips, max over orientations and widths); plus user-drawn polylines (the paper's
-   interactive hints).  Clusters that the hints do not support are dropped.
+   interactive hints).  The hints are completed by minimal-cost paths from their open ends
+   over the road-likeness (:func:`complete_hints`, line 8 "extend search from hint
+   positions": across gaps under trees, through villages, round curves).  Clusters that the
+   hints do not support are dropped.
 4. **Merging** (lines 9-12): rays are cast from every open segment end.  A ray that hits the
    middle of another road makes a *Junction* there; a ray that meets another road's end (or
    its ray) merges the two: angle difference <= threshold -> one straight PCA line (nodes
@@ -56,6 +59,7 @@ __all__ = [
     "predict_road_probability",
     "classical_road_hints",
     "hint_mask_from_strength",
+    "complete_hints",
     "potential_segments",
     "road_orientation_field",
     "simplify_polyline",
@@ -143,6 +147,18 @@ class RoadParams(ParamsModel):
         Width drawn into the hint mask for a user polyline.
     max_iterations : int
         Guard of the merge loop.
+    trace_length_m : float or None
+        Reach of the minimal-path hint completion (:func:`complete_hints`); ``None``: off.
+    trace_min_strength, trace_max_gap_m, trace_max_tortuosity, trace_cone_deg
+        A traced path is kept when its mean road-likeness is at least ``trace_min_strength``,
+        its longest weak run at most ``trace_max_gap_m``, its length at most
+        ``trace_max_tortuosity`` times the straight distance, and its target lies in a cone of
+        ``trace_cone_deg`` around the open end's direction.
+    trace_smooth_m : float
+        Gaussian smoothing (sigma, along the path) of a traced path's grid zigzag.
+    trace_cover_m : float
+        Traced path parts within this distance of a detected hint are not new (the hint's own
+        centre line stays the road there); only the bridging parts are added.
     vector_dedup_m : float
         Detected road parts within this distance of a trusted vector road are dropped as
         duplicates of it (road vectors, issue 21).

@@ -286,8 +286,9 @@ def test_deepglobe_113_main_road_found():
     xs, ys = tf * (cc + 0.5, rr + 0.5)
     p, r, f = _prf(_samples(net.edges.geometry), np.c_[xs, ys])
     # honest floor of the classical detector on this real scene (see benchmarks/environment.py)
-    # (measured: P 0.55, R 0.26, F1 0.36 -- the main road through the village is found in part)
-    assert p >= 0.5 and r >= 0.15 and f >= 0.25, (p, r, f)
+    # (measured with the minimal-path hint completion: P 0.51, R 0.44, F1 0.47 -- the main road
+    # is found end to end; the faint village lane south of it is missed)
+    assert p >= 0.45 and r >= 0.38 and f >= 0.4, (p, r, f)
 
 
 def test_profile_road_width_matches_drawn_road():
@@ -299,3 +300,60 @@ def test_profile_road_width_matches_drawn_road():
     assert w == pytest.approx(8.0, abs=1.0)
     assert R.profile_road_width([np.full((50, 50), 9.0, np.float32)], np.array([[5.0, 25.0], [45.0, 25.0]]),
                                 2.0, 10.0, 3.0) is None  # flat: no contrast
+
+
+def _arc_road_under_trees(seed=1, size=320):
+    """Grass texture with a curved gravel road (an arc of radius 300 m, 1 m pixels) whose middle
+    80 m run under tree crowns (the road shows only faintly between them)."""
+    rs = np.random.default_rng(seed)
+    noise = cv2.GaussianBlur(rs.normal(0, 1, (size, size)).astype(np.float32), (0, 0), 3) * 40
+    img = np.array([98, 118, 70], np.float32) + noise[..., None] * np.array([0.6, 0.8, 0.4], np.float32)
+    img += rs.normal(0, 4, (size, size, 3)).astype(np.float32)
+    t = np.linspace(-0.62, 0.62, 400)
+    curve = np.c_[160 + 300 * np.sin(t), 400 - 300 * np.cos(t)]
+    road = np.zeros((size, size), np.uint8)
+    cv2.polylines(road, [np.round(curve * 16).astype(np.int32).reshape(-1, 1, 2)], False, 1, thickness=6, shift=4)
+    yy, xx = np.nonzero(road)
+    w = np.where((xx >= 120) & (xx < 200), 0.35, 1.0)[:, None]
+    img[yy, xx] = w * (np.array([172, 164, 150], np.float32) + rs.normal(0, 4, (len(yy), 3))) + (1 - w) * img[yy, xx]
+    for _ in range(25):
+        cx = rs.uniform(120, 200)
+        cy = np.interp(rs.uniform(120, 200), curve[:, 0], curve[:, 1]) + rs.normal(0, 6)
+        cv2.circle(img, (int(cx), int(cy)), int(rs.uniform(3, 6)), (40, 60, 30), -1)
+    return np.clip(img, 0, 255).astype(np.uint8), curve
+
+
+def test_hint_completion_bridges_a_curved_road_under_trees():
+    rgb, curve = _arc_road_under_trees()
+    H, W = rgb.shape[:2]
+    truth = _samples([LineString(list(zip(*(TF1 * (curve[:, 0] + 0.5, curve[:, 1] + 0.5)))))])
+    ctx = TileContext(key="", transform=TF1, pixel_size=1.0, rgb=rgb)
+    on = R.extract_road_network(ctx, np.ones((H, W), bool))
+    off = R.extract_road_network(ctx, np.ones((H, W), bool), params=R.RoadParams(trace_length_m=None))
+    p_on, r_on, _ = _prf(_samples(on.edges.geometry), truth)
+    p_off, r_off, _ = _prf(_samples(off.edges.geometry), truth)
+    # measured: on P 0.97 R 0.90; off P 1.00 R 0.74 (the stretch under the crowns is lost)
+    assert on.info["trace_paths"] >= 1
+    assert p_on >= 0.9 and r_on >= 0.85 and r_on >= r_off + 0.1, (p_on, r_on, p_off, r_off)
+
+
+def test_hint_completion_needs_road_likeness():
+    """An open hint end facing plain texture (no road ridge) is not extended, and the paths
+    that are kept follow a ridge to the next hint."""
+    rs = np.random.default_rng(0)
+    strength = (rs.random((200, 200)) * 0.15).astype(np.float32)  # r < 0.25 everywhere
+    hint = np.zeros((200, 200), bool)
+    hint[98:103, 10:90] = True  # a hint strip ending at col 89 in the middle of nothing
+    out, paths = R.complete_hints(hint, strength, np.ones_like(hint), 1.0)
+    assert paths == [] and (out == hint).all()
+    # a ridge continuing the strip to a second hint 60 px further: bridged along the ridge
+    strength[99:102, 90:150] = 0.8
+    hint2 = hint.copy()
+    hint2[98:103, 150:190] = True
+    out, paths = R.complete_hints(hint2, strength, np.ones_like(hint), 1.0)
+    assert len(paths) >= 1
+    pts = np.concatenate(paths)
+    assert np.abs(pts[:, 1] - 100).max() <= 2.0  # on the ridge row
+    assert out[100, 95:145].all()  # the gap is in the completed hint
+    off, none = R.complete_hints(hint2, strength, np.ones_like(hint), 1.0, R.RoadParams(trace_length_m=None))
+    assert none == [] and (off == hint2).all()
