@@ -5,15 +5,17 @@ Thin wrappers around :mod:`farm_pipeline.scene.terrain`, :mod:`farm_pipeline.sce
 
 * ``terrain_mesh`` (tiles): RTIN heightfield of the tile core from ``elevation_tile``,
   stored exactly (``.bin`` = ``TerrainMesh.to_bytes()``).
-* ``tile_scene`` (tiles): binary glTF 2.0 with ``EXT_mesh_gpu_instancing``.  Its optional
+* ``tile_scene`` (tiles): binary glTF 2.0 with ``EXT_mesh_gpu_instancing``, stored as its
+  streamed 3D Tiles contents (``tile_scene/<key>/``, IO format ``glb_contents``) and read back
+  whole (``python -m farm_pipeline.tools.tile_glb`` writes the whole glb of one).  Its optional
   inputs ``grass_layer``, ``crop_instances``, ``tree_points``, ``road_edges`` are wired
   when another asset module of this code location defines them (looked up when this
   module is imported); a missing one is simply left out of the scene (logged).
 * ``topdown_render`` (tiles): orthographic render over the extent and pixel grid of
   ``imagery_tile`` (valid = the tile core), a GeoTIFF.
 * ``region_tileset`` (unpartitioned): 3D Tiles 1.1 tileset.json built from the tile
-  grids' keys and core bounds only (content URIs point at the ``tile_scene`` files next
-  to it in the artifact store: ``../tile_scene/<key>.glb``).
+  grids' keys and core bounds only (content URIs point at the ``tile_lod`` and ``tile_scene``
+  files next to it in the artifact store: ``../tile_scene/<key>/<content>.glb``).
 """
 
 
@@ -34,6 +36,7 @@ from farm_pipeline.core.croptable import load_crop_table
 from farm_pipeline.core.geo import GeoRaster
 from farm_pipeline.core.params import RenderParams, SceneParams, TerrainParams, TilesetParams
 from farm_pipeline.core.versioning import code_version
+from resources.io import CONTENTS_FORMAT
 from resources.regions import RegionCatalog
 
 from .common import COG, add_metadata, fail_fast, preview_md, run_config, stage_params, tile_metadata, tile_of, timer
@@ -144,12 +147,17 @@ def _tile_scene(context: AssetExecutionContext, config: SceneConfig, terrain_mes
 
 tile_scene = asset(
     name="tile_scene", partitions_def=tiles_partitions, group_name="scene",
-    code_version=_SCENE_VERSION, metadata={"format": "glb"},
+    # stored as its streamed 3D Tiles contents (tile_scene/<key>/), the instances once; read back whole
+    code_version=_SCENE_VERSION, metadata={"format": CONTENTS_FORMAT},
     # the plants are read without their point geometry: the scene takes them from the x / y columns
     ins={"terrain_mesh": AssetIn("terrain_mesh"),
          **{k: AssetIn(k, metadata={"points_xy": True} if k == "crop_instances" else None) for k in AVAILABLE_INPUTS}},
     description="Binary glTF 2.0 of the tile: terrain with the ground colour texture, draped road ribbons, "
-                "crops and trees as EXT_mesh_gpu_instancing instances of shared procedural models.",
+                "crops and trees as EXT_mesh_gpu_instancing instances of shared procedural models.  Stored as "
+                "the tile's streamed 3D Tiles contents (tile_scene/<key>/: base.glb with terrain and roads, one "
+                "glb per spatial cell of low plants and one per cell of tall models, each at most 4 MB, and "
+                "index.json), the files region_tileset references; read back (and served by serve_viewer as "
+                "tile_scene/<key>.glb) as the whole tile glb.",
 )(fail_fast(_tile_scene))
 
 
@@ -179,13 +187,12 @@ def topdown_render(context: AssetExecutionContext, config: RenderConfig, tile_sc
 
 
 @asset(partitions_def=tiles_partitions, group_name="scene", code_version=_LOD_VERSION, metadata={"format": "glb"},
-       required_resource_keys={"io_manager", "regions"},
+       required_resource_keys={"regions"},
        description="Coarse (HLOD) content of the tile for the region tileset: the terrain on a 32-cell grid draped "
                    "with the core of topdown_render (256 px), no instances; its geometric error (what it leaves "
                    "out: the grid's vertical error and the tallest instance) and the tile content's height range "
-                   "are measured and stored in the glb's extras.  Also writes the tile's streamed leaf contents "
-                   "(tile_contents/<key>/: base.glb with terrain and roads, one glb per spatial cell of "
-                   "instances, each at most 4 MB), listed with their boxes in the same extras.")
+                   "are measured and stored in the glb's extras, with the tile's streamed leaf contents (the "
+                   "files of tile_scene/<key>/) and their boxes and errors.")
 @fail_fast
 def tile_lod(context: AssetExecutionContext, terrain_mesh: bytes, tile_scene: bytes, topdown_render: GeoRaster) -> bytes:
     regions: RegionCatalog = context.resources.regions
@@ -195,7 +202,6 @@ def tile_lod(context: AssetExecutionContext, terrain_mesh: bytes, tile_scene: by
     rgb = np.moveaxis(np.asarray(topdown_render.data), 0, -1)[rs, cs]
     with timer() as t:
         lod = tiles3d.tile_lod(mesh, tile_scene, rgb, tile_key=tile.key)
-    written = _write_contents(context, tile.key, lod.contents)
     context.add_output_metadata({
         **tile_metadata(tile, t()),
         "geometric_error_m": round(lod.geometric_error, 3),
@@ -204,35 +210,10 @@ def tile_lod(context: AssetExecutionContext, terrain_mesh: bytes, tile_scene: by
         "height_range": MetadataValue.json(list(lod.height_range)),
         "glb_kb": round(len(lod.glb) / 1e3, 1),
         "contents": len(lod.contents),
-        "contents_written": written,
         "max_content_mb": round(max((len(c.glb) for c in lod.contents), default=0) / 1e6, 3),
         "contents_mb": round(sum(len(c.glb) for c in lod.contents) / 1e6, 3),
     })
     return lod.glb
-
-
-#: folder of the streamed leaf contents in the artifact store (``<key>/<name>.glb``)
-CONTENTS_FOLDER = "tile_contents"
-
-
-def _write_contents(context, key: str, contents) -> int:
-    """Write a tile's streamed leaf contents next to the assets' artifacts (atomic, only those
-    that changed; contents of an earlier layout removed).  Without an artifact root (another
-    IO manager) nothing is written and region_tileset keeps the whole tile_scene as the leaf."""
-    from upath import UPath
-
-    root = getattr(context.resources.io_manager, "root", None)
-    if root is None:
-        context.log.warning(f"{key}: io_manager has no root folder; streamed contents not written")
-        return 0
-    folder = UPath(root) / CONTENTS_FOLDER / key
-    n = sum(_write_if_changed(folder / f"{c.name}.glb", c.glb) for c in contents)
-    names = {f"{c.name}.glb" for c in contents}
-    if folder.exists():
-        for p in folder.iterdir():
-            if p.name.endswith(".glb") and p.name not in names:
-                p.unlink()
-    return n
 
 
 def _vertical(cfg):
@@ -320,9 +301,9 @@ def region_tileset(context: AssetExecutionContext, config: TilesetConfig) -> dic
             fn, desc = _vertical(cfg)
             node_files: dict = {}
             files = tiles3d.region_tileset_files(
-                tiles, info.crs, content_uri="../tile_scene/{key}.glb", lod_uri="../tile_lod/{key}.glb",
-                tile_info=_lod_infos(art / "tile_lod", [tl.key for tl in tiles], art / CONTENTS_FOLDER),
-                contents_uri=f"../{CONTENTS_FOLDER}/{{key}}/{{name}}.glb",
+                tiles, info.crs, content_uri="../tile_scene/{key}/base.glb", lod_uri="../tile_lod/{key}.glb",
+                tile_info=_lod_infos(art / "tile_lod", [tl.key for tl in tiles], art / "tile_scene"),
+                contents_uri="../tile_scene/{key}/{name}.glb",
                 height_range=(config.min_height_m, config.max_height_m), height_offset=fn, vertical_datum=desc,
                 block_file=f"blocks/{name}/c{{col:04d}}_r{{row:04d}}.json",
                 node_lod=_node_lod(art / "tile_lod", f"nodes/{name}", node_files))

@@ -35,7 +35,7 @@ def main():
     out.mkdir(parents=True, exist_ok=True)
     img_p = art / "imagery_tile" / f"{a.tile}.tif"
     ren_p = art / "topdown_render" / f"{a.tile}.tif"
-    glb_p = art / "tile_scene" / f"{a.tile}.glb"
+    glb_p = art / "tile_scene" / a.tile / "index.json"  # tile_scene is stored as its 3D Tiles contents
     for p in (img_p, ren_p, glb_p):
         if not p.exists():
             sys.exit(f"{p} is missing: run `bash scripts/run_sample.sh` first")
@@ -51,7 +51,9 @@ def main():
     # eye-level view: the same renderer with a perspective camera, standing at the south edge
     from farm_pipeline.scene.render import perspective_view, render_topdown, scene_buffers
 
-    glb = glb_p.read_bytes()
+    from farm_pipeline.io.tiles3d import tile_glb_from_contents
+
+    glb = tile_glb_from_contents(lambda name: (glb_p.parent / name).read_bytes())
     sb = scene_buffers(glb)
     x0, y0, x1, y1 = tile.core_bounds
     w, h = x1 - x0, y1 - y0

@@ -158,7 +158,9 @@ def main(argv=None) -> int:
     by_asset = {}
     for a in TILE_ASSET_KEYS:
         name = a.to_user_string()
-        b = sum(p.stat().st_size for k in keys for p in (art / name).glob(f"{k}.*") if p.is_file())
+        # a file per tile, or a folder (tile_scene: its streamed 3D Tiles contents, tile_scene/<key>/)
+        b = sum(p.stat().st_size for k in keys for p in [*(art / name).glob(f"{k}.*"), *(art / name / k).rglob("*")]
+                if p.is_file())
         by_asset[name] = round(b / 1e6 / area, 3)
     total = round(sum(by_asset.values()), 2)
 

@@ -1,9 +1,10 @@
 """Streaming size of the region 3D Tiles (issue 17) on a synthetic region through the Dagster assets.
 
 ``leaf_mb_per_km2`` counts the leaf contents the tileset references: each tile's
-``tile_contents/<key>/*.glb`` (base + spatial cells) where written, else its whole
-``tile_scene`` glb (``tile_scene_mb_per_km2``: the whole-tile glbs, an artifact, not streamed);
-``max_content_mb`` the largest of those and the LOD contents.
+``tile_scene/<key>/*.glb`` (base + spatial cells; ``tile_scene`` is stored as them, so
+``tile_scene_mb_per_km2`` is the same files plus the small ``index.json``); ``max_content_mb``
+the largest of those and the LOD contents.  ``scene_artifact_mb_per_km2_by_asset``: what each
+scene-stage asset stores per km² (the upstream inputs here are synthetic files, not measured).
 
 ``first_frame_seconds_overview`` / ``first_frame_seconds_eye`` (targets 15 s / 30 s): the region
 in the bundled 3DTilesRendererJS viewer (viewer/index.html) in headless chromium with software GL
@@ -32,7 +33,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 
-def _first_frame(base: str, page: str, query: str, status: str, window, timeout: float = 1800.0) -> dict:
+def _first_frame(base: str, page: str, query: str, status: str, window, timeout: float = 1800.0, shot=None) -> dict:
     """One cold load of a viewer page in a fresh headless chromium (software GL): the page's first
     frame (ms since navigation start, see docs/TILES.md), its counts and the peak JS heap sampled
     every 0.25 s (Runtime.getHeapUsage of the page's main isolate)."""
@@ -49,17 +50,23 @@ def _first_frame(base: str, page: str, query: str, status: str, window, timeout:
                    " || document.title.startsWith('error')", timeout=timeout, on_poll=sample)
         sample()
         st = b.js(f"window.{status}")
+        cpu = b.cpu_seconds()
         if st.get("error") or st.get("firstFrameMs") is None:
             raise RuntimeError(f"{page}{query}: {st.get('error') or b.js('document.title')}")
-        return {"seconds": st["firstFrameMs"] / 1000.0, "frame_seconds": (st.get("frameMs") or 0) / 1000.0,
+        if shot is not None:
+            b.screenshot(Path(shot))
+        return {"cpu_seconds": cpu, "seconds": st["firstFrameMs"] / 1000.0, "frame_seconds": (st.get("frameMs") or 0) / 1000.0,
                 "heap_mb": peak[0], "heap_buffers_mb": peak[1],
                 "contents": st.get("tilesLoaded"),
                 "problems": len(b.problems), "drawn_share": st.get("drawnShare")}
 
 
-def browser_figures(art: Path, window=(1280, 720)) -> dict:
+def browser_figures(art: Path, window=(1280, 720), shots=None) -> dict:
     """First frame of the region in the bundled 3DTilesRendererJS viewer from 3 km (overview) and at
-    eye level (1.7 m), and of the overview in CesiumJS; JS heap peak over the viewer's two loads."""
+    eye level (1.7 m), and of the overview in CesiumJS; JS heap peak over the viewer's two loads;
+    the browser's CPU seconds per load (``browser_cpu_seconds_*``, all its processes).  ``shots``: a
+    folder for the PNG of each first frame (``overview.png``, ``eye.png``, ``cesium_overview.png``)."""
+    shot = (lambda n: None) if shots is None else (lambda n: Path(shots) / f"{n}.png")  # noqa: E731
     from farm_pipeline.tools.headless import CHROMIUM
     from farm_pipeline.tools.serve_viewer import cesium_dir, serve_in_thread
 
@@ -68,17 +75,21 @@ def browser_figures(art: Path, window=(1280, 720)) -> dict:
     srv, base = serve_in_thread(art)
     try:
         q = "?tileset=data/region_tileset/region_tileset.json"
-        ov = _first_frame(base, "", q + "&view=overview&distance=3000", "__viewerStatus", window)
-        eye = _first_frame(base, "", q + "&view=eye", "__viewerStatus", window)
+        ov = _first_frame(base, "", q + "&view=overview&distance=3000", "__viewerStatus", window,
+                          shot=shot("overview"))
+        eye = _first_frame(base, "", q + "&view=eye", "__viewerStatus", window, shot=shot("eye"))
         out = {"first_frame_seconds_overview": round(ov["seconds"], 2), "first_frame_seconds_eye": round(eye["seconds"], 2),
                "js_heap_mb_peak": round(max(ov["heap_mb"], eye["heap_mb"]), 1),
                "js_heap_with_array_buffers_mb_peak": round(max(ov["heap_buffers_mb"], eye["heap_buffers_mb"]), 1),
                "first_frame_contents_overview": ov["contents"], "first_frame_contents_eye": eye["contents"],
                "first_frame_draw_seconds_overview": round(ov["frame_seconds"], 2),
                "first_frame_draw_seconds_eye": round(eye["frame_seconds"], 2),
+               "browser_cpu_seconds_overview": round(ov["cpu_seconds"], 1),
+               "browser_cpu_seconds_eye": round(eye["cpu_seconds"], 1),
                "browser_problems": ov["problems"] + eye["problems"], "browser_window": f"{window[0]}x{window[1]}"}
         if cesium_dir() is not None:
-            ce = _first_frame(base, "cesium.html", q + "&view=overview&distance=3000", "__cesiumStatus", window)
+            ce = _first_frame(base, "cesium.html", q + "&view=overview&distance=3000", "__cesiumStatus", window,
+                             shot=shot("cesium_overview"))
             out.update(cesium_first_frame_seconds_overview=round(ce["seconds"], 2),
                        cesium_js_heap_mb_peak=round(ce["heap_mb"], 1), browser_problems=out["browser_problems"] + ce["problems"])
         return out
@@ -94,12 +105,13 @@ def main() -> None:
     ap.add_argument("--keep", action="store_true", help="keep the temporary artifact folder (printed)")
     ap.add_argument("--no-browser", action="store_true", help="skip the headless chromium first-frame figures")
     ap.add_argument("--window", default="1280x720", help="browser window for the first-frame figures (WxH)")
+    ap.add_argument("--shots", metavar="DIR", help="save the PNG of each first frame in DIR")
     ap.add_argument("--browser-only", metavar="ART", help="only the first-frame figures, on an artifact folder kept "
                                                           "by an earlier --keep run (its region_tileset)")
     a = ap.parse_args()
     if a.browser_only:
         try:
-            out = browser_figures(Path(a.browser_only), tuple(int(v) for v in a.window.split("x")))
+            out = browser_figures(Path(a.browser_only), tuple(int(v) for v in a.window.split("x")), a.shots)
         except Exception as e:  # noqa: BLE001 - reported as the JSON line
             out = {"browser_note": f"{type(e).__name__}: {e}"[:500]}
         for k, v in out.items():
@@ -166,15 +178,16 @@ def main() -> None:
     km2 = a.size_m ** 2 / 1e6
     # the leaf level a client streams: each tile's contents (base + spatial cells, tile_contents/)
     # where region_tileset references them, else the whole tile_scene glb
-    scenes = sorted((art / "tile_scene").glob("*.glb"))
-    leaves = [p for s_ in scenes for p in (sorted((art / "tile_contents" / s_.stem).glob("*.glb"))
-                                             if (art / "tile_contents" / s_.stem).is_dir() else [s_])]
+    from farm_pipeline.io.tiles3d import CONTENTS_INDEX
+
+    scenes = sorted(p for p in (art / "tile_scene").iterdir() if (p / CONTENTS_INDEX).is_file())
+    leaves = [p for s_ in scenes for p in sorted(s_.glob("*.glb"))]
     lods = sorted((art / "tile_lod").glob("*.glb")) + sorted((art / "region_tileset").rglob("nodes/**/*.glb"))
     leaf_b = sum(p.stat().st_size for p in leaves)
     lod_b = sum(p.stat().st_size for p in lods)
     root = art / "region_tileset" / "region_tileset.json"
     blocks = list((art / "region_tileset").rglob("blocks/**/*.json"))
-    inst_n = sum(sum(glb_instance_counts(p.read_bytes()).values()) for p in scenes)
+    inst_n = sum(sum(glb_instance_counts(p.read_bytes()).values()) for p in leaves)
     # root size at 40,000 tiles: the same structure for a 200 x 200 key grid (no scenes)
     x0, y0 = 500000.0, 4600000.0
     grid = [(f"g__c{c:03d}_r{r:03d}", (x0 + c * 512, y0 - (r + 1) * 512, x0 + (c + 1) * 512, y0 - r * 512))
@@ -191,7 +204,10 @@ def main() -> None:
 
     out = {
         "region_km2": round(km2, 4), "tiles": len(keys), "tiles_built": len(scenes), "leaf_contents": len(leaves),
-        "tile_scene_mb_per_km2": round(sum(p.stat().st_size for p in scenes) / 1e6 / km2, 3),
+        "tile_scene_mb_per_km2": round(sum(f.stat().st_size for p in scenes for f in p.iterdir()) / 1e6 / km2, 3),
+        "scene_artifact_mb_per_km2_by_asset": {
+            a_: round(sum(f.stat().st_size for f in (art / a_).rglob("*") if f.is_file()) / 1e6 / km2, 3)
+            for a_ in ("terrain_mesh", "tile_scene", "topdown_render", "tile_lod", "region_tileset")},
         "leaf_mb_per_km2": round(leaf_b / 1e6 / km2, 3),
         "all_levels_mb_per_km2": round((leaf_b + lod_b) / 1e6 / km2, 3),
         "lod_mb_per_km2": round(lod_b / 1e6 / km2, 3),
@@ -219,7 +235,7 @@ def main() -> None:
         out["validator_note"] = str(e)
     if not a.no_browser:
         try:
-            out.update(browser_figures(art, tuple(int(v) for v in a.window.split("x"))))
+            out.update(browser_figures(art, tuple(int(v) for v in a.window.split("x")), a.shots))
         except Exception as e:  # noqa: BLE001 - reported, not fatal
             out["browser_note"] = f"{type(e).__name__}: {e}"[:500]
     if a.keep:

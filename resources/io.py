@@ -17,7 +17,14 @@ PlantInstances          compact plant Parquet (farm_pipeline/io/plants.py), read
 pandas DataFrame        Parquet
 dict / list             JSON (sorted keys, so equal values give equal bytes)
 bytes                   raw file; extension from the asset's metadata ``format``
+bytes, ``format:        a tile glb stored as its streamed 3D Tiles contents: the folder
+glb_contents``          ``<partition key>/`` with ``<content>.glb`` files and ``index.json``
+                        (:func:`farm_pipeline.io.tiles3d.tile_content_files`), read back as
+                        the whole tile glb (:func:`~farm_pipeline.io.tiles3d.tile_glb_from_contents`)
 =====================  ==========================================================
+
+A ``glb_contents`` folder is written whole into a temporary folder beside it, then swapped in
+with two renames (on a remote filesystem: file by file, the index last).
 
 An input may read less of a Parquet artifact (issue 19: building ~1M shapely points per tile was
 most of reading the plants): ``AssetIn(metadata={"columns": [...]})`` reads only those columns (as
@@ -51,13 +58,16 @@ from upath import UPath
 from farm_pipeline.core.errors import InputError
 from farm_pipeline.core.geo import GeoRaster
 from farm_pipeline.core.atomic import temp_name, write_bytes_atomic
+from farm_pipeline.io import tiles3d
 from farm_pipeline.io.plants import PLANTS_META_KEY, PlantInstances, read_crop_instances, write_crop_instances
 from farm_pipeline.io.raster import read_geoparquet, read_geotiff, write_geoparquet, write_geotiff
 
-__all__ = ["FarmArtifactIOManager", "artifact_root_default", "SAFE_NAME_RE"]
+__all__ = ["FarmArtifactIOManager", "artifact_root_default", "SAFE_NAME_RE", "CONTENTS_FORMAT"]
 
 SAFE_NAME_RE = re.compile(r"\A[A-Za-z0-9][A-Za-z0-9._-]{0,200}\Z")  # \Z, not $: "$" also passes a final newline
 _EXTS = ("tif", "parquet", "json", "glb", "bin", "png")
+#: metadata ``format`` of a bytes asset stored as a folder of 3D Tiles contents (a tile glb)
+CONTENTS_FORMAT = "glb_contents"
 
 
 def artifact_root_default() -> str:
@@ -119,8 +129,46 @@ class FarmArtifactIOManager(ConfigurableIOManager):
             write_bytes_atomic(p, data)
         return w
 
+    def _write_folder(self, target: UPath, files: dict[str, bytes]) -> None:
+        """``files`` (name -> bytes) as the folder ``target``, replacing what was there."""
+        if not _is_local(target):
+            for name in sorted(files, key=lambda n: n == tiles3d.CONTENTS_INDEX):  # the index last
+                self._write(target / name, self._write_bytes(files[name]))
+            for p in list(target.iterdir()):
+                if p.name not in files:
+                    with contextlib.suppress(FileNotFoundError):
+                        p.unlink()
+            return
+        final = Path(target.path)
+        final.parent.mkdir(parents=True, exist_ok=True)
+        tmp = final.with_name(temp_name(final.name, ".tmp"))
+        tmp.mkdir()
+        try:
+            for name, data in files.items():
+                (tmp / name).write_bytes(data)
+            old = final.with_name(temp_name(final.name, ".old"))
+            if final.exists():
+                final.rename(old)
+            tmp.rename(final)
+        except BaseException:
+            shutil.rmtree(tmp, ignore_errors=True)
+            raise
+        shutil.rmtree(old, ignore_errors=True)
+
     def handle_output(self, context: OutputContext, obj) -> None:
         if obj is None:
+            return
+        md = context.definition_metadata or {}
+        if isinstance(obj, (bytes, bytearray)) and str(md.get("format", "")) == CONTENTS_FORMAT:
+            stem = self._stem(context)
+            key = context.asset_partition_key if context.has_asset_partitions else stem.name
+            self._write_folder(stem, tiles3d.tile_content_files(bytes(obj), key))
+            for other in _EXTS:  # an earlier single-file artifact must not shadow the folder
+                stale = self.path_for(context, other)
+                if stale.exists():
+                    with contextlib.suppress(FileNotFoundError):
+                        stale.unlink()
+            context.add_output_metadata({"path": str(stem)})
             return
         if isinstance(obj, GeoRaster):
             md = context.definition_metadata or {}
@@ -151,6 +199,9 @@ class FarmArtifactIOManager(ConfigurableIOManager):
 
     # ---------------------------------------------------------------- read
     def _find(self, context) -> UPath:
+        stem = self._stem(context)
+        if (stem / tiles3d.CONTENTS_INDEX).exists():
+            return stem
         for ext in _EXTS:
             p = self.path_for(context, ext)
             if p.exists():
@@ -177,6 +228,14 @@ class FarmArtifactIOManager(ConfigurableIOManager):
 
     def load_input(self, context: InputContext):
         p = self._find(context)
+        if (p / tiles3d.CONTENTS_INDEX).exists():
+            def read(name: str) -> bytes:
+                try:
+                    return (p / name).read_bytes()
+                except FileNotFoundError:
+                    raise InputError(str(p / name), "content listed in the tile's index.json is missing; "
+                                                    "materialise the asset again") from None
+            return tiles3d.tile_glb_from_contents(read)
         ext = p.suffix.lstrip(".")
         md = getattr(context, "definition_metadata", None) or {}
         sel = {k: md[k] for k in ("columns", "points_xy") if k in md}

@@ -274,97 +274,137 @@ def subset_glb(data: bytes, keep_nodes, *, name: str = "", extras: dict | None =
     what they use: meshes, accessors, buffer views, materials, textures, images, samplers and
     their ``EXT_structural_metadata`` property tables.  Buffer contents are copied, not
     re-encoded, so the subset is byte-deterministic."""
-    doc, binv = read_glb(data)
+    return compose_glb([(data, keep_nodes)], name=name, extras=extras)
+
+
+def combine_glbs(parts, *, name: str = "", extras: dict | None = None) -> bytes:
+    """One glb of several (e.g. a tile's streamed contents, :func:`farm_pipeline.io.tiles3d.split_tile_contents`):
+    the children of each part's root node, in order, under one new root node
+    (:func:`compose_glb`; equal buffer views, accessors and meshes are stored once)."""
+    srcs = []
+    for data in parts:
+        doc, _ = read_glb(data)
+        root = doc["nodes"][doc["scenes"][doc.get("scene", 0)]["nodes"][0]]
+        srcs.append((data, root.get("children", [])))
+    return compose_glb(srcs, name=name, extras=extras)
+
+
+def compose_glb(sources, *, name: str = "", extras: dict | None = None) -> bytes:
+    """A new glb with the nodes ``keep`` of each ``(glb bytes, keep)`` in ``sources`` (children of one
+    new root node) and what they use: meshes, accessors, buffer views, materials, textures, images,
+    samplers and their ``EXT_structural_metadata`` property tables (the sources must share one
+    metadata schema).  Buffer contents are copied, not re-encoded; equal buffer views (bytes,
+    target, stride), accessors and meshes are stored once.  Byte-deterministic."""
     g = Gltf()
     out = g.doc
-    out["asset"] = doc["asset"]
-    maps: dict[str, dict[int, int]] = {k: {} for k in ("bufferViews", "accessors", "meshes", "materials",
-                                                       "textures", "images", "samplers")}
-
-    def bview(i):
-        if i not in maps["bufferViews"]:
-            bv = doc["bufferViews"][i]
-            raw = bytes(binv[bv.get("byteOffset", 0): bv.get("byteOffset", 0) + bv["byteLength"]])
-            j = g.view(raw, bv.get("target"), align=8, stride=bv.get("byteStride"))
-            maps["bufferViews"][i] = j
-        return maps["bufferViews"][i]
-
-    def acc(i):
-        if i not in maps["accessors"]:
-            a = dict(doc["accessors"][i])
-            a["bufferView"] = bview(a["bufferView"])
-            maps["accessors"][i] = g.add("accessors", a)
-        return maps["accessors"][i]
-
-    def simple(kind, i, fix):
-        if i not in maps[kind]:
-            o = json.loads(json.dumps(doc[kind][i]))
-            fix(o)
-            maps[kind][i] = g.add(kind, o)
-        return maps[kind][i]
-
-    def fix_image(o):
-        if "bufferView" in o:
-            o["bufferView"] = bview(o["bufferView"])
-
-    def fix_texture(o):
-        if "source" in o:
-            o["source"] = simple("images", o["source"], fix_image)
-        if "sampler" in o:
-            o["sampler"] = simple("samplers", o["sampler"], lambda _: None)
-
-    def fix_material(o):
-        def walk(d):
-            for k, v in d.items():
-                if isinstance(v, dict):
-                    if k.endswith("Texture") and "index" in v:
-                        v["index"] = simple("textures", v["index"], fix_texture)
-                    else:
-                        walk(v)
-        walk(o)
-
-    def fix_mesh(o):
-        for p in o["primitives"]:
-            p["attributes"] = {k: acc(v) for k, v in p["attributes"].items()}
-            if "indices" in p:
-                p["indices"] = acc(p["indices"])
-            if "material" in p:
-                p["material"] = simple("materials", p["material"], fix_material)
-
-    meta = doc.get("extensions", {}).get("EXT_structural_metadata")
+    views: dict = {}
+    objs: dict = {}  # (kind, canonical JSON) -> index in the output
     tables: list[dict] = []
     kids = []
-    for ni in keep_nodes:
-        n = json.loads(json.dumps(doc["nodes"][ni]))
-        n.pop("children", None)
-        if "mesh" in n:
-            n["mesh"] = simple("meshes", n["mesh"], fix_mesh)
-        ext = n.get("extensions", {})
-        if "EXT_mesh_gpu_instancing" in ext:
-            at = ext["EXT_mesh_gpu_instancing"]["attributes"]
-            ext["EXT_mesh_gpu_instancing"]["attributes"] = {k: acc(v) for k, v in at.items()}
-        for fid in ext.get("EXT_instance_features", {}).get("featureIds", []):
-            if "propertyTable" in fid and meta is not None:
-                t = json.loads(json.dumps(meta["propertyTables"][fid["propertyTable"]]))
-                for p in t["properties"].values():
-                    for k in ("values", "arrayOffsets", "stringOffsets"):
-                        if k in p:
-                            p[k] = bview(p[k])
-                tables.append(t)
-                fid["propertyTable"] = len(tables) - 1
-        kids.append(g.add("nodes", n))
-    used = set()
-    for n in out["nodes"]:
-        used.update(n.get("extensions", {}))
-    if "KHR_mesh_quantization" in doc.get("extensionsUsed", []) and out["meshes"]:
-        used.add("KHR_mesh_quantization")
+    schema = None
+    used, ext_order, req_order = set(), [], []
+
+    def dedup(kind, o):
+        key = (kind, json.dumps(o, sort_keys=True))
+        if key not in objs:
+            objs[key] = g.add(kind, o)
+        return objs[key]
+
+    for si, (data, keep_nodes) in enumerate(sources):
+        doc, binv = read_glb(data)
+        if si == 0:
+            out["asset"] = doc["asset"]
+        maps: dict[str, dict[int, int]] = {k: {} for k in ("bufferViews", "accessors", "meshes", "materials",
+                                                           "textures", "images", "samplers")}
+
+        def bview(i, doc=doc, binv=binv, maps=maps):
+            if i not in maps["bufferViews"]:
+                bv = doc["bufferViews"][i]
+                raw = bytes(binv[bv.get("byteOffset", 0): bv.get("byteOffset", 0) + bv["byteLength"]])
+                key = (raw, bv.get("target"), bv.get("byteStride"))
+                if key not in views:
+                    views[key] = g.view(raw, bv.get("target"), align=8, stride=bv.get("byteStride"))
+                maps["bufferViews"][i] = views[key]
+            return maps["bufferViews"][i]
+
+        def acc(i, doc=doc, maps=maps, bview=bview):
+            if i not in maps["accessors"]:
+                a = dict(doc["accessors"][i])
+                a["bufferView"] = bview(a["bufferView"])
+                maps["accessors"][i] = dedup("accessors", a)
+            return maps["accessors"][i]
+
+        def simple(kind, i, fix, doc=doc, maps=maps):
+            if i not in maps[kind]:
+                o = json.loads(json.dumps(doc[kind][i]))
+                fix(o)
+                maps[kind][i] = dedup(kind, o)
+            return maps[kind][i]
+
+        def fix_image(o, bview=bview):
+            if "bufferView" in o:
+                o["bufferView"] = bview(o["bufferView"])
+
+        def fix_texture(o, simple=simple, fix_image=fix_image):
+            if "source" in o:
+                o["source"] = simple("images", o["source"], fix_image)
+            if "sampler" in o:
+                o["sampler"] = simple("samplers", o["sampler"], lambda _: None)
+
+        def fix_material(o, simple=simple, fix_texture=fix_texture):
+            def walk(d):
+                for k, v in d.items():
+                    if isinstance(v, dict):
+                        if k.endswith("Texture") and "index" in v:
+                            v["index"] = simple("textures", v["index"], fix_texture)
+                        else:
+                            walk(v)
+            walk(o)
+
+        def fix_mesh(o, acc=acc, simple=simple, fix_material=fix_material):
+            for p in o["primitives"]:
+                p["attributes"] = {k: acc(v) for k, v in p["attributes"].items()}
+                if "indices" in p:
+                    p["indices"] = acc(p["indices"])
+                if "material" in p:
+                    p["material"] = simple("materials", p["material"], fix_material)
+
+        meta = doc.get("extensions", {}).get("EXT_structural_metadata")
+        for ni in keep_nodes:
+            n = json.loads(json.dumps(doc["nodes"][ni]))
+            n.pop("children", None)
+            if "mesh" in n:
+                n["mesh"] = simple("meshes", n["mesh"], fix_mesh)
+            ext = n.get("extensions", {})
+            if "EXT_mesh_gpu_instancing" in ext:
+                at = ext["EXT_mesh_gpu_instancing"]["attributes"]
+                ext["EXT_mesh_gpu_instancing"]["attributes"] = {k: acc(v) for k, v in at.items()}
+            for fid in ext.get("EXT_instance_features", {}).get("featureIds", []):
+                if "propertyTable" in fid and meta is not None:
+                    if schema is None:
+                        schema = meta["schema"]
+                    elif meta["schema"] != schema:
+                        raise InputError("glb", "parts with different EXT_structural_metadata schemas cannot be combined")
+                    t = json.loads(json.dumps(meta["propertyTables"][fid["propertyTable"]]))
+                    for p in t["properties"].values():
+                        for k in ("values", "arrayOffsets", "stringOffsets"):
+                            if k in p:
+                                p[k] = bview(p[k])
+                    tables.append(t)
+                    fid["propertyTable"] = len(tables) - 1
+            used.update(ext)
+            kids.append(g.add("nodes", n))
+        if "KHR_mesh_quantization" in doc.get("extensionsUsed", []) and maps["meshes"]:
+            used.add("KHR_mesh_quantization")
+        ext_order += [e for e in doc.get("extensionsUsed", []) if e not in ext_order]
+        req_order += [e for e in doc.get("extensionsRequired", []) if e not in req_order]
     if tables:
         used.add("EXT_structural_metadata")
-        out["extensions"] = {"EXT_structural_metadata": {"schema": meta["schema"], "propertyTables": tables}}
-    order = [e for e in doc.get("extensionsUsed", []) if e in used]
+        out["extensions"] = {"EXT_structural_metadata": {"schema": schema, "propertyTables": tables}}
+    order = [e for e in ext_order if e in used]
     if order:
         out["extensionsUsed"] = order
-    req = [e for e in doc.get("extensionsRequired", []) if e in used]
+    req = [e for e in req_order if e in used]
     if req:
         out["extensionsRequired"] = req
     root = {"name": name or "content", "children": kids}

@@ -244,8 +244,11 @@ def region_tileset_files(
 
     def _split_leaf(key, box, parts, ti, fname, z0, z1):
         """The full detail of a tile as its streamed contents: the ``base`` content (terrain,
-        roads) on the tile, each spatial cell of instances a child with its tight box.  The
-        base leaves out the instances: its geometric error is the tallest one (below the
+        roads) on the tile, below it each content of instances (a spatial cell's low plants, or
+        its tall models) behind an empty tile with the cell content's own box and geometric
+        error (the tallest instance it holds: what showing the base alone leaves out there), so
+        a client loads a crop cell only where the crops, not the tallest tree of the tile,
+        exceed its screen-space error.  The base's error is the largest of them (below the
         coarse level's, which also leaves out the terrain's detail)."""
         def cbox(p):
             lo, hi = np.array(p["lo"], float), np.array(p["hi"], float)
@@ -258,13 +261,16 @@ def region_tileset_files(
         cells = [p for p in parts if p["name"] != "base"]
         ge = float(ti["geometric_error"])
         tall = float(ti.get("tallest_instance_m", ge))
-        node = {"boundingVolume": {"box": box}, "refine": "ADD",
-                "geometricError": float(max(min(tall, ge - 1e-3), 1e-3)) if cells else 0.0}
+        top = float(max(min(tall, ge - 1e-3), 2e-3)) if cells else 0.0
+        node = {"boundingVolume": {"box": box}, "refine": "ADD", "geometricError": top}
         if base is not None:
             node["content"] = {"uri": uri("base"), "boundingVolume": {"box": cbox(base)}}
         if cells:
-            node["children"] = [{"boundingVolume": {"box": cbox(p)}, "geometricError": 0.0,
-                                 "content": {"uri": uri(p["name"])}} for p in cells]
+            # a content listed without its error (an older tile_lod) gets the tile's tallest
+            node["children"] = [{"boundingVolume": {"box": cbox(p)}, "refine": "ADD",
+                                 "geometricError": float(min(max(float(p.get("error_m", tall)), 1e-3), top - 1e-3)),
+                                 "children": [{"boundingVolume": {"box": cbox(p)}, "geometricError": 0.0,
+                                               "content": {"uri": uri(p["name"])}}]} for p in cells]
         return node
 
     def leaf(key, b, fname):
@@ -435,22 +441,25 @@ def glb_content_box(glb: bytes) -> tuple[np.ndarray, np.ndarray]:
     return np.array([lo[0], -hi[2], lo[1]]), np.array([hi[0], -lo[2], hi[1]])
 
 
+def _node_tallest(doc, binv, n) -> float:
+    """Largest height above its anchor of the instances of one ``EXT_mesh_gpu_instancing`` node (m)."""
+    from farm_pipeline.io.gltf import accessor_array, accessor_bounds
+
+    ext = n["extensions"]["EXT_mesh_gpu_instancing"]
+    prim = doc["meshes"][n["mesh"]]["primitives"][0]
+    ymax = float(accessor_bounds(doc, prim["attributes"]["POSITION"])[1][1])
+    a = ext["attributes"]
+    sy = accessor_array(doc, binv, a["SCALE"])[:, 1].max() if "SCALE" in a else 1.0
+    return ymax * float(sy)
+
+
 def tallest_instance_m(glb: bytes) -> float:
     """Largest height of an instanced model above its anchor (m): what a ground-only level leaves out."""
-    from farm_pipeline.io.gltf import accessor_array, accessor_bounds, read_glb
+    from farm_pipeline.io.gltf import read_glb
 
     doc, binv = read_glb(glb)
-    best = 0.0
-    for n in doc.get("nodes", []):
-        ext = n.get("extensions", {}).get("EXT_mesh_gpu_instancing")
-        if ext is None:
-            continue
-        prim = doc["meshes"][n["mesh"]]["primitives"][0]
-        ymax = float(accessor_bounds(doc, prim["attributes"]["POSITION"])[1][1])
-        a = ext["attributes"]
-        sy = accessor_array(doc, binv, a["SCALE"])[:, 1].max() if "SCALE" in a else 1.0
-        best = max(best, ymax * float(sy))
-    return best
+    return max((_node_tallest(doc, binv, n) for n in doc.get("nodes", [])
+                if "EXT_mesh_gpu_instancing" in n.get("extensions", {})), default=0.0)
 
 
 #: largest 3D Tiles content file (bytes) :func:`split_tile_contents` aims at
@@ -467,26 +476,40 @@ class TileContent:
     lo: tuple
     hi: tuple
     instances: int = 0
+    #: tallest instance in the content (m): what a level without it leaves out (0 for ``base``)
+    error_m: float = 0.0
 
 
-def split_tile_contents(scene_glb: bytes, tile_key: str = "") -> list[TileContent]:
+#: instanced models taller than this (m; trees) go into their own content per cell
+#: (``<cell>.tall``), so a cell's low plants (crops, <= ~4 m) refine at their own small
+#: geometric error (loaded within ~40 m of an eye-level camera at 16 px) and not at the
+#: trees' (~15-25 m: ~1 km).
+TALL_INSTANCE_M = 5.0
+
+
+def split_tile_contents(scene_glb: bytes, tile_key: str = "", tall_m: float = TALL_INSTANCE_M) -> list[TileContent]:
     """The tile scene as streamed leaf contents: ``base`` (terrain, roads: every node without
-    instances) and one content per spatial cell (the ``extras.cell`` of its instanced nodes,
-    :func:`farm_pipeline.scene.build.build_tile_scene`), each with its tight box.
+    instances), one content per spatial cell (the ``extras.cell`` of its instanced nodes,
+    :func:`farm_pipeline.scene.build.build_tile_scene`) with its models up to ``tall_m`` high,
+    and one ``<cell>.tall`` with the taller ones, each with its tight box and its own geometric
+    error (:attr:`TileContent.error_m`, the tallest instance it holds).
 
     Buffers are copied, not re-encoded (:func:`farm_pipeline.io.gltf.subset_glb`): the
     contents are byte-deterministic and hold exactly what the scene holds.
     """
     from farm_pipeline.io.gltf import read_glb, subset_glb
 
-    doc, _ = read_glb(scene_glb)
+    doc, binv = read_glb(scene_glb)
     root = doc["nodes"][doc["scenes"][0]["nodes"][0]]
     meta = root.get("extras", {}).get("farm_scene", {})
-    base, cells = [], {}
+    base, cells, err = [], {}, {}
     for ci in root.get("children", []):
         n = doc["nodes"][ci]
         if "EXT_mesh_gpu_instancing" in n.get("extensions", {}):
-            cells.setdefault(n.get("extras", {}).get("cell", "all"), []).append(ci)
+            h = _node_tallest(doc, binv, n)
+            name = n.get("extras", {}).get("cell", "all") + (".tall" if h > tall_m else "")
+            cells.setdefault(name, []).append(ci)
+            err[name] = max(err.get(name, 0.0), h)
         else:
             base.append(ci)
     out = []
@@ -498,8 +521,52 @@ def split_tile_contents(scene_glb: bytes, tile_key: str = "") -> list[TileConten
         glb = subset_glb(scene_glb, nodes, name=f"{tile_key}/{name}", extras=ex)
         lo, hi = glb_content_box(glb)
         ninst = sum(int(doc["nodes"][i]["extras"].get("instance_count", 0)) for i in nodes if "extras" in doc["nodes"][i])
-        out.append(TileContent(name, glb, tuple(float(v) for v in lo), tuple(float(v) for v in hi), ninst))
+        out.append(TileContent(name, glb, tuple(float(v) for v in lo), tuple(float(v) for v in hi), ninst,
+                               float(err.get(name, 0.0))))
     return out
+
+
+#: the index of a tile's stored contents (:func:`tile_content_files`)
+CONTENTS_INDEX = "index.json"
+
+
+def tile_content_files(scene_glb: bytes, tile_key: str = "") -> dict[str, bytes]:
+    """How a tile scene is stored: its streamed leaf contents (:func:`split_tile_contents`) as
+    ``<name>.glb`` files, the very files the region tileset references, and ``index.json``
+    (:data:`CONTENTS_INDEX`: the scene's root node name and extras, the contents in order with
+    their boxes, instance counts and errors), so the instances are stored once; the whole tile glb
+    is :func:`tile_glb_from_contents` of them.  Byte-deterministic."""
+    import json
+
+    from farm_pipeline.io.gltf import read_glb
+
+    doc, _ = read_glb(scene_glb)
+    root = doc["nodes"][doc["scenes"][doc.get("scene", 0)]["nodes"][0]]
+    parts = split_tile_contents(scene_glb, tile_key)
+    index = {"format": "farm-scene tile contents 1", "name": root.get("name", ""), "extras": root.get("extras"),
+             "contents": [{"name": c.name, "bytes": len(c.glb), "instances": c.instances,
+                           "error_m": round(c.error_m, 4), "lo": [round(v, 3) for v in c.lo],
+                           "hi": [round(v, 3) for v in c.hi]} for c in parts]}
+    files = {f"{c.name}.glb": c.glb for c in parts}
+    files[CONTENTS_INDEX] = json.dumps(index, sort_keys=True, indent=1).encode()
+    return files
+
+
+def tile_glb_from_contents(read) -> bytes:
+    """The whole tile glb from its stored contents (:func:`tile_content_files`); ``read(name)``
+    returns the bytes of file ``name`` (a path in a folder, an object store key, ...).  Holds the
+    same nodes, instances, metadata and root extras as the scene that was stored (models shared
+    by several cells are stored once)."""
+    import json
+
+    from farm_pipeline.io.gltf import combine_glbs
+
+    try:
+        index = json.loads(read(CONTENTS_INDEX))
+        names = [c["name"] for c in index["contents"]]
+    except (ValueError, KeyError, TypeError) as exc:
+        raise InputError(CONTENTS_INDEX, f"not a tile contents index: {exc}") from None
+    return combine_glbs([read(f"{n}.glb") for n in names], name=index.get("name", ""), extras=index.get("extras"))
 
 
 @dataclass
@@ -605,7 +672,8 @@ def tile_lod(terrain, scene_glb: bytes, texture_rgb: np.ndarray, *, grid_cells: 
                                  "height_range": [zr[0], zr[1]],
                                  # the streamed leaf contents (split_tile_contents): name -> box
                                  "contents": [{"name": c.name, "lo": [round(v, 3) for v in c.lo],
-                                               "hi": [round(v, 3) for v in c.hi], "instances": c.instances}
+                                               "hi": [round(v, 3) for v in c.hi], "instances": c.instances,
+                                               "error_m": round(c.error_m, 4)}
                                               for c in contents]}}}
     node = gl.add("nodes", {"name": tile_key or "tile", "mesh": mesh, "extras": extras})
     gl.doc["scenes"] = [{"name": tile_key or "tile", "nodes": [node]}]

@@ -139,6 +139,20 @@ class Chromium:
         path.write_bytes(base64.b64decode(self.call("Page.captureScreenshot", format="png")["data"]))
         return path
 
+    def cpu_seconds(self) -> float:
+        """CPU time (user + system, s) of the browser's processes so far: every live process of its
+        process group, with the children they reaped (Linux ``/proc``; 0 elsewhere)."""
+        tick = os.sysconf("SC_CLK_TCK") if hasattr(os, "sysconf") else 100
+        total = 0
+        for st in Path("/proc").glob("[0-9]*/stat"):
+            try:
+                f = st.read_text().rsplit(")", 1)[1].split()
+            except OSError:
+                continue
+            if int(f[2]) == self.proc.pid:  # pgrp (fields after the command name: state ppid pgrp ...)
+                total += sum(int(v) for v in f[11:15])  # utime stime cutime cstime
+        return total / tick
+
     def close(self) -> None:
         try:
             if getattr(self, "ws", None) is not None:

@@ -6,7 +6,8 @@ Usage::
 
 ``DIR`` is served under ``/data/``; open
 
-* ``http://127.0.0.1:8123/?glb=data/<tile>.glb`` for one tile, or
+* ``http://127.0.0.1:8123/?glb=data/<tile>.glb`` for one tile (a glb file, or a tile stored as
+  its contents, ``<tile>/index.json``: served as the whole tile glb), or
 * ``http://127.0.0.1:8123/?tileset=data/tileset.json`` for a region (3DTilesRendererJS), or
 * ``http://127.0.0.1:8123/cesium.html?tileset=data/tileset.json`` for the region in CesiumJS,
 
@@ -117,6 +118,27 @@ class _Handler(http.server.SimpleHTTPRequestHandler):
         if root.resolve() not in target.parents and target != root.resolve():
             return str(root / "__forbidden__")
         return str(target)
+
+    def send_head(self):
+        """A missing ``<tile>.glb`` beside a stored tile (``<tile>/index.json``) is its whole glb."""
+        import io
+
+        from farm_pipeline.io.tiles3d import CONTENTS_INDEX, tile_glb_from_contents
+
+        path = Path(self.translate_path(self.path))
+        folder = path.with_suffix("")
+        if path.suffix == ".glb" and not path.exists() and (folder / CONTENTS_INDEX).is_file():
+            try:
+                data = tile_glb_from_contents(lambda name: (folder / name).read_bytes())
+            except Exception as exc:  # noqa: BLE001 - reported to the client, not a stack trace
+                self.send_error(500, f"{folder.name}: {exc}")
+                return None
+            self.send_response(200)
+            self.send_header("Content-Type", "model/gltf-binary")
+            self.send_header("Content-Length", str(len(data)))
+            self.end_headers()
+            return io.BytesIO(data)
+        return super().send_head()
 
     def end_headers(self):
         self.send_header("Cache-Control", "no-store")

@@ -135,7 +135,7 @@ def test_run_region_evaluates_only_when_asked(tmp_path, monkeypatch, capsys):
     r = subprocess.run([sys.executable, "-m", "assets.run_region", str(d / "region.yaml"), "--tiles",
                         "evr__c000_r000"], cwd=repo, env=env, capture_output=True, text=True, timeout=900)
     assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
-    assert (tmp_path / "art" / "tile_scene" / "evr__c000_r000.glb").is_file()
+    assert (tmp_path / "art" / "tile_scene" / "evr__c000_r000" / "index.json").is_file()
     assert not (tmp_path / "art" / "fidelity_metrics").exists()
     # the region-level assets are built after the tiles (fidelity_summary only when evaluated)
     assert ("region assets: region_render (missing), region_road_graph (missing), region_tileset (missing): ok"

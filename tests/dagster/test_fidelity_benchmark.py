@@ -48,6 +48,8 @@ TILE_OUTPUTS = ("layer_masks", "field_subcategories", "strands", "vitality_map",
 
 
 def _file(root: Path, asset: str, key: str) -> Path:
+    if (root / asset / key / "index.json").is_file():  # tile_scene: stored as its contents
+        return root / asset / key / "index.json"
     (p,) = list((root / asset).glob(f"{key}.*"))
     return p
 

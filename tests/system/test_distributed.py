@@ -146,11 +146,11 @@ def test_dask_run_matches_local_run_byte_for_byte(region, tmp_path, dask_cluster
     dist, local_files = _digest_tree(dist_root), _digest_tree(local_root)
     from assets.definitions import TILE_ASSET_KEYS
 
-    # one file per tile asset (asset-check steps write none), plus tile_lod's streamed leaf
-    # contents under tile_contents/<key>/ (base.glb + one glb per spatial cell)
-    leaves = [k for k in dist if k.startswith(f"tile_contents/{key}/")]
-    assert leaves and any(k.endswith("/base.glb") for k in leaves)
-    assert len(dist) - len(leaves) == len(TILE_ASSET_KEYS)
+    # one file per tile asset (asset-check steps write none), but tile_scene: stored as its streamed
+    # leaf contents under tile_scene/<key>/ (index.json, base.glb, one glb per spatial cell)
+    leaves = [k for k in dist if k.startswith(f"tile_scene/{key}/")]
+    assert any(k.endswith("/base.glb") for k in leaves) and f"tile_scene/{key}/index.json" in leaves
+    assert len(dist) - len(leaves) + 1 == len(TILE_ASSET_KEYS)  # the folder counts as the asset's one artifact
     assert all(k.endswith(key + k[k.rindex("."):]) for k in dist if k not in leaves)
     assert sorted(dist) == sorted(local_files)
     differing = [k for k in dist if dist[k] != local_files[k]]

@@ -66,4 +66,4 @@ def test_wheel_runs_one_tile_outside_the_repository(tmp_path):
     p = _run([str(py), "-m", "assets.run_region", "region/region.yaml", "--tiles", "tiny__c000_r000"],
              cwd=work, env=env, timeout=900)
     assert "ok (" in p.stdout, p.stdout
-    assert (work / "artifacts" / "tile_scene" / "tiny__c000_r000.glb").is_file()
+    assert (work / "artifacts" / "tile_scene" / "tiny__c000_r000" / "index.json").is_file()

@@ -4,6 +4,7 @@ streamed leaf contents of at most 4 MB each, each with a tight box."""
 from __future__ import annotations
 
 import json
+import re
 import shutil
 import subprocess
 
@@ -13,12 +14,17 @@ import pytest
 from farm_pipeline.checks import check_glb
 from farm_pipeline.io.gltf import accessor_array, instance_trs, node_offset_scale, quantize_positions, read_glb
 from farm_pipeline.io.tiles3d import (
+    CONTENTS_INDEX,
     MAX_CONTENT_BYTES,
     ROOT_FILE,
+    TALL_INSTANCE_M,
     glb_content_box,
     lod_info,
     region_tileset_files,
     split_tile_contents,
+    tallest_instance_m,
+    tile_content_files,
+    tile_glb_from_contents,
     tile_lod,
 )
 from farm_pipeline.scene.build import build_tile_scene, glb_instance_counts
@@ -113,7 +119,7 @@ def test_split_contents_hold_the_scene_each_small_with_a_tight_box(celled):
             total[k] = total.get(k, 0) + v
         if p.name != "base":
             # a cell's box is its cell (plus the models' radius), not the tile
-            x0, y0, x1, y1 = ts.extras["cells"][p.name]
+            x0, y0, x1, y1 = ts.extras["cells"][p.name.removesuffix(".tall")]
             assert lo[0] > x0 - 30 and hi[0] < x1 + 30 and lo[1] > y0 - 30 and hi[1] < y1 + 30
     assert total == ts.instance_counts
     # instances keep their metadata: one property table per node, in the content
@@ -146,7 +152,24 @@ def test_region_tileset_streams_the_cells_below_the_coarse_level(celled):
     lodn = next(n for n, _, _ in nodes if n.get("content", {}).get("uri", "").startswith("../tile_lod"))
     leaf = lodn["children"][0]
     assert leaf["refine"] == "ADD" and 0 < leaf["geometricError"] < lodn["geometricError"]
-    assert all(c["geometricError"] == 0 for c in leaf["children"])
+    # each content of instances behind an empty tile with the content's own error (its tallest
+    # instance): a cell of low plants refines at its crops' height, not at the tile's tallest tree
+    by_name = {c.name: c for c in lod.contents}
+    errs = {}
+    for gate in leaf["children"]:
+        assert "content" not in gate and len(gate["children"]) == 1 and gate["refine"] == "ADD"
+        (c,) = gate["children"]
+        assert c["geometricError"] == 0 and gate["geometricError"] < leaf["geometricError"]
+        name = c["content"]["uri"].rsplit("/", 1)[1][:-4]
+        part = by_name[name]
+        assert part.error_m == pytest.approx(tallest_instance_m(part.glb))
+        assert gate["geometricError"] == pytest.approx(min(part.error_m, leaf["geometricError"] - 1e-3), abs=1e-4)
+        assert gate["boundingVolume"] == c["boundingVolume"]
+        errs[name] = gate["geometricError"]
+    low = [e for n, e in errs.items() if not n.endswith(".tall")]
+    tall = [e for n, e in errs.items() if n.endswith(".tall")]
+    assert low and tall and max(low) <= TALL_INSTANCE_M < min(tall)
+    assert leaf["geometricError"] == pytest.approx(min(lod.tallest_instance_m, lodn["geometricError"] - 1e-3))
 
 
 @pytest.mark.skipif(not _node_ok(), reason="node or viewer/node_modules/gltf-validator missing (run `npm ci` in viewer/)")
@@ -163,3 +186,59 @@ def test_khronos_gltf_validator_accepts_the_quantized_scene_and_its_contents(tmp
     assert len(reports) == len(paths), res.stderr
     for r in reports:
         assert r["errors"] == 0 and r["warnings"] == 0, r
+
+
+def test_tile_scene_is_stored_once_as_its_contents_and_reads_back_whole(celled, tmp_path):
+    """Issue 17/18: the stored tile is its streamed contents (what the tileset references) plus an
+    index; the whole glb made from them holds the same instances, metadata and root extras, and
+    splits into byte-identical contents again."""
+    from dagster import asset, materialize
+
+    from farm_pipeline.io.gltf import read_glb as rg
+    from resources.io import CONTENTS_FORMAT, FarmArtifactIOManager
+
+    _, ts = celled
+    files = tile_content_files(ts.glb, "t__c000_r001")
+    parts = split_tile_contents(ts.glb, "t__c000_r001")
+    assert sorted(files) == sorted([f"{p.name}.glb" for p in parts] + [CONTENTS_INDEX])
+    assert all(files[f"{p.name}.glb"] == p.glb for p in parts)
+    whole = tile_glb_from_contents(files.__getitem__)
+    assert glb_instance_counts(whole) == ts.instance_counts
+    d0, _ = rg(ts.glb)
+    d1, _ = rg(whole)
+    root0, root1 = (d["nodes"][d["scenes"][0]["nodes"][0]] for d in (d0, d1))
+    assert root1["extras"] == root0["extras"] and root1["name"] == root0["name"]
+    assert len(d1["extensions"]["EXT_structural_metadata"]["propertyTables"]) == len(
+        d0["extensions"]["EXT_structural_metadata"]["propertyTables"])
+    assert len(d1["meshes"]) <= len(d0["meshes"])  # a model shared by several cells is stored once
+    assert [p.glb for p in split_tile_contents(whole, "t__c000_r001")] == [p.glb for p in parts]
+    ok, msg, _ = check_glb(whole)
+    assert ok, msg
+    # through the IO manager: a folder of the contents, read back as the whole glb; twice: same bytes
+    @asset(metadata={"format": CONTENTS_FORMAT})
+    def tile_scene():
+        return ts.glb
+
+    seen = {}
+
+    @asset
+    def reader(tile_scene):
+        seen["glb"] = tile_scene
+        return {"n": len(tile_scene)}
+
+    io = FarmArtifactIOManager(root=str(tmp_path / "art"))
+    (tmp_path / "art" / "tile_scene").mkdir(parents=True)
+    (tmp_path / "art" / "tile_scene" / "tile_scene.glb").write_bytes(b"stale single file")
+    assert materialize([tile_scene, reader], resources={"io_manager": io}).success
+    folder = tmp_path / "art" / "tile_scene" / "tile_scene"
+    stored = {p.name: p.read_bytes() for p in folder.iterdir()}
+    assert stored == tile_content_files(ts.glb, "tile_scene")
+    assert not (tmp_path / "art" / "tile_scene" / "tile_scene.glb").exists()
+    assert seen["glb"] == tile_glb_from_contents(lambda n: stored[n])
+    assert materialize([tile_scene], resources={"io_manager": io}).success
+    assert {p.name: p.read_bytes() for p in folder.iterdir()} == stored
+    assert sorted(p.name for p in folder.parent.iterdir()) == ["tile_scene"]  # no temporary folder left
+    # a missing content: a clear error naming the file, not a stack trace from deep inside
+    (folder / f"{parts[1].name}.glb").unlink()
+    with pytest.raises(Exception, match=re.escape(f"{parts[1].name}.glb")):
+        materialize([tile_scene.to_source_asset(), reader], resources={"io_manager": io})

@@ -18,6 +18,7 @@ from farm_pipeline.core.errors import InputError
 from farm_pipeline.core.geo import GeoRaster
 from farm_pipeline.scene.plants import get_model
 from farm_pipeline.io.gltf import accessor_bounds, instance_trs, node_offset_scale
+from farm_pipeline.io.tiles3d import tile_glb_from_contents
 from farm_pipeline.scene.build import (
     accessor_array,
     build_tile_scene,
@@ -434,7 +435,7 @@ def test_scene_assets_materialize_for_two_neighbouring_tiles(tmp_path):
         md = res.asset_materializations_for_node("tile_scene")[0].metadata
         assert md["origin"].value == [tile.core_bounds[0], tile.core_bounds[1], 0.0]
         assert "data:image/jpeg;base64" in md["preview"].value
-        glb = (art / "tile_scene" / f"{key}.glb").read_bytes()
+        glb = tile_glb_from_contents(lambda name: (art / "tile_scene" / key / name).read_bytes())
         assert glb[:4] == b"glTF"
         if "tree_points" in scene_assets.AVAILABLE_INPUTS:
             assert sum(v for k, v in glb_instance_counts(glb).items() if k.startswith("tree_")) > 0
@@ -452,9 +453,10 @@ def test_scene_assets_materialize_for_two_neighbouring_tiles(tmp_path):
     uris = [n["content"]["uri"] for n, _, _ in _walk(ts["root"], np.eye(4)) if "content" in n]
     # the root's coarse content, two tiles with coarse content + streamed contents (base + cells, issue 17),
     # two (not built) with the full URI only
-    streamed = [u for u in uris if "/tile_contents/" in u]
+    built = [k for k in keys if (art / "tile_scene" / k).is_dir()]
+    streamed = [u for u in uris if any(f"/tile_scene/{k}/" in u for k in built)]
     assert len(streamed) >= 4 and sum("/base.glb" in u for u in streamed) == 2
-    assert sum("/tile_scene/" in u for u in uris) == 2
+    assert sum("/tile_scene/" in u for u in uris) == 2 + len(streamed)
     assert len(uris) == 5 + len(streamed)
     base = art / "region_tileset"
     # the root's and the two materialised tiles' resolve
