@@ -163,6 +163,14 @@ def main() -> None:
             write_geotiff(GeoRaster(np.stack([np.full((n, n), v, np.uint8) for v in (90, 130, 60)]),
                                     tile.halo_transform, sc.crs if hasattr(sc, "crs") else None),
                           art / "grass_layer" / f"{key}.tif")
+        if "water_bodies" in sa.AVAILABLE_INPUTS:  # the synthetic truth (none unless generated with water)
+            import geopandas as gpd
+            import numpy as np
+
+            wb = sc.water if getattr(sc, "water", None) is not None else gpd.GeoDataFrame(
+                {"surface_m": np.zeros(0)}, geometry=[], crs=sc.roads.crs)
+            (art / "water_bodies").mkdir(parents=True, exist_ok=True)
+            write_geoparquet(wb, art / "water_bodies" / f"{key}.parquet")
         src = [SourceAsset(k, partitions_def=tiles_partitions) for k in sa.AVAILABLE_INPUTS]
         res = materialize([imagery_tile, elevation_tile, sa.terrain_mesh, sa.tile_scene, sa.topdown_render,
                            sa.tile_lod, *src], partition_key=key, instance=inst,

@@ -59,13 +59,14 @@ def _tile(c, r, n_plants=1500, seed=0, **scene_kw):
 
 def build_region(d: Path, n: int = 4, fail: tuple[str, ...] = ()) -> dict:
     """A small region tileset laid out as the region_tileset asset writes it (``d/region_tileset/``
-    root + external block tilesets, HLOD node contents; ``tile_scene``, ``tile_lod`` and
-    ``tile_contents/<key>/`` next to it): ``n`` x ``n`` tiles of 64 m, each streamed as base +
-    spatial cells of 32 m.  A key in ``fail`` is a tile whose scene failed: no scene, LOD or contents
+    root + external block tilesets, HLOD node contents; ``tile_lod`` and ``tile_scene/<key>/`` (the
+    tile stored as its contents) next to it): ``n`` x ``n`` tiles of 64 m, each streamed as base +
+    spatial cells of 32 m (low plants, and tall models apart).  A key in ``fail`` is a tile whose scene failed: no scene, LOD or contents
     written, so the tileset lists it without LOD and its content is missing.  Returns the tileset files."""
     import posixpath
 
-    from farm_pipeline.io.tiles3d import ROOT_FILE, lod_grid, lod_info, merge_lods, region_tileset_files, tile_lod
+    from farm_pipeline.io.tiles3d import (ROOT_FILE, lod_grid, lod_info, merge_lods, region_tileset_files,
+                                          tile_content_files, tile_lod)
 
     recs, info, lods = [], {}, {}
     for c in range(n):
@@ -77,12 +78,11 @@ def build_region(d: Path, n: int = 4, fail: tuple[str, ...] = ()) -> dict:
                 continue
             rgb = np.full((64, 64, 3), (95, 130, 60), np.uint8)
             lod = tile_lod(mesh, ts.glb, rgb, grid_cells=8, tile_key=key)
-            for sub, data in (("tile_scene", ts.glb), ("tile_lod", lod.glb)):
-                (d / sub).mkdir(parents=True, exist_ok=True)
-                (d / sub / f"{key}.glb").write_bytes(data)
-            for part in lod.contents:
-                (d / "tile_contents" / key).mkdir(parents=True, exist_ok=True)
-                (d / "tile_contents" / key / f"{part.name}.glb").write_bytes(part.glb)
+            (d / "tile_lod").mkdir(parents=True, exist_ok=True)
+            (d / "tile_lod" / f"{key}.glb").write_bytes(lod.glb)
+            (d / "tile_scene" / key).mkdir(parents=True, exist_ok=True)
+            for name, data in tile_content_files(ts.glb, key).items():
+                (d / "tile_scene" / key / name).write_bytes(data)
             info[key] = lod_info(lod.glb)
             lods[key] = lod_grid(lod.glb)
     out = d / "region_tileset"
@@ -93,8 +93,8 @@ def build_region(d: Path, n: int = 4, fail: tuple[str, ...] = ()) -> dict:
         (out / "nodes" / f"{node_id}.glb").write_bytes(data)
         return f"nodes/{node_id}.glb", ge
 
-    files = region_tileset_files(recs, CRS, content_uri="../tile_scene/{key}.glb", lod_uri="../tile_lod/{key}.glb",
-                                 tile_info=info, contents_uri="../tile_contents/{key}/{name}.glb",
+    files = region_tileset_files(recs, CRS, content_uri="../tile_scene/{key}/base.glb", lod_uri="../tile_lod/{key}.glb",
+                                 tile_info=info, contents_uri="../tile_scene/{key}/{name}.glb",
                                  node_lod=node_lod, height_range=(150, 300), block_tiles=2)
     for name, obj in files.items():
         (out / posixpath.dirname(name)).mkdir(parents=True, exist_ok=True)
@@ -236,14 +236,14 @@ def test_3dtiles_renderer_streams_the_region_by_screen_space_error(regions, tmp_
     assert st["title"].startswith("ready:") and st["tilesFailed"] == 0
     # the root and its 4 external block tilesets, then down to every tile's cells (all in view)
     assert st["tilesetsLoaded"] == 1 + sum(1 for k in files if k.startswith("blocks/"))
-    cells = sum(1 for _ in (d / "ok" / "tile_contents").rglob("x*.glb"))
-    assert sum("/tile_contents/" in u and "/x" in u for u in reqs) == cells
+    cells = sum(1 for _ in (d / "ok" / "tile_scene").rglob("x*.glb"))
+    assert sum("/tile_scene/" in u and "/x" in u for u in reqs) == cells
     assert st["tilesLoaded"] >= cells + 16 and st["visible"] > 16
     assert st["drawnShare"] > 0.15 and _drawn_share(img) > 0.15  # the page's own check and the screenshot
     # 3 km away the region is a few pixels: the coarse levels suffice, no leaf content is fetched
     st, problems, reqs, img = _open(base, "", url + "&view=overview", "__viewerStatus", tmp_path / "far.png")
     assert problems == [] and st["error"] is None and st["tilesLoaded"] >= 1, (problems, st)
-    assert not any("/tile_contents/" in u for u in reqs)
+    assert not any("/tile_scene/" in u for u in reqs)
     assert any("/nodes/" in u for u in reqs)
     assert _drawn_share(img) > 0.0005
 
@@ -256,7 +256,7 @@ def test_cesium_loads_the_region_tileset_and_picks_plant_metadata(regions, tmp_p
     shutil.copy(tmp_path / "cesium.png", d / "cesium_screenshot.png")
     assert problems == [] and st["error"] is None, (problems, st)  # nothing outside 127.0.0.1 either
     assert st["title"].startswith("ready:") and st["tilesFailed"] == 0 and st["allLoaded"]
-    assert sum("/tile_contents/" in u for u in reqs) > 16 and any("/blocks/" in u for u in reqs)
+    assert sum("/tile_scene/" in u for u in reqs) > 16 and any("/blocks/" in u for u in reqs)
     assert any(u.startswith(base + "dist/cesium/Cesium.js") for u in reqs)  # CesiumJS served from here
     assert st["tilesLoaded"] > 16 and st["drawnShare"] > 0.15
     # EXT_instance_features + EXT_structural_metadata through Cesium's picking: a crop plant, a tree
@@ -282,8 +282,8 @@ def test_a_tile_whose_scene_failed_leaves_a_reported_gap(regions, tmp_path):
     keys = {p.stem for p in (d / "gap" / "tile_lod").glob("*.glb")}
     assert len(keys) == 15 and GAP not in keys
     for k in keys:  # every other tile is drawn (its coarse level at least; the near ones down to the cells)
-        assert any(f"/tile_lod/{k}.glb" in u or f"/tile_contents/{k}/" in u for u in reqs), k
-    assert sum("/tile_contents/" in u and "/x" in u for u in reqs) > 20
+        assert any(f"/tile_lod/{k}.glb" in u or f"/tile_scene/{k}/" in u for u in reqs), k
+    assert sum("/tile_scene/" in u and "/x" in u for u in reqs) > 20
     assert any("/nodes/L1_c0000_r0002.glb" in u for u in reqs)  # the gap's parent level
     assert st["drawnShare"] > 0.15
 
@@ -332,6 +332,32 @@ def test_server_serves_files_but_never_lists_folders(plain_server):
     for folder in ["/data/", "/data/sub/", "/data/sub/../"]:
         assert _raw(port, folder) == 404, folder
     assert _raw(port, "/data") in (301, 404)  # a redirect to /data/, which is 404
+
+
+def test_server_serves_a_stored_tile_as_its_whole_glb(plain_server, tmp_path):
+    """tile_scene is stored as its contents (tile_scene/<key>/); ``?glb=data/tile_scene/<key>.glb``
+    still gets one glb: the whole tile, made from them."""
+    import urllib.request
+
+    from farm_pipeline.io.tiles3d import tile_content_files, tile_glb_from_contents
+    from farm_pipeline.tools.tile_glb import main as tile_glb_main
+
+    _, port = plain_server
+    _, ts, _ = _tile(0, 0, n_plants=300, cell_m=32.0)
+    folder = tmp_path / "data" / "ts" / "v__c000_r000"
+    folder.mkdir(parents=True)
+    files = tile_content_files(ts.glb, "v__c000_r000")
+    for name, data in files.items():
+        (folder / name).write_bytes(data)
+    want = tile_glb_from_contents(files.__getitem__)
+    with urllib.request.urlopen(f"http://127.0.0.1:{port}/data/ts/v__c000_r000.glb", timeout=30) as r:
+        assert r.headers["Content-Type"] == "model/gltf-binary" and r.read() == want
+    assert _raw(port, "/data/ts/v__c000_r000/base.glb") == 200  # the contents themselves, as the tileset asks
+    assert _raw(port, "/data/ts/v__c001_r000.glb") == 404
+    # the documented command writes the same file
+    assert tile_glb_main([str(folder), str(tmp_path / "whole.glb")]) == 0
+    assert (tmp_path / "whole.glb").read_bytes() == want
+    assert tile_glb_main([str(tmp_path / "data")]) == 2  # not a stored tile: a one-line error
 
 
 def test_server_serves_cesium_from_its_package_when_not_copied(plain_server, tmp_path, monkeypatch):

@@ -427,6 +427,11 @@ def test_scene_assets_materialize_for_two_neighbouring_tiles(tmp_path):
         if "crop_instances" in scene_assets.AVAILABLE_INPUTS:
             ci = row_instances_for_fields(sc.fields, bounds=tile.core_bounds)
             write_geoparquet(ci, (art / "crop_instances").mkdir(parents=True, exist_ok=True) or art / "crop_instances" / f"{key}.parquet")
+        if "water_bodies" in scene_assets.AVAILABLE_INPUTS:  # no water in this scene
+            import geopandas as gpd
+
+            wb = gpd.GeoDataFrame({"surface_m": np.zeros(0)}, geometry=[], crs=sc.roads.crs)
+            write_geoparquet(wb, (art / "water_bodies").mkdir(parents=True, exist_ok=True) or art / "water_bodies" / f"{key}.parquet")
         sources = [SourceAsset(k, partitions_def=tiles_partitions) for k in scene_assets.AVAILABLE_INPUTS]
         res = materialize([imagery_tile, elevation_tile, scene_assets.terrain_mesh, scene_assets.tile_scene,
                            scene_assets.topdown_render, scene_assets.tile_lod, *sources], partition_key=key, instance=instance,
