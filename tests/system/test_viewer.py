@@ -234,12 +234,29 @@ def test_3dtiles_renderer_streams_the_region_by_screen_space_error(regions, tmp_
     shutil.copy(tmp_path / "near.png", d / "stream_screenshot.png")
     assert problems == [] and st["error"] is None, (problems, st)
     assert st["title"].startswith("ready:") and st["tilesFailed"] == 0
-    # the root and its 4 external block tilesets, then down to every tile's cells (all in view)
+    # the root and its 4 external block tilesets, then down to the tiles' cells (all in view)
     assert st["tilesetsLoaded"] == 1 + sum(1 for k in files if k.startswith("blocks/"))
-    cells = sum(1 for _ in (d / "ok" / "tile_scene").rglob("x*.glb"))
-    assert sum("/tile_scene/" in u and "/x" in u for u in reqs) == cells
-    assert st["tilesLoaded"] >= cells + 16 and st["visible"] > 16
+    cells = [p.name for p in (d / "ok" / "tile_scene").rglob("x*.glb")]
+    n_tall = sum(n.endswith(".tall.glb") for n in cells)
+    n_low = len(cells) - n_tall
+
+    def requested(reqs):
+        got = [u for u in reqs if "/tile_scene/" in u and "/x" in u]
+        tall = sum(u.endswith(".tall.glb") for u in got)
+        return tall, len(got) - tall
+
+    tall, low = requested(reqs)
+    # each cell content refines at its own error (its tallest instance): from ~290 m the trees'
+    # cells (6-15 m) load, most of the corn's (2.5 m) do not - every tile's base does
+    assert 0 < n_tall and 0 < n_low and tall / n_tall > 0.5 and low / n_low < tall / n_tall
+    assert sum("/tile_scene/" in u and u.endswith("/base.glb") for u in reqs) == 16
+    assert st["tilesLoaded"] >= tall + low + 16 and st["visible"] > 16
     assert st["drawnShare"] > 0.15 and _drawn_share(img) > 0.15  # the page's own check and the screenshot
+    # at eye level the corn next to the camera loads (and is drawn)
+    st, problems, reqs, img = _open(base, "", url + "&view=eye", "__viewerStatus", tmp_path / "eye.png")
+    assert problems == [] and st["error"] is None and st["title"].startswith("ready:"), (problems, st)
+    tall_e, low_e = requested(reqs)
+    assert low_e >= 1 and st["drawnShare"] > 0.15 and _drawn_share(img) > 0.15
     # 3 km away the region is a few pixels: the coarse levels suffice, no leaf content is fetched
     st, problems, reqs, img = _open(base, "", url + "&view=overview", "__viewerStatus", tmp_path / "far.png")
     assert problems == [] and st["error"] is None and st["tilesLoaded"] >= 1, (problems, st)
@@ -251,7 +268,9 @@ def test_3dtiles_renderer_streams_the_region_by_screen_space_error(regions, tmp_
 @streaming
 def test_cesium_loads_the_region_tileset_and_picks_plant_metadata(regions, tmp_path):
     base, d, _ = regions
-    st, problems, reqs, img = _open(base, "cesium.html", "?tileset=data/ok/region_tileset/tileset.json",
+    # 80 m from the centre (default 1.6 x the radius, ~290 m): the corn cells in front load too (their own
+    # error, 2.5 m), so that a crop plant and a tree can be picked
+    st, problems, reqs, img = _open(base, "cesium.html", "?tileset=data/ok/region_tileset/tileset.json&distance=80",
                                     "__cesiumStatus", tmp_path / "cesium.png")
     shutil.copy(tmp_path / "cesium.png", d / "cesium_screenshot.png")
     assert problems == [] and st["error"] is None, (problems, st)  # nothing outside 127.0.0.1 either
@@ -283,7 +302,7 @@ def test_a_tile_whose_scene_failed_leaves_a_reported_gap(regions, tmp_path):
     assert len(keys) == 15 and GAP not in keys
     for k in keys:  # every other tile is drawn (its coarse level at least; the near ones down to the cells)
         assert any(f"/tile_lod/{k}.glb" in u or f"/tile_scene/{k}/" in u for u in reqs), k
-    assert sum("/tile_scene/" in u and "/x" in u for u in reqs) > 20
+    assert sum("/tile_scene/" in u and "/x" in u for u in reqs) > 8
     assert any("/nodes/L1_c0000_r0002.glb" in u for u in reqs)  # the gap's parent level
     assert st["drawnShare"] > 0.15
 

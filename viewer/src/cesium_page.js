@@ -3,7 +3,8 @@
 // EXT_structural_metadata: field id, crop, growth stage, vitality; species, height).
 //
 // URL parameters: ?tileset=URL (required), ?view=oblique|top|overview (overview: 3 km away),
-// ?sse=N (maximumScreenSpaceError, default 16), ?distance=M (overview distance, default 3000).
+// ?sse=N (maximumScreenSpaceError, default 16), ?distance=M (camera distance from the region's
+// centre: default 3000 for overview, 1.6 x the region's bounding radius otherwise).
 // document.title becomes "ready: ..." when every tile the view needs is loaded and drawn,
 // "error: ..." on failure; window.__cesiumStatus holds the counts, window.__pickScan(n, need) picks
 // on an n x n grid of the canvas and returns the first feature's properties (with property `need`).
@@ -102,7 +103,7 @@ async function main() {
   const view = params.get("view") || "oblique";
   const bs = tileset.boundingSphere;
   const pitch = view === "top" ? -Math.PI / 2 : Cesium.Math.toRadians(view === "overview" ? -60 : -45);
-  const range = view === "overview" ? parseFloat(params.get("distance") || "3000") : bs.radius * 1.6;
+  const range = params.get("distance") ? parseFloat(params.get("distance")) : view === "overview" ? 3000 : bs.radius * 1.6;
   widget.camera.viewBoundingSphere(bs, new Cesium.HeadingPitchRange(Cesium.Math.toRadians(30), pitch, range));
   widget.camera.lookAtTransform(Cesium.Matrix4.IDENTITY);
 
