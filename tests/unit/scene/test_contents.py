@@ -214,7 +214,7 @@ def test_tile_scene_is_stored_once_as_its_contents_and_reads_back_whole(celled, 
     assert [p.glb for p in split_tile_contents(whole, "t__c000_r001")] == [p.glb for p in parts]
     ok, msg, _ = check_glb(whole)
     assert ok, msg
-    # through the IO manager: a folder of the contents, read back as the whole glb; twice: same bytes
+    # through the IO manager: a folder of the contents, read back as the whole glb
     @asset(metadata={"format": CONTENTS_FORMAT})
     def tile_scene():
         return ts.glb
@@ -235,9 +235,13 @@ def test_tile_scene_is_stored_once_as_its_contents_and_reads_back_whole(celled, 
     assert stored == tile_content_files(ts.glb, "tile_scene")
     assert not (tmp_path / "art" / "tile_scene" / "tile_scene.glb").exists()
     assert seen["glb"] == tile_glb_from_contents(lambda n: stored[n])
-    assert materialize([tile_scene], resources={"io_manager": io}).success
-    assert {p.name: p.read_bytes() for p in folder.iterdir()} == stored
     assert sorted(p.name for p in folder.parent.iterdir()) == ["tile_scene"]  # no temporary folder left
+    # an object-store root (fsspec, not the local branch): file by file, the same files
+    remote = tmp_path / "remote"
+    io2 = FarmArtifactIOManager(root=f"simplecache::file://{remote}")
+    assert materialize([tile_scene, reader], resources={"io_manager": io2}).success
+    assert {p.name: p.read_bytes() for p in (remote / "tile_scene" / "tile_scene").iterdir()} == stored
+    assert seen["glb"] == tile_glb_from_contents(lambda n: stored[n])
     # a missing content: a clear error naming the file, not a stack trace from deep inside
     (folder / f"{parts[1].name}.glb").unlink()
     with pytest.raises(Exception, match=re.escape(f"{parts[1].name}.glb")):
