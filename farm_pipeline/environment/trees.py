@@ -718,6 +718,204 @@ def place_line_trees(region_mask: np.ndarray, pixel_size: float, r_mean_m: float
     return np.asarray(cols), np.asarray(rows), np.asarray(radii), float(spacing_m)
 
 
+# ----------------------------------------------------------------------------- world-anchored placement
+#
+# Seam consistency (issue 16 item 5): every random number of the default placement is a hash
+# of the *world* pixel it belongs to (CRS position / pixel size) and the global seed, never of
+# the tile, so two tiles that see the same pixel (one in its core, one in its halo) draw the
+# same candidates with the same priorities.  Each tree is then decided by priority-ordered
+# rejection (random sequential adsorption, RSA): a candidate is accepted when its box overlaps
+# no accepted candidate of higher priority.  That decision depends only on the candidates
+# within a few crown boxes, so the tile whose core holds the tree decides it and a
+# neighbouring tile's halo copy is identical (context only: it is dropped by the core filter).
+
+_U64 = np.uint64
+_GOLDEN = _U64(0x9E3779B97F4A7C15)
+_M1 = _U64(0xBF58476D1CE4E5B9)
+_M2 = _U64(0x94D049BB133111EB)
+
+#: Streams of :func:`world_uniform` (one per independent random variable of a pixel).
+_S_CAND, _S_OFFX, _S_OFFY, _S_RAD1, _S_RAD2, _S_PRIO, _S_LINE, _S_JITX, _S_JITY = range(9)
+
+#: RSA yield of aligned square boxes (side ``s`` at the mean crown radius, radius jitter 0.15):
+#: candidate intensity ``c`` (per ``s^2``) -> accepted coverage ``theta`` (trees per ``s^2``).
+#: Measured by simulation (50 s x 50 s, one run each; `tests/unit/environment/test_trees.py::
+#: test_rsa_yield_table_matches_simulation` re-measures two points).  Used to choose the
+#: candidate intensity that gives the paper's tree density ``t / canopy area = 1 / (pi r^2)``.
+RSA_YIELD = ((0.1, 0.0828), (0.2, 0.14), (0.3, 0.1916), (0.5, 0.262), (0.7, 0.3012), (1.0, 0.3408),
+             (1.5, 0.3796), (2.0, 0.4284), (3.0, 0.4504), (4.0, 0.4932), (6.0, 0.5144), (8.0, 0.53),
+             (12.0, 0.5632), (20.0, 0.5928), (40.0, 0.6456))
+
+
+def _splitmix(z: np.ndarray) -> np.ndarray:
+    z = z + _GOLDEN
+    z = (z ^ (z >> _U64(30))) * _M1
+    z = (z ^ (z >> _U64(27))) * _M2
+    return z ^ (z >> _U64(31))
+
+
+def world_uniform(seed: int, ix: np.ndarray, iy: np.ndarray, stream: int) -> np.ndarray:
+    """Uniform [0, 1) numbers that depend only on ``(seed, world pixel (ix, iy), stream)``.
+
+    A counter-based generator (SplitMix64 finaliser, Steele et al. 2014) applied to the world
+    pixel index, so every tile that sees a pixel draws the same number for it.
+    """
+    from farm_pipeline.core.seeding import seed_of
+
+    base = _U64(seed_of(seed, "trees", "world", int(stream)))
+    ix = np.asarray(ix).astype(np.int64).view(np.uint64)
+    iy = np.asarray(iy).astype(np.int64).view(np.uint64)
+    with np.errstate(over="ignore"):
+        z = _splitmix(_splitmix(np.broadcast_to(base, ix.shape) ^ ix) ^ iy)
+    return (z >> _U64(11)).astype(np.float64) * (1.0 / 9007199254740992.0)
+
+
+def world_pixel_origin(transform) -> tuple[int, int]:
+    """World pixel index ``(ix, iy)`` of pixel (0, 0) of an array with ``transform``
+    (north-up grids; the region's tiles share one pixel grid, so indices agree across tiles)."""
+    if transform.b != 0 or transform.d != 0:
+        raise InputError("transform", "trees need a north-up grid (no rotation terms)")
+    return int(round(transform.c / abs(transform.a))), int(round(-transform.f / abs(transform.e)))
+
+
+def rsa_candidate_intensity(theta):
+    """Candidate intensity (per box area) whose RSA yield is coverage ``theta`` (scalar or
+    array; :data:`RSA_YIELD` interpolated linearly below its first row and in log intensity
+    above; capped at the table's densest row)."""
+    c = np.array([r[0] for r in RSA_YIELD])
+    y = np.array([r[1] for r in RSA_YIELD])
+    th = np.clip(np.asarray(theta, float), 0.0, y[-1])
+    out = np.where(th <= y[0], th * c[0] / y[0], np.exp(np.interp(th, y, np.log(c))))
+    return float(out) if out.ndim == 0 else out
+
+
+def place_world_cluster_trees(labels: np.ndarray, rel_intensity: np.ndarray, r_mean_px: float, pixel_size: float,
+                              seed: int, origin: tuple[int, int], index: BoxIndex, params: TreeParams):
+    """Eq. 5 and 6 as a world-anchored point process with priority-ordered box rejection.
+
+    Eq. 5 draws a cluster ``i`` with probability ``s_i = w_i r_i / sum_j w_j r_j`` and eq. 6 a
+    pixel uniformly in ``C_i``, so a pixel of cluster ``i`` receives a tree with probability
+    proportional to ``s_i / |C_i|`` ~ ``w_i``.  Here every pixel carries that intensity
+    directly: ``rel_intensity`` is ``w_i / w_canopy`` of its cluster (0 outside the mask),
+    times ``1 / (pi r^2)`` trees per m² on canopy (the paper's ``t`` = canopy area / crown
+    area).  Candidates are drawn per world pixel (:func:`world_uniform`) at the intensity
+    whose RSA yield is that density (:func:`rsa_candidate_intensity`), each with a sub-pixel
+    offset (eq. 6), a crown radius and a priority; candidates are accepted in priority order
+    when their box misses every accepted box (the box test of sec. 6.1).
+
+    Returns
+    -------
+    cols, rows, radii : ndarrays (pixel space, radii in pixels)
+    info : dict (candidate intensity, candidates, rejected)
+    """
+    H, W = labels.shape
+    s_px = 2.0 * params.box_scale * r_mean_px
+    lam_px = 1.0 / (math.pi * r_mean_px**2)  # canopy trees per pixel
+    theta = lam_px * s_px**2
+    rel = np.clip(np.asarray(rel_intensity, float), 0.0, None)
+    # per pixel: the candidate intensity whose RSA yield is that pixel's target density (so the
+    # density ratio between clusters stays w_i / w_j also where the canopy saturates)
+    q = np.where(rel > 0, rsa_candidate_intensity(theta * rel), 0.0) / s_px**2
+    cand_px = rsa_candidate_intensity(theta) / s_px**2
+    m = max(1, int(math.ceil(float(q.max()) if q.size else 0.0)))
+    rr, cc = np.nonzero(q > 0)
+    ix = cc.astype(np.int64) + origin[0]
+    iy = rr.astype(np.int64) + origin[1]
+    qs = q[rr, cc] / m
+    cand = []
+    for k in range(m):  # m independent candidate streams per pixel when q > 1
+        on = world_uniform(seed, ix, iy, _S_CAND + 16 * k) < qs
+        cand.append((k, np.flatnonzero(on)))
+    cols, rows, rads, prio = [], [], [], []
+    for k, sel in cand:
+        if sel.size == 0:
+            continue
+        sx, sy = ix[sel], iy[sel]
+        cols.append(cc[sel] + world_uniform(seed, sx, sy, _S_OFFX + 16 * k))
+        rows.append(rr[sel] + world_uniform(seed, sx, sy, _S_OFFY + 16 * k))
+        u1 = np.maximum(world_uniform(seed, sx, sy, _S_RAD1 + 16 * k), 1e-12)
+        u2 = world_uniform(seed, sx, sy, _S_RAD2 + 16 * k)
+        z = np.sqrt(-2.0 * np.log(u1)) * np.cos(2 * np.pi * u2)  # Box-Muller
+        rads.append(r_mean_px * np.clip(1.0 + params.crown_radius_jitter * z, 0.6, 1.4))
+        prio.append(world_uniform(seed, sx, sy, _S_PRIO + 16 * k))
+    if not cols:
+        return np.zeros(0), np.zeros(0), np.zeros(0), {"candidates": 0, "rejected": 0}
+    cols, rows, rads, prio = (np.concatenate(a) for a in (cols, rows, rads, prio))
+    order = np.argsort(prio, kind="stable")
+    keep = np.zeros(len(order), bool)
+    for j in order:
+        hb = params.box_scale * rads[j]
+        if not index.overlaps(cols[j], rows[j], hb):
+            index.add(cols[j], rows[j], hb)
+            keep[j] = True
+    # output in priority order (the same trees in the same order whatever the tile)
+    sel = order[keep[order]]
+    return cols[sel], rows[sel], rads[sel], {"candidate_intensity": round(cand_px, 6),
+                                              "candidates": int(len(order)), "rejected": int((~keep).sum())}
+
+
+def place_world_line_trees(region_mask: np.ndarray, pixel_size: float, r_mean_m: float, spacing_m: float,
+                           seed: int, origin: tuple[int, int], index: BoxIndex, params: TreeParams):
+    """Trees along a linear region's centre line at spacing ``h`` (sec. 6.1), world-anchored.
+
+    Every centre-line pixel (skeleton branches longer than ``line_min_length_m``) is a
+    candidate with a world-pixel priority and a jitter of up to ``line_jitter`` crown radii;
+    candidates are accepted in priority order when no accepted line tree lies within
+    ``0.7476 h`` and their box misses every accepted box.  ``0.7476`` is Rényi's parking
+    constant: a saturated 1-D random sequential adsorption with exclusion ``d`` has mean gap
+    ``d / 0.7476``, so the mean spacing is ``h`` and the gaps lie between ``0.75 h`` and
+    ``1.5 h``.
+
+    Returns
+    -------
+    cols, rows, radii : ndarrays (pixel space)
+    """
+    lines = _smooth_lines(skeleton_polylines(region_mask), params.line_min_length_m / pixel_size)
+    if not lines:
+        return np.zeros(0), np.zeros(0), np.zeros(0)
+    pts = np.concatenate(lines)
+    pix = np.floor(pts + 0.5).astype(np.int64)  # the pixel of each centre-line vertex
+    _, first = np.unique(pix[:, 0] * (1 << 32) + pix[:, 1], return_index=True)
+    pts, pix = pts[np.sort(first)], pix[np.sort(first)]
+    ix, iy = pix[:, 0] + origin[0], pix[:, 1] + origin[1]
+    r_px = r_mean_m / pixel_size
+    j = params.line_jitter
+    cols = pts[:, 0] + 0.5 + (2 * world_uniform(seed, ix, iy, _S_JITX) - 1) * j * r_px
+    rows = pts[:, 1] + 0.5 + (2 * world_uniform(seed, ix, iy, _S_JITY) - 1) * j * r_px
+    u1 = np.maximum(world_uniform(seed, ix, iy, _S_RAD1), 1e-12)
+    z = np.sqrt(-2.0 * np.log(u1)) * np.cos(2 * np.pi * world_uniform(seed, ix, iy, _S_RAD2))
+    rads = r_px * np.clip(1.0 + params.crown_radius_jitter * z, 0.6, 1.4)
+    order = np.argsort(world_uniform(seed, ix, iy, _S_LINE), kind="stable")
+    d = 0.7476 * spacing_m / pixel_size
+    spaced = BoxIndex(r_max=d / 2 + 1e-6)
+    out = []
+    for i in order:
+        if _any_within(spaced, cols[i], rows[i], d):
+            continue
+        hb = params.box_scale * rads[i]
+        if index.overlaps(cols[i], rows[i], hb):
+            continue
+        index.add(cols[i], rows[i], hb)
+        spaced.add(cols[i], rows[i], d / 2)
+        out.append(i)
+    out = np.asarray(out, np.int64)
+    return cols[out], rows[out], rads[out]
+
+
+def _any_within(index: BoxIndex, x: float, y: float, d: float) -> bool:
+    ci, cj = int(math.floor(x / index.cell)), int(math.floor(y / index.cell))
+    for di in (-1, 0, 1):
+        for dj in (-1, 0, 1):
+            for n in index._grid.get((ci + di, cj + dj), ()):
+                if (index.xs[n] - x) ** 2 + (index.ys[n] - y) ** 2 < d * d:
+                    return True
+    return False
+
+
+__all__ += ["world_uniform", "world_pixel_origin", "rsa_candidate_intensity",
+            "place_world_cluster_trees", "place_world_line_trees", "RSA_YIELD"]
+
+
 def _empty_points(crs) -> gpd.GeoDataFrame:
     df = pd.DataFrame({c: pd.Series(dtype=t) for c, t in zip(
         TREE_COLUMNS, ["int64", "float64", "float64", "float64", "float64", "float64", "object", "object", "int64"])})
@@ -780,7 +978,8 @@ def place_trees(ctx: TileContext, tree_region_ids: np.ndarray, region_kinds: Map
         r_mean_m = estimate_crown_radius(rgb, forest | np.isin(ids, linear_ids), pixel_size) if present else 3.0
     info["crown_radius_m"] = float(r_mean_m)
     index = BoxIndex(r_max=params.box_scale * 1.41 * r_mean_m / pixel_size + 1e-6)
-    cols_all, rows_all, rad_all, src_all, reg_all = [], [], [], [], []
+    origin = world_pixel_origin(transform) if params.n_trees is None else (0, 0)
+    cols_all, rows_all, rad_all, src_all, reg_all, clus_all = [], [], [], [], [], []
 
     if forest.sum() >= params.min_region_px:
         gen = _rng(seed, tile_key, "trees", "cluster")
@@ -801,8 +1000,19 @@ def place_trees(ctx: TileContext, tree_region_ids: np.ndarray, region_kinds: Map
         canopy_area = canopy_px * pixel_size**2
         t = params.n_trees if params.n_trees is not None else default_tree_count(canopy_area, r_mean_m)
         info.update(canopy_area_m2=float(canopy_area), trees_requested=int(t))
-        c, r, rad, att, rej = place_cluster_trees(labels, probs, int(t), r_mean_m / pixel_size, gen, index, params)
-        info.update(attempts=int(att), rejected=int(rej), cluster_trees=int(len(c)))
+        if params.n_trees is None:  # world-anchored: the same trees whatever tile sees them (issue 16)
+            w_can = [weights[i] for i, ro in enumerate(roles) if ro == ROLE_CANOPY and weights[i] > 0]
+            w_ref = max(w_can) if w_can else float(np.max(weights))
+            rel = np.where(labels >= 0, np.asarray(weights, float)[np.maximum(labels, 0)] / w_ref, 0.0)
+            c, r, rad, winfo = place_world_cluster_trees(labels, rel, r_mean_m / pixel_size, pixel_size, seed,
+                                                         origin, index, params)
+            info.update(placement="world", rejected=winfo["rejected"], candidates=winfo["candidates"],
+                        cluster_trees=int(len(c)))
+        else:  # an explicit count for this tile (edits, Table 2 variants): eq. 5-6 with redraws
+            c, r, rad, att, rej = place_cluster_trees(labels, probs, int(t), r_mean_m / pixel_size,
+                                                      gen, index, params)
+            info.update(placement="count", attempts=int(att), rejected=int(rej), cluster_trees=int(len(c)))
+        clus_all.append(labels[np.clip(r.astype(int), 0, ids.shape[0] - 1), np.clip(c.astype(int), 0, ids.shape[1] - 1)])
         # region id of each tree
         reg = ids[np.clip(r.astype(int), 0, ids.shape[0] - 1), np.clip(c.astype(int), 0, ids.shape[1] - 1)]
         cols_all.append(c); rows_all.append(r); rad_all.append(rad)
@@ -814,13 +1024,22 @@ def place_trees(ctx: TileContext, tree_region_ids: np.ndarray, region_kinds: Map
     lum = _luminance(rgb) if linear_ids else None
     spacings = []
     for rid in linear_ids:
-        gen = _rng(seed, tile_key, "trees", "line", rid)
-        c, r, rad, h = place_line_trees(ids == rid, pixel_size, r_mean_m, params.line_spacing_m, gen, index,
-                                        params, lum=lum)
+        if params.n_trees is None:  # world-anchored (issue 16): same trees in every tile that sees them
+            mask = ids == rid
+            h = params.line_spacing_m
+            if h is None:
+                h = estimate_line_spacing(lum, _smooth_lines(skeleton_polylines(mask), params.line_min_length_m
+                                                             / pixel_size), pixel_size, r_mean_m)
+            c, r, rad = place_world_line_trees(mask, pixel_size, r_mean_m, float(h), seed, origin, index, params)
+        else:
+            gen = _rng(seed, tile_key, "trees", "line", rid)
+            c, r, rad, h = place_line_trees(ids == rid, pixel_size, r_mean_m, params.line_spacing_m, gen, index,
+                                            params, lum=lum)
         spacings.append(h)
         n_line += len(c)
         cols_all.append(c); rows_all.append(r); rad_all.append(rad)
         src_all.append(np.full(len(c), "line", object)); reg_all.append(np.full(len(c), rid, np.int64))
+        clus_all.append(np.full(len(c), -1, np.int64))
     info["line_trees"] = int(n_line)
     info["line_spacing_m"] = float(np.mean(spacings)) if spacings else None
     info["box_scale"] = float(params.box_scale)
