@@ -735,7 +735,7 @@ _M1 = _U64(0xBF58476D1CE4E5B9)
 _M2 = _U64(0x94D049BB133111EB)
 
 #: Streams of :func:`world_uniform` (one per independent random variable of a pixel).
-_S_CAND, _S_OFFX, _S_OFFY, _S_RAD1, _S_RAD2, _S_PRIO, _S_LINE, _S_JITX, _S_JITY = range(9)
+_S_CAND, _S_OFFX, _S_OFFY, _S_RAD1, _S_RAD2, _S_PRIO, _S_LINE, _S_JITX, _S_JITY, _S_THIN = range(10)
 
 #: RSA yield of aligned square boxes (side ``s`` at the mean crown radius, radius jitter 0.15):
 #: candidate intensity ``c`` (per ``s^2``) -> accepted coverage ``theta`` (trees per ``s^2``).
@@ -794,40 +794,42 @@ def place_world_cluster_trees(labels: np.ndarray, rel_intensity: np.ndarray, r_m
     """Eq. 5 and 6 as a world-anchored point process with priority-ordered box rejection.
 
     Eq. 5 draws a cluster ``i`` with probability ``s_i = w_i r_i / sum_j w_j r_j`` and eq. 6 a
-    pixel uniformly in ``C_i``, so a pixel of cluster ``i`` receives a tree with probability
-    proportional to ``s_i / |C_i|`` ~ ``w_i``.  Here every pixel carries that intensity
-    directly: ``rel_intensity`` is ``w_i / w_canopy`` of its cluster (0 outside the mask),
-    times ``1 / (pi r^2)`` trees per m² on canopy (the paper's ``t`` = canopy area / crown
-    area).  Candidates are drawn per world pixel (:func:`world_uniform`) at the intensity
-    whose RSA yield is that density (:func:`rsa_candidate_intensity`), each with a sub-pixel
-    offset (eq. 6), a crown radius and a priority; candidates are accepted in priority order
-    when their box misses every accepted box (the box test of sec. 6.1).
+    pixel uniformly in ``C_i``, so the density of trees on a pixel of cluster ``i`` is
+    proportional to ``s_i / |C_i|`` ~ ``w_i``.  Here that density is built locally:
+
+    1. the target density of a pixel is ``rel / (pi r^2)``: ``rel_intensity`` (``w_i / w_max``
+       of each pixel's cluster) averaged over the crown core (a box of about one crown
+       radius) times the paper's canopy density ``t / canopy area = 1 / (pi r^2)``;
+    2. candidates are drawn per world pixel (:func:`world_uniform`) at the intensity whose
+       random-sequential-adsorption yield is that density (:func:`rsa_candidate_intensity`),
+       each with a sub-pixel offset (eq. 6), a crown radius and a priority;
+    3. candidates are accepted in priority order when their box misses every accepted box
+       (the box test of sec. 6.1).
+
+    Every random number belongs to a world pixel, and each decision depends only on the
+    candidates a few crown boxes around it, so tiles sharing a seam place the same trees there
+    as long as their clusterings agree; where two tiles' K-means (each fitted on its own
+    tile + halo) differ a little, the crown-core average keeps the change in ``rel`` small.
 
     Returns
     -------
     cols, rows, radii : ndarrays (pixel space, radii in pixels)
-    info : dict (candidate intensity, candidates, rejected)
+    info : dict (candidate intensity, candidates, rejected, thinned)
     """
-    H, W = labels.shape
     s_px = 2.0 * params.box_scale * r_mean_px
-    lam_px = 1.0 / (math.pi * r_mean_px**2)  # canopy trees per pixel
-    theta = lam_px * s_px**2
-    rel = np.clip(np.asarray(rel_intensity, float), 0.0, None)
-    # per pixel: the candidate intensity whose RSA yield is that pixel's target density (so the
-    # density ratio between clusters stays w_i / w_j also where the canopy saturates)
-    q = np.where(rel > 0, rsa_candidate_intensity(theta * rel), 0.0) / s_px**2
-    cand_px = rsa_candidate_intensity(theta) / s_px**2
-    m = max(1, int(math.ceil(float(q.max()) if q.size else 0.0)))
-    rr, cc = np.nonzero(q > 0)
+    theta = s_px**2 / (math.pi * r_mean_px**2)  # canopy trees per box area
+    cand_px = rsa_candidate_intensity(theta) / s_px**2  # candidates per pixel
+    m = max(1, int(math.ceil(cand_px)))  # candidate streams per pixel (from the parameters only)
+    rel = np.clip(np.asarray(rel_intensity, np.float32), 0.0, 1.0)
+    kk = max(1, 2 * int(round(0.5 * r_mean_px)) + 1)  # the crown core: mean over a box of ~r
+    rel = cv2.blur(rel, (kk, kk), borderType=cv2.BORDER_REPLICATE)
+    rr, cc = np.nonzero((np.asarray(labels) >= 0) & (rel > 0.01))
     ix = cc.astype(np.int64) + origin[0]
     iy = rr.astype(np.int64) + origin[1]
-    qs = q[rr, cc] / m
-    cand = []
-    for k in range(m):  # m independent candidate streams per pixel when q > 1
-        on = world_uniform(seed, ix, iy, _S_CAND + 16 * k) < qs
-        cand.append((k, np.flatnonzero(on)))
+    qpx = rsa_candidate_intensity(theta * rel[rr, cc]) / s_px**2 / m  # per stream
     cols, rows, rads, prio = [], [], [], []
-    for k, sel in cand:
+    for k in range(m):
+        sel = np.flatnonzero(world_uniform(seed, ix, iy, _S_CAND + 16 * k) < qpx)
         if sel.size == 0:
             continue
         sx, sy = ix[sel], iy[sel]
@@ -837,21 +839,23 @@ def place_world_cluster_trees(labels: np.ndarray, rel_intensity: np.ndarray, r_m
         u2 = world_uniform(seed, sx, sy, _S_RAD2 + 16 * k)
         z = np.sqrt(-2.0 * np.log(u1)) * np.cos(2 * np.pi * u2)  # Box-Muller
         rads.append(r_mean_px * np.clip(1.0 + params.crown_radius_jitter * z, 0.6, 1.4))
-        prio.append(world_uniform(seed, sx, sy, _S_PRIO + 16 * k))
+        prio.append(world_uniform(seed, sx, sy, _S_PRIO + 16 * k) + k)  # stream k after k-1: a total order
     if not cols:
         return np.zeros(0), np.zeros(0), np.zeros(0), {"candidates": 0, "rejected": 0}
     cols, rows, rads, prio = (np.concatenate(a) for a in (cols, rows, rads, prio))
     order = np.argsort(prio, kind="stable")
-    keep = np.zeros(len(order), bool)
+    acc = []
+    hard = BoxIndex(index.r_max)  # the hard-core pattern of this rule alone (steps 1-2)
     for j in order:
         hb = params.box_scale * rads[j]
-        if not index.overlaps(cols[j], rows[j], hb):
-            index.add(cols[j], rows[j], hb)
-            keep[j] = True
-    # output in priority order (the same trees in the same order whatever the tile)
-    sel = order[keep[order]]
-    return cols[sel], rows[sel], rads[sel], {"candidate_intensity": round(cand_px, 6),
-                                              "candidates": int(len(order)), "rejected": int((~keep).sum())}
+        if not hard.overlaps(cols[j], rows[j], hb):
+            hard.add(cols[j], rows[j], hb)
+            acc.append(j)
+    out = np.asarray(acc, np.int64)
+    for j in out:  # register in the shared index (line trees then avoid these crowns)
+        index.add(cols[j], rows[j], params.box_scale * rads[j])
+    return cols[out], rows[out], rads[out], {"candidate_intensity": round(cand_px, 6), "candidates": int(len(order)),
+                                              "rejected": int(len(order) - len(acc))}
 
 
 def place_world_line_trees(region_mask: np.ndarray, pixel_size: float, r_mean_m: float, spacing_m: float,
@@ -1001,8 +1005,7 @@ def place_trees(ctx: TileContext, tree_region_ids: np.ndarray, region_kinds: Map
         t = params.n_trees if params.n_trees is not None else default_tree_count(canopy_area, r_mean_m)
         info.update(canopy_area_m2=float(canopy_area), trees_requested=int(t))
         if params.n_trees is None:  # world-anchored: the same trees whatever tile sees them (issue 16)
-            w_can = [weights[i] for i, ro in enumerate(roles) if ro == ROLE_CANOPY and weights[i] > 0]
-            w_ref = max(w_can) if w_can else float(np.max(weights))
+            w_ref = float(np.max(weights))  # the densest cluster gets the paper's canopy density
             rel = np.where(labels >= 0, np.asarray(weights, float)[np.maximum(labels, 0)] / w_ref, 0.0)
             c, r, rad, winfo = place_world_cluster_trees(labels, rel, r_mean_m / pixel_size, pixel_size, seed,
                                                          origin, index, params)
