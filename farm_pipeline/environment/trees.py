@@ -735,7 +735,8 @@ _M1 = _U64(0xBF58476D1CE4E5B9)
 _M2 = _U64(0x94D049BB133111EB)
 
 #: Streams of :func:`world_uniform` (one per independent random variable of a pixel).
-_S_CAND, _S_OFFX, _S_OFFY, _S_RAD1, _S_RAD2, _S_PRIO, _S_LINE, _S_JITX, _S_JITY, _S_THIN = range(10)
+(_S_CAND, _S_OFFX, _S_OFFY, _S_RAD1, _S_RAD2, _S_PRIO, _S_LINE, _S_JITX, _S_JITY, _S_SPECIES, _S_H1,
+ _S_H2) = range(12)
 
 #: RSA yield of aligned square boxes (side ``s`` at the mean crown radius, radius jitter 0.15):
 #: candidate intensity ``c`` (per ``s^2``) -> accepted coverage ``theta`` (trees per ``s^2``).
@@ -1053,13 +1054,21 @@ def place_trees(ctx: TileContext, tree_region_ids: np.ndarray, region_kinds: Map
     cols = np.concatenate(cols_all); rows = np.concatenate(rows_all)
     rad_px = np.concatenate(rad_all); src = np.concatenate(src_all); reg = np.concatenate(reg_all)
     # attributes, seeded per tile (deterministic whatever the count)
-    gen = _rng(seed, tile_key, "trees", "attributes")
     n = len(cols)
     sp = np.asarray(params.species, object)
-    pw = None if params.species_weights is None else np.asarray(params.species_weights, float)
-    species = sp[gen.choice(len(sp), size=n, p=None if pw is None else pw / pw.sum())]
+    pw = np.ones(len(sp)) if params.species_weights is None else np.asarray(params.species_weights, float)
+    if params.n_trees is None:  # world-anchored: a tree's attributes do not depend on the tile
+        wx = np.floor(cols).astype(np.int64) + origin[0]
+        wy = np.floor(rows).astype(np.int64) + origin[1]
+        u_sp = world_uniform(seed, wx, wy, _S_SPECIES)
+        z_h = (np.sqrt(-2.0 * np.log(np.maximum(world_uniform(seed, wx, wy, _S_H1), 1e-12)))
+               * np.cos(2 * np.pi * world_uniform(seed, wx, wy, _S_H2)))
+    else:
+        gen = _rng(seed, tile_key, "trees", "attributes")
+        u_sp, z_h = gen.random(n), gen.standard_normal(n)
+    species = sp[np.minimum(np.searchsorted(np.cumsum(pw) / pw.sum(), u_sp, side="right"), len(sp) - 1)]
     crown = rad_px * pixel_size
-    height = crown * params.height_ratio * np.clip(1.0 + params.height_jitter * gen.standard_normal(n), 0.6, 1.5)
+    height = crown * params.height_ratio * np.clip(1.0 + params.height_jitter * z_h, 0.6, 1.5)
     pts = tree_points_table(cols, rows, crown, height, species, src, reg, transform=transform, crs=crs, dem=dem,
                             keep_bounds=keep_bounds)
     info["trees"] = int(len(pts))
