@@ -31,7 +31,11 @@ Metrics (the issue's keys that are measured so far)
   their last 3 m); 95th percentiles (targets 0.05 m and 1 deg). ``row_seam_ends`` counts the
   ends, ``row_seam_unmatched`` those with no strand end of the same truth field across.
 * ``tree_seam_density_ratio``: trees per m² of tree-class land within 10 m of a seam (a 20 m
-  band) over the same away from it (target 0.9-1.1; few trees in a small region: noisy).
+  band) over the same away from it (target 0.9-1.1), with its Poisson standard error ``_se``;
+  ``tree_seam_ratio_vs_truth``: that ratio over the truth trees' own ratio (1 when the seams add
+  or lose nothing), ``tree_seam_duplicates`` (crown-box overlaps between trees of two tiles,
+  target 0) and the truth trees' miss rates in the band and away (:func:`tree_seam_density`).
+  More seams (``--tile-m 128`` on ``--size-m 512``: 24 seam segments) make them tighter.
 * ``region_step_seconds_per_km2``: wall time of the region-level assets per km²;
   ``tile_seconds_per_km2``: of all per-tile assets (the issue's target: region <= 10 % of it).
 
@@ -206,11 +210,30 @@ def row_seams(art: Path, region_dir: Path, catalog, keys, tol_m: float = 0.25) -
             "row_seam_angle_p95_deg": p95(angles)}
 
 
-def tree_seam_density(art: Path, catalog, keys, band_m: float = 10.0, truth=None) -> dict:
-    """Trees per m² of tree-class land within ``band_m`` of a seam over the same away from it;
-    ``tree_seam_density_ratio_truth``: the same ratio of the truth trees (``truth``: x, y) over
-    the same land, i.e. what the scene itself gives (a small region has few trees)."""
+def tree_seam_density(art: Path, catalog, keys, band_m: float = 10.0, truth=None, match_m: float = 3.0) -> dict:
+    """Trees at the seams (issue 16 item 5), with sampling errors.
+
+    * ``tree_seam_density_ratio``: trees per m² of tree-class land within ``band_m`` of a seam
+      (a 20 m band) over the same away from it; ``_se`` its Poisson standard error
+      ``ratio * sqrt(1/n_band + 1/n_away)``.
+    * ``tree_seam_density_ratio_truth``: the same ratio of the truth trees (``truth``: x, y)
+      over the same land: what the scene itself gives (tree belts may follow seams), and
+      ``tree_seam_ratio_vs_truth`` = ratio / truth ratio with its standard error: 1 when the
+      seams add or lose nothing.
+    * ``tree_seam_duplicates``: pairs of trees of two different tiles whose crown boxes overlap
+      (the placement's own box test, ``box_scale`` x crown radius): trees decided twice (target
+      0); ``tree_seam_close_pairs`` / ``tree_interior_close_pairs_per_tree``: pairs closer than
+      ``match_m`` across tiles vs within one tile, per tree of the band (the same when seams
+      change nothing).
+    * ``tree_miss_rate_band`` / ``_away``: share of the truth trees with no placed tree within
+      ``match_m``, in the band and away from it, with binomial standard errors (equal when
+      seams lose nothing).
+    """
+    import pandas as pd
+    from scipy.spatial import cKDTree
+
     from farm_pipeline.core.seams import seam_segments
+    from farm_pipeline.environment.trees import TreeParams, count_box_overlaps
     from farm_pipeline.io.raster import read_geoparquet, read_geotiff
 
     tiles = {k: catalog.tile(k)[1] for k in keys}
@@ -228,7 +251,8 @@ def tree_seam_density(art: Path, catalog, keys, band_m: float = 10.0, truth=None
 
     n_band = n_away = 0
     a_band = a_away = 0.0
-    for k in keys:
+    parts = []
+    for i, k in enumerate(keys):
         lm = read_geotiff(art / "layer_masks" / f"{k}.tif")
         rs, cs = tiles[k].core_in_halo
         cls = lm.band("class")[rs, cs]
@@ -244,16 +268,62 @@ def tree_seam_density(art: Path, catalog, keys, band_m: float = 10.0, truth=None
             tb = near(tp["x"].to_numpy(), tp["y"].to_numpy())
             n_band += int(tb.sum())
             n_away += int((~tb).sum())
-    def ratio(nb, na):
-        return round((nb / a_band) / (na / a_away), 4) if a_band and a_away and na else None
+            parts.append(pd.DataFrame({"x": tp["x"].to_numpy(), "y": tp["y"].to_numpy(),
+                                       "r": tp["crown_radius"].to_numpy(), "tile": i}))
 
-    out = {"trees_seam_band": n_band, "trees_away": n_away, "tree_seam_density_ratio": ratio(n_band, n_away)}
+    def ratio(nb, na):
+        return (nb / a_band) / (na / a_away) if a_band and a_away and na and nb else None
+
+    def se(r, nb, na):
+        return r * np.sqrt(1.0 / nb + 1.0 / na) if r is not None else None
+
+    rd = (lambda v: None if v is None else round(float(v), 4))
+    r_pred = ratio(n_band, n_away)
+    out = {"trees_seam_band": n_band, "trees_away": n_away, "tree_seam_density_ratio": rd(r_pred),
+           "tree_seam_density_ratio_se": rd(se(r_pred, n_band, n_away))}
+    pts = pd.concat(parts, ignore_index=True) if parts else pd.DataFrame(columns=["x", "y", "r", "tile"])
+    if len(pts) > 1:
+        P = pts[["x", "y"]].to_numpy(float)
+        tile = pts["tile"].to_numpy()
+        hb = pts["r"].to_numpy(float) * TreeParams().box_scale
+        kd = cKDTree(P)
+        pairs = kd.query_pairs(2.0 * float(hb.max()) * np.sqrt(2.0) + 1e-9, output_type="ndarray")
+        dup = 0
+        if len(pairs):
+            a, b = pairs[:, 0], pairs[:, 1]
+            lim = hb[a] + hb[b] - 1e-9
+            ov = (np.abs(P[a, 0] - P[b, 0]) < lim) & (np.abs(P[a, 1] - P[b, 1]) < lim)
+            dup = int((ov & (tile[a] != tile[b])).sum())
+        close = kd.query_pairs(match_m, output_type="ndarray")
+        inb = near(P[:, 0], P[:, 1])
+        cross = int((tile[close[:, 0]] != tile[close[:, 1]]).sum()) if len(close) else 0
+        same_band = int(((tile[close[:, 0]] == tile[close[:, 1]]) & inb[close[:, 0]]).sum()) if len(close) else 0
+        out.update(tree_seam_duplicates=dup, tree_seam_close_pairs=cross,
+                   tree_seam_close_pairs_per_tree=rd(cross / max(n_band, 1)),
+                   tree_interior_close_pairs_per_tree=rd(same_band / max(n_band, 1)),
+                   tree_within_tile_box_overlaps=int(count_box_overlaps(P[:, 0], P[:, 1], hb)) - dup)
     if truth is not None and len(truth):
         inside = np.zeros(len(truth), bool)
         for t in tiles.values():
             inside |= t.core_contains(truth[:, 0], truth[:, 1])
-        tb = near(truth[inside, 0], truth[inside, 1])
-        out["tree_seam_density_ratio_truth"] = ratio(int(tb.sum()), int((~tb).sum()))
+        T_ = truth[inside]
+        tb = near(T_[:, 0], T_[:, 1])
+        ntb, nta = int(tb.sum()), int((~tb).sum())
+        r_t = ratio(ntb, nta)
+        out["tree_seam_density_ratio_truth"] = rd(r_t)
+        out["tree_seam_density_ratio_truth_se"] = rd(se(r_t, ntb, nta))
+        if r_pred is not None and r_t:
+            v = r_pred / r_t
+            out["tree_seam_ratio_vs_truth"] = rd(v)
+            out["tree_seam_ratio_vs_truth_se"] = rd(v * np.sqrt(1 / n_band + 1 / n_away + 1 / ntb + 1 / nta))
+        if len(pts):
+            d, _ = cKDTree(pts[["x", "y"]].to_numpy(float)).query(T_)
+            miss = d > match_m
+            for name, m in (("band", tb), ("away", ~tb)):
+                n = int(m.sum())
+                p = float(miss[m].mean()) if n else None
+                out[f"tree_miss_rate_{name}"] = rd(p)
+                out[f"tree_miss_rate_{name}_se"] = rd(np.sqrt(p * (1 - p) / n)) if n else None
     return out
 
 

@@ -65,10 +65,23 @@ __all__ = [
     "skeleton_polylines",
     "place_trees",
     "TREE_COLUMNS",
+    "TREE_APPEARANCE_COLUMNS",
+    "LEAF_STATES",
+    "crown_appearance",
+    "leaf_state",
 ]
 
 #: Columns of the tree point table (plus ``geometry``).
 TREE_COLUMNS = ["tree_id", "x", "y", "z", "crown_radius", "height", "species", "source", "region_id"]
+
+#: Appearance columns of the placed trees (after :data:`TREE_COLUMNS`): the crown's sRGB colour
+#: in the image (0-255), the K-means cluster the tree was drawn from (-1: line rule) and the
+#: foliage state (:data:`LEAF_STATES`), from :func:`crown_appearance`.
+TREE_APPEARANCE_COLUMNS = ["crown_r", "crown_g", "crown_b", "cluster", "leaf"]
+
+#: Foliage states of :func:`leaf_state`: green crowns, dry (yellow / brown) crowns, bare
+#: (leafless) crowns.
+LEAF_STATES = ("leaf_on", "dry", "leaf_off")
 
 ROLE_GROUND = "ground"
 ROLE_SHADOW = "shadow"
@@ -141,6 +154,11 @@ class TreeParams(ParamsModel):
     max_attempts: int = 40
     kmeans_sample: int = 20000
     min_region_px: int = 16
+    crown_core: float = Field(0.6, gt=0, le=1.5, description="half-size of the crown window whose canopy pixels "
+                                                           "give a tree's colour, in crown radii")
+    leaf_on_a_max: float = Field(-3.0, description="CIELAB a* at or below which a crown is green (leaf on)")
+    leaf_off_chroma_max: float = Field(12.0, ge=0, description="CIELAB chroma below which a non-green crown is "
+                                                             "bare (leaf off: twigs and the ground between them)")
 
     def check(self) -> None:
         if self.weights is not None:
@@ -400,7 +418,9 @@ def auto_cluster_weights(centres: np.ndarray, shadow_weight: float = 0.1) -> tup
     * **shadow**: the darkest cluster, when ``k >= 3`` and it is clearly darker than the
       next (luminance below 0.8 of the second darkest) -> ``shadow_weight``;
     * **ground**: among the clusters but the darkest, the one least like vegetation (lowest
-      excess green ``2g - r - b`` of chromaticities, ties broken towards brighter), when it
+      excess green ``2g - r - b`` of chromaticities; a cluster 10 % brighter within 0.1 of that
+      excess green is taken instead: dry or bare crowns are no greener than the lit ground
+      between them, but darker), when it
       is not green (excess green < 0.35 and 0.06 below the greenest cluster) or, with
       ``k >= 3``, clearly brighter than the rest (luminance > 1.3 times their mean: gaps
       show lit grass or soil) -> 0;
@@ -426,6 +446,11 @@ def auto_cluster_weights(centres: np.ndarray, shadow_weight: float = 0.1) -> tup
         # ground: least green; require a clear gap to the greenest, or being clearly bright
         pool = np.arange(k) if k == 2 else np.delete(np.arange(k), int(np.argmin(lum)))
         cand = int(pool[np.lexsort((-lum[pool], exg[pool]))[0]])
+        # nearly as un-green but brighter: the lit ground in the gaps (dry or bare crowns are
+        # no greener than the ground; the ground is the brighter of the two)
+        alike = [int(i) for i in pool if exg[i] - exg[cand] < 0.1 and lum[i] > 1.1 * lum[cand]]
+        if alike:
+            cand = max(alike, key=lambda i: lum[i])
         others = [i for i in range(k) if i != cand]
         green_gap = exg.max() - exg[cand]
         not_green = green_gap > 0.06 and exg[cand] < 0.35
@@ -921,9 +946,51 @@ __all__ += ["world_uniform", "world_pixel_origin", "rsa_candidate_intensity",
             "place_world_cluster_trees", "place_world_line_trees", "RSA_YIELD"]
 
 
+def leaf_state(crown_rgb: np.ndarray, params: TreeParams | None = None) -> np.ndarray:
+    """Foliage state of each crown from its image colour (CIELAB, D65).
+
+    ``leaf_on`` where ``a* <= leaf_on_a_max`` (green); otherwise ``leaf_off`` where the chroma
+    ``sqrt(a*^2 + b*^2)`` is below ``leaf_off_chroma_max`` (grey-brown: bare twigs and the
+    ground seen through them), else ``dry`` (yellow, orange or brown foliage).
+    """
+    p = params or TreeParams()
+    c = np.clip(np.round(np.asarray(crown_rgb, float)), 0, 255).astype(np.uint8).reshape(-1, 1, 3)
+    lab = cv2.cvtColor(c, cv2.COLOR_RGB2LAB).reshape(-1, 3).astype(float)
+    a, b = lab[:, 1] - 128.0, lab[:, 2] - 128.0
+    out = np.where(a <= p.leaf_on_a_max, LEAF_STATES[0],
+                   np.where(np.hypot(a, b) < p.leaf_off_chroma_max, LEAF_STATES[2], LEAF_STATES[1]))
+    return out.astype(object)
+
+
+def crown_appearance(rgb: np.ndarray, cols, rows, r_mean_px: float, crown_px: np.ndarray, fallback_rgb: np.ndarray,
+                     params: TreeParams | None = None) -> np.ndarray:
+    """The image colour of each tree's crown (sRGB, float (N, 3)).
+
+    The mean colour of the ``crown_px`` pixels (canopy: the canopy clusters of the tree's
+    region, or the lit half of a linear region) in a box of half-size ``crown_core`` x the
+    mean crown radius around the tree; ``fallback_rgb`` (the centre of the K-means cluster the
+    tree was drawn from, sec. 6.1) where that box holds no canopy pixel.
+    """
+    p = params or TreeParams()
+    n = len(cols)
+    if n == 0:
+        return np.zeros((0, 3))
+    k = max(1, 2 * int(round(p.crown_core * r_mean_px)) + 1)
+    w = np.asarray(crown_px, np.float32)
+    num = cv2.blur(np.asarray(rgb, np.float32) * w[..., None], (k, k), borderType=cv2.BORDER_CONSTANT)
+    den = cv2.blur(w, (k, k), borderType=cv2.BORDER_CONSTANT)
+    r = np.clip(np.asarray(rows).astype(np.int64), 0, w.shape[0] - 1)
+    c = np.clip(np.asarray(cols).astype(np.int64), 0, w.shape[1] - 1)
+    d = den[r, c]
+    col = num[r, c] / np.maximum(d, 1e-6)[:, None]
+    return np.where((d > 1e-3)[:, None], col, np.asarray(fallback_rgb, float)).astype(float)
+
+
 def _empty_points(crs) -> gpd.GeoDataFrame:
     df = pd.DataFrame({c: pd.Series(dtype=t) for c, t in zip(
-        TREE_COLUMNS, ["int64", "float64", "float64", "float64", "float64", "float64", "object", "object", "int64"])})
+        TREE_COLUMNS + TREE_APPEARANCE_COLUMNS, ["int64", "float64", "float64", "float64", "float64", "float64",
+                                                 "object", "object", "int64", "float64", "float64", "float64",
+                                                 "int64", "object"])})
     return gpd.GeoDataFrame(df, geometry=gpd.GeoSeries([], crs=crs), crs=crs)
 
 
@@ -1069,18 +1136,40 @@ def place_trees(ctx: TileContext, tree_region_ids: np.ndarray, region_kinds: Map
     species = sp[np.minimum(np.searchsorted(np.cumsum(pw) / pw.sum(), u_sp, side="right"), len(sp) - 1)]
     crown = rad_px * pixel_size
     height = crown * params.height_ratio * np.clip(1.0 + params.height_jitter * z_h, 0.6, 1.5)
+    # appearance (issue 21): the crown's colour in the image, its cluster and foliage state
+    clus = np.concatenate(clus_all).astype(np.int64)
+    crown_px = np.zeros(ids.shape, bool)
+    if clusters is not None:
+        canopy_ids = [i for i, ro in enumerate(clusters.roles) if ro == ROLE_CANOPY]
+        crown_px |= np.isin(clusters.labels, canopy_ids)
+    if linear_ids:  # linear regions: their lit half (crown tops, not the shadows between)
+        lin = np.isin(ids, linear_ids)
+        k = max(3, 2 * int(round(r_mean_m / pixel_size)) + 1)
+        lw = lin.astype(np.float32)
+        local = cv2.blur(lum.astype(np.float32) * lw, (k, k)) / np.maximum(cv2.blur(lw, (k, k)), 1e-6)
+        crown_px |= lin & (lum >= local)
+    fallback = np.zeros((n, 3))
+    if clusters is not None and (clus >= 0).any():
+        fallback[clus >= 0] = clusters.centres[clus[clus >= 0]]
+    if (clus < 0).any():
+        fallback[clus < 0] = rgb[crown_px].mean(0) if crown_px.any() else rgb.reshape(-1, 3).mean(0)
+    crown_rgb = crown_appearance(rgb, cols, rows, r_mean_m / pixel_size, crown_px, fallback, params)
+    extra = {"crown_r": crown_rgb[:, 0].round(1), "crown_g": crown_rgb[:, 1].round(1),
+             "crown_b": crown_rgb[:, 2].round(1), "cluster": clus, "leaf": leaf_state(crown_rgb, params)}
     pts = tree_points_table(cols, rows, crown, height, species, src, reg, transform=transform, crs=crs, dem=dem,
-                            keep_bounds=keep_bounds)
+                            keep_bounds=keep_bounds, extra=extra)
     info["trees"] = int(len(pts))
+    info["leaf"] = {s: int((pts["leaf"] == s).sum()) for s in LEAF_STATES}
     return TreePlacement(pts, clusters, info)
 
 
 def tree_points_table(cols, rows, crown, height, species, source, region_id, *, transform, crs, dem=None,
-                      keep_bounds=None) -> gpd.GeoDataFrame:
+                      keep_bounds=None, extra: Mapping | None = None) -> gpd.GeoDataFrame:
     """Tree points (``TREE_COLUMNS``) from pixel positions and attributes.
 
     ``z`` is sampled from ``dem`` (same grid as the pixel positions; 0 where missing);
     only trees whose anchor lies in ``keep_bounds`` (x0, y0, x1, y1; half-open) are kept.
+    ``extra``: further columns (name -> array of one value per tree), after :data:`TREE_COLUMNS`.
     Shared by the tree PLM and the evaluation baseline.
     """
     cols = np.asarray(cols, float)
@@ -1104,6 +1193,7 @@ def tree_points_table(cols, rows, crown, height, species, source, region_id, *, 
         "x": xs[keep], "y": ys[keep], "z": z[keep], "crown_radius": np.asarray(crown)[keep],
         "height": np.asarray(height)[keep], "species": np.asarray(species, object)[keep], "source": src[keep],
         "region_id": np.asarray(region_id)[keep].astype(np.int64),
+        **{k: np.asarray(v)[keep] for k, v in (extra or {}).items()},
     })
     return gpd.GeoDataFrame(df, geometry=_shp_points(df["x"].to_numpy(), df["y"].to_numpy()), crs=crs)
 

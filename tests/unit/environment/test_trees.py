@@ -245,3 +245,21 @@ def test_synthetic_farm_counts_within_15_percent():
                         ids, kinds)
     assert abs(len(res.points) - len(s.trees)) <= 0.15 * max(len(s.trees), 1) + 3
     assert math.isfinite(res.info["crown_radius_m"])
+
+
+def test_crown_colour_and_leaf_state_from_the_image():
+    """Issue 21: each tree carries its crown's image colour and a foliage state from it."""
+    tones = {"leaf_on": (45, 110, 40), "dry": (150, 110, 50), "leaf_off": (105, 98, 92)}
+    for state, col in tones.items():
+        rgb, ids, truth, canopy = forest_scene(n_trees=80)
+        rgb[canopy] = col  # every crown in this tone (shadows and ground as before)
+        res = T.place_trees(TileContext(key="c", transform=TF, pixel_size=PX, seed=0, rgb=rgb),
+                            ids, {1: "clustered"}, T.TreeParams(crown_radius_m=3.0))
+        pts = res.points
+        assert set(T.TREE_APPEARANCE_COLUMNS) <= set(pts.columns) and len(pts) > 30
+        got = pts[["crown_r", "crown_g", "crown_b"]].to_numpy()
+        assert np.abs(np.median(got, axis=0) - col).max() <= 6  # the crown's colour, not the ground's
+        assert (pts.leaf == state).mean() >= 0.8, (state, pts.leaf.value_counts().to_dict())
+        assert (pts.cluster >= 0).all() and (pts.cluster < len(res.clusters.shares)).all()
+    np.testing.assert_array_equal(T.leaf_state(np.array([[40, 120, 40], [160, 120, 40], [110, 105, 100]])),
+                                  ["leaf_on", "dry", "leaf_off"])
