@@ -39,7 +39,7 @@ from farm_pipeline import __version__
 from farm_pipeline.core.croptable import builtin_crop_table
 from farm_pipeline.core.errors import ConfigError, InputError
 from farm_pipeline.core.geo import Bounds, GeoRaster, world_to_pixel
-from farm_pipeline.scene.plants import assign_crop_models, assign_tree_models, get_model
+from farm_pipeline.scene.plants import assign_crop_models, assign_tree_models, get_model, tree_tint
 from farm_pipeline.core.seeding import rng
 from farm_pipeline.io.gltf import _ARRAY_BUFFER, _ELEMENT_ARRAY_BUFFER, _FLOAT, _SHORT, _UBYTE, _UINT, _USHORT  # noqa: F401
 from farm_pipeline.io.gltf import Gltf as _Gltf, accessor_array, crs_text as _crs_text, read_glb, write_glb
@@ -109,6 +109,9 @@ class InstanceGroup:
     rotation: np.ndarray
     scale: np.ndarray
     features: dict | None = None
+    #: per-instance linear-RGB colour multiplier (N, 3) float32 (trees: the crown colour from
+    #: the image, :func:`plants.tree_tint`), written as the ``_TINT`` instancing attribute
+    tint: np.ndarray | None = None
 
     def __len__(self) -> int:
         return int(len(self.translation))
@@ -156,7 +159,7 @@ def _in_core(x, y, bounds) -> np.ndarray:
     return Bounds(*bounds).contains(x, y) & np.isfinite(x) & np.isfinite(y)
 
 
-def _groups(codes, ids, x, y, z, origin, rot, scale, features=None) -> list[InstanceGroup]:
+def _groups(codes, ids, x, y, z, origin, rot, scale, features=None, tint=None) -> list[InstanceGroup]:
     """Split instance arrays by model code (stable order) into InstanceGroups."""
     ox, oy, oz = origin
     out = []
@@ -173,7 +176,8 @@ def _groups(codes, ids, x, y, z, origin, rot, scale, features=None) -> list[Inst
         t[:, 1] = z[sel] - oz
         t[:, 2] = -(y[sel] - oy)
         feats = {k: np.asarray(v)[sel] for k, v in features.items()} if features else None
-        out.append(InstanceGroup(mid, t, rot[sel].astype(np.float32), scale[sel].astype(np.float32), feats))
+        out.append(InstanceGroup(mid, t, rot[sel].astype(np.float32), scale[sel].astype(np.float32), feats,
+                                 None if tint is None else np.asarray(tint, np.float32)[sel]))
     return out
 
 
@@ -263,9 +267,13 @@ def tree_instance_groups(tree_points, terrain: TerrainMesh, origin, bounds=None,
     rand_yaw = g.uniform(0.0, 2 * np.pi, n)
     yaw = np.where(np.isfinite(yaw), yaw, rand_yaw)
     species = tree_points["species"].astype(str).to_numpy() if "species" in cols else None
-    codes, ids = assign_tree_models(h, species, shape_seed)
+    foliage = tree_points["leaf"].astype(str).to_numpy() if "leaf" in cols else None
+    codes, ids = assign_tree_models(h, species, shape_seed, foliage)
+    crown = (np.column_stack([_column(tree_points, c, np.nan, n) for c in ("crown_r", "crown_g", "crown_b")])
+             if "crown_r" in cols else np.full((n, 3), np.nan))
     keep = np.flatnonzero(_in_core(x, y, bounds or terrain.bounds))
-    x, y, codes, r, h, yaw = x[keep], y[keep], codes[keep], r[keep], h[keep], yaw[keep]
+    x, y, codes, r, h, yaw, crown = x[keep], y[keep], codes[keep], r[keep], h[keep], yaw[keep], crown[keep]
+    tint = tree_tint(np.asarray(ids, dtype=object)[codes] if ids else np.zeros(0, object), crown)
     z = terrain_height(terrain, x, y)
     nom_h = np.array([get_model(i).nominal_height for i in ids]) if ids else np.ones(1)
     nom_r = np.array([get_model(i).nominal_radius for i in ids]) if ids else np.ones(1)
@@ -273,7 +281,7 @@ def tree_instance_groups(tree_points, terrain: TerrainMesh, origin, bounds=None,
     sp = (species[keep] if species is not None else np.full(len(keep), "unknown", dtype=object))
     feats = {"species": np.array([str(v) if v not in ("", "nan", "None") else "unknown" for v in sp], dtype=object),
              "height_m": h.astype(np.float32)}
-    return _groups(codes, ids, x, y, z, origin, yaw_to_quaternion(yaw), scale, feats)
+    return _groups(codes, ids, x, y, z, origin, yaw_to_quaternion(yaw), scale, feats, tint)
 
 
 # ----------------------------------------------------------------------------- roads
@@ -727,13 +735,16 @@ def build_tile_scene(
             corner = np.array([cells.boxes[c][0], 0.0, -cells.boxes[c][1]])
             t_rel = (grp.translation[sel].astype(np.float64) - corner).astype(np.float32)
             sub = InstanceGroup(grp.model_id, t_rel, grp.rotation[sel], grp.scale[sel],
-                                {k: np.asarray(v)[sel] for k, v in grp.features.items()} if grp.features else None)
+                                {k: np.asarray(v)[sel] for k, v in grp.features.items()} if grp.features else None,
+                                None if grp.tint is None else grp.tint[sel])
             r8 = rot8[sel]
             for part, s0 in enumerate(range(0, len(sub), max_instances_per_node)):
                 sl = slice(s0, s0 + max_instances_per_node)
                 attrs = {"TRANSLATION": g.accessor(sub.translation[sl], "VEC3", minmax=True),
                          "ROTATION": g.accessor(r8[sl], "VEC4", normalized=True),
                          "SCALE": g.accessor(np.ascontiguousarray(sub.scale[sl], np.float32), "VEC3", minmax=True)}
+                if sub.tint is not None and not np.all(sub.tint[sl] == 1.0):
+                    attrs["_TINT"] = g.accessor(np.ascontiguousarray(sub.tint[sl], np.float32), "VEC3")
                 n = len(sub.translation[sl])
                 exts = {"EXT_mesh_gpu_instancing": {"attributes": attrs}}
                 feat = ftab.add(g, sub, sl)

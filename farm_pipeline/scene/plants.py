@@ -59,6 +59,10 @@ __all__ = [
     "crop_stage",
     "assign_crop_models",
     "assign_tree_models",
+    "tree_foliage_rgb",
+    "tree_tint",
+    "TREE_FOLIAGE",
+    "TREE_TINT_RANGE",
 ]
 
 #: vitality bins inside each growth stage (models per stage)
@@ -66,6 +70,18 @@ VITALITY_BINS = 3
 
 TREE_SHAPES = ("round", "oval", "conifer", "spreading")
 TREE_SIZES = {"small": (6.0, 2.0), "large": (14.0, 4.5)}  # nominal (height, crown radius) in m
+
+#: foliage variants of the tree models (the ``leaf`` states of farm_pipeline.environment.trees)
+#: -> model id suffix: green crowns, dry (yellow-brown) crowns, bare crowns (branches and a
+#: thin grey-brown twig crown)
+TREE_FOLIAGE = {"leaf_on": "", "dry": "_dry", "leaf_off": "_bare"}
+
+#: sRGB crown colour of the dry and bare variants (the green ones are per shape in _build_tree)
+_FOLIAGE_RGB = {"dry": (0.55, 0.45, 0.22), "leaf_off": (0.42, 0.37, 0.31)}
+
+#: per-instance crown colour range: a tree's image colour (``crown_r/g/b``) tints its model by
+#: ``image / model foliage`` (linear RGB) clipped to this range per channel
+TREE_TINT_RANGE = (0.5, 2.0)
 
 
 @dataclass(frozen=True)
@@ -466,12 +482,20 @@ MODEL_FAMILIES = {
 # ----------------------------------------------------------------------------- tree builders
 
 
-def _build_tree(shape: str, size: str, g):
+def tree_foliage_rgb(shape: str, foliage: str = "leaf_on") -> np.ndarray:
+    """sRGB (0-1) base crown colour of a tree model variant."""
+    if foliage != "leaf_on":
+        return np.array(_FOLIAGE_RGB[foliage])
+    return np.array({"round": (0.20, 0.36, 0.14), "oval": (0.24, 0.40, 0.16),
+                     "conifer": (0.10, 0.26, 0.14), "spreading": (0.30, 0.40, 0.16)}[shape])
+
+
+def _build_tree(shape: str, size: str, g, foliage: str = "leaf_on"):
     soup = _Soup()
     H, R = TREE_SIZES[size]
     trunk_col = (0.36, 0.27, 0.18)
-    base_green = np.array({"round": (0.20, 0.36, 0.14), "oval": (0.24, 0.40, 0.16),
-                           "conifer": (0.10, 0.26, 0.14), "spreading": (0.30, 0.40, 0.16)}[shape])
+    base_green = tree_foliage_rgb(shape, foliage)
+    bare = foliage == "leaf_off"
     lumps = 1
     tr = (0.045 if size == "small" else 0.035) * H
     if shape == "conifer":
@@ -498,6 +522,14 @@ def _build_tree(shape: str, size: str, g):
             crown_base = cy - ry
         _prism(soup, (0, 0, 0), (0, crown_base + 0.3 * ry, 0), tr, tr * 0.6, 6, trunk_col)
         n_sub = 1 if size == "small" else 3
+        if bare:  # leafless: main branches up into a thin, flat twig crown
+            for k in range(5):
+                a = 2 * np.pi * k / 5 + g.uniform(-0.3, 0.3)
+                _prism(soup, (0, crown_base, 0), (0.8 * rx * np.cos(a), cy + 0.3 * ry, 0.8 * rx * np.sin(a)),
+                       tr * 0.45, tr * 0.15, 4, trunk_col)
+            _blob(soup, (0, cy + 0.25 * ry, 0), (rx * 0.88, ry * 0.45, rx * 0.88), base_green, g, subdiv=1,
+                  jitter=0.2)
+            return soup, 1, H, R
         _blob(soup, (0, cy, 0), (rx * 0.92, ry * 0.95, rx * 0.92), base_green, g, subdiv=1, jitter=0.1)
         for k in range(n_sub - 1):
             a = 2 * np.pi * k / (n_sub - 1) + g.uniform(-0.4, 0.4)
@@ -531,7 +563,22 @@ def _crop_ids(crops=None) -> list[str]:
 
 
 def _tree_ids() -> list[str]:
-    return [f"tree_{shape}_{size}" for shape in TREE_SHAPES for size in TREE_SIZES]
+    return [f"tree_{shape}_{size}{suffix}" for shape in TREE_SHAPES for size in TREE_SIZES
+            for suffix in TREE_FOLIAGE.values()]
+
+
+def _parse_tree_id(mid: str) -> tuple[str, str, str]:
+    """``tree_{shape}_{size}[_dry|_bare]`` -> (shape, size, foliage)."""
+    parts = mid.split("_")
+    foliage = "leaf_on"
+    if len(parts) == 4:
+        by_suffix = {v.lstrip("_"): k for k, v in TREE_FOLIAGE.items() if v}
+        if parts[3] not in by_suffix:
+            raise ConfigError("model_id", f"unknown tree model {mid!r}; variants {tuple(TREE_FOLIAGE)}")
+        foliage = by_suffix[parts.pop()]
+    if len(parts) != 3 or parts[1] not in TREE_SHAPES or parts[2] not in TREE_SIZES:
+        raise ConfigError("model_id", f"unknown tree model {mid!r}; shapes {TREE_SHAPES}, sizes {tuple(TREE_SIZES)}")
+    return parts[1], parts[2], foliage
 
 
 def model_ids(kind: str | None = None, crops=None) -> list[str]:
@@ -579,14 +626,10 @@ def get_model(model_id: str, crops=None) -> PlantModel:
 def _get_model(mid: str, family: str | None, stages) -> PlantModel:
     g = rng(0, "plants", mid)
     if mid.startswith("tree_"):
-        try:
-            _, shape, size = mid.split("_")
-        except ValueError:
-            raise ConfigError("model_id", f"unknown tree model {mid!r}") from None
-        if shape not in TREE_SHAPES or size not in TREE_SIZES:
-            raise ConfigError("model_id", f"unknown tree model {mid!r}; shapes {TREE_SHAPES}, sizes {tuple(TREE_SIZES)}")
-        soup, count, h, r = _build_tree(shape, size, g)
-        kind, params = "tree", {"shape": shape, "size": size}
+        shape, size, foliage = _parse_tree_id(mid)
+        soup, count, h, r = _build_tree(shape, size, g, foliage)
+        kind, params = "tree", {"shape": shape, "size": size, "foliage": foliage,
+                                "foliage_rgb": tuple(float(v) for v in tree_foliage_rgb(shape, foliage))}
     else:
         try:
             crop, st, vb = mid.rsplit("_", 2)
@@ -713,7 +756,8 @@ _SPECIES_SHAPE = (
 )
 
 
-def assign_tree_models(height_m, species=None, shape_seed: np.ndarray | None = None) -> tuple[np.ndarray, list[str]]:
+def assign_tree_models(height_m, species=None, shape_seed: np.ndarray | None = None,
+                       foliage=None) -> tuple[np.ndarray, list[str]]:
     """Model of every tree (shape from species, size class from height), vectorised.
 
     Parameters
@@ -726,6 +770,9 @@ def assign_tree_models(height_m, species=None, shape_seed: np.ndarray | None = N
     shape_seed : ndarray of int, optional
         Deterministic integers (e.g. from ``seeding.rng``) choosing shapes of unknown species;
         default: round for all.
+    foliage : array_like of str, optional
+        ``leaf_on`` / ``dry`` / ``leaf_off`` per tree (:data:`TREE_FOLIAGE`; unknown or
+        missing: ``leaf_on``): the model variant.
 
     Returns
     -------
@@ -751,11 +798,32 @@ def assign_tree_models(height_m, species=None, shape_seed: np.ndarray | None = N
         shape_idx[free] = TREE_SHAPES.index("round")
     size_idx = (h >= 10.0).astype(np.int64)  # 0 small, 1 large
     sizes = list(TREE_SIZES)
-    key = shape_idx * 2 + size_idx
+    fol = list(TREE_FOLIAGE)
+    fol_idx = np.zeros(n, dtype=np.int64)
+    if foliage is not None:
+        fa = np.asarray(foliage, dtype=str)
+        for i, f in enumerate(fol):
+            fol_idx[fa == f] = i
+    key = (shape_idx * 2 + size_idx) * len(fol) + fol_idx
     uk = np.unique(key)
-    ids = [f"tree_{TREE_SHAPES[k // 2]}_{sizes[k % 2]}" for k in uk]
+    ids = [f"tree_{TREE_SHAPES[k // (2 * len(fol))]}_{sizes[(k // len(fol)) % 2]}{TREE_FOLIAGE[fol[k % len(fol)]]}"
+           for k in uk]
     order = np.argsort(ids)
     rank = np.empty(len(uk), dtype=np.int64)
     rank[order] = np.arange(len(uk))
     codes = rank[np.searchsorted(uk, key)].astype(np.int32)
     return codes, [ids[i] for i in order]
+
+
+def tree_tint(model_ids, crown_rgb) -> np.ndarray:
+    """Per-instance linear-RGB multiplier (N, 3) float32 that turns each tree model's base crown
+    colour into the tree's image crown colour (``crown_rgb``: sRGB 0-255, NaN = keep the model's),
+    clipped to :data:`TREE_TINT_RANGE` (the model's colour range)."""
+    crown = np.asarray(crown_rgb, dtype=np.float64).reshape(-1, 3)
+    out = np.ones((len(crown), 3))
+    ok = np.isfinite(crown).all(1)
+    if ok.any():
+        base = np.array([get_model(m).params["foliage_rgb"] for m in np.asarray(model_ids, dtype=object)[ok]])
+        want = _srgb_to_linear(np.clip(crown[ok] / 255.0, 0, 1))
+        out[ok] = np.clip(want / np.maximum(_srgb_to_linear(base), 1e-4), *TREE_TINT_RANGE)
+    return out.astype(np.float32)

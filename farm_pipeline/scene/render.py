@@ -51,13 +51,13 @@ _VS_INST = """
 #version 330
 uniform mat4 mvp;
 in vec3 in_pos; in vec3 in_nrm; in vec4 in_col;
-in vec3 i_t; in vec4 i_q; in vec3 i_s;
+in vec3 i_t; in vec4 i_q; in vec3 i_s; in vec3 i_c;
 out vec3 v_nrm; out vec4 v_col; out vec2 v_uv;
 vec3 qrot(vec4 q, vec3 v) { return v + 2.0 * cross(q.xyz, cross(q.xyz, v) + q.w * v); }
 void main() {
     vec3 p = qrot(i_q, in_pos * i_s) + i_t;
     gl_Position = mvp * vec4(p, 1.0);
-    v_nrm = qrot(i_q, in_nrm / i_s); v_col = in_col; v_uv = vec2(0.0);
+    v_nrm = qrot(i_q, in_nrm / i_s); v_col = vec4(in_col.rgb * i_c, in_col.a); v_uv = vec2(0.0);
 }
 """
 
@@ -188,7 +188,10 @@ def scene_buffers(scene) -> SceneBuffers:
         off, nsc = node_offset_scale(node)
         if ext is not None:
             t, q, sc = instance_trs(doc, binv, node)
-            inst = {"t": t.astype(np.float32), "q": q.astype(np.float32), "s": sc.astype(np.float32)}
+            a = ext["attributes"]  # _TINT: per-instance linear colour multiplier (trees' crown colour)
+            c = (accessor_array(doc, binv, a["_TINT"]).astype(np.float32) if "_TINT" in a
+                 else np.ones((len(t), 3), np.float32))
+            inst = {"t": t.astype(np.float32), "q": q.astype(np.float32), "s": sc.astype(np.float32), "c": c}
         for d in prim_arrays(node["mesh"]):
             if ext is None and (off.any() or (nsc != 1).any()):
                 # the node's translation / uniform scale (the dequantization of KHR_mesh_quantization)
@@ -525,13 +528,13 @@ def _draw_instances(ctx, prog, m: dict, vbo, ibo) -> None:
     inst = m["instances"]
     n = len(inst["t"])
     prog["use_tex"].value = 0
-    idata = np.hstack([inst["t"], inst["q"], inst["s"]]).astype("f4")
+    idata = np.hstack([inst["t"], inst["q"], inst["s"], inst.get("c", np.ones((n, 3), np.float32))]).astype("f4")
     step = 1 << 18
     for s0 in range(0, n, step):
         chunk = idata[s0 : s0 + step]
         ib = ctx.buffer(chunk.tobytes())
         vao = ctx.vertex_array(prog, [(vbo, "3f 3f 4f 8x", "in_pos", "in_nrm", "in_col"),
-                                      (ib, "3f 4f 3f/i", "i_t", "i_q", "i_s")], ibo)
+                                      (ib, "3f 4f 3f 3f/i", "i_t", "i_q", "i_s", "i_c")], ibo)
         vao.render(moderngl.TRIANGLES, instances=len(chunk))
         vao.release()
         ib.release()

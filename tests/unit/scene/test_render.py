@@ -77,6 +77,36 @@ def test_tree_drawn_from_its_model_at_the_right_pixel():
     assert (crown[:, 1] >= crown[:, 0]).mean() > 0.9  # green foliage, not the ground texture
 
 
+def test_trees_render_with_their_image_crown_colour_and_foliage_variant():
+    """Issue 21: a tree's crown colour from the image (crown_r/g/b) reaches the render through the
+    per-instance _TINT attribute; leaf states pick the model variant."""
+    import cv2
+
+    from farm_pipeline.scene.build import read_glb
+
+    cols = [(60, 120, 45), (165, 120, 60), (120, 112, 104)]
+    pos = [(X0 + 14.0, Y0 + 44.0), (X0 + 34.0, Y0 + 44.0), (X0 + 50.0, Y0 + 20.0)]
+    trees = gpd.GeoDataFrame({"crown_radius": [4.0] * 3, "height": [12.0] * 3, "species": ["broadleaf_a"] * 3,
+                              "crown_r": [c[0] for c in cols], "crown_g": [c[1] for c in cols],
+                              "crown_b": [c[2] for c in cols], "leaf": ["leaf_on", "dry", "leaf_off"]},
+                             geometry=[shapely.Point(*p) for p in pos], crs=CRS)
+    ts, b = _flat_scene(trees=trees)
+    doc, _ = read_glb(ts.glb)
+    names = {n["extras"]["model_id"] for n in doc["nodes"] if "model_id" in n.get("extras", {})}
+    assert names == {"tree_round_large", "tree_round_large_dry", "tree_round_large_bare"}
+    from farm_pipeline.scene.render import render_topdown
+
+    img = render_topdown(ts, b, (128, 128))
+    t = Affine(0.5, 0, b[0], 0, -0.5, b[3])
+    lab = cv2.cvtColor(img, cv2.COLOR_RGB2LAB).astype(float)
+    for (x, y), want in zip(pos, cols):
+        c, r = (int(v) for v in world_to_pixel(t, x, y))
+        got = lab[r - 3:r + 4, c - 3:c + 4].reshape(-1, 3).mean(0)  # the crown top (2 m around the centre)
+        ref = cv2.cvtColor(np.uint8([[want]]), cv2.COLOR_RGB2LAB)[0, 0].astype(float)
+        d = (got - ref) * np.array([100 / 255, 1, 1])
+        assert np.hypot.reduce(d) < 12, (want, img[r, c])  # CIE76 delta E
+
+
 def test_render_extent_follows_the_requested_bounds_and_roads_align():
     from farm_pipeline.scene.render import render_topdown
 
