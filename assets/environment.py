@@ -128,6 +128,8 @@ def tree_points(context: AssetExecutionContext, config: TreeConfig, imagery_tile
         "placement": config.placement,
         "n_trees": len(pts),
         "by_source": MetadataValue.json({k: int(v) for k, v in pts["source"].value_counts().items()}),
+        "by_leaf": MetadataValue.json({k: int(v) for k, v in pts["leaf"].value_counts().items()}
+                                      if "leaf" in pts.columns else {}),
         "info": MetadataValue.json({k: v for k, v in res.info.items() if isinstance(v, (int, float, str, type(None)))}),
         "preview": preview_md(trees.preview_trees(ctx.rgb, pts, ctx.transform), "trees"),
     }

@@ -19,6 +19,10 @@ Metrics
 * ``tree_count_error``: (placed - true) / true trees (signed, relative; target |.| <= 0.15).
 * ``canopy_cover_error``: (area of the union of placed crown discs - true crown area) /
   true crown area (signed, relative; target |.| <= 0.15).
+* ``tree_colour_error``: mean CIE76 delta E between the rendered crowns and the image's crowns
+  on the tree layer (:func:`tree_colour_error`; synthetic scenes only: real scenes have no tree
+  layer here); ``tree_colour_error_untinted``: the same with every tree in its model's colour
+  (before the crown colours, issue 21).
 * ``tree_overlap_share``: share of trees whose rejection box (``box_scale`` x crown radius,
   section 6.1's bounding-box test) overlaps another tree's (target 0).
   ``crown_box_overlap_share`` reports the same for the full crown boxes (information).
@@ -139,6 +143,57 @@ def overlap_share(points, scale: float) -> float:
     return float(len(involved)) / len(x)
 
 
+def _lab(rgb) -> np.ndarray:
+    """CIELAB (L* 0-100, a*, b*) of sRGB uint8 pixels (OpenCV, D65)."""
+    lab = cv2.cvtColor(np.ascontiguousarray(rgb, np.uint8).reshape(-1, 1, 3), cv2.COLOR_RGB2LAB)
+    lab = lab.reshape(-1, 3).astype(float)
+    return np.c_[lab[:, 0] * 100.0 / 255.0, lab[:, 1] - 128.0, lab[:, 2] - 128.0]
+
+
+def tree_colour_error(rgb, transform: Affine, crs, dem, points, tree_mask, *, tint: bool = True) -> dict:
+    """Mean CIE76 delta E between the rendered crowns and the image's crowns (issue 21).
+
+    The trees are built into a tile scene (terrain from ``dem``, the image as the ground so only
+    the crowns can differ) and rendered top down at the image's pixel size.  Per tree, the disc
+    of half its crown radius: the render's mean colour over the disc against the image's mean
+    colour over the disc's tree-layer pixels (``tree_mask``); trees whose disc holds fewer than
+    3 tree-layer pixels are skipped.  ``tint=False`` drops the crown colours (every tree in its
+    model's own colour: what there was before, the baseline).
+    """
+    from farm_pipeline.core.geo import GeoRaster
+    from farm_pipeline.scene.build import build_tile_scene
+    from farm_pipeline.scene.render import render_topdown
+    from farm_pipeline.scene.terrain import terrain_mesh
+
+    H, W = tree_mask.shape
+    px = abs(transform.a)
+    b = (transform.c, transform.f - H * px, transform.c + W * px, transform.f)
+    pts = points if tint else points.drop(columns=[c for c in ("crown_r", "crown_g", "crown_b") if c in points])
+    if len(pts) == 0:
+        return {"tree_colour_error": None, "tree_colour_trees": 0}
+    mesh = terrain_mesh(GeoRaster(np.asarray(dem, np.float32)[None], transform, crs), b, grid_step_m=4.0)
+    ground = GeoRaster(np.moveaxis(np.asarray(rgb, np.uint8), -1, 0).copy(), transform, crs)
+    ts = build_tile_scene(mesh, ground=ground, tree_points=pts, texture_max_px=max(H, W))
+    img = render_topdown(ts, b, (H, W), supersample=2)
+    inv = ~transform
+    errs = []
+    yy, xx = np.mgrid[-32:33, -32:33]
+    for x, y, r in zip(pts["x"].to_numpy(), pts["y"].to_numpy(), pts["crown_radius"].to_numpy()):
+        c, rw = inv * (x, y)
+        rr = 0.5 * r / px
+        m = (xx**2 + yy**2) <= rr * rr
+        cc, ry = (int(c) + xx[m]), (int(rw) + yy[m])
+        ok = (cc >= 0) & (cc < W) & (ry >= 0) & (ry < H)
+        cc, ry = cc[ok], ry[ok]
+        on = tree_mask[ry, cc]
+        if on.sum() < 3:
+            continue
+        a = _lab(img[ry, cc]).mean(0)
+        i = _lab(rgb[ry[on], cc[on]]).mean(0)
+        errs.append(float(np.linalg.norm(a - i)))
+    return {"tree_colour_error": float(np.mean(errs)) if errs else None, "tree_colour_trees": len(errs)}
+
+
 def surface_accuracy(edges, truth_roads, x0, y0, size_m) -> float:
     """Share of true roads whose surface is the length-weighted majority surface of the
     predicted edges within ``TOL_M`` of their centre line (inside the scene)."""
@@ -242,7 +297,12 @@ def run_synthetic(seed: int, size_m: float, pixel_size: float) -> dict:
     else:
         jr = 0.0 if len(J) else 1.0
     area_km2 = (s.shape[0] * s.shape[1]) * s.pixel_size**2 / 1e6
+    tmask = ids > 0
+    ce = tree_colour_error(s.rgb, s.transform, s.crs, s.dem, pts, tmask)
+    ce0 = tree_colour_error(s.rgb, s.transform, s.crs, s.dem, pts, tmask, tint=False)
     return {
+        **ce, "tree_colour_error_untinted": ce0["tree_colour_error"],
+        "tree_leaf_states": {k: int((pts["leaf"] == k).sum()) for k in T.LEAF_STATES} if "leaf" in pts else {},
         "scene": f"synthetic seed {seed}",
         "trees": int(len(pts)), "trees_true": int(n_true),
         "tree_count_error": (len(pts) - n_true) / max(n_true, 1),
@@ -406,7 +466,7 @@ def main(argv=None):
         print("    " + json.dumps(extra, default=float))
     summary = {}
     for k in keys + ["crown_box_overlap_share", "cpu_seconds_per_km2", "road_surface_accuracy", "osm_merge_f1",
-                     "osm_merge_precision", "osm_merge_recall"]:
+                     "osm_merge_precision", "osm_merge_recall", "tree_colour_error", "tree_colour_error_untinted"]:
         vals = [row.get(k) for row in rows if row.get(k) is not None]
         summary[k] = float(np.mean(vals)) if vals else None
     # ---- water (an extension beyond the paper)
