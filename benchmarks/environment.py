@@ -175,23 +175,59 @@ def tree_colour_error(rgb, transform: Affine, crs, dem, points, tree_mask, *, ti
     ground = GeoRaster(np.moveaxis(np.asarray(rgb, np.uint8), -1, 0).copy(), transform, crs)
     ts = build_tile_scene(mesh, ground=ground, tree_points=pts, texture_max_px=max(H, W))
     img = render_topdown(ts, b, (H, W), supersample=2)
+    errs = crown_delta_e(img, np.asarray(rgb, np.uint8), tree_mask, transform, pts)
+    return {"tree_colour_error": float(np.mean(errs)) if errs else None, "tree_colour_trees": len(errs)}
+
+
+def crown_delta_e(render, image, tree_mask, transform: Affine, points) -> list[float]:
+    """Per tree: CIE76 delta E between ``render`` and ``image`` (sRGB uint8, same grid
+    ``transform``) over the disc of half the crown radius; the image over the disc's
+    ``tree_mask`` pixels (the tree layer), the render over the whole disc (its crown)."""
+    H, W = tree_mask.shape
+    px = abs(transform.a)
     inv = ~transform
-    errs = []
     yy, xx = np.mgrid[-32:33, -32:33]
-    for x, y, r in zip(pts["x"].to_numpy(), pts["y"].to_numpy(), pts["crown_radius"].to_numpy()):
+    errs = []
+    for x, y, r in zip(points["x"].to_numpy(), points["y"].to_numpy(), points["crown_radius"].to_numpy()):
         c, rw = inv * (x, y)
-        rr = 0.5 * r / px
-        m = (xx**2 + yy**2) <= rr * rr
+        m = (xx**2 + yy**2) <= (0.5 * r / px) ** 2
         cc, ry = (int(c) + xx[m]), (int(rw) + yy[m])
         ok = (cc >= 0) & (cc < W) & (ry >= 0) & (ry < H)
         cc, ry = cc[ok], ry[ok]
         on = tree_mask[ry, cc]
         if on.sum() < 3:
             continue
-        a = _lab(img[ry, cc]).mean(0)
-        i = _lab(rgb[ry[on], cc[on]]).mean(0)
-        errs.append(float(np.linalg.norm(a - i)))
-    return {"tree_colour_error": float(np.mean(errs)) if errs else None, "tree_colour_trees": len(errs)}
+        errs.append(float(np.linalg.norm(_lab(render[ry, cc]).mean(0) - _lab(image[ry[on], cc[on]]).mean(0))))
+    return errs
+
+
+def tree_colour_from_artifacts(root: Path) -> dict:
+    """``tree_colour_error`` of a pipeline run (an artifact root, e.g. ``fidelity.py --work``):
+    per tile, the pipeline's own ``topdown_render`` against ``imagery_tile`` on the tree layer
+    (``layer_masks`` class 2) at the crowns of ``tree_points``; per scene (region) the mean over
+    its trees."""
+    from farm_pipeline.io.raster import read_geoparquet, read_geotiff
+
+    out = {}
+    for tp_path in sorted(Path(root).rglob("tree_points/*.parquet")):
+        art = tp_path.parent.parent
+        k = tp_path.stem
+        ren_p = art / "topdown_render" / f"{k}.tif"
+        if not ren_p.exists():
+            continue
+        ren = read_geotiff(ren_p)
+        img = read_geotiff(art / "imagery_tile" / f"{k}.tif")
+        lm = read_geotiff(art / "layer_masks" / f"{k}.tif")
+        inv = ~img.transform
+        c0, r0 = (int(round(v)) for v in inv * (ren.transform.c, ren.transform.f))
+        h, w = ren.data.shape[1:]
+        image = np.moveaxis(img.data[:3, r0:r0 + h, c0:c0 + w], 0, -1).astype(np.uint8)
+        mask = lm.band("class")[r0:r0 + h, c0:c0 + w] == 2
+        render = np.moveaxis(ren.data[:3], 0, -1).astype(np.uint8)
+        errs = crown_delta_e(render, image, mask, ren.transform, read_geoparquet(tp_path))
+        out.setdefault(str(art.relative_to(root)), []).extend(errs)
+    return {scene: {"tree_colour_error": float(np.mean(e)) if e else None, "trees": len(e)}
+            for scene, e in out.items()}
 
 
 def surface_accuracy(edges, truth_roads, x0, y0, size_m) -> float:
@@ -441,7 +477,17 @@ def main(argv=None):
     ap.add_argument("--water-seeds", type=int, nargs="*", default=[3, 4, 5],
                     help="synthetic seeds of the water benchmark (0-2 tuned the detector)")
     ap.add_argument("--water-image", help="a real RGB+NIR GeoTIFF: colour-path agreement with NDWI (no labels)")
+    ap.add_argument("--tree-artifacts", type=Path,
+                    help="an artifact root of a pipeline run (e.g. fidelity.py --work DIR): only tree_colour_error "
+                         "per scene from its topdown_render / imagery_tile / layer_masks / tree_points")
     a = ap.parse_args(argv)
+    if a.tree_artifacts:
+        per = tree_colour_from_artifacts(a.tree_artifacts)
+        for scene, v in per.items():
+            print(f"{scene[:60]:60s} {_fmt(v['tree_colour_error']):>10s} {v['trees']:6d} trees")
+        vals = [v["tree_colour_error"] for v in per.values() if v["tree_colour_error"] is not None]
+        print(json.dumps({"tree_colour_error": float(np.mean(vals)) if vals else None, "per_scene": per}))
+        return
     _warm_up()
     rows = []
     if a.image:
