@@ -205,7 +205,9 @@ def tree_colour_from_artifacts(root: Path) -> dict:
     """``tree_colour_error`` of a pipeline run (an artifact root, e.g. ``fidelity.py --work``):
     per tile, the pipeline's own ``topdown_render`` against ``imagery_tile`` on the tree layer
     (``layer_masks`` class 2) at the crowns of ``tree_points``; per scene (region) the mean over
-    its trees."""
+    its trees.  ``tree_colour_error_untinted``: the same glb re-rendered with every tree in its
+    model's own colour (the baseline), ``_rerendered``: re-rendered as it is (the same render
+    settings as the baseline)."""
     from farm_pipeline.io.raster import read_geoparquet, read_geotiff
 
     out = {}
@@ -224,10 +226,31 @@ def tree_colour_from_artifacts(root: Path) -> dict:
         image = np.moveaxis(img.data[:3, r0:r0 + h, c0:c0 + w], 0, -1).astype(np.uint8)
         mask = lm.band("class")[r0:r0 + h, c0:c0 + w] == 2
         render = np.moveaxis(ren.data[:3], 0, -1).astype(np.uint8)
-        errs = crown_delta_e(render, image, mask, ren.transform, read_geoparquet(tp_path))
-        out.setdefault(str(art.relative_to(root)), []).extend(errs)
-    return {scene: {"tree_colour_error": float(np.mean(e)) if e else None, "trees": len(e)}
-            for scene, e in out.items()}
+        pts = read_geoparquet(tp_path)
+        errs = crown_delta_e(render, image, mask, ren.transform, pts)
+        # the baseline: the same scene re-rendered with every tree in its model's own colour
+        from farm_pipeline.scene.render import render_topdown, scene_buffers
+
+        glb = (art / "tile_scene" / f"{k}.glb").read_bytes()
+        sb = scene_buffers(glb)
+        for m in sb.meshes:
+            if m["instances"] is not None:
+                m["instances"]["c"] = np.ones_like(m["instances"]["c"])
+        px = abs(ren.transform.a)
+        b = (ren.transform.c, ren.transform.f - h * px, ren.transform.c + w * px, ren.transform.f)
+        plain = render_topdown(glb, b, (h, w), buffers=sb)
+        errs0 = crown_delta_e(plain, image, mask, ren.transform, pts)
+        errs1 = crown_delta_e(render_topdown(glb, b, (h, w)), image, mask, ren.transform, pts)  # same settings
+        o = out.setdefault(str(art.relative_to(root)), ([], [], [], {}))
+        o[0].extend(errs)
+        o[1].extend(errs0)
+        o[2].extend(errs1)
+        for s in pts["leaf"] if "leaf" in pts else ():
+            o[3][s] = o[3].get(s, 0) + 1
+    mean = (lambda e: float(np.mean(e)) if e else None)
+    return {scene: {"tree_colour_error": mean(e), "tree_colour_error_untinted": mean(e0),
+                    "tree_colour_error_rerendered": mean(e1), "trees": len(e), "leaf_states": lv}
+            for scene, (e, e0, e1, lv) in out.items()}
 
 
 def surface_accuracy(edges, truth_roads, x0, y0, size_m) -> float:
@@ -485,8 +508,11 @@ def main(argv=None):
         per = tree_colour_from_artifacts(a.tree_artifacts)
         for scene, v in per.items():
             print(f"{scene[:60]:60s} {_fmt(v['tree_colour_error']):>10s} {v['trees']:6d} trees")
-        vals = [v["tree_colour_error"] for v in per.values() if v["tree_colour_error"] is not None]
-        print(json.dumps({"tree_colour_error": float(np.mean(vals)) if vals else None, "per_scene": per}))
+        avg = {}
+        for key in ("tree_colour_error", "tree_colour_error_untinted", "tree_colour_error_rerendered"):
+            vals = [v[key] for v in per.values() if v[key] is not None]
+            avg[key] = float(np.mean(vals)) if vals else None
+        print(json.dumps({**avg, "per_scene": per}))
         return
     _warm_up()
     rows = []
