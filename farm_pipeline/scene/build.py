@@ -110,7 +110,9 @@ class InstanceGroup:
     scale: np.ndarray
     features: dict | None = None
     #: per-instance linear-RGB colour multiplier (N, 3) float32 (trees: the crown colour from
-    #: the image, :func:`plants.tree_tint`), written as the ``_TINT`` instancing attribute
+    #: the image, :func:`plants.tree_tint`), written as the ``_COLOR_0`` instancing attribute
+    #: (the per-instance colour of EXT_mesh_gpu_instancing that three.js reads as
+    #: ``InstancedMesh.instanceColor``, a linear multiplier of the material colour)
     tint: np.ndarray | None = None
 
     def __len__(self) -> int:
@@ -744,7 +746,7 @@ def build_tile_scene(
                          "ROTATION": g.accessor(r8[sl], "VEC4", normalized=True),
                          "SCALE": g.accessor(np.ascontiguousarray(sub.scale[sl], np.float32), "VEC3", minmax=True)}
                 if sub.tint is not None and not np.all(sub.tint[sl] == 1.0):
-                    attrs["_TINT"] = g.accessor(np.ascontiguousarray(sub.tint[sl], np.float32), "VEC3")
+                    attrs["_COLOR_0"] = g.accessor(np.ascontiguousarray(sub.tint[sl], np.float32), "VEC3")
                 n = len(sub.translation[sl])
                 exts = {"EXT_mesh_gpu_instancing": {"attributes": attrs}}
                 feat = ftab.add(g, sub, sl)

@@ -62,7 +62,7 @@ __all__ = [
     "tree_foliage_rgb",
     "tree_tint",
     "TREE_FOLIAGE",
-    "TREE_TINT_RANGE",
+    "TREE_COLOR_0_RANGE",
 ]
 
 #: vitality bins inside each growth stage (models per stage)
@@ -81,7 +81,7 @@ _FOLIAGE_RGB = {"dry": (0.55, 0.45, 0.22), "leaf_off": (0.42, 0.37, 0.31)}
 
 #: per-instance crown colour range: a tree's image colour (``crown_r/g/b``) tints its model by
 #: ``image / model foliage`` (linear RGB) clipped to this range per channel
-TREE_TINT_RANGE = (0.5, 2.0)
+TREE_COLOR_0_RANGE = (0.5, 2.0)
 
 
 @dataclass(frozen=True)
@@ -818,12 +818,12 @@ def assign_tree_models(height_m, species=None, shape_seed: np.ndarray | None = N
 def tree_tint(model_ids, crown_rgb) -> np.ndarray:
     """Per-instance linear-RGB multiplier (N, 3) float32 that turns each tree model's base crown
     colour into the tree's image crown colour (``crown_rgb``: sRGB 0-255, NaN = keep the model's),
-    clipped to :data:`TREE_TINT_RANGE` (the model's colour range)."""
+    clipped to :data:`TREE_COLOR_0_RANGE` (the model's colour range)."""
     crown = np.asarray(crown_rgb, dtype=np.float64).reshape(-1, 3)
     out = np.ones((len(crown), 3))
     ok = np.isfinite(crown).all(1)
     if ok.any():
         base = np.array([get_model(m).params["foliage_rgb"] for m in np.asarray(model_ids, dtype=object)[ok]])
         want = _srgb_to_linear(np.clip(crown[ok] / 255.0, 0, 1))
-        out[ok] = np.clip(want / np.maximum(_srgb_to_linear(base), 1e-4), *TREE_TINT_RANGE)
+        out[ok] = np.clip(want / np.maximum(_srgb_to_linear(base), 1e-4), *TREE_COLOR_0_RANGE)
     return out.astype(np.float32)

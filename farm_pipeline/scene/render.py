@@ -188,8 +188,8 @@ def scene_buffers(scene) -> SceneBuffers:
         off, nsc = node_offset_scale(node)
         if ext is not None:
             t, q, sc = instance_trs(doc, binv, node)
-            a = ext["attributes"]  # _TINT: per-instance linear colour multiplier (trees' crown colour)
-            c = (accessor_array(doc, binv, a["_TINT"]).astype(np.float32) if "_TINT" in a
+            a = ext["attributes"]  # _COLOR_0: per-instance linear colour multiplier (trees' crown colour)
+            c = (accessor_array(doc, binv, a["_COLOR_0"]).astype(np.float32) if "_COLOR_0" in a
                  else np.ones((len(t), 3), np.float32))
             inst = {"t": t.astype(np.float32), "q": q.astype(np.float32), "s": sc.astype(np.float32), "c": c}
         for d in prim_arrays(node["mesh"]):

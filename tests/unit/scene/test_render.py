@@ -79,7 +79,7 @@ def test_tree_drawn_from_its_model_at_the_right_pixel():
 
 def test_trees_render_with_their_image_crown_colour_and_foliage_variant():
     """Issue 21: a tree's crown colour from the image (crown_r/g/b) reaches the render through the
-    per-instance _TINT attribute; leaf states pick the model variant."""
+    per-instance _COLOR_0 attribute; leaf states pick the model variant."""
     import cv2
 
     from farm_pipeline.scene.build import read_glb
