@@ -20,9 +20,10 @@ Metrics
 * ``canopy_cover_error``: (area of the union of placed crown discs - true crown area) /
   true crown area (signed, relative; target |.| <= 0.15).
 * ``tree_colour_error``: mean CIE76 delta E between the rendered crowns and the image's crowns
-  on the tree layer (:func:`tree_colour_error`; synthetic scenes only: real scenes have no tree
-  layer here); ``tree_colour_error_untinted``: the same with every tree in its model's colour
-  (before the crown colours, issue 21).
+  on the tree layer (:func:`tree_colour_error`; on the synthetic scenes here; real scenes have no
+  tree layer in this script, so ``--tree-artifacts DIR`` measures it on a pipeline run, e.g. of
+  ``fidelity.py --work DIR``, from its own renders); ``tree_colour_error_untinted``: the same
+  with every tree in its model's colour (before the crown colours, issue 21).
 * ``tree_overlap_share``: share of trees whose rejection box (``box_scale`` x crown radius,
   section 6.1's bounding-box test) overlaps another tree's (target 0).
   ``crown_box_overlap_share`` reports the same for the full crown boxes (information).
