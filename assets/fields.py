@@ -13,7 +13,8 @@ tile-partitioned asset:
 ``orientation_map`` (5.2.1)    GeoRaster bands ``angle`` (radians mod pi) and ``confidence``.
 ``strands`` (5.2.1-5.2.2)      GeoDataFrame LineStrings ``field_id, kind`` (sparse / deformed /
     dense), ``spacing_m``, ``rows_per_strand``, clipped to the tile core.
-``vitality_map`` (5.3)         GeoRaster band ``vitality`` in [0, 1], NaN off fields and on
+``vitality_map`` (5.3)         GeoRaster bands ``vitality`` in [0, 1] and ``ripe`` (1: the field
+    is drawn at its crop's ripe stage, issue 21), NaN off fields and on
     harvested land / bare soil.
 ``crop_instances`` (5.3)       GeoDataFrame points with crop, model, stage, vitality, yaw,
     scale, height_m, z; anchored in the tile core.
@@ -322,19 +323,20 @@ def vitality_map(context: AssetExecutionContext, config: VitalityConfig, imagery
     cfg, tile = tile_of(context, regions)
     p = _params(cfg, config)
     with timer() as t:
-        v = plm.field_vitality(imagery_tile.rgb(), layer_masks.band("field_id").astype(np.int32),
-                               field_crops(tile_fields), _crop_table(cfg), imagery_tile.pixel_size, p,
-                               seed=cfg.seed, field_soil=field_ground_colours(tile_fields))
+        v, ripe = plm.field_vitality(imagery_tile.rgb(), layer_masks.band("field_id").astype(np.int32),
+                                     field_crops(tile_fields), _crop_table(cfg), imagery_tile.pixel_size, p,
+                                     seed=cfg.seed, field_soil=field_ground_colours(tile_fields), return_ripe=True)
     fin = np.isfinite(v)
     add_metadata(context, {
         **tile_metadata(tile, t()),
         "vitality_method": p.vitality_method,
         "field_share_with_vitality": float(fin.mean()),
         "mean_vitality": float(v[fin].mean()) if fin.any() else float("nan"),
+        "ripe_share": float((ripe[fin] > 0.5).mean()) if fin.any() else 0.0,
         "preview": preview_md(preview.scalar_to_rgb(v, 0.0, 1.0), "vitality"),
     })
-    return GeoRaster(v[None].astype(np.float32), layer_masks.transform, layer_masks.crs, nodata=None,
-                     band_names=("vitality",), valid=layer_masks.valid)
+    return GeoRaster(np.stack([v, ripe]).astype(np.float32), layer_masks.transform, layer_masks.crs, nodata=None,
+                     band_names=("vitality", "ripe"), valid=layer_masks.valid)
 
 
 @asset(partitions_def=tiles_partitions, group_name="fields", code_version=_V_CROPS, deps=[field_layout_edits],
@@ -369,7 +371,7 @@ def crop_instances(context: AssetExecutionContext, config: CropInstancesConfig, 
         df = variants.variant_crop_instances(
             config.placement, config.vitality, ctx, layout=layout, field_ids=ids, field_crop=field_crop,
             crop_table=table, vitality=vitality_map.band("vitality"), rows_per_strand=k_of, field_edits=edits,
-            memo=memo)
+            memo=memo, ripe=vitality_map.band("ripe") if "ripe" in vitality_map.band_names else None)
     if memo is not None:
         memo.prune()
     # the stored table has no geometry (farm_pipeline/io/plants.py): no Point objects are built here

@@ -39,7 +39,13 @@ see in-sample numbers).  ``--sample``: the bundled data_samples/*/region.yaml; `
 
 Prints a table per scene and the scene-weighted table; the last line is one JSON object
 ``{"psnr": {row: v}, "ms_ssim": {...}, "row_direction_agreement": {...}, "tree_metric": {...},
+"field_texture_ratio": {row: {crop: v}}, "field_ms_ssim": {row: {crop: v}},
 "per_scene": {scene: {"psnr": {...}, ..., "tiles": n}}, "lpips": null or {...}}``.
+``field_texture_ratio`` (issue 21) is, per crop class, the render's mean local standard
+deviation inside the class's fields over the image's (1 is ideal; a flat colour gives 0) and
+``field_ms_ssim`` the MS-SSIM inside each field, area-weighted over the class
+(:func:`farm_pipeline.evaluation.metrics.field_texture_by_class`): pooled over a scene's tiles,
+then averaged over the scenes that have the class.
 
     .venv/bin/python benchmarks/fidelity.py --shared --naip-extra 2 --max-tiles 1
     .venv/bin/python benchmarks/fidelity.py --image scene.png --pixel-size 0.5 --rows ours baseline
@@ -269,6 +275,12 @@ def measure_tile(root: Path, key: str, tile, lpips=None, lpips_note=None, road_r
                             field_ids=lm.band("field_id"), tree_region_ids=lm.band("tree_region_id"),
                             road_pred=road_pred, road_reference=road_ref, lpips=lpips, lpips_note=lpips_note)
     m.pop("row_per_field", None)
+    from farm_pipeline.core.croptable import field_crops
+
+    crops = field_crops(read_geoparquet(root / "tile_fields" / f"{key}.parquet"))
+    core = tile.core_in_halo
+    m["field_texture"] = ev.field_texture_by_class(render[core], rgb[core], lm.band("field_id")[core], crops,
+                                                   img.pixel_size, valid=valid[core])
     m["instances"] = int(len(read_geoparquet(root / "crop_instances" / f"{key}.parquet"))
                          + len(read_geoparquet(root / "tree_points" / f"{key}.parquet")))
     m["_render_core"] = render[tile.core_in_halo]
@@ -318,16 +330,48 @@ KEYS = ("psnr", "ms_ssim", "ssim", "lpips", "row_direction_agreement", "row_dire
         "road_f1", "instances")
 
 
+_POOLED = ("render_std", "image_std", "pixels", "ms_ssim_area", "ms_ssim_pixels", "fields")
+
+
+def _pool_texture(per_tile_tex: list[dict]) -> dict:
+    """Per crop class: the field-texture sums of a scene's tiles pooled, ratio and MS-SSIM of the pool."""
+    pooled: dict = {}
+    for tex in per_tile_tex:
+        for crop, d in (tex or {}).items():
+            p = pooled.setdefault(crop, {k: 0 for k in _POOLED})
+            for k in _POOLED:
+                p[k] += d[k]
+    return {c: ev.finish_field_texture(p) for c, p in sorted(pooled.items())}
+
+
 def aggregate(per_tile: list[dict], rows=METHODS) -> dict:
-    """Mean over the tiles of a scene of every measure of every row."""
-    return {m: {k: _mean([t[m].get(k) for t in per_tile if m in t]) for k in KEYS} for m in rows
-            if any(m in t for t in per_tile)}
+    """Mean over the tiles of a scene of every measure of every row (field texture: pooled per class)."""
+    out = {}
+    for m in rows:
+        if not any(m in t for t in per_tile):
+            continue
+        out[m] = {k: _mean([t[m].get(k) for t in per_tile if m in t]) for k in KEYS}
+        out[m]["field_texture"] = _pool_texture([t[m].get("field_texture") for t in per_tile if m in t])
+    return out
+
+
+def _class_means(blocks: list[dict], key: str) -> dict:
+    """Mean over scenes of a per-class value (each scene counts once per class it has)."""
+    classes = sorted({c for b in blocks for c in (b or {})})
+    return {c: _mean([b[c].get(key) for b in blocks if b and c in b]) for c in classes}
 
 
 def scene_weighted(per_scene: dict[str, dict], rows=METHODS) -> dict:
     """Mean over scenes of the per-scene means (each scene counts once, however many tiles it has)."""
-    return {m: {k: _mean([a[m].get(k) for a in per_scene.values() if m in a]) for k in KEYS} for m in rows
-            if any(m in a for a in per_scene.values())}
+    out = {}
+    for m in rows:
+        if not any(m in a for a in per_scene.values()):
+            continue
+        out[m] = {k: _mean([a[m].get(k) for a in per_scene.values() if m in a]) for k in KEYS}
+        tex = [a[m].get("field_texture") for a in per_scene.values() if m in a]
+        out[m]["field_texture"] = {c: {"field_texture_ratio": r, "field_ms_ssim": s} for (c, r), s in zip(
+            _class_means(tex, "field_texture_ratio").items(), _class_means(tex, "field_ms_ssim").values())}
+    return out
 
 
 def table_json(agg: dict, per_scene: dict[str, dict], tiles: dict[str, int], with_lpips: bool) -> dict:
@@ -335,8 +379,15 @@ def table_json(agg: dict, per_scene: dict[str, dict], tiles: dict[str, int], wit
     def block(a):
         return {name: {m: a[m][k] for m in a} for name, k in METRICS.items()}
 
+    def texture(a, key):
+        return {m: {c: d.get(key) for c, d in a[m].get("field_texture", {}).items()} for m in a}
+
     out = block(agg)
-    out["per_scene"] = {s: {**block(a), "tiles": tiles.get(s, 0)} for s, a in per_scene.items()}
+    out["field_texture_ratio"] = texture(agg, "field_texture_ratio")
+    out["field_ms_ssim"] = texture(agg, "field_ms_ssim")
+    out["per_scene"] = {s: {**block(a), "field_texture_ratio": texture(a, "field_texture_ratio"),
+                            "field_ms_ssim": texture(a, "field_ms_ssim"), "tiles": tiles.get(s, 0)}
+                        for s, a in per_scene.items()}
     out["lpips"] = {m: agg[m]["lpips"] for m in agg} if with_lpips else None
     return out
 
@@ -353,6 +404,14 @@ def print_table(agg: dict, title: str):
         print(f"{ROWS[m].label + ' [' + m + ']':<34}{_fmt(r['psnr']):>9}{_fmt(r['ms_ssim'], 4):>10}"
               f"{_fmt(r['lpips'], 4):>9}{_fmt(r['row_direction_agreement']):>9}{_fmt(r['row_direction_mean_cos']):>8}"
               f"{_fmt(r['tree_cover_iou']):>10}{_fmt(r['road_f1']):>9}{_fmt(r['instances'], 0):>10}", flush=True)
+    classes = sorted({c for r in agg.values() for c in r.get("field_texture", {})})
+    if classes:
+        print(f"{'field texture ratio / field MS-SSIM':<34}" + "".join(f"{c[:16]:>18}" for c in classes))
+        for m, r in agg.items():
+            t = r.get("field_texture", {})
+            print(f"{ROWS[m].label + ' [' + m + ']':<34}" + "".join(
+                f"{_fmt(t.get(c, {}).get('field_texture_ratio')) + ' / ' + _fmt(t.get(c, {}).get('field_ms_ssim')):>18}"
+                for c in classes), flush=True)
 
 
 def main(argv=None) -> int:

@@ -11,7 +11,9 @@ same :class:`CropParams`:
 * vitality (sec. 5.3): ``vitality`` (false: no vitality map, fig. 4);
 * plant models (:mod:`farm_pipeline.scene.plants`): ``model``, the procedural model family
   (``corn_v1``, ``wheat_v1``, ...; null: no plant model) drawn at the crop's own growth
-  stages, so a new crop with an existing family is configuration only;
+  stages, so a new crop with an existing family is configuration only; ``ripe_stage``: the
+  stage number of the crop's ripe / senescent models (issue 21; chosen per field by the
+  appearance fit, :mod:`farm_pipeline.fields.appearance`);
 * the synthetic farm generator (:mod:`farm_pipeline.synth.farm`): ``synth``, the crop's
   colours and visible row spacing in generated imagery.
 
@@ -61,6 +63,7 @@ class CropParams(BaseModel):
     stages: list[tuple[float, float, int]] = Field(default_factory=list)
     stage_height_m: dict[int, float] = Field(default_factory=dict)
     model: str | None = None
+    ripe_stage: int | None = Field(default=None, ge=1)
     vitality: bool = True
     synth: dict[str, Any] | None = None
 
@@ -77,10 +80,32 @@ class CropParams(BaseModel):
             return ((1, 0.0, 1.0),)
         return tuple((int(s), float(lo), float(hi)) for lo, hi, s in self.stages)
 
+    @property
+    def all_model_stages(self) -> tuple[tuple[int, float, float], ...]:
+        """:attr:`model_stages` plus the ripe / senescent stage (issue 21) over all vitalities,
+        when the crop has one: every stage a plant model is built for."""
+        green = self.model_stages
+        if self.ripe_stage is None or any(s == self.ripe_stage for s, _, _ in green):
+            return green
+        return green + ((int(self.ripe_stage), 0.0, 1.0),)
+
+    def ripe_view(self) -> "CropParams":
+        """The crop drawn only at its ripe stage (one interval over all vitalities): what the
+        appearance fit measures to decide whether a field looks ripe (sec. 5.3, issue 21)."""
+        if self.ripe_stage is None:
+            raise ValueError(f"crop {self.name!r} has no ripe_stage")
+        return self.model_copy(update={"stages": [(0.0, 1.0, int(self.ripe_stage))]})
+
     def model_post_init(self, __context) -> None:
         for lo, hi, _ in self.stages:
             if not (0.0 <= lo < hi <= 1.0):
                 raise ValueError(f"stage interval [{lo}, {hi}] must satisfy 0 <= low < high <= 1")
+        if self.ripe_stage is not None:
+            if not self.model:
+                raise ValueError("ripe_stage needs a plant model")
+            green = [int(st) for _, _, st in self.stages]
+            if int(self.ripe_stage) in green and green != [int(self.ripe_stage)]:
+                raise ValueError(f"ripe_stage {self.ripe_stage} is also a growing stage of the vitality intervals")
         if self.synth is not None and set(self.synth) != _SYNTH_KEYS:
             raise ValueError(f"synth needs exactly the keys {sorted(_SYNTH_KEYS)}, got {sorted(self.synth)}")
         if self.model is not None:

@@ -54,6 +54,17 @@ applied to the render, so one detector judges both.
 canopy), and ``water_delta_e`` is the mean CIE76 colour difference (Lab) between render and
 image over the water pixels (``water_share``: their share of the core).
 
+**Field texture** (:func:`field_texture_by_class`, issue 21): inside every field (its mask
+eroded by ``edge_margin_m`` plus half the window, so the field's own outline does not count),
+the *local standard deviation* of the grey value (Rec. 601 luma) in a ``window_m`` box;
+``field_texture_ratio`` of a crop class is the mean local standard deviation of the render
+over the pixels of the class's fields divided by the image's (1 is ideal: as much texture as
+the image; a flat colour gives 0, the plants' sub-pixel noise alone gives little).  Beside
+it, ``field_ms_ssim``: the MS-SSIM (Wang, Simoncelli & Bovik 2003, 5 scales, 11 px Gaussian
+window sigma 1.5, the standard weights) of each field computed *inside the field only*
+(:func:`masked_ms_ssim`: the SSIM and contrast-structure maps of each scale averaged over the
+field mask downsampled with the image), averaged over the class's fields weighted by area.
+
 **Road overlap** (``road_*``): precision, recall and F1 of a rendered road mask against a
 reference road mask with a tolerance of ``tol_m`` (a predicted pixel is correct when a
 reference pixel lies within the tolerance, and vice versa: the relaxed measures of Mnih &
@@ -96,6 +107,9 @@ __all__ = [
     "canopy_mask",
     "tree_cover_agreement",
     "road_overlap",
+    "masked_ms_ssim",
+    "field_texture_by_class",
+    "finish_field_texture",
     "fidelity_metrics",
     "PLMSwitches",
     "AblationConfig",
@@ -691,6 +705,119 @@ def road_overlap(pred, reference, pixel_size: float, *, tol_m: float = 3.0, regi
 
 
 # ============================================================================ one call
+
+
+_MS_SSIM_WEIGHTS = (0.0448, 0.2856, 0.3001, 0.2363, 0.1333)
+
+
+def masked_ms_ssim(render, image, mask, *, min_pixels: int = 4) -> float | None:
+    """5-scale MS-SSIM of two images restricted to ``mask`` (a field), or None when too small.
+
+    Per scale ``j`` the SSIM statistics use the standard 11 px Gaussian window (sigma 1.5,
+    ``C1 = (0.01 L)^2``, ``C2 = (0.03 L)^2``, per colour channel, reflected at the borders);
+    the contrast-structure map ``cs_j`` (scales 1-4) and the SSIM map (scale 5) are averaged
+    over the mask pixels (the mask is 2x2-averaged with the images and kept where >= 0.5).
+    ``MS-SSIM = prod_j relu(cs_j)^w_j * relu(ssim_5)^w_5`` with Wang et al.'s weights, as in
+    pytorch-msssim.  None when the mask has fewer than ``min_pixels`` pixels at the coarsest
+    scale (a field under ~32 px a side).
+    """
+    a = np.asarray(render, np.float32)[..., :3]
+    b = np.asarray(image, np.float32)[..., :3]
+    m = np.asarray(mask, np.float32)
+    if a.shape != b.shape or m.shape != a.shape[:2]:
+        raise InputError("mask", f"shapes {a.shape}, {b.shape} and mask {m.shape} do not match")
+    c1, c2 = (0.01 * 255.0) ** 2, (0.03 * 255.0) ** 2
+    vals = []
+    for j in range(len(_MS_SSIM_WEIGHTS)):
+        sel = m >= 0.5
+        if int(sel.sum()) < min_pixels:
+            return None
+
+        def g(x):
+            return cv2.GaussianBlur(x, (11, 11), 1.5, borderType=cv2.BORDER_REFLECT)
+
+        mu_a, mu_b = g(a), g(b)
+        saa, sbb, sab = g(a * a) - mu_a ** 2, g(b * b) - mu_b ** 2, g(a * b) - mu_a * mu_b
+        cs = (2 * sab + c2) / (saa + sbb + c2)
+        if j < len(_MS_SSIM_WEIGHTS) - 1:
+            vals.append(float(cs[sel].mean()))
+            h, w = a.shape[:2]
+            if min(h, w) < 2:
+                return None
+            h2, w2 = h // 2 * 2, w // 2 * 2
+            a = cv2.resize(a[:h2, :w2], (w2 // 2, h2 // 2), interpolation=cv2.INTER_AREA)
+            b = cv2.resize(b[:h2, :w2], (w2 // 2, h2 // 2), interpolation=cv2.INTER_AREA)
+            m = cv2.resize(m[:h2, :w2], (w2 // 2, h2 // 2), interpolation=cv2.INTER_AREA)
+        else:
+            ssim_map = (2 * mu_a * mu_b + c1) / (mu_a ** 2 + mu_b ** 2 + c1) * cs
+            vals.append(float(ssim_map[sel].mean()))
+    return float(np.prod([max(v, 0.0) ** w for v, w in zip(vals, _MS_SSIM_WEIGHTS)]))
+
+
+def _local_std(gray: np.ndarray, k: int) -> np.ndarray:
+    mu = cv2.blur(gray, (k, k), borderType=cv2.BORDER_REFLECT)
+    mu2 = cv2.blur(gray * gray, (k, k), borderType=cv2.BORDER_REFLECT)
+    return np.sqrt(np.maximum(mu2 - mu * mu, 0.0))
+
+
+def field_texture_by_class(render, image, field_ids, field_crop: Mapping, pixel_size: float, *,
+                           valid=None, window_m: float = 5.0, edge_margin_m: float = 3.0) -> dict:
+    """Per crop class: local-standard-deviation sums of render and image and per-field MS-SSIM
+    (module docstring, *Field texture*), as pooled sums so tiles and scenes can be combined.
+
+    Returns ``{crop: {"render_std": sum, "image_std": sum, "pixels": n, "field_texture_ratio":
+    render_std / image_std, "ms_ssim_area": sum of MS-SSIM x field pixels, "ms_ssim_pixels": n,
+    "field_ms_ssim": area-weighted mean or None, "fields": n}}``; fields whose crop is unknown
+    count as ``"unknown"``.
+    """
+    a, b, valid = _check_pair(render, image, valid)
+    ids = np.asarray(field_ids)
+    if ids.shape != a.shape[:2]:
+        raise InputError("field_ids", f"shape {ids.shape} does not match the render {a.shape[:2]}")
+    if not (pixel_size and pixel_size > 0):
+        raise InputError("pixel_size", f"must be > 0, got {pixel_size}")
+    k = max(3, int(round(window_m / pixel_size)) | 1)
+    ga, gb = _gray(a).astype(np.float32), _gray(b).astype(np.float32)
+    sa, sb = _local_std(ga, k), _local_std(gb, k)
+    r = max(1, int(round(edge_margin_m / pixel_size)) + k // 2)
+    se = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * r + 1, 2 * r + 1))
+    ok = np.ones(ids.shape, bool) if valid is None else np.asarray(valid, bool)
+    out: dict = {}
+    from scipy import ndimage
+
+    objs = ndimage.find_objects(np.where(ok & (ids > 0), ids, 0).astype(np.int64))
+    H, W = ids.shape
+    for i, sl in enumerate(objs):
+        if sl is None:
+            continue
+        fid = i + 1
+        r0, r1 = max(0, sl[0].start - r), min(H, sl[0].stop + r)
+        c0, c1 = max(0, sl[1].start - r), min(W, sl[1].stop + r)
+        fm = (ids[r0:r1, c0:c1] == fid) & ok[r0:r1, c0:c1]
+        inner = cv2.erode(np.pad(fm, r).astype(np.uint8), se)[r:-r, r:-r].astype(bool)
+        if not inner.any():
+            continue
+        crop = field_crop.get(fid)
+        d = out.setdefault(str(crop) if isinstance(crop, str) else "unknown",
+                           {"render_std": 0.0, "image_std": 0.0, "pixels": 0, "ms_ssim_area": 0.0,
+                            "ms_ssim_pixels": 0, "fields": 0})
+        d["render_std"] += float(sa[r0:r1, c0:c1][inner].sum())
+        d["image_std"] += float(sb[r0:r1, c0:c1][inner].sum())
+        d["pixels"] += int(inner.sum())
+        d["fields"] += 1
+        ms = masked_ms_ssim(a[r0:r1, c0:c1], b[r0:r1, c0:c1], fm)
+        if ms is not None:
+            d["ms_ssim_area"] += ms * int(fm.sum())
+            d["ms_ssim_pixels"] += int(fm.sum())
+    return {c: finish_field_texture(d) for c, d in sorted(out.items())}
+
+
+def finish_field_texture(d: dict) -> dict:
+    """The ratio and mean MS-SSIM of pooled :func:`field_texture_by_class` sums."""
+    d = dict(d)
+    d["field_texture_ratio"] = d["render_std"] / d["image_std"] if d["image_std"] > 0 else None
+    d["field_ms_ssim"] = d["ms_ssim_area"] / d["ms_ssim_pixels"] if d["ms_ssim_pixels"] else None
+    return d
 
 
 def fidelity_metrics(render, image, *, pixel_size: float, core: tuple[slice, slice] | None = None,

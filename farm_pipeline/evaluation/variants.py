@@ -124,13 +124,14 @@ def _per_field_constant(vitality, field_ids) -> np.ndarray:
 
 
 def variant_crop_instances(placement: str, vitality_source: str, ctx: TileContext, *, layout, field_ids, field_crop,
-                           crop_table, vitality, rows_per_strand=None, field_edits=None, memo=None):
+                           crop_table, vitality, rows_per_strand=None, field_edits=None, memo=None, ripe=None):
     """The ``crop_instances`` asset for ``placement`` x ``vitality_source`` (a DataFrame of plants);
     ``rows`` x ``map`` is the product.
 
     ``ctx`` gives the grid (``pixel_size``, ``transform``), the elevation (``dem``), the
     seeds (``rng(seed, key, "plants", field_id)``) and the core plants are kept in.  ``memo``: the
-    per-field memo of the ``rows`` placement (:func:`~farm_pipeline.fields.layout.field_crop_instances`).
+    per-field memo of the ``rows`` placement (:func:`~farm_pipeline.fields.layout.field_crop_instances`);
+    ``ripe``: the vitality map's ripe band (the ``rows`` placement draws those fields ripe).
     """
     from farm_pipeline.fields.layout import field_crop_instances
 
@@ -149,7 +150,8 @@ def variant_crop_instances(placement: str, vitality_source: str, ctx: TileContex
         return field_crop_instances(layout, field_ids, pixel_size, field_crop, crop_table, v, transform,
                                     lambda f: ctx.rng("plants", f), dem=dem, keep=keep,
                                     rows_per_strand=rows_per_strand, field_edits=field_edits, memo=memo,
-                                    memo_id={"seed": ctx.seed, "tile": ctx.key, "rng": "plants", "core": core})
+                                    memo_id={"seed": ctx.seed, "tile": ctx.key, "rng": "plants", "core": core},
+                                    ripe=ripe)
     fv = None
     if vitality_source == "field_mean":
         fv = field_mean_vitality(vitality, field_ids)

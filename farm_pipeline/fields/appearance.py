@@ -34,6 +34,13 @@ that loop with the plant models themselves (analysis by synthesis):
    mean over the coverage disk).  Only one scalar per location is learned: the image's
    pixels never reach the render; the plants' own models and colours do.  Bare soil and
    harvested land get no vitality (NaN), as in the paper (fig. 4).
+
+3. **Ripe fields** (issue 21): a crop with a ``ripe_stage`` (golden wheat, brown soybean,
+   dry corn) has a second curve, measured the same way from its ripe models
+   (:meth:`~farm_pipeline.core.croptable.CropParams.ripe_view`).  Each field is fitted with
+   both; the fit decides per field (its mean squared error, with the margin
+   ``RIPE_ERROR_RATIO``) whether its plants are drawn ripe, and the vitality is read from the
+   chosen curve.
 """
 
 from __future__ import annotations
@@ -295,9 +302,14 @@ def appearance_curve(crop: CropParams, pixel_size: float, levels: int = _LEVELS)
     return curve
 
 
+#: a field is drawn ripe when its ripe models' fit error is below this share of the growing
+#: models' (issue 21; chosen on the dev scenes 41.201467--92.079428 and 41.331528--92.025913 only)
+RIPE_ERROR_RATIO = 0.8
+
+
 def calibrated_vitality(rgb: np.ndarray, field_ids: np.ndarray, field_crop: dict, crop_table: dict,
                         pixel_size: float, soil_colour=None, *,
-                        field_soil: dict | None = None) -> np.ndarray:
+                        field_soil: dict | None = None, return_ripe: bool = False):
     """Vitality map in [0, 1] whose plants best reproduce the field's colour (module docstring).
 
     Parameters
@@ -312,9 +324,17 @@ def calibrated_vitality(rgb: np.ndarray, field_ids: np.ndarray, field_crop: dict
     field_soil : dict field id -> 3 floats, optional
         The ground colour of individual fields instead (``classify_fields``' ``ground_*``).
 
+    return_ripe : bool
+        Also return the ripe map (issue 21): for a crop with a ``ripe_stage`` the fit is made
+        twice, with the growing models' curve and with the ripe models' curve
+        (:meth:`CropParams.ripe_view`); the field is drawn ripe (1) when the ripe curve's mean
+        squared error over the field is below ``RIPE_ERROR_RATIO`` times the growing curve's,
+        and its vitality is then the ripe curve's (the ripe models' density and colour).
+
     Returns
     -------
-    ndarray float32 (H, W): NaN off fields, on crops without vitality and unknown crops.
+    ndarray float32 (H, W): NaN off fields, on crops without vitality and unknown crops;
+    with ``return_ripe`` the tuple ``(vitality, ripe)`` (ripe: 1 / 0 where vitality is finite).
     """
     a = np.asarray(rgb)
     ids = np.asarray(field_ids)
@@ -323,6 +343,7 @@ def calibrated_vitality(rgb: np.ndarray, field_ids: np.ndarray, field_crop: dict
     if not pixel_size or pixel_size <= 0:
         raise InputError("pixel_size", f"must be > 0, got {pixel_size!r}")
     out = np.full(ids.shape, np.nan, np.float32)
+    ripe_out = np.full(ids.shape, np.nan, np.float32)
     img = a[..., :3].astype(np.float32)
     field_soil = field_soil or {}
     if soil_colour is None:
@@ -335,7 +356,8 @@ def calibrated_vitality(rgb: np.ndarray, field_ids: np.ndarray, field_crop: dict
     bounds = np.searchsorted(flat[order], np.stack([present, present + 1]))
     smoothed: dict[float, np.ndarray] = {}
     names = {field_crop.get(int(f)) for f in present}
-    prefetch_curves([crop_table.get(n) for n in sorted(n for n in names if isinstance(n, str))], pixel_size)
+    used = [crop_table.get(n) for n in sorted(n for n in names if isinstance(n, str))]
+    prefetch_curves(used + [c.ripe_view() for c in used if c is not None and c.ripe_stage is not None], pixel_size)
     for i, fid in enumerate(present):
         name = field_crop.get(int(fid))
         crop = crop_table.get(name) if isinstance(name, str) else None
@@ -349,10 +371,22 @@ def calibrated_vitality(rgb: np.ndarray, field_ids: np.ndarray, field_crop: dict
         pix = order[bounds[0, i]:bounds[1, i]]
         p = smoothed[sigma][pix].astype(np.float64)  # (N, 3)
         soil = field_soil.get(int(fid), soil_colour)
-        pred = curve.predict(soil)  # (K, 3)
-        err = (p * p).sum(1)[:, None] - 2 * p @ pred.T + (pred * pred).sum(1)[None]
+        err = _fit_error(p, curve, soil)
+        is_ripe = False
+        if crop.ripe_stage is not None:
+            rcurve = appearance_curve(crop.ripe_view(), pixel_size)
+            err_r = _fit_error(p, rcurve, soil)
+            if err_r.min(1).mean() < RIPE_ERROR_RATIO * err.min(1).mean():
+                err, curve, is_ripe = err_r, rcurve, True
         out.reshape(-1)[pix] = _refine_argmin(err, curve.v)
-    return out
+        ripe_out.reshape(-1)[pix] = 1.0 if is_ripe else 0.0
+    return (out, ripe_out) if return_ripe else out
+
+
+def _fit_error(p: np.ndarray, curve: AppearanceCurve, soil) -> np.ndarray:
+    """Squared RGB distance ``(N, K)`` of the smoothed pixels ``p`` to the curve's levels over ``soil``."""
+    pred = curve.predict(soil)  # (K, 3)
+    return np.maximum((p * p).sum(1)[:, None] - 2 * p @ pred.T + (pred * pred).sum(1)[None], 0.0)
 
 
 def _refine_argmin(err: np.ndarray, v: np.ndarray) -> np.ndarray:

@@ -494,8 +494,12 @@ def layout_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, fie
 
 def field_vitality(rgb: np.ndarray, field_ids: np.ndarray, field_crop: dict, crop_table: dict[str, CropParams],
                    pixel_size: float, params: FieldPLMParams | None = None, *, seed: int = 0,
-                   soil_colour=None, field_soil: dict | None = None) -> np.ndarray:
+                   soil_colour=None, field_soil: dict | None = None, return_ripe: bool = False):
     """The tile's vitality map (sec. 5.3) by ``params.vitality_method``.
+
+    With ``return_ripe``: ``(vitality, ripe)``, ``ripe`` 1 on the fields the appearance fit
+    draws at their crop's ripe stage, 0 on the other fields with vitality, NaN elsewhere
+    (issue 21; the paper's Decolorize has no ripe stage: 0 wherever it gives a vitality).
 
     ``calibrated`` (default): :func:`farm_pipeline.fields.appearance.calibrated_vitality`
     over the ground colour of each field (``field_soil``, from ``classify_fields``) or the
@@ -513,10 +517,11 @@ def field_vitality(rgb: np.ndarray, field_ids: np.ndarray, field_crop: dict, cro
                             noise=p.vitality_noise, seed=seed, crop_table=crop_table)
 
     if p.vitality_method == "decolorize":
-        return decolorized()
+        v = decolorized()
+        return (v, np.where(np.isfinite(v), 0.0, np.nan).astype(np.float32)) if return_ripe else v
     try:
         return calibrated_vitality(rgb, field_ids, field_crop, crop_table, pixel_size, soil_colour,
-                                   field_soil=field_soil)
+                                   field_soil=field_soil, return_ripe=return_ripe)
     except RenderUnavailable as exc:
         # never a silent switch to another method (issue 15): the configured one runs or the stage fails
         from farm_pipeline.core.errors import ConfigError
@@ -537,14 +542,17 @@ def _plants_memo_version() -> str:
 def field_crop_instances(layout: FieldLayout, field_ids: np.ndarray, pixel_size: float, field_crop: dict,
                          crop_table: dict[str, CropParams], vitality: np.ndarray | None, transform,
                          rng_for, dem: np.ndarray | None = None, keep=None, rows_per_strand: dict | None = None,
-                         field_edits: dict | None = None, memo=None, memo_id=None) -> pd.DataFrame:
+                         field_edits: dict | None = None, memo=None, memo_id=None,
+                         ripe: np.ndarray | None = None) -> pd.DataFrame:
     """Crop instances of every field of a tile along its dense strands (sec. 5.2.2 / 5.3).
 
     ``rng_for(field_id)`` returns the seeded generator of a field (e.g.
     ``lambda f: seeding.rng(seed, tile_key, "plants", f)``); ``keep(x, y)`` filters anchors
     (e.g. to the tile core); ``rows_per_strand`` (field id -> k) replaces the layout
     summary's; ``field_edits`` (:func:`resolve_field_edits`) applies user edits of spacing,
-    growth stage and vitality offset.  Returns a DataFrame with :data:`PLANT_COLUMNS`.
+    growth stage and vitality offset; ``ripe`` (the vitality map's ``ripe`` band, issue 21)
+    draws the fields the appearance fit found ripe at their crop's ripe stage.  Returns a
+    DataFrame with :data:`PLANT_COLUMNS`.
 
     ``memo`` (:class:`farm_pipeline.core.memo.DiskMemo`) keeps each field's plants under a
     digest of everything its placement reads (its strands, mask, crop parameters, vitality and
@@ -578,6 +586,7 @@ def field_crop_instances(layout: FieldLayout, field_ids: np.ndarray, pixel_size:
         r0, r1, c0, c1 = _bbox(fm_full, 4, (H, W))
         off = np.array([c0, r0], float)
         vit = None if vitality is None else vitality[r0:r1, c0:c1]
+        rip = None if ripe is None or crop.ripe_stage is None else np.asarray(ripe)[r0:r1, c0:c1]
         dm = None if dem is None else dem[r0:r1, c0:c1]
         tr = transform * Affine.translation(c0, r0)
         local = [s - off for s in strands]
@@ -586,11 +595,11 @@ def field_crop_instances(layout: FieldLayout, field_ids: np.ndarray, pixel_size:
         key = df = None
         if memo is not None:
             key = digest("plants", version, memo_id, int(fid), local, fm, crop.model_dump(mode="json"),
-                         float(pixel_size), k, vit, tuple(tr), dm, voff, stage)
+                         float(pixel_size), k, vit, tuple(tr), dm, voff, stage, rip)
             df = memo.get(key)
         if df is None:
             df = place_plants(local, fm, crop, pixel_size, k, vit, rng_for(fid), tr, fid, dm, keep,
-                              vitality_offset=voff, growth_stage=stage)
+                              vitality_offset=voff, growth_stage=stage, ripe=rip)
             if key is not None:
                 memo.put(key, df)
         if len(df):

@@ -11,7 +11,8 @@ each row every ``plant_spacing_m`` (with a small seeded jitter), inside the fiel
 Per plant: position (CRS x, y; z from the terrain if given), yaw from the row tangent
 (radians, counter-clockwise from +x / east, plus a small jitter), vitality
 ``v = Vitality(x, y)`` (mean of the vitality map over the plant's coverage disk, sec. 5.3),
-growth stage from the crop's vitality intervals, height and a model scale.
+growth stage from the crop's vitality intervals (or its ripe stage where the appearance fit
+found the field ripe, issue 21), height and a model scale.
 
 Everything is vectorised over all plants of a field.
 """
@@ -103,7 +104,7 @@ def _voronoi_keep(pts, tan, own, dist_own, strands, rs_px):
 def place_plants(strands: list[np.ndarray], field_mask: np.ndarray, crop: CropParams, pixel_size: float,
                  k: int, vitality: np.ndarray | None, rng: np.random.Generator, transform,
                  field_id: int, dem: np.ndarray | None = None, keep=None, vitality_offset: float = 0.0,
-                 growth_stage: int | None = None) -> pd.DataFrame:
+                 growth_stage: int | None = None, ripe: np.ndarray | None = None) -> pd.DataFrame:
     """Plant instances of one field along its dense strands.
 
     Every dense strand stands for ``k`` rows at the crop's row spacing (sec. 5.2.2).  Dense
@@ -137,6 +138,10 @@ def place_plants(strands: list[np.ndarray], field_mask: np.ndarray, crop: CropPa
         User edit: added to every plant's vitality (clipped to [0, 1]) before the stage.
     growth_stage : int, optional
         User edit: every plant gets this stage.
+    ripe : ndarray (H, W), optional
+        Where > 0.5 (the appearance fit found the field ripe, issue 21), a plant gets the
+        crop's ``ripe_stage`` instead of the stage of its vitality interval (its vitality
+        still sets the model's bin, height and scale); a ``growth_stage`` edit wins.
 
     Returns
     -------
@@ -206,6 +211,12 @@ def place_plants(strands: list[np.ndarray], field_mask: np.ndarray, crop: CropPa
     if vitality_offset:
         v = np.clip(v + np.float32(vitality_offset), 0.0, 1.0).astype(np.float32)
     stage = stage_of(np.nan_to_num(v, nan=-1.0), crop.stages)
+    if ripe is not None and crop.ripe_stage is not None:
+        H_, W_ = field_mask.shape
+        cr = np.clip(np.round(pts[:, 0]).astype(np.int64), 0, W_ - 1)
+        rr_ = np.clip(np.round(pts[:, 1]).astype(np.int64), 0, H_ - 1)
+        is_ripe = np.nan_to_num(np.asarray(ripe, np.float32)[rr_, cr], nan=0.0) > 0.5
+        stage = np.where(is_ripe, np.int16(crop.ripe_stage), stage).astype(np.int16)
     if growth_stage is not None:
         stage = np.full(len(pts), int(growth_stage), np.int16)
     h_stage = np.array([crop.stage_height_m.get(int(s), np.nan) for s in range(int(stage.max(initial=0)) + 1)])

@@ -18,7 +18,8 @@ Model ids
   inside the stage's interval (bigger and leafier with ``b``); ``"{crop}_stage{s}"`` is an
   alias of the middle bin.  A crop's stages and model family (:data:`MODEL_FAMILIES`:
   corn, wheat, soybean, sugarcane, cotton with stage 1 = boll-opening and stage 2 =
-  budding, stubble) come from the crop registry (:mod:`farm_pipeline.core.croptable`; functions
+  budding, stubble) and its ripe / senescent stage (``ripe_stage``: golden wheat with nodding
+  ears, brown soybean with pods, dry corn with hanging ears; issue 21) come from the crop registry (:mod:`farm_pipeline.core.croptable`; functions
   take a ``crops`` table, default the built-in one), so a crop declared in a region config
   with an existing family gets its own models.  ``bare_soil`` has no model.
 * trees: ``"tree_{shape}_{size}"`` with shape in :data:`TREE_SHAPES` and size in
@@ -316,10 +317,33 @@ def _stage_vitality(crop: str, stages, stage: int, vbin: int) -> tuple[float, fl
     raise ConfigError("model_id", f"crop {crop!r} has no stage {stage}")
 
 
-def _build_corn(stage: int, v: float, t: float, g):
+#: ripe / senescent colours (sRGB 0-1): dry tan to golden straw, brown pods and husks
+_DRY_PALE = (0.80, 0.72, 0.52)
+_DRY_GOLD = (0.86, 0.68, 0.30)
+_DRY_BROWN = (0.52, 0.40, 0.24)
+
+
+def _build_corn(stage: int, v: float, t: float, g, ripe: bool = False):
     soup = _Soup()
     green = _lerp(_GREEN_LOW, _GREEN_HIGH, min(1.0, v * 1.2))
     dark = green * 0.7
+    if ripe:  # dry corn: tan, drooping, partly shed leaves; ears hanging down (issue 21)
+        height = 2.0 + 0.4 * t
+        tan = _lerp(_DRY_PALE, (0.66, 0.55, 0.36), t)
+        _prism(soup, (0, 0, 0), (0, height, 0), 0.03, 0.016, 5, tan * 0.85)
+        n_leaves = _iround(6 + 4 * t)
+        for k in range(n_leaves):
+            f = (k + 1) / (n_leaves + 1)
+            yaw = np.pi * k + g.uniform(-0.5, 0.5)
+            size = 1.0 - 0.45 * abs(f - 0.45) / 0.55
+            _leaf(soup, (0, height * (0.08 + 0.8 * f), 0), yaw, np.radians(30 + g.uniform(-10, 10)), 0.8 * size,
+                  0.06 * size, np.radians(120), (tan * 0.9, tan * g.uniform(0.85, 1.05)), segments=4, fold=0.1)
+        for k in range(4):  # dry tassel
+            _leaf(soup, (0, height * 0.98, 0), 2 * np.pi * k / 4, np.radians(60), 0.18, 0.012, np.radians(60),
+                  (_DRY_BROWN, _DRY_BROWN), segments=2, fold=0.0)
+        y_ear = height * 0.55  # ear hanging down in its dry husk
+        _prism(soup, (0.03, y_ear, 0.0), (0.12, y_ear - 0.16, 0.0), 0.03, 0.02, 5, _lerp(_DRY_PALE, _DRY_BROWN, 0.4))
+        return soup, n_leaves, height, 0.8
     if stage == 1:  # young plant: short, few leaves (Fig. 7 top)
         height = 0.25 + 0.55 * t
         n_leaves = _iround((3 + 3 * t))
@@ -352,8 +376,28 @@ def _build_corn(stage: int, v: float, t: float, g):
     return soup, n_leaves, height, leaf_len
 
 
-def _build_wheat(stage: int, v: float, t: float, g):
+def _build_wheat(stage: int, v: float, t: float, g, ripe: bool = False):
     soup = _Soup()
+    if ripe:  # ripe small grain: golden stems, heavy ears nodding over, dry blades (issue 21)
+        n = _iround(12 + 8 * t)
+        height = 0.75 + 0.2 * t
+        col = _lerp(_DRY_PALE, _DRY_GOLD, t)
+        radius = 0.07 + 0.04 * t
+        for k in range(n):
+            a = g.uniform(0, 2 * np.pi)
+            rr = radius * np.sqrt(g.uniform(0, 1))
+            base = np.array([rr * np.cos(a), 0.0, rr * np.sin(a)])
+            lean = np.array([np.cos(a), 0, np.sin(a)]) * g.uniform(0.05, 0.15) * height
+            top = base + lean + np.array([0.0, height * g.uniform(0.85, 1.0), 0.0])
+            c = col * g.uniform(0.9, 1.08)
+            _prism(soup, base, top, 0.004, 0.003, 3, c * 0.92, cap=False)
+            # the ear nods: it points outwards and down from the top of the stem
+            nod = np.array([np.cos(a), 0.0, np.sin(a)]) * 0.07 + np.array([0.0, -0.05, 0.0])
+            _prism(soup, top, top + nod, 0.017, 0.009, 4, c * 1.04)
+            for j in range(2):  # dry, drooping blades
+                _leaf(soup, base + (top - base) * (0.3 + 0.2 * j), a + np.pi * j + g.uniform(-0.4, 0.4),
+                      np.radians(25), 0.18, 0.016, np.radians(80), (c * 0.85, c * 0.95), segments=2, fold=0.0)
+        return soup, n, height, height
     if stage == 1:
         n = _iround((8 + 6 * t))
         height = 0.25 + 0.25 * t
@@ -384,8 +428,29 @@ def _build_wheat(stage: int, v: float, t: float, g):
     return soup, n, height, height
 
 
-def _build_soybean(stage: int, v: float, t: float, g):
+def _build_soybean(stage: int, v: float, t: float, g, ripe: bool = False):
     soup = _Soup()
+    if ripe:  # senescent soybean (issue 21): yellowing canopy (high t) to brown, defoliated stems with pods
+        height = 0.6 + 0.25 * t
+        brown = _lerp(_DRY_BROWN, (0.66, 0.54, 0.33), t)
+        leafc = _lerp((0.62, 0.50, 0.28), (0.80, 0.74, 0.32), t)
+        n = _iround(8 + 5 * t)
+        leaves = 0
+        for k in range(n):
+            yaw = 2.39996323 * k + g.uniform(-0.3, 0.3)
+            f = (k + 1) / (n + 1)
+            d = _horizontal(yaw)
+            tip = np.array([0.0, height * (0.35 + 0.55 * f), 0.0]) + d * 0.17 * (1.2 - f)
+            _prism(soup, (0, 0, 0), tip, 0.007, 0.005, 3, brown * 0.8, cap=False)
+            if k % 2 == 0:  # a pod
+                _blob(soup, tip * 0.7 + d * 0.02, (0.02, 0.012, 0.02), brown * g.uniform(0.9, 1.1), g, subdiv=0,
+                      jitter=0.15)
+            if g.uniform() < 0.2 + 0.8 * t:  # the leaves still on the plant, drooping
+                for j in range(3):
+                    _leaf(soup, tip, yaw + (j - 1) * 1.0, np.radians(0), 0.09 + 0.04 * t, 0.07 + 0.02 * t,
+                          np.radians(60), (leafc * 0.85, leafc * g.uniform(0.9, 1.05)), segments=2, fold=0.1)
+                    leaves += 1
+        return soup, leaves, height, height
     f = ((stage - 1) + t) / 3.0  # overall growth in [0, 1] across the three stages
     height = 0.15 + 0.8 * f
     t = f
@@ -404,7 +469,7 @@ def _build_soybean(stage: int, v: float, t: float, g):
     return soup, n * 3, height, height
 
 
-def _build_sugarcane(stage: int, v: float, t: float, g):
+def _build_sugarcane(stage: int, v: float, t: float, g, ripe: bool = False):
     soup = _Soup()
     t = ((stage - 1) + t) / 2.0  # overall growth across the two stages
     height = 1.2 + 2.6 * t
@@ -426,7 +491,7 @@ def _build_sugarcane(stage: int, v: float, t: float, g):
     return soup, leaves, height, 1.2
 
 
-def _build_cotton(stage: int, v: float, t: float, g):
+def _build_cotton(stage: int, v: float, t: float, g, ripe: bool = False):
     soup = _Soup()
     height = 0.6 + 0.5 * t
     n = _iround((6 + 4 * t))
@@ -451,7 +516,7 @@ def _build_cotton(stage: int, v: float, t: float, g):
     return soup, n, height, 0.25
 
 
-def _build_harvested(stage: int, v: float, t: float, g):
+def _build_harvested(stage: int, v: float, t: float, g, ripe: bool = False):
     soup = _Soup()
     n = 12
     straw = np.array([0.78, 0.70, 0.46])
@@ -557,7 +622,7 @@ def _modelled(crops=None) -> dict:
 def _crop_ids(crops=None) -> list[str]:
     out = []
     for crop, p in _modelled(crops).items():
-        for s, _, _ in p.model_stages:
+        for s, _, _ in p.all_model_stages:
             out += [f"{crop}_stage{s}_v{b}" for b in range(VITALITY_BINS)]
     return out
 
@@ -619,11 +684,11 @@ def get_model(model_id: str, crops=None) -> PlantModel:
     p = modelled.get(crop)
     if p is None:
         raise ConfigError("model_id", f"unknown model id {model_id!r}; known: {model_ids(crops=crops)}")
-    return _get_model(mid, p.model, p.model_stages)
+    return _get_model(mid, p.model, p.all_model_stages, p.ripe_stage)
 
 
 @lru_cache(maxsize=None)
-def _get_model(mid: str, family: str | None, stages) -> PlantModel:
+def _get_model(mid: str, family: str | None, stages, ripe_stage: int | None = None) -> PlantModel:
     g = rng(0, "plants", mid)
     if mid.startswith("tree_"):
         shape, size, foliage = _parse_tree_id(mid)
@@ -640,8 +705,9 @@ def _get_model(mid: str, family: str | None, stages) -> PlantModel:
         if family not in MODEL_FAMILIES or not 0 <= vbin < VITALITY_BINS:
             raise ConfigError("model_id", f"unknown model id {mid!r}; known: {model_ids()}")
         v, t = _stage_vitality(crop, stages, stage, vbin)
-        soup, count, h, r = MODEL_FAMILIES[family](stage, v, t, g)
-        kind, params = "crop", {"crop": crop, "stage": stage, "vitality": v}
+        ripe = ripe_stage is not None and stage == int(ripe_stage)
+        soup, count, h, r = MODEL_FAMILIES[family](stage, v, t, g, ripe=ripe)
+        kind, params = "crop", {"crop": crop, "stage": stage, "vitality": v, "ripe": ripe}
     pos, nor, col, idx = soup.build()
     for a in (pos, nor, col, idx):
         a.setflags(write=False)
@@ -723,7 +789,7 @@ def assign_crop_models(crop, vitality, stage=None, crops=None) -> tuple[np.ndarr
         s, b = crop_stage(c, vm, table)
         if st_in is not None:
             given = st_in[m]
-            for sn, lo, hi in modelled[c].model_stages:
+            for sn, lo, hi in modelled[c].all_model_stages:
                 sel = given == sn
                 if sel.any():
                     t = (np.clip(np.nan_to_num(vm[sel], nan=0.5), 0, 1) - lo) / max(hi - lo, 1e-9)

@@ -18,6 +18,11 @@
 # model           procedural plant model family (farm_pipeline.scene.plants.MODEL_FAMILIES), drawn
 #                 at this crop's stages; null: no plant model. A crop without stages gets
 #                 one model stage over all vitalities (stubble).
+# ripe_stage      stage number of the crop's ripe / senescent plant models (golden wheat,
+#                 brown soybean, dry corn: yellowed / browned, drooping leaves, seed heads).
+#                 Not a vitality interval: the appearance fit (fields/appearance.py) draws a
+#                 field at this stage where the ripe models explain its colour better than
+#                 the growing ones; its height is in stage_height_m. null / absent: none.
 # vitality        false for harvested land and bare soil (no vitality map, fig. 4).
 # synth           look of the crop in the synthetic farm generator (farm_pipeline.synth.farm):
 #                 visible row spacing range (m), canopy cover range, healthy / weak canopy
@@ -32,8 +37,9 @@ crops:
     plant_spacing_m: 0.15
     coverage_radius_m: 0.3
     stages: [[0.0, 0.35, 1], [0.35, 0.7, 2], [0.7, 1.0, 3]]
-    stage_height_m: {1: 0.25, 2: 0.6, 3: 0.9}
+    stage_height_m: {1: 0.25, 2: 0.6, 3: 0.9, 4: 0.8}
     model: soybean_v1
+    ripe_stage: 4
     vitality: true
     synth: {spacing: [1.5, 2.2], cover: [0.45, 0.65], healthy: [60, 110, 44], weak: [128, 134, 72], soil: [128, 106, 84], nir: [130, 230], contrast: 1.0}
   wheat:
@@ -42,8 +48,9 @@ crops:
     plant_spacing_m: 0.25
     coverage_radius_m: 0.15
     stages: [[0.0, 0.4, 1], [0.4, 1.0, 2]]
-    stage_height_m: {1: 0.4, 2: 0.9}
+    stage_height_m: {1: 0.4, 2: 0.9, 3: 0.85}
     model: wheat_v1
+    ripe_stage: 3
     vitality: true
     synth: {spacing: [2.0, 3.0], cover: [0.6, 0.75], healthy: [128, 140, 72], weak: [184, 166, 104], soil: [112, 98, 78], nir: [100, 170], contrast: 0.7}
   corn:
@@ -52,8 +59,9 @@ crops:
     plant_spacing_m: 0.2
     coverage_radius_m: 0.35
     stages: [[0.0, 0.3, 1], [0.3, 1.0, 2]]
-    stage_height_m: {1: 0.8, 2: 2.4}
+    stage_height_m: {1: 0.8, 2: 2.4, 3: 2.3}
     model: corn_v1
+    ripe_stage: 3
     vitality: true
     synth: {spacing: [2.0, 3.0], cover: [0.5, 0.7], healthy: [42, 80, 34], weak: [110, 118, 62], soil: [118, 98, 78], nir: [120, 220], contrast: 1.0}
   sugarcane:

@@ -139,3 +139,47 @@ def test_curves_of_several_crops_are_measured_in_one_child_like_one_each(monkeyp
     got = ap.appearance_curve(crops[1], 2.0, levels=5)
     np.testing.assert_array_equal(got.plant, one.plant)
     np.testing.assert_array_equal(got.bare, one.bare)
+
+
+@needs_gl
+def test_ripe_field_is_drawn_ripe_and_a_green_one_is_not():
+    """Issue 21: the fit decides per field between the growing and the ripe models; a field
+    rendered from ripe wheat models is found ripe, one rendered from green wheat is not."""
+    from farm_pipeline.fields.placement import place_plants, plants_to_geodataframe
+    from farm_pipeline.core.geo import GeoRaster
+    from farm_pipeline.scene.render import render_topdown
+    from farm_pipeline.scene.build import build_tile_scene
+    from farm_pipeline.scene.terrain import terrain_mesh
+
+    table = load_crop_table()
+    crop = table["wheat"]
+    assert crop.ripe_stage == 3
+    px, H, W = 0.5, 48, 96
+    tr = Affine(px, 0, 600000.0, 0, -px, 4500000.0 + H * px)
+    rs = crop.row_spacing_m / px
+    strands = [np.array([[c, -1.0], [c, H + 1.0]]) for c in np.arange(rs / 2, W, rs)]
+    ids = np.ones((H, W), np.int32)
+    ids[:, W // 2:] = 2
+    v = np.full((H, W), 0.8, np.float32)
+    ripe_truth = (ids == 2).astype(np.float32)
+    df = place_plants(strands, np.ones((H, W), bool), crop, px, 1, v, np.random.default_rng(5), tr, 1,
+                      dem=np.zeros((H, W)), ripe=ripe_truth)
+    assert set(df.loc[df["x"] > tr.c + W * px / 2 + 1, "stage"]) == {3}
+    assert set(df.loc[df["x"] < tr.c + W * px / 2 - 1, "stage"]) == {2}
+    bounds = (tr.c, tr.f - H * px, tr.c + W * px, tr.f)
+    dem = GeoRaster(np.zeros((1, H, W), np.float32), tr, "EPSG:32615", band_names=("elevation",))
+    soil = (122, 100, 76)
+    ground = GeoRaster(np.broadcast_to(np.array(soil, np.uint8)[:, None, None], (3, H, W)).copy(), tr, "EPSG:32615",
+                       band_names=("red", "green", "blue"))
+    scene = build_tile_scene(terrain_mesh(dem, bounds), ground=ground,
+                             crop_instances=plants_to_geodataframe(df, "EPSG:32615"), tile_key="t")
+    img = render_topdown(scene, bounds=bounds, shape=(H, W), supersample=2)
+    vit, ripe = calibrated_vitality(img, ids, {1: "wheat", 2: "wheat"}, table, px, soil, return_ripe=True)
+    assert np.all(ripe[ids == 1] == 0) and np.all(ripe[ids == 2] == 1)
+    assert np.isfinite(vit).all()
+    # the ripe models' colour is golden, not green: the ripe half is redder than the green half
+    assert img[:, W // 2 + 8:-8, 0].mean() > img[:, 8:W // 2 - 8, 0].mean() + 15
+    # without the ripe models (a crop without ripe_stage) nothing is drawn ripe
+    plain = {**table, "wheat": crop.model_copy(update={"ripe_stage": None})}
+    _, ripe0 = calibrated_vitality(img, ids, {1: "wheat", 2: "wheat"}, plain, px, soil, return_ripe=True)
+    assert np.all(ripe0[np.isfinite(ripe0)] == 0)
