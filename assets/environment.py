@@ -33,7 +33,7 @@ from farm_pipeline.environment import water
 from farm_pipeline.core.errors import InputError
 from farm_pipeline.editing import edits_for_tile
 from farm_pipeline.evaluation import variants
-from farm_pipeline.fields.matching import field_ground_colours
+from farm_pipeline.fields.matching import field_ground_colours, field_texture_axes
 from farm_pipeline.core.geo import GeoRaster
 from farm_pipeline.core.versioning import code_version
 from farm_pipeline.io import vectors as road_vectors
@@ -64,7 +64,9 @@ RoadConfig = run_config(
 
 _TREES_VERSION = code_version(trees, params=trees.TreeParams)
 _ROADS_VERSION = code_version(roads, road_vectors, params=roads.RoadParams)
-_GRASS_VERSION = code_version(grass, ground_region, params=grass.GrassParams)
+from farm_pipeline.fields import matching as _matching  # noqa: E402 - the template texture the ground reads
+
+_GRASS_VERSION = code_version(grass, ground_region, _matching, params=grass.GrassParams)
 _WATER_VERSION = code_version(water, params=water.WaterBodyParams)
 
 GrassConfig = run_config("GrassConfig", grass.GrassParams, ["projection_intensity", "field_intensity", "blur_m"])
@@ -208,10 +210,12 @@ def road_graph(context: AssetExecutionContext, config: RoadConfig, imagery_tile:
 @asset(partitions_def=tiles_partitions, metadata=COG, group_name="environment", code_version=_GRASS_VERSION,
        deps=[tile_edits],
        description="Ground colour (RGB) over tile+halo: base grass / soil / forest-floor colours plus the projection "
-                   "intensity share of the satellite colour offsets (sec. 3); road surfaces painted.")
+                   "intensity share of the satellite colour offsets (sec. 3); bare and harvested fields: their "
+                   "template's colour and fine texture along the field's rows (tillage texture, issue 21); "
+                   "road surfaces painted.")
 @fail_fast
 def grass_layer(context: AssetExecutionContext, config: GrassConfig, imagery_tile: GeoRaster,
-                layer_masks: GeoRaster, road_edges, tile_fields, regions: RegionCatalog) -> GeoRaster:
+                layer_masks: GeoRaster, road_edges, tile_fields, strands, regions: RegionCatalog) -> GeoRaster:
     cfg, tile = tile_of(context, regions)
     ed = _tile_edits(cfg, tile)["region"]
     ctx = tile_context(cfg, tile, imagery=imagery_tile)
@@ -223,10 +227,14 @@ def grass_layer(context: AssetExecutionContext, config: GrassConfig, imagery_til
     with timer() as t:
         road_mask = roads.road_mask_from_edges(road_edges, ctx.transform, cls.shape)
         base = grass.field_base_colours(layer_masks.band("field_id"), field_ground_colours(tile_fields))
+        # bare and harvested fields: the template's fine texture along the field's rows (issue 21)
+        texture = grass.tillage_texture(layer_masks.band("field_id"), ctx.transform,
+                                        grass.tillage_fields(field_texture_axes(tile_fields), strands), p,
+                                        seed=cfg.seed)
         # one grass reference colour per region (not per tile): no colour step at tile seams
         reference = ground_region.region_grass_colour(cfg, regions.grid(cfg.name)[1])
         ground = grass.ground_colour(ctx.rgb, cls, ctx.pixel_size, p, road_mask=road_mask, valid=ctx.valid,
-                                     field_base=base, grass_reference=reference)
+                                     field_base=base, grass_reference=reference, field_texture=texture)
     add_metadata(context, {
         **tile_metadata(tile, t()),
         "projection_intensity": k,

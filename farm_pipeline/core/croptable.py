@@ -64,12 +64,19 @@ class CropParams(BaseModel):
     stage_height_m: dict[int, float] = Field(default_factory=dict)
     model: str | None = None
     ripe_stage: int | None = Field(default=None, ge=1)
+    residue: bool = False
     vitality: bool = True
     synth: dict[str, Any] | None = None
 
     @property
     def has_plants(self) -> bool:
-        """Whether the crop is drawn with plant instances (harvested land and bare soil are not)."""
+        """Whether the crop is a living canopy drawn with plant instances (harvested land and bare
+        soil are not; a ``residue`` crop's stubble rows are placed but are no canopy)."""
+        return self.plant_spacing_m is not None and bool(self.model) and not self.residue
+
+    @property
+    def places_instances(self) -> bool:
+        """Whether plant instances are laid along the crop's rows (a canopy or stubble rows)."""
         return self.plant_spacing_m is not None and bool(self.model)
 
     @property

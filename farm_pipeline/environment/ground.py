@@ -30,6 +30,7 @@ True
 
 from __future__ import annotations
 
+import math
 from typing import Annotated
 
 import cv2
@@ -67,6 +68,12 @@ class GrassParams(ParamsModel):
         Base colours under fields, under trees and on roads.
     blur_m : float
         Gaussian sigma (metres) applied to the satellite image before projection.
+    tillage_stripes, tillage_streaks, tillage_grain : float
+        Shares (relative amplitudes) of the three parts of the tillage texture of bare and
+        harvested fields (:func:`tillage_texture`): stripes across the row lattice, streaks
+        along the rows, fine grain.
+    tillage_streak_m : float
+        Length of the streaks along the rows (m).
     """
 
     section = "grass"
@@ -79,6 +86,10 @@ class GrassParams(ParamsModel):
     forest_floor_colour: RGBColour = (72.0, 84.0, 52.0)
     road_colour: RGBColour = (150.0, 146.0, 138.0)
     blur_m: float = Field(1.0, ge=0, le=50, description="smoothing before projection (m)")
+    tillage_stripes: float = Field(0.6, ge=0, le=1, description="tillage texture: stripes across the rows")
+    tillage_streaks: float = Field(0.7, ge=0, le=1, description="tillage texture: streaks along the rows")
+    tillage_grain: float = Field(0.4, ge=0, le=1, description="tillage texture: fine grain")
+    tillage_streak_m: float = Field(12.0, gt=0, le=500, description="length of the streaks along the rows (m)")
 
 
 def grass_mask(class_map: np.ndarray, road_mask: np.ndarray | None = None) -> np.ndarray:
@@ -92,7 +103,7 @@ def grass_mask(class_map: np.ndarray, road_mask: np.ndarray | None = None) -> np
 def ground_colour(rgb: np.ndarray, class_map: np.ndarray, pixel_size: float,
                   params: GrassParams | None = None, road_mask: np.ndarray | None = None,
                   valid: np.ndarray | None = None, field_base: np.ndarray | None = None,
-                  grass_reference=None) -> np.ndarray:
+                  grass_reference=None, field_texture: np.ndarray | None = None) -> np.ndarray:
     """Ground colour raster ``(H, W, 3)`` uint8 of a tile (projection intensity, section 3).
 
     Parameters
@@ -119,6 +130,9 @@ def ground_colour(rgb: np.ndarray, class_map: np.ndarray, pixel_size: float,
         statistic (:func:`farm_pipeline.environment.ground_region.region_grass_colour`) makes
         the grass colour of a pixel the same in every tile that sees it, so the ground does
         not step at tile seams. ``None``: the tile's own grass mean (as before).
+    field_texture : ndarray float (H, W, 3), optional
+        Colour offsets added to ``field_base`` (the tillage texture of bare and harvested
+        fields, :func:`tillage_texture`); NaN or 0 elsewhere.
 
     Returns
     -------
@@ -176,6 +190,11 @@ def ground_colour(rgb: np.ndarray, class_map: np.ndarray, pixel_size: float,
         if sel.any():
             mean = img[(cls == CLASS_FIELD) & ok].mean(0)
             out[sel] = fb[sel] + params.field_intensity * (img[sel] - mean)
+            if field_texture is not None:
+                ft = np.asarray(field_texture, np.float32)
+                if ft.shape != fb.shape:
+                    raise InputError("field_texture", f"shape {ft.shape} does not match the image {fb.shape}")
+                out[sel] += np.nan_to_num(ft[sel], nan=0.0)
     wet = (cls == CLASS_WATER) & ok
     if wet.any():
         out[wet] = img[wet]
@@ -200,5 +219,116 @@ def field_base_colours(field_ids: np.ndarray, colour_of_field: dict) -> np.ndarr
     return lut[np.clip(ids, 0, lut_n - 1)]
 
 
+def _hash01(*ints, seed: int = 0) -> np.ndarray:
+    """Deterministic uniform values in [0, 1) of integer lattice coordinates (splitmix64 mix)."""
+    h = np.full(np.broadcast(*ints).shape, np.uint64(seed * 0x9E3779B97F4A7C15 % (1 << 64)), np.uint64)
+    with np.errstate(over="ignore"):
+        for k in ints:
+            h ^= np.asarray(k, np.int64).astype(np.uint64) + np.uint64(0x9E3779B97F4A7C15) + (h << np.uint64(6)) \
+                + (h >> np.uint64(2))
+            h ^= h >> np.uint64(30)
+            h *= np.uint64(0xBF58476D1CE4E5B9)
+            h ^= h >> np.uint64(27)
+            h *= np.uint64(0x94D049BB133111EB)
+            h ^= h >> np.uint64(31)
+    return (h >> np.uint64(11)).astype(np.float64) / float(1 << 53)
+
+
+def _value_noise(u: np.ndarray, w: np.ndarray, seed: int) -> np.ndarray:
+    """Smooth value noise of unit variance at lattice coordinates ``(u, w)`` (cell size 1)."""
+    iu, iw = np.floor(u), np.floor(w)
+    fu, fw = u - iu, w - iw
+    su, sw = fu * fu * (3 - 2 * fu), fw * fw * (3 - 2 * fw)
+    iu, iw = iu.astype(np.int64), iw.astype(np.int64)
+    c = [[_hash01(iu + a, iw + b, seed=seed) for b in (0, 1)] for a in (0, 1)]
+    v = (c[0][0] * (1 - su) * (1 - sw) + c[1][0] * su * (1 - sw) + c[0][1] * (1 - su) * sw + c[1][1] * su * sw)
+    return (v - 0.5) / 0.214  # smoothstep-interpolated uniform lattice values have sd ~0.214 (measured)
+
+
+def tillage_texture(field_ids: np.ndarray, transform, field_texture: dict, params: GrassParams | None = None,
+                    seed: int = 0) -> np.ndarray:
+    """Colour offsets ``(H, W, 3)`` of the tillage texture of bare and harvested fields (issue 21).
+
+    A field without plant canopy is not one flat colour: the image shows the rows of the
+    last pass (stubble rows, combine swaths, tillage ridges) and streaks along them.  For a
+    field ``f`` with ``field_texture[f] = (axis, angle, period_m)`` - ``axis`` the colour
+    offset of one standard deviation of its template's fine texture (the first principal
+    colour axis of the template's high-passed pixels times its standard deviation, recorded
+    by :func:`farm_pipeline.fields.matching.classify_fields`), ``angle`` the direction of its
+    rows in the CRS (radians from east towards north: its dense strands / the region's row
+    lattice), ``period_m`` the spacing of its strand lattice - every pixel centre ``(x, y)``
+    gets ``n(x, y) * axis`` with a unit-variance texture in the field's row frame
+    ``u = x cos a + y sin a`` (along the rows), ``w = -x sin a + y cos a`` (across)::
+
+        n = (s_1 sqrt(2) sin(2 pi w / P + 0.6 N(u / L, 0)) + s_2 N(u / L, w / (P / 2))
+             + s_3 N(x / px, y / px)) / sqrt(s_1^2 + s_2^2 + s_3^2)
+
+    ``N`` smooth value noise of unit variance hashed from *world* lattice coordinates (so a
+    field crossing a tile seam, whose rows come from the region lattice, gets the same texture
+    in both tiles), ``L = tillage_streak_m``, ``s_1, s_2, s_3`` the stripe, streak and grain
+    shares of ``params``.  NaN outside the textured fields.
+    """
+    p = params or GrassParams()
+    ids = np.asarray(field_ids)
+    H, W = ids.shape
+    out = np.full((H, W, 3), np.nan, np.float32)
+    if not field_texture:
+        return out
+    px = float(abs(transform.a))
+    s1, s2, s3 = p.tillage_stripes, p.tillage_streaks, p.tillage_grain
+    norm = math.sqrt(s1 * s1 + s2 * s2 + s3 * s3) or 1.0
+    L = float(p.tillage_streak_m)
+    for fid, (axis, angle, period) in sorted(field_texture.items()):
+        rr, cc = np.nonzero(ids == int(fid))
+        if not len(rr):
+            continue
+        x = transform.c + (cc + 0.5) * transform.a + (rr + 0.5) * transform.b
+        y = transform.f + (cc + 0.5) * transform.d + (rr + 0.5) * transform.e
+        a = float(angle) if np.isfinite(angle) else 0.0
+        P = max(float(period), 2 * px)
+        u = x * math.cos(a) + y * math.sin(a)
+        w = -x * math.sin(a) + y * math.cos(a)
+        wiggle = _value_noise(u / L, np.zeros_like(u), seed + 1)
+        n = (s1 * math.sqrt(2.0) * np.sin(2 * np.pi * w / P + 0.6 * wiggle)
+             + s2 * _value_noise(u / L, w / (P / 2), seed + 2)
+             + s3 * math.sqrt(12.0) * (_hash01(np.floor(x / px), np.floor(y / px), seed=seed + 3) - 0.5)) / norm
+        out[rr, cc] = (n[:, None] * np.asarray(axis, np.float64)[None, :3]).astype(np.float32)
+    return out
+
+
+def field_row_angles(strands, kind: str = "dense") -> dict:
+    """``{field_id: angle}``: the mean direction (CRS radians from east, mod pi) of each field's
+    strands of ``kind``, length-weighted axial mean (angle doubling)."""
+    if strands is None or len(strands) == 0:
+        return {}
+    sel = strands[strands["kind"] == kind] if "kind" in strands.columns else strands
+    acc: dict[int, np.ndarray] = {}
+    for fid, g in zip(sel["field_id"], sel.geometry):
+        if g is None or g.is_empty:
+            continue
+        xy = np.asarray(g.coords, np.float64)
+        d = np.diff(xy, axis=0)
+        ln = np.hypot(d[:, 0], d[:, 1])
+        th = 2 * np.arctan2(d[:, 1], d[:, 0])
+        v = acc.setdefault(int(fid), np.zeros(2))
+        v += [(ln * np.cos(th)).sum(), (ln * np.sin(th)).sum()]
+    return {f: float(np.mod(0.5 * math.atan2(v[1], v[0]), math.pi)) for f, v in acc.items() if np.hypot(*v) > 0}
+
+
+def tillage_fields(field_axes: dict, strands, default_period_m: float = 6.0) -> dict:
+    """``{field_id: (axis, angle, period_m)}`` for :func:`tillage_texture`: each textured field's
+    template texture ``axis`` (``matching.field_texture_axes``), the mean direction of its dense
+    strands and their median spacing (``spacing_m``).  A field without strands (too small for
+    rows) gets angle 0 (east) and ``default_period_m``."""
+    angles = field_row_angles(strands)
+    period: dict[int, float] = {}
+    if strands is not None and len(strands) and "spacing_m" in strands.columns:
+        d = strands[strands["kind"] == "dense"] if "kind" in strands.columns else strands
+        for fid, grp in d.groupby("field_id")["spacing_m"]:
+            period[int(fid)] = float(np.median(grp.to_numpy(np.float64)))
+    return {int(f): (np.asarray(a, np.float64), angles.get(int(f), 0.0), period.get(int(f), default_period_m))
+            for f, a in field_axes.items()}
+
+
 #: bump when the ground colour model changes (Dagster code_version of grass_layer)
-__all__ += ["field_base_colours"]
+__all__ += ["field_base_colours", "tillage_texture", "field_row_angles", "tillage_fields"]

@@ -125,7 +125,7 @@ def baseline_crop_instances(field_ids, pixel_size: float, transform, field_crop:
     for fid in [int(f) for f in np.unique(flat) if f > 0]:
         sub = field_crop.get(fid)
         crop = crop_table.get(sub) if sub is not None else None
-        if crop is None or crop.plant_spacing_m is None:
+        if crop is None or crop.plant_spacing_m is None or crop.residue:  # the foliage tool scatters crops only
             continue
         lo, hi = np.searchsorted(sorted_ids, [fid, fid + 1])
         pix = order[lo:hi]

@@ -305,6 +305,39 @@ def field_ground_colours(field_subcategories) -> dict:
     return {int(f): g[i] for i, f in enumerate(field_subcategories["field_id"]) if np.isfinite(g[i]).all()}
 
 
+#: the template's fine texture is what a Gaussian of this sigma (m) removes
+TEXTURE_HIGHPASS_M = 4.0
+
+
+def template_texture_axis(t: Template) -> np.ndarray:
+    """Colour offset of one standard deviation of a template's fine texture (issue 21).
+
+    The template's pixels minus their Gaussian blur (sigma :data:`TEXTURE_HIGHPASS_M`): the
+    first principal axis of their colour covariance times the square root of its eigenvalue,
+    signed so that the offset brightens (sum of channels >= 0).  The tillage texture of bare
+    and harvested fields (:func:`farm_pipeline.environment.ground.tillage_texture`) has this
+    colour and amplitude.
+    """
+    rgb = np.asarray(t.rgb, np.float32)[..., :3]
+    sig = TEXTURE_HIGHPASS_M / float(t.pixel_size)
+    if min(rgb.shape[:2]) < 4:
+        return np.zeros(3)
+    hp = (rgb - cv2.GaussianBlur(rgb, (0, 0), sig, borderType=cv2.BORDER_REFLECT)).reshape(-1, 3).astype(np.float64)
+    w, v = np.linalg.eigh(np.cov(hp.T))
+    axis = v[:, -1] * math.sqrt(max(float(w[-1]), 0.0))
+    return axis if axis.sum() >= 0 else -axis
+
+
+def field_texture_axes(field_subcategories) -> dict:
+    """``{field_id: (r, g, b)}``: the template texture offset :func:`classify_fields` recorded
+    (``ground_tex_r/g/b``) where it is not zero; empty for a table without those columns."""
+    if field_subcategories is None or len(field_subcategories) == 0 or "ground_tex_r" not in field_subcategories:
+        return {}
+    g = field_subcategories[["ground_tex_r", "ground_tex_g", "ground_tex_b"]].to_numpy(np.float64)
+    return {int(f): g[i] for i, f in enumerate(field_subcategories["field_id"])
+            if np.isfinite(g[i]).all() and np.abs(g[i]).sum() > 0}
+
+
 def _inscribed_square(mask: np.ndarray, max_size: int) -> tuple[int, int, int] | None:
     """(row, col, size) of a large square inside ``mask`` (centred on the farthest-inside pixel)."""
     d = cv2.distanceTransform(np.pad(mask, 1).astype(np.uint8), cv2.DIST_L2, 5)[1:-1, 1:-1]
@@ -391,7 +424,10 @@ def classify_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, t
     (``ground_r, ground_g, ground_b``: the mean colour of the matched template for crops
     without plants, else the tile's soil colour: the bare-soil template's mean colour when
     it was cut from the scene or is a region window, ``soil_colour`` (default: the grass
-    layer's) otherwise) and ``template_source``, and the templates used.
+    layer's) otherwise), for those crops also the template's fine texture
+    (``ground_tex_r, ground_tex_g, ground_tex_b``: :func:`template_texture_axis`, 0 for planted
+    crops; the tillage texture of the ground, issue 21) and ``template_source``, and the
+    templates used.
     """
     from farm_pipeline.segmentation.features import texture_maps
 
@@ -416,14 +452,17 @@ def classify_fields(rgb: np.ndarray, field_ids: np.ndarray, pixel_size: float, t
     soil = next((t.mean_colour for t in used if t.crop == "bare_soil" and not t.builtin),
                 np.asarray(GrassParams().soil_colour if soil_colour is None else soil_colour, np.float64))
     ground = np.tile(soil, (len(match), 1))
+    tex = np.zeros((len(match), 3))
     for i, (sub, crop) in enumerate(zip(match["subcategory"], match["crop"])):
         p = crop_table.get(crop) if isinstance(crop, str) else None
         t = by_name.get(sub) if isinstance(sub, str) else None
         t = t or (by_crop.get(crop) if isinstance(crop, str) else None)
         if p is not None and not p.vitality and t is not None:
             ground[i] = t.mean_colour
+            tex[i] = template_texture_axis(t)
     for j, ch in enumerate("rgb"):
         match[f"ground_{ch}"] = ground[:, j].astype(np.float32) if len(match) else pd.Series(dtype="float32")
+        match[f"ground_tex_{ch}"] = tex[:, j].astype(np.float32) if len(match) else pd.Series(dtype="float32")
     match["template_source"] = [by_name[x].label if isinstance(x, str) and x in by_name else None
                                 for x in match["subcategory"]]
     return match, used

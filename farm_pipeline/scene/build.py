@@ -885,7 +885,7 @@ def row_instances_for_fields(fields, *, vitality: GeoRaster | None = None, bound
     import geopandas as gpd
     import shapely
 
-    spacing = {c: p.plant_spacing_m for c, p in builtin_crop_table().items() if p.plant_spacing_m and p.model}
+    spacing = {c: p.plant_spacing_m for c, p in builtin_crop_table().items() if p.has_plants}
     spacing.update(plant_spacing_m or {})
     cols: dict[str, list] = {k: [] for k in ("x", "y", "crop", "vitality", "yaw", "field_id")}
     for i, row in enumerate(fields.itertuples(index=False)):

@@ -6,7 +6,7 @@ import yaml
 from dagster import DagsterInstance, materialize
 
 from assets.environment import grass_layer, road_graph, tree_points
-from assets.fields import field_subcategories, tile_fields
+from assets.fields import field_subcategories, orientation_map, strands, tile_fields
 from assets.ingest import elevation_tile, imagery_tile
 from assets.partitions import TILES
 from assets.segmentation import field_polygons, layer_masks, region_labels, region_masks, tree_regions
@@ -43,7 +43,7 @@ def test_materialize_environment_assets(synth_region, tmp_path):
     io = FarmArtifactIOManager(root=str(tmp_path / "art"))
     res = materialize(
         [imagery_tile, elevation_tile, region_masks, region_labels, layer_masks, tree_regions, field_polygons,
-         field_subcategories, tile_fields, tree_points, road_graph, grass_layer],
+         field_subcategories, tile_fields, orientation_map, strands, tree_points, road_graph, grass_layer],
         partition_key=key, instance=instance,
         resources={"regions": catalog, "io_manager": io, "models": ModelWeights()},
     )

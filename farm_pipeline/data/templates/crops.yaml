@@ -23,6 +23,9 @@
 #                 Not a vitality interval: the appearance fit (fields/appearance.py) draws a
 #                 field at this stage where the ripe models explain its colour better than
 #                 the growing ones; its height is in stage_height_m. null / absent: none.
+# residue         true: the plants are crop residue (stubble rows of harvested land), placed
+#                 along the rows at plant_spacing_m but no living canopy (template matching's
+#                 green test and the vitality fit treat the crop as without plants).
 # vitality        false for harvested land and bare soil (no vitality map, fig. 4).
 # synth           look of the crop in the synthetic farm generator (farm_pipeline.synth.farm):
 #                 visible row spacing range (m), canopy cover range, healthy / weak canopy
@@ -77,11 +80,12 @@ crops:
   harvested:
     template: harvested.png
     row_spacing_m: 3.0
-    plant_spacing_m: null
+    plant_spacing_m: 0.5         # stubble clumps along the rows of the last pass (issue 21)
     coverage_radius_m: 0.5
     stages: []
     stage_height_m: {}
     model: stubble_v1
+    residue: true
     vitality: false
     synth: {spacing: [3.0, 6.0], cover: [0.5, 0.5], healthy: [190, 166, 122], weak: [170, 150, 110], soil: [140, 120, 96], nir: [115, 135], contrast: 0.5}
   bare_soil:
