@@ -718,7 +718,8 @@ def masked_ms_ssim(render, image, mask, *, min_pixels: int = 4) -> float | None:
     the contrast-structure map ``cs_j`` (scales 1-4) and the SSIM map (scale 5) are averaged
     over the mask pixels (the mask is 2x2-averaged with the images and kept where >= 0.5).
     ``MS-SSIM = prod_j relu(cs_j)^w_j * relu(ssim_5)^w_5`` with Wang et al.'s weights, as in
-    pytorch-msssim.  None when the mask has fewer than ``min_pixels`` pixels at the coarsest
+    pytorch-msssim.  Outside the mask both images get the image's mean colour over the mask,
+    so the neighbours of a field (other fields, roads) do not enter its score.  None when the mask has fewer than ``min_pixels`` pixels at the coarsest
     scale (a field under ~32 px a side).
     """
     a = np.asarray(render, np.float32)[..., :3]
@@ -726,6 +727,12 @@ def masked_ms_ssim(render, image, mask, *, min_pixels: int = 4) -> float | None:
     m = np.asarray(mask, np.float32)
     if a.shape != b.shape or m.shape != a.shape[:2]:
         raise InputError("mask", f"shapes {a.shape}, {b.shape} and mask {m.shape} do not match")
+    inside = m >= 0.5
+    if inside.any() and not inside.all():  # the surroundings are the same in both: only the field counts
+        fill = b[inside].mean(axis=0)
+        a, b = a.copy(), b.copy()
+        a[~inside] = fill
+        b[~inside] = fill
     c1, c2 = (0.01 * 255.0) ** 2, (0.03 * 255.0) ** 2
     vals = []
     for j in range(len(_MS_SSIM_WEIGHTS)):

@@ -38,9 +38,9 @@ that loop with the plant models themselves (analysis by synthesis):
 3. **Ripe fields** (issue 21): a crop with a ``ripe_stage`` (golden wheat, brown soybean,
    dry corn) has a second curve, measured the same way from its ripe models
    (:meth:`~farm_pipeline.core.croptable.CropParams.ripe_view`).  Each field is fitted with
-   both; the fit decides per field (its mean squared error, with the margin
-   ``RIPE_ERROR_RATIO``) whether its plants are drawn ripe, and the vitality is read from the
-   chosen curve.
+   both; the fit decides where in the field (the error difference with the margin
+   ``RIPE_ERROR_RATIO``, smoothed over ``RIPE_SMOOTH_M`` inside the field) its plants are
+   drawn ripe, and the vitality is read from the chosen curve there.
 """
 
 from __future__ import annotations
@@ -302,9 +302,12 @@ def appearance_curve(crop: CropParams, pixel_size: float, levels: int = _LEVELS)
     return curve
 
 
-#: a field is drawn ripe when its ripe models' fit error is below this share of the growing
+#: a pixel is drawn ripe where its ripe models' fit error is below this share of the growing
 #: models' (issue 21; chosen on the dev scenes 41.201467--92.079428 and 41.331528--92.025913 only)
 RIPE_ERROR_RATIO = 0.8
+#: the ripe / growing decision is the error difference averaged over a field's pixels with a
+#: Gaussian of this sigma (m): ripe parts of a field are drawn ripe, not single pixels
+RIPE_SMOOTH_M = 6.0
 
 
 def calibrated_vitality(rgb: np.ndarray, field_ids: np.ndarray, field_crop: dict, crop_table: dict,
@@ -327,9 +330,11 @@ def calibrated_vitality(rgb: np.ndarray, field_ids: np.ndarray, field_crop: dict
     return_ripe : bool
         Also return the ripe map (issue 21): for a crop with a ``ripe_stage`` the fit is made
         twice, with the growing models' curve and with the ripe models' curve
-        (:meth:`CropParams.ripe_view`); the field is drawn ripe (1) when the ripe curve's mean
-        squared error over the field is below ``RIPE_ERROR_RATIO`` times the growing curve's,
-        and its vitality is then the ripe curve's (the ripe models' density and colour).
+        (:meth:`CropParams.ripe_view`); a pixel is drawn ripe (1) where the ripe curve's
+        squared error, minus ``RIPE_ERROR_RATIO`` times the growing curve's, averaged over the
+        field's pixels with a Gaussian of ``RIPE_SMOOTH_M``, is negative (a uniformly ripe field
+        is ripe everywhere, a field ripening in parts is ripe in those parts), and its vitality
+        is then the ripe curve's (the ripe models' density and colour).
 
     Returns
     -------
@@ -372,15 +377,35 @@ def calibrated_vitality(rgb: np.ndarray, field_ids: np.ndarray, field_crop: dict
         p = smoothed[sigma][pix].astype(np.float64)  # (N, 3)
         soil = field_soil.get(int(fid), soil_colour)
         err = _fit_error(p, curve, soil)
-        is_ripe = False
+        v = _refine_argmin(err, curve.v)
+        is_ripe = np.zeros(len(pix), bool)
         if crop.ripe_stage is not None:
             rcurve = appearance_curve(crop.ripe_view(), pixel_size)
             err_r = _fit_error(p, rcurve, soil)
-            if err_r.min(1).mean() < RIPE_ERROR_RATIO * err.min(1).mean():
-                err, curve, is_ripe = err_r, rcurve, True
-        out.reshape(-1)[pix] = _refine_argmin(err, curve.v)
-        ripe_out.reshape(-1)[pix] = 1.0 if is_ripe else 0.0
+            is_ripe = _ripe_where(err_r.min(1) - RIPE_ERROR_RATIO * err.min(1), pix, ids.shape,
+                                  RIPE_SMOOTH_M / pixel_size)
+            if is_ripe.any():
+                v = np.where(is_ripe, _refine_argmin(err_r, rcurve.v), v)
+        out.reshape(-1)[pix] = v
+        ripe_out.reshape(-1)[pix] = is_ripe.astype(np.float32)
     return (out, ripe_out) if return_ripe else out
+
+
+def _ripe_where(d: np.ndarray, pix: np.ndarray, shape, sigma_px: float) -> np.ndarray:
+    """Where a field's ripe models fit better: ``d`` (ripe error minus the margin times the
+    growing models' error, per field pixel ``pix`` of a ``shape`` grid) averaged with a Gaussian
+    of ``sigma_px`` over the field's own pixels (normalised convolution), below 0."""
+    rr, cc = np.divmod(pix, shape[1])
+    r0, c0 = rr.min(), cc.min()
+    h, w = rr.max() - r0 + 1, cc.max() - c0 + 1
+    num = np.zeros((h, w), np.float32)
+    den = np.zeros((h, w), np.float32)
+    num[rr - r0, cc - c0] = d
+    den[rr - r0, cc - c0] = 1.0
+    s = max(0.5, float(sigma_px))
+    num = cv2.GaussianBlur(num, (0, 0), s, borderType=cv2.BORDER_CONSTANT)
+    den = cv2.GaussianBlur(den, (0, 0), s, borderType=cv2.BORDER_CONSTANT)
+    return (num[rr - r0, cc - c0] / np.maximum(den[rr - r0, cc - c0], 1e-6)) < 0
 
 
 def _fit_error(p: np.ndarray, curve: AppearanceCurve, soil) -> np.ndarray:
