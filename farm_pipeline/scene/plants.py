@@ -433,21 +433,22 @@ def _build_soybean(stage: int, v: float, t: float, g, ripe: bool = False):
     if ripe:  # senescent soybean (issue 21): yellowing canopy (high t) to brown, defoliated stems with pods
         height = 0.6 + 0.25 * t
         brown = _lerp(_DRY_BROWN, (0.66, 0.54, 0.33), t)
-        leafc = _lerp((0.62, 0.50, 0.28), (0.80, 0.74, 0.32), t)
+        leafc = _lerp((0.62, 0.50, 0.28), (0.80, 0.72, 0.44), t)  # browning to pale straw-yellow
         n = _iround(8 + 5 * t)
         leaves = 0
         for k in range(n):
             yaw = 2.39996323 * k + g.uniform(-0.3, 0.3)
             f = (k + 1) / (n + 1)
             d = _horizontal(yaw)
-            tip = np.array([0.0, height * (0.35 + 0.55 * f), 0.0]) + d * 0.17 * (1.2 - f)
+            # the canopy of a mature stand is closed across the rows (no bare stripes between them)
+            tip = np.array([0.0, height * (0.35 + 0.55 * f), 0.0]) + d * (0.15 + 0.12 * t) * (1.2 - f)
             _prism(soup, (0, 0, 0), tip, 0.007, 0.005, 3, brown * 0.8, cap=False)
             if k % 2 == 0:  # a pod
                 _blob(soup, tip * 0.7 + d * 0.02, (0.02, 0.012, 0.02), brown * g.uniform(0.9, 1.1), g, subdiv=0,
                       jitter=0.15)
             if g.uniform() < 0.2 + 0.8 * t:  # the leaves still on the plant, drooping
                 for j in range(3):
-                    _leaf(soup, tip, yaw + (j - 1) * 1.0, np.radians(0), 0.09 + 0.04 * t, 0.07 + 0.02 * t,
+                    _leaf(soup, tip, yaw + (j - 1) * 1.0, np.radians(0), 0.09 + 0.06 * t, 0.07 + 0.03 * t,
                           np.radians(60), (leafc * 0.85, leafc * g.uniform(0.9, 1.05)), segments=2, fold=0.1)
                     leaves += 1
         return soup, leaves, height, height

@@ -8,6 +8,7 @@ from assets.fields import crop_instances, field_subcategories, orientation_map, 
 from assets.ingest import elevation_tile, imagery_tile
 from assets.partitions import TILES
 from assets.segmentation import field_polygons, layer_masks, region_labels, region_masks
+from farm_pipeline.core.croptable import load_crop_table
 from farm_pipeline.io.raster import read_geoparquet, read_geotiff
 from resources import FarmArtifactIOManager, RegionCatalog
 from resources.models import ModelWeights
@@ -63,15 +64,22 @@ def test_materialize_field_assets(synth_region, tmp_path):
     b = st.total_bounds
     assert b[0] >= x0 - 1e-6 and b[2] <= x1 + 1e-6 and b[1] >= y0 - 1e-6 and b[3] <= y1 + 1e-6
 
-    vit = read_geotiff(art / "vitality_map" / f"{key}.tif").band("vitality")
+    vm = read_geotiff(art / "vitality_map" / f"{key}.tif")
+    vit = vm.band("vitality")
     fin = np.isfinite(vit)
     assert fin.any() and (vit[fin] >= 0).all() and (vit[fin] <= 1).all()
+    ripe = vm.band("ripe")  # issue 21: 1 where the fit draws ripe plants, 0 on the other fields with vitality
+    assert np.isin(ripe[fin], (0.0, 1.0)).all() and np.isnan(ripe[~fin]).all()
 
     plants = read_geoparquet(art / "crop_instances" / f"{key}.parquet")
     assert len(plants) > 1000
     assert {"crop", "stage", "vitality", "yaw", "scale", "height_m", "z"} <= set(plants.columns)
     core = catalog.tile(key)[1]
     assert core.core_contains(plants.geometry.x, plants.geometry.y).all()
+    table = load_crop_table()
+    ripe_stages = {table[c].ripe_stage for c in set(plants["crop"]) if table[c].ripe_stage is not None}
+    if (ripe[fin] == 1).any():
+        assert set(plants["stage"]) & ripe_stages  # ripe fields are drawn at their crop's ripe stage
 
 
 def test_layer_params_from_region_config_and_run_config():
