@@ -90,6 +90,21 @@ def test_rows_share_upstream_and_differ_where_configured(bench_run):
     assert out["baseline"]["psnr"] != out["ours"]["psnr"]
 
 
+def test_field_texture_is_reported_per_crop_class_in_the_last_json(bench_run):
+    """Issue 21: field_texture_ratio and field_ms_ssim per crop class, pooled per scene."""
+    bench, pipe, key, out = bench_run
+    tex = out["ours"]["field_texture"]
+    assert tex and all(d["fields"] >= 1 and d["pixels"] > 0 for d in tex.values())
+    assert all(d["field_texture_ratio"] is not None and 0 <= d["field_texture_ratio"] < 10 for d in tex.values())
+    per_scene = {"s": bench.aggregate([out], ["ours", "baseline"])}
+    agg = bench.scene_weighted(per_scene, ["ours", "baseline"])
+    js = bench.table_json(agg, per_scene, {"s": 1}, False)
+    assert set(js["field_texture_ratio"]["ours"]) == set(tex)
+    c = next(iter(tex))
+    assert js["field_texture_ratio"]["ours"][c] == tex[c]["field_texture_ratio"]
+    assert js["per_scene"]["s"]["field_ms_ssim"]["ours"][c] == tex[c]["field_ms_ssim"]
+
+
 def test_without_gl_the_benchmark_fails_instead_of_switching_method(synth_region, tmp_path, monkeypatch):
     import farm_pipeline.fields.appearance as ap
 
