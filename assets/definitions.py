@@ -36,6 +36,7 @@ _MODULES = [
     "assets.registry",
     "assets.schedules",
     "assets.run_monitor",
+    "assets.tile_batch",
 ]
 
 ASSETS, CHECKS, JOBS, SENSORS, SCHEDULES = [], [], [], [], []

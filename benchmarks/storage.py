@@ -1,15 +1,21 @@
 """What a km² costs to store, and what a tile run costs the Dagster instance (issue 18).
 
-Runs every tile asset of the chosen regions' tiles through Dagster (``farm_tile_job``, in
-process, one run per tile, as ``python -m assets.run_region`` does) on a fresh sqlite
-``DAGSTER_HOME`` and artifact root under ``--workdir``, then measures:
+Runs every tile asset of the chosen regions' tiles through Dagster on a fresh sqlite
+``DAGSTER_HOME`` and artifact root under ``--workdir`` -- batched by default: one
+``farm_tile_batch_job`` run of ``--batch`` tiles at a time (assets/tile_batch.py, executed in
+process); ``--per-tile``: one ``farm_tile_job`` run per tile in process -- and, with
+``--postgres URL``, again on a fresh PostgreSQL database (created on that server, from
+deploy/dagster.postgres.yaml, dropped at the end), then measures:
 
 * ``artifact_mb_per_km2`` and ``artifact_mb_per_km2_by_asset``: the artifact files of those
   tiles over the area of their cores (clipped to the imagery);
-* ``instance_kb_per_tile_run``: growth of the instance folder (``history/``: the per-run
-  event-log databases, ``index.db``, ``runs.db``; ``storage/``; ``schedules/``) per tile run;
-* ``orchestration_seconds_per_tile``: (wall of the tile runs - the sum of their step
-  durations) / tiles;
+* ``instance_kb_per_tile_run``: growth of the instance per tile (sqlite: the instance folder,
+  ``history/``: the per-run event-log databases, ``index.db``, ``runs.db``; ``storage/``;
+  ``schedules/``; PostgreSQL: the total relation size of every table of the database), the larger
+  of the two when both ran; ``instance_kb_per_tile_run_by_storage`` each;
+* ``orchestration_seconds_per_tile``: (wall of the tile runs through Dagster - the sum of the
+  tiles' step durations) / tiles, on the sqlite instance; ``orchestration_cpu_seconds_per_tile``
+  the same with this process's CPU time in place of the wall (insensitive to other load);
 * ``noop_rebuild_runs``: run requests of the monthly rebuild schedule right after the build
   (nothing changed), and ``noop_sensor_runs`` of the region sensor's first tick;
 * ``register_seconds_50k``: registering 50,000 tile keys on a fresh sqlite instance through
@@ -18,6 +24,7 @@ process, one run per tile, as ``python -m assets.run_region`` does) on a fresh s
     .venv/bin/python benchmarks/storage.py                                   # synth_farm: 1 km², 4 tiles at 0.5 m
     .venv/bin/python benchmarks/storage.py --synth-size-m 2048               # a new 4 km² synthetic region (16 tiles)
     .venv/bin/python benchmarks/storage.py --region data_samples/naip_kansas/region.yaml --tiles 2
+    .venv/bin/python benchmarks/storage.py --postgres postgresql+psycopg2://farm:farm@127.0.0.1:5432/farm_dagster
 
 Prints a table, then one JSON line.
 """
@@ -79,6 +86,92 @@ def register_50k(workdir: Path, n: int = 50_000) -> float:
     return dt_s
 
 
+def _pg_bytes(url: str) -> int:
+    import sqlalchemy as sa
+
+    eng = sa.create_engine(url)
+    try:
+        with eng.connect() as c:
+            return int(c.execute(sa.text("SELECT coalesce(sum(pg_total_relation_size(c.oid)), 0) FROM pg_class c "
+                                         "JOIN pg_namespace n ON n.oid = c.relnamespace WHERE n.nspname = 'public' "
+                                         "AND c.relkind = 'r'")).scalar())
+    finally:
+        eng.dispose()
+
+
+class _FreshPg:
+    """A new database on the server of ``admin_url`` (dropped on exit): its URL."""
+
+    def __init__(self, admin_url: str):
+        import uuid
+
+        import sqlalchemy as sa
+
+        self.admin = sa.engine.make_url(admin_url)
+        self.name = f"farm_bench_{uuid.uuid4().hex[:10]}"
+        self.url = self.admin.set(database=self.name).render_as_string(hide_password=False)
+
+    def _exec(self, sql):
+        import sqlalchemy as sa
+
+        eng = sa.create_engine(self.admin, isolation_level="AUTOCOMMIT")
+        try:
+            with eng.connect() as c:
+                c.execute(sa.text(sql))
+        finally:
+            eng.dispose()
+
+    def __enter__(self):
+        self._exec(f"CREATE DATABASE {self.name}")
+        return self.url
+
+    def __exit__(self, *exc):
+        self._exec(f"DROP DATABASE IF EXISTS {self.name} WITH (FORCE)")
+
+
+def run_tiles_through_dagster(instance, keys, *, batch: int, per_tile: bool = False) -> dict:
+    """Materialise ``keys`` through Dagster in this process; wall, CPU and step seconds, failures, runs."""
+    from dagster import DagsterEventType
+
+    from assets.definitions import defs
+    from assets.registry import TILE_JOB_NAME
+    from assets.tile_batch import BATCH_JOB_NAME, batch_run_config
+
+    quiet = {"loggers": {"console": {"config": {"log_level": "WARNING"}}}}
+    wall = cpu = step = 0.0
+    failed, runs = [], []
+    if per_tile:
+        job = defs.resolve_job_def(TILE_JOB_NAME)
+        groups = [[k] for k in keys]
+    else:
+        job = defs.resolve_job_def(BATCH_JOB_NAME)
+        groups = [keys[i:i + batch] for i in range(0, len(keys), batch)]
+    for g in groups:
+        t0, c0 = time.perf_counter(), time.process_time()
+        if per_tile:
+            res = job.execute_in_process(partition_key=g[0], instance=instance, raise_on_error=False, run_config=quiet)
+        else:
+            res = job.execute_in_process(instance=instance, raise_on_error=False, run_config=batch_run_config(g))
+        w, c = time.perf_counter() - t0, time.process_time() - c0
+        if per_tile:
+            s = sum(e.event_specific_data.duration_ms for e in res.all_events if e.is_step_success) / 1000.0
+            bad = [] if res.success else list(g)
+        else:  # the lanes' per-tile outcomes (assets/tile_batch.py)
+            outcomes = [r.event_log_entry.dagster_event.event_specific_data.expectation_result
+                        for r in instance.get_records_for_run(res.run_id, of_type=DagsterEventType.STEP_EXPECTATION_RESULT,
+                                                              limit=100_000).records]
+            outcomes = [o for o in outcomes if (o.label or "").startswith("tile ")]
+            s = sum(o.metadata["step_seconds"].value for o in outcomes)
+            bad = [o.metadata["tile"].value for o in outcomes if not o.success]
+            bad += [k for k in g if k not in {o.metadata["tile"].value for o in outcomes}]
+        wall, cpu, step = wall + w, cpu + c, step + s
+        runs.append(res.run_id)
+        failed += bad
+        print(f"{len(g)} tile(s) in one run: {'ok' if not bad else 'FAILED ' + str(bad)} {w:.1f} s wall, "
+              f"{c:.1f} CPU-s (steps {s:.1f} s)", flush=True)
+    return {"wall": wall, "cpu": cpu, "step": step, "failed": failed, "runs": runs}
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--region", action="append", help="region YAML (repeatable; default data_samples/synth_farm)")
@@ -92,6 +185,11 @@ def main(argv=None) -> int:
                          "dagster_home/dagster.yaml) or ConsolidatedSqliteEventLogStorage (one database)")
     ap.add_argument("--workdir", default="/tmp/farm-storage-bench")
     ap.add_argument("--register", type=int, default=50_000, help="keys for register_seconds (0: skip)")
+    ap.add_argument("--batch", type=int, default=16, help="tiles per farm_tile_batch_job run (default 16)")
+    ap.add_argument("--per-tile", action="store_true", help="one farm_tile_job run per tile instead (the old way)")
+    ap.add_argument("--postgres", metavar="URL",
+                    help="also measure the run history on PostgreSQL: a server URL whose user may create "
+                         "databases (a fresh database is made there and dropped)")
     args = ap.parse_args(argv)
 
     work = Path(args.workdir)
@@ -123,7 +221,7 @@ def main(argv=None) -> int:
 
     from assets.definitions import RESOURCES, TILE_ASSET_KEYS, defs
     from assets.rebuild import observe_edits, tiles_to_rebuild
-    from assets.registry import TILE_JOB_NAME, region_tiles_sensor, register_tiles
+    from assets.registry import region_tiles_sensor, register_tiles
     from assets.schedules import regional_rebuild_schedule
 
     catalog = RESOURCES["regions"]
@@ -133,26 +231,39 @@ def main(argv=None) -> int:
         ks = register_tiles(instance, catalog, name)
         keys += ks[: args.tiles] if args.tiles else ks
     observe_edits(instance, catalog, keys)
-    job = defs.resolve_job_def(TILE_JOB_NAME)
     s0 = _instance_bytes(home)
-    wall = step = 0.0
-    failed = []
-    per_run_db = []
-    for i, key in enumerate(keys, 1):
-        t0 = time.perf_counter()
-        res = job.execute_in_process(partition_key=key, instance=instance, raise_on_error=False,
-                                     run_config={"loggers": {"console": {"config": {"log_level": "WARNING"}}}})
-        w = time.perf_counter() - t0
-        s = sum(e.event_specific_data.duration_ms for e in res.all_events if e.is_step_success) / 1000.0
-        wall += w
-        step += s
-        db = home / "history" / "runs" / f"{res.run_id}.db"
-        per_run_db.append(db.stat().st_size if db.exists() else 0)
-        print(f"[{i}/{len(keys)}] {key}: {'ok' if res.success else 'FAILED'} {w:.1f} s (steps {s:.1f} s)", flush=True)
-        if not res.success:
-            failed.append(key)
+    run = run_tiles_through_dagster(instance, keys, batch=args.batch, per_tile=args.per_tile)
+    wall, step, cpu, failed = run["wall"], run["step"], run["cpu"], run["failed"]
+    per_run_db = [(home / "history" / "runs" / f"{r}.db").stat().st_size
+                  if (home / "history" / "runs" / f"{r}.db").exists() else 0 for r in run["runs"]]
     s1 = _instance_bytes(home)
     n = max(len(keys), 1)
+    kb_by_storage = {"sqlite": round((s1 - s0) / n / 1024, 1)}
+    if args.postgres:
+        import tempfile
+
+        from dagster import DagsterInstance as _DI
+
+        with _FreshPg(args.postgres) as url, tempfile.TemporaryDirectory(dir=work) as pg_home:
+            shutil.copy(REPO / "deploy" / "dagster.postgres.yaml", Path(pg_home) / "dagster.yaml")
+            old_url = os.environ.get("DAGSTER_PG_URL")
+            os.environ["DAGSTER_PG_URL"] = url
+            try:
+                with _DI.from_config(pg_home) as pg:
+                    from assets.registry import register_keys
+
+                    register_keys(pg, keys)
+                    observe_edits(pg, catalog, keys)
+                    p0 = _pg_bytes(url)
+                    pg_run = run_tiles_through_dagster(pg, keys, batch=args.batch, per_tile=args.per_tile)
+                    p1 = _pg_bytes(url)
+                failed += [f"postgresql:{k}" for k in pg_run["failed"]]
+                kb_by_storage["postgresql"] = round((p1 - p0) / n / 1024, 1)
+            finally:
+                if old_url is None:
+                    os.environ.pop("DAGSTER_PG_URL", None)
+                else:
+                    os.environ["DAGSTER_PG_URL"] = old_url
 
     area = sum(_core_area_km2(catalog, k) for k in keys)
     by_asset = {}
@@ -170,7 +281,9 @@ def main(argv=None) -> int:
                                 repository_def=defs.get_repository_def()) as ctx:
         out = regional_rebuild_schedule(ctx)
     built = set(keys)  # tiles registered but not built here (--tiles) are rightly missing: not counted
-    noop_runs = len([r for r in out if r.partition_key in built]) if isinstance(out, list) else 0
+    from assets.tile_batch import tiles_of_run_config
+
+    noop_runs = len([r for r in out if set(tiles_of_run_config(r.run_config)) & built]) if isinstance(out, list) else 0
     with build_sensor_context(instance=instance, resources={"regions": catalog},
                               repository_def=defs.get_repository_def()) as sctx:
         sres = region_tiles_sensor(sctx)
@@ -186,16 +299,22 @@ def main(argv=None) -> int:
     for name, v in sorted(by_asset.items(), key=lambda kv: -kv[1]):
         print(f"{name:24s} {v:10.3f}")
     print(f"{'total':24s} {total:10.2f}   over {area:.3f} km² ({len(keys)} tiles)")
-    print(f"instance: {(s1 - s0) / n / 1024:.0f} KB per tile run (per-run db {sum(per_run_db) / n / 1024:.0f} KB)")
+    print(f"instance: {kb_by_storage} KB per tile (per-run db {sum(per_run_db) / n / 1024:.0f} KB); "
+          f"{'one run per tile' if args.per_tile else f'{args.batch} tiles per run'}")
+    print(f"orchestration: {(wall - step) / n:.2f} s per tile of wall, {(cpu - step) / n:.2f} CPU-s "
+          f"(wall {wall:.1f} s, CPU {cpu:.1f} s, steps {step:.1f} s over {n} tiles)")
     out = {
         "regions": [Path(r).parent.name for r in regions], "tiles": len(keys), "failed": failed,
         "area_km2": round(area, 4),
         "artifact_mb_per_km2": total, "artifact_mb_per_km2_by_asset": by_asset,
         "artifact_mb_per_km2_without_tile_scene": round(total - by_asset.get("tile_scene", 0.0), 2),
-        "instance_kb_per_tile_run": round((s1 - s0) / n / 1024, 1),
+        "instance_kb_per_tile_run": max(kb_by_storage.values()),
+        "instance_kb_per_tile_run_by_storage": kb_by_storage,
         "instance_run_db_kb_per_tile_run": round(sum(per_run_db) / n / 1024, 1),
-        "instance_storage": f"sqlite ({args.event_log} event log)",
+        "instance_storage": f"sqlite ({args.event_log} event log)" + (" and postgresql" if args.postgres else ""),
+        "tiles_per_run": 1 if args.per_tile else min(args.batch, len(keys)),
         "orchestration_seconds_per_tile": round((wall - step) / n, 3),
+        "orchestration_cpu_seconds_per_tile": round((cpu - step) / n, 3),
         "wall_seconds_per_tile": round(wall / n, 2),
         "noop_rebuild_runs": noop_runs, "noop_sensor_runs": noop_sensor,
         "noop_rebuild_tiles": len(left), "rebuild_dry_run_seconds": round(dry_run_s, 3),

@@ -15,6 +15,11 @@ partitions with this executor).  ``defs`` is a code location with that job, e.g.
     dagster job execute -m deploy.dask_executor -j farm_tile_job_dask \\
         -c deploy/dask_run_config.yaml --tags '{"dagster/partition": "naip_kansas__c000_r000"}'
 
+``dask_batch_job()`` builds ``farm_tile_batch_job_dask``: many tiles in one run, each lane of
+``assets/tile_batch.py`` a dask task (its tiles' steps in that worker process), e.g.::
+
+    python -m deploy.dask_batch --address tcp://SCHEDULER:8786 REGION.yaml
+
 Steps run on the dask workers: each rebuilds the job from its reconstructable pointer, so the
 workers need this repository importable (the same image / checkout) and the same instance
 (``DAGSTER_HOME``, PostgreSQL for several machines) and artifact root.
@@ -43,9 +48,12 @@ from dagster_dask.executor import (
     query_on_dask_worker,
 )
 
-__all__ = ["farm_dask_executor", "FarmDaskExecutor", "dask_tile_job", "DASK_JOB_NAME", "defs"]
+__all__ = ["farm_dask_executor", "FarmDaskExecutor", "dask_tile_job", "dask_batch_job", "DASK_JOB_NAME",
+           "DASK_BATCH_JOB_NAME", "defs"]
 
 DASK_JOB_NAME = "farm_tile_job_dask"
+#: farm_tile_batch_job (assets/tile_batch.py) on dask: each lane (its tiles' steps in process) is one dask task
+DASK_BATCH_JOB_NAME = "farm_tile_batch_job_dask"
 
 
 class _Box:
@@ -121,17 +129,35 @@ def _tile_job_parts():
     return d, sel
 
 
-def _defs() -> Definitions:
+def _defs(lanes: int | None = None) -> Definitions:
+    from assets.tile_batch import BATCH_LANES, batch_graph
+
     d, sel = _tile_job_parts()
     job = define_asset_job(DASK_JOB_NAME, selection=sel, partitions_def=d.tiles_partitions,
                            executor_def=farm_dask_executor, tags={"farm/kind": "tile"},
                            description="farm_tile_job with its steps on a dask.distributed cluster.")
-    return Definitions(assets=d.ASSETS, asset_checks=d.CHECKS, jobs=[job], resources=d.RESOURCES)
+    batch = batch_graph(lanes or BATCH_LANES).to_job(
+        name=DASK_BATCH_JOB_NAME, executor_def=farm_dask_executor, tags={"farm/kind": "tile"},
+        description="farm_tile_batch_job with each lane on a dask.distributed worker (run config: the lanes' tiles).")
+    return Definitions(assets=d.ASSETS, asset_checks=d.CHECKS, jobs=[job, batch], resources=d.RESOURCES)
 
 
 def dask_tile_job():
     """The job ``farm_tile_job_dask`` (reconstructable: ``reconstructable(dask_tile_job)``)."""
     return _defs().resolve_job_def(DASK_JOB_NAME)
+
+
+def dask_batch_job(lanes: int | None = None):
+    """The job ``farm_tile_batch_job_dask`` with ``lanes`` lanes (default ``BATCH_LANES``); reconstructable
+    on the workers with :func:`reconstructable_batch_job`."""
+    return _defs(lanes).resolve_job_def(DASK_BATCH_JOB_NAME)
+
+
+def reconstructable_batch_job(lanes: int):
+    """``dask_batch_job(lanes)`` as a pointer the dask workers rebuild the job from."""
+    from dagster._core.definitions.reconstruct import build_reconstructable_job
+
+    return build_reconstructable_job("deploy.dask_executor", "dask_batch_job", reconstructable_args=(lanes,))
 
 
 defs = _defs()

@@ -87,7 +87,9 @@ def test_nothing_changed_launches_nothing_then_an_edit_selects_its_tile(built, c
     assert stale.startswith("stale: ") and "strands" in stale and "crop_instances" in stale
     assert "field_subcategories" not in stale and "tree_points" not in stale
     reqs = list(_tick(built))
-    assert [r.partition_key for r in reqs] == [key] and "2027-03" in reqs[0].run_key
+    from assets.tile_batch import tiles_of_run_config
+
+    assert [tiles_of_run_config(r.run_config) for r in reqs] == [[key]] and "2027-03" in reqs[0].run_key
     assert rb.main([]) == 0
     out = capsys.readouterr().out
     assert "1 of 1 tile(s) to rebuild (dry run)" in out and f"{key}: stale: " in out

@@ -10,6 +10,7 @@ from dagster import DagsterInstance, DagsterRunStatus, SkipReason, build_schedul
 
 from assets.partitions import TILES
 from assets.schedules import REBUILD_CRON, rebuild_requests, regional_rebuild_schedule
+from assets.tile_batch import tiles_of_run_config
 from resources import RegionCatalog
 
 from tests.conftest import write_region, write_tif
@@ -22,7 +23,7 @@ def _catalog(tmp_path):
     return RegionCatalog(region_configs=[str(write_region(tmp_path, name="alpha", tile_size_m=50, halo_m=5))])
 
 
-def test_schedule_requests_one_run_per_registered_tile(tmp_path):
+def test_schedule_requests_batched_runs_of_the_registered_tiles(tmp_path):
     catalog = _catalog(tmp_path)
     with instance_for_test() as instance:
         _check_schedule(instance, catalog)
@@ -37,14 +38,17 @@ def _check_schedule(instance, catalog):
     with build_schedule_context(instance=instance, scheduled_execution_time=when,
                                 resources={"regions": catalog}) as ctx:
         reqs = list(regional_rebuild_schedule(ctx))
-    assert sorted(r.partition_key for r in reqs) == sorted(keys)
-    assert len({r.run_key for r in reqs}) == 4 and all("2026-12" in r.run_key for r in reqs)
+    # one farm_tile_batch_job run for the region's 4 tiles, split over its lanes
+    assert len(reqs) == 1 and reqs[0].job_name == "farm_tile_batch_job" and reqs[0].partition_key is None
+    assert tiles_of_run_config(reqs[0].run_config) == sorted(keys)
+    assert reqs[0].run_config["ops"]["tile_lane_0"]["config"]["tiles"] == sorted(keys)[0::2]
+    assert "2026-12" in reqs[0].run_key and reqs[0].tags["farm/tiles"] == "4"
     assert all(r.tags["farm/trigger"] == "regional_rebuild" and r.tags["farm/region"] == "alpha" for r in reqs)
     # next month: new run keys, the same tiles
     with build_schedule_context(instance=instance, scheduled_execution_time=when.replace(year=2027, month=1),
                                 resources={"regions": catalog}) as ctx2:
         reqs2 = list(regional_rebuild_schedule(ctx2))
-    assert {r.partition_key for r in reqs2} == set(keys)
+    assert {k for r in reqs2 for k in tiles_of_run_config(r.run_config)} == set(keys)
     assert not {r.run_key for r in reqs} & {r.run_key for r in reqs2}
 
 
@@ -58,18 +62,23 @@ def test_schedule_skips_without_tiles(tmp_path):
 
 def test_rebuild_requests_validates_and_orders():
     reqs, skipped = rebuild_requests(["b__c000_r000", "a__c001_r000", "a__c000_r000", "a__c000_r000"], {"a"}, "p")
-    assert [r.partition_key for r in reqs] == ["a__c000_r000", "a__c001_r000"]
+    assert [tiles_of_run_config(r.run_config) for r in reqs] == [["a__c000_r000", "a__c001_r000"]]
     assert skipped == ["b__c000_r000"]
     with pytest.raises(ValueError):
         rebuild_requests(["a__c000_r000"], {"a"}, "")
+    # at most `batch` tiles per run, one region per run, distinct run keys
+    keys = [f"a__c{c:03d}_r000" for c in range(5)] + ["c__c000_r000"]
+    reqs, _ = rebuild_requests(keys, {"a", "c"}, "p", batch=2)
+    assert [tiles_of_run_config(r.run_config) for r in reqs] == [keys[0:2], keys[2:4], keys[4:5], keys[5:]]
+    assert len({r.run_key for r in reqs}) == 4 and [r.tags["farm/region"] for r in reqs] == ["a", "a", "a", "c"]
 
 
-def test_schedule_is_registered_monthly_against_the_tile_job():
+def test_schedule_is_registered_monthly_against_the_tile_batch_job():
     from assets.definitions import defs
 
     sched = defs.get_schedule_def("regional_rebuild_schedule")
     assert sched.cron_schedule == REBUILD_CRON == "0 2 1 * *"
-    assert sched.job_name == "farm_tile_job"
+    assert sched.job_name == "farm_tile_batch_job"
     job = defs.resolve_job_def("farm_tile_job")
     assert job.partitions_def is not None and job.partitions_def.name == TILES
 
