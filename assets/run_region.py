@@ -34,10 +34,25 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 
 
+def _user_error(err) -> str:
+    # the user code's exception, not Dagster's wrappers (step execution error; a retry request)
+    while err.cause is not None and err.cls_name in ("DagsterExecutionStepExecutionError", "RetryRequestedFromPolicy"):
+        err = err.cause
+    return err.message
+
+
+def _first_line(msg: str) -> str:
+    return msg.strip().splitlines()[0] if msg.strip() else msg
+
+
 def failure_summary(result) -> str:
-    """One line per failed step of an in-process run: ``step: message`` (the InputError's own line when it is one)."""
+    """One line per failed step of an in-process run: ``step: message`` (the InputError's own line when it is one;
+    after retries ran out, with the last try's error)."""
     out = []
+    last_retry = {}  # step -> the error of its last try that was retried
     for e in result.all_events:
+        if e.event_type_value == "STEP_UP_FOR_RETRY" and getattr(e.event_specific_data, "error", None) is not None:
+            last_retry[e.step_key] = _first_line(_user_error(e.event_specific_data.error))
         if not e.is_step_failure:
             continue
         data = e.step_failure_data
@@ -45,13 +60,13 @@ def failure_summary(result) -> str:
         if ufd is not None and ufd.description:
             msg = ufd.description
         elif data.error is not None:
-            err = data.error
-            while err.cause is not None and err.cls_name == "DagsterExecutionStepExecutionError":
-                err = err.cause  # the user code's exception, not Dagster's wrapper
-            msg = err.message
+            msg = _user_error(data.error)
         else:
             msg = e.message or "step failed"
-        out.append(f"{e.step_key}: {msg.strip().splitlines()[0] if msg.strip() else msg}")
+        msg = _first_line(msg)
+        if e.step_key in last_retry and last_retry[e.step_key] not in msg:
+            msg = f"{msg} (last try: {last_retry[e.step_key]})"
+        out.append(f"{e.step_key}: {msg}")
     if not out:
         msgs = [e.message for e in result.all_events if e.is_failure]
         return msgs[-1] if msgs else "see the run log"

@@ -13,9 +13,12 @@ deploy/dagster.postgres.yaml, dropped at the end), then measures:
   ``history/``: the per-run event-log databases, ``index.db``, ``runs.db``; ``storage/``;
   ``schedules/``; PostgreSQL: the total relation size of every table of the database), the larger
   of the two when both ran; ``instance_kb_per_tile_run_by_storage`` each;
-* ``orchestration_seconds_per_tile``: (wall of the tile runs through Dagster - the sum of the
-  tiles' step durations) / tiles, on the sqlite instance; ``orchestration_cpu_seconds_per_tile``
-  the same with this process's CPU time in place of the wall (insensitive to other load);
+* ``orchestration_seconds_per_tile``: (wall of the tile runs through Dagster - the stage work) /
+  tiles, on the sqlite instance, where the stage work is the time spent in the asset and check
+  compute functions and the artifact IO manager (:class:`StageTimer`);
+  ``orchestration_cpu_seconds_per_tile`` the same in this process's CPU seconds (insensitive to
+  other load on the machine, which the wall is not); ``..._outside_steps``: wall minus the step
+  durations Dagster records (the old measure: a step's duration includes its event handling);
 * ``noop_rebuild_runs``: run requests of the monthly rebuild schedule right after the build
   (nothing changed), and ``noop_sensor_runs`` of the region sensor's first tick;
 * ``register_seconds_50k``: registering 50,000 tile keys on a fresh sqlite instance through
@@ -129,6 +132,68 @@ class _FreshPg:
         self._exec(f"DROP DATABASE IF EXISTS {self.name} WITH (FORCE)")
 
 
+class StageTimer:
+    """Wall and CPU seconds (this process, all threads) spent in the stage work itself: the asset
+    and check compute functions and the artifact IO manager's ``handle_output`` / ``load_input``;
+    everything else of a run through Dagster is orchestration.  Patches Dagster's
+    ``invoke_compute_fn`` (a generator result is timed per ``next``); the batch lanes are not
+    stage work (their tiles' compute functions, inside them, are)."""
+
+    def __init__(self):
+        self.wall = self.cpu = 0.0
+        self._depth = 0
+
+    def _timed(self, f, *a, **k):
+        if self._depth:
+            return f(*a, **k)
+        self._depth += 1
+        t, c = time.perf_counter(), time.process_time()
+        try:
+            return f(*a, **k)
+        finally:
+            self.wall += time.perf_counter() - t
+            self.cpu += time.process_time() - c
+            self._depth -= 1
+
+    def _gen(self, it):
+        while True:
+            try:
+                v = self._timed(next, it)
+            except StopIteration as stop:
+                return stop.value
+            yield v
+
+    def __enter__(self):
+        import inspect
+
+        from dagster._core.execution.plan import compute_generator as cg
+
+        from resources import FarmArtifactIOManager
+
+        self._saved = (cg.invoke_compute_fn, FarmArtifactIOManager.handle_output, FarmArtifactIOManager.load_input)
+        orig_invoke, orig_out, orig_in = self._saved
+        timer = self
+
+        def invoke(fn, *a, **k):
+            name = getattr(getattr(fn, "decorated_fn", fn), "__name__", "")
+            if name == "lane":  # assets/tile_batch.py: orchestration around its tiles' stage work
+                return orig_invoke(fn, *a, **k)
+            res = timer._timed(orig_invoke, fn, *a, **k)
+            return timer._gen(res) if inspect.isgenerator(res) else res
+
+        cg.invoke_compute_fn = invoke
+        FarmArtifactIOManager.handle_output = lambda io, ctx, obj: timer._timed(orig_out, io, ctx, obj)
+        FarmArtifactIOManager.load_input = lambda io, ctx: timer._timed(orig_in, io, ctx)
+        return self
+
+    def __exit__(self, *exc):
+        from dagster._core.execution.plan import compute_generator as cg
+
+        from resources import FarmArtifactIOManager
+
+        cg.invoke_compute_fn, FarmArtifactIOManager.handle_output, FarmArtifactIOManager.load_input = self._saved
+
+
 def run_tiles_through_dagster(instance, keys, *, batch: int, per_tile: bool = False) -> dict:
     """Materialise ``keys`` through Dagster in this process; wall, CPU and step seconds, failures, runs."""
     from dagster import DagsterEventType
@@ -146,13 +211,17 @@ def run_tiles_through_dagster(instance, keys, *, batch: int, per_tile: bool = Fa
     else:
         job = defs.resolve_job_def(BATCH_JOB_NAME)
         groups = [keys[i:i + batch] for i in range(0, len(keys), batch)]
+    stage_wall = stage_cpu = 0.0
     for g in groups:
         t0, c0 = time.perf_counter(), time.process_time()
-        if per_tile:
-            res = job.execute_in_process(partition_key=g[0], instance=instance, raise_on_error=False, run_config=quiet)
-        else:
-            res = job.execute_in_process(instance=instance, raise_on_error=False, run_config=batch_run_config(g))
+        with StageTimer() as st:
+            if per_tile:
+                res = job.execute_in_process(partition_key=g[0], instance=instance, raise_on_error=False,
+                                             run_config=quiet)
+            else:
+                res = job.execute_in_process(instance=instance, raise_on_error=False, run_config=batch_run_config(g))
         w, c = time.perf_counter() - t0, time.process_time() - c0
+        stage_wall, stage_cpu = stage_wall + st.wall, stage_cpu + st.cpu
         if per_tile:
             s = sum(e.event_specific_data.duration_ms for e in res.all_events if e.is_step_success) / 1000.0
             bad = [] if res.success else list(g)
@@ -168,8 +237,9 @@ def run_tiles_through_dagster(instance, keys, *, batch: int, per_tile: bool = Fa
         runs.append(res.run_id)
         failed += bad
         print(f"{len(g)} tile(s) in one run: {'ok' if not bad else 'FAILED ' + str(bad)} {w:.1f} s wall, "
-              f"{c:.1f} CPU-s (steps {s:.1f} s)", flush=True)
-    return {"wall": wall, "cpu": cpu, "step": step, "failed": failed, "runs": runs}
+              f"{c:.1f} CPU-s (steps {s:.1f} s; stage work {st.wall:.1f} s, {st.cpu:.1f} CPU-s)", flush=True)
+    return {"wall": wall, "cpu": cpu, "step": step, "failed": failed, "runs": runs,
+            "stage_wall": stage_wall, "stage_cpu": stage_cpu}
 
 
 def main(argv=None) -> int:
@@ -234,6 +304,7 @@ def main(argv=None) -> int:
     s0 = _instance_bytes(home)
     run = run_tiles_through_dagster(instance, keys, batch=args.batch, per_tile=args.per_tile)
     wall, step, cpu, failed = run["wall"], run["step"], run["cpu"], run["failed"]
+    stage_wall, stage_cpu = run["stage_wall"], run["stage_cpu"]
     per_run_db = [(home / "history" / "runs" / f"{r}.db").stat().st_size
                   if (home / "history" / "runs" / f"{r}.db").exists() else 0 for r in run["runs"]]
     s1 = _instance_bytes(home)
@@ -301,8 +372,9 @@ def main(argv=None) -> int:
     print(f"{'total':24s} {total:10.2f}   over {area:.3f} km² ({len(keys)} tiles)")
     print(f"instance: {kb_by_storage} KB per tile (per-run db {sum(per_run_db) / n / 1024:.0f} KB); "
           f"{'one run per tile' if args.per_tile else f'{args.batch} tiles per run'}")
-    print(f"orchestration: {(wall - step) / n:.2f} s per tile of wall, {(cpu - step) / n:.2f} CPU-s "
-          f"(wall {wall:.1f} s, CPU {cpu:.1f} s, steps {step:.1f} s over {n} tiles)")
+    print(f"orchestration per tile: {(wall - stage_wall) / n:.2f} s wall, {(cpu - stage_cpu) / n:.2f} CPU-s "
+          f"(runs: {wall:.1f} s wall, {cpu:.1f} CPU-s; stage work {stage_wall:.1f} s, {stage_cpu:.1f} CPU-s; "
+          f"step durations {step:.1f} s; {n} tiles; load {os.getloadavg()[0]:.1f})")
     out = {
         "regions": [Path(r).parent.name for r in regions], "tiles": len(keys), "failed": failed,
         "area_km2": round(area, 4),
@@ -313,8 +385,12 @@ def main(argv=None) -> int:
         "instance_run_db_kb_per_tile_run": round(sum(per_run_db) / n / 1024, 1),
         "instance_storage": f"sqlite ({args.event_log} event log)" + (" and postgresql" if args.postgres else ""),
         "tiles_per_run": 1 if args.per_tile else min(args.batch, len(keys)),
-        "orchestration_seconds_per_tile": round((wall - step) / n, 3),
-        "orchestration_cpu_seconds_per_tile": round((cpu - step) / n, 3),
+        "orchestration_seconds_per_tile": round((wall - stage_wall) / n, 3),
+        "orchestration_cpu_seconds_per_tile": round((cpu - stage_cpu) / n, 3),
+        "stage_work_seconds_per_tile": round(stage_wall / n, 3),
+        "stage_work_cpu_seconds_per_tile": round(stage_cpu / n, 3),
+        "orchestration_seconds_per_tile_outside_steps": round((wall - step) / n, 3),
+        "load_average_1min_at_end": round(os.getloadavg()[0], 2),
         "wall_seconds_per_tile": round(wall / n, 2),
         "noop_rebuild_runs": noop_runs, "noop_sensor_runs": noop_sensor,
         "noop_rebuild_tiles": len(left), "rebuild_dry_run_seconds": round(dry_run_s, 3),

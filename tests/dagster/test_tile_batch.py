@@ -82,9 +82,29 @@ def test_batch_run_materialises_each_tile_under_its_partition_and_a_failing_tile
         assert by_part[good].asset_materialization.tags.get("dagster/data_version")
     assert inst.get_materialized_partitions(AssetKey("tile_scene")) == {good}
     assert tiles_to_rebuild(inst, [good], defs=defs) == {}
-    checks = [r for r in inst.get_records_for_run(res.run_id, of_type=DagsterEventType.ASSET_CHECK_EVALUATION).records]
-    assert checks and all(r.event_log_entry.dagster_event.event_specific_data.partition == good for r in checks)
-    assert all(r.event_log_entry.dagster_event.event_specific_data.passed for r in checks)
+    # lineage: every input event pointer of the good tile's materialisations is the real storage id
+    # of that input's materialisation of the same tile (not the private instance's id)
+    latest = {a.to_user_string(): {r.partition_key: r.storage_id for r in inst.fetch_materializations(a, limit=5).records}
+              for a in TILE_ASSET_KEYS}
+    pointers = 0
+    for a in TILE_ASSET_KEYS:
+        tags = {r.partition_key: r for r in inst.fetch_materializations(a, limit=5).records}[good] \
+            .asset_materialization.tags
+        for t, v in tags.items():
+            dep = t.removeprefix("dagster/input_event_pointer/")
+            if dep != t and dep in latest:
+                assert v == str(latest[dep][good]), (a, dep, v)
+                pointers += 1
+    assert pointers >= len(TILE_ASSET_KEYS) - 1
+    evals = [r.event_log_entry.dagster_event.event_specific_data
+             for r in inst.get_records_for_run(res.run_id, of_type=DagsterEventType.ASSET_CHECK_EVALUATION).records]
+    seen = [(c.asset_key.to_user_string(), c.check_name, c.partition, c.passed) for c in evals]
+    n_checks = len(defs.resolve_job_def("farm_tile_job").asset_layer.asset_graph.asset_check_keys)
+    good_checks = [c for c in evals if c.partition == good]
+    assert len(good_checks) == n_checks and all(c.passed for c in good_checks), seen
+    assert {c.partition for c in evals} <= {good, bad}, seen
+    checks = [r for r in inst.get_records_for_run(res.run_id, of_type=DagsterEventType.ASSET_CHECK_EVALUATION).records
+              if r.event_log_entry.dagster_event.event_specific_data.partition == good]
     # a check points at the materialisation of this run it checked (real storage ids, not the inner run's)
     target = checks[0].event_log_entry.dagster_event.event_specific_data
     checked = inst.fetch_materializations(target.asset_key, limit=5).records
