@@ -236,7 +236,7 @@ def dask_cli_cluster(tmp_path, pg_database):
                 p.terminate()
         for p, fh in procs:
             try:
-                p.wait(timeout=20)
+                p.wait(timeout=10)
             except subprocess.TimeoutExpired:
                 try:
                     psutil.Process(p.pid).kill()
