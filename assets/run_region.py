@@ -237,19 +237,55 @@ def _storage_error(exc: BaseException) -> str | None:
     return None
 
 
+def locked_sqlite_files(home) -> list[str]:
+    """The sqlite databases of a Dagster instance folder that another process holds locked (a write
+    transaction open: ``BEGIN IMMEDIATE`` cannot start), in path order."""
+    import sqlite3
+
+    out = []
+    for p in sorted(Path(home).glob("*/**/*.db")) if home and Path(home).is_dir() else []:
+        try:
+            con = sqlite3.connect(f"file:{p}?mode=rw", uri=True, timeout=0.05)
+        except sqlite3.Error:
+            continue
+        try:
+            con.execute("BEGIN IMMEDIATE")
+            con.rollback()
+        except sqlite3.OperationalError as exc:
+            if "locked" in str(exc) or "busy" in str(exc):
+                out.append(str(p))
+        finally:
+            con.close()
+    return out
+
+
+def storage_error_message(exc: BaseException) -> str | None:
+    """The one-line ``error: ...`` of an error of the Dagster instance's storage (full, broken, or a
+    run-history database locked by another process, naming the file), else None."""
+    problem = _storage_error(exc)
+    if problem is None:
+        return None
+    home = os.environ.get("DAGSTER_HOME", "?")
+    if "database is locked" in problem or "database table is locked" in problem:
+        files = locked_sqlite_files(home)
+        which = ", ".join(files) if files else f"a database under {home}"
+        return (f"error: Dagster instance at {home}: the run history is locked by another process ({which}; "
+                f"{problem}); wait for that process to end or stop it, then run again")
+    fn = getattr(exc, "filename", None) if isinstance(exc, OSError) else None
+    where = (f"Dagster instance at {home}" if not fn or str(fn).startswith(str(Path(home).resolve()))
+             or str(fn).startswith(home) else str(fn))
+    return f"error: {where}: disk full / storage error: {problem}"
+
+
 def main(argv=None) -> int:
-    """:func:`_main`, with a full or broken Dagster instance storage reported in one line (rc 2)."""
+    """:func:`_main`, with a full, broken or locked Dagster instance storage reported in one line (rc 2)."""
     try:
         return _main(argv)
     except Exception as exc:
-        problem = _storage_error(exc)
-        if problem is None:
+        msg = storage_error_message(exc)
+        if msg is None:
             raise
-        home = os.environ.get("DAGSTER_HOME", "?")
-        fn = getattr(exc, "filename", None) if isinstance(exc, OSError) else None
-        where = (f"Dagster instance at {home}" if not fn or str(fn).startswith(str(Path(home).resolve()))
-                 or str(fn).startswith(home) else str(fn))
-        print(f"\nerror: {where}: disk full / storage error: {problem}", file=sys.stderr)
+        print(f"\n{msg}", file=sys.stderr)
         return 2
 
 

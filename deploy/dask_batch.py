@@ -104,16 +104,16 @@ def _main(argv=None) -> int:
 
 
 def main(argv=None) -> int:
-    from assets.run_region import _storage_error
+    """:func:`_main`, with a full, broken or locked instance storage reported in one line (rc 2)."""
+    from assets.run_region import storage_error_message
 
     try:
         return _main(argv)
     except Exception as exc:
-        problem = _storage_error(exc)
-        if problem is None:
+        msg = storage_error_message(exc)
+        if msg is None:
             raise
-        print(f"\nerror: Dagster instance at {os.environ.get('DAGSTER_HOME', '?')}: storage error: {problem}",
-              file=sys.stderr)
+        print(f"\n{msg}", file=sys.stderr)
         return 2
 
 
