@@ -144,7 +144,9 @@ def _defs(cfg_path):
     return build_defs(regions=RegionCatalog(region_configs=[str(cfg_path)]), io_manager=FarmArtifactIOManager())
 
 
-def main(argv=None) -> int:
+def main(argv=None, *, defs=None, instance=None) -> int:
+    """Apply one edit and rebuild what it touches; ``defs`` / ``instance``: those of a warm caller
+    (:mod:`assets.edit_service`), else built and opened here."""
     args = _parser().parse_args(argv)
     os.environ.setdefault("DAGSTER_HOME", str(REPO / "dagster_home"))
     from farm_pipeline.core.config import load_region
@@ -206,8 +208,8 @@ def main(argv=None) -> int:
     if args.no_rebuild:
         return 0
     os.environ["FARM_REGIONS"] = str(cfg_path)
-    return rebuild(cfg.name, touched, scene_only=not args.evaluate, defs=_defs(cfg_path),
-                   verbose=args.verbose)
+    return rebuild(cfg.name, touched, scene_only=not args.evaluate, defs=defs or _defs(cfg_path),
+                   instance=instance, verbose=args.verbose)
 
 
 def _downstream(graph, sources, scene_only: bool = False) -> list:

@@ -22,7 +22,8 @@ import time
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 
-__all__ = ["TileOutcome", "run_tile", "run_tiles", "default_workers"]
+__all__ = ["TileOutcome", "run_tile", "run_tiles", "default_workers", "execute_in_process", "in_process_tile_job",
+           "in_process_eval_job"]
 
 _QUIET = {"loggers": {"console": {"config": {"log_level": "WARNING"}}}}
 
@@ -52,6 +53,71 @@ def default_workers(n_tiles: int) -> int:
     return max(1, min(n, n_tiles))
 
 
+def _in_process(job_name: str):
+    from dagster import in_process_executor
+
+    from assets.definitions import defs
+
+    return defs.resolve_job_def(job_name).with_executor_def(in_process_executor)
+
+
+def in_process_tile_job():
+    """The code location's tile job with the in-process executor (module scope, so ``reconstructable``)."""
+    from assets.registry import TILE_JOB_NAME
+
+    return _in_process(TILE_JOB_NAME)
+
+
+def in_process_eval_job():
+    """The code location's evaluation job with the in-process executor."""
+    from assets.registry import EVAL_JOB_NAME
+
+    return _in_process(EVAL_JOB_NAME)
+
+
+class RunResult:
+    """What a caller of :func:`execute_in_process` gets: ``success``, ``run_id`` and ``all_events``."""
+
+    def __init__(self, success: bool, run_id: str, all_events: list):
+        self.success, self.run_id, self.all_events = success, run_id, all_events
+
+
+def execute_in_process(job_fn, instance, partition_key: str, *, tags=None, run_config=None,
+                       asset_selection=None) -> RunResult:
+    """Run one partition of ``job_fn()`` (a module-level function returning a job with the in-process
+    executor) in this process, through Dagster's public ``execute_job``.
+
+    Unlike ``JobDefinition.execute_in_process``, which keeps every step's output in memory until the
+    run ends (its result can return them: the rasters, the plant table and the glb of a tile, ~0.6 GB
+    at 512 m; docs/PROFILE.md), ``execute_job`` keeps none: each step loads its inputs from the IO
+    manager, as the multiprocess executor does, so a worker's memory is that of its current step.
+    The run, its events, materialisations, data versions and check evaluations are recorded in
+    ``instance`` the same way.
+    """
+    from dagster import execute_job
+
+    recon = _reconstructable(job_fn)
+    # the tags execute_in_process gives a partition's run (dagster/partition, dagster/partition_set)
+    tags = {**recon.get_definition().get_tags_for_partition_key(
+        partition_key, selected_asset_keys=asset_selection), **(tags or {})}
+    with execute_job(recon, instance=instance, run_config=run_config, tags=tags,
+                     raise_on_error=False,
+                     asset_selection=list(asset_selection) if asset_selection is not None else None) as res:
+        return RunResult(res.success, res.run_id, list(res.all_events))
+
+
+_RECON: dict = {}
+
+
+def _reconstructable(job_fn):
+    """One ReconstructableJob per job function and process (its definition is cached inside it)."""
+    from dagster import reconstructable
+
+    if job_fn not in _RECON:
+        _RECON[job_fn] = reconstructable(job_fn)
+    return _RECON[job_fn]
+
+
 # state of a worker process (or of the calling process when it runs the tiles itself)
 _STATE: dict = {}
 
@@ -60,12 +126,10 @@ def _setup(threads: int | None = None, instance=None) -> dict:
     if instance is not None and _STATE.get("instance") is not instance:
         _STATE.clear()
         _STATE["given"] = instance
-    if "job" not in _STATE:
-        from assets.definitions import defs
-        from assets.registry import EVAL_JOB_NAME, TILE_JOB_NAME, open_instance
+    if "instance" not in _STATE:
+        from assets.registry import open_instance
 
-        _STATE.update(instance=_STATE.pop("given", None) or open_instance(), job=defs.resolve_job_def(TILE_JOB_NAME),
-                      eval_job=defs.resolve_job_def(EVAL_JOB_NAME))
+        _STATE.update(instance=_STATE.pop("given", None) or open_instance())
     if threads:
         try:
             import torch
@@ -110,17 +174,15 @@ def run_tile(index: int, key: str, evaluate: bool, selection=None) -> TileOutcom
 
     st = _setup()
     t0 = time.perf_counter()
-    res = st["job"].execute_in_process(partition_key=key, instance=st["instance"], raise_on_error=False,
-                                       tags=run_tags(), run_config=_QUIET,
-                                       asset_selection=list(selection) if selection is not None else None)
+    res = execute_in_process(in_process_tile_job, st["instance"], key, tags=run_tags(), run_config=_QUIET,
+                             asset_selection=selection)
     out = TileOutcome(index, key, res.success, time.perf_counter() - t0, run_ids=[res.run_id], pid=os.getpid())
     if not res.success:
         out.message = failure_summary(res)
         return out
     if evaluate:
         t1 = time.perf_counter()
-        res = st["eval_job"].execute_in_process(partition_key=key, instance=st["instance"], raise_on_error=False,
-                                                tags=run_tags(), run_config=_QUIET)
+        res = execute_in_process(in_process_eval_job, st["instance"], key, tags=run_tags(), run_config=_QUIET)
         out.evaluated, out.eval_ok, out.eval_seconds = True, res.success, time.perf_counter() - t1
         out.run_ids.append(res.run_id)
         if not res.success:

@@ -18,13 +18,15 @@ Reported:
   0.25 s: insensitive to other load on the machine, unlike wall time);
 * peak RSS of a worker (the largest step process seen by the sampler, and
   ``getrusage(RUSAGE_CHILDREN)`` as a cross-check);
-* the time to re-materialise after changing one field with
-  ``python -m assets.edit_cli <region.yaml> field --tile T --field-id F --crop / --row-spacing /
-  --growth-stage ...`` (only that tile's assets downstream of the changed edit source are re-run,
-  in that process; the per-field memos recompute only that field), measured as the wall time of
-  that command (it returns when the tile's glb and render are rewritten): the median of three
-  edits of three different fields (a crop, a row spacing, a growth stage), then a second row
-  spacing edit and one with ``--scene-only``.
+* the time to re-materialise after changing one field through the warm edit service
+  (``python -m assets.edit_service <region.yaml>``, started once, then one
+  ``field --tile T --field-id F --crop / --row-spacing / --growth-stage ...`` line per edit: the
+  ``assets.edit_cli`` command run in that process; only that tile's assets downstream of the changed
+  edit source are re-run, the per-field memos recompute only that field), measured as the wall time
+  from sending the line to its answer (it comes when the tile's glb and render are rewritten) and the
+  service's CPU-s of the edit: the median of three edits of three different fields (a crop, a row
+  spacing, a growth stage), then a second row spacing edit and one with ``--scene-only``.
+  ``--cold-edits``: one ``python -m assets.edit_cli`` process per edit instead (imports and all).
 
 Evaluation (``fidelity_metrics``) is off the production tile job; ``--evaluate`` runs
 ``farm_eval_job`` after each tile as well (column Eval).
@@ -34,7 +36,8 @@ size in km²), ``stage_cpu_seconds_per_km2`` (CPU of each step's process between
 success events, interpolated from the sampler, by Table-1 stage), ``orchestration_seconds_per_tile``
 (all other CPU: the run coordinator, the forkserver, step start-up and event handling, per tile),
 ``peak_rss_gb``, ``load_average`` (1-minute load sampled during the run: mean, max, at the end),
-``edit_rematerialize_seconds`` (median of the three edits; ``..._by_kind`` each, ``edit_load_average``),
+``edit_rematerialize_seconds`` (median wall of the three edits; ``..._by_kind`` each,
+``edit_rematerialize_cpu_seconds`` their median CPU-s, ``edit_path``, ``edit_load_average``),
 ``paper_table1_ratio`` (the paper's Table 1 seconds of the region's scene class / ours, per stage
 and in total: > 1 means faster than the paper's i7 + RTX 3080),
 ``stage_seconds`` and ``wall_seconds`` (keyed by size).
@@ -145,7 +148,7 @@ def step_seconds(instance, run_id: str) -> dict[str, float]:
 
 
 def run_size(cfg_path: Path, km2: float, workdir: Path, edit: bool, evaluate: bool = False,
-             in_process: bool = False, tile_workers: int = 0) -> dict:
+             in_process: bool = False, tile_workers: int = 0, cold_edits: bool = False) -> dict:
     """Materialise a region through Dagster in a child process (fresh imports, its own env)."""
     env = dict(os.environ)
     home = workdir / f"dagster_home_{cfg_path.parent.name}"
@@ -162,6 +165,8 @@ def run_size(cfg_path: Path, km2: float, workdir: Path, edit: bool, evaluate: bo
         cmd.append("--in-process")
     if tile_workers:
         cmd += ["--tile-workers", str(tile_workers)]
+    if cold_edits:
+        cmd.append("--cold-edits")
     p = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, text=True)  # progress goes to stderr as it runs
     lines = [ln for ln in p.stdout.splitlines() if ln.startswith("{")]
     if p.returncode != 0 or not lines:
@@ -239,7 +244,7 @@ class ProcessSampler:
 
 
 def child(cfg_path: Path, km2: float, edit: bool, evaluate: bool = False, in_process: bool = False,
-          tile_workers: int = 0) -> int:
+          tile_workers: int = 0, cold_edits: bool = False) -> int:
     """Inside the child: register tiles, run every tile with the multiprocess executor (or, with
     ``in_process``, every step of a tile in this process, one tile after the other; or, with
     ``tile_workers`` N, as ``python -m assets.run_region`` does: N tiles at once, each tile's steps in
@@ -335,7 +340,7 @@ def child(cfg_path: Path, km2: float, edit: bool, evaluate: bool = False, in_pro
            "load_average": {"mean_1min": sum(sampler.loads) / max(1, len(sampler.loads)),
                             "max_1min": max(sampler.loads, default=0.0), "end": list(os.getloadavg())}}
     if edit and not failed:
-        out.update(edit_three_fields(cfg_path, keys))
+        out.update(edit_three_fields(cfg_path, keys, cold=cold_edits))
     print(json.dumps(out))
     return 0 if not failed else 1
 
@@ -377,27 +382,76 @@ def edit_one_field(cfg_path: Path, key: str, fid: int, edit: list[str], *extra: 
         + lines[-12:])
 
 
-def edit_three_fields(cfg_path: Path, keys: list[str]) -> dict:
+class WarmEditor:
+    """``python -m assets.edit_service <region.yaml>`` as a child: started (and its imports paid) once,
+    then one edit per line; each answer comes when the tile's glb and render are rewritten."""
+
+    def __init__(self, cfg_path: Path):
+        t0 = time.perf_counter()
+        self.proc = subprocess.Popen([sys.executable, "-m", "assets.edit_service", str(cfg_path)], cwd=str(REPO),
+                                     stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
+                                     text=True, env=dict(os.environ))
+        ready = json.loads(self.proc.stdout.readline() or "{}")
+        if not ready.get("ready"):
+            raise RuntimeError(f"the edit service did not start (exit status {self.proc.poll()})")
+        self.start_seconds = time.perf_counter() - t0
+
+    def edit(self, key: str, fid: int, edit: list[str], *extra: str):
+        """Wall seconds (``None``: failed) and a log line of one field edit, as :func:`edit_one_field`."""
+        line = " ".join([*extra, "field", "--tile", key, "--field-id", str(fid), *edit])
+        t0 = time.perf_counter()
+        self.proc.stdin.write(line + "\n")
+        self.proc.stdin.flush()
+        ans = json.loads(self.proc.stdout.readline() or '{"ok": false, "cpu_seconds": 0, "rc": -1}')
+        dt = time.perf_counter() - t0
+        return (dt if ans["ok"] else None), ans.get("cpu_seconds"), (
+            f"field {fid} of {key}: {' '.join(edit)} ({dt:.1f} s wall, {ans.get('cpu_seconds', 0):.1f} CPU-s, "
+            f"load {os.getloadavg()[0]:.1f}, rc {ans.get('rc')}, warm service)")
+
+    def close(self):
+        self.proc.stdin.close()
+        self.proc.wait(timeout=60)
+
+
+def edit_three_fields(cfg_path: Path, keys: list[str], cold: bool = False) -> dict:
     """Three edits of three different fields, one after the other: a crop, a row spacing and a
     growth stage (``edit_rematerialize_seconds`` is their median wall time), then a second row
-    spacing edit of the same field and one with ``--scene-only``."""
+    spacing edit of the same field and one with ``--scene-only``; through the warm edit service
+    (:mod:`assets.edit_service`), or with ``cold`` one ``python -m assets.edit_cli`` process per edit."""
     key, fids, crops = _edit_targets(keys)
     if key is None or len(fids) < 3:
         return {"edit_output": "fewer than 3 fields to edit (field_polygons missing or too few fields)"}
     other = next(c for c in ("corn", "soybean", "wheat") if c != crops.get(fids[0]))
     edits = [("crop", fids[0], ["--crop", other]), ("row_spacing", fids[1], ["--row-spacing", "0.9"]),
              ("growth_stage", fids[2], ["--growth-stage", "2"])]
-    out, logs = {}, []
+    warm = None if cold else WarmEditor(cfg_path)
+
+    def one(fid, ed, *extra):
+        if warm is None:
+            dt, log = edit_one_field(cfg_path, key, fid, ed, *extra)
+            return dt, None, log
+        return warm.edit(key, fid, ed, *extra)
+
+    out, cpu, logs = {}, {}, []
     for name, fid, ed in edits:
-        out[name], log = edit_one_field(cfg_path, key, fid, ed)
+        out[name], cpu[name], log = one(fid, ed)
         logs.append(f"[{name}: {out[name] if out[name] is None else round(out[name], 1)} s] {log}")
     ok = [v for v in out.values() if v is not None]
     med = sorted(ok)[len(ok) // 2] if len(ok) == 3 else None
-    again, _ = edit_one_field(cfg_path, key, fids[1], ["--row-spacing", "0.8"])
-    scene_only, _ = edit_one_field(cfg_path, key, fids[1], ["--row-spacing", "0.7"], "--scene-only")
-    return {"edit_seconds": med, "edit_seconds_by_kind": out, "edit_output": "\n".join(logs),
-            "edit_seconds_again": again, "edit_scene_only_seconds": scene_only,
-            "edit_load_average": list(os.getloadavg())}
+    again, _, log = one(fids[1], ["--row-spacing", "0.8"])
+    logs.append(f"[row_spacing again] {log}")
+    scene_only, _, log = one(fids[1], ["--row-spacing", "0.7"], "--scene-only")
+    logs.append(f"[scene only] {log}")
+    res = {"edit_seconds": med, "edit_seconds_by_kind": out, "edit_output": "\n".join(logs),
+           "edit_seconds_again": again, "edit_scene_only_seconds": scene_only,
+           "edit_load_average": list(os.getloadavg()), "edit_path": "cli (cold)" if cold else "edit_service (warm)"}
+    if warm is not None:
+        res["edit_cpu_seconds_by_kind"] = cpu
+        ok_cpu = [v for k, v in cpu.items() if out[k] is not None]
+        res["edit_cpu_seconds"] = sorted(ok_cpu)[len(ok_cpu) // 2] if len(ok_cpu) == 3 else None
+        res["edit_service_start_seconds"] = warm.start_seconds
+        warm.close()
+    return res
 
 
 def main(argv=None) -> int:
@@ -408,6 +462,8 @@ def main(argv=None) -> int:
     ap.add_argument("--child", type=Path, help=argparse.SUPPRESS)
     ap.add_argument("--km2", type=float, help=argparse.SUPPRESS)
     ap.add_argument("--no-edit", action="store_true", help="skip the one-field edit measurement")
+    ap.add_argument("--cold-edits", action="store_true",
+                    help="edit with one python -m assets.edit_cli process per edit instead of the warm edit service")
     ap.add_argument("--evaluate", action="store_true",
                     help="also run the evaluation job (fidelity_metrics) of every tile (column Eval; not product)")
     ap.add_argument("--in-process", action="store_true",
@@ -418,7 +474,8 @@ def main(argv=None) -> int:
                          "one worker process (assets/tile_runs.py)")
     args = ap.parse_args(argv)
     if args.child:
-        return child(args.child, args.km2, not args.no_edit, args.evaluate, args.in_process, args.tile_workers)
+        return child(args.child, args.km2, not args.no_edit, args.evaluate, args.in_process, args.tile_workers,
+                     args.cold_edits)
     args.workdir.mkdir(parents=True, exist_ok=True)
     results = {}
     for km2 in args.sizes:
@@ -426,7 +483,8 @@ def main(argv=None) -> int:
         cfg = make_region(args.workdir, km2, args.seed)
         print(f"{km2:g} km²: region written in {time.perf_counter() - t0:.1f} s", flush=True)
         results[km2] = run_size(cfg, km2, args.workdir, edit=not args.no_edit and km2 == min(args.sizes),
-                                evaluate=args.evaluate, in_process=args.in_process, tile_workers=args.tile_workers)
+                                evaluate=args.evaluate, in_process=args.in_process, tile_workers=args.tile_workers,
+                                cold_edits=args.cold_edits)
     print(f"\n{'km²':>6}{'tiles':>7}" + "".join(f"{s:>10}" for s in STAGES) + f"{'steps s':>9}{'wall s':>9}"
           f"{'s/km²':>9}{'CPU s/km²':>10}{'RSS GB':>8}")
     for km2, r in results.items():
@@ -474,6 +532,13 @@ def main(argv=None) -> int:
         "edit_rematerialize_seconds": edit,
         "edit_rematerialize_seconds_by_kind": next((r.get("edit_seconds_by_kind") for r in results.values()
                                                     if r.get("edit_seconds_by_kind")), None),
+        "edit_rematerialize_cpu_seconds": next((r.get("edit_cpu_seconds") for r in results.values()
+                                                if r.get("edit_cpu_seconds") is not None), None),
+        "edit_rematerialize_cpu_seconds_by_kind": next((r.get("edit_cpu_seconds_by_kind") for r in results.values()
+                                                        if r.get("edit_cpu_seconds_by_kind")), None),
+        "edit_path": next((r.get("edit_path") for r in results.values() if r.get("edit_path")), None),
+        "edit_service_start_seconds": next((r.get("edit_service_start_seconds") for r in results.values()
+                                            if r.get("edit_service_start_seconds") is not None), None),
         "edit_load_average": next((r.get("edit_load_average") for r in results.values()
                                    if r.get("edit_load_average")), None),
         "edit_rematerialize_seconds_second_edit": next((r.get("edit_seconds_again") for r in results.values()
