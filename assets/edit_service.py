@@ -51,8 +51,11 @@ class EditService:
     def __init__(self, config: str | Path, edits: str | None = None, instance=None):
         from assets.edit_cli import REPO, _defs
 
+        from farm_pipeline.core.config import load_region
+
         self.config = str(Path(config).resolve())
         self.edits = edits
+        load_region(self.config)  # a config that cannot be read is refused here, naming the file
         os.environ.setdefault("DAGSTER_HOME", str(REPO / "dagster_home"))
         os.environ.setdefault("FARM_PLANT_MEMO", "1")
         os.environ["FARM_REGIONS"] = self.config
