@@ -388,12 +388,14 @@ class WarmEditor:
 
     def __init__(self, cfg_path: Path):
         t0 = time.perf_counter()
-        self.proc = subprocess.Popen([sys.executable, "-m", "assets.edit_service", str(cfg_path)], cwd=str(REPO),
-                                     stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
-                                     text=True, env=dict(os.environ))
+        self.log = cfg_path.parent / "edit_service.log"  # its stderr: the CLI's messages, Dagster's warnings
+        with open(self.log, "w") as err:
+            self.proc = subprocess.Popen([sys.executable, "-m", "assets.edit_service", str(cfg_path)],
+                                         cwd=str(REPO), stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=err,
+                                         text=True, env=dict(os.environ))
         ready = json.loads(self.proc.stdout.readline() or "{}")
         if not ready.get("ready"):
-            raise RuntimeError(f"the edit service did not start (exit status {self.proc.poll()})")
+            raise RuntimeError(f"the edit service did not start (exit status {self.proc.poll()}; see {self.log})")
         self.start_seconds = time.perf_counter() - t0
 
     def edit(self, key: str, fid: int, edit: list[str], *extra: str):

@@ -9,7 +9,6 @@ theirs), and a bad line is answered, not fatal.
 import hashlib
 import io
 import json
-import os
 
 import pytest
 from dagster import AssetKey, DagsterInstance
