@@ -73,6 +73,8 @@ __all__ = [
     "CLASS_TREE",
     "CLASS_ROAD",
     "CLASS_WATER",
+    "CLASS_YARD",
+    "CLASS_BUILDING",
     "CLASS_NAMES",
     "CROPS",
     "ROW_KINDS",
@@ -89,8 +91,11 @@ CLASS_TREE = 2
 CLASS_ROAD = 3
 #: open water (ponds, a river, a ditch); only in scenes generated with ``water=True``
 CLASS_WATER = 4
+#: farmstead yard (gravel) and building footprints; only in scenes generated with ``farmstead=True``
+CLASS_YARD = 5
+CLASS_BUILDING = 6
 CLASS_NAMES = {CLASS_GRASS: "grass", CLASS_FIELD: "field", CLASS_TREE: "tree", CLASS_ROAD: "road",
-               CLASS_WATER: "water"}
+               CLASS_WATER: "water", CLASS_YARD: "yard", CLASS_BUILDING: "building"}
 
 #: crops the generator draws: those of the crop registry with a ``synth:`` style (registry order)
 CROPS = tuple(n for n, p in builtin_crop_table().items() if p.synth)
@@ -164,6 +169,12 @@ class SynthScene:
         on a 1 m shore ring, the DEM inside being hydro-flattened to it as in lidar DEMs),
         ``area_m2, geometry``. ``None`` for dry scenes. Water pixels are
         ``class_map == CLASS_WATER`` (a road over water is a bridge and stays road).
+    farmsteads : GeoDataFrame or None
+        Farmstead truth (scenes generated with ``farmstead=True``,
+        :mod:`farm_pipeline.synth.farmstead`): one ``kind == "yard"`` row and one row per
+        building (house / barn / shed / bin) with ``shape`` (gable / round), ``eave_m``,
+        ``height_m``, ``area_m2``, roof colour ``red, green, blue``. Yard pixels are
+        ``class_map == CLASS_YARD``, building footprints ``CLASS_BUILDING``.
     """
 
     rgb: np.ndarray
@@ -186,6 +197,7 @@ class SynthScene:
     row_phase: np.ndarray
     seed: int = 0
     water: gpd.GeoDataFrame | None = None
+    farmsteads: gpd.GeoDataFrame | None = None
 
     @property
     def shape(self) -> tuple[int, int]:
@@ -1391,7 +1403,7 @@ def _water_truth(bodies, ids, levels, px, local_to_crs, crs_obj) -> gpd.GeoDataF
 
 
 def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5, crs="EPSG:32615",
-                  origin=(500000.0, 4600000.0), water: bool = False) -> SynthScene:
+                  origin=(500000.0, 4600000.0), water: bool = False, farmstead: bool = False) -> SynthScene:
     """Generate a procedural farm scene with ground truth.
 
     Parameters
@@ -1411,6 +1423,10 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
         the main road and one or two ponds at DEM lows, the terrain carved to a flat level
         around each. ``False`` (default) leaves every other output byte-identical to a
         scene generated before water existed.
+    farmstead : bool
+        Add a farmstead (:mod:`farm_pipeline.synth.farmstead`: a gravel yard beside the main
+        road with a house, a barn, a machine shed and grain bins; truth in
+        ``SynthScene.farmsteads``). ``False`` (default) leaves every output unchanged.
 
     Returns
     -------
@@ -1462,6 +1478,15 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
     if bodies:
         field_polys, woods, linear_regions, cluster_trees, line_trees = _cut_by_water(
             unary_union([b[1] for b in bodies]), field_polys, woods, linear_regions, cluster_trees, line_trees)
+    fs = None
+    if farmstead:
+        from farm_pipeline.synth import farmstead as FS
+
+        fs = FS.farmstead_geometry(seed, S, roads, verges,
+                                   unary_union([b[1] for b in bodies] + list(belts)) if (bodies or belts) else None)
+        if fs is not None:
+            field_polys, woods, linear_regions, cluster_trees, line_trees = FS.cut_by_yard(
+                fs["yard"], field_polys, woods, linear_regions, cluster_trees, line_trees, _largest, _polys)
 
     # ---------------------------------------------------------------- rasterise truth
     field_id_map = np.zeros((H, W), np.int32)
@@ -1494,6 +1519,19 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
     _paint_roads(roads, road_dist, road_idx, px, gn2, grain, rgb, nir)
     # ---------------------------------------------------------------- trees
     all_trees, ch, canopy = _paint_trees(seed, cluster_trees, line_trees, H, W, px, grain, rgb, nir)
+    fs_gdf = None
+    if farmstead:
+        from farm_pipeline.synth import farmstead as FS
+
+        if fs is not None:
+            yard_m, bids = FS.paint_farmstead(fs, H, W, px, to_px, gn2, grain, rgb, nir, sun=_sun_vector(),
+                                              cast_shadow=_cast_shadow, seed=seed)
+            class_map[yard_m & (class_map != CLASS_ROAD)] = CLASS_YARD
+            class_map[bids > 0] = CLASS_BUILDING
+            field_id_map[class_map != CLASS_FIELD] = 0
+            flat = yard_m | (bids > 0)  # yards and roofs are not hill-shaded
+            dgr, dgc = np.where(flat, 0.0, dgr).astype(np.float32), np.where(flat, 0.0, dgc).astype(np.float32)
+        fs_gdf = FS.farmstead_truth(fs, px, [1.0, 0.0, 0.0, -1.0, ox, oy], crs_obj)
     water_gdf = None
     if water_ids is not None:
         _paint_water(seed, bodies, water_ids, gn2, grain, px, rgb, nir)
@@ -1511,7 +1549,7 @@ def generate_farm(seed: int = 0, size_m: float = 512.0, pixel_size: float = 0.5,
         pixel_size=px, class_map=class_map, field_id_map=field_id_map, row_angle=row_angle,
         vitality=vitality, fields=fields, trees=trees, tree_regions=tree_regions, roads=roads_gdf,
         junctions=junctions_gdf, tree_canopy=canopy, canopy_height=ch, row_phase=row_phase, seed=seed,
-        water=water_gdf)
+        water=water_gdf, farmsteads=fs_gdf)
 
 
 # =================================================================================
@@ -1555,7 +1593,7 @@ def _quantise(a: np.ndarray, step_pow2: int) -> np.ndarray:
 def write_synthetic_region(out_dir, name: str, seed: int, size_m: float, pixel_size: float,
                            tile_size_m: float = 512, halo_m: float = 32, crs="EPSG:32615",
                            origin=(500000.0, 4600000.0), image_compress: str = "deflate",
-                           water: bool = False) -> SynthScene:
+                           water: bool = False, farmstead: bool = False) -> SynthScene:
     """Generate a scene and write it as a region folder.
 
     Writes ``image.tif`` (R, G, B, NIR uint8), ``dem.tif`` (float32 metres),
@@ -1581,6 +1619,8 @@ def write_synthetic_region(out_dir, name: str, seed: int, size_m: float, pixel_s
         like NAIP's own delivery). Truth rasters are always deflate.
     water : bool
         As in :func:`generate_farm`; the water truth is written to ``truth/water.parquet``.
+    farmstead : bool
+        As in :func:`generate_farm`; the farmstead truth is written to ``truth/farmsteads.parquet``.
 
     Returns
     -------
@@ -1602,7 +1642,8 @@ def write_synthetic_region(out_dir, name: str, seed: int, size_m: float, pixel_s
             raise ConfigError(key, f"must be a positive number, got {v!r}")
     if image_compress not in ("deflate", "jpeg"):
         raise ConfigError("image_compress", f"must be 'deflate' or 'jpeg', got {image_compress!r}")
-    scene = generate_farm(seed=seed, size_m=size_m, pixel_size=pixel_size, crs=crs, origin=origin, water=water)
+    scene = generate_farm(seed=seed, size_m=size_m, pixel_size=pixel_size, crs=crs, origin=origin, water=water,
+                           farmstead=farmstead)
     out = Path(out_dir)
     try:
         (out / "truth").mkdir(parents=True, exist_ok=True)
@@ -1621,6 +1662,8 @@ def write_synthetic_region(out_dir, name: str, seed: int, size_m: float, pixel_s
         _write_parquet(out / "truth" / f"{nm}.parquet", getattr(scene, nm))
     if scene.water is not None:
         _write_parquet(out / "truth" / "water.parquet", scene.water)
+    if scene.farmsteads is not None:
+        _write_parquet(out / "truth" / "farmsteads.parquet", scene.farmsteads)
     cfg = dict(name=name, imagery="image.tif", elevation="dem.tif", tile_size_m=float(tile_size_m),
                halo_m=float(halo_m), seed=int(scene.seed))
     write_text_atomic(out / "region.yaml", yaml.safe_dump(cfg, sort_keys=False))

@@ -1,0 +1,308 @@
+"""Built-up areas: building footprints and farmyards (issue 21 item 5, an extension beyond the paper).
+
+The paper (sections 3-4) has field, tree and background layers; farmsteads then become
+background or fields.  This module finds *buildings* and the *yards* around them from the
+image, per pixel, before the layers are built; :func:`farm_pipeline.segmentation.layers.with_built`
+lays them over the other layers (class ``CLASS_BUILT``, band ``building_id``).
+
+Why this detector (and not the region classifier's background class): a farmstead is a
+cluster of small objects (5-40 m) inside one region of the proposer, so the region
+classifier (eq. (1)) cannot separate it from the grass or field around it.  Instead:
+
+1. **Built-up areas**: non-vegetated ground (NDVI ``(NIR - R) / (NIR + R)`` at most
+   ``max_ndvi`` where a NIR band exists, else excess green ``(2G - R - B) / (R + G + B)``
+   at most ``max_exg``) with strong colour contrast at the farmstead scale (the standard
+   deviation of CIE L*, smoothed by 1 m, over a ``contrast_window_m`` window at least
+   ``min_area_contrast``: roofs, shadows and gravel side by side; a bare field is
+   uniform), opened by ``area_open_m`` (roads and tracks narrower than twice that vanish),
+   holes filled, areas in ``[min_yard_m2, max_yard_m2]``.
+2. **Buildings** in each area: pixels whose colour differs from the area's ground (its
+   median Lab colour) by at least ``min_contrast`` (CIE76), not vegetation and not *shadow*
+   (darker than the ground by at least the factor ``shadow_max_ratio`` with its
+   chromaticity, within ``shadow_max_chroma_shift``), opened by ``open_m``; each component
+   with an area in ``[min_area_m2, max_area_m2]``, a short side of at least
+   ``min_width_m``, an aspect of at most ``max_aspect`` and a *rectangularity* (area / area
+   of its minimum rotated rectangle, cv2.minAreaRect) of at least ``min_rectangularity``.
+   The footprint is a disc where the blob is round (circularity ``4 pi A / P^2`` at least
+   ``round_min_circularity``: grain bins, silos; shape ``round``), the minimum rotated
+   rectangle where the rectangularity is at least ``rect_snap`` (shape ``rect``), else
+   the blob (shape ``flat``).
+3. **Yards**: the built-up areas holding a building, plus light (L* at least
+   ``yard_min_l``) non-vegetated ground within ``yard_m`` of a building, closed by
+   ``yard_close_m``, holes filled; only parts connected to a building are kept.
+
+Limits (measured, see ``benchmarks/environment.py`` ``building_iou``): a roof as dark as
+a shadow on its yard with the yard's chromaticity (grey shingles, a grey roof plane turned
+away from the sun) is taken for shadow, and a roof within ``min_contrast`` of its yard's
+colour is not found; a round bin's shaded half is lost, so it is snapped as ``flat``.  A DSM
+(normalised height) would separate roofs from shadow and ground directly.  Defaults were tuned on synthetic seeds 0-2
+(:func:`farm_pipeline.synth.farm.generate_farm` with ``farmstead=True``); the benchmark
+reports other seeds.
+"""
+
+from __future__ import annotations
+
+import math
+
+import cv2
+import numpy as np
+from pydantic import Field
+from scipy import ndimage as ndi
+
+from farm_pipeline.core.errors import InputError
+from farm_pipeline.core.params_base import ParamsModel
+
+__all__ = ["BuildingParams", "detect_buildings", "Buildings", "footprint_polygons"]
+
+
+class BuildingParams(ParamsModel):
+    """Parameters of the building / yard detector (see the module docstring)."""
+
+    section = "buildings"
+
+    enabled: bool = Field(True, description="detect buildings and yards (False: no built-up layer)")
+    contrast_window_m: float = Field(10.0, gt=0, description="window (m) of the farmstead contrast (std of L*)")
+    min_area_contrast: float = Field(9.0, ge=0, description="std of L* at least this: a built-up area")
+    area_open_m: float = Field(4.0, ge=0, description="opening radius (m) of built-up areas (drops roads)")
+    min_yard_m2: float = Field(300.0, ge=0, description="smaller built-up areas are dropped")
+    max_yard_m2: float = Field(60000.0, gt=0, description="larger built-up areas are dropped")
+    shadow_max_ratio: float = Field(0.75, gt=0, le=1, description="darker than the yard by this factor ...")
+    shadow_max_chroma_shift: float = Field(0.04, ge=0, description="... with its chromaticity: a shadow pixel")
+    max_ndvi: float = Field(0.2, description="NDVI above this is vegetation (NIR path)")
+    max_exg: float = Field(0.06, description="excess green above this is vegetation (RGB path)")
+    open_m: float = Field(1.0, ge=0, description="opening radius (m) of the roof candidates")
+    min_contrast: float = Field(15.0, ge=0, description="CIE76 dE from the yard's median colour: a roof pixel")
+    min_width_m: float = Field(3.5, ge=0, description="short side of a building at least this (m)")
+    max_aspect: float = Field(6.0, ge=1, description="long / short side at most this")
+    min_area_m2: float = Field(25.0, ge=0, description="smaller blobs are not buildings")
+    max_area_m2: float = Field(4000.0, gt=0, description="larger blobs are not buildings")
+    min_rectangularity: float = Field(0.6, ge=0, le=1, description="area / min rotated rectangle area")
+    rect_snap: float = Field(0.8, ge=0, le=1, description="footprint = the rotated rectangle above this")
+    round_min_circularity: float = Field(0.8, ge=0, le=1, description="4 pi A / P^2: a round bin / silo")
+    yard_m: float = Field(15.0, ge=0, description="yards reach this far from a building (m)")
+    yard_min_l: float = Field(40.0, ge=0, le=100, description="yard ground at least this light (L*)")
+    yard_close_m: float = Field(2.0, ge=0, description="closing radius (m) of the yard mask")
+
+
+class Buildings:
+    """Result of :func:`detect_buildings`.
+
+    Attributes
+    ----------
+    building_ids : (H, W) int32, 0 = no building (ids numbered by centroid: row, then column)
+    built : (H, W) bool, buildings and yards (the built-up layer)
+    shapes : dict id -> ``"rect" | "round" | "flat"``
+    method : ``"ndvi"``, ``"colour"`` or ``"disabled"``
+    """
+
+    def __init__(self, building_ids, built, shapes, method):
+        self.building_ids = building_ids
+        self.built = built
+        self.shapes = shapes
+        self.method = method
+
+
+def _lab(img):
+    lab = cv2.cvtColor(np.ascontiguousarray(img[..., :3]), cv2.COLOR_RGB2LAB).astype(np.float32)
+    return lab[..., 0] * (100.0 / 255.0), lab[..., 1] - 128.0, lab[..., 2] - 128.0
+
+
+def _vegetation(img, nir, p: BuildingParams):
+    f = img[..., :3].astype(np.float32)
+    r, g, b = f[..., 0], f[..., 1], f[..., 2]
+    if nir is not None:
+        n = np.asarray(nir, np.float32)
+        return (n - r) / np.maximum(n + r, 1.0) > p.max_ndvi
+    return (2 * g - r - b) / np.maximum(r + g + b, 1.0) > p.max_exg
+
+
+def _disk(r_px: int) -> np.ndarray:
+    return cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * r_px + 1, 2 * r_px + 1))
+
+
+def _footprint(mask: np.ndarray, p: BuildingParams, px: float):
+    """(keep, shape, filled footprint) of one candidate blob (a crop with a 2 px margin)."""
+    m8 = mask.astype(np.uint8)
+    cs, _ = cv2.findContours(m8, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
+    if not cs:
+        return False, "", mask
+    c = max(cs, key=cv2.contourArea)
+    area = float(mask.sum())
+    (cx, cy), (w, h), ang = cv2.minAreaRect(c)
+    # pixel-count area against the rectangle of pixel centres (+1 px each side)
+    rect_area = max((w + 1.0) * (h + 1.0), 1.0)
+    rectangularity = min(area / rect_area, 1.0)
+    short, long_ = sorted((w + 1.0, h + 1.0))
+    if rectangularity < p.min_rectangularity or short * px < p.min_width_m or long_ / short > p.max_aspect:
+        return False, "", mask
+    perim = max(cv2.arcLength(c, True), 1.0) + math.pi  # contour through pixel centres
+    circ = 4 * math.pi * area / (perim * perim)
+    out = np.zeros_like(m8)
+    if circ >= p.round_min_circularity and 0.8 <= (w + 1) / max(h + 1, 1e-6) <= 1.25:
+        rad = math.sqrt(area / math.pi)
+        cv2.circle(out, (int(round(cx)), int(round(cy))), max(int(round(rad - 0.5)), 1), 1, -1)
+        return True, "round", out.astype(bool)
+    if rectangularity >= p.rect_snap:
+        pts = cv2.boxPoints(((cx, cy), (w + 1.0, h + 1.0), ang))
+        cv2.fillConvexPoly(out, np.round(pts - 0.5).astype(np.int32), 1)
+        return True, "rect", out.astype(bool) | mask
+    return True, "flat", mask
+
+
+def detect_buildings(rgb: np.ndarray, pixel_size: float, nir: np.ndarray | None = None,
+                     valid: np.ndarray | None = None, exclude: np.ndarray | None = None,
+                     params: BuildingParams | None = None) -> Buildings:
+    """Building footprints and yards of an image (see the module docstring).
+
+    Parameters
+    ----------
+    rgb : ndarray uint8 (H, W, 3)
+    pixel_size : float
+        Metres per pixel.
+    nir : ndarray (H, W), optional
+        Near-infrared band (NDVI vegetation test); without it the excess-green test.
+    valid : ndarray bool (H, W), optional
+        Data pixels (others are never built-up).
+    exclude : ndarray bool (H, W), optional
+        Pixels that are never built-up (e.g. the water layer).
+    params : BuildingParams, optional
+
+    Returns
+    -------
+    Buildings
+
+    Raises
+    ------
+    InputError
+        Bad shapes or dtypes, a non-positive pixel size.
+    """
+    p = params or BuildingParams()
+    img = np.asarray(rgb)
+    if img.ndim != 3 or img.shape[2] < 3:
+        raise InputError("rgb", f"expected an (H, W, 3) image, got shape {img.shape}")
+    if img.dtype != np.uint8:
+        raise InputError("rgb", f"expected uint8, got {img.dtype}")
+    H, W = img.shape[:2]
+    ps = float(pixel_size)
+    if not np.isfinite(ps) or ps <= 0:
+        raise InputError("pixel_size", f"must be positive, got {pixel_size!r}")
+    ok = np.ones((H, W), bool) if valid is None else np.asarray(valid, bool)
+    for name, a in (("nir", nir), ("valid", ok), ("exclude", exclude)):
+        if a is not None and np.asarray(a).shape != (H, W):
+            raise InputError(name, f"shape {np.asarray(a).shape} does not match the image {(H, W)}")
+    if exclude is not None:
+        ok = ok & ~np.asarray(exclude, bool)
+    method = "ndvi" if nir is not None else "colour"
+    if not p.enabled:
+        return Buildings(np.zeros((H, W), np.int32), np.zeros((H, W), bool), {}, "disabled")
+    L, A, Bb = _lab(img)
+    veg = _vegetation(img, nir, p)
+    Lab = np.stack([L, A, Bb], -1)
+    px_area = ps * ps
+    # 1. built-up areas: non-vegetated ground with strong colour contrast at the farmstead scale
+    Ls = cv2.GaussianBlur(L, (0, 0), max(1.0 / ps, 0.5))
+    k = max(3, int(round(p.contrast_window_m / ps)) | 1)
+    m1 = cv2.blur(Ls, (k, k))
+    std = np.sqrt(np.maximum(cv2.blur(Ls * Ls, (k, k)) - m1 * m1, 0.0))
+    area0 = (~veg & ok & (std >= p.min_area_contrast)).astype(np.uint8)
+    r_open = max(int(round(p.area_open_m / ps)), 1)
+    area0 = cv2.morphologyEx(area0, cv2.MORPH_OPEN, _disk(r_open)).astype(bool)
+    area0 = ndi.binary_fill_holes(area0)
+    lab_a, na = ndi.label(area0, structure=np.ones((3, 3), bool))
+    ids = np.zeros((H, W), np.int32)
+    shapes_tmp: dict[int, str] = {}
+    nxt = 1
+    r_b = max(int(round(p.open_m / ps)), 1)
+    for ai, sla in enumerate(ndi.find_objects(lab_a), start=1):
+        if sla is None:
+            continue
+        am = lab_a[sla] == ai
+        if not (p.min_yard_m2 <= am.sum() * px_area <= p.max_yard_m2):
+            continue
+        # 2. buildings: pixels of the area whose colour differs from its ground (the median)
+        rgb_s = img[sla][..., :3].astype(np.float32)
+        lab_s = Lab[sla]
+        ground_lab = np.median(lab_s[am], 0)
+        ground_rgb = np.median(rgb_s[am], 0) + 1.0
+        de = np.linalg.norm(lab_s - ground_lab, axis=-1)
+        tot = rgb_s.sum(-1) + 3.0
+        ratio = tot / ground_rgb.sum()
+        chrom = (rgb_s + 1.0) / tot[..., None]
+        shift = np.abs(chrom - ground_rgb / ground_rgb.sum()).max(-1)
+        shadow = (ratio < p.shadow_max_ratio) & (shift <= p.shadow_max_chroma_shift)
+        cand = am & (de >= p.min_contrast) & ~shadow & ~veg[sla]
+        cand = cv2.morphologyEx(cand.astype(np.uint8), cv2.MORPH_OPEN, _disk(r_b)).astype(bool)
+        comp, n = ndi.label(cand, structure=np.ones((3, 3), bool))
+        for j, sl in enumerate(ndi.find_objects(comp), start=1):
+            if sl is None:
+                continue
+            sl = tuple(slice(max(t.start - 2, 0), min(t.stop + 2, dim)) for t, dim in zip(sl, am.shape))
+            blob = comp[sl] == j
+            if not (p.min_area_m2 <= blob.sum() * px_area <= p.max_area_m2):
+                continue
+            keep, shape, fp = _footprint(blob, p, ps)
+            if not keep:
+                continue
+            gsl = (slice(sla[0].start + sl[0].start, sla[0].start + sl[0].stop),
+                   slice(sla[1].start + sl[1].start, sla[1].start + sl[1].stop))
+            sub = ids[gsl]
+            sub[fp & ok[gsl] & (sub == 0)] = nxt
+            shapes_tmp[nxt] = shape
+            nxt += 1
+    building_ids, shapes = _number(ids, shapes_tmp)
+    bmask = building_ids > 0
+    built = bmask.copy()
+    if bmask.any():
+        # 3. yards: the built-up areas holding a building, plus non-vegetated light ground within yard_m
+        touch = np.zeros(na + 1, bool)
+        touch[np.unique(lab_a[bmask])] = True
+        touch[0] = False
+        near = cv2.dilate(bmask.astype(np.uint8), _disk(max(int(round(p.yard_m / ps)), 1))).astype(bool)
+        yard = touch[lab_a] | (near & ~veg & (L >= p.yard_min_l) & ok) | bmask
+        rc = int(round(p.yard_close_m / ps))
+        if rc >= 1:
+            yard = cv2.morphologyEx(yard.astype(np.uint8), cv2.MORPH_CLOSE, _disk(rc)).astype(bool) & ok
+        yard = ndi.binary_fill_holes(yard) & ok
+        lab_y, _ = ndi.label(yard, structure=np.ones((3, 3), bool))
+        keep_y = np.zeros(int(lab_y.max()) + 1, bool)
+        keep_y[np.unique(lab_y[bmask])] = True
+        keep_y[0] = False
+        built = keep_y[lab_y] | bmask
+    return Buildings(building_ids, built, shapes, method)
+
+
+def _number(ids: np.ndarray, shapes: dict):
+    """Renumber building ids 1..n by centroid (row, then column)."""
+    u = np.unique(ids)
+    u = u[u > 0]
+    if not u.size:
+        return np.zeros(ids.shape, np.int32), {}
+    rr, cc = np.nonzero(ids)
+    v = ids[rr, cc]
+    n = int(ids.max())
+    cnt = np.bincount(v, minlength=n + 1)
+    cr = np.bincount(v, weights=rr, minlength=n + 1)[u] / cnt[u]
+    ccn = np.bincount(v, weights=cc, minlength=n + 1)[u] / cnt[u]
+    order = np.lexsort((np.round(ccn, 1), np.round(cr, 1)))
+    lut = np.zeros(n + 1, np.int32)
+    lut[u[order]] = np.arange(1, u.size + 1, dtype=np.int32)
+    return lut[ids], {int(lut[k]): s for k, s in shapes.items() if lut[k] > 0}
+
+
+def footprint_polygons(building_ids: np.ndarray, simplify_px: float = 0.5) -> dict[int, object]:
+    """Pixel-space (corner coordinates) polygons of every building id."""
+    import rasterio.features
+    import shapely
+    from shapely.geometry import shape
+
+    out: dict[int, list] = {}
+    ids = np.asarray(building_ids, np.int32)
+    if not (ids > 0).any():
+        return {}
+    for geom, val in rasterio.features.shapes(ids, mask=ids > 0, connectivity=8):
+        out.setdefault(int(val), []).append(shape(geom))
+    res = {}
+    for k, gs in sorted(out.items()):
+        g = gs[0] if len(gs) == 1 else shapely.union_all(gs)
+        res[k] = g.simplify(simplify_px, preserve_topology=True) if simplify_px > 0 else g
+    return res
