@@ -24,13 +24,15 @@ def _result(passed, msg, stats, severity=AssetCheckSeverity.ERROR):
 
 
 @asset_check(asset=layer_masks, partitions_def=tiles_partitions, blocking=True,
-             description="fields, trees, water and background partition the tile; ids sit exactly on their class")
+             description="fields, trees, water, built-up and background partition the tile; ids sit exactly on their class")
 @fail_fast
 def layer_masks_partition_tile(layer_masks: GeoRaster):
     return _result(*checks.check_layer_partition(layer_masks.band("class"), layer_masks.band("field_id"),
                                                  layer_masks.band("tree_region_id"), layer_masks.valid,
                                                  water_id=(layer_masks.band("water_id")
-                                                           if "water_id" in layer_masks.band_names else None)))
+                                                           if "water_id" in layer_masks.band_names else None),
+                                                 building_id=(layer_masks.band("building_id")
+                                                              if "building_id" in layer_masks.band_names else None)))
 
 
 @asset_check(asset=strands, partitions_def=tiles_partitions, blocking=True, additional_ins={"field_polygons": AssetIn("field_polygons")},

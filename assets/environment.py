@@ -11,6 +11,8 @@ Thin wrappers around :mod:`farm_pipeline.environment.trees`, :mod:`farm_pipeline
 * ``grass_layer`` (GeoTIFF, RGB ground colour): the projection-intensity rule of section 3.
 * ``water_bodies`` (GeoParquet polygons with area, flat surface height at the shore minimum
   and colour): an extension beyond the paper (:mod:`farm_pipeline.environment.water`).
+* ``farmsteads`` (GeoParquet: yards and building footprints with roof shape, heights and
+  colour): an extension beyond the paper (:mod:`farm_pipeline.environment.farmsteads`).
 
 Region edits (``tile_edits``) override ``tree_count``, ``cluster_weights``,
 ``tree_spacing_m``, ``grass_projection`` and add user-drawn road polylines.
@@ -30,6 +32,7 @@ from farm_pipeline.segmentation import layers
 from farm_pipeline.environment import roads
 from farm_pipeline.environment import trees
 from farm_pipeline.environment import water
+from farm_pipeline.environment import farmsteads as farmstead_models
 from farm_pipeline.core.errors import InputError
 from farm_pipeline.editing import edits_for_tile
 from farm_pipeline.evaluation import variants
@@ -68,6 +71,7 @@ from farm_pipeline.fields import matching as _matching  # noqa: E402 - the templ
 
 _GRASS_VERSION = code_version(grass, ground_region, _matching, params=grass.GrassParams)
 _WATER_VERSION = code_version(water, params=water.WaterBodyParams)
+_FARMSTEAD_VERSION = code_version(farmstead_models, params=farmstead_models.FarmsteadParams)
 
 GrassConfig = run_config("GrassConfig", grass.GrassParams, ["projection_intensity", "field_intensity", "blur_m"])
 
@@ -275,4 +279,34 @@ def water_bodies(context: AssetExecutionContext, imagery_tile: GeoRaster, elevat
     return bodies
 
 
-ASSETS = [tree_points, road_graph, grass_layer, water_bodies]
+@asset(partitions_def=tiles_partitions, group_name="environment", code_version=_FARMSTEAD_VERSION,
+       description="Farmsteads of the built-up layer (an extension beyond the paper): yards (kind yard, gravel / "
+                   "paved ground, median image colour) and building footprints (kind building: shape gable / round / "
+                   "flat, eave_m and height_m typical values, roof colour from the image inside the footprint); "
+                   "every row reaching into the tile core (anchored: its representative point lies in the core).")
+@fail_fast
+def farmsteads(context: AssetExecutionContext, imagery_tile: GeoRaster, layer_masks: GeoRaster,
+               regions: RegionCatalog):
+    cfg, tile = tile_of(context, regions)
+    ctx = tile_context(cfg, tile, imagery=imagery_tile)
+    cls = layer_masks.band("class")
+    bid = (layer_masks.band("building_id") if "building_id" in layer_masks.band_names
+           else np.zeros(cls.shape, np.int32))
+    with timer() as t:
+        df = farmstead_models.farmsteads(cls, bid, ctx.rgb, ctx.transform, ctx.crs,
+                                         params=stage_params(cfg.params.farmsteads), valid=ctx.valid,
+                                         keep_in=tile.core_bounds, built_class=layers.CLASS_BUILT)
+    df["tile"] = tile.key
+    anchored = df[df["anchored"]] if len(df) else df
+    add_metadata(context, {
+        **tile_metadata(tile, t()),
+        "n_buildings": int((anchored["kind"] == "building").sum()) if len(df) else 0,
+        "n_yards": int((anchored["kind"] == "yard").sum()) if len(df) else 0,
+        "by_shape": MetadataValue.json({k: int(v) for k, v in anchored.loc[anchored["kind"] == "building", "shape"]
+                                        .value_counts().items()} if len(df) else {}),
+        "preview": preview_md(layers.preview_classes(ctx.rgb, cls, valid=ctx.valid), "farmsteads"),
+    })
+    return df
+
+
+ASSETS = [tree_points, road_graph, grass_layer, water_bodies, farmsteads]

@@ -30,6 +30,7 @@ from dagster import AssetExecutionContext, AssetIn, MetadataValue, asset
 from farm_pipeline.scene import plants
 from farm_pipeline.scene import render
 from farm_pipeline.scene import build as scene
+from farm_pipeline.scene import buildings as scene_buildings
 from farm_pipeline.scene import terrain
 from farm_pipeline.io import gltf, tiles3d
 from farm_pipeline.core.croptable import load_crop_table
@@ -44,7 +45,7 @@ from .partitions import tiles_partitions
 from .region_state import region_deps
 
 #: optional upstream assets of tile_scene (produced by the fields / environment stages)
-OPTIONAL_INPUTS = ("grass_layer", "crop_instances", "tree_points", "road_edges", "water_bodies")
+OPTIONAL_INPUTS = ("grass_layer", "crop_instances", "tree_points", "road_edges", "water_bodies", "farmsteads")
 _FALLBACK_MODULES = ("assets.ingest", "assets.segmentation", "assets.fields", "assets.environment",
                      "assets.trees", "assets.roads", "assets.grass")
 
@@ -79,7 +80,7 @@ RenderConfig = run_config("RenderConfig", RenderParams, ["supersample", "imposto
 TilesetConfig = run_config("TilesetConfig", TilesetParams, ["min_height_m", "max_height_m"])
 
 _TERRAIN_VERSION = code_version(terrain, params=TerrainParams)
-_SCENE_VERSION = code_version(scene, gltf, plants, terrain, params={"scene": SceneParams(), "crops": load_crop_table()})
+_SCENE_VERSION = code_version(scene, scene_buildings, gltf, plants, terrain, params={"scene": SceneParams(), "crops": load_crop_table()})
 _RENDER_VERSION = code_version(render, params={"render": RenderParams(), "crops": load_crop_table()})
 _LOD_VERSION = code_version(tiles3d, gltf)
 _TILESET_VERSION = code_version(tiles3d, gltf, params=TilesetParams)
@@ -123,6 +124,7 @@ def _tile_scene(context: AssetExecutionContext, config: SceneConfig, terrain_mes
                                     crop_instances=upstream.get("crop_instances"),
                                     tree_points=upstream.get("tree_points"), road_edges=upstream.get("road_edges"),
                                     water_bodies=upstream.get("water_bodies"),
+                                    farmsteads=upstream.get("farmsteads"),
                                     tile_key=tile.key, seed=cfg.seed, texture_max_px=p.texture_max_px,
                                     max_instances_per_node=p.max_instances_per_node, cell_m=p.cell_m,
                                     max_cell_instances=p.max_cell_instances, crops=table)

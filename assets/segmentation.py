@@ -16,6 +16,7 @@ from farm_pipeline.segmentation import fieldnet
 from farm_pipeline.segmentation import layers
 from farm_pipeline.segmentation import proposals as segment
 from farm_pipeline.segmentation import water
+from farm_pipeline.segmentation import buildings
 from farm_pipeline.core.geo import GeoRaster
 from farm_pipeline.core.versioning import code_version
 from resources.models import ModelWeights
@@ -27,7 +28,8 @@ from .partitions import tiles_partitions
 
 _SEG_VERSION = code_version(segment, fieldnet, params=segment.SegmentParams)
 _CLS_VERSION = code_version(classify, features)
-_LAYER_VERSION = code_version(layers, water, params=[layers.LayerParams, water.WaterParams])
+_LAYER_VERSION = code_version(layers, water, buildings,
+                              params=[layers.LayerParams, water.WaterParams, buildings.BuildingParams])
 
 RegionMaskConfig = run_config(
     "RegionMaskConfig", segment.SegmentParams,
@@ -48,8 +50,9 @@ def layer_params(cfg, config=None) -> layers.LayerParams:
 
 def _layers_of(raster: GeoRaster, p: layers.LayerParams) -> layers.Layers:
     wid = raster.band("water_id") if "water_id" in raster.band_names else None
+    bid = raster.band("building_id") if "building_id" in raster.band_names else None
     return layers.layers_from_rasters(raster.band("class"), raster.band("field_id"), raster.band("tree_region_id"),
-                                      raster.pixel_size, p, valid=raster.valid, water_ids=wid)
+                                      raster.pixel_size, p, valid=raster.valid, water_ids=wid, building_ids=bid)
 
 
 @asset(partitions_def=tiles_partitions, metadata=COG, group_name="segmentation", code_version=_SEG_VERSION,
@@ -124,9 +127,9 @@ def region_labels(context: AssetExecutionContext, imagery_tile: GeoRaster, regio
 
 
 @asset(partitions_def=tiles_partitions, metadata=COG, group_name="segmentation", code_version=_LAYER_VERSION,
-       description="Layer rasters over tile+halo: class (0 background, 1 field, 2 tree, 3 water), field_id, "
-                   "tree_region_id, water_id (water: NDWI where the imagery has a NIR band, else colour and "
-                   "texture; an extension beyond the paper).")
+       description="Layer rasters over tile+halo: class (0 background, 1 field, 2 tree, 3 water, 4 built-up), "
+                   "field_id, tree_region_id, water_id, building_id (water: NDWI where the imagery has a NIR band, "
+                   "else colour and texture; built-up: farmstead buildings and yards; extensions beyond the paper).")
 @fail_fast
 def layer_masks(context: AssetExecutionContext, config: LayerConfig, imagery_tile: GeoRaster,
                 region_masks: GeoRaster, region_labels, regions: RegionCatalog) -> GeoRaster:
@@ -139,7 +142,11 @@ def layer_masks(context: AssetExecutionContext, config: LayerConfig, imagery_til
         wmask, wmethod = water.detect_water(rgb, imagery_tile.pixel_size, nir=nir, valid=lay.valid,
                                             params=stage_params(cfg.params.water))
         lay = layers.with_water(lay, wmask, p)
-    data = np.stack([lay.class_map.astype(np.int32), lay.field_ids, lay.tree_region_ids, lay.water_ids])
+        bld = buildings.detect_buildings(rgb, imagery_tile.pixel_size, nir=nir, valid=lay.valid, exclude=wmask,
+                                         params=stage_params(cfg.params.buildings))
+        lay = layers.with_built(lay, bld.built, bld.building_ids, p)
+    data = np.stack([lay.class_map.astype(np.int32), lay.field_ids, lay.tree_region_ids, lay.water_ids,
+                     lay.building_ids])
     valid = region_masks.valid
     area = float(imagery_tile.pixel_size) ** 2
     add_metadata(context, {
@@ -153,10 +160,13 @@ def layer_masks(context: AssetExecutionContext, config: LayerConfig, imagery_til
         "water_share": float((lay.class_map == layers.CLASS_WATER).mean()),
         "n_water_bodies": int(lay.water_ids.max(initial=0)),
         "water_method": wmethod,
+        "built_share": float((lay.class_map == layers.CLASS_BUILT).mean()),
+        "n_buildings": int(len(np.unique(lay.building_ids)) - (1 if (lay.building_ids == 0).any() else 0)),
+        "building_method": bld.method,
         "preview": preview_md(layers.preview_classes(rgb, lay.class_map, lay.field_ids, valid=lay.valid), "layers"),
     })
     return GeoRaster(data, region_masks.transform, region_masks.crs, nodata=None,
-                     band_names=("class", "field_id", "tree_region_id", "water_id"), valid=valid)
+                     band_names=("class", "field_id", "tree_region_id", "water_id", "building_id"), valid=valid)
 
 
 @asset(partitions_def=tiles_partitions, group_name="segmentation", code_version=_LAYER_VERSION,

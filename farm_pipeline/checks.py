@@ -11,15 +11,18 @@ import numpy as np
 __all__ = ["check_layer_partition", "check_strands_in_fields", "check_instance_density", "check_glb"]
 
 
-def check_layer_partition(class_map, field_id, tree_region_id, valid=None, water_id=None):
+def check_layer_partition(class_map, field_id, tree_region_id, valid=None, water_id=None, building_id=None):
     """Layer masks partition the tile: each valid pixel is exactly one of background (0),
-    field (1), tree (2) or water (3); field ids are set exactly on field pixels, tree-region
-    ids exactly on tree pixels, water ids (when given) exactly on water pixels."""
+    field (1), tree (2), water (3) or built-up (4); field ids are set exactly on field pixels,
+    tree-region ids exactly on tree pixels, water ids (when given) exactly on water pixels,
+    building ids (when given) only on built-up pixels."""
     c = np.asarray(class_map)
     f = np.asarray(field_id)
     t = np.asarray(tree_region_id)
     v = np.ones(c.shape, bool) if valid is None else np.asarray(valid, bool)
-    bad_class = int(np.count_nonzero(v & ~np.isin(c, (0, 1, 2, 3))))
+    bad_class = int(np.count_nonzero(v & ~np.isin(c, (0, 1, 2, 3, 4))))
+    building_stray = (0 if building_id is None
+                      else int(np.count_nonzero(v & (np.asarray(building_id) > 0) & (c != 4))))
     water_mismatch = (0 if water_id is None
                       else int(np.count_nonzero(v & ((c == 3) != (np.asarray(water_id) > 0)))))
     field_mismatch = int(np.count_nonzero(v & ((c == 1) != (f > 0))))
@@ -27,12 +30,15 @@ def check_layer_partition(class_map, field_id, tree_region_id, valid=None, water
     both = int(np.count_nonzero(v & (f > 0) & (t > 0)))
     n = max(int(v.sum()), 1)
     shares = {k: float(np.count_nonzero(v & (c == i)) / n)
-              for i, k in enumerate(("background", "field", "tree", "water"))}
+              for i, k in enumerate(("background", "field", "tree", "water", "built"))}
     stats = {"bad_class_px": bad_class, "field_id_mismatch_px": field_mismatch, "water_id_mismatch_px": water_mismatch,
+             "building_id_stray_px": building_stray,
              "tree_id_mismatch_px": tree_mismatch, "overlap_px": both, **{f"share_{k}": s for k, s in shares.items()}}
     problems = []
     if bad_class:
-        problems.append(f"{bad_class} px have a class other than background/field/tree/water")
+        problems.append(f"{bad_class} px have a class other than background/field/tree/water/built-up")
+    if building_stray:
+        problems.append(f"{building_stray} px have a building id outside the built-up class")
     if water_mismatch:
         problems.append(f"{water_mismatch} px disagree between the water class and water ids")
     if field_mismatch:

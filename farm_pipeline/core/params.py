@@ -7,6 +7,8 @@
       layers: {linear_max_width_m: 20}     # LayerParams (layer_masks, field_polygons, tree_regions, tree_points)
       water: {ndwi_threshold: 0.3}         # WaterParams (the water layer of layer_masks)
       water_bodies: {shore_percentile: 10} # WaterBodyParams
+      buildings: {min_contrast: 15}        # BuildingParams (the built-up layer of layer_masks)
+      farmsteads: {roof_pitch_deg: 30}     # FarmsteadParams (the farmsteads asset)
       fields: {boundary_range_m: 9}        # FieldPLMParams (nested: strands, deform, dense, orientation)
       trees: {crown_radius_m: 2.5}         # TreeParams
       roads: {ray_length_m: 60}            # RoadParams
@@ -45,6 +47,8 @@ from farm_pipeline.scene.build import build_tile_scene
 from farm_pipeline.segmentation.proposals import SegmentParams
 from farm_pipeline.segmentation.water import WaterParams
 from farm_pipeline.environment.water import WaterBodyParams
+from farm_pipeline.segmentation.buildings import BuildingParams
+from farm_pipeline.environment.farmsteads import FarmsteadParams
 from farm_pipeline.scene.terrain import terrain_mesh
 from farm_pipeline.environment.trees import TreeParams
 
@@ -130,6 +134,8 @@ class StageParams(BaseModel):
     layers: LayerParams = Field(default_factory=LayerParams)
     water: WaterParams = Field(default_factory=WaterParams)
     water_bodies: WaterBodyParams = Field(default_factory=WaterBodyParams)
+    buildings: BuildingParams = Field(default_factory=BuildingParams)
+    farmsteads: FarmsteadParams = Field(default_factory=FarmsteadParams)
     fields: FieldPLMParams = Field(default_factory=FieldPLMParams)
     trees: TreeParams = Field(default_factory=TreeParams)
     roads: RoadParams = Field(default_factory=RoadParams)

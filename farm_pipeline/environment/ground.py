@@ -42,9 +42,9 @@ from farm_pipeline.core.geo import check_rgb
 from farm_pipeline.core.params_base import ParamsModel
 
 __all__ = ["GrassParams", "ground_colour", "grass_mask", "CLASS_BACKGROUND", "CLASS_FIELD", "CLASS_TREE",
-           "CLASS_WATER"]
+           "CLASS_WATER", "CLASS_BUILT"]
 
-from farm_pipeline.segmentation.layers import CLASS_BACKGROUND, CLASS_FIELD, CLASS_TREE, CLASS_WATER  # noqa: E402
+from farm_pipeline.segmentation.layers import CLASS_BACKGROUND, CLASS_BUILT, CLASS_FIELD, CLASS_TREE, CLASS_WATER  # noqa: E402
 
 #: an (r, g, b) colour, three values in 0..255
 RGBColour = tuple[Annotated[float, Field(ge=0, le=255, allow_inf_nan=False)],
@@ -111,9 +111,10 @@ def ground_colour(rgb: np.ndarray, class_map: np.ndarray, pixel_size: float,
     rgb : ndarray uint8 (H, W, 3)
         Satellite image of the tile.
     class_map : ndarray (H, W)
-        0 background, 1 field, 2 tree, 3 water (``layer_masks`` band ``class``); under water
-        the ground is the (blurred) image colour, seen through the water surface of the
-        scene.
+        0 background, 1 field, 2 tree, 3 water, 4 built-up (``layer_masks`` band ``class``);
+        under water the ground is the (blurred) image colour, seen through the water surface
+        of the scene; a built-up area (a farmyard) is one flat gravel / paving colour, the
+        median image colour of its connected area (its roofs are the scene's buildings).
     pixel_size : float
         Metres per pixel (for ``blur_m``).
     params : GrassParams
@@ -148,10 +149,10 @@ def ground_colour(rgb: np.ndarray, class_map: np.ndarray, pixel_size: float,
     cls = np.asarray(class_map)
     if cls.shape != rgb.shape[:2]:
         raise InputError("class_map", f"shape {cls.shape} does not match the image {rgb.shape[:2]}")
-    bad = ~np.isin(cls, (CLASS_BACKGROUND, CLASS_FIELD, CLASS_TREE, CLASS_WATER))
+    bad = ~np.isin(cls, (CLASS_BACKGROUND, CLASS_FIELD, CLASS_TREE, CLASS_WATER, CLASS_BUILT))
     if bad.any():
         raise InputError("class_map", f"unknown class values {np.unique(cls[bad])[:5].tolist()} "
-                                      "(expected 0 background, 1 field, 2 tree, 3 water)")
+                                      "(expected 0 background, 1 field, 2 tree, 3 water, 4 built-up)")
     if not (pixel_size and pixel_size > 0):
         raise InputError("pixel_size", f"must be > 0, got {pixel_size}")
     img = rgb[..., :3].astype(np.float32)
@@ -198,6 +199,16 @@ def ground_colour(rgb: np.ndarray, class_map: np.ndarray, pixel_size: float,
     wet = (cls == CLASS_WATER) & ok
     if wet.any():
         out[wet] = img[wet]
+    built = (cls == CLASS_BUILT) & ok
+    if built.any():
+        from scipy import ndimage as ndi
+
+        comp, n = ndi.label(built, structure=np.ones((3, 3), bool))
+        raw = rgb[..., :3]
+        for k, sl in enumerate(ndi.find_objects(comp), start=1):
+            if sl is not None:
+                m = comp[sl] == k
+                out[sl][m] = np.median(raw[sl][m], axis=0)
     if roads.any():
         out[roads & ok] = np.asarray(params.road_colour, np.float32)
     return np.clip(np.rint(out), 0, 255).astype(np.uint8)

@@ -614,6 +614,7 @@ def build_tile_scene(
     road_edges=None,
     soil_polygons=None,
     water_bodies=None,
+    farmsteads=None,
     tile_key: str = "",
     seed: int = 0,
     texture_max_px: int = 1024,
@@ -636,6 +637,9 @@ def build_tile_scene(
         Field polygons; the texture shows soil colour under them.
     water_bodies : GeoDataFrame, optional
         Water bodies (``surface_m``, colour): flat surfaces, :func:`water_surfaces`.
+    farmsteads : GeoDataFrame, optional
+        Yards and buildings (the ``farmsteads`` asset): extruded footprints with gable, conical or
+        flat roofs in the image's roof colour, :func:`farm_pipeline.scene.buildings.building_meshes`.
     tile_key : str
         Recorded in the glb and used to seed tree shapes and yaws.
     texture_max_px : int
@@ -671,6 +675,9 @@ def build_tile_scene(
     tree_groups = tree_instance_groups(tree_points, terrain, origin, seed=seed, tile_key=tile_key)
     roads = road_ribbons(road_edges, terrain)
     water = water_surfaces(water_bodies, terrain)
+    from farm_pipeline.scene.buildings import building_meshes
+
+    houses = building_meshes(farmsteads, terrain)
 
     g = _Gltf()
     doc = g.doc
@@ -709,10 +716,18 @@ def build_tile_scene(
             "metallicFactor": 0.0, "roughnessFactor": 0.1}})
         mw, xf = g.mesh("water", wv, wn, water.triangles, m_water, colors=water.colors, quantize_position=True)
         children.append(g.add("nodes", {"name": "water", "mesh": mw, **xf}))
+    # buildings (flat-shaded: every face has its own vertices)
+    if len(houses.triangles):
+        bv = _to_local(houses.positions, origin)
+        m_bld = g.add("materials", {"name": "buildings", "doubleSided": True, "pbrMetallicRoughness": {
+            "metallicFactor": 0.0, "roughnessFactor": 0.7}})
+        mb, xf = g.mesh("buildings", bv, _smooth_normals(bv.astype(np.float64), houses.triangles), houses.triangles,
+                        m_bld, colors=houses.colors, quantize_position=True)
+        children.append(g.add("nodes", {"name": "buildings", "mesh": mb, **xf}))
     # instanced plants and trees
     counts: dict[str, int] = {}
     ftab = _FeatureTables(crop_groups + tree_groups)
-    total_tris = len(terrain.triangles) + len(roads.triangles) + len(water.triangles)
+    total_tris = len(terrain.triangles) + len(roads.triangles) + len(water.triangles) + len(houses.triangles)
     unique_tris = total_tris
     cells = _instance_cells(crop_groups + tree_groups, (x1 - x0, y1 - y0), float(cell_m), int(max_cell_instances))
     for grp in crop_groups + tree_groups:
@@ -772,6 +787,8 @@ def build_tile_scene(
                     "tolerance_m": float(terrain.tolerance), "cells": terrain.cells},
         "water": {"bodies": int(len(water_bodies)) if water_bodies is not None else 0,
                   "triangles": int(len(water.triangles))},
+        "buildings": {"count": int((farmsteads["kind"] == "building").sum()) if farmsteads is not None
+                      and len(farmsteads) else 0, "triangles": int(len(houses.triangles))},
     }}
     root = g.add("nodes", {"name": tile_key or "tile", "children": children, "extras": extras})
     doc["scenes"] = [{"name": tile_key or "tile", "nodes": [root]}]

@@ -5,8 +5,9 @@ the image is divided into a *field layer*, a *tree layer* and a *background laye
 (roads and grassland, handled by the roads / grass stages). This module turns the
 classified regions into
 
-* ``class_map`` (0 background, 1 field, 2 tree, 3 water: the water layer is an extension
-  beyond the paper, laid over the other layers by :func:`with_water`),
+* ``class_map`` (0 background, 1 field, 2 tree, 3 water, 4 built-up: the water and built-up
+  layers are extensions beyond the paper, laid over the other layers by :func:`with_water`
+  and :func:`with_built`),
 * ``field_ids``: one id per field region (each field mask ``M_n`` of eq. (2)), numbered
   by position (centroid row, then column) so ids do not depend on proposer internals,
 * ``tree_region_ids``: connected tree areas, each classified *clustered* (woodlot,
@@ -47,9 +48,13 @@ __all__ = [
     "preview_classes",
     "CLASS_COLOURS",
     "with_water",
+    "with_built",
+    "CLASS_BUILT",
 ]
 
 CLASS_BACKGROUND, CLASS_FIELD, CLASS_TREE, CLASS_WATER = 0, 1, 2, 3
+#: built-up: farmstead buildings and yards (band ``building_id`` > 0 on the footprints)
+CLASS_BUILT = 4
 _NAME_TO_CLASS = {"background": CLASS_BACKGROUND, "field": CLASS_FIELD, "tree": CLASS_TREE}
 
 
@@ -103,6 +108,8 @@ class Layers:
     tree_regions : DataFrame ``region_id, kind, area_m2, width_m, length_m, geometry``
     pixel_size : float
     water_ids : (H, W) int32, 0 = dry (water bodies of :func:`with_water`)
+    building_ids : (H, W) int32, 0 = no building (footprints of :func:`with_built`; the
+        rest of ``class_map == CLASS_BUILT`` is yard)
     """
 
     class_map: np.ndarray
@@ -114,10 +121,13 @@ class Layers:
     tree_regions: pd.DataFrame
     pixel_size: float
     water_ids: np.ndarray | None = None
+    building_ids: np.ndarray | None = None
 
     def __post_init__(self):
         if self.water_ids is None:
             self.water_ids = np.zeros(np.asarray(self.class_map).shape, np.int32)
+        if self.building_ids is None:
+            self.building_ids = np.zeros(np.asarray(self.class_map).shape, np.int32)
 
 
 def _region_class_lut(region_classes, n_max: int) -> np.ndarray:
@@ -339,6 +349,7 @@ def layers_from_rasters(
     params: LayerParams | None = None,
     valid: np.ndarray | None = None,
     water_ids: np.ndarray | None = None,
+    building_ids: np.ndarray | None = None,
 ) -> Layers:
     """Rebuild :class:`Layers` (polygon tables, tree kinds) from the layer rasters.
 
@@ -391,7 +402,8 @@ def layers_from_rasters(
 
         water_ids = label_water_bodies(cls == CLASS_WATER)
     return Layers(cls, field_ids, tree_ids, background, valid, fields, trees, ps,
-                  np.asarray(water_ids).astype(np.int32))
+                  np.asarray(water_ids).astype(np.int32),
+                  None if building_ids is None else np.asarray(building_ids).astype(np.int32))
 
 
 def with_water(layers: Layers, water_mask: np.ndarray, params: LayerParams | None = None) -> Layers:
@@ -420,6 +432,28 @@ def with_water(layers: Layers, water_mask: np.ndarray, params: LayerParams | Non
     return out
 
 
+def with_built(layers: Layers, built: np.ndarray, building_ids: np.ndarray, params: LayerParams | None = None) -> Layers:
+    """Lay the built-up layer (farmstead buildings and yards, an extension beyond the paper,
+    from :func:`farm_pipeline.segmentation.buildings.detect_buildings`) over the field and
+    background layers: those pixels get class ``CLASS_BUILT`` and lose their field id; tree
+    and water pixels stay (a windbreak over a yard edge stays trees).  ``building_ids`` are
+    kept on the built-up pixels only."""
+    b = np.asarray(built, bool) & layers.valid
+    bid = np.asarray(building_ids)
+    if b.shape != layers.class_map.shape or bid.shape != b.shape:
+        raise InputError("built", f"shape {b.shape} / {bid.shape} does not match the layers {layers.class_map.shape}")
+    b &= np.isin(layers.class_map, (CLASS_BACKGROUND, CLASS_FIELD))
+    cls = layers.class_map.copy()
+    cls[b] = CLASS_BUILT
+    fid = np.where(b, 0, layers.field_ids).astype(np.int32)
+    out = layers_from_rasters(cls, fid, layers.tree_region_ids, layers.pixel_size, params, valid=layers.valid,
+                              water_ids=layers.water_ids, building_ids=np.where(b, bid, 0).astype(np.int32))
+    if len(layers.fields) and "region_id" in layers.fields.columns:
+        reg = dict(zip(layers.fields["field_id"], layers.fields["region_id"]))
+        out.fields["region_id"] = [reg.get(int(k), 0) for k in out.fields["field_id"]]
+    return out
+
+
 def preview_regions(rgb: np.ndarray, labels: np.ndarray) -> np.ndarray:
     """Region masks over the image: random colours, red boundaries (Dagster preview)."""
     import cv2
@@ -432,8 +466,8 @@ def preview_regions(rgb: np.ndarray, labels: np.ndarray) -> np.ndarray:
     return ov
 
 
-#: preview colours of the classes: background magenta, field yellow, tree green, water blue
-CLASS_COLOURS = np.array([[200, 0, 200], [255, 220, 0], [0, 190, 0], [0, 90, 255]], np.uint8)
+#: preview colours of the classes: background magenta, field yellow, tree green, water blue, built-up red
+CLASS_COLOURS = np.array([[200, 0, 200], [255, 220, 0], [0, 190, 0], [0, 90, 255], [230, 40, 30]], np.uint8)
 
 
 def preview_classes(rgb: np.ndarray, class_map: np.ndarray, field_ids: np.ndarray | None = None, valid=None) -> np.ndarray:

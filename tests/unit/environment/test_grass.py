@@ -68,8 +68,8 @@ def test_no_background_is_fine():
 
 def test_bad_inputs():
     rgb, cls = scene()
-    with pytest.raises(InputError, match="unknown class"):  # 3 is water (issue 21), 4 is nothing
-        G.ground_colour(rgb, np.full((64, 64), 4, np.uint8), 1.0)
+    with pytest.raises(InputError, match="unknown class"):  # 3 is water, 4 built-up (issue 21), 5 is nothing
+        G.ground_colour(rgb, np.full((64, 64), 5, np.uint8), 1.0)
     with pytest.raises(InputError, match="shape"):
         G.ground_colour(rgb, cls[:10], 1.0)
     with pytest.raises(InputError, match="uint8"):
