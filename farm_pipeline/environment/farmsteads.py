@@ -11,8 +11,8 @@ From the built-up layer (``layer_masks`` class 4 and band ``building_id``,
   - ``shape``: ``gable`` where the footprint is nearly its minimum rotated rectangle
     (area / rectangle area at least ``rect_snap``; the footprint is then that rectangle and
     the ridge runs along its long side), ``round`` where it is round (circularity
-    ``4 pi A / P^2`` at least ``round_min_circularity``: a grain bin or silo with a conical
-    roof), else ``flat`` (the footprint as found, a flat roof);
+    its area over that of its smallest enclosing circle at least ``round_min_circularity``:
+    a grain bin or silo with a conical roof), else ``flat`` (the footprint as found, a flat roof);
   - ``eave_m`` / ``height_m``: typical values, no DSM being read -- a gable's eave is
     ``eave_base_m + eave_per_width * short side`` (clipped to ``[eave_min_m, eave_max_m]``),
     its ridge ``0.5 * short side * tan(roof_pitch_deg)`` higher; a bin's eave is
@@ -48,7 +48,8 @@ class FarmsteadParams(ParamsModel):
     section = "farmsteads"
 
     rect_snap: float = Field(0.85, ge=0, le=1, description="footprint / rotated rectangle area: a gable")
-    round_min_circularity: float = Field(0.8, ge=0, le=1, description="4 pi A / P^2 at least: a round bin")
+    round_min_circularity: float = Field(0.8, ge=0, le=1, description="A / (pi R^2), R the smallest enclosing "
+                                                                      "circle's radius, at least: a round bin")
     eave_base_m: float = Field(2.5, ge=0, description="gable eave height: base (m) ...")
     eave_per_width: float = Field(0.15, ge=0, description="... plus this times the short side")
     eave_min_m: float = Field(3.0, ge=0)
@@ -67,8 +68,7 @@ def building_model(poly, p: FarmsteadParams | None = None):
 
     p = p or FarmsteadParams()
     area = float(poly.area)
-    perim = float(poly.length)
-    circ = 4 * math.pi * area / max(perim * perim, 1e-9)
+    circ = area / max(math.pi * float(shapely.minimum_bounding_radius(poly)) ** 2, 1e-9)
     mrr = shapely.minimum_rotated_rectangle(poly)
     c = np.asarray(mrr.exterior.coords)[:4]
     e1, e2 = c[1] - c[0], c[2] - c[1]

@@ -23,8 +23,8 @@ classifier (eq. (1)) cannot separate it from the grass or field around it.  Inst
    with an area in ``[min_area_m2, max_area_m2]``, a short side of at least
    ``min_width_m``, an aspect of at most ``max_aspect`` and a *rectangularity* (area / area
    of its minimum rotated rectangle, cv2.minAreaRect) of at least ``min_rectangularity``.
-   The footprint is a disc where the blob is round (circularity ``4 pi A / P^2`` at least
-   ``round_min_circularity``: grain bins, silos; shape ``round``), the minimum rotated
+   The footprint is a disc where the blob is round (its area over that of its smallest
+   enclosing circle at least ``round_min_circularity``: grain bins, silos; shape ``round``), the minimum rotated
    rectangle where the rectangularity is at least ``rect_snap`` (shape ``rect``), else
    the blob (shape ``flat``).
 3. **Yards**: the built-up areas holding a building, plus light (L* at least
@@ -78,7 +78,7 @@ class BuildingParams(ParamsModel):
     max_area_m2: float = Field(4000.0, gt=0, description="larger blobs are not buildings")
     min_rectangularity: float = Field(0.6, ge=0, le=1, description="area / min rotated rectangle area")
     rect_snap: float = Field(0.8, ge=0, le=1, description="footprint = the rotated rectangle above this")
-    round_min_circularity: float = Field(0.8, ge=0, le=1, description="4 pi A / P^2: a round bin / silo")
+    round_min_circularity: float = Field(0.8, ge=0, le=1, description="A / smallest enclosing circle: a round bin")
     yard_m: float = Field(15.0, ge=0, description="yards reach this far from a building (m)")
     yard_min_l: float = Field(40.0, ge=0, le=100, description="yard ground at least this light (L*)")
     yard_close_m: float = Field(2.0, ge=0, description="closing radius (m) of the yard mask")
@@ -135,8 +135,8 @@ def _footprint(mask: np.ndarray, p: BuildingParams, px: float):
     short, long_ = sorted((w + 1.0, h + 1.0))
     if rectangularity < p.min_rectangularity or short * px < p.min_width_m or long_ / short > p.max_aspect:
         return False, "", mask
-    perim = max(cv2.arcLength(c, True), 1.0) + math.pi  # contour through pixel centres
-    circ = 4 * math.pi * area / (perim * perim)
+    _, r_enc = cv2.minEnclosingCircle(c)
+    circ = area / (math.pi * (r_enc + 0.5) ** 2)  # contour through pixel centres: + half a pixel
     out = np.zeros_like(m8)
     if circ >= p.round_min_circularity and 0.8 <= (w + 1) / max(h + 1, 1e-6) <= 1.25:
         rad = math.sqrt(area / math.pi)

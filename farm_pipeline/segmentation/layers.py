@@ -438,10 +438,11 @@ def with_built(layers: Layers, built: np.ndarray, building_ids: np.ndarray, para
     background layers: those pixels get class ``CLASS_BUILT`` and lose their field id; tree
     and water pixels stay (a windbreak over a yard edge stays trees).  ``building_ids`` are
     kept on the built-up pixels only."""
-    b = np.asarray(built, bool) & layers.valid
+    b = np.asarray(built, bool)
     bid = np.asarray(building_ids)
     if b.shape != layers.class_map.shape or bid.shape != b.shape:
         raise InputError("built", f"shape {b.shape} / {bid.shape} does not match the layers {layers.class_map.shape}")
+    b = b & layers.valid
     b &= np.isin(layers.class_map, (CLASS_BACKGROUND, CLASS_FIELD))
     cls = layers.class_map.copy()
     cls[b] = CLASS_BUILT
