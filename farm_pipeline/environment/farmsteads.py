@@ -10,7 +10,7 @@ From the built-up layer (``layer_masks`` class 4 and band ``building_id``,
 
   - ``shape``: ``gable`` where the footprint is nearly its minimum rotated rectangle
     (area / rectangle area at least ``rect_snap``; the footprint is then that rectangle and
-    the ridge runs along its long side), ``round`` where it is round (circularity
+    the ridge runs along its long side), ``round`` where it is round (
     its area over that of its smallest enclosing circle at least ``round_min_circularity``:
     a grain bin or silo with a conical roof), else ``flat`` (the footprint as found, a flat roof);
   - ``eave_m`` / ``height_m``: typical values, no DSM being read -- a gable's eave is
@@ -18,7 +18,8 @@ From the built-up layer (``layer_masks`` class 4 and band ``building_id``,
     its ridge ``0.5 * short side * tan(roof_pitch_deg)`` higher; a bin's eave is
     ``bin_height_per_diameter * diameter``, its cone ``0.45 * radius`` higher; a flat roof
     ``flat_height_m``;
-  - ``red, green, blue``: the roof colour, the median image colour inside the footprint.
+  - ``red, green, blue``: the roof colour from the image inside the footprint (the median
+    of its brighter half: the sunlit plane, as the scene lights the model itself).
 
 Every row carries ``farmstead_id`` (its yard) and ``anchored`` (its representative point
 lies in the tile core).  The scene (:func:`farm_pipeline.scene.build.building_meshes`)
@@ -88,6 +89,15 @@ def building_model(poly, p: FarmsteadParams | None = None):
     return "flat", poly, p.flat_height_m, p.flat_height_m, float("nan")
 
 
+def _roof_colour(px: np.ndarray) -> np.ndarray:
+    """Roof colour of the pixels inside a footprint: the median of its brighter half (the
+    sunlit roof plane; the scene lights the model itself, so the shaded plane's colour would
+    darken it twice)."""
+    lum = px.astype(np.float64) @ np.array([0.299, 0.587, 0.114])
+    lit = px[lum >= np.median(lum)]
+    return np.median(lit if len(lit) else px, axis=0)
+
+
 def farmsteads(class_map: np.ndarray, building_ids: np.ndarray, rgb: np.ndarray, transform, crs, *,
                params: FarmsteadParams | None = None, valid: np.ndarray | None = None, keep_in=None,
                built_class: int = 4):
@@ -155,7 +165,7 @@ def farmsteads(class_map: np.ndarray, building_ids: np.ndarray, rgb: np.ndarray,
     for k in sorted(bpolys):
         sl = objs[k - 1]
         m = bid[sl] == k
-        col = np.median(img[sl][m][:, :3], axis=0)
+        col = _roof_colour(img[sl][m][:, :3])
         fy = np.bincount(yard_ids[sl][m].ravel()).argmax() if m.any() else 0
         g = bpolys[k]
         if p.simplify_m > 0:

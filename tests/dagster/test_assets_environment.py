@@ -154,3 +154,61 @@ def test_water_layer_and_water_bodies_on_a_wet_synthetic_tile(tmp_path):
         assert ov.max() > 0.5 * g.area
         # the DEM tile is resampled and quantised: a few centimetres
         assert abs(z - float(scene.water.surface_m.iloc[int(ov.argmax())])) < 0.3
+
+
+def test_built_up_layer_and_farmsteads_on_a_synthetic_farmstead(tmp_path):
+    """A synthetic region with a farmstead (issue 21 item 5, an extension beyond the paper):
+    layer_masks carries the built-up class and building ids, and the farmsteads asset's
+    footprints lie on the true buildings, with image roof colours and a yard."""
+    import rasterio
+    import shapely
+
+    from assets.environment import farmsteads
+    from farm_pipeline.synth.farm import CLASS_BUILDING, CLASS_YARD, write_synthetic_region
+
+    d = tmp_path / "farm"
+    scene = write_synthetic_region(d, name="synth_f", seed=0, size_m=256, pixel_size=1.0, tile_size_m=256,
+                                   halo_m=16, farmstead=True)
+    assert (d / "truth" / "farmsteads.parquet").exists()
+    catalog = RegionCatalog(region_configs=[str(d / "region.yaml")])
+    key = catalog.tile_keys()[0]
+    instance = DagsterInstance.ephemeral()
+    instance.add_dynamic_partitions(TILES, catalog.tile_keys())
+    io = FarmArtifactIOManager(root=str(tmp_path / "art"))
+    res = materialize([imagery_tile, elevation_tile, region_masks, region_labels, layer_masks, farmsteads],
+                      partition_key=key, instance=instance,
+                      resources={"regions": catalog, "io_manager": io, "models": ModelWeights()})
+    assert res.success
+    lay = read_geotiff(tmp_path / "art" / "layer_masks" / f"{key}.tif")
+    assert lay.band_names[-1] == "building_id"
+    with rasterio.open(d / "truth" / "class_map.tif") as src:
+        win = rasterio.windows.from_bounds(*lay.bounds, transform=src.transform).round_offsets().round_lengths()
+        truth = src.read(1, window=win, boundless=True, fill_value=255)
+    built = lay.band("class") == 4
+    t_built = np.isin(truth, (CLASS_YARD, CLASS_BUILDING))
+    assert (built & t_built).sum() / (built | t_built).sum() > 0.4
+    assert ((lay.band("building_id") > 0) <= built).all()
+    fs = read_geoparquet(tmp_path / "art" / "farmsteads" / f"{key}.parquet")
+    assert fs.crs.to_epsg() == 32615 and (fs.kind == "yard").sum() >= 1
+    b = fs[fs.kind == "building"]
+    true_b = shapely.union_all(scene.farmsteads[scene.farmsteads.kind != "yard"].geometry.values)
+    found = shapely.union_all(b.geometry.values)
+    assert found.intersection(true_b).area / found.union(true_b).area > 0.3
+    assert found.intersection(true_b).area / found.area > 0.6  # most footprint area is on buildings
+    # a footprint on a true building has that building's roof colour (within sensor noise + shading)
+    n_on = 0
+    for g, r, gg, bb in zip(b.geometry, b.red, b.green, b.blue):
+        ov = scene.farmsteads.geometry.intersection(g).area.to_numpy().copy()
+        ov[scene.farmsteads.kind.to_numpy() == "yard"] = 0
+        k = int(ov.argmax())
+        if ov[k] < 0.5 * g.area:
+            continue
+        n_on += 1
+        true_rgb = scene.farmsteads[["red", "green", "blue"]].iloc[k].to_numpy(float)
+        got = np.array([r, gg, bb]) + 1.0
+        true_rgb = true_rgb + 1.0
+        # same chromaticity; brightness within the synthetic roof planes' shading (0.35-1.25)
+        assert np.abs(got / got.sum() - true_rgb / true_rgb.sum()).max() < 0.03
+        assert 0.7 < got.sum() / true_rgb.sum() < 1.3
+    assert n_on >= 2
+    assert (b.height_m >= b.eave_m).all() and (b.eave_m > 2.0).all()
