@@ -63,6 +63,20 @@ Metrics
   exist, so ``water_rgb_vs_ndwi_iou`` is the agreement of the colour path with the NDWI path
   (not a truth IoU) and ``water_share_ndwi`` the NDWI water share.
 
+* ``building_iou`` (synthetic, an extension beyond the paper, issue 21 item 5): the pixel IoU
+  of the detected building footprints (:func:`farm_pipeline.segmentation.buildings.detect_buildings`
+  with the NIR band) with the true footprints of ``generate_farm(farmstead=True)`` (a house, a
+  barn, a machine shed, grain bins) over ``--building-seeds`` (default 3 4 5: the detector's
+  defaults were tuned on seeds 0-2); ``building_iou_rgb`` the same without NIR;
+  ``built_iou`` the IoU of the built-up layer (buildings and yard) with the true farmstead;
+  ``building_precision`` / ``building_recall`` the pixel precision / recall of the footprints;
+  ``buildings_found`` / ``buildings_true`` the counts; ``built_dry_false_m2`` the built-up area
+  found in the farmstead-free scenes of ``--seeds`` (target 0).
+* ``--building-image PATH`` (a real RGB image, e.g. a shared NAIP PNG, with
+  ``--building-pixel-size``): no building labels exist, so only ``built_share`` and
+  ``buildings_found`` are reported (look at the picture of ``--building-picture``).
+* ``--only buildings`` runs only the building part (the other keys are then null).
+
 The last printed line is one JSON object (means over the synthetic seeds).
 """
 
@@ -469,6 +483,52 @@ def run_water_image(path: str) -> dict:
             "water_rgb_vs_ndwi_iou": float((m & m_rgb).sum() / max((m | m_rgb).sum(), 1))}
 
 
+def run_buildings(seed: int, size_m: float, pixel_size: float) -> dict:
+    """Building footprints and the built-up layer against the synthetic truth (module docstring)."""
+    from farm_pipeline.segmentation.buildings import detect_buildings
+    from farm_pipeline.synth.farm import CLASS_BUILDING, CLASS_YARD, generate_farm
+
+    s = generate_farm(seed=seed, size_m=size_m, pixel_size=pixel_size, farmstead=True)
+    tb = s.class_map == CLASS_BUILDING
+    tu = tb | (s.class_map == CLASS_YARD)
+    t0, c0 = time.perf_counter(), time.process_time()
+    b = detect_buildings(s.rgb, s.pixel_size, nir=s.nir)
+    secs, cpu = time.perf_counter() - t0, time.process_time() - c0
+    b_rgb = detect_buildings(s.rgb, s.pixel_size)
+
+    def iou(x, y):
+        return float((x & y).sum() / max((x | y).sum(), 1))
+
+    pb = b.building_ids > 0
+    return {"scene": f"synthetic farmstead seed {seed}", "building_iou": iou(pb, tb),
+            "building_iou_rgb": iou(b_rgb.building_ids > 0, tb), "built_iou": iou(b.built, tu),
+            "building_precision": float((pb & tb).sum() / max(pb.sum(), 1)),
+            "building_recall": float((pb & tb).sum() / max(tb.sum(), 1)),
+            "buildings_found": int(len(np.unique(b.building_ids)) - 1),
+            "buildings_true": int((s.farmsteads.kind != "yard").sum()),
+            "building_seconds_per_km2": secs / (s.shape[0] * s.shape[1] * s.pixel_size**2 / 1e6),
+            "building_cpu_seconds_per_km2": cpu / (s.shape[0] * s.shape[1] * s.pixel_size**2 / 1e6)}
+
+
+def run_buildings_image(path: str, pixel_size: float, picture: str | None = None) -> dict:
+    """A real RGB image without building labels: what the detector finds (and a picture of it)."""
+    from farm_pipeline.segmentation.buildings import detect_buildings
+
+    bgr = cv2.imread(path, cv2.IMREAD_COLOR)
+    if bgr is None:
+        raise SystemExit(f"{path}: not a readable image")
+    rgb = np.ascontiguousarray(bgr[..., ::-1])
+    b = detect_buildings(rgb, pixel_size)
+    if picture:
+        ov = rgb.copy()
+        for m, c in ((b.built, (255, 255, 0)), (b.building_ids > 0, (255, 0, 0))):
+            e = cv2.morphologyEx(m.astype(np.uint8), cv2.MORPH_GRADIENT, np.ones((3, 3), np.uint8)) > 0
+            ov[e] = c
+        cv2.imwrite(picture, ov[..., ::-1])
+    return {"scene": Path(path).name, "built_share": float(b.built.mean()),
+            "buildings_found": int(len(np.unique(b.building_ids)) - 1)}
+
+
 def _fmt(v):
     if v is None:
         return "-"
@@ -504,6 +564,12 @@ def main(argv=None):
     ap.add_argument("--tree-artifacts", type=Path,
                     help="an artifact root of a pipeline run (e.g. fidelity.py --work DIR): only tree_colour_error "
                          "per scene from its topdown_render / imagery_tile / layer_masks / tree_points")
+    ap.add_argument("--building-seeds", type=int, nargs="*", default=[3, 4, 5],
+                    help="synthetic seeds of the building benchmark (0-2 tuned the detector)")
+    ap.add_argument("--building-image", nargs="*", default=[], help="real RGB images (no building labels)")
+    ap.add_argument("--building-pixel-size", type=float, default=1.0, help="metres per pixel of --building-image")
+    ap.add_argument("--building-picture", help="folder: write each --building-image with the outlines found")
+    ap.add_argument("--only", choices=["buildings"], help="run only this part")
     a = ap.parse_args(argv)
     if a.tree_artifacts:
         per = tree_colour_from_artifacts(a.tree_artifacts)
@@ -515,6 +581,8 @@ def main(argv=None):
             avg[key] = float(np.mean(vals)) if vals else None
         print(json.dumps({**avg, "per_scene": per}))
         return
+    if a.only == "buildings":
+        return _buildings_only(a)
     _warm_up()
     rows = []
     if a.image:
@@ -567,8 +635,47 @@ def main(argv=None):
     for k in ("road_recall_main", "road_precision_visible"):  # per DeepGlobe scene
         summary[k] = {row["scene"].split("_")[0]: row[k] for row in rows if row.get(k) is not None} or None
     summary["water_scenes"] = [row["scene"] for row in wrows]
+    summary.update(_buildings(a))
     summary["scenes"] = [row["scene"] for row in rows]
     print(json.dumps(summary))
+
+
+BUILDING_KEYS = ["building_iou", "building_iou_rgb", "built_iou", "building_precision", "building_recall",
+                 "buildings_found", "buildings_true", "building_cpu_seconds_per_km2"]
+
+
+def _buildings(a) -> dict:
+    """The building part: a table, and the summary keys (means over the synthetic seeds)."""
+    real_only = bool(a.image or getattr(a, "deepglobe", None))
+    brows = [] if real_only else [run_buildings(seed, a.size_m, a.synthetic_pixel_size) for seed in a.building_seeds]
+    real = []
+    for path in a.building_image:
+        pic = str(Path(a.building_picture) / (Path(path).stem + "_buildings.png")) if a.building_picture else None
+        real.append(run_buildings_image(path, a.building_pixel_size, pic))
+    print(f"{'building scene':32s} " + " ".join(f"{k[:18]:>18s}" for k in BUILDING_KEYS + ["built_share"]))
+    for row in brows + real:
+        print(f"{row['scene'][:32]:32s} " + " ".join(f"{_fmt(row.get(k)):>18s}" for k in BUILDING_KEYS + ["built_share"]))
+    out = {}
+    for k in BUILDING_KEYS:
+        vals = [row.get(k) for row in brows if row.get(k) is not None]
+        out[k] = float(np.mean(vals)) if vals else None
+    if not real_only:
+        from farm_pipeline.segmentation.buildings import detect_buildings
+        from farm_pipeline.synth.farm import generate_farm
+
+        dry = []
+        for seed in a.seeds:
+            sc = generate_farm(seed=seed, size_m=a.size_m, pixel_size=a.synthetic_pixel_size)
+            dry.append(float(detect_buildings(sc.rgb, sc.pixel_size, nir=sc.nir).built.sum()) * sc.pixel_size**2)
+        out["built_dry_false_m2"] = float(np.mean(dry)) if dry else None
+    out["building_scenes"] = [row["scene"] for row in brows]
+    out["building_real_scenes"] = {row["scene"]: {k: row[k] for k in ("built_share", "buildings_found")}
+                                   for row in real}
+    return out
+
+
+def _buildings_only(a) -> None:
+    print(json.dumps(_buildings(a)))
 
 
 if __name__ == "__main__":
