@@ -16,11 +16,14 @@ classifier (eq. (1)) cannot separate it from the grass or field around it.  Inst
    ``min_area_contrast``: roofs, shadows and gravel side by side; a bare field is
    uniform), opened by ``area_open_m`` (roads and tracks narrower than twice that vanish),
    holes filled, areas in ``[min_yard_m2, max_yard_m2]``.
-2. **Buildings** in each area: pixels whose colour differs from the area's ground (its
-   median Lab colour) by at least ``min_contrast`` (CIE76), not vegetation and not *shadow*
-   (darker than the ground by at least the factor ``shadow_max_ratio`` with its
+2. **Buildings** within ``yard_m`` of such an area: pixels whose colour differs from the
+   local ground (the median Lab colour over a ``window_m`` window: wider than a building,
+   narrower than a yard) by at least ``min_contrast`` (CIE76), not vegetation and not
+   *shadow* (darker than the ground by at least the factor ``shadow_max_ratio`` with its
    chromaticity, within ``shadow_max_chroma_shift``), opened by ``open_m``; each component
-   with an area in ``[min_area_m2, max_area_m2]``, a short side of at least
+   (a component failing the shape test is split by openings of growing radius, up to
+   ``split_levels`` times: roofs joined by mixed pixels) with an area in
+   ``[min_area_m2, max_area_m2]``, a short side of at least
    ``min_width_m``, an aspect of at most ``max_aspect`` and a *rectangularity* (area / area
    of its minimum rotated rectangle, cv2.minAreaRect) of at least ``min_rectangularity``.
    The footprint is a disc where the blob is round (its area over that of its smallest
@@ -68,14 +71,16 @@ class BuildingParams(ParamsModel):
     max_yard_m2: float = Field(60000.0, gt=0, description="larger built-up areas are dropped")
     shadow_max_ratio: float = Field(0.75, gt=0, le=1, description="darker than the yard by this factor ...")
     shadow_max_chroma_shift: float = Field(0.04, ge=0, description="... with its chromaticity: a shadow pixel")
-    max_ndvi: float = Field(0.2, description="NDVI above this is vegetation (NIR path)")
+    max_ndvi: float = Field(0.05, description="NDVI above this is vegetation (NIR path)")
     max_exg: float = Field(0.06, description="excess green above this is vegetation (RGB path)")
     open_m: float = Field(1.0, ge=0, description="opening radius (m) of the roof candidates")
-    min_contrast: float = Field(15.0, ge=0, description="CIE76 dE from the yard's median colour: a roof pixel")
+    window_m: float = Field(30.0, gt=0, description="window (m) of the local ground colour (a median)")
+    min_contrast: float = Field(15.0, ge=0, description="CIE76 dE from the local ground colour: a roof pixel")
     min_width_m: float = Field(3.5, ge=0, description="short side of a building at least this (m)")
     max_aspect: float = Field(6.0, ge=1, description="long / short side at most this")
     min_area_m2: float = Field(25.0, ge=0, description="smaller blobs are not buildings")
     max_area_m2: float = Field(4000.0, gt=0, description="larger blobs are not buildings")
+    split_levels: int = Field(2, ge=0, le=4, description="a blob failing the shape test is split by openings")
     min_rectangularity: float = Field(0.6, ge=0, le=1, description="area / min rotated rectangle area")
     rect_snap: float = Field(0.8, ge=0, le=1, description="footprint = the rotated rectangle above this")
     round_min_circularity: float = Field(0.8, ge=0, le=1, description="A / smallest enclosing circle: a round bin")
@@ -209,53 +214,69 @@ def detect_buildings(rgb: np.ndarray, pixel_size: float, nir: np.ndarray | None 
     area0 = cv2.morphologyEx(area0, cv2.MORPH_OPEN, _disk(r_open)).astype(bool)
     area0 = ndi.binary_fill_holes(area0)
     lab_a, na = ndi.label(area0, structure=np.ones((3, 3), bool))
+    if na:
+        sizes_a = np.bincount(lab_a.ravel(), minlength=na + 1) * px_area
+        good = (sizes_a >= p.min_yard_m2) & (sizes_a <= p.max_yard_m2)
+        good[0] = False
+        area0 = good[lab_a]
     ids = np.zeros((H, W), np.int32)
     shapes_tmp: dict[int, str] = {}
-    nxt = 1
-    r_b = max(int(round(p.open_m / ps)), 1)
-    for ai, sla in enumerate(ndi.find_objects(lab_a), start=1):
-        if sla is None:
-            continue
-        am = lab_a[sla] == ai
-        if not (p.min_yard_m2 <= am.sum() * px_area <= p.max_yard_m2):
-            continue
-        # 2. buildings: pixels of the area whose colour differs from its ground (the median)
-        rgb_s = img[sla][..., :3].astype(np.float32)
-        lab_s = Lab[sla]
-        ground_lab = np.median(lab_s[am], 0)
-        ground_rgb = np.median(rgb_s[am], 0) + 1.0
-        de = np.linalg.norm(lab_s - ground_lab, axis=-1)
-        tot = rgb_s.sum(-1) + 3.0
-        ratio = tot / ground_rgb.sum()
-        chrom = (rgb_s + 1.0) / tot[..., None]
-        shift = np.abs(chrom - ground_rgb / ground_rgb.sum()).max(-1)
+    if area0.any():
+        # 2. buildings near the built-up areas: pixels whose colour differs from the local
+        # ground (the median Lab colour of a window_m window) and that are neither vegetation
+        # nor shadow (darker than the ground by a common factor, with its chromaticity)
+        reach = cv2.dilate(area0.astype(np.uint8), _disk(max(int(round(p.yard_m / ps)), 1))).astype(bool) & ok
+        kb = min(max(5, int(round(p.window_m / ps)) | 1), 255)
+        lab8 = cv2.cvtColor(np.ascontiguousarray(img[..., :3]), cv2.COLOR_RGB2LAB)
+        bg8 = np.stack([cv2.medianBlur(np.ascontiguousarray(lab8[..., c]), kb) for c in range(3)], -1)
+        bg = bg8.astype(np.float32)
+        bg_lab = np.stack([bg[..., 0] * (100.0 / 255.0), bg[..., 1] - 128.0, bg[..., 2] - 128.0], -1)
+        de = np.linalg.norm(Lab - bg_lab, axis=-1)
+        bg_rgb = cv2.cvtColor(bg8, cv2.COLOR_LAB2RGB).astype(np.float32) + 1.0
+        rgb_f = img[..., :3].astype(np.float32) + 1.0
+        ratio = rgb_f.sum(-1) / bg_rgb.sum(-1)
+        shift = np.abs(rgb_f / rgb_f.sum(-1, keepdims=True) - bg_rgb / bg_rgb.sum(-1, keepdims=True)).max(-1)
         shadow = (ratio < p.shadow_max_ratio) & (shift <= p.shadow_max_chroma_shift)
-        cand = am & (de >= p.min_contrast) & ~shadow & ~veg[sla]
+        cand = reach & (de >= p.min_contrast) & ~shadow & ~veg
+        r_b = max(int(round(p.open_m / ps)), 1)
         cand = cv2.morphologyEx(cand.astype(np.uint8), cv2.MORPH_OPEN, _disk(r_b)).astype(bool)
         comp, n = ndi.label(cand, structure=np.ones((3, 3), bool))
+        nxt = [1]
+
+        def accept(blob, sl, depth):
+            """Gate one blob; a blob that fails is split by a stronger opening (two roofs
+            joined by a fringe of mixed pixels) up to ``split_levels`` times."""
+            if blob.sum() * px_area < p.min_area_m2:
+                return
+            if blob.sum() * px_area <= p.max_area_m2:
+                keep, shape, fp = _footprint(blob, p, ps)
+                if keep:
+                    sub = ids[sl]
+                    sub[fp & ok[sl] & (sub == 0)] = nxt[0]
+                    shapes_tmp[nxt[0]] = shape
+                    nxt[0] += 1
+                    return
+            if depth >= p.split_levels:
+                return
+            opened = cv2.morphologyEx(blob.astype(np.uint8), cv2.MORPH_OPEN, _disk(r_b + depth + 1)).astype(bool)
+            parts, k = ndi.label(opened, structure=np.ones((3, 3), bool))
+            for q in range(1, k + 1):
+                accept(parts == q, sl, depth + 1)
+
         for j, sl in enumerate(ndi.find_objects(comp), start=1):
             if sl is None:
                 continue
-            sl = tuple(slice(max(t.start - 2, 0), min(t.stop + 2, dim)) for t, dim in zip(sl, am.shape))
-            blob = comp[sl] == j
-            if not (p.min_area_m2 <= blob.sum() * px_area <= p.max_area_m2):
-                continue
-            keep, shape, fp = _footprint(blob, p, ps)
-            if not keep:
-                continue
-            gsl = (slice(sla[0].start + sl[0].start, sla[0].start + sl[0].stop),
-                   slice(sla[1].start + sl[1].start, sla[1].start + sl[1].stop))
-            sub = ids[gsl]
-            sub[fp & ok[gsl] & (sub == 0)] = nxt
-            shapes_tmp[nxt] = shape
-            nxt += 1
+            sl = tuple(slice(max(t.start - 2, 0), min(t.stop + 2, dim)) for t, dim in zip(sl, (H, W)))
+            accept(comp[sl] == j, sl, 0)
     building_ids, shapes = _number(ids, shapes_tmp)
     bmask = building_ids > 0
     built = bmask.copy()
     if bmask.any():
         # 3. yards: the built-up areas holding a building, plus non-vegetated light ground within yard_m
+        lab_a, na = ndi.label(area0, structure=np.ones((3, 3), bool))
+        near_b = cv2.dilate(bmask.astype(np.uint8), _disk(max(int(round(2.0 / ps)), 1))).astype(bool)
         touch = np.zeros(na + 1, bool)
-        touch[np.unique(lab_a[bmask])] = True
+        touch[np.unique(lab_a[near_b])] = True
         touch[0] = False
         near = cv2.dilate(bmask.astype(np.uint8), _disk(max(int(round(p.yard_m / ps)), 1))).astype(bool)
         yard = touch[lab_a] | (near & ~veg & (L >= p.yard_min_l) & ok) | bmask
