@@ -89,13 +89,19 @@ def building_model(poly, p: FarmsteadParams | None = None):
     return "flat", poly, p.flat_height_m, p.flat_height_m, float("nan")
 
 
-def _roof_colour(px: np.ndarray) -> np.ndarray:
-    """Roof colour of the pixels inside a footprint: the median of its brighter half (the
-    sunlit roof plane; the scene lights the model itself, so the shaded plane's colour would
-    darken it twice)."""
-    lum = px.astype(np.float64) @ np.array([0.299, 0.587, 0.114])
+def _roof_colour(px: np.ndarray, ground=None) -> np.ndarray:
+    """Roof colour of the pixels inside a footprint: of its brighter half (the sunlit roof
+    plane; the scene lights the model itself, so the shaded plane's colour would darken it
+    twice), the median of the half most unlike the yard's colour ``ground`` (a footprint's
+    edge pixels mix in yard)."""
+    px = px.astype(np.float64)
+    lum = px @ np.array([0.299, 0.587, 0.114])
     lit = px[lum >= np.median(lum)]
-    return np.median(lit if len(lit) else px, axis=0)
+    px = lit if len(lit) else px
+    if ground is not None and np.isfinite(ground).all() and len(px) >= 4:
+        d = np.abs(px - np.asarray(ground, np.float64)).sum(1)
+        px = px[d >= np.median(d)]
+    return np.median(px, axis=0)
 
 
 def farmsteads(class_map: np.ndarray, building_ids: np.ndarray, rgb: np.ndarray, transform, crs, *,
@@ -151,11 +157,13 @@ def farmsteads(class_map: np.ndarray, building_ids: np.ndarray, rgb: np.ndarray,
         return {k: (v[0] if len(v) == 1 else shapely.union_all(v)) for k, v in out.items()}
 
     ypolys = polys_of(yard_ids)
+    yard_rgb = {}
     for k in range(1, n_yards + 1):
         if k not in ypolys:
             continue
         m = (yard_ids == k) & (bid == 0)
         col = np.median(img[m][:, :3], axis=0) if m.any() else np.full(3, np.nan)
+        yard_rgb[k] = col
         g = ypolys[k].simplify(p.simplify_m, preserve_topology=True) if p.simplify_m > 0 else ypolys[k]
         rows.append(dict(farmstead_id=k, kind="yard", shape="flat", area_m2=float((yard_ids == k).sum()) * ps * ps,
                          eave_m=0.0, height_m=0.0, ridge_deg=float("nan"), red=float(col[0]), green=float(col[1]),
@@ -165,11 +173,18 @@ def farmsteads(class_map: np.ndarray, building_ids: np.ndarray, rgb: np.ndarray,
     for k in sorted(bpolys):
         sl = objs[k - 1]
         m = bid[sl] == k
-        col = _roof_colour(img[sl][m][:, :3])
         fy = np.bincount(yard_ids[sl][m].ravel()).argmax() if m.any() else 0
+        col = _roof_colour(img[sl][m][:, :3], yard_rgb.get(int(fy)))
         g = bpolys[k]
         if p.simplify_m > 0:
             g = g.simplify(p.simplify_m, preserve_topology=True)
+        if not g.is_valid:
+            g = shapely.make_valid(g)
+        if g.geom_type != "Polygon":  # a pixel outline pinched at a corner: its largest part
+            parts = [q for q in shapely.get_parts(g) if q.geom_type == "Polygon"]
+            if not parts:
+                continue
+            g = max(parts, key=lambda q: q.area)
         shp, fp, eave, height, ridge = building_model(g, p)
         rows.append(dict(farmstead_id=int(fy), kind="building", shape=shp, area_m2=float(fp.area), eave_m=float(eave),
                          height_m=float(height), ridge_deg=float(ridge), red=float(col[0]), green=float(col[1]),

@@ -99,7 +99,7 @@ def building_meshes(farmsteads, terrain, *, base_sink_m: float = 0.3, wall_blend
         if shp == "gable" and n == 4:
             e0 = np.linalg.norm(ring[1] - ring[0])
             e1 = np.linalg.norm(ring[2] - ring[1])
-            if e0 < e1:  # make ring[0]-ring[1] a short side (gable end)
+            if e0 > e1:  # make ring[0]-ring[1] a short side (gable end)
                 ring = np.roll(ring, -1, axis=0)
             p0, p1, p2, p3 = ring
             m01 = (p0 + p1) / 2

@@ -81,7 +81,7 @@ class BuildingParams(ParamsModel):
     min_area_m2: float = Field(25.0, ge=0, description="smaller blobs are not buildings")
     max_area_m2: float = Field(4000.0, gt=0, description="larger blobs are not buildings")
     split_levels: int = Field(2, ge=0, le=4, description="a blob failing the shape test is split by openings")
-    min_rectangularity: float = Field(0.6, ge=0, le=1, description="area / min rotated rectangle area")
+    min_rectangularity: float = Field(0.7, ge=0, le=1, description="area / min rotated rectangle area")
     rect_snap: float = Field(0.8, ge=0, le=1, description="footprint = the rotated rectangle above this")
     round_min_circularity: float = Field(0.8, ge=0, le=1, description="A / smallest enclosing circle: a round bin")
     yard_m: float = Field(15.0, ge=0, description="yards reach this far from a building (m)")

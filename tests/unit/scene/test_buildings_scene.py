@@ -86,6 +86,7 @@ def test_building_meshes_are_closed_above_ground_and_face_outwards():
     m = building_meshes(df, mesh)
     assert len(m.triangles) > 0
     z = m.positions[:, 2]
+    barn = df[(df.kind == "building") & (df["shape"] == "gable")].iloc[0]
     assert z.min() == pytest.approx(300.0 - 0.3)
     assert z.max() == pytest.approx(300.0 + df.height_m.max(), abs=1e-6)
     p = m.positions[m.triangles]
@@ -96,6 +97,10 @@ def test_building_meshes_are_closed_above_ground_and_face_outwards():
     out = tri_c[:, :2] - ctr
     outward = (n[:, 0] * out[:, 0] + n[:, 1] * out[:, 1]) + n[:, 2] * 1e3
     assert (outward[in_barn] > 0).all()  # walls face out, roofs up
+    # the barn's ridge runs along its long (x) side, 20 m long, at the barn's height
+    top = p[in_barn].reshape(-1, 3)
+    ridge = top[np.isclose(top[:, 2], 300.0 + barn.height_m)]
+    assert np.ptp(ridge[:, 0]) == pytest.approx(20.0, abs=0.01) and np.ptp(ridge[:, 1]) < 0.01
     assert len(building_meshes(None, mesh).triangles) == 0
 
 
