@@ -44,11 +44,13 @@ def test_materialize_segmentation_assets(synth_region, tmp_path):
     lay = read_geotiff(tmp_path / "art" / "layer_masks" / f"{key}.tif")
     img = read_geotiff(tmp_path / "art" / "imagery_tile" / f"{key}.tif")
     assert masks.transform == img.transform == lay.transform and lay.crs.to_epsg() == 32615
-    assert lay.band_names == ("class", "field_id", "tree_region_id", "water_id")
+    assert lay.band_names == ("class", "field_id", "tree_region_id", "water_id", "building_id")
     labels = masks.band("region_id")
     assert labels.min() >= 1  # whole tile valid -> every pixel in a region
     cls = lay.band("class")
     assert set(np.unique(cls)) <= {0, 1, 2, 3}
+    # no farmstead in this synthetic scene: no built-up class, no building ids (issue 21 item 5)
+    assert not (cls == 4).any() and not lay.band("building_id").any()
     # a dry synthetic scene (no water in its truth; the image has a NIR band: NDWI) has no water
     assert not (cls == 3).any() and not lay.band("water_id").any()
     assert res.asset_materializations_for_node("layer_masks")[0].metadata["water_method"].value == "ndwi"
