@@ -124,3 +124,16 @@ def test_tile_glb_has_the_buildings_node_and_the_render_shows_the_roof():
     roof = img[16:24, 17:33].reshape(-1, 3)
     assert (roof[:, 0] > roof[:, 1] + 60).mean() > 0.9
     assert np.abs(img[55, 55] - YARD).max() <= 8  # the yard ground outside
+
+
+def test_bad_input_is_a_clear_error():
+    from farm_pipeline.core.errors import InputError
+
+    cls, bid, rgb, tr = _raster()
+    with pytest.raises(InputError, match="building_id"):
+        farmsteads(cls, bid[:10], rgb, tr, CRS)
+    with pytest.raises(InputError, match="rgb"):
+        farmsteads(cls, bid, rgb[:10], tr, CRS)
+    mesh, _, df, _ = _scene()
+    with pytest.raises(InputError, match="height_m"):
+        building_meshes(df.drop(columns="height_m"), mesh)
