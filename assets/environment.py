@@ -174,7 +174,10 @@ def road_graph(context: AssetExecutionContext, config: RoadConfig, imagery_tile:
     road_edits = _tile_edits(cfg, tile)["roads"]
     hints = [LineString(r["points"]) for r in road_edits]
     ctx = tile_context(cfg, tile, imagery=imagery_tile)
-    background = layer_masks.band("class") == 0
+    cls = layer_masks.band("class")
+    background = cls == 0
+    if "building_id" in layer_masks.band_names:  # yards stay road ground (a driveway, a road past a yard)
+        background |= (cls == layers.CLASS_BUILT) & (layer_masks.band("building_id") == 0)
     params = stage_params(cfg.params.roads, config)
     with timer() as t:
         vec, vec_warnings = None, []
