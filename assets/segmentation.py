@@ -48,6 +48,25 @@ def layer_params(cfg, config=None) -> layers.LayerParams:
     return stage_params(cfg.params.layers, config)
 
 
+def _with_vector_footprints(context, cfg, imagery_tile: GeoRaster, bld, valid):
+    import rasterio.features
+
+    from farm_pipeline.io.vectors import read_building_footprints
+
+    H, W = imagery_tile.data.shape[1:]
+    t = imagery_tile.transform
+    bounds = (t.c, t.f + t.e * H, t.c + t.a * W, t.f)
+    fp, warnings = read_building_footprints(cfg.building_vectors_path, crs=imagery_tile.crs, bounds=bounds,
+                                            declared_crs=cfg.building_vectors.crs, layer=cfg.building_vectors.layer)
+    for w in warnings:
+        context.log.warning(f"{context.partition_key}: {w}")
+    ids = np.zeros((H, W), np.int32)
+    if len(fp):
+        ids = rasterio.features.rasterize([(g, k) for k, g in enumerate(fp.geometry.values, start=1)],
+                                          out_shape=(H, W), transform=t, fill=0, dtype="int32")
+    return buildings.with_footprints(bld, ids, valid=valid)
+
+
 def _layers_of(raster: GeoRaster, p: layers.LayerParams) -> layers.Layers:
     wid = raster.band("water_id") if "water_id" in raster.band_names else None
     bid = raster.band("building_id") if "building_id" in raster.band_names else None
@@ -144,6 +163,8 @@ def layer_masks(context: AssetExecutionContext, config: LayerConfig, imagery_til
         lay = layers.with_water(lay, wmask, p)
         bld = buildings.detect_buildings(rgb, imagery_tile.pixel_size, nir=nir, valid=lay.valid, exclude=wmask,
                                          params=stage_params(cfg.params.buildings))
+        if cfg.building_vectors is not None:  # trusted footprints (issue 21), rasterised on the tile grid
+            bld = _with_vector_footprints(context, cfg, imagery_tile, bld, lay.valid)
         lay = layers.with_built(lay, bld.built, bld.building_ids, p)
     data = np.stack([lay.class_map.astype(np.int32), lay.field_ids, lay.tree_region_ids, lay.water_ids,
                      lay.building_ids])

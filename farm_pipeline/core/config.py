@@ -15,6 +15,7 @@ Example
     seed: 0
     road_vectors: roads.osm.pbf  # optional road vectors (GeoJSON, GeoPackage, GeoParquet, .osm, .osm.pbf)
     #   or: road_vectors: {path: roads.geojson, crs: EPSG:32615, layer: null}
+    building_vectors: buildings.gpkg  # optional building footprints (GeoJSON, GeoPackage, GeoParquet polygons)
     params:                      # optional, per stage (see farm_pipeline.core.params.StageParams)
       trees: {crown_radius_m: 2.5}
 
@@ -88,6 +89,13 @@ class RoadVectorsConfig(BaseModel):
         return v
 
 
+class BuildingVectorsConfig(RoadVectorsConfig):
+    """Building footprints of a region (issue 21 item 5; read by
+    :func:`farm_pipeline.io.vectors.read_building_footprints`): polygons trusted over the
+    buildings detected in the image.  A plain string is the path (GeoJSON / GeoPackage /
+    GeoParquet)."""
+
+
 class RegionConfig(BaseModel):
     """A region: imagery, optional elevation, tiling and the global seed."""
 
@@ -112,6 +120,8 @@ class RegionConfig(BaseModel):
     edits: str | None = None
     #: optional road vectors (trusted roads; detected roads fill what they lack)
     road_vectors: RoadVectorsConfig | None = None
+    #: optional building footprints (trusted; detected buildings fill what they lack)
+    building_vectors: BuildingVectorsConfig | None = None
     templates: tuple[TemplateWindow, ...] = ()
     template_subset: tuple[str, ...] | None = None
     crops: dict[str, dict[str, Any]] = Field(default_factory=dict)
@@ -158,6 +168,10 @@ class RegionConfig(BaseModel):
     @property
     def road_vectors_path(self) -> str | None:
         return self.resolve(self.road_vectors.path) if self.road_vectors is not None else None
+
+    @property
+    def building_vectors_path(self) -> str | None:
+        return self.resolve(self.building_vectors.path) if self.building_vectors is not None else None
 
     @property
     def edits_path(self) -> str | None:

@@ -48,7 +48,7 @@ from shapely.geometry import LineString, box
 
 from farm_pipeline.core.errors import InputError
 
-__all__ = ["read_road_vectors", "road_attributes", "SURFACES", "HIGHWAY_WIDTH_M", "surface_class",
+__all__ = ["read_building_footprints", "read_road_vectors", "road_attributes", "SURFACES", "HIGHWAY_WIDTH_M", "surface_class",
            "parse_osm_tags"]
 
 #: the road surface classes of the pipeline (edge column ``surface``)
@@ -149,7 +149,7 @@ def _is_parquet(path: str) -> bool:
     return path.lower().endswith((".parquet", ".geoparquet"))
 
 
-def _file_crs(path: str, layer: str | None):
+def _file_crs(path: str, layer: str | None, what: str = "road vectors"):
     """CRS of the file (None when it has none); OSM is WGS 84."""
     import pyogrio
 
@@ -166,10 +166,10 @@ def _file_crs(path: str, layer: str | None):
             return None if col["crs"] is None else json.dumps(col["crs"])
         return pyogrio.read_info(path, layer=layer).get("crs")
     except Exception as exc:  # noqa: BLE001 - any reader failure is a bad input file
-        raise InputError(path, f"cannot read the road vectors ({exc.__class__.__name__}: {exc})") from None
+        raise InputError(path, f"cannot read the {what} ({exc.__class__.__name__}: {exc})") from None
 
 
-def _read_any(path: str, layer: str | None, bbox=None):
+def _read_any(path: str, layer: str | None, bbox=None, what: str = "road vectors"):
     """Read the file (only features meeting ``bbox``, in the file's CRS, where the format can
     filter: GDAL formats; a GeoParquet file is read whole)."""
     import pyogrio
@@ -180,7 +180,7 @@ def _read_any(path: str, layer: str | None, bbox=None):
         lyr = layer or ("lines" if _is_osm(path) else None)
         return pyogrio.read_dataframe(path, layer=lyr, bbox=bbox, fid_as_index=True)
     except Exception as exc:  # noqa: BLE001 - any reader failure is a bad input file
-        raise InputError(path, f"cannot read the road vectors ({exc.__class__.__name__}: {exc})") from None
+        raise InputError(path, f"cannot read the {what} ({exc.__class__.__name__}: {exc})") from None
 
 
 def _line_parts(g) -> list[LineString]:
@@ -322,4 +322,74 @@ def read_road_vectors(path: str, *, crs, bounds=None, declared_crs=None, layer: 
          "width_source": pd.Series([r[4] for r in rows], dtype="object")},
         geometry=gpd.GeoSeries([r[5] for r in rows], crs=crs if crs is not None else df.crs),
         crs=crs if crs is not None else df.crs)
+    return out, warnings
+
+
+def read_building_footprints(path: str, *, crs, bounds=None, declared_crs=None,
+                             layer: str | None = None) -> tuple[gpd.GeoDataFrame, list[str]]:
+    """Building footprint polygons of a vector file in ``crs``, those meeting ``bounds``
+    (issue 21 item 5; the region's ``building_vectors``).
+
+    Same readers and CRS rules as :func:`read_road_vectors` (a file's own CRS wins; a file
+    without one needs ``declared_crs``); invalid polygons are repaired (shapely make_valid),
+    multi-polygons split into their parts, lines and points dropped with a warning.
+
+    Returns
+    -------
+    (GeoDataFrame, warnings)
+        Columns ``vector_id`` (the feature id), geometry Polygon; in file order.
+
+    Raises
+    ------
+    InputError
+        The file is missing or unreadable, has no CRS and none is declared, or holds no polygon.
+    """
+    path = str(path)
+    name = Path(path).name
+    what = "building footprints"
+    if "://" not in path and not Path(path).is_file():
+        raise InputError(path, "building footprint file does not exist")
+    warnings: list[str] = []
+    src_crs = _file_crs(path, layer, what) or declared_crs
+    if src_crs is None:
+        raise InputError(path, "building footprints have no CRS: write one into the file or declare it in the "
+                               "region config (building_vectors: {path: ..., crs: EPSG:...})")
+    bbox = None
+    if bounds is not None and crs is not None:
+        from pyproj import CRS, Transformer
+
+        tr = Transformer.from_crs(CRS.from_user_input(crs), CRS.from_user_input(src_crs), always_xy=True)
+        x0, y0, x1, y1 = tr.transform_bounds(*bounds, densify_pts=21)
+        pad = 0.01 * max(abs(x1 - x0), abs(y1 - y0))
+        bbox = (x0 - pad, y0 - pad, x1 + pad, y1 + pad)
+    df = _read_any(path, layer, bbox, what)
+    if not isinstance(df, gpd.GeoDataFrame) or df.geometry is None:
+        raise InputError(path, "has no geometry column")
+    df = df.set_crs(src_crs, allow_override=True)
+    fids = np.asarray(df.index, dtype=np.int64) if pd.api.types.is_integer_dtype(df.index) else np.arange(len(df))
+    geoms = np.asarray(df.geometry.values, dtype=object)
+    invalid = np.array([g is not None and not g.is_empty and not g.is_valid for g in geoms], bool)
+    if invalid.any():
+        geoms = geoms.copy()
+        geoms[invalid] = shapely.make_valid(geoms[invalid])
+        warnings.append(f"{name}: {int(invalid.sum())} invalid footprints repaired (shapely make_valid)")
+    if crs is not None:
+        geoms = np.asarray(gpd.GeoSeries(geoms, crs=df.crs).to_crs(crs).values, dtype=object)
+    ids, polys, n_other = [], [], 0
+    for fid, g in zip(fids, geoms):
+        if g is None or g.is_empty:
+            continue
+        parts = [q for q in shapely.get_parts(g) if q.geom_type == "Polygon" and q.area > 0]
+        if not parts:
+            n_other += 1
+        for q in parts:
+            if bounds is None or q.intersects(box(*bounds)):
+                ids.append(int(fid))
+                polys.append(q)
+    if n_other:
+        warnings.append(f"{name}: {n_other} features that are not polygons dropped (footprints must be polygons)")
+    if len(df) and not polys and bounds is None:
+        raise InputError(path, "holds no polygon: building footprints must be polygons")
+    out = gpd.GeoDataFrame({"vector_id": np.asarray(ids, np.int64)}, geometry=gpd.GeoSeries(polys, crs=crs or df.crs),
+                           crs=crs or df.crs)
     return out, warnings

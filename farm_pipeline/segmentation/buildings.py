@@ -55,7 +55,7 @@ from scipy import ndimage as ndi
 from farm_pipeline.core.errors import InputError
 from farm_pipeline.core.params_base import ParamsModel
 
-__all__ = ["BuildingParams", "detect_buildings", "Buildings", "footprint_polygons"]
+__all__ = ["BuildingParams", "detect_buildings", "Buildings", "footprint_polygons", "with_footprints"]
 
 
 class BuildingParams(ParamsModel):
@@ -327,3 +327,28 @@ def footprint_polygons(building_ids: np.ndarray, simplify_px: float = 0.5) -> di
         g = gs[0] if len(gs) == 1 else shapely.union_all(gs)
         res[k] = g.simplify(simplify_px, preserve_topology=True) if simplify_px > 0 else g
     return res
+
+
+def with_footprints(b: Buildings, footprint_ids: np.ndarray, valid: np.ndarray | None = None,
+                    params: BuildingParams | None = None) -> Buildings:
+    """Merge trusted vector footprints (a raster of footprint ids, 0 elsewhere, e.g. the
+    region's ``building_vectors`` rasterised on the tile grid) with the detected buildings:
+    a detected building touching a footprint is replaced by it, the others are kept; every
+    footprint is built-up, and so is light bare ground within ``yard_m`` only where the
+    detector found a yard.  Ids are renumbered by centroid."""
+    fp = np.asarray(footprint_ids).astype(np.int64)
+    if fp.shape != b.building_ids.shape:
+        raise InputError("building_vectors", f"footprint raster {fp.shape} does not match the image "
+                                             f"{b.building_ids.shape}")
+    ok = np.ones(fp.shape, bool) if valid is None else np.asarray(valid, bool)
+    fp = np.where(ok, fp, 0)
+    det = b.building_ids
+    hit = np.unique(det[(fp > 0) & (det > 0)])
+    kept = np.where(np.isin(det, hit), 0, det).astype(np.int64)
+    off = int(det.max(initial=0))
+    ids = np.where(fp > 0, fp + off, kept).astype(np.int32)
+    shapes = {int(k): v for k, v in b.shapes.items() if k not in set(hit.tolist())}
+    for k in np.unique(fp[fp > 0]):
+        shapes[int(k) + off] = "vector"
+    ids, shapes = _number(ids, shapes)
+    return Buildings(ids, b.built | (ids > 0), shapes, b.method + "+vectors")

@@ -212,3 +212,52 @@ def test_built_up_layer_and_farmsteads_on_a_synthetic_farmstead(tmp_path):
         assert 0.7 < got.sum() / true_rgb.sum() < 1.3
     assert n_on >= 2
     assert (b.height_m >= b.eave_m).all() and (b.eave_m > 2.0).all()
+
+
+def test_vector_building_footprints_from_the_region_config(tmp_path):
+    """building_vectors (a GeoJSON in WGS 84) in the region config: its footprints are in the
+    built-up layer (reprojected) and in the farmsteads asset; a missing file fails clearly."""
+    import geopandas as gpd
+    from shapely.geometry import box
+
+    from assets.environment import farmsteads
+    from farm_pipeline.synth.farm import write_synthetic_region
+
+    d = tmp_path / "vec"
+    write_synthetic_region(d, name="synth_v", seed=5, size_m=128, pixel_size=1.0, tile_size_m=128, halo_m=8)
+    # a shed drawn in a field where the image shows none: the vectors are trusted
+    shed = box(500040.0, 4599940.0, 500060.0, 4599952.0)
+    gpd.GeoSeries([shed], crs="EPSG:32615").to_crs("EPSG:4326").to_frame("geometry").to_file(d / "b.geojson")
+    cfg = yaml.safe_load((d / "region.yaml").read_text())
+    cfg["building_vectors"] = "b.geojson"
+    (d / "region.yaml").write_text(yaml.safe_dump(cfg))
+    catalog = RegionCatalog(region_configs=[str(d / "region.yaml")])
+    key = catalog.tile_keys()[0]
+    instance = DagsterInstance.ephemeral()
+    instance.add_dynamic_partitions(TILES, catalog.tile_keys())
+    io = FarmArtifactIOManager(root=str(tmp_path / "art"))
+    res = materialize([imagery_tile, elevation_tile, region_masks, region_labels, layer_masks, farmsteads],
+                      partition_key=key, instance=instance,
+                      resources={"regions": catalog, "io_manager": io, "models": ModelWeights()})
+    assert res.success
+    lay = read_geotiff(tmp_path / "art" / "layer_masks" / f"{key}.tif")
+    t = lay.transform
+    c0, r0 = ~t * (500040.5, 4599951.5)
+    c1, r1 = ~t * (500059.5, 4599940.5)
+    win = lay.band("building_id")[int(r0):int(r1) + 1, int(c0):int(c1) + 1]
+    assert (win > 0).mean() > 0.95 and len(np.unique(win[win > 0])) == 1  # one footprint (WGS 84 edges: a corner px)
+    fs = read_geoparquet(tmp_path / "art" / "farmsteads" / f"{key}.parquet")
+    b = fs[fs.kind == "building"]
+    ov = b.geometry.intersection(shed).area
+    assert ov.max() > 0.9 * shed.area and b.iloc[int(ov.argmax())]["shape"] == "gable"
+    # a missing footprint file: a clear error naming it
+    cfg["building_vectors"] = "missing.geojson"
+    (d / "region.yaml").write_text(yaml.safe_dump(cfg))
+    catalog2 = RegionCatalog(region_configs=[str(d / "region.yaml")])
+    res2 = materialize([imagery_tile, elevation_tile, region_masks, region_labels, layer_masks],
+                       partition_key=key, instance=instance, raise_on_error=False,
+                       resources={"regions": catalog2, "io_manager": FarmArtifactIOManager(root=str(tmp_path / "a2")),
+                                  "models": ModelWeights()})
+    assert not res2.success
+    failures = [e for e in res2.all_events if e.event_type_value == "STEP_FAILURE"]
+    assert failures and "missing.geojson" in str(failures[0].event_specific_data.error.message)
