@@ -171,6 +171,14 @@ def main() -> None:
                 {"surface_m": np.zeros(0)}, geometry=[], crs=sc.roads.crs)
             (art / "water_bodies").mkdir(parents=True, exist_ok=True)
             write_geoparquet(wb, art / "water_bodies" / f"{key}.parquet")
+        if "farmsteads" in sa.AVAILABLE_INPUTS:  # the synthetic truth has none in this region: an empty table
+            import geopandas as gpd
+
+            from farm_pipeline.environment.farmsteads import FARMSTEAD_COLUMNS
+
+            (art / "farmsteads").mkdir(parents=True, exist_ok=True)
+            write_geoparquet(gpd.GeoDataFrame({c: [] for c in FARMSTEAD_COLUMNS[:-1]}, geometry=[], crs=sc.roads.crs),
+                             art / "farmsteads" / f"{key}.parquet")
         src = [SourceAsset(k, partitions_def=tiles_partitions) for k in sa.AVAILABLE_INPUTS]
         res = materialize([imagery_tile, elevation_tile, sa.terrain_mesh, sa.tile_scene, sa.topdown_render,
                            sa.tile_lod, *src], partition_key=key, instance=inst,

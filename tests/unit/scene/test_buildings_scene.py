@@ -137,3 +137,16 @@ def test_bad_input_is_a_clear_error():
     mesh, _, df, _ = _scene()
     with pytest.raises(InputError, match="height_m"):
         building_meshes(df.drop(columns="height_m"), mesh)
+
+
+def test_buildings_survive_the_tile_content_split():
+    from farm_pipeline.io.tiles3d import split_tile_contents, tile_content_files, tile_glb_from_contents
+
+    mesh, ground, df, _ = _scene()
+    ts = build_tile_scene(mesh, ground=ground, farmsteads=df, tile_key="t")
+    parts = split_tile_contents(ts.glb, "t")
+    base = next(c for c in parts if c.name == "base")
+    assert any(nd.get("name") == "buildings" for nd in read_glb(base.glb)[0]["nodes"])
+    files = tile_content_files(ts.glb, "t")
+    whole = tile_glb_from_contents(lambda name: files[name])
+    assert any(nd.get("name") == "buildings" for nd in read_glb(whole)[0]["nodes"])

@@ -432,6 +432,13 @@ def test_scene_assets_materialize_for_two_neighbouring_tiles(tmp_path):
 
             wb = gpd.GeoDataFrame({"surface_m": np.zeros(0)}, geometry=[], crs=sc.roads.crs)
             write_geoparquet(wb, (art / "water_bodies").mkdir(parents=True, exist_ok=True) or art / "water_bodies" / f"{key}.parquet")
+        if "farmsteads" in scene_assets.AVAILABLE_INPUTS:  # no farmstead in this scene
+            import geopandas as gpd
+
+            from farm_pipeline.environment.farmsteads import FARMSTEAD_COLUMNS
+
+            fs = gpd.GeoDataFrame({c: [] for c in FARMSTEAD_COLUMNS[:-1]}, geometry=[], crs=sc.roads.crs)
+            write_geoparquet(fs, (art / "farmsteads").mkdir(parents=True, exist_ok=True) or art / "farmsteads" / f"{key}.parquet")
         sources = [SourceAsset(k, partitions_def=tiles_partitions) for k in scene_assets.AVAILABLE_INPUTS]
         res = materialize([imagery_tile, elevation_tile, scene_assets.terrain_mesh, scene_assets.tile_scene,
                            scene_assets.topdown_render, scene_assets.tile_lod, *sources], partition_key=key, instance=instance,
