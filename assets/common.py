@@ -121,6 +121,24 @@ def preview_md(img, alt: str = "preview", max_size: int = preview.THUMB_PX):
     return MetadataValue.md(preview.jpeg_markdown(img, alt=alt, max_size=min(int(max_size), 2 * preview.THUMB_PX)))
 
 
+def cut_version(gdf) -> str:
+    """DataVersion of a tile's cut of a region-level table (``tile_fields``, ``tile_roads``): the
+    hash of its content, so a region asset change makes stale only the tiles whose cut changed
+    (docs/REGION.md §3)."""
+    import hashlib
+
+    import pandas as pd
+
+    h = hashlib.sha256()
+    cols = [c for c in gdf.columns if c != "geometry"]
+    h.update(",".join(cols).encode())
+    h.update(pd.util.hash_pandas_object(pd.DataFrame(gdf[cols]).astype(str), index=False).values.tobytes())
+    if "geometry" in gdf.columns:
+        for g in gdf.geometry:
+            h.update(b"" if g is None else g.wkb)
+    return h.hexdigest()[:32]
+
+
 def tile_metadata(tile: Tile, seconds: float) -> dict:
     return {
         "tile": tile.key,

@@ -22,14 +22,14 @@ Region edits (``tile_edits``) override ``tree_count``, ``cluster_weights``,
 from typing import Literal
 
 import numpy as np
-from dagster import AssetExecutionContext, AssetOut, MetadataValue, Output, asset, multi_asset
+from dagster import AssetExecutionContext, AssetKey, AssetOut, DataVersion, MetadataValue, Output, asset, multi_asset
 from pydantic import Field
 from shapely.geometry import LineString
 
 from farm_pipeline.environment import ground as grass
 from farm_pipeline.environment import ground_region
 from farm_pipeline.segmentation import layers
-from farm_pipeline.environment import roads
+from farm_pipeline.environment import road_region, roads
 from farm_pipeline.environment import trees
 from farm_pipeline.environment import water
 from farm_pipeline.environment import farmsteads as farmstead_models
@@ -41,8 +41,8 @@ from farm_pipeline.core.geo import GeoRaster
 from farm_pipeline.core.versioning import code_version
 from farm_pipeline.io import vectors as road_vectors
 
-from .common import (COG, add_metadata, fail_fast, preview_md, run_config, stage_params, tile_context, tile_metadata,
-                     tile_of, timer)
+from .common import (COG, add_metadata, cut_version, fail_fast, preview_md, run_config, stage_params, tile_context,
+                     tile_metadata, tile_of, timer)
 from .edits import region_edits, tile_edits
 from .partitions import tiles_partitions
 from .segmentation import layer_params
@@ -70,6 +70,7 @@ _ROADS_VERSION = code_version(roads, road_vectors, params=roads.RoadParams)
 from farm_pipeline.fields import matching as _matching  # noqa: E402 - the template texture the ground reads
 
 _GRASS_VERSION = code_version(grass, ground_region, _matching, params=grass.GrassParams)
+_TILE_ROADS_VERSION = code_version(road_region)
 _WATER_VERSION = code_version(water, params=water.WaterBodyParams)
 _FARMSTEAD_VERSION = code_version(farmstead_models, params=farmstead_models.FarmsteadParams)
 
@@ -214,6 +215,55 @@ def road_graph(context: AssetExecutionContext, config: RoadConfig, imagery_tile:
     yield Output(edges, output_name="road_edges")
 
 
+def region_roads_path(context, region: str):
+    """``<root>/region_road_graph/<region>.edges.parquet`` of the IO manager's root (written by
+    ``region_road_graph``)."""
+    from .region import _local, _root
+
+    return _local(_root(context) / "region_road_graph" / f"{region}.edges.parquet")
+
+
+@asset(partitions_def=tiles_partitions, group_name="environment", code_version=_TILE_ROADS_VERSION,
+       deps=[AssetKey("region_road_graph")], required_resource_keys={"io_manager", "regions"},
+       description="The tile's cut of region_road_graph (issue 16): the region edges reaching into tile + halo, "
+                   "whole (one centreline and width per road on both sides of a seam; consumers clip). "
+                   "DataVersion = hash of the cut. Without region_road_graph, or when it does not hold this "
+                   "tile yet: the tile's own road_edges.")
+@fail_fast
+def tile_roads(context: AssetExecutionContext, road_edges):
+    from pathlib import Path
+
+    import pyarrow.parquet as pq
+
+    cfg, tile = tile_of(context, context.resources.regions)
+    path = region_roads_path(context, cfg.name)
+    source = "missing (the tile's own road_edges)"
+    with timer() as t:
+        cut = road_edges
+        if Path(path).exists():
+            import geopandas as gpd
+
+            try:
+                near = gpd.read_parquet(path, filters=[("tile", "in", road_region.neighbour_keys(tile.key))])
+            except (OSError, ValueError, pq.lib.ArrowException) as exc:
+                raise InputError(path, f"cannot read the region road graph: {exc}") from exc
+            if len(road_edges) and not (near["tile"] == tile.key).any():
+                source = "stale (region graph holds no edge of this tile: the tile's own road_edges)"
+            else:
+                cut = road_region.tile_cut(near.to_crs(road_edges.crs) if road_edges.crs else near,
+                                           tile.halo_bounds)
+                source = "read"
+    version = cut_version(cut)
+    add_metadata(context, {
+        **tile_metadata(tile, t()),
+        "region_road_graph": source,
+        "n_edges": len(cut),
+        "seam_joins": int((cut["stitch"] == "seam_join").sum()) if "stitch" in cut.columns else 0,
+        "cut_version": version,
+    })
+    return Output(cut, data_version=DataVersion(version))
+
+
 @asset(partitions_def=tiles_partitions, metadata=COG, group_name="environment", code_version=_GRASS_VERSION,
        deps=[tile_edits],
        description="Ground colour (RGB) over tile+halo: base grass / soil / forest-floor colours plus the projection "
@@ -222,7 +272,7 @@ def road_graph(context: AssetExecutionContext, config: RoadConfig, imagery_tile:
                    "road surfaces painted.")
 @fail_fast
 def grass_layer(context: AssetExecutionContext, config: GrassConfig, imagery_tile: GeoRaster,
-                layer_masks: GeoRaster, road_edges, tile_fields, strands, regions: RegionCatalog) -> GeoRaster:
+                layer_masks: GeoRaster, tile_roads, tile_fields, strands, regions: RegionCatalog) -> GeoRaster:
     cfg, tile = tile_of(context, regions)
     ed = _tile_edits(cfg, tile)["region"]
     ctx = tile_context(cfg, tile, imagery=imagery_tile)
@@ -232,7 +282,8 @@ def grass_layer(context: AssetExecutionContext, config: GrassConfig, imagery_til
         p = stage_params(p, projection_intensity=float(ed["grass_projection"]))
     k = p.projection_intensity
     with timer() as t:
-        road_mask = roads.road_mask_from_edges(road_edges, ctx.transform, cls.shape)
+        # the region road graph's cut: the same road surface on both sides of a seam
+        road_mask = roads.road_mask_from_edges(tile_roads, ctx.transform, cls.shape)
         base = grass.field_base_colours(layer_masks.band("field_id"), field_ground_colours(tile_fields))
         # bare and harvested fields: the template's fine texture along the field's rows (issue 21)
         texture = grass.tillage_texture(layer_masks.band("field_id"), ctx.transform,
@@ -312,4 +363,4 @@ def farmsteads(context: AssetExecutionContext, imagery_tile: GeoRaster, layer_ma
     return df
 
 
-ASSETS = [tree_points, road_graph, grass_layer, water_bodies, farmsteads]
+ASSETS = [tree_points, road_graph, tile_roads, grass_layer, water_bodies, farmsteads]

@@ -57,8 +57,8 @@ from farm_pipeline.core.geo import GeoRaster, pixel_to_world, world_to_pixel
 from farm_pipeline.core.versioning import code_version
 from resources.regions import RegionCatalog
 
-from .common import (COG, add_metadata, fail_fast, preview_md, run_config, stage_params, tile_context, tile_metadata,
-                     tile_of, timer)
+from .common import (COG, add_metadata, cut_version, fail_fast, preview_md, run_config, stage_params, tile_context,
+                     tile_metadata, tile_of, timer)
 from .edits import field_crop_edits, field_layout_edits, region_edits
 from .partitions import tiles_partitions
 
@@ -168,19 +168,6 @@ def field_subcategories(context: AssetExecutionContext, imagery_tile: GeoRaster,
     return gdf
 
 
-def _cut_version(gdf) -> str:
-    """DataVersion of a tile's cut of the region fields: the hash of its content (docs/REGION.md §3)."""
-    import hashlib
-
-    h = hashlib.sha256()
-    cols = [c for c in gdf.columns if c != "geometry"]
-    h.update(",".join(cols).encode())
-    h.update(pd.util.hash_pandas_object(pd.DataFrame(gdf[cols]).astype(str), index=False).values.tobytes())
-    for g in gdf.geometry:
-        h.update(b"" if g is None else g.wkb)
-    return h.hexdigest()[:32]
-
-
 def region_fields_path(context, region: str):
     """``<root>/region_fields/<region>.parquet`` of the IO manager's root (written by ``region_fields``)."""
     from .region import _local, _root
@@ -204,7 +191,7 @@ def tile_fields(context: AssetExecutionContext, field_subcategories):
         region = pd.read_parquet(path, filters=[("tile", "==", tile.key)]) if Path(path).exists() else None
         gdf = rfields.apply_region_fields(field_subcategories, region, tile.key)
     n_cross = int(gdf["crossing"].sum()) if len(gdf) else 0
-    version = _cut_version(gdf)
+    version = cut_version(gdf)
     add_metadata(context, {
         **tile_metadata(tile, t()),
         "region_fields": "read" if region is not None else "missing (per-tile decisions)",

@@ -122,6 +122,16 @@ def tiles_to_rebuild(instance, keys, *, defs=None, asset_graph=None, asset_keys=
     return out
 
 
+#: the per-tile cuts of region assets (docs/REGION.md §3): cheap, re-run alone when only they are stale
+CUT_ASSETS = ("tile_fields", "tile_roads")
+
+
+def _only_cuts_stale(reasons: list[str]) -> bool:
+    """Whether :func:`tiles_to_rebuild`'s reasons of a tile name stale cut assets and nothing else."""
+    names = [n.strip() for r in reasons if r.startswith("stale: ") for n in r[len("stale: "):].split(",")]
+    return bool(names) and len(names) == sum(r.count(",") + 1 for r in reasons) and set(names) <= set(CUT_ASSETS)
+
+
 def changed_tiles(context, regions, keys) -> dict[str, list[str]]:
     """For a schedule or sensor tick: observe the edits, then :func:`tiles_to_rebuild` of ``keys``."""
     graph = None
@@ -172,14 +182,14 @@ def main(argv=None) -> int:
     from assets.run_region import build_region_assets
 
     ok = build_region_assets(instance)
-    # region_fields changed: every tile's tile_fields cut is stale; re-cut them (cheap), then run
-    # in full only the tiles whose cut changed (their strands etc. are now stale)
+    # region_fields / region_road_graph changed: the tiles' cuts (tile_fields, tile_roads) are stale;
+    # re-cut them (cheap), then run in full only the tiles whose cut changed (their strands etc. are now stale)
     again = tiles_to_rebuild(instance, keys, defs=defs)
-    cut_only = [k for k, r in again.items() if r == ["stale: tile_fields"]]
+    cut_only = [k for k, r in again.items() if _only_cuts_stale(r)]
     if cut_only:
         from dagster import AssetKey
 
-        failed += _run_tiles(defs, instance, cut_only, selection=[AssetKey("tile_fields")], label="re-cut")
+        failed += _run_tiles(defs, instance, cut_only, selection=[AssetKey(c) for c in CUT_ASSETS], label="re-cut")
         again = tiles_to_rebuild(instance, keys, defs=defs)
     if again:
         print(f"{len(again)} tile(s) whose region field decisions changed")

@@ -119,8 +119,9 @@ def region_road_graph(context: AssetExecutionContext) -> dict:
 
 @asset(group_name="region", code_version=_RENDER_VERSION, deps=region_deps("topdown_render"),
        required_resource_keys={"io_manager", "regions"},
-       description="topdown_render of every tile of a region as one GDAL VRT (tile cores only, mask = rendered "
-                   "tiles), and the mean colour step across seams against 20 m away (render_seam_step).")
+       description="topdown_render of every tile of a region as one GDAL VRT (tile cores, then each tile's "
+                   "instances overhanging into its neighbours; mask = rendered tiles), and the mean colour step "
+                   "across seams against 20 m away (render_seam_step).")
 @fail_fast
 def region_render(context: AssetExecutionContext) -> dict:
     regions: RegionCatalog = context.resources.regions

@@ -8,11 +8,12 @@ Thin wrappers around :mod:`farm_pipeline.scene.terrain`, :mod:`farm_pipeline.sce
 * ``tile_scene`` (tiles): binary glTF 2.0 with ``EXT_mesh_gpu_instancing``, stored as its
   streamed 3D Tiles contents (``tile_scene/<key>/``, IO format ``glb_contents``) and read back
   whole (``python -m farm_pipeline.tools.tile_glb`` writes the whole glb of one).  Its optional
-  inputs ``grass_layer``, ``crop_instances``, ``tree_points``, ``road_edges`` are wired
+  inputs ``grass_layer``, ``crop_instances``, ``tree_points``, ``tile_roads`` are wired
   when another asset module of this code location defines them (looked up when this
   module is imported); a missing one is simply left out of the scene (logged).
 * ``topdown_render`` (tiles): orthographic render over the extent and pixel grid of
-  ``imagery_tile`` (valid = the tile core), a GeoTIFF.
+  ``imagery_tile`` (valid = the tile core and the tile's own instances overhanging it into the
+  halo), a GeoTIFF.
 * ``region_tileset`` (unpartitioned): 3D Tiles 1.1 tileset.json built from the tile
   grids' keys and core bounds only (content URIs point at the ``tile_lod`` and ``tile_scene``
   files next to it in the artifact store: ``../tile_scene/<key>/<content>.glb``).
@@ -45,7 +46,8 @@ from .partitions import tiles_partitions
 from .region_state import region_deps
 
 #: optional upstream assets of tile_scene (produced by the fields / environment stages)
-OPTIONAL_INPUTS = ("grass_layer", "crop_instances", "tree_points", "road_edges", "water_bodies", "farmsteads")
+#: (the roads are the tile's cut of the region road graph, ``tile_roads``: one ribbon per road across seams)
+OPTIONAL_INPUTS = ("grass_layer", "crop_instances", "tree_points", "tile_roads", "water_bodies", "farmsteads")
 _FALLBACK_MODULES = ("assets.ingest", "assets.segmentation", "assets.fields", "assets.environment",
                      "assets.trees", "assets.roads", "assets.grass")
 
@@ -122,7 +124,7 @@ def _tile_scene(context: AssetExecutionContext, config: SceneConfig, terrain_mes
     with timer() as t:
         ts = scene.build_tile_scene(mesh, ground=upstream.get("grass_layer"),
                                     crop_instances=upstream.get("crop_instances"),
-                                    tree_points=upstream.get("tree_points"), road_edges=upstream.get("road_edges"),
+                                    tree_points=upstream.get("tree_points"), road_edges=upstream.get("tile_roads"),
                                     water_bodies=upstream.get("water_bodies"),
                                     farmsteads=upstream.get("farmsteads"),
                                     tile_key=tile.key, seed=cfg.seed, texture_max_px=p.texture_max_px,
@@ -165,27 +167,32 @@ tile_scene = asset(
 
 @asset(partitions_def=tiles_partitions, metadata=COG, group_name="scene", code_version=_RENDER_VERSION,
        description="Orthographic top-down render of tile_scene on the pixel grid of imagery_tile (moderngl/EGL "
-                   "on CPU), stored over the tile core only (a Cloud-Optimized GeoTIFF).")
+                   "on CPU), a Cloud-Optimized GeoTIFF over tile + halo whose mask is the tile core plus, in the "
+                   "halo, the tile's own instances overhanging its core (for the region render's seams).")
 @fail_fast
 def topdown_render(context: AssetExecutionContext, config: RenderConfig, tile_scene: bytes, imagery_tile: GeoRaster,
                    regions: RegionCatalog) -> GeoRaster:
     cfg, tile = tile_of(context, regions)
     p = stage_params(cfg.params.render, config)
     with timer() as t:
-        rgb = render.render_topdown(tile_scene, imagery_tile.bounds, (imagery_tile.height, imagery_tile.width),
-                                    supersample=p.supersample, impostors=p.impostors,
-                                    crops=load_crop_table(overrides=cfg.crops or None))
-    # stored over the tile core only (its halo was never valid; fidelity_metrics reads the core)
+        rgb, cover = render.render_topdown(tile_scene, imagery_tile.bounds, (imagery_tile.height, imagery_tile.width),
+                                           supersample=p.supersample, impostors=p.impostors,
+                                           crops=load_crop_table(overrides=cfg.crops or None), coverage=True)
+    # valid: the tile core, and in the halo the tile's own plants, trees and ribbons that overhang
+    # its core (the terrain is the core's only): the region render lays them over the neighbour's
+    # core, so a canopy is not cut at the seam (docs/REGION.md §9)
     rs, cs = tile.core_in_halo
-    core = np.ascontiguousarray(rgb[rs, cs])
+    valid = render.overhang_mask(cover, (rs, cs))
+    rgb = np.where(valid[..., None], rgb, 0).astype(np.uint8)
     add_metadata(context, {
         **tile_metadata(tile, t()),
-        "shape": MetadataValue.json(list(core.shape[:2])),
+        "shape": MetadataValue.json(list(rgb.shape[:2])),
         "pixel_size_m": float(imagery_tile.pixel_size),
-        "preview": preview_md(core, "top-down render"),
+        "halo_overhang_px": int(valid.sum() - (rs.stop - rs.start) * (cs.stop - cs.start)),
+        "preview": preview_md(np.ascontiguousarray(rgb[rs, cs]), "top-down render"),
     })
-    transform = imagery_tile.transform * Affine.translation(cs.start, rs.start)
-    return GeoRaster(np.moveaxis(core, -1, 0), transform, imagery_tile.crs, band_names=("red", "green", "blue"))
+    return GeoRaster(np.moveaxis(rgb, -1, 0).copy(), imagery_tile.transform, imagery_tile.crs,
+                     band_names=("red", "green", "blue"), valid=valid)
 
 
 @asset(partitions_def=tiles_partitions, group_name="scene", code_version=_LOD_VERSION, metadata={"format": "glb"},

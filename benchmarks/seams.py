@@ -29,7 +29,9 @@ Metrics (the issue's keys that are measured so far)
   interior seam (within 0.25 m), the distance to the nearest strand end on the other side of
   the seam in the same truth field, and the angle between the two strands (directions over
   their last 3 m); 95th percentiles (targets 0.05 m and 1 deg). ``row_seam_ends`` counts the
-  ends, ``row_seam_unmatched`` those with no strand end of the same truth field across.
+  ends, ``row_seam_unmatched`` those with no strand end of the same truth field across within
+  20 m: each counts as a gap of 20 m in ``row_seam_gap_p95_m`` (``row_seam_gap_p95_matched_m``:
+  over the matched ends only).
 * ``tree_seam_density_ratio``: trees per m² of tree-class land within 10 m of a seam (a 20 m
   band) over the same away from it (target 0.9-1.1), with its Poisson standard error ``_se``;
   ``tree_seam_ratio_vs_truth``: that ratio over the truth trees' own ratio (1 when the seams add
@@ -77,8 +79,9 @@ def _grass_same_pixel(art: Path, catalog, keys) -> float | None:
             for k in (a, b):
                 g = read_geotiff(art / "grass_layer" / f"{k}.tif")
                 lm = read_geotiff(art / "layer_masks" / f"{k}.tif")
-                rm = roads.road_mask_from_edges(read_geoparquet(art / "road_edges" / f"{k}.parquet"), g.transform,
-                                                g.data.shape[1:])
+                rp = art / "tile_roads" / f"{k}.parquet"
+                rm = roads.road_mask_from_edges(read_geoparquet(rp if rp.exists() else art / "road_edges" / f"{k}.parquet"),
+                                                g.transform, g.data.shape[1:])
                 inv = ~g.transform
                 c0, r0 = inv * (x0, y1)
                 c1, r1 = inv * (x1, y0)
@@ -150,6 +153,10 @@ def _end_dir(line, at_start: bool, back_m: float = 3.0):
     return v / n if n > 0 else v
 
 
+#: search radius of a row end's partner across the seam; an end without one counts as a gap of this
+UNMATCHED_M = 20.0
+
+
 def row_seams(art: Path, region_dir: Path, catalog, keys, tol_m: float = 0.25) -> dict:
     """Gap and angle of the dense strands at the seams (module docstring)."""
     import rasterio
@@ -189,7 +196,7 @@ def row_seams(art: Path, region_dir: Path, catalog, keys, tol_m: float = 0.25) -
                 f = truth_at(*inside)
                 if f > 0:
                     ends.append((k, f, p, _end_dir(g, at_start)))
-    gaps, angles, unmatched = [], [], 0
+    gaps, matched, angles, unmatched = [], [], [], 0
     for i, (k, f, p, d) in enumerate(ends):
         best = None
         for k2, f2, p2, d2 in ends:
@@ -198,16 +205,18 @@ def row_seams(art: Path, region_dir: Path, catalog, keys, tol_m: float = 0.25) -
             dist = float(np.hypot(*(p2 - p)))
             if best is None or dist < best[0]:
                 best = (dist, d2)
-        if best is None or best[0] > 20.0:
+        if best is None or best[0] > UNMATCHED_M:
             unmatched += 1
+            gaps.append(UNMATCHED_M)  # no partner within the search radius: a gap of at least that
             continue
         gaps.append(best[0])
+        matched.append(best[0])
         # the two ends point at each other across the seam: the angle between d and -d2
         c = float(np.clip(np.dot(d, -best[1]), -1.0, 1.0))
         angles.append(float(np.degrees(np.arccos(c))))
     p95 = (lambda v: round(float(np.percentile(v, 95)), 4) if v else None)
     return {"row_seam_ends": len(ends), "row_seam_unmatched": unmatched, "row_seam_gap_p95_m": p95(gaps),
-            "row_seam_angle_p95_deg": p95(angles)}
+            "row_seam_gap_p95_matched_m": p95(matched), "row_seam_angle_p95_deg": p95(angles)}
 
 
 def tree_seam_density(art: Path, catalog, keys, band_m: float = 10.0, truth=None, match_m: float = 3.0) -> dict:
@@ -363,7 +372,8 @@ def main(argv=None) -> dict:
 
 def _run(args):
     """Write the synthetic region and materialise it: phase A of every tile, ``region_fields``,
-    phase C of every tile (``tile_fields`` and what follows), the region leaves."""
+    ``region_road_graph``, phase C of every tile (the cuts ``tile_fields`` / ``tile_roads`` and what follows), the region
+    leaves."""
     from dagster import AssetSelection, DagsterInstance, materialize
 
     from assets import region as region_assets
@@ -386,14 +396,15 @@ def _run(args):
                    or not getattr(a, "is_materializable", True)]
     keys_c = {k for a in tile_assets if getattr(a, "partitions_def", None) == tiles_partitions
               and getattr(a, "is_materializable", False) for k in a.keys}
-    phase_c = AssetSelection.assets("tile_fields").downstream() & AssetSelection.assets(*keys_c)
+    phase_c = (AssetSelection.assets("tile_fields", "tile_roads").downstream() & AssetSelection.assets(*keys_c))
     phase_a = AssetSelection.assets(*keys_c) - phase_c
     t_tiles = 0.0
     for sel in (phase_a, None, phase_c):
         t0 = time.perf_counter()
-        if sel is None:
-            if not materialize([region_assets.region_fields], instance=instance, resources=res).success:
-                raise SystemExit("region_fields failed")
+        if sel is None:  # the region assets the tiles read back (their cuts: tile_fields, tile_roads)
+            if not materialize([region_assets.region_fields, region_assets.region_road_graph], instance=instance,
+                               resources=res).success:
+                raise SystemExit("region_fields / region_road_graph failed")
             t_region_fields = time.perf_counter() - t0
             continue
         for k in keys:
@@ -401,8 +412,7 @@ def _run(args):
                 raise SystemExit(f"tile {k} failed")
         t_tiles += time.perf_counter() - t0
     t0 = time.perf_counter()
-    if not materialize([region_assets.region_road_graph, region_assets.region_render], instance=instance,
-                       resources=res).success:
+    if not materialize([region_assets.region_render], instance=instance, resources=res).success:
         raise SystemExit("region assets failed")
     t_region = time.perf_counter() - t0 + t_region_fields
     return work, catalog, keys, t_tiles, t_region

@@ -27,6 +27,14 @@ smallest of its per-tile road ids). The per-tile edge attributes other than the 
 (``source``, ``surface`` ...) are carried; a ``seam_join`` edge takes those of the edge it
 continues. Column ``stitch`` says ``tile`` or ``seam_join``.
 
+**Per-tile cut** (:func:`tile_cut`, asset ``tile_roads``): the region edges that reach into a
+tile's tile + halo box. Every edge of the region graph lies in its owner tile's core (plus the
+3 m of a snap and the 12 m of a join), so the cut reads only the owner rows of the tile and its
+8 neighbours (:func:`neighbour_keys`, a parquet filter on ``tile``). The grass layer's road
+mask and the scene's ribbons are drawn from the cut, so both tiles along a seam paint the
+same road at the same place (one centreline, one width), and the scene clips each ribbon's
+centreline to its own core: no gap, no ribbon drawn twice.
+
 Everything here is plain geometry on GeoDataFrames (no Dagster): the region-level asset
 (:mod:`assets.region`) reads the per-tile GeoParquet files one tile at a time and calls
 :func:`stitch_road_graphs`.
@@ -47,7 +55,8 @@ from farm_pipeline.core.errors import InputError
 from farm_pipeline.core.seams import interior_seams
 from farm_pipeline.core.tiles import parse_tile_key
 
-__all__ = ["TileRoads", "stitch_road_graphs", "interior_seams", "seam_breaks", "tile_code",
+__all__ = ["TileRoads", "stitch_road_graphs", "interior_seams", "seam_breaks", "tile_code", "tile_cut",
+           "neighbour_keys",
            "REGION_NODE_COLUMNS", "REGION_EDGE_COLUMNS"]
 
 REGION_NODE_COLUMNS = ("node_id", "type", "tangent_x", "tangent_y", "seam", "tile")
@@ -331,6 +340,30 @@ def stitch_road_graphs(tiles, crs=None, *, snap_m: float = 3.0, join_m: float = 
         geometry=gpd.GeoSeries([LineString(e[7]) for e in kept], crs=crs), crs=crs)
     info["nodes"], info["edges"] = len(nd), len(ed)
     return nd.reset_index(drop=True), ed.reset_index(drop=True), info
+
+
+def neighbour_keys(key: str) -> list[str]:
+    """The key of tile ``key`` and of its (up to) 8 neighbours, sorted: the owners of every
+    region edge that can reach into its tile + halo box (halo < tile size)."""
+    from farm_pipeline.core.tiles import tile_key
+
+    region, col, row = parse_tile_key(key)
+    return sorted(tile_key(region, c, r) for c in (col - 1, col, col + 1) for r in (row - 1, row, row + 1)
+                  if c >= 0 and r >= 0)
+
+
+def tile_cut(edges: gpd.GeoDataFrame, bounds) -> gpd.GeoDataFrame:
+    """The region edges whose geometry meets the box ``bounds`` (a tile's tile + halo),
+    whole (not clipped: the consumers clip), sorted by ``edge_id``, index reset."""
+    if edges is None or len(edges) == 0:
+        return edges
+    import shapely
+
+    keep = shapely.intersects(np.asarray(edges.geometry.values), box(*map(float, bounds)))
+    out = edges[keep]
+    if "edge_id" in out.columns:
+        out = out.sort_values("edge_id", kind="stable")
+    return out.reset_index(drop=True)
 
 
 def seam_breaks(nodes: gpd.GeoDataFrame, edges: gpd.GeoDataFrame, seams, *, tol_m: float = 3.0,

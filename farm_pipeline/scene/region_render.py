@@ -7,7 +7,17 @@ the environment; rasterio reads VRTs but does not build them): one ``SimpleSourc
 and band taking the tile's *core* window only (each GeoTIFF covers tile + halo, the halo is
 the neighbour's), and a dataset ``MaskBand`` from each tile's internal mask, so a tile not
 rendered yet is a hole (mask 0), never black ground. Source paths are relative to the VRT
-(``relativeToVRT="1"``), so the artifact folder can be moved. Any GDAL reader (rasterio,
+(``relativeToVRT="1"``), so the artifact folder can be moved.
+
+**Seams**: a plant or tree belongs to the one tile whose core holds its anchor, but its
+canopy reaches over the seam into the neighbour's core, which the neighbour's render does not
+draw. Each tile render therefore covers tile + halo, with a mask that is the core plus the halo
+pixels covered by the tile's own objects (:func:`farm_pipeline.scene.render.overhang_mask`);
+after all cores, the VRT lays each tile's halo strips over the neighbours with
+``ComplexSource`` / ``UseMaskBand`` (only the covered pixels are written), so a canopy that
+crosses a seam is drawn whole and the same pixel gets the same colour as in the tile that
+owns it. Where two canopies overlap there, the overhanging one is on top (no depth test
+across tiles: both are plant canopy). Any GDAL reader (rasterio,
 QGIS, ``gdal_translate region.vrt region.tif``) opens it; nothing is copied, so the region
 render costs a header read per tile.
 
@@ -77,24 +87,34 @@ def vrt_xml(tiles: list[RenderTile], crs_wkt: str, *, bands=("red", "green", "bl
     y0 = min(t.core_bounds[1] for t in tiles)
     gt = Affine(px, 0.0, x0, 0.0, py, y1)
     width, height = round((x1 - x0) / px), round((y1 - y0) / -py)
-    sources = []
+    sources, rings = [], []
     for t in sorted(tiles, key=lambda t: t.rel_path):
         sc, sr, sw, sh = _window(t.transform, t.core_bounds, t.rel_path)
         dc, dr, dw, dh = _window(gt, t.core_bounds, t.rel_path)
         if sc < 0 or sr < 0 or sc + sw > t.width or sr + sh > t.height:
             raise InputError(t.rel_path, "render does not cover the tile core")
         sources.append((escape(t.rel_path), t.width, t.height, (sc, sr, sw, sh), (dc, dr, dw, dh), t.block))
+        # the halo strips around the core (empty for a core-only render), clipped to the mosaic
+        for c0, r0, c1, r1 in ((0, 0, t.width, sr), (0, sr + sh, t.width, t.height),
+                               (0, sr, sc, sr + sh), (sc + sw, sr, t.width, sr + sh)):
+            ox, oy = dc - sc, dr - sr  # source pixel -> mosaic pixel
+            c0, r0 = max(c0, -ox), max(r0, -oy)
+            c1, r1 = min(c1, width - ox), min(r1, height - oy)
+            if c1 > c0 and r1 > r0:
+                rings.append((escape(t.rel_path), t.width, t.height, (c0, r0, c1 - c0, r1 - r0),
+                              (c0 + ox, r0 + oy, c1 - c0, r1 - r0), t.block))
 
-    def src(band: str, s) -> str:
+    def src(band: str, s, kind: str = "SimpleSource") -> str:
         path, w, h, (sc, sr, sw, sh), (dc, dr, dw, dh), (bx, by) = s
-        return (f'    <SimpleSource>\n'
+        return (f'    <{kind}>\n'
                 f'      <SourceFilename relativeToVRT="1">{path}</SourceFilename>\n'
                 f'      <SourceBand>{band}</SourceBand>\n'
                 f'      <SourceProperties RasterXSize="{w}" RasterYSize="{h}" DataType="Byte" '
                 f'BlockXSize="{bx}" BlockYSize="{by}"/>\n'
                 f'      <SrcRect xOff="{sc}" yOff="{sr}" xSize="{sw}" ySize="{sh}"/>\n'
                 f'      <DstRect xOff="{dc}" yOff="{dr}" xSize="{dw}" ySize="{dh}"/>\n'
-                f'    </SimpleSource>\n')
+                + ('      <UseMaskBand>true</UseMaskBand>\n' if kind == "ComplexSource" else '')
+                + f'    </{kind}>\n')
 
     out = [f'<VRTDataset rasterXSize="{width}" rasterYSize="{height}">\n',
            f'  <SRS>{escape(crs_wkt)}</SRS>\n',
@@ -102,6 +122,8 @@ def vrt_xml(tiles: list[RenderTile], crs_wkt: str, *, bands=("red", "green", "bl
     for i, name in enumerate(bands, start=1):
         out.append(f'  <VRTRasterBand dataType="Byte" band="{i}">\n    <Description>{escape(name)}</Description>\n')
         out.extend(src(str(i), s) for s in sources)
+        # overhang of each tile's own objects into its neighbours' cores, over them (module docstring)
+        out.extend(src(str(i), s, "ComplexSource") for s in rings)
         out.append('  </VRTRasterBand>\n')
     out.append('  <MaskBand>\n    <VRTRasterBand dataType="Byte">\n')
     out.extend(src("mask,1", s) for s in sources)

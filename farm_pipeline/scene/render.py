@@ -34,7 +34,7 @@ from farm_pipeline.core.errors import ConfigError, InputError
 from farm_pipeline.io.gltf import instance_trs, node_offset_scale
 from farm_pipeline.scene.build import TileScene, accessor_array, read_glb
 
-__all__ = ["render_topdown", "perspective_view", "SceneBuffers", "scene_buffers"]
+__all__ = ["render_topdown", "perspective_view", "SceneBuffers", "scene_buffers", "overhang_mask"]
 
 _VS_MESH = """
 #version 330
@@ -328,7 +328,8 @@ def render_topdown(
     impostors: bool = True,
     view_mvp: np.ndarray | None = None,
     crops: dict | None = None,
-) -> np.ndarray:
+    coverage: bool = False,
+):
     """Render a tile scene from straight above with an orthographic camera.
 
     With ``view_mvp`` (e.g. from :func:`perspective_view`) the same renderer draws any other
@@ -360,10 +361,17 @@ def render_topdown(
         always drawn as geometry.
     crops : dict of CropParams, optional
         The crop table the scene's crop models come from (default: the built-in registry).
+    coverage : bool
+        Also return the share of each pixel covered by anything drawn (0..1, from the
+        supersamples); the colour is then that of the drawn part alone (un-mixed from the
+        background). Used for the halo of a tile render: there only the tile's own plants and
+        trees that overhang its core are drawn, and the region render lays them over the
+        neighbour's core (:mod:`farm_pipeline.scene.region_render`).
 
     Returns
     -------
-    ndarray (H, W, 3) uint8, row 0 north.
+    ndarray (H, W, 3) uint8, row 0 north; with ``coverage``, ``(image, coverage)`` with
+    coverage (H, W) float32.
 
     Raises
     ------
@@ -393,7 +401,7 @@ def render_topdown(
         fbo.use()
         ctx.viewport = (0, 0, w * ss, h * ss)
         bg = np.asarray(background, dtype=np.float64) / 255.0
-        fbo.clear(*bg, 1.0, depth=1.0)
+        fbo.clear(*bg, 0.0 if coverage else 1.0, depth=1.0)
         ctx.enable(moderngl.DEPTH_TEST)
         prog_m = ctx.program(vertex_shader=_VS_MESH, fragment_shader=_FS)
         prog_i = ctx.program(vertex_shader=_VS_INST, fragment_shader=_FS)
@@ -422,13 +430,35 @@ def render_topdown(
                 _draw_instances(ctx, prog_i, m, vbo, ibo)
             vbo.release()
             ibo.release()
-        raw = fbo.read(components=3, alignment=1)
-        img = np.frombuffer(raw, dtype=np.uint8).reshape(h * ss, w * ss, 3)[::-1]
+        nc = 4 if coverage else 3
+        raw = fbo.read(components=nc, alignment=1)
+        img = np.frombuffer(raw, dtype=np.uint8).reshape(h * ss, w * ss, nc)[::-1]
     finally:
         ctx.release()
+    if not coverage:
+        if ss > 1:
+            img = cv2.resize(img, (w, h), interpolation=cv2.INTER_AREA)
+        return np.ascontiguousarray(img)
+    # every fragment writes alpha 1 over a background of alpha 0: the mean alpha of a pixel's
+    # supersamples is its coverage, and the drawn colour is (mean - (1 - a) bg) / a
+    f = img.astype(np.float32)
     if ss > 1:
-        img = cv2.resize(img, (w, h), interpolation=cv2.INTER_AREA)
-    return np.ascontiguousarray(img)
+        f = cv2.resize(f, (w, h), interpolation=cv2.INTER_AREA)
+    a = f[..., 3] / 255.0
+    rgb = f[..., :3] - (1.0 - a)[..., None] * (bg[None, None, :].astype(np.float32) * 255.0)
+    rgb = np.where(a[..., None] > 1e-6, rgb / np.maximum(a, 1e-6)[..., None], 0.0)
+    return np.ascontiguousarray(np.clip(np.rint(rgb), 0, 255).astype(np.uint8)), a.astype(np.float32)
+
+
+def overhang_mask(coverage: np.ndarray, core: tuple[slice, slice], *, min_cover: float = 0.5) -> np.ndarray:
+    """Valid pixels of a tile render over tile + halo: the core (``(rows, cols)`` slices), and
+    the halo pixels at least ``min_cover`` covered by the tile's own objects (its plants, trees
+    and ribbons overhanging the core; the terrain is the core's only). A pixel covered by half
+    or more is kept with its un-mixed colour, one covered less is left to the neighbour: the
+    canopy area carried across the seam is unbiased to half a pixel."""
+    valid = np.asarray(coverage) >= float(min_cover)
+    valid[core] = True
+    return valid
 
 
 def _render_size(sb: SceneBuffers, bounds, shape, pixel_size, supersample):
