@@ -149,9 +149,9 @@ def main() -> None:
             (art / "crop_instances").mkdir(parents=True, exist_ok=True)
             write_geoparquet(row_instances_for_fields(sc.fields, bounds=tile.core_bounds),
                              art / "crop_instances" / f"{key}.parquet")
-        if "road_edges" in sa.AVAILABLE_INPUTS:
-            (art / "road_edges").mkdir(parents=True, exist_ok=True)
-            write_geoparquet(sc.roads, art / "road_edges" / f"{key}.parquet")
+        if "tile_roads" in sa.AVAILABLE_INPUTS:  # the tile's cut of the region road graph
+            (art / "tile_roads").mkdir(parents=True, exist_ok=True)
+            write_geoparquet(sc.roads, art / "tile_roads" / f"{key}.parquet")
         if "grass_layer" in sa.AVAILABLE_INPUTS:
             import numpy as np
 

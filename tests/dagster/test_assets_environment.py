@@ -5,7 +5,7 @@ import pytest
 import yaml
 from dagster import DagsterInstance, materialize
 
-from assets.environment import grass_layer, road_graph, tree_points
+from assets.environment import grass_layer, road_graph, tile_roads, tree_points
 from assets.fields import field_subcategories, orientation_map, strands, tile_fields
 from assets.ingest import elevation_tile, imagery_tile
 from assets.partitions import TILES
@@ -43,7 +43,8 @@ def test_materialize_environment_assets(synth_region, tmp_path):
     io = FarmArtifactIOManager(root=str(tmp_path / "art"))
     res = materialize(
         [imagery_tile, elevation_tile, region_masks, region_labels, layer_masks, tree_regions, field_polygons,
-         field_subcategories, tile_fields, orientation_map, strands, tree_points, road_graph, grass_layer],
+         field_subcategories, tile_fields, orientation_map, strands, tree_points, road_graph, tile_roads,
+         grass_layer],
         partition_key=key, instance=instance,
         resources={"regions": catalog, "io_manager": io, "models": ModelWeights()},
     )
@@ -70,6 +71,11 @@ def test_materialize_environment_assets(synth_region, tmp_path):
     on_hint = edges.geometry.interpolate(0.5, normalized=True)
     along = np.abs(on_hint.y - HINT[0][1]) < 2.0
     assert edges.geometry.length[along.to_numpy()].sum() >= 100.0
+
+    # no region_road_graph yet: the tile's cut is its own graph
+    cut = read_geoparquet(art / "tile_roads" / f"{key}.parquet")
+    assert cut[["edge_id", "u", "v"]].equals(edges[["edge_id", "u", "v"]])
+    assert res.asset_materializations_for_node("tile_roads")[0].metadata["region_road_graph"].value.startswith("missing")
 
     ground = read_geotiff(art / "grass_layer" / f"{key}.tif")
     img = read_geotiff(art / "imagery_tile" / f"{key}.tif")

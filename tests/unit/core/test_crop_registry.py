@@ -80,7 +80,7 @@ def tree_points(imagery_tile: GeoRaster):
 
 
 @asset(partitions_def=tiles_partitions)
-def road_edges(imagery_tile: GeoRaster):
+def tile_roads(imagery_tile: GeoRaster):
     import geopandas as gpd
 
     return gpd.GeoDataFrame({"width_m": []}, geometry=gpd.GeoSeries([], crs=imagery_tile.crs), crs=imagery_tile.crs)
@@ -122,7 +122,7 @@ def test_config_crop_and_renamed_template_through_the_assets(tmp_path, monkeypat
     instance = DagsterInstance.ephemeral()
     instance.add_dynamic_partitions(TILES, [key])
     art = tmp_path / "art"
-    stand_ins = {"grass_layer": grass_layer, "tree_points": tree_points, "road_edges": road_edges}
+    stand_ins = {"grass_layer": grass_layer, "tree_points": tree_points, "tile_roads": tile_roads}
     res = materialize(
         [imagery_tile, elevation_tile, layer_masks, field_polygons, field_subcategories, tile_fields, orientation_map,
          strands,

@@ -123,3 +123,31 @@ def test_empty_and_single_tile():
     t = _tiles(10.0, 0.0)[0]
     nodes, edges, _ = rr.stitch_road_graphs([t])
     assert len(edges) > 0 and edges.geometry.apply(lambda g: box(*CORES[t.key]).buffer(1e-6).covers(g)).all()
+
+
+def test_tile_cuts_share_the_crossing_road_and_draw_it_once():
+    """tile_roads: each tile's cut holds the region edges reaching into its tile + halo; the two
+    cuts agree on the edges along the seam, and clipped to the cores (what the scene draws) the
+    crossing road is drawn once: no gap, no overlap."""
+    import shapely
+
+    nodes, edges, _ = rr.stitch_road_graphs(_tiles(23.0, 0.5))
+    cuts = {}
+    for k, (x0, y0, x1, y1) in CORES.items():
+        cuts[k] = rr.tile_cut(edges, (x0 - HALO, y0 - HALO, x1 + HALO, y1 + HALO))
+        assert cuts[k]["edge_id"].is_monotonic_increasing
+    a, b = cuts.values()
+    seam_band = box(SEAM_X - HALO, -HALO, SEAM_X + HALO, TS + HALO)
+    near = lambda c: set(c.loc[c.geometry.intersects(seam_band), "edge_id"])
+    assert near(a) == near(b) == set(edges.loc[edges.geometry.intersects(seam_band), "edge_id"])
+    assert set(a["tile"]) == set(b["tile"]) == set(CORES)  # each cut holds the neighbour's edges too
+    drawn = [shapely.clip_by_rect(np.asarray(cuts[k].geometry.values), *CORES[k]) for k in CORES]
+    on = [shapely.union_all([g for g in d if not g.is_empty]).intersection(TRUTH[2].buffer(1.5)) for d in drawn]
+    assert on[0].length + on[1].length == pytest.approx(TRUTH[2].length, rel=0.02)
+    assert on[0].intersection(on[1]).length < 1e-6
+    assert rr.tile_cut(edges.iloc[:0], (0, 0, 1, 1)).empty
+
+
+def test_neighbour_keys():
+    assert rr.neighbour_keys("t__c000_r000") == ["t__c000_r000", "t__c000_r001", "t__c001_r000", "t__c001_r001"]
+    assert len(rr.neighbour_keys("t__c005_r007")) == 9 and "t__c004_r006" in rr.neighbour_keys("t__c005_r007")

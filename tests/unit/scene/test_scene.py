@@ -422,8 +422,8 @@ def test_scene_assets_materialize_for_two_neighbouring_tiles(tmp_path):
             t = sc.trees.rename(columns={"crown_radius_m": "crown_radius", "height_m": "height"})
             write_geoparquet(t[tile.core_contains(t.geometry.x, t.geometry.y)],
                              (art / "tree_points").mkdir(parents=True, exist_ok=True) or art / "tree_points" / f"{key}.parquet")
-        if "road_edges" in scene_assets.AVAILABLE_INPUTS:
-            write_geoparquet(sc.roads, (art / "road_edges").mkdir(parents=True, exist_ok=True) or art / "road_edges" / f"{key}.parquet")
+        if "tile_roads" in scene_assets.AVAILABLE_INPUTS:  # the tile's cut of the region road graph
+            write_geoparquet(sc.roads, (art / "tile_roads").mkdir(parents=True, exist_ok=True) or art / "tile_roads" / f"{key}.parquet")
         if "crop_instances" in scene_assets.AVAILABLE_INPUTS:
             ci = row_instances_for_fields(sc.fields, bounds=tile.core_bounds)
             write_geoparquet(ci, (art / "crop_instances").mkdir(parents=True, exist_ok=True) or art / "crop_instances" / f"{key}.parquet")
@@ -453,9 +453,12 @@ def test_scene_assets_materialize_for_two_neighbouring_tiles(tmp_path):
             assert sum(v for k, v in glb_instance_counts(glb).items() if k.startswith("tree_")) > 0
         r = read_geotiff(art / "topdown_render" / f"{key}.tif")
         img = read_geotiff(art / "imagery_tile" / f"{key}.tif")
-        rs, cs = catalog.tile(key)[1].core_in_halo  # the render is stored over the tile core only
-        assert r.data.shape[1:] == img.data[0][rs, cs].shape
-        assert r.transform == img.transform * Affine.translation(cs.start, rs.start)
+        # the render covers tile + halo; valid = the core and the tile's own objects overhanging it
+        rs, cs = catalog.tile(key)[1].core_in_halo
+        assert r.data.shape[1:] == img.data.shape[1:] and r.transform == img.transform
+        assert r.valid[rs, cs].all() and not (r.data[:, ~r.valid] != 0).any()
+        if not r.valid.all():
+            assert r.valid.mean() < 0.999
     m0 = TerrainMesh.from_bytes((art / "terrain_mesh" / f"{keys[0]}.bin").read_bytes())
     m1 = TerrainMesh.from_bytes((art / "terrain_mesh" / f"{keys[1]}.bin").read_bytes())
     assert np.array_equal(border_vertices(m0, "east"), border_vertices(m1, "west"))
