@@ -67,10 +67,42 @@ def _region_tiles(context, regions: RegionCatalog):
     return out
 
 
+def region_overlaps(regions: RegionCatalog) -> dict[str, list[str]]:
+    """``{region: [other regions whose raster extent overlaps it, same CRS]}`` (only regions with
+    an overlap). Regions are stitched separately and never merged with each other (docs/REGION.md
+    §8): where two overlap, each region asset still gives each its own result and its manifest
+    names the overlap, so the double coverage is visible instead of silently mosaicked twice."""
+    from pyproj import CRS
+
+    ext = {}
+    for name in sorted(regions.regions()):
+        info, grid = regions.grid(name)
+        t = grid.transform
+        x0, y1 = t * (0, 0)
+        x1, y0 = t * (grid.width, grid.height)
+        ext[name] = (CRS.from_user_input(info.crs), (x0, y0, x1, y1))
+    out: dict[str, list[str]] = {}
+    names = sorted(ext)
+    for i, a in enumerate(names):
+        for b in names[i + 1:]:
+            if ext[a][0] == ext[b][0] and seam_geo.overlapping([(a, ext[a][1]), (b, ext[b][1])]):
+                out.setdefault(a, []).append(b)
+                out.setdefault(b, []).append(a)
+    return out
+
+
 def _local(p) -> str:
     if getattr(p, "protocol", "") not in ("", "file", "local"):
         raise ValueError(f"{p}: region assets read and write a local artifact root only")
     return p.path
+
+
+def _warn_overlaps(context, regions) -> dict[str, list[str]]:
+    ov = region_overlaps(regions)
+    for name, others in sorted(ov.items()):
+        context.log.warning(f"region {name!r} overlaps {others}: regions are processed separately, never merged "
+                            "(the overlap is rendered and stitched once per region)")
+    return ov
 
 
 @asset(group_name="region", code_version=_ROADS_VERSION, deps=region_deps("road_nodes", "road_edges"),
@@ -83,6 +115,7 @@ def region_road_graph(context: AssetExecutionContext) -> dict:
     root = _root(context)
     out_dir = root / "region_road_graph"
     out = {}
+    overlaps = _warn_overlaps(context, regions)
     with timer() as t:
         for name, tiles in _region_tiles(context, regions).items():
             info, _ = regions.grid(name)
@@ -104,7 +137,8 @@ def region_road_graph(context: AssetExecutionContext) -> dict:
             out_dir.mkdir(parents=True, exist_ok=True)
             write_geoparquet(nodes, _local(out_dir / f"{name}.nodes.parquet"))
             write_geoparquet(edges, _local(out_dir / f"{name}.edges.parquet"))
-            out[name] = {**st, "tiles_missing": len(missing), "nodes_file": f"{name}.nodes.parquet",
+            out[name] = {**st, "tiles_missing": len(missing), "overlaps_regions": overlaps.get(name, []),
+                         "nodes_file": f"{name}.nodes.parquet",
                          "edges_file": f"{name}.edges.parquet",
                          "road_seam_breaks": road_region.seam_breaks(nodes, edges, seams, tol_m=SNAP_M),
                          "length_m": round(float(edges.geometry.length.sum()), 3) if len(edges) else 0.0}
@@ -130,6 +164,7 @@ def region_render(context: AssetExecutionContext) -> dict:
     root = _root(context)
     out_dir = root / "region_render"
     out = {}
+    overlaps = _warn_overlaps(context, regions)
     with timer() as t:
         for name, tiles in _region_tiles(context, regions).items():
             info, grid = regions.grid(name)
@@ -153,7 +188,8 @@ def region_render(context: AssetExecutionContext) -> dict:
             write_bytes_atomic(_local(vrt), xml.encode())
             away = max(1, round(AWAY_M / grid.pixel_size))
             st = mosaic.seam_step(_local(vrt), mosaic.seams_px([i.core_bounds for i in items], g), away)
-            out[name] = {"tiles": len(items), "tiles_missing": missing, "vrt": f"{name}.vrt",
+            out[name] = {"tiles": len(items), "tiles_missing": missing, "overlaps_regions": overlaps.get(name, []),
+                         "vrt": f"{name}.vrt",
                          "width": g["width"], "height": g["height"], "transform": list(g["transform"]),
                          "away_m": AWAY_M, **st}
     context.add_output_metadata({

@@ -7,7 +7,40 @@ this one definition.
 
 from __future__ import annotations
 
-__all__ = ["seam_segments", "interior_seams"]
+__all__ = ["seam_segments", "interior_seams", "check_disjoint", "overlapping"]
+
+
+def overlapping(named_bounds, tol: float = 1e-6) -> list[tuple[str, str]]:
+    """Pairs ``(name_a, name_b)`` (sorted) of boxes ``(name, (x0, y0, x1, y1))`` whose interiors
+    overlap by more than ``tol`` in area: tiles of one region grid never do, so an overlap means
+    tiles of two regions (or a tile twice) were given to one region-level step."""
+    import numpy as np
+    import shapely
+
+    items = [(str(n), tuple(map(float, b))) for n, b in named_bounds]
+    if len(items) < 2:
+        return []
+    boxes = shapely.box(*np.asarray([b for _, b in items], float).T)
+    tree = shapely.STRtree(boxes)
+    ia, ib = tree.query(boxes, predicate="intersects")
+    out = set()
+    for a, b in zip(ia.tolist(), ib.tolist()):
+        if a < b and shapely.area(shapely.intersection(boxes[a], boxes[b])) > tol:
+            out.add(tuple(sorted((items[a][0], items[b][0]))))
+    return sorted(out)
+
+
+def check_disjoint(named_bounds, what: str = "tiles") -> None:
+    """Raise :class:`~farm_pipeline.core.errors.InputError` naming the first two ``what`` whose
+    boxes overlap (:func:`overlapping`): a region-level merge needs the tiles of one region."""
+    from farm_pipeline.core.errors import InputError
+
+    pairs = overlapping(named_bounds)
+    if pairs:
+        a, b = pairs[0]
+        more = f" (and {len(pairs) - 1} more pair(s))" if len(pairs) > 1 else ""
+        raise InputError(a, f"overlaps {b}{more}: {what} of one region never overlap; two regions whose tiles "
+                            "overlap are processed separately, never merged")
 
 
 def seam_segments(bounds, tol: float = 1e-6) -> list[tuple[str, float, float, float]]:

@@ -52,7 +52,7 @@ from shapely.geometry import LineString, Point, box
 from shapely.ops import unary_union
 
 from farm_pipeline.core.errors import InputError
-from farm_pipeline.core.seams import interior_seams
+from farm_pipeline.core.seams import check_disjoint, interior_seams
 from farm_pipeline.core.tiles import parse_tile_key
 
 __all__ = ["TileRoads", "stitch_road_graphs", "interior_seams", "seam_breaks", "tile_code", "tile_cut",
@@ -203,17 +203,24 @@ def stitch_road_graphs(tiles, crs=None, *, snap_m: float = 3.0, join_m: float = 
     (nodes, edges, info) : GeoDataFrame, GeoDataFrame, dict
         Columns :data:`REGION_NODE_COLUMNS` / :data:`REGION_EDGE_COLUMNS` plus geometry,
         sorted by id; ``info`` counts what each step did.
+
+    Raises
+    ------
+    InputError
+        Two tiles whose cores overlap (tiles of two regions, or one tile twice), naming them.
     """
     from scipy.spatial import cKDTree
 
     nodes: dict[int, list] = {}
     edges: list[list] = []
-    bounds = []
+    bounds, keys = [], []
     for t in tiles:
         if crs is None and t.nodes.crs is not None:
             crs = t.nodes.crs
         bounds.append(tuple(map(float, t.core_bounds)))
+        keys.append(t.key)
         _clip_tile(t, nodes, edges)
+    check_disjoint(list(zip(keys, bounds)), "tile cores")
     seams = interior_seams(bounds)
     info = {"tiles": len(bounds), "tile_nodes": len(nodes), "tile_edges": len(edges), "snapped": 0, "joined": 0,
             "dropped_collapsed": 0, "dropped_duplicate": 0}

@@ -199,7 +199,8 @@ def merge_region_fields(views, *, min_px: int = 20, min_share: float = 0.5) -> t
     region field with two or more members (:data:`COLUMNS`), sorted by tile and field id;
     ``stats``: counts (``tiles``, ``members``, ``region_fields``, ``crossing``).
 
-    Raises :class:`InputError` for a tile given twice or a tile off the region's pixel grid.
+    Raises :class:`InputError` for a tile given twice, a tile off the region's pixel grid or
+    tiles of two regions.
     """
     from farm_pipeline.core.tiles import parse_tile_key
 
@@ -208,9 +209,14 @@ def merge_region_fields(views, *, min_px: int = 20, min_share: float = 0.5) -> t
     fallback: dict[str, dict] = {}
     edits: dict[str, dict] = {}
     held: dict[tuple, TileFieldView] = {}  # (col, row) -> view of the last two tile rows
-    last = None
+    last = first_region = None
     for v in views:
-        col, row = parse_tile_key(v.key)[1:]
+        region, col, row = parse_tile_key(v.key)
+        if first_region is None:
+            first_region = region
+        elif region != first_region:
+            raise InputError(v.key, f"a tile of region {region!r} given with the tiles of {first_region!r}: regions "
+                                    "are merged separately (two regions whose tiles overlap are never merged)")
         if v.key in stats:
             raise InputError(v.key, "a tile was given twice")
         if last is not None and (row, col) < last:

@@ -81,6 +81,9 @@ def vrt_xml(tiles: list[RenderTile], crs_wkt: str, *, bands=("red", "green", "bl
     for t in tiles:
         if not (math.isclose(t.transform.a, px) and math.isclose(t.transform.e, py)):
             raise InputError(t.rel_path, "pixel size differs from the other tiles of the region")
+    from farm_pipeline.core.seams import check_disjoint
+
+    check_disjoint([(t.rel_path, t.core_bounds) for t in tiles], "tile cores")
     x0 = min(t.core_bounds[0] for t in tiles)
     y1 = max(t.core_bounds[3] for t in tiles)
     x1 = max(t.core_bounds[2] for t in tiles)

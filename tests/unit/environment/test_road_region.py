@@ -151,3 +151,29 @@ def test_tile_cuts_share_the_crossing_road_and_draw_it_once():
 def test_neighbour_keys():
     assert rr.neighbour_keys("t__c000_r000") == ["t__c000_r000", "t__c000_r001", "t__c001_r000", "t__c001_r001"]
     assert len(rr.neighbour_keys("t__c005_r007")) == 9 and "t__c004_r006" in rr.neighbour_keys("t__c005_r007")
+
+
+def test_overlapping_tiles_are_refused_naming_them():
+    """Tiles of two regions whose tiles overlap (or a tile twice) given to one stitch: a clear
+    InputError naming the tiles, never a crash in the merge."""
+    from farm_pipeline.core.errors import InputError
+
+    a, b = _tiles(23.0, 0.5)
+    other = rr.TileRoads("u__c000_r000", (TS / 2, 0.0, TS / 2 + TS, TS), b.nodes, b.edges)
+    with pytest.raises(InputError, match="overlaps") as ei:
+        rr.stitch_road_graphs([a, b, other])
+    assert "u__c000_r000" in str(ei.value) and "t__c00" in str(ei.value)
+
+
+def test_a_hole_between_tiles_leaves_the_road_open_and_is_no_seam():
+    """Imagery with a hole between tiles (the middle tile of three missing): the outer tiles share
+    no seam, nothing is joined across the hole, and the stitch does not fail."""
+    a, b = _tiles(23.0, 0.5)
+    far = rr.TileRoads("t__c002_r000", (2 * TS, 0.0, 3 * TS, TS),
+                       b.nodes.assign(geometry=b.nodes.geometry.translate(TS)),
+                       b.edges.assign(geometry=b.edges.geometry.translate(TS)))
+    nodes, edges, info = rr.stitch_road_graphs([a, far])
+    assert info["snapped"] == 0 and info["joined"] == 0
+    assert rr.interior_seams([a.core_bounds, far.core_bounds]).is_empty
+    assert rr.seam_breaks(nodes, edges, rr.interior_seams([a.core_bounds, far.core_bounds]), truth=TRUTH) == 0
+    assert set(edges["tile"]) == {"t__c000_r000", "t__c002_r000"}

@@ -1,6 +1,7 @@
 """Region-wide fields (issue 16): merge across seams, one decision per crossing field, row lattice."""
 
 import math
+import sys
 
 import numpy as np
 import pandas as pd
@@ -249,3 +250,33 @@ def test_a_2km_field_over_4x4_tiles_is_one_region_field_with_continuous_rows():
     for i, (k, p) in enumerate(ends):
         d = np.hypot(*(pts - p).T)
         assert ((d < 1e-6) & (keys != k)).any(), (k, p)
+
+
+def test_tiles_of_two_regions_are_refused():
+    v0, v1 = _view(0), _view(1)
+    v1.key = "other__c001_r000"
+    with pytest.raises(InputError, match="region 'other'"):
+        rf.merge_region_fields([v0, v1])
+
+
+def test_a_field_touching_the_region_edge_is_clipped_there_and_still_merged(monkeypatch):
+    """A field from the region's west edge to its east edge, across the seam: one region field
+    (the outer edge is no seam: nothing beyond it), its rows clipped at the raster's edge."""
+    truth = np.zeros((100, 200), np.int32)
+    truth[20:80, :] = 1  # touches both outer edges, crosses the seam at x = 100 px
+    monkeypatch.setattr(sys.modules[__name__], "TRUTH", truth)
+    v0, v1 = _view(0, angle=0.0), _view(1, angle=0.0)
+    table, st = rf.merge_region_fields([v0, v1])
+    assert st["crossing"] == 1 and set(table["region_field_id"]) == {rf.region_field_id("r__c000_r000", 1)}
+    # the region lattice in tile 0 (whose raster starts at the region's west edge): the rows of
+    # the field are laid and clipped at that edge (no error, nothing beyond the region)
+    row0 = table[table["tile"] == "r__c000_r000"].iloc[0]
+    assert row0["crossing"]
+    anchor = (~v0.transform) * (X0, Y0)
+    rgb = np.random.default_rng(1).integers(0, 255, (*v0.field_ids.shape, 3), dtype=np.uint8)
+    lay = layout_fields(rgb, v0.field_ids, PX, {}, _crop_table(), FieldPLMParams(),
+                        lattice={1: (0.0, *anchor)})
+    dense = [pts for f, kind, pts in lay.strands if f == 1 and kind == "dense"]
+    assert len(dense) >= 8
+    xs = np.concatenate([np.asarray(p)[:, 0] for p in dense])
+    assert xs.min() >= -0.5 and xs.min() < 2.0  # from the region's west edge, not beyond it

@@ -121,3 +121,14 @@ def test_core_only_renders_give_no_halo_strips(tmp_path):
     t = Affine(1.0, 0, X0, 0, -1.0, Y0)
     xml, _ = rr.vrt_xml([rr.RenderTile("a.tif", (X0, Y0 - TS, X0 + TS, Y0), t, TS, TS)], "EPSG:32615")
     assert "ComplexSource" not in xml
+
+
+def test_overlapping_tile_renders_are_refused_naming_them(tmp_path):
+    t = Affine(1.0, 0, X0, 0, -1.0, Y0)
+    a = rr.RenderTile("../topdown_render/a__c000_r000.tif", (X0, Y0 - TS, X0 + TS, Y0), t, TS, TS)
+    b = rr.RenderTile("../topdown_render/b__c000_r000.tif", (X0 + 8, Y0 - TS, X0 + TS + 8, Y0),
+                      t * Affine.translation(8, 0), TS, TS)
+    from farm_pipeline.core.errors import InputError
+
+    with pytest.raises(InputError, match="overlaps .*b__c000_r000"):
+        rr.vrt_xml([a, b], "EPSG:32615")
