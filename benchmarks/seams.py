@@ -133,6 +133,29 @@ def fields_split(art: Path, region_dir: Path, catalog, keys, min_px: int = 200) 
             "fields_split_share": round(len(split) / len(crossing), 4) if crossing else None}
 
 
+def fields_split_region(art: Path, keys) -> dict:
+    """Without truth: of the region fields crossing a seam (``region_fields``' ``crossing``), the
+    share whose parts got more than one crop or ground colour in the tiles' ``tile_fields``."""
+    import pandas as pd
+
+    parts = []
+    for k in keys:
+        t = _field_table(art, k)
+        if "region_field_id" in t.columns and len(t):
+            parts.append(pd.DataFrame(t.drop(columns="geometry", errors="ignore")))
+    if not parts:
+        return {"fields_crossing": 0, "fields_split": 0, "fields_split_share": None}
+    t = pd.concat(parts)
+    t = t[t["crossing"].astype(bool)]
+    split = 0
+    groups = t.groupby("region_field_id")
+    for _, g in groups:
+        if g["crop"].nunique() > 1 or max(np.ptp(g[c].to_numpy(float)) for c in ("ground_r", "ground_g", "ground_b")) > 1.0:
+            split += 1
+    n = groups.ngroups
+    return {"fields_crossing": n, "fields_split": split, "fields_split_share": round(split / n, 4) if n else None}
+
+
 def _field_table(art: Path, k: str):
     from farm_pipeline.io.raster import read_geoparquet
 
@@ -157,24 +180,54 @@ def _end_dir(line, at_start: bool, back_m: float = 3.0):
 UNMATCHED_M = 20.0
 
 
-def row_seams(art: Path, region_dir: Path, catalog, keys, tol_m: float = 0.25) -> dict:
-    """Gap and angle of the dense strands at the seams (module docstring)."""
+def _truth_field_at(region_dir: Path):
+    """``field_at(tile, x, y)``: the truth field id of the synthetic region at a point."""
     import rasterio
-
-    from farm_pipeline.core.seams import seam_segments
-    from farm_pipeline.io.raster import read_geoparquet
 
     with rasterio.open(region_dir / "truth" / "field_id.tif") as src:
         truth = src.read(1)
         inv = ~src.transform
-    tiles = {k: catalog.tile(k)[1] for k in keys}
-    segs = seam_segments([t.core_bounds for t in tiles.values()])
-    ends = []  # (tile, truth field, x, y, direction)
 
-    def truth_at(x, y):
+    def field_at(_tile, x, y):
         c, r = inv * (x, y)
         r, c = int(np.floor(r)), int(np.floor(c))
         return int(truth[r, c]) if 0 <= r < truth.shape[0] and 0 <= c < truth.shape[1] else 0
+
+    return field_at
+
+
+def _region_field_at(art: Path, keys):
+    """``field_at(tile, x, y)`` without truth (real imagery): the region field id (``tile_fields``)
+    of the tile's predicted field at a point, so ends are paired within one region field."""
+    from farm_pipeline.io.raster import read_geotiff
+
+    cache = {}
+
+    def field_at(tile, x, y):
+        if tile not in cache:
+            lm = read_geotiff(art / "layer_masks" / f"{tile}.tif")
+            tf = _field_table(art, tile)
+            rid = (dict(zip(tf["field_id"].astype(int), tf["region_field_id"].astype("int64")))
+                   if "region_field_id" in tf.columns else {})
+            cache[tile] = (lm.band("field_id"), ~lm.transform, rid)
+        ids, inv, rid = cache[tile]
+        c, r = inv * (x, y)
+        r, c = int(np.floor(r)), int(np.floor(c))
+        f = int(ids[r, c]) if 0 <= r < ids.shape[0] and 0 <= c < ids.shape[1] else 0
+        return int(rid.get(f, 0)) if f > 0 else 0
+
+    return field_at
+
+
+def row_seams(art: Path, field_at, catalog, keys, tol_m: float = 0.25) -> dict:
+    """Gap and angle of the dense strands at the seams (module docstring); ``field_at(tile, x, y)``
+    labels the field an end belongs to (the truth, or the region field without truth)."""
+    from farm_pipeline.core.seams import seam_segments
+    from farm_pipeline.io.raster import read_geoparquet
+
+    tiles = {k: catalog.tile(k)[1] for k in keys}
+    segs = seam_segments([t.core_bounds for t in tiles.values()])
+    ends = []  # (tile, field, x, y, direction)
 
     for k in keys:
         st = read_geoparquet(art / "strands" / f"{k}.parquet")
@@ -193,7 +246,7 @@ def row_seams(art: Path, region_dir: Path, catalog, keys, tol_m: float = 0.25) -
                 if not on:
                     continue
                 inside = p + 0.5 * (np.array([cx, cy]) - p) / max(np.hypot(cx - p[0], cy - p[1]), 1e-9)
-                f = truth_at(*inside)
+                f = field_at(k, *inside)
                 if f > 0:
                     ends.append((k, f, p, _end_dir(g, at_start)))
     gaps, matched, angles, unmatched = [], [], [], 0
@@ -344,6 +397,9 @@ def main(argv=None) -> dict:
     ap.add_argument("--pixel-size", type=float, default=1.0)
     ap.add_argument("--seed", type=int, default=5)
     ap.add_argument("--workdir", default=None)
+    ap.add_argument("--region", default=None, metavar="REGION_YAML",
+                    help="run this region (e.g. real imagery) instead of a synthetic one; metrics that need "
+                         "truth use the predicted region fields / count every road end at a seam")
     ap.add_argument("--measure-only", default=None, metavar="WORKDIR",
                     help="measure the artifacts of an earlier run in WORKDIR (nothing is run)")
     args = ap.parse_args(argv)
@@ -362,6 +418,12 @@ def main(argv=None) -> dict:
     out = measure(work, catalog, keys)
     out["size_m"] = size_m
     km2 = (args.size_m / 1000.0) ** 2
+    if args.region:
+        b = [catalog.tile(k)[1].core_bounds for k in keys]
+        km2 = sum((x1 - x0) * (y1 - y0) for x0, y0, x1, y1 in b) / 1e6
+        out["size_m"] = None
+        out["area_km2"] = round(km2, 4)
+        out["region"] = Path(args.region).resolve().parent.name
     out["region_step_seconds_per_km2"] = round(t_region / km2, 3) if t_region is not None else None
     out["tile_seconds_per_km2"] = round(t_tiles / km2, 3) if t_tiles is not None else None
     for k, v in out.items():
@@ -384,8 +446,15 @@ def _run(args):
     from resources.models import ModelWeights
 
     work = Path(args.workdir or tempfile.mkdtemp(prefix="seams-bench-"))
-    write_synthetic_region(work / "region", name="seams", seed=args.seed, size_m=args.size_m,
-                           pixel_size=args.pixel_size, tile_size_m=args.tile_m, halo_m=args.halo_m)
+    if args.region:  # a given region: its folder is linked as work/region (nothing is copied)
+        (work).mkdir(parents=True, exist_ok=True)
+        if not (work / "region").exists():
+            (work / "region").symlink_to(Path(args.region).resolve().parent, target_is_directory=True)
+        if Path(args.region).name != "region.yaml":
+            raise SystemExit(f"{args.region}: name the region's config region.yaml (its folder is the region)")
+    else:
+        write_synthetic_region(work / "region", name="seams", seed=args.seed, size_m=args.size_m,
+                               pixel_size=args.pixel_size, tile_size_m=args.tile_m, halo_m=args.halo_m)
     catalog = RegionCatalog(region_configs=[str(work / "region" / "region.yaml")])
     keys = catalog.tile_keys()
     instance = DagsterInstance.ephemeral()
@@ -437,8 +506,11 @@ def measure(work: Path, catalog, keys) -> dict:
     art = work / "art"
     tiles = [catalog.tile(k)[1] for k in keys]
     seams = interior_seams([t.core_bounds for t in tiles])
-    truth = list(read_geoparquet(work / "region" / "truth" / "roads.parquet").geometry)
-    man = json.loads((art / "region_road_graph" / "region_road_graph.json").read_text())["seams"]
+    has_truth = (work / "region" / "truth" / "roads.parquet").exists()
+    region_name = keys[0].split("__")[0]
+    # without truth (real imagery) every road end at a seam is a break
+    truth = list(read_geoparquet(work / "region" / "truth" / "roads.parquet").geometry) if has_truth else None
+    man = json.loads((art / "region_road_graph" / "region_road_graph.json").read_text())[region_name]
     nodes = read_geoparquet(art / "region_road_graph" / man["nodes_file"])
     edges = read_geoparquet(art / "region_road_graph" / man["edges_file"])
     n_raw, e_raw = [], []
@@ -450,7 +522,7 @@ def measure(work: Path, catalog, keys) -> dict:
         e_raw.append(e.assign(u=e["u"] + off, v=e["v"] + off))
     raw_n = gpd.GeoDataFrame(pd.concat(n_raw, ignore_index=True), crs=nodes.crs)
     raw_e = gpd.GeoDataFrame(pd.concat(e_raw, ignore_index=True), crs=nodes.crs)
-    rman = json.loads((art / "region_render" / "region_render.json").read_text())["seams"]
+    rman = json.loads((art / "region_render" / "region_render.json").read_text())[region_name]
     return {
         "tiles": len(keys),
         "road_seam_breaks": road_region.seam_breaks(nodes, edges, seams, truth=truth),
@@ -461,9 +533,9 @@ def measure(work: Path, catalog, keys) -> dict:
         "render_away_step": rman["render_away_step"],
         "render_seam_ratio": rman["render_seam_ratio"],
         "grass_same_pixel_diff": _grass_same_pixel(art, catalog, keys),
-        **fields_split(art, work / "region", catalog, keys),
-        **row_seams(art, work / "region", catalog, keys),
-        **tree_seam_density(art, catalog, keys, truth=_truth_trees(work / "region")),
+        **(fields_split(art, work / "region", catalog, keys) if has_truth else fields_split_region(art, keys)),
+        **row_seams(art, _truth_field_at(work / "region") if has_truth else _region_field_at(art, keys), catalog, keys),
+        **tree_seam_density(art, catalog, keys, truth=_truth_trees(work / "region") if has_truth else None),
     }
 
 

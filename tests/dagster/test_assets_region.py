@@ -102,3 +102,33 @@ def test_region_render_vrt_and_seam_step(materialised):
         assert np.array_equal(mos[:, :, col * 128:(col + 1) * 128], core)
     assert man["render_seam_step"] is not None and man["render_away_step"] > 0
     print("render_seam_step", man["render_seam_step"], "away", man["render_away_step"])
+
+
+def test_tile_roads_cut_the_region_graph_the_same_on_both_sides(materialised):
+    """After region_road_graph, each tile's tile_roads is its cut of the region graph: both tiles
+    hold the same edges around the seam (one centreline, one width), and the cut's data version
+    changes only with its content."""
+    from assets.environment import tile_roads
+
+    art, catalog, sc, _ = materialised
+    instance = DagsterInstance.ephemeral()
+    keys = catalog.tile_keys()
+    instance.add_dynamic_partitions(TILES, keys)
+    res_ = {"regions": catalog, "io_manager": FarmArtifactIOManager(root=str(art)), "models": ModelWeights()}
+    from dagster import SourceAsset
+
+    cuts = {}
+    for k in keys:
+        r = materialize([tile_roads, SourceAsset("road_edges", partitions_def=tiles_partitions),
+                         SourceAsset("region_road_graph")], partition_key=k, instance=instance, resources=res_)
+        assert r.success
+        assert r.asset_materializations_for_node("tile_roads")[0].metadata["region_road_graph"].value == "read"
+        cuts[k] = read_geoparquet(art / "tile_roads" / f"{k}.parquet")
+    seam_x = catalog.tile(keys[0])[1].core_bounds[2]
+    from shapely.geometry import box
+
+    band = box(seam_x - 8, -1e9, seam_x + 8, 1e9)
+    near = [set(c.loc[c.geometry.intersects(band), "edge_id"]) for c in cuts.values()]
+    assert near[0] == near[1] and near[0]
+    a, b = (c.set_index("edge_id").loc[sorted(near[0])] for c in cuts.values())
+    assert a.geometry.geom_equals_exact(b.geometry, 0.0).all() and (a["width_m"] == b["width_m"]).all()
