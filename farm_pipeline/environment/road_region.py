@@ -19,6 +19,10 @@ This module makes one connected graph of the region out of them, tile by tile:
 4. **dedupe**: edges that collapsed (both ends merged) are dropped, and of edges joining the
    same two nodes the one with the smallest id is kept.
 
+5. **one look per road**: a road continuing across a seam gets one width (length-weighted
+   median) and one surface (length-weighted majority) over all its edges: each tile measured
+   its own half, and a gravel half meeting an asphalt half was a visible step at the seam.
+
 Ids are stable: a tile's node / edge ``i`` becomes ``tile_code << 32 | i`` (``tile_code =
 row << 16 | col``), seam nodes and clipped pieces use the high bits of the low word, merged
 nodes take the smallest member id, so re-running one tile changes the ids of that tile's
@@ -345,8 +349,43 @@ def stitch_road_graphs(tiles, crs=None, *, snap_m: float = 3.0, join_m: float = 
          "stitch": [e[5] for e in kept], "tile": [e[6] for e in kept],
          **{c: [e[8].get(c) for e in kept] for c in sorted({c for e in kept for c in e[8]})}},
         geometry=gpd.GeoSeries([LineString(e[7]) for e in kept], crs=crs), crs=crs)
+    info["roads_harmonised"] = _one_road_one_look(ed)
     info["nodes"], info["edges"] = len(nd), len(ed)
     return nd.reset_index(drop=True), ed.reset_index(drop=True), info
+
+
+def _one_road_one_look(ed: gpd.GeoDataFrame) -> int:
+    """A road that continues across a seam is one road: one width and one surface over all its
+    edges (in place). Each tile measured them on its own side (the width from its own mask,
+    the surface from its own pixels), so the two halves of one road could differ (a gravel half
+    meeting an asphalt half at the seam); the length-weighted median width and the
+    length-weighted majority surface (ties: the smaller name) of the road's edges are taken.
+    Roads within one tile keep their per-edge values. Returns how many roads were changed."""
+    if len(ed) == 0:
+        return 0
+    length = ed.geometry.length.to_numpy()
+    changed = 0
+    for rid, idx in ed.groupby("road_id").indices.items():
+        if ed["tile"].iloc[idx].nunique() < 2:
+            continue
+        before = ed.iloc[idx][[c for c in ("width_m", "surface") if c in ed.columns]].copy()
+        w = ed["width_m"].to_numpy(float)[idx]
+        ok = np.isfinite(w)
+        if ok.any():
+            order = np.argsort(w[ok], kind="stable")
+            cum = np.cumsum(length[idx][ok][order])
+            med = float(w[ok][order][np.searchsorted(cum, cum[-1] / 2.0)])
+            ed.iloc[idx, ed.columns.get_loc("width_m")] = med
+        if "surface" in ed.columns:
+            votes: dict = {}
+            for sf, ln in zip(ed["surface"].iloc[idx], length[idx]):
+                if isinstance(sf, str):
+                    votes[sf] = votes.get(sf, 0.0) + float(ln)
+            if votes:
+                best = sorted(votes.items(), key=lambda kv: (-round(kv[1], 6), kv[0]))[0][0]
+                ed.iloc[idx, ed.columns.get_loc("surface")] = best
+        changed += not before.equals(ed.iloc[idx][before.columns])
+    return changed
 
 
 def neighbour_keys(key: str) -> list[str]:

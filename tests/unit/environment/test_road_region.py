@@ -177,3 +177,21 @@ def test_a_hole_between_tiles_leaves_the_road_open_and_is_no_seam():
     assert rr.interior_seams([a.core_bounds, far.core_bounds]).is_empty
     assert rr.seam_breaks(nodes, edges, rr.interior_seams([a.core_bounds, far.core_bounds]), truth=TRUTH) == 0
     assert set(edges["tile"]) == {"t__c000_r000", "t__c002_r000"}
+
+
+def test_a_road_across_a_seam_gets_one_width_and_one_surface():
+    """Each tile measures its own half of a road: tile 1 calls road 2 gravel and 5 m wide, tile 0
+    paved and 7 m (tile 0's half is longer). The stitched road is one width and one surface."""
+    a, b = _tiles(23.0, 0.5)
+    on_a = a.edges.geometry.distance(TRUTH[2]) < 1.5
+    a.edges.loc[on_a, "width_m"] = 7.0
+    on_b = b.edges.geometry.distance(TRUTH[2]) < 1.5
+    b.edges.loc[on_b, "surface"] = "gravel"
+    b.edges.loc[on_b, "width_m"] = 5.0
+    nodes, edges, info = rr.stitch_road_graphs([a, b])
+    road = edges[edges.geometry.distance(TRUTH[2]) < 1.5]
+    assert set(road["tile"]) == set(CORES) and road["road_id"].nunique() == 1
+    la = road.loc[road["tile"] == "t__c000_r000"].geometry.length.sum()
+    lb = road.loc[road["tile"] == "t__c001_r000"].geometry.length.sum()
+    assert set(road["surface"]) == {"paved" if la > lb else "gravel"}
+    assert set(road["width_m"]) == {7.0 if la > lb else 5.0} and info["roads_harmonised"] >= 1
