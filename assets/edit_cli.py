@@ -17,7 +17,10 @@ the edit) unless ``--edits`` is given. Then the
 edit sources (``field_crop_edits``, ``field_layout_edits``, ``tile_edits``: assets/edits.py)
 are observed, and for each touched tile only the assets downstream of the sources whose
 part of the edit changed are re-materialised (a row-spacing edit rebuilds strands, plants,
-scene, render and evaluation of one tile; trees, roads and template matching stay).
+scene, render and evaluation of one tile; trees, roads and template matching stay). When the
+region was run in two phases (``region_fields`` / ``region_road_graph`` materialised), those are
+then re-run, every tile's cut of them re-cut (cheap), and the tiles whose cut changed re-run
+what follows it: an edit of a field crossing a seam reaches all its parts (docs/REGION.md §7).
 Tiles of other regions in the Dagster instance are left alone.  Dagster's log is shown
 from warnings up; ``-v`` shows its debug log.
 """
@@ -280,7 +283,49 @@ def rebuild(region: str, touched: dict[str, list[str]] | None = None, scene_only
                 run_config={"loggers": {"console": {"config": {"log_level": level}}}})
             print(f"  {k}: evaluation {'ok' if res.success else 'FAILED'}")
             failed += not res.success
+    failed += _region_step(defs, instance, keys, graph, scene_only, level)
     return 1 if failed else 0
+
+
+def _region_step(defs, instance, keys, graph, scene_only: bool, level: str) -> int:
+    """After the touched tiles: the region assets that tiles read back (``region_fields``,
+    ``region_road_graph``; only those already materialised, i.e. a region run two-phase), the
+    tiles' cuts of them (``tile_fields``, ``tile_roads``: cheap, every tile of the region), then
+    the assets downstream of a cut in the tiles where a cut changed (docs/REGION.md §7): an edit
+    of a field crossing a seam reaches the other parts of the field. Returns how many runs failed."""
+    from dagster import AssetKey
+    from dagster._core.definitions.data_version import StaleStatus
+
+    from assets.definitions import FEEDING_REGION_KEYS, REGION_JOB_NAME
+    from assets.rebuild import CUT_ASSETS
+    from assets.registry import TILE_JOB_NAME
+
+    feeding = [k for k in FEEDING_REGION_KEYS if instance.get_latest_materialization_event(k) is not None]
+    if not feeding:
+        return 0
+    rc = {"loggers": {"console": {"config": {"log_level": level}}}}
+    res = defs.resolve_job_def(REGION_JOB_NAME).execute_in_process(
+        instance=instance, raise_on_error=False, asset_selection=feeding, run_config=rc,
+        tags={"farm/trigger": "edit"})
+    print(f"  region: {', '.join(k.to_user_string() for k in feeding)}: {'ok' if res.success else 'FAILED'}")
+    if not res.success:
+        return 1
+    job = defs.resolve_job_def(TILE_JOB_NAME)
+    cuts = [AssetKey(c) for c in CUT_ASSETS if AssetKey(c) in set(graph.get_all_asset_keys())]
+    failed = 0
+    for k in keys:
+        failed += not job.execute_in_process(partition_key=k, instance=instance, raise_on_error=False,
+                                             asset_selection=cuts, run_config=rc).success
+    resolver = _stale_resolver(instance, defs)
+    down = _downstream(graph, CUT_ASSETS, scene_only)
+    for k in keys:
+        sel = [a for a in down if resolver.get_status(a, k) == StaleStatus.STALE]
+        if sel:
+            res = job.execute_in_process(partition_key=k, instance=instance, raise_on_error=False,
+                                         asset_selection=sel, run_config=rc)
+            print(f"  {k}: {'ok' if res.success else 'FAILED'} ({len(sel)} assets: its cut of the region changed)")
+            failed += not res.success
+    return failed
 
 
 def _stale_resolver(instance, defs):

@@ -158,3 +158,38 @@ def test_new_tile_and_edit_of_a_field_spanning_two_tiles_re_run_only_those_tiles
 def _region_origin_x(env):
     cfg, tile = env["res"]["regions"].tile(C0)
     return tile.core_bounds[0]
+
+
+def test_edit_cli_rebuild_reaches_every_part_of_a_crossing_field(env):
+    """``assets.edit_cli`` rebuild of an edit given on one part of a field crossing a seam: the
+    region step runs (region_fields, the cuts) and the other part's strands get the edit too;
+    a tile sharing no part of the field is left alone."""
+    from assets.definitions import TILE_ASSET_KEYS, build_defs
+    from assets.edit_cli import rebuild
+
+    inst = env["inst"]
+    keys = [C0, C1, C2]
+    inst.add_dynamic_partitions(TILES, [k for k in keys if not inst.has_dynamic_partition(TILES, k)])
+    observe(EDIT_SOURCES, instance=inst, resources=env["res"])
+    product = [k for k in TILE_ASSET_KEYS]
+    phase_c = AssetSelection.assets("tile_fields", "tile_roads").downstream() & AssetSelection.assets(*product)
+    phase_a = AssetSelection.assets(*product) - phase_c
+    _run(env, phase_a, keys)
+    assert materialize([region_assets.region_fields, region_assets.region_road_graph], instance=inst,
+                       resources=env["res"]).success
+    _run(env, phase_c, keys)
+    table = _region(env)
+    cross = table[table["crossing"]]
+    rid = [r for r in sorted(cross["region_field_id"].unique()) if _tiles_of(table, r) == {C0, C1}][0]
+    fid = {k: int(cross.loc[(cross["region_field_id"] == rid) & (cross["tile"] == k), "field_id"].iloc[0])
+           for k in (C0, C1)}
+    before_c2 = read_geoparquet(env["art"] / "strands" / f"{C2}.parquet")
+    (env["dir"] / "edits.yaml").write_text(yaml.safe_dump(
+        {"version": 1, "fields": [{"tile": C1, "field_id": fid[C1], "row_spacing_m": 3.0}]}))
+    defs = build_defs(**env["res"])
+    assert rebuild("seam3", {C1: ["field_layout_edits"]}, scene_only=True, defs=defs, instance=inst) == 0
+    for k in (C0, C1):  # C0 was not touched by the edit itself: it gets it through the region step
+        st = read_geoparquet(env["art"] / "strands" / f"{k}.parquet")
+        sp = st.loc[(st["field_id"] == fid[k]) & (st["kind"] == "dense"), "spacing_m"]
+        assert len(sp) and np.allclose(sp, sp.iloc[0]) and sp.iloc[0] > 2.5, (k, sp.head())
+    assert read_geoparquet(env["art"] / "strands" / f"{C2}.parquet").equals(before_c2)
