@@ -183,7 +183,7 @@ def test_edit_cli_rebuild_reaches_every_part_of_a_crossing_field(env):
     rid = [r for r in sorted(cross["region_field_id"].unique()) if _tiles_of(table, r) == {C0, C1}][0]
     fid = {k: int(cross.loc[(cross["region_field_id"] == rid) & (cross["tile"] == k), "field_id"].iloc[0])
            for k in (C0, C1)}
-    before_c2 = read_geoparquet(env["art"] / "strands" / f"{C2}.parquet")
+    before = {k: read_geoparquet(env["art"] / "strands" / f"{k}.parquet") for k in keys}
     (env["dir"] / "edits.yaml").write_text(yaml.safe_dump(
         {"version": 1, "fields": [{"tile": C1, "field_id": fid[C1], "row_spacing_m": 3.0}]}))
     defs = build_defs(**env["res"])
@@ -191,5 +191,7 @@ def test_edit_cli_rebuild_reaches_every_part_of_a_crossing_field(env):
     for k in (C0, C1):  # C0 was not touched by the edit itself: it gets it through the region step
         st = read_geoparquet(env["art"] / "strands" / f"{k}.parquet")
         sp = st.loc[(st["field_id"] == fid[k]) & (st["kind"] == "dense"), "spacing_m"]
-        assert len(sp) and np.allclose(sp, sp.iloc[0]) and sp.iloc[0] > 2.5, (k, sp.head())
-    assert read_geoparquet(env["art"] / "strands" / f"{C2}.parquet").equals(before_c2)
+        assert len(sp) and np.allclose(sp, sp.iloc[0]) and sp.iloc[0] >= 3.0 - 1e-6, (k, sp.head())
+        b = before[k]
+        assert sp.iloc[0] != b.loc[(b["field_id"] == fid[k]) & (b["kind"] == "dense"), "spacing_m"].iloc[0]
+    assert read_geoparquet(env["art"] / "strands" / f"{C2}.parquet").equals(before[C2])
