@@ -2,7 +2,8 @@
 ``region_render`` VRTs of ``benchmarks/seams.py`` runs (synthetic region), one above the other,
 the seam marked at the left and right edges.
 
-    .venv/bin/python benchmarks/seam_picture.py BEFORE_WORKDIR AFTER_WORKDIR docs/img/seam_before_after.png
+    .venv/bin/python benchmarks/seam_picture.py BEFORE_WORKDIR AFTER_WORKDIR docs/img/seam_before_after.png \
+        ["BEFORE LABEL" "AFTER LABEL"]
 """
 
 from __future__ import annotations
@@ -30,10 +31,11 @@ def main(argv=None):
 
     a = argv or sys.argv[1:]
     before, after, out = Path(a[0]), Path(a[1]), Path(a[2])
+    labels = (a[3], a[4]) if len(a) >= 5 else ("per tile (main)", "region fields")
     # the 256 m synthetic region of benchmarks/seams.py: its horizontal seam (row 128), 64 m either side
     rows, cols, seam_row, scale = slice(64, 192), slice(0, 256), 64, 2
     panels = []
-    for wd, label in ((before, "per tile (main)"), (after, "region fields")):
+    for wd, label in zip((before, after), labels):
         im = cv2.resize(crop(wd, rows, cols), None, fx=scale, fy=scale, interpolation=cv2.INTER_NEAREST)
         r = seam_row * scale
         im[r - 1:r + 1, :12] = (255, 0, 0)  # the seam, marked at the edges only

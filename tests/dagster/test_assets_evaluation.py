@@ -138,8 +138,9 @@ def test_run_region_evaluates_only_when_asked(tmp_path, monkeypatch, capsys):
     assert (tmp_path / "art" / "tile_scene" / "evr__c000_r000" / "index.json").is_file()
     assert not (tmp_path / "art" / "fidelity_metrics").exists()
     # the region-level assets are built after the tiles (fidelity_summary only when evaluated)
-    assert ("region assets: region_render (missing), region_road_graph (missing), region_tileset (missing): ok"
-            in r.stdout), r.stdout[-2000:]
+    # the region assets the tiles read back (their cuts tile_fields / tile_roads) between the two phases
+    assert "region assets: region_fields (missing), region_road_graph (missing): ok" in r.stdout, r.stdout[-2000:]
+    assert "region assets: region_render (missing), region_tileset (missing): ok" in r.stdout, r.stdout[-2000:]
     assert (tmp_path / "art" / "region_tileset" / "region_tileset.json").is_file()
     assert (tmp_path / "art" / "region_render" / "evr.vrt").is_file()
     r = subprocess.run([sys.executable, "-m", "assets.run_region", str(d / "region.yaml"), "--tiles",
@@ -151,5 +152,5 @@ def test_run_region_evaluates_only_when_asked(tmp_path, monkeypatch, capsys):
     s = json.loads((tmp_path / "art" / "fidelity_summary" / "fidelity_summary.json").read_text())
     assert s["tiles_without_metrics"] == 3  # the region registers 4 tiles; only the first was scored
     # both tiles were (re-)materialised: every region asset is stale, the summary new
-    assert ("region assets: fidelity_summary (missing), region_render (stale), region_road_graph (stale), "
-            "region_tileset (stale): ok" in r.stdout), r.stdout[-2000:]
+    assert ("region assets: fidelity_summary (missing), region_render (stale), region_tileset (stale): ok"
+            in r.stdout), r.stdout[-2000:]
