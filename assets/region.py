@@ -174,10 +174,16 @@ def region_render(context: AssetExecutionContext) -> dict:
                 if not p.exists():
                     missing += 1
                     continue
+                over = None
+                po = root / mosaic.OVERHANG_FOLDER / f"{tile.key}.tif"  # the sidecar of topdown_render
+                if po.exists():
+                    with rasterio.open(_local(po)) as ds:  # header only
+                        over = (f"../{mosaic.OVERHANG_FOLDER}/{tile.key}.tif", ds.transform, ds.width, ds.height,
+                                tuple(ds.block_shapes[0][::-1]))
                 with rasterio.open(_local(p)) as ds:  # header only
                     items.append(mosaic.RenderTile(f"../topdown_render/{tile.key}.tif",
                                                           tuple(tile.core_bounds), ds.transform, ds.width, ds.height,
-                                                          tuple(ds.block_shapes[0][::-1])))
+                                                          tuple(ds.block_shapes[0][::-1]), overhang=over))
             if not items:
                 out[name] = {"tiles": 0, "tiles_missing": missing, "vrt": None}
                 continue

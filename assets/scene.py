@@ -12,8 +12,8 @@ Thin wrappers around :mod:`farm_pipeline.scene.terrain`, :mod:`farm_pipeline.sce
   when another asset module of this code location defines them (looked up when this
   module is imported); a missing one is simply left out of the scene (logged).
 * ``topdown_render`` (tiles): orthographic render over the extent and pixel grid of
-  ``imagery_tile`` (valid = the tile core and the tile's own instances overhanging it into the
-  halo), a GeoTIFF.
+  ``imagery_tile``, stored over the tile core (a COG); the tile's own instances overhanging the
+  core into the halo go to the sidecar ``render_overhang/<key>.tif`` (for ``region_render``).
 * ``region_tileset`` (unpartitioned): 3D Tiles 1.1 tileset.json built from the tile
   grids' keys and core bounds only (content URIs point at the ``tile_lod`` and ``tile_scene``
   files next to it in the artifact store: ``../tile_scene/<key>/<content>.glb``).
@@ -167,8 +167,9 @@ tile_scene = asset(
 
 @asset(partitions_def=tiles_partitions, metadata=COG, group_name="scene", code_version=_RENDER_VERSION,
        description="Orthographic top-down render of tile_scene on the pixel grid of imagery_tile (moderngl/EGL "
-                   "on CPU), a Cloud-Optimized GeoTIFF over tile + halo whose mask is the tile core plus, in the "
-                   "halo, the tile's own instances overhanging its core (for the region render's seams).")
+                   "on CPU), stored over the tile core only (a Cloud-Optimized GeoTIFF); the tile's own instances "
+                   "overhanging its core into the halo are written beside it (render_overhang/<key>.tif) for the "
+                   "region render's seams.")
 @fail_fast
 def topdown_render(context: AssetExecutionContext, config: RenderConfig, tile_scene: bytes, imagery_tile: GeoRaster,
                    regions: RegionCatalog) -> GeoRaster:
@@ -178,21 +179,48 @@ def topdown_render(context: AssetExecutionContext, config: RenderConfig, tile_sc
         rgb, cover = render.render_topdown(tile_scene, imagery_tile.bounds, (imagery_tile.height, imagery_tile.width),
                                            supersample=p.supersample, impostors=p.impostors,
                                            crops=load_crop_table(overrides=cfg.crops or None), coverage=True)
-    # valid: the tile core, and in the halo the tile's own plants, trees and ribbons that overhang
-    # its core (the terrain is the core's only): the region render lays them over the neighbour's
-    # core, so a canopy is not cut at the seam (docs/REGION.md §9)
+    # stored over the tile core only (its halo was never valid; fidelity_metrics reads the core)
     rs, cs = tile.core_in_halo
-    valid = render.overhang_mask(cover, (rs, cs))
-    rgb = np.where(valid[..., None], rgb, 0).astype(np.uint8)
+    core = np.ascontiguousarray(rgb[rs, cs])
+    # the tile's own plants, trees and ribbons overhanging its core into the halo: a sidecar the
+    # region render lays over the neighbours, so a canopy is not cut at the seam (docs/REGION.md §9)
+    over = render.overhang_mask(cover, (rs, cs))
+    n_over = _write_overhang(context, tile.key, rgb, over, imagery_tile)
     add_metadata(context, {
         **tile_metadata(tile, t()),
-        "shape": MetadataValue.json(list(rgb.shape[:2])),
+        "shape": MetadataValue.json(list(core.shape[:2])),
         "pixel_size_m": float(imagery_tile.pixel_size),
-        "halo_overhang_px": int(valid.sum() - (rs.stop - rs.start) * (cs.stop - cs.start)),
-        "preview": preview_md(np.ascontiguousarray(rgb[rs, cs]), "top-down render"),
+        "overhang_px": n_over,
+        "preview": preview_md(core, "top-down render"),
     })
-    return GeoRaster(np.moveaxis(rgb, -1, 0).copy(), imagery_tile.transform, imagery_tile.crs,
-                     band_names=("red", "green", "blue"), valid=valid)
+    transform = imagery_tile.transform * Affine.translation(cs.start, rs.start)
+    return GeoRaster(np.moveaxis(core, -1, 0), transform, imagery_tile.crs, band_names=("red", "green", "blue"))
+
+
+def _write_overhang(context, key: str, rgb, valid, imagery_tile) -> int:
+    """Write the tile's overhang (tile + halo GeoTIFF, mask = the overhanging pixels, the core
+    masked) next to the assets' artifacts, or remove an old one when nothing overhangs; like
+    tile_lod's streamed contents, a sidecar of this asset. Returns the overhanging pixels."""
+    from upath import UPath
+
+    from farm_pipeline.io.raster import write_geotiff
+
+    root = getattr(context.resources.io_manager, "root", None)
+    n = int(valid.sum())
+    if root is None:
+        return n
+    from farm_pipeline.scene.region_render import OVERHANG_FOLDER
+
+    p = UPath(root) / OVERHANG_FOLDER / f"{key}.tif"
+    if n == 0:
+        if p.exists():
+            p.unlink()
+        return 0
+    data = np.where(valid[..., None], rgb, 0).astype(np.uint8)
+    p.parent.mkdir(parents=True, exist_ok=True)
+    write_geotiff(GeoRaster(np.moveaxis(data, -1, 0).copy(), imagery_tile.transform, imagery_tile.crs,
+                            band_names=("red", "green", "blue"), valid=valid), p.path)
+    return n
 
 
 @asset(partitions_def=tiles_partitions, group_name="scene", code_version=_LOD_VERSION, metadata={"format": "glb"},

@@ -11,12 +11,12 @@ rendered yet is a hole (mask 0), never black ground. Source paths are relative t
 
 **Seams**: a plant or tree belongs to the one tile whose core holds its anchor, but its
 canopy reaches over the seam into the neighbour's core, which the neighbour's render does not
-draw. Each tile render therefore covers tile + halo, with a mask that is the core plus the halo
-pixels covered by the tile's own objects (:func:`farm_pipeline.scene.render.overhang_mask`);
-after all cores, the VRT lays each tile's halo strips over the neighbours with
-``ComplexSource`` / ``UseMaskBand`` (only the covered pixels are written), so a canopy that
-crosses a seam is drawn whole and the same pixel gets the same colour as in the tile that
-owns it. Where two canopies overlap there, the overhanging one is on top (no depth test
+draw. Each tile therefore also writes its *overhang* (``render_overhang/<key>.tif``: tile +
+halo, mask = the halo pixels covered by the tile's own objects,
+:func:`farm_pipeline.scene.render.overhang_mask`); after all cores, the VRT lays each overhang
+over the neighbours with ``ComplexSource`` / ``UseMaskBand`` (only the covered pixels are
+written), so a canopy that crosses a seam is drawn whole and the same pixel gets the same
+colour as in the tile that owns it. Where two canopies overlap there, the overhanging one is on top (no depth test
 across tiles: both are plant canopy). Any GDAL reader (rasterio,
 QGIS, ``gdal_translate region.vrt region.tif``) opens it; nothing is copied, so the region
 render costs a header read per tile.
@@ -37,7 +37,11 @@ from affine import Affine
 
 from farm_pipeline.core.errors import InputError
 
-__all__ = ["RenderTile", "vrt_xml", "seam_step", "seams_px"]
+__all__ = ["RenderTile", "vrt_xml", "seam_step", "seams_px", "OVERHANG_FOLDER"]
+
+#: folder of the tiles' render overhangs in the artifact store (``<key>.tif``, a sidecar of
+#: ``topdown_render``, read here)
+OVERHANG_FOLDER = "render_overhang"
 
 
 @dataclass(frozen=True)
@@ -50,6 +54,9 @@ class RenderTile:
     width: int
     height: int
     block: tuple[int, int] = (256, 256)  # (x, y) block size of the GeoTIFF (the COG writer's is 512)
+    #: the tile's render overhang (its own instances reaching over its core into the halo; its
+    #: mask is those pixels): ``(rel_path, transform, width, height, block)``, or None
+    overhang: tuple | None = None
 
 
 def _window(transform: Affine, bounds, what: str):
@@ -97,15 +104,16 @@ def vrt_xml(tiles: list[RenderTile], crs_wkt: str, *, bands=("red", "green", "bl
         if sc < 0 or sr < 0 or sc + sw > t.width or sr + sh > t.height:
             raise InputError(t.rel_path, "render does not cover the tile core")
         sources.append((escape(t.rel_path), t.width, t.height, (sc, sr, sw, sh), (dc, dr, dw, dh), t.block))
-        # the halo strips around the core (empty for a core-only render), clipped to the mosaic
-        for c0, r0, c1, r1 in ((0, 0, t.width, sr), (0, sr + sh, t.width, t.height),
-                               (0, sr, sc, sr + sh), (sc + sw, sr, t.width, sr + sh)):
-            ox, oy = dc - sc, dr - sr  # source pixel -> mosaic pixel
-            c0, r0 = max(c0, -ox), max(r0, -oy)
-            c1, r1 = min(c1, width - ox), min(r1, height - oy)
+        if t.overhang is not None:  # laid over the neighbours' cores after all cores, by its mask
+            opath, otr, ow, oh, oblock = t.overhang
+            if not (math.isclose(otr.a, px) and math.isclose(otr.e, py)):
+                raise InputError(opath, "overhang pixel size differs from the tile render's")
+            oc, orow = (round(v) for v in (~gt) * (otr.c, otr.f))
+            c0, r0 = max(0, -oc), max(0, -orow)
+            c1, r1 = min(ow, width - oc), min(oh, height - orow)
             if c1 > c0 and r1 > r0:
-                rings.append((escape(t.rel_path), t.width, t.height, (c0, r0, c1 - c0, r1 - r0),
-                              (c0 + ox, r0 + oy, c1 - c0, r1 - r0), t.block))
+                rings.append((escape(opath), ow, oh, (c0, r0, c1 - c0, r1 - r0),
+                              (c0 + oc, r0 + orow, c1 - c0, r1 - r0), oblock))
 
     def src(band: str, s, kind: str = "SimpleSource") -> str:
         path, w, h, (sc, sr, sw, sh), (dc, dr, dw, dh), (bx, by) = s

@@ -435,29 +435,33 @@ def render_topdown(
         img = np.frombuffer(raw, dtype=np.uint8).reshape(h * ss, w * ss, nc)[::-1]
     finally:
         ctx.release()
+    alpha = img[..., 3] if coverage else None
+    img = np.ascontiguousarray(img[..., :3])
+    if ss > 1:
+        img = cv2.resize(img, (w, h), interpolation=cv2.INTER_AREA)
     if not coverage:
-        if ss > 1:
-            img = cv2.resize(img, (w, h), interpolation=cv2.INTER_AREA)
         return np.ascontiguousarray(img)
     # every fragment writes alpha 1 over a background of alpha 0: the mean alpha of a pixel's
-    # supersamples is its coverage, and the drawn colour is (mean - (1 - a) bg) / a
-    f = img.astype(np.float32)
+    # supersamples is its coverage, and the drawn colour is (mean - (1 - a) bg) / a (fully
+    # covered pixels are left exactly as without coverage)
+    a = alpha.astype(np.float32) / 255.0
     if ss > 1:
-        f = cv2.resize(f, (w, h), interpolation=cv2.INTER_AREA)
-    a = f[..., 3] / 255.0
-    rgb = f[..., :3] - (1.0 - a)[..., None] * (bg[None, None, :].astype(np.float32) * 255.0)
-    rgb = np.where(a[..., None] > 1e-6, rgb / np.maximum(a, 1e-6)[..., None], 0.0)
-    return np.ascontiguousarray(np.clip(np.rint(rgb), 0, 255).astype(np.uint8)), a.astype(np.float32)
+        a = cv2.resize(a, (w, h), interpolation=cv2.INTER_AREA)
+    part = (a > 1e-6) & (a < 1.0 - 1e-6)
+    if part.any():
+        f = img[part].astype(np.float32) - (1.0 - a[part])[:, None] * (bg[None, :].astype(np.float32) * 255.0)
+        img[part] = np.clip(np.rint(f / a[part][:, None]), 0, 255).astype(np.uint8)
+    return np.ascontiguousarray(img), a.astype(np.float32)
 
 
 def overhang_mask(coverage: np.ndarray, core: tuple[slice, slice], *, min_cover: float = 0.5) -> np.ndarray:
-    """Valid pixels of a tile render over tile + halo: the core (``(rows, cols)`` slices), and
-    the halo pixels at least ``min_cover`` covered by the tile's own objects (its plants, trees
-    and ribbons overhanging the core; the terrain is the core's only). A pixel covered by half
-    or more is kept with its un-mixed colour, one covered less is left to the neighbour: the
-    canopy area carried across the seam is unbiased to half a pixel."""
+    """The halo pixels of a tile render over tile + halo (``core``: the ``(rows, cols)`` slices
+    of the core in it) that are at least ``min_cover`` covered by the tile's own objects: its
+    plants, trees and ribbons overhanging its core (the terrain is the core's only). A pixel
+    covered by half or more is kept with its un-mixed colour, one covered less is left to the
+    neighbour: the canopy area carried across the seam is unbiased to half a pixel."""
     valid = np.asarray(coverage) >= float(min_cover)
-    valid[core] = True
+    valid[core] = False
     return valid
 
 

@@ -82,42 +82,48 @@ def test_seam_step_sees_a_colour_step_and_not_a_uniform_seam(tmp_path):
 
 
 def test_overhang_in_the_halo_is_laid_over_the_neighbour_and_nothing_else(tmp_path):
-    """A canopy of tile 0 reaching 2 px over the seam (its halo mask) shows in tile 1's core; the
-    rest of tile 0's halo (masked) leaves tile 1's own pixels, and tile 1's core never paints over
-    tile 0's overhang (cores first, halo strips after)."""
-    (tmp_path / "topdown_render").mkdir()
-    (tmp_path / "region_render").mkdir()
+    """A canopy of tile 0 reaching 2 px over the seam (its overhang sidecar: tile + halo, mask =
+    the overhanging pixels) shows in tile 1's core; the rest of tile 0's halo (masked) leaves
+    tile 1's own pixels, and tile 1's core never paints over tile 0's overhang (cores first)."""
+    for d in ("topdown_render", "render_overhang", "region_render"):
+        (tmp_path / d).mkdir()
     n = TS + 2 * HALO
     items = []
+    canopy = np.array([10, 90, 10], np.uint8)
     for col, base in enumerate([(40, 160, 40), (200, 200, 200)]):
-        t = Affine(1.0, 0, X0 + col * TS - HALO, 0, -1.0, Y0 + HALO)
-        data = np.broadcast_to(np.asarray(base, np.uint8)[:, None, None], (3, n, n)).copy()
-        valid = np.zeros((n, n), bool)
-        valid[HALO:-HALO, HALO:-HALO] = True
-        if col == 0:  # a canopy overhanging 2 px east into the neighbour, rows 10..14 of the core
-            data[:, HALO + 10:HALO + 15, HALO + TS - 3:HALO + TS + 2] = np.array([10, 90, 10], np.uint8)[:, None, None]
-            valid[HALO + 10:HALO + 15, HALO + TS:HALO + TS + 2] = True
+        core_t = Affine(1.0, 0, X0 + col * TS, 0, -1.0, Y0)
+        data = np.broadcast_to(np.asarray(base, np.uint8)[:, None, None], (3, TS, TS)).copy()
         key = f"r__c{col:03d}_r000"
-        write_geotiff(GeoRaster(data, t, CRS, band_names=("red", "green", "blue"), valid=valid),
+        over = None
+        if col == 0:  # a canopy in rows 10..14 from 3 px inside the core to 2 px over the seam
+            data[:, 10:15, TS - 3:] = canopy[:, None, None]
+            halo_t = Affine(1.0, 0, X0 - HALO, 0, -1.0, Y0 + HALO)
+            od = np.zeros((3, n, n), np.uint8)
+            ov = np.zeros((n, n), bool)
+            ov[HALO + 10:HALO + 15, HALO + TS:HALO + TS + 2] = True
+            od[:, ov] = canopy[:, None]
+            write_geotiff(GeoRaster(od, halo_t, CRS, band_names=("red", "green", "blue"), valid=ov),
+                          tmp_path / "render_overhang" / f"{key}.tif")
+            over = (f"../render_overhang/{key}.tif", halo_t, n, n, (256, 256))
+        write_geotiff(GeoRaster(data, core_t, CRS, band_names=("red", "green", "blue")),
                       tmp_path / "topdown_render" / f"{key}.tif")
         items.append(rr.RenderTile(f"../topdown_render/{key}.tif", (X0 + col * TS, Y0 - TS, X0 + (col + 1) * TS, Y0),
-                                   t, n, n))
+                                   core_t, TS, TS, overhang=over))
     xml, grid = rr.vrt_xml(items, rasterio.crs.CRS.from_user_input(CRS).to_wkt())
-    # 3 bands x (tile 0: its east halo strip; tile 1: its west one; the rest lies off the mosaic)
-    assert xml.count("<UseMaskBand>true</UseMaskBand>") == 3 * 2
+    assert xml.count("<UseMaskBand>true</UseMaskBand>") == 3  # one overhang source per band
+    assert xml.index("ComplexSource") > xml.rindex("r__c001_r000.tif</SourceFilename>\n      <SourceBand>1<")
     (tmp_path / "region_render" / "r.vrt").write_text(xml)
     with rasterio.open(tmp_path / "region_render" / "r.vrt") as ds:
         mos = ds.read()
         mask = ds.read_masks(1)
     assert (mask == 255).all() and mos.shape == (3, TS, 2 * TS)
-    canopy = np.array([10, 90, 10])
     assert (mos[:, 10:15, TS - 3:TS + 2] == canopy[:, None, None]).all()  # drawn whole across the seam
     assert (mos[:, 10:15, TS + 2:] == 200).all() and (mos[:, :10, TS:] == 200).all()  # the neighbour's own
     assert (mos[:, 15:, :TS] == np.array([40, 160, 40])[:, None, None]).all()
 
 
-def test_core_only_renders_give_no_halo_strips(tmp_path):
-    """Renders stored over the core only (older artifacts) mosaic as before: no ComplexSource."""
+def test_tiles_without_overhang_give_no_complex_source(tmp_path):
+    """Tiles with nothing overhanging (or older artifacts) mosaic as before: no ComplexSource."""
     t = Affine(1.0, 0, X0, 0, -1.0, Y0)
     xml, _ = rr.vrt_xml([rr.RenderTile("a.tif", (X0, Y0 - TS, X0 + TS, Y0), t, TS, TS)], "EPSG:32615")
     assert "ComplexSource" not in xml

@@ -453,12 +453,15 @@ def test_scene_assets_materialize_for_two_neighbouring_tiles(tmp_path):
             assert sum(v for k, v in glb_instance_counts(glb).items() if k.startswith("tree_")) > 0
         r = read_geotiff(art / "topdown_render" / f"{key}.tif")
         img = read_geotiff(art / "imagery_tile" / f"{key}.tif")
-        # the render covers tile + halo; valid = the core and the tile's own objects overhanging it
-        rs, cs = catalog.tile(key)[1].core_in_halo
-        assert r.data.shape[1:] == img.data.shape[1:] and r.transform == img.transform
-        assert r.valid[rs, cs].all() and not (r.data[:, ~r.valid] != 0).any()
-        if not r.valid.all():
-            assert r.valid.mean() < 0.999
+        rs, cs = catalog.tile(key)[1].core_in_halo  # the render is stored over the tile core only
+        assert r.data.shape[1:] == img.data[0][rs, cs].shape
+        assert r.transform == img.transform * Affine.translation(cs.start, rs.start)
+        # its sidecar: the tile's own objects overhanging the core into the halo (never the core)
+        ov = art / "render_overhang" / f"{key}.tif"
+        if ov.exists():
+            o = read_geotiff(ov)
+            assert o.transform == img.transform and o.data.shape[1:] == img.data.shape[1:]
+            assert not o.valid[rs, cs].any() and o.valid.any() and not o.data[:, ~o.valid].any()
     m0 = TerrainMesh.from_bytes((art / "terrain_mesh" / f"{keys[0]}.bin").read_bytes())
     m1 = TerrainMesh.from_bytes((art / "terrain_mesh" / f"{keys[1]}.bin").read_bytes())
     assert np.array_equal(border_vertices(m0, "east"), border_vertices(m1, "west"))
