@@ -99,7 +99,21 @@ def test_region_render_vrt_and_seam_step(materialised):
             core = t.read()  # stored as the tile core only (a COG of the core, issue 18)
             assert (t.width, t.height) == (128, 128)
             assert t.transform == catalog.tile(k)[1].transform  # the core's own transform
-        assert np.array_equal(mos[:, :, col * 128:(col + 1) * 128], core)
+        # the mosaic is the core, except where the neighbour's plants / trees overhang into it
+        other = "seam2__c001_r000" if col == 0 else "seam2__c000_r000"
+        ov = art / "render_overhang" / f"{other}.tif"
+        over = np.zeros((128, 128), bool)
+        if ov.exists():
+            with rasterio.open(ov) as o:
+                c0 = round((catalog.tile(k)[1].core_bounds[0] - o.transform.c) / o.transform.a)
+                r0 = round((o.transform.f - catalog.tile(k)[1].core_bounds[3]) / -o.transform.e)
+                win = Window(c0, r0, 128, 128)
+                over = o.read_masks(1, window=win, boundless=True) > 0
+                od = o.read(window=win, boundless=True)
+            assert over.mean() < 0.2  # a band along the seam only
+            assert np.array_equal(mos[:, :, col * 128:(col + 1) * 128][:, over], od[:, over])
+        got = mos[:, :, col * 128:(col + 1) * 128]
+        assert np.array_equal(got[:, ~over], core[:, ~over])
     assert man["render_seam_step"] is not None and man["render_away_step"] > 0
     print("render_seam_step", man["render_seam_step"], "away", man["render_away_step"])
 
