@@ -35,6 +35,7 @@ from farm_pipeline.scene import buildings as scene_buildings
 from farm_pipeline.scene import terrain
 from farm_pipeline.io import gltf, tiles3d
 from farm_pipeline.core.croptable import load_crop_table
+from farm_pipeline.core.errors import InputError
 from farm_pipeline.core.geo import GeoRaster
 from farm_pipeline.core.params import RenderParams, SceneParams, TerrainParams, TilesetParams
 from farm_pipeline.core.versioning import code_version
@@ -235,8 +236,11 @@ def tile_lod(context: AssetExecutionContext, terrain_mesh: bytes, tile_scene: by
     regions: RegionCatalog = context.resources.regions
     _, tile = tile_of(context, regions)
     mesh = terrain.TerrainMesh.from_bytes(terrain_mesh)
-    rs, cs = tile.core_in_halo
-    rgb = np.moveaxis(np.asarray(topdown_render.data), 0, -1)[rs, cs]
+    # topdown_render is stored over the tile core only: it is the drape as it is
+    rgb = np.moveaxis(np.asarray(topdown_render.data), 0, -1)
+    if rgb.shape[:2] != (int(tile.window.height), int(tile.window.width)):
+        raise InputError(f"tile {tile.key}: topdown_render is {rgb.shape[1]} x {rgb.shape[0]} px, "
+                         f"not the tile core ({int(tile.window.width)} x {int(tile.window.height)} px)")
     with timer() as t:
         lod = tiles3d.tile_lod(mesh, tile_scene, rgb, tile_key=tile.key)
     context.add_output_metadata({

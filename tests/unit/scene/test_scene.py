@@ -8,6 +8,7 @@ import subprocess
 from pathlib import Path
 
 import geopandas as gpd
+import cv2
 import numpy as np
 import pytest
 import shapely
@@ -390,7 +391,6 @@ def test_fields_stage_table_format_is_accepted(tile):
             assert s[1] == pytest.approx(1.0)
 
 
-@pytest.mark.slow
 def test_scene_assets_materialize_for_two_neighbouring_tiles(tmp_path):
     """terrain_mesh -> tile_scene -> topdown_render per tile, then region_tileset (Dagster materialize)."""
     from dagster import DagsterInstance, SourceAsset, materialize
@@ -456,6 +456,13 @@ def test_scene_assets_materialize_for_two_neighbouring_tiles(tmp_path):
         rs, cs = catalog.tile(key)[1].core_in_halo  # the render is stored over the tile core only
         assert r.data.shape[1:] == img.data[0][rs, cs].shape
         assert r.transform == img.transform * Affine.translation(cs.start, rs.start)
+        # tile_lod drapes exactly this core (PNG, lossless), whichever halo the tile has
+        lod_doc, lod_bin = read_glb((art / "tile_lod" / f"{key}.glb").read_bytes())
+        bv = lod_doc["bufferViews"][lod_doc["images"][0]["bufferView"]]
+        png = np.frombuffer(lod_bin[bv.get("byteOffset", 0):bv.get("byteOffset", 0) + bv["byteLength"]], np.uint8)
+        tex = cv2.cvtColor(cv2.imdecode(png, cv2.IMREAD_COLOR), cv2.COLOR_BGR2RGB)
+        core = np.ascontiguousarray(np.moveaxis(r.data, 0, -1)[..., :3])
+        assert np.array_equal(tex, cv2.resize(core, tex.shape[1::-1], interpolation=cv2.INTER_AREA))
         # its sidecar: the tile's own objects overhanging the core into the halo (never the core)
         ov = art / "render_overhang" / f"{key}.tif"
         if ov.exists():
