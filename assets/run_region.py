@@ -131,30 +131,16 @@ def _main(argv=None) -> int:
     use_regions(args.configs)
 
     from assets.definitions import RESOURCES, TILE_ASSET_KEYS
-    from assets.registry import open_instance, register_tiles
+    from assets.registry import open_instance
     from assets.run_monitor import fail_dead_runs
-    from farm_pipeline.core.errors import FarmSceneError
 
-    catalog = RESOURCES["regions"]
     instance = open_instance()  # a new DAGSTER_HOME's schema is created by one process at a time
     stale = fail_dead_runs(instance)  # runs left STARTED by a killed process would block the run queue
     if stale:
         print(f"marked {len(stale)} run(s) failed whose process is gone: {', '.join(stale)}", flush=True)
-    from assets.rebuild import observe_edits
-
-    try:
-        RESOURCES["models"].check()  # a broken weights file fails here, before any run
-        keys = register_tiles(instance, catalog)
-        observe_edits(instance, catalog, keys)  # the runs record the edits' data versions (assets/rebuild.py)
-    except FarmSceneError as exc:
-        print(f"error: {exc}", file=sys.stderr)
+    keys = registered_tiles(instance, RESOURCES, args.tiles)
+    if keys is None:
         return 2
-    if args.tiles:
-        unknown = sorted(set(args.tiles) - set(keys))
-        if unknown:
-            print(f"error: unknown tile keys {unknown}", file=sys.stderr)
-            return 2
-        keys = [k for k in keys if k in set(args.tiles)]
     if args.evaluate_every is not None and args.evaluate_every < 1:
         print("error: --evaluate-every must be >= 1", file=sys.stderr)
         return 2
@@ -277,16 +263,48 @@ def storage_error_message(exc: BaseException) -> str | None:
     return f"error: {where}: disk full / storage error: {problem}"
 
 
-def main(argv=None) -> int:
-    """:func:`_main`, with a full, broken or locked Dagster instance storage reported in one line (rc 2)."""
+def registered_tiles(instance, resources, wanted=None) -> list[str] | None:
+    """Check the model weights (a broken file fails here, before any run), register every tile of
+    the catalog, record the edits' current data versions (:func:`assets.rebuild.observe_edits`:
+    the runs record them) and return the tile keys, only ``wanted`` where given; ``None`` after
+    printing one ``error:`` line (a bad region, weights file or an unknown tile key)."""
+    from assets.rebuild import observe_edits
+    from assets.registry import register_tiles
+    from farm_pipeline.core.errors import FarmSceneError
+
+    catalog = resources["regions"]
     try:
-        return _main(argv)
+        resources["models"].check()
+        keys = register_tiles(instance, catalog)
+        observe_edits(instance, catalog, keys)
+    except FarmSceneError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return None
+    if wanted:
+        unknown = sorted(set(wanted) - set(keys))
+        if unknown:
+            print(f"error: unknown tile keys {unknown}", file=sys.stderr)
+            return None
+        keys = [k for k in keys if k in set(wanted)]
+    return keys
+
+
+def with_storage_errors(entry, argv=None) -> int:
+    """``entry(argv)`` (a command's main), with a full, broken or locked Dagster instance storage
+    reported in one line (:func:`storage_error_message`, rc 2) instead of a traceback."""
+    try:
+        return entry(argv)
     except Exception as exc:
         msg = storage_error_message(exc)
         if msg is None:
             raise
         print(f"\n{msg}", file=sys.stderr)
         return 2
+
+
+def main(argv=None) -> int:
+    """:func:`_main` through :func:`with_storage_errors`."""
+    return with_storage_errors(_main, argv)
 
 
 if __name__ == "__main__":

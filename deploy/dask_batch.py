@@ -37,30 +37,20 @@ def _main(argv=None) -> int:
     from dagster import DagsterEventType, execute_job
 
     from assets.definitions import RESOURCES
-    from assets.registry import open_instance, register_tiles
+    from assets.registry import open_instance
     from assets.tile_batch import batch_run_config
     from deploy.dask_executor import reconstructable_batch_job
-    from farm_pipeline.core.errors import FarmSceneError
 
     instance = open_instance()
     if not instance.is_persistent:
         print("error: the dask workers need a persistent, shared Dagster instance: set DAGSTER_HOME",
               file=sys.stderr)
         return 2
-    try:
-        keys = register_tiles(instance, RESOURCES["regions"])
-        from assets.rebuild import observe_edits
+    from assets.run_region import registered_tiles
 
-        observe_edits(instance, RESOURCES["regions"], keys)
-    except FarmSceneError as exc:
-        print(f"error: {exc}", file=sys.stderr)
+    keys = registered_tiles(instance, RESOURCES, args.tiles)
+    if keys is None:
         return 2
-    if args.tiles:
-        unknown = sorted(set(args.tiles) - set(keys))
-        if unknown:
-            print(f"error: unknown tile keys {unknown}", file=sys.stderr)
-            return 2
-        keys = [k for k in keys if k in set(args.tiles)]
     lanes = args.lanes
     if lanes is None:
         import dask.distributed
@@ -105,16 +95,9 @@ def _main(argv=None) -> int:
 
 def main(argv=None) -> int:
     """:func:`_main`, with a full, broken or locked instance storage reported in one line (rc 2)."""
-    from assets.run_region import storage_error_message
+    from assets.run_region import with_storage_errors
 
-    try:
-        return _main(argv)
-    except Exception as exc:
-        msg = storage_error_message(exc)
-        if msg is None:
-            raise
-        print(f"\n{msg}", file=sys.stderr)
-        return 2
+    return with_storage_errors(_main, argv)
 
 
 if __name__ == "__main__":

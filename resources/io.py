@@ -57,7 +57,7 @@ from upath import UPath
 
 from farm_pipeline.core.errors import InputError
 from farm_pipeline.core.geo import GeoRaster
-from farm_pipeline.core.atomic import temp_name, write_bytes_atomic
+from farm_pipeline.core.atomic import clean_stale_temps, temp_name, write_bytes_atomic
 from farm_pipeline.io import tiles3d
 from farm_pipeline.io.plants import PLANTS_META_KEY, PlantInstances, read_crop_instances, write_crop_instances
 from farm_pipeline.io.raster import read_geoparquet, read_geotiff, write_geoparquet, write_geotiff
@@ -141,6 +141,7 @@ class FarmArtifactIOManager(ConfigurableIOManager):
             return
         final = Path(target.path)
         final.parent.mkdir(parents=True, exist_ok=True)
+        clean_stale_temps(final)  # folders left by a killed writer of this tile
         tmp = final.with_name(temp_name(final.name, ".tmp"))
         tmp.mkdir()
         try:

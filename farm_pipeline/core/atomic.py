@@ -26,6 +26,7 @@ import re
 import secrets
 import socket
 import stat
+import shutil
 import time
 from pathlib import Path
 
@@ -69,7 +70,7 @@ def _is_stale(tmp: Path, final_name: str, now: float) -> bool:
 
 
 def clean_stale_temps(path: str | os.PathLike) -> int:
-    """Remove stale temporary files of earlier writers of ``path`` (see module docstring).
+    """Remove stale temporary files (or folders) of earlier writers of ``path`` (see module docstring).
 
     Returns how many were removed.
     """
@@ -79,7 +80,10 @@ def clean_stale_temps(path: str | os.PathLike) -> int:
     for tmp in path.parent.glob(f".{glob.escape(path.name)}.*"):
         if _is_stale(tmp, path.name, now):
             with contextlib.suppress(FileNotFoundError):
-                tmp.unlink()
+                if tmp.is_dir() and not tmp.is_symlink():  # a folder written whole (resources/io.py)
+                    shutil.rmtree(tmp)
+                else:
+                    tmp.unlink()
                 n += 1
     return n
 

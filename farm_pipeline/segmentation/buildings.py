@@ -53,6 +53,7 @@ from pydantic import Field
 from scipy import ndimage as ndi
 
 from farm_pipeline.core.errors import InputError
+from farm_pipeline.segmentation.inputs import disk, image_inputs
 from farm_pipeline.core.params_base import ParamsModel
 
 __all__ = ["BuildingParams", "detect_buildings", "Buildings", "footprint_polygons", "with_footprints"]
@@ -121,10 +122,6 @@ def _vegetation(img, nir, p: BuildingParams):
     return (2 * g - r - b) / np.maximum(r + g + b, 1.0) > p.max_exg
 
 
-def _disk(r_px: int) -> np.ndarray:
-    return cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * r_px + 1, 2 * r_px + 1))
-
-
 def _footprint(mask: np.ndarray, p: BuildingParams, px: float):
     """(keep, shape, filled footprint) of one candidate blob (a crop with a 2 px margin)."""
     m8 = mask.astype(np.uint8)
@@ -182,19 +179,7 @@ def detect_buildings(rgb: np.ndarray, pixel_size: float, nir: np.ndarray | None 
         Bad shapes or dtypes, a non-positive pixel size.
     """
     p = params or BuildingParams()
-    img = np.asarray(rgb)
-    if img.ndim != 3 or img.shape[2] < 3:
-        raise InputError("rgb", f"expected an (H, W, 3) image, got shape {img.shape}")
-    if img.dtype != np.uint8:
-        raise InputError("rgb", f"expected uint8, got {img.dtype}")
-    H, W = img.shape[:2]
-    ps = float(pixel_size)
-    if not np.isfinite(ps) or ps <= 0:
-        raise InputError("pixel_size", f"must be positive, got {pixel_size!r}")
-    ok = np.ones((H, W), bool) if valid is None else np.asarray(valid, bool)
-    for name, a in (("nir", nir), ("valid", ok), ("exclude", exclude)):
-        if a is not None and np.asarray(a).shape != (H, W):
-            raise InputError(name, f"shape {np.asarray(a).shape} does not match the image {(H, W)}")
+    img, H, W, ps, ok = image_inputs(rgb, pixel_size, valid, nir=nir, exclude=exclude)
     if exclude is not None:
         ok = ok & ~np.asarray(exclude, bool)
     method = "ndvi" if nir is not None else "colour"
@@ -211,7 +196,7 @@ def detect_buildings(rgb: np.ndarray, pixel_size: float, nir: np.ndarray | None 
     std = np.sqrt(np.maximum(cv2.blur(Ls * Ls, (k, k)) - m1 * m1, 0.0))
     area0 = (~veg & ok & (std >= p.min_area_contrast)).astype(np.uint8)
     r_open = max(int(round(p.area_open_m / ps)), 1)
-    area0 = cv2.morphologyEx(area0, cv2.MORPH_OPEN, _disk(r_open)).astype(bool)
+    area0 = cv2.morphologyEx(area0, cv2.MORPH_OPEN, disk(r_open)).astype(bool)
     area0 = ndi.binary_fill_holes(area0)
     lab_a, na = ndi.label(area0, structure=np.ones((3, 3), bool))
     if na:
@@ -225,7 +210,7 @@ def detect_buildings(rgb: np.ndarray, pixel_size: float, nir: np.ndarray | None 
         # 2. buildings near the built-up areas: pixels whose colour differs from the local
         # ground (the median Lab colour of a window_m window) and that are neither vegetation
         # nor shadow (darker than the ground by a common factor, with its chromaticity)
-        reach = cv2.dilate(area0.astype(np.uint8), _disk(max(int(round(p.yard_m / ps)), 1))).astype(bool) & ok
+        reach = cv2.dilate(area0.astype(np.uint8), disk(max(int(round(p.yard_m / ps)), 1))).astype(bool) & ok
         kb = min(max(5, int(round(p.window_m / ps)) | 1), 255)
         lab8 = cv2.cvtColor(np.ascontiguousarray(img[..., :3]), cv2.COLOR_RGB2LAB)
         bg8 = np.stack([cv2.medianBlur(np.ascontiguousarray(lab8[..., c]), kb) for c in range(3)], -1)
@@ -239,7 +224,7 @@ def detect_buildings(rgb: np.ndarray, pixel_size: float, nir: np.ndarray | None 
         shadow = (ratio < p.shadow_max_ratio) & (shift <= p.shadow_max_chroma_shift)
         cand = reach & (de >= p.min_contrast) & ~shadow & ~veg
         r_b = max(int(round(p.open_m / ps)), 1)
-        cand = cv2.morphologyEx(cand.astype(np.uint8), cv2.MORPH_OPEN, _disk(r_b)).astype(bool)
+        cand = cv2.morphologyEx(cand.astype(np.uint8), cv2.MORPH_OPEN, disk(r_b)).astype(bool)
         comp, n = ndi.label(cand, structure=np.ones((3, 3), bool))
         nxt = [1]
 
@@ -258,7 +243,7 @@ def detect_buildings(rgb: np.ndarray, pixel_size: float, nir: np.ndarray | None 
                     return
             if depth >= p.split_levels:
                 return
-            opened = cv2.morphologyEx(blob.astype(np.uint8), cv2.MORPH_OPEN, _disk(r_b + depth + 1)).astype(bool)
+            opened = cv2.morphologyEx(blob.astype(np.uint8), cv2.MORPH_OPEN, disk(r_b + depth + 1)).astype(bool)
             parts, k = ndi.label(opened, structure=np.ones((3, 3), bool))
             for q in range(1, k + 1):
                 accept(parts == q, sl, depth + 1)
@@ -274,15 +259,15 @@ def detect_buildings(rgb: np.ndarray, pixel_size: float, nir: np.ndarray | None 
     if bmask.any():
         # 3. yards: the built-up areas holding a building, plus non-vegetated light ground within yard_m
         lab_a, na = ndi.label(area0, structure=np.ones((3, 3), bool))
-        near_b = cv2.dilate(bmask.astype(np.uint8), _disk(max(int(round(2.0 / ps)), 1))).astype(bool)
+        near_b = cv2.dilate(bmask.astype(np.uint8), disk(max(int(round(2.0 / ps)), 1))).astype(bool)
         touch = np.zeros(na + 1, bool)
         touch[np.unique(lab_a[near_b])] = True
         touch[0] = False
-        near = cv2.dilate(bmask.astype(np.uint8), _disk(max(int(round(p.yard_m / ps)), 1))).astype(bool)
+        near = cv2.dilate(bmask.astype(np.uint8), disk(max(int(round(p.yard_m / ps)), 1))).astype(bool)
         yard = touch[lab_a] | (near & ~veg & (L >= p.yard_min_l) & ok) | bmask
         rc = int(round(p.yard_close_m / ps))
         if rc >= 1:
-            yard = cv2.morphologyEx(yard.astype(np.uint8), cv2.MORPH_CLOSE, _disk(rc)).astype(bool) & ok
+            yard = cv2.morphologyEx(yard.astype(np.uint8), cv2.MORPH_CLOSE, disk(rc)).astype(bool) & ok
         yard = ndi.binary_fill_holes(yard) & ok
         lab_y, _ = ndi.label(yard, structure=np.ones((3, 3), bool))
         keep_y = np.zeros(int(lab_y.max()) + 1, bool)

@@ -36,7 +36,7 @@ import numpy as np
 from pydantic import Field
 from scipy import ndimage as ndi
 
-from farm_pipeline.core.errors import InputError
+from farm_pipeline.segmentation.inputs import disk, image_inputs
 from farm_pipeline.core.params_base import ParamsModel
 
 __all__ = ["WaterParams", "detect_water", "ndwi", "label_water_bodies"]
@@ -71,10 +71,6 @@ def ndwi(green: np.ndarray, nir: np.ndarray) -> np.ndarray:
     return np.where(s > 0, (g - n) / np.maximum(s, 1e-6), 0.0).astype(np.float32)
 
 
-def _disk(r_px: int) -> np.ndarray:
-    return cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * r_px + 1, 2 * r_px + 1))
-
-
 def _colour_candidates(rgb: np.ndarray, pixel_size: float, p: WaterParams) -> np.ndarray:
     img = np.ascontiguousarray(rgb[..., :3])
     lab = cv2.cvtColor(img, cv2.COLOR_RGB2LAB).astype(np.float32)
@@ -97,7 +93,7 @@ def _clean(mask: np.ndarray, pixel_size: float, p: WaterParams, open_m: float) -
     m = mask.astype(np.uint8)
     r = int(round(open_m / pixel_size))
     if r >= 1:
-        m = cv2.morphologyEx(m, cv2.MORPH_OPEN, _disk(r))
+        m = cv2.morphologyEx(m, cv2.MORPH_OPEN, disk(r))
     m = m.astype(bool)
     px_area = pixel_size * pixel_size
     if p.fill_holes_m2 > 0:
@@ -134,7 +130,7 @@ def _dem_filter(mask: np.ndarray, dem: np.ndarray, pixel_size: float, p: WaterPa
             continue
         sl = tuple(slice(max(s.start - ring_px - 1, 0), s.stop + ring_px + 1) for s in sl)
         m = comp[sl] == k
-        ring = cv2.dilate(m.astype(np.uint8), _disk(ring_px)).astype(bool) & ~m
+        ring = cv2.dilate(m.astype(np.uint8), disk(ring_px)).astype(bool) & ~m
         zz = z[sl]
         ok = np.isfinite(zz)
         if not (m & ok).any() or not (ring & ok).any():
@@ -175,19 +171,7 @@ def detect_water(rgb: np.ndarray, pixel_size: float, nir: np.ndarray | None = No
         Bad shapes or a non-positive pixel size.
     """
     p = params or WaterParams()
-    img = np.asarray(rgb)
-    if img.ndim != 3 or img.shape[2] < 3:
-        raise InputError("rgb", f"expected an (H, W, 3) image, got shape {img.shape}")
-    if img.dtype != np.uint8:
-        raise InputError("rgb", f"expected uint8, got {img.dtype}")
-    H, W = img.shape[:2]
-    ps = float(pixel_size)
-    if not np.isfinite(ps) or ps <= 0:
-        raise InputError("pixel_size", f"must be positive, got {pixel_size!r}")
-    ok = np.ones((H, W), bool) if valid is None else np.asarray(valid, bool)
-    for name, a in (("nir", nir), ("valid", ok), ("dem", dem)):
-        if a is not None and np.asarray(a).shape != (H, W):
-            raise InputError(name, f"shape {np.asarray(a).shape} does not match the image {(H, W)}")
+    img, H, W, ps, ok = image_inputs(rgb, pixel_size, valid, nir=nir, dem=dem)
     if not p.enabled:
         return np.zeros((H, W), bool), "disabled"
     if nir is not None:

@@ -3,8 +3,8 @@
     python -m tests.system.crash_runner REGION_YAML ROOT KEY[,KEY...] [--kill-suffix .tif --kill-nth 1] [--evaluate]
 
 With ``--kill-suffix`` the process kills itself (SIGKILL, no cleanup) at the moment the
-n-th artifact with that suffix would be renamed into place: its temp file is written but
-the final name never appears.  With ``--evaluate`` each tile's evaluation job (fidelity_metrics)
+n-th artifact with that suffix would be renamed into place (a file, or a folder of such files
+swapped in whole): its temp file or folder is written but the final name never appears.  With ``--evaluate`` each tile's evaluation job (fidelity_metrics)
 runs after its tile job.  Used by tests/system/test_reliability.py and scripts/check_determinism.py.
 """
 
@@ -26,17 +26,28 @@ def main():
     os.environ["FARM_REGIONS"] = a.region
     os.environ["FARM_ARTIFACT_ROOT"] = a.root
     if a.kill_suffix:
-        real = os.replace
         seen = {"n": 0}
 
-        def replace(src, dst, *args, **kw):
-            if str(dst).endswith(a.kill_suffix) and not os.path.basename(str(dst)).startswith("."):
-                seen["n"] += 1
-                if seen["n"] >= a.kill_nth:
-                    os.kill(os.getpid(), signal.SIGKILL)
-            return real(src, dst, *args, **kw)
+        def commits(src, dst) -> bool:
+            """An artifact of that format gets its final name: a file, or a folder of such files
+            swapped in whole (resources/io.py: glb_contents)."""
+            if os.path.basename(str(dst)).startswith("."):
+                return False
+            if os.path.isdir(src):
+                return any(f.endswith(a.kill_suffix) for f in os.listdir(src))
+            return str(dst).endswith(a.kill_suffix)
 
-        os.replace = replace
+        def killing(real):
+            def move(src, dst, *args, **kw):
+                if commits(src, dst):
+                    seen["n"] += 1
+                    if seen["n"] >= a.kill_nth:
+                        os.kill(os.getpid(), signal.SIGKILL)
+                return real(src, dst, *args, **kw)
+            return move
+
+        os.replace = killing(os.replace)
+        os.rename = killing(os.rename)  # pathlib's Path.rename (folder swaps)
     from dagster import DagsterInstance
 
     from assets.definitions import EVAL_JOB_NAME, TILE_JOB_NAME, build_defs

@@ -37,7 +37,12 @@ def _run(region, root, keys, kill_suffix=None, nth=1, env=None):
 
 def _hashes(root: Path) -> dict[str, str]:
     return {str(p.relative_to(root)): hashlib.sha256(p.read_bytes()).hexdigest()
-            for p in sorted(root.rglob("*")) if p.is_file() and not p.name.startswith(".")}
+            for p in sorted(root.rglob("*")) if p.is_file() and not _hidden(root, p)}
+
+
+def _hidden(root: Path, p: Path) -> bool:
+    """A temp file, or a file inside a temp folder (a folder artifact being written)."""
+    return any(part.startswith(".") for part in p.relative_to(root).parts)
 
 
 def _check_whole(root: Path):
@@ -45,7 +50,7 @@ def _check_whole(root: Path):
     from farm_pipeline.io.raster import read_geoparquet, read_geotiff
 
     for p in root.rglob("*"):
-        if not p.is_file() or p.name.startswith("."):
+        if not p.is_file() or _hidden(root, p):
             continue
         if p.suffix == ".tif":
             read_geotiff(p)
@@ -92,9 +97,20 @@ def test_single_threaded_worker_gives_the_same_bytes(tiny_region, clean_run, tmp
     assert h and all(h[k] == clean_run[k] for k in h), [k for k in h if h[k] != clean_run[k]]
 
 
+def _artifacts(hashes, suffix: str, key: str) -> set[str]:
+    """The tile's artifacts of one format as they are committed: a file ``<asset>/<key><suffix>``,
+    or a folder ``<asset>/<key>/`` of such files, swapped in whole (``tile_scene``'s contents)."""
+    out = set()
+    for k in hashes:
+        parts = k.split("/")
+        if k.endswith(suffix) and key in k:
+            out.add("/".join(parts[:-1]) + "/" if len(parts) >= 3 and parts[-2] == key else k)
+    return out
+
+
 @pytest.mark.parametrize("suffix", [".tif", ".parquet", ".glb"])
 def test_sigkill_mid_tile_then_rerun(tiny_region, clean_run, tmp_path, suffix):
-    n_of_suffix = sum(1 for k in clean_run if k.endswith(suffix) and KEYS[0] in k)
+    n_of_suffix = len(_artifacts(clean_run, suffix, KEYS[0]))
     if n_of_suffix == 0:
         pytest.skip(f"the pipeline writes no {suffix} artifact per tile yet")
     root = tmp_path / "crash"
@@ -104,8 +120,10 @@ def test_sigkill_mid_tile_then_rerun(tiny_region, clean_run, tmp_path, suffix):
     _check_whole(root)
     partial = _hashes(root)
     # the killed artifact never appeared: exactly the nth - 1 earlier ones of that format exist
-    assert len([k for k in partial if k.endswith(suffix) and KEYS[0] in k]) == nth - 1
-    assert list(root.rglob(f".*{suffix}*")), "the killed write should have left only a hidden temp file"
+    assert len(_artifacts(partial, suffix, KEYS[0])) == nth - 1
+    hidden = [p for p in root.rglob(".*") if p.name.endswith(suffix) or suffix in p.name
+              or (p.is_dir() and any(f.suffix == suffix for f in p.iterdir()))]
+    assert hidden, "the killed write should have left only a hidden temp file or folder"
     # rerun the same tile, uninterrupted: it completes and equals the clean run
     r = _run(tiny_region, root, KEYS[:1])
     assert r.returncode == 0, r.stderr[-3000:]
@@ -113,4 +131,4 @@ def test_sigkill_mid_tile_then_rerun(tiny_region, clean_run, tmp_path, suffix):
     h = _hashes(root)
     want = {k: v for k, v in clean_run.items() if KEYS[0] in k or k.count("/") == 0}
     assert {k: h[k] for k in want if k in h} == want
-    assert not [p for p in root.rglob(".*") if p.is_file()], "stale temp files left behind"
+    assert not list(root.rglob(".*")), "stale temp files or folders left behind"
