@@ -150,7 +150,13 @@ def test_dask_run_matches_local_run_byte_for_byte(region, tmp_path, dask_cluster
     # leaf contents under tile_scene/<key>/ (index.json, base.glb, one glb per spatial cell)
     leaves = [k for k in dist if k.startswith(f"tile_scene/{key}/")]
     assert any(k.endswith("/base.glb") for k in leaves) and f"tile_scene/{key}/index.json" in leaves
-    assert len(dist) - len(leaves) + 1 == len(TILE_ASSET_KEYS)  # the folder counts as the asset's one artifact
+    # and topdown_render's sidecar (the tile's objects overhanging its core, docs/REGION.md §9)
+    from farm_pipeline.scene.region_render import OVERHANG_FOLDER
+
+    sidecars = [k for k in dist if k.startswith(f"{OVERHANG_FOLDER}/")]
+    assert sidecars in ([], [f"{OVERHANG_FOLDER}/{key}.tif"])
+    # the folder counts as the asset's one artifact
+    assert len(dist) - len(leaves) + 1 - len(sidecars) == len(TILE_ASSET_KEYS)
     assert all(k.endswith(key + k[k.rindex("."):]) for k in dist if k not in leaves)
     assert sorted(dist) == sorted(local_files)
     differing = [k for k in dist if dist[k] != local_files[k]]
