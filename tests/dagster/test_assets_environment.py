@@ -122,24 +122,22 @@ def test_road_graph_merges_region_road_vectors(synth_region, tmp_path):
     assert md.metadata["vector_roads"].value >= 1
 
 
-def test_water_layer_and_water_bodies_on_a_wet_synthetic_tile(tmp_path):
-    """A synthetic region with a river, a ditch and ponds (an extension beyond the paper): the
-    water layer of layer_masks matches the truth and water_bodies carries the truth's levels."""
+def _synthetic_layers_run(tmp_path, folder, name, seed, asset, **synth):
+    """One 256 m synthetic tile (``write_synthetic_region(**synth)``) materialised up to
+    ``layer_masks`` and ``asset``; returns (scene, key, layer_masks, the truth class map over it)."""
     import rasterio
 
-    from assets.environment import water_bodies
-    from farm_pipeline.synth.farm import CLASS_WATER, write_synthetic_region
+    from farm_pipeline.synth.farm import write_synthetic_region
 
-    d = tmp_path / "wet"
-    scene = write_synthetic_region(d, name="synth_w", seed=9, size_m=256, pixel_size=1.0, tile_size_m=256,
-                                   halo_m=16, water=True)
-    assert (d / "truth" / "water.parquet").exists()
+    d = tmp_path / folder
+    scene = write_synthetic_region(d, name=name, seed=seed, size_m=256, pixel_size=1.0, tile_size_m=256,
+                                   halo_m=16, **synth)
     catalog = RegionCatalog(region_configs=[str(d / "region.yaml")])
     key = catalog.tile_keys()[0]
     instance = DagsterInstance.ephemeral()
     instance.add_dynamic_partitions(TILES, catalog.tile_keys())
     io = FarmArtifactIOManager(root=str(tmp_path / "art"))
-    res = materialize([imagery_tile, elevation_tile, region_masks, region_labels, layer_masks, water_bodies],
+    res = materialize([imagery_tile, elevation_tile, region_masks, region_labels, layer_masks, asset],
                       partition_key=key, instance=instance,
                       resources={"regions": catalog, "io_manager": io, "models": ModelWeights()})
     assert res.success
@@ -147,6 +145,17 @@ def test_water_layer_and_water_bodies_on_a_wet_synthetic_tile(tmp_path):
     with rasterio.open(d / "truth" / "class_map.tif") as src:
         win = rasterio.windows.from_bounds(*lay.bounds, transform=src.transform).round_offsets().round_lengths()
         truth = src.read(1, window=win, boundless=True, fill_value=255)
+    return scene, key, lay, truth
+
+
+def test_water_layer_and_water_bodies_on_a_wet_synthetic_tile(tmp_path):
+    """A synthetic region with a river, a ditch and ponds (an extension beyond the paper): the
+    water layer of layer_masks matches the truth and water_bodies carries the truth's levels."""
+    from assets.environment import water_bodies
+    from farm_pipeline.synth.farm import CLASS_WATER
+
+    scene, key, lay, truth = _synthetic_layers_run(tmp_path, "wet", "synth_w", 9, water_bodies, water=True)
+    assert (tmp_path / "wet" / "truth" / "water.parquet").exists()
     t = truth == CLASS_WATER
     p = lay.band("class") == 3
     assert t.sum() > 500
@@ -166,30 +175,14 @@ def test_built_up_layer_and_farmsteads_on_a_synthetic_farmstead(tmp_path):
     """A synthetic region with a farmstead (issue 21 item 5, an extension beyond the paper):
     layer_masks carries the built-up class and building ids, and the farmsteads asset's
     footprints lie on the true buildings, with image roof colours and a yard."""
-    import rasterio
     import shapely
 
     from assets.environment import farmsteads
-    from farm_pipeline.synth.farm import CLASS_BUILDING, CLASS_YARD, write_synthetic_region
+    from farm_pipeline.synth.farm import CLASS_BUILDING, CLASS_YARD
 
-    d = tmp_path / "farm"
-    scene = write_synthetic_region(d, name="synth_f", seed=0, size_m=256, pixel_size=1.0, tile_size_m=256,
-                                   halo_m=16, farmstead=True)
-    assert (d / "truth" / "farmsteads.parquet").exists()
-    catalog = RegionCatalog(region_configs=[str(d / "region.yaml")])
-    key = catalog.tile_keys()[0]
-    instance = DagsterInstance.ephemeral()
-    instance.add_dynamic_partitions(TILES, catalog.tile_keys())
-    io = FarmArtifactIOManager(root=str(tmp_path / "art"))
-    res = materialize([imagery_tile, elevation_tile, region_masks, region_labels, layer_masks, farmsteads],
-                      partition_key=key, instance=instance,
-                      resources={"regions": catalog, "io_manager": io, "models": ModelWeights()})
-    assert res.success
-    lay = read_geotiff(tmp_path / "art" / "layer_masks" / f"{key}.tif")
+    scene, key, lay, truth = _synthetic_layers_run(tmp_path, "farm", "synth_f", 0, farmsteads, farmstead=True)
+    assert (tmp_path / "farm" / "truth" / "farmsteads.parquet").exists()
     assert lay.band_names[-1] == "building_id"
-    with rasterio.open(d / "truth" / "class_map.tif") as src:
-        win = rasterio.windows.from_bounds(*lay.bounds, transform=src.transform).round_offsets().round_lengths()
-        truth = src.read(1, window=win, boundless=True, fill_value=255)
     built = lay.band("class") == 4
     t_built = np.isin(truth, (CLASS_YARD, CLASS_BUILDING))
     assert (built & t_built).sum() / (built | t_built).sum() > 0.4
